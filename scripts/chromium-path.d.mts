@@ -1,0 +1,3 @@
+export const chromiumPath: string;
+export const missingChromiumMessage: string;
+export const chromiumArgs: string[];

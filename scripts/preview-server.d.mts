@@ -1,0 +1,1 @@
+export function startPreview(root?: string): Promise<{ url: string; stop: () => void }>;

@@ -1,0 +1,39 @@
+// Start `vite preview` on the built site (dist/) from node_modules/.bin/vite and resolve with its
+// address once it prints it; stop() kills it by its PID. Used by the browser tests and the budgets script.
+import { spawn } from 'node:child_process';
+import { existsSync } from 'node:fs';
+import { resolve } from 'node:path';
+
+export async function startPreview(root = process.cwd()) {
+  if (!existsSync(resolve(root, 'dist/index.html'))) {
+    throw new Error('dist/ is missing: run `npm run build` first (npm test does).');
+  }
+  const vite = resolve(root, 'node_modules/.bin/vite');
+  const child = spawn(vite, ['preview', '--host', '127.0.0.1', '--port', '4173'], {
+    cwd: root,
+    stdio: ['ignore', 'pipe', 'pipe'],
+    detached: false,
+  });
+  const url = await new Promise((ok, fail) => {
+    let out = '';
+    const timer = setTimeout(() => fail(new Error(`vite preview did not start:\n${out}`)), 30_000);
+    const onData = (chunk) => {
+      out += chunk.toString();
+      // strip colour codes, then find the first http address
+      const m = out.replace(/\u001b\[[0-9;]*m/g, '').match(/http:\/\/127\.0\.0\.1:\d+\//);
+      if (m) {
+        clearTimeout(timer);
+        ok(m[0]);
+      }
+    };
+    child.stdout.on('data', onData);
+    child.stderr.on('data', onData);
+    child.on('exit', (code) => fail(new Error(`vite preview exited with ${code}:\n${out}`)));
+  });
+  return {
+    url,
+    stop: () => {
+      if (child.exitCode === null) child.kill('SIGTERM');
+    },
+  };
+}

@@ -1,0 +1,5 @@
+/// <reference types="vite/client" />
+declare module 'virtual:built-lessons' {
+  const slugs: readonly string[];
+  export default slugs;
+}

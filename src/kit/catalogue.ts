@@ -1,0 +1,138 @@
+/**
+ * The lessons in the order of the slides (DESIGN.md, "Lessons"). The home page lists them;
+ * each lesson's own declaration carries the rest. Text in French and English.
+ */
+import type { Lang } from './i18n';
+
+export interface CatalogueEntry {
+  slug: string;
+  /** The slide titles the lesson covers, as the lecture writes them. */
+  slides: readonly string[];
+  title: Record<Lang, string>;
+  summary: Record<Lang, string>;
+  /** The lecture's part: shown as a small heading above its lessons on the home page. */
+  part: 'coordinates' | 'matrices' | 'camera' | 'projection' | 'quaternions' | 'deformations';
+}
+
+export const catalogue: readonly CatalogueEntry[] = [
+  {
+    slug: 'coordinates',
+    part: 'coordinates',
+    slides: ['Systèmes de coordonnées', 'Trièdres directs/indirects', 'Coordonnées cartésiennes, sphériques, cylindriques'],
+    title: { fr: 'Systèmes de coordonnées', en: 'Coordinate systems' },
+    summary: {
+      fr: 'Un point en coordonnées cartésiennes, sphériques et cylindriques ; trièdres directs et indirects.',
+      en: 'One point in Cartesian, spherical and cylindrical coordinates; direct and indirect triads.',
+    },
+  },
+  {
+    slug: 'homogeneous',
+    part: 'matrices',
+    slides: ['Matrices homogènes', 'Coordonnées homogènes', 'Transposés de vecteurs et produit matriciel'],
+    title: { fr: 'Matrices homogènes', en: 'Homogeneous matrices' },
+    summary: {
+      fr: 'Enchaîner translations, rotations et changements d’échelle : l’ordre du produit compte.',
+      en: 'Chain translations, rotations and scalings: the order of the product matters.',
+    },
+  },
+  {
+    slug: 'frames',
+    part: 'matrices',
+    slides: ['Transformation de repères', 'Repères usuels : WCS, OCS, CCS'],
+    title: { fr: 'Changements de repère', en: 'Changes of frame' },
+    summary: {
+      fr: 'Les repères du monde, de l’objet et de la caméra, et la matrice qui passe de l’un à l’autre.',
+      en: 'World, object and camera frames, and the matrix that takes one to another.',
+    },
+  },
+  {
+    slug: 'camera',
+    part: 'camera',
+    slides: ['Matrice de caméra : direction de visée par défaut', 'Matrice de Caméra'],
+    title: { fr: 'Matrice de caméra', en: 'The camera matrix' },
+    summary: {
+      fr: 'ρ, θ, φ : la caméra construite facteur par facteur, T, R_z, R_u puis M_u.',
+      en: 'ρ, θ, φ: the camera built one factor at a time, T, R_z, R_u then M_u.',
+    },
+  },
+  {
+    slug: 'look-at',
+    part: 'camera',
+    slides: ['Choix de direction de visée'],
+    title: { fr: 'Choisir la direction de visée', en: 'Choosing where to look' },
+    summary: {
+      fr: 'N, U, V à partir d’une position et d’un point visé ; l’orientation du repère et le cas dégénéré.',
+      en: 'N, U, V from a position and an aimed point; the handedness of the frame and the degenerate case.',
+    },
+  },
+  {
+    slug: 'projection',
+    part: 'projection',
+    slides: ['Projections', 'Calcul de projections sur un axe', 'Matrice de projection', 'Projections sur trois axes'],
+    title: { fr: 'Projections', en: 'Projections' },
+    summary: {
+      fr: 'Thalès, la matrice M_P, la division par w et un à trois points de fuite.',
+      en: 'Thales, the matrix M_P, the divide by w and one to three vanishing points.',
+    },
+  },
+  {
+    slug: 'quaternion-algebra',
+    part: 'quaternions',
+    slides: ['Quaternions : définition', 'Groupe algébrique', 'Lois de compositions'],
+    title: { fr: 'Algèbre des quaternions', en: 'Quaternion algebra' },
+    summary: {
+      fr: 'Les règles de Hamilton, conjugué, module, inverse, et pq ≠ qp.',
+      en: 'Hamilton’s rules, conjugate, norm, inverse, and pq ≠ qp.',
+    },
+  },
+  {
+    slug: 'quaternion-rotation',
+    part: 'quaternions',
+    slides: ['Quaternions et rotations', 'Enchaînement de rotations'],
+    title: { fr: 'Rotations par quaternions', en: 'Rotations with quaternions' },
+    summary: {
+      fr: 'p′ = q p q⁻¹ autour d’un axe, l’enchaînement des rotations, le blocage de cardan et slerp.',
+      en: 'p′ = q p q⁻¹ about an axis, composing rotations, gimbal lock and slerp.',
+    },
+  },
+  {
+    slug: 'quaternion-matrix',
+    part: 'quaternions',
+    slides: ['Conversion Quaternion/Matrice de rotation', 'Conversion Matrice de rotation/Quaternion'],
+    title: { fr: 'Quaternion et matrice', en: 'Quaternion and matrix' },
+    summary: {
+      fr: 'Du quaternion à la matrice et retour : les quatre cas du pivot, q et −q.',
+      en: 'From quaternion to matrix and back: the four pivot cases, q and −q.',
+    },
+  },
+  {
+    slug: 'barr',
+    part: 'deformations',
+    slides: ['Déformations', 'Modèles de Barr'],
+    title: { fr: 'Déformations de Barr', en: 'Barr deformations' },
+    summary: {
+      fr: 'Effilement et torsion, leur jacobien, et des normales justes grâce à J⁻ᵀ.',
+      en: 'Taper and twist, their Jacobian, and correct normals thanks to J⁻ᵀ.',
+    },
+  },
+  {
+    slug: 'ffd',
+    part: 'deformations',
+    slides: ['Modèles de Sederberg/Parry : FFD'],
+    title: { fr: 'Déformations libres (FFD)', en: 'Free-form deformation (FFD)' },
+    summary: {
+      fr: 'Une grille de points de contrôle, les coordonnées r, s, t et les polynômes de Bernstein.',
+      en: 'A lattice of control points, the r, s, t coordinates and Bernstein polynomials.',
+    },
+  },
+  {
+    slug: 'effd',
+    part: 'deformations',
+    slides: ['EFFD : Extended Free Form Deformation'],
+    title: { fr: 'FFD étendues (EFFD)', en: 'Extended FFD (EFFD)' },
+    summary: {
+      fr: 'Une grille cylindrique de Coquillart et ses points de contrôle confondus.',
+      en: 'Coquillart’s cylindrical lattice and its merged control points.',
+    },
+  },
+];

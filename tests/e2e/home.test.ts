@@ -1,0 +1,57 @@
+import { afterAll, describe, expect, it } from 'vitest';
+import { catalogue } from '../../src/kit/catalogue';
+import { axeViolations, closeBrowser, open, reviewSizes, screenshot } from './support';
+
+afterAll(closeBrowser);
+
+describe('home page (built site in headless Chromium)', () => {
+  it('lists the twelve lessons in the slides’ order, with no console error or warning', async () => {
+    const { page, problems, close } = await open('/?lang=fr');
+    const slugs = await page.locator('.lesson-card').evaluateAll((els) => els.map((e) => (e as HTMLElement).dataset.slug));
+    expect(slugs).toEqual(catalogue.map((e) => e.slug));
+    const titles = await page.locator('.lesson-card__title').allTextContents();
+    expect(titles.map((t) => t.replace(/^\d+\s*/, ''))).toEqual(catalogue.map((e) => e.title.fr));
+    expect(await page.getAttribute('html', 'lang')).toBe('fr');
+    expect(problems).toEqual([]);
+    await close();
+  });
+
+  it('switches language with its button, keeping the choice in the URL', async () => {
+    const { page, problems, close } = await open('/?lang=fr');
+    await page.getByRole('button', { name: 'English' }).click();
+    expect(await page.getAttribute('html', 'lang')).toBe('en');
+    const titles = await page.locator('.lesson-card__title').allTextContents();
+    expect(titles.map((t) => t.replace(/^\d+\s*/, ''))).toEqual(catalogue.map((e) => e.title.en));
+    expect(new URL(page.url()).searchParams.get('lang')).toBe('en');
+    await page.getByRole('button', { name: 'Français' }).click();
+    expect(await page.getAttribute('html', 'lang')).toBe('fr');
+    expect(problems).toEqual([]);
+    await close();
+  });
+
+  it('opens in English from ?lang=en and links every built lesson with the language', async () => {
+    const { page, close } = await open('/?lang=en');
+    expect(await page.locator('h1').textContent()).toBe('3D Transformations');
+    const hrefs = await page.locator('a.lesson-card__link').evaluateAll((els) => els.map((e) => e.getAttribute('href')));
+    for (const href of hrefs) expect(href).toMatch(/^lessons\/[a-z-]+\/\?lang=en$/);
+    await close();
+  });
+
+  it('has no axe-core violation, in both languages', async () => {
+    for (const lang of ['fr', 'en']) {
+      const { page, close } = await open(`/?lang=${lang}`);
+      expect(await axeViolations(page)).toEqual([]);
+      await close();
+    }
+  });
+
+  it('writes review screenshots at phone and projector sizes in both languages', async () => {
+    for (const size of reviewSizes) {
+      for (const lang of ['fr', 'en']) {
+        const { page, close } = await open(`/?lang=${lang}`, size);
+        await screenshot(page, `home-${lang}-${size.name}`);
+        await close();
+      }
+    }
+  });
+});

@@ -1,0 +1,99 @@
+// Shared by the browser tests: one connection to the browser server started by global-setup,
+// pages that record every console error and warning, axe-core, screenshots for review.
+import { readFileSync, mkdirSync } from 'node:fs';
+import { createRequire } from 'node:module';
+import { resolve } from 'node:path';
+import { inject } from 'vitest';
+import { chromium, type Browser, type BrowserContext, type Page } from 'playwright';
+
+const require = createRequire(import.meta.url);
+const axeSource = readFileSync(require.resolve('axe-core/axe.min.js'), 'utf8');
+export const screenshotDir = resolve(process.cwd(), 'test-output/screenshots');
+
+let browser: Browser | null = null;
+
+export async function getBrowser(): Promise<Browser> {
+  browser ??= await chromium.connect(inject('wsEndpoint'));
+  return browser;
+}
+
+export async function closeBrowser(): Promise<void> {
+  await browser?.close();
+  browser = null;
+}
+
+export function url(path: string): string {
+  return new URL(path.replace(/^\//, ''), inject('baseURL')).href;
+}
+
+export interface OpenOptions {
+  width?: number;
+  height?: number;
+  /** Make every WebGL context request fail, as on a machine without WebGL. */
+  noWebGL?: boolean;
+  reducedMotion?: boolean;
+}
+
+export interface OpenedPage {
+  page: Page;
+  context: BrowserContext;
+  /** Console errors and warnings, and uncaught page errors, in order. */
+  problems: string[];
+  close: () => Promise<void>;
+}
+
+export async function open(path: string, options: OpenOptions = {}): Promise<OpenedPage> {
+  const b = await getBrowser();
+  const context = await b.newContext({
+    viewport: { width: options.width ?? 1280, height: options.height ?? 800 },
+    reducedMotion: options.reducedMotion ? 'reduce' : 'no-preference',
+    locale: 'en-US',
+  });
+  if (options.noWebGL) {
+    await context.addInitScript(() => {
+      const original = HTMLCanvasElement.prototype.getContext;
+      HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, type: string, ...rest: unknown[]) {
+        if (/webgl/i.test(type)) return null;
+        return (original as (...a: unknown[]) => unknown).call(this, type, ...rest);
+      } as typeof original;
+    });
+  }
+  const page = await context.newPage();
+  const problems: string[] = [];
+  page.on('console', (m) => {
+    if (m.type() === 'error' || m.type() === 'warning') problems.push(`${m.type()}: ${m.text()}`);
+  });
+  page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
+  page.on('requestfailed', (r) => problems.push(`requestfailed: ${r.url()} ${r.failure()?.errorText ?? ''}`));
+  page.on('response', (r) => {
+    if (r.status() >= 400) problems.push(`http ${r.status()}: ${r.url()}`);
+  });
+  await page.goto(url(path), { waitUntil: 'load' });
+  return { page, context, problems, close: () => context.close() };
+}
+
+/** axe-core's violations on the page as "rule: selector" lines (empty when clean). */
+export async function axeViolations(page: Page): Promise<string[]> {
+  await page.addScriptTag({ content: axeSource });
+  const violations = await page.evaluate(async () => {
+    // @ts-expect-error axe is the global the script tag just defined
+    const result = await window.axe.run(document, { resultTypes: ['violations'] });
+    return (result.violations as { id: string; nodes: { target: string[] }[] }[]).map(
+      (v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`,
+    );
+  });
+  return violations;
+}
+
+export async function screenshot(page: Page, name: string): Promise<string> {
+  mkdirSync(screenshotDir, { recursive: true });
+  const file = resolve(screenshotDir, `${name}.png`);
+  await page.screenshot({ path: file, fullPage: false });
+  return file;
+}
+
+/** The review sizes: a phone and a projector. */
+export const reviewSizes = [
+  { name: 'phone', width: 390, height: 844 },
+  { name: 'projector', width: 1920, height: 1080 },
+] as const;
