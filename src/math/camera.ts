@@ -70,7 +70,9 @@ export function cameraPosition(rho: number, theta: number, phi: number): Vec3 {
  * - Ru ("Rotation autour de l'axe U de CCS", printed [R_x], the inverse of the rotation by π − φ):
  *   rows [1 0 0 0; 0 −cos φ sin φ 0; 0 −sin φ −cos φ 0; 0 0 0 1];
  * - Mu ("Inversion de l'axe U de CCS"): diag(−1, 1, 1, 1), the switch to an indirect frame.
- * @param rho distance ρ (world units), @param theta azimuth θ (radians), @param phi polar angle φ (radians)
+ * @param rho distance ρ (world units)
+ * @param theta azimuth θ (radians)
+ * @param phi polar angle φ (radians)
  * @returns the four matrices {T, Rz, Ru, Mu}
  */
 export function cameraFactors(rho: number, theta: number, phi: number): CameraFactors {
@@ -113,7 +115,9 @@ export function cameraFactors(rho: number, theta: number, phi: number): CameraFa
  * - Rz: the rotation by θ − π/2 about k, rows [cos(θ−π/2) −sin(θ−π/2) 0 0; sin(θ−π/2) cos(θ−π/2) 0 0; …];
  * - Ru: the rotation by π − φ about U, rows [1 0 0 0; 0 cos(π−φ) −sin(π−φ) 0; 0 sin(π−φ) cos(π−φ) 0; …];
  * - Mu: diag(−1, 1, 1, 1) (its own inverse).
- * @param rho distance ρ (world units), @param theta azimuth θ (radians), @param phi polar angle φ (radians)
+ * @param rho distance ρ (world units)
+ * @param theta azimuth θ (radians)
+ * @param phi polar angle φ (radians)
  * @returns the four matrices {T, Rz, Ru, Mu}
  */
 export function cameraPlacementFactors(rho: number, theta: number, phi: number): CameraFactors {
@@ -153,7 +157,9 @@ export function cameraPlacementFactors(rho: number, theta: number, phi: number):
  * Its rows are U, V, N (slide "Repère de Transformation (U, V, N)"), a LEFT-handed orthonormal
  * frame (U ∧ V = −N) with N = CO/‖CO‖; it maps the camera position to the origin and the world
  * origin to (0, 0, ρ), in front of the camera.
- * @param rho distance ρ (world units), @param theta azimuth θ (radians), @param phi polar angle φ (radians)
+ * @param rho distance ρ (world units)
+ * @param theta azimuth θ (radians)
+ * @param phi polar angle φ (radians)
  * @returns C, world -> camera coordinates
  */
 export function cameraMatrix(rho: number, theta: number, phi: number): Mat4 {
@@ -172,7 +178,8 @@ export function cameraMatrix(rho: number, theta: number, phi: number): Mat4 {
  * U = (−sin θ, cos θ, 0), V = (−cos φ cos θ, −cos φ sin θ, sin φ), N = (−sin φ cos θ, −sin φ sin θ, −cos φ).
  * Unlike the look-at construction it stays defined at φ = 0 and φ = π (looking straight down or
  * up): U depends only on θ, so θ still chooses which way is "right" when N ∥ k.
- * @param theta azimuth θ (radians), @param phi polar angle φ (radians)
+ * @param theta azimuth θ (radians)
+ * @param phi polar angle φ (radians)
  * @returns the left-handed orthonormal frame {U, V, N} (U ∧ V = −N)
  */
 export function cameraFrame(theta: number, phi: number): CameraFrame {

@@ -1,0 +1,129 @@
+/**
+ * Quaternion hot paths against gl-matrix 3.4.4 and three.js 0.187 (budget: within 1.25× of
+ * gl-matrix's time, DESIGN.md "Budgets"). Run alone with
+ *   npx vitest bench --run --project unit bench/quaternion.bench.ts
+ *
+ * Each task runs the operation over the same N fixed pseudo-random inputs (made once, outside
+ * the measured loop, from a seeded generator) and adds one component of every result into a
+ * sink, so the work cannot be optimised away. Every library gets its own idiom: ours returns new
+ * tuples (or writes into `out` for `mulInto`), gl-matrix writes into a Float64Array `out`,
+ * three.js mutates an object (its Vector3 is copied from the input first).
+ *
+ * gl-matrix is measured twice: `import 'gl-matrix'` resolves in Node to its CommonJS build
+ * (package "main"), which runs about 2× slower here than its ES-module build (package "module",
+ * what Vite bundles for the browser). The budget is checked against the FASTER, ESM build.
+ */
+import { quat as glQuatCjs, vec3 as glVec3Cjs } from 'gl-matrix';
+// @ts-expect-error the ESM build ships no .d.ts of its own; it has exactly the API of 'gl-matrix'
+import * as glMatrixEsmUntyped from 'gl-matrix/esm/index.js';
+import { Quaternion, Vector3 } from 'three';
+import { afterAll, bench, describe } from 'vitest';
+import { mul, mulInto, normalize, rotatePoint, rotatePointUnit, toXYZW } from '../src/math/quaternion';
+import type { Quat, Vec3 } from '../src/math/types';
+
+const glMatrixEsm = glMatrixEsmUntyped as typeof import('gl-matrix');
+const glQuat = glMatrixEsm.quat;
+const glVec3 = glMatrixEsm.vec3;
+
+const N = 1024;
+
+// mulberry32: a tiny seeded PRNG, so every run benchmarks the same inputs.
+function prng(seed: number): () => number {
+  let a = seed >>> 0;
+  return () => {
+    a = (a + 0x6d2b79f5) >>> 0;
+    let t = a;
+    t = Math.imul(t ^ (t >>> 15), t | 1);
+    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
+    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+  };
+}
+const rand = prng(20261213);
+const signed = () => 2 * rand() - 1;
+
+const ours: Quat[] = [];
+const oursB: Quat[] = [];
+const points: Vec3[] = [];
+while (ours.length < N) {
+  const a = normalize([signed(), signed(), signed(), signed()]);
+  const b = normalize([signed(), signed(), signed(), signed()]);
+  if (a === null || b === null) continue;
+  ours.push(a);
+  oursB.push(b);
+  points.push([10 * signed(), 10 * signed(), 10 * signed()]);
+}
+const gl = ours.map((q) => Float64Array.from(toXYZW(q)));
+const glB = oursB.map((q) => Float64Array.from(toXYZW(q)));
+const glPoints = points.map((p) => Float64Array.from(p));
+const three = ours.map((q) => new Quaternion(...toXYZW(q)));
+const threeB = oursB.map((q) => new Quaternion(...toXYZW(q)));
+const threePoints = points.map((p) => new Vector3(...p));
+
+let sink = 0;
+afterAll(() => {
+  // Consume the sink so no engine can prove the loops dead.
+  if (!Number.isFinite(sink)) console.log('sink', sink);
+});
+
+describe(`quaternion product, ${N} per iteration`, () => {
+  bench('ours mul (new tuple)', () => {
+    let s = 0;
+    for (let n = 0; n < N; n++) s += mul(ours[n]!, oursB[n]!)[0];
+    sink += s;
+  });
+  const out = new Float64Array(4);
+  bench('ours mulInto (Float64Array out)', () => {
+    let s = 0;
+    for (let n = 0; n < N; n++) s += mulInto(out, ours[n]!, oursB[n]!)[0];
+    sink += s;
+  });
+  const glOut = new Float64Array(4);
+  bench('gl-matrix quat.multiply (ESM build)', () => {
+    let s = 0;
+    for (let n = 0; n < N; n++) s += glQuat.multiply(glOut, gl[n]!, glB[n]!)[0]!;
+    sink += s;
+  });
+  const glOutCjs = new Float64Array(4);
+  bench('gl-matrix quat.multiply (CJS build)', () => {
+    let s = 0;
+    for (let n = 0; n < N; n++) s += glQuatCjs.multiply(glOutCjs, gl[n]!, glB[n]!)[0]!;
+    sink += s;
+  });
+  const threeOut = new Quaternion();
+  bench('three Quaternion.multiplyQuaternions', () => {
+    let s = 0;
+    for (let n = 0; n < N; n++) s += threeOut.multiplyQuaternions(three[n]!, threeB[n]!).x;
+    sink += s;
+  });
+});
+
+describe(`rotate a point, ${N} per iteration`, () => {
+  bench('ours rotatePoint (q p q⁻¹, any q)', () => {
+    let s = 0;
+    for (let n = 0; n < N; n++) s += rotatePoint(ours[n]!, points[n]!)![0];
+    sink += s;
+  });
+  bench('ours rotatePointUnit (unit q)', () => {
+    let s = 0;
+    for (let n = 0; n < N; n++) s += rotatePointUnit(ours[n]!, points[n]!)[0];
+    sink += s;
+  });
+  const glOut = new Float64Array(3);
+  bench('gl-matrix vec3.transformQuat (ESM build)', () => {
+    let s = 0;
+    for (let n = 0; n < N; n++) s += glVec3.transformQuat(glOut, glPoints[n]!, gl[n]!)[0]!;
+    sink += s;
+  });
+  const glOutCjs = new Float64Array(3);
+  bench('gl-matrix vec3.transformQuat (CJS build)', () => {
+    let s = 0;
+    for (let n = 0; n < N; n++) s += glVec3Cjs.transformQuat(glOutCjs, glPoints[n]!, gl[n]!)[0]!;
+    sink += s;
+  });
+  const v = new Vector3();
+  bench('three Vector3.applyQuaternion', () => {
+    let s = 0;
+    for (let n = 0; n < N; n++) s += v.copy(threePoints[n]!).applyQuaternion(three[n]!).x;
+    sink += s;
+  });
+});
