@@ -1,0 +1,13 @@
+/**
+ * The shared three.js layer of the lessons, in one import:
+ *   import { createViewport, createAxes, createTeapot, toMatrix4 } from '../../src/three';
+ * (Re-exports only; bundlers keep just what a page uses.)
+ * - convert.ts: src/math values <-> three.js math objects, cameras from the slides' frames;
+ * - viewport.ts: the page's one renderer, scene, orbiting camera and split views;
+ * - helpers.ts / label.ts: axes, frames, frustum, grid, teapot, lights, arrows, points, arcs, labels;
+ * - geometry.ts: the pure point lists behind the helpers.
+ */
+export * from './convert';
+export * from './viewport';
+export * from './helpers';
+export * from './geometry';

@@ -1,0 +1,173 @@
+/**
+ * Text labels in the 3D scene: a sprite (always facing the camera) showing text drawn on a
+ * canvas texture.
+ *
+ * Size: WORLD units (`sizeAttenuation` on), chosen over a fixed screen size because a label
+ * belongs to the object it names: it shrinks with distance like the arrow it sits on, and it
+ * has the same size relative to the scene in every view (the main view and a small inset
+ * through a lesson camera alike), where a fixed pixel size would swamp an inset. The default
+ * height (0.35 world units; an axis of length 2 gets 0.44) is about 30 CSS px at the viewport's
+ * default camera distance on a laptop screen, readable from the back of a lecture hall.
+ *
+ * Crispness: the text is drawn at 96 CSS px on the canvas (sharp down to large on-screen
+ * sizes), mipmapped for small sizes, with a light halo so it stays readable over lines and
+ * the teapot, and premultiplied alpha so the edges have no dark fringe.
+ */
+import { CanvasTexture, Sprite, SpriteMaterial, SRGBColorSpace } from 'three';
+import type { Vec3 } from '../math/types';
+
+/** The site's text colour (`--ink` in src/styles/base.css). */
+export const LABEL_INK = '#14213d';
+/** The default font stack, that of the page (`--font`). */
+export const LABEL_FONT = "system-ui, -apple-system, 'Segoe UI', Roboto, 'Noto Sans', 'DejaVu Sans', sans-serif";
+
+/** Options of `createLabel`. */
+export interface LabelOptions {
+  /** Text colour, a CSS colour; default `LABEL_INK`. */
+  readonly color?: string;
+  /**
+   * Height of the label (its line of text plus a small margin; capitals fill about half of it)
+   * in world units; default 0.35.
+   */
+  readonly height?: number;
+  /** CSS font family; default `LABEL_FONT`. */
+  readonly font?: string;
+  /** CSS font weight; default 700. */
+  readonly weight?: number | string;
+  /** Italic, as mathematics writes vector names; default false. */
+  readonly italic?: boolean;
+  /** Colour of the outline around the glyphs, or null for none; default a white halo. */
+  readonly halo?: string | null;
+  /** Fill of a rounded box behind the text, or null (default) for none. */
+  readonly background?: string | null;
+  /**
+   * Which point of the label sits at its position, (0, 0) bottom-left … (1, 1) top-right;
+   * default [0.5, 0.5], centred. [0, 0] writes the text above-right of a point.
+   */
+  readonly anchor?: readonly [number, number];
+  /** Draw over everything (no depth test); default false: the teapot may hide a label. */
+  readonly onTop?: boolean;
+}
+
+/** A text sprite. */
+export interface Label {
+  readonly object: Sprite;
+  /** The text shown now. */
+  readonly text: string;
+  /** Change the text (redraws the texture only when it differs). */
+  setText(text: string): void;
+  setPosition(p: Vec3): void;
+  setVisible(visible: boolean): void;
+  dispose(): void;
+}
+
+/** Pixel size the glyphs are drawn at on the texture's canvas. */
+const FONT_PX = 96;
+
+/** The resolved drawing style of a label. */
+interface TextStyle {
+  readonly color: string;
+  readonly font: string;
+  readonly weight: number | string;
+  readonly italic: boolean;
+  readonly halo: string | null;
+  readonly background: string | null;
+}
+
+/** Draw `text` on a new canvas sized to it, plus a margin that holds the halo. */
+function drawText(text: string, o: TextStyle): HTMLCanvasElement {
+  const canvas = document.createElement('canvas');
+  const font = `${o.italic ? 'italic ' : ''}${o.weight} ${FONT_PX}px ${o.font}`;
+  let ctx = canvas.getContext('2d');
+  if (ctx === null) return canvas;
+  ctx.font = font;
+  const pad = Math.round(FONT_PX * 0.12); // room for the halo (half its width) and a little air
+  const textWidth = Math.ceil(ctx.measureText(text).width);
+  canvas.width = Math.max(1, textWidth + 2 * pad);
+  canvas.height = Math.round(FONT_PX * 1.15) + 2 * pad;
+  ctx = canvas.getContext('2d')!; // resizing reset its state
+  ctx.font = font;
+  ctx.textAlign = 'center';
+  ctx.textBaseline = 'middle';
+  if (o.background) {
+    ctx.fillStyle = o.background;
+    const r = pad * 1.5;
+    ctx.beginPath();
+    ctx.roundRect(0, 0, canvas.width, canvas.height, r);
+    ctx.fill();
+  }
+  const x = canvas.width / 2, y = canvas.height / 2 + FONT_PX * 0.04;
+  if (o.halo) {
+    ctx.lineJoin = 'round';
+    ctx.lineWidth = FONT_PX * 0.16;
+    ctx.strokeStyle = o.halo;
+    ctx.strokeText(text, x, y);
+  }
+  ctx.fillStyle = o.color;
+  ctx.fillText(text, x, y);
+  return canvas;
+}
+
+/**
+ * A text label (a camera-facing sprite) sized in world units (see the header: attenuated with
+ * distance, so it scales with the scene).
+ * @example const P = createLabel('P', { anchor: [0, 0] }); P.setPosition([1, 2, 0.5]); scene.add(P.object)
+ */
+export function createLabel(text: string, options: LabelOptions = {}): Label {
+  const style: TextStyle = {
+    color: options.color ?? LABEL_INK,
+    font: options.font ?? LABEL_FONT,
+    weight: options.weight ?? 700,
+    italic: options.italic ?? false,
+    halo: options.halo === undefined ? 'rgba(255, 255, 255, 0.92)' : options.halo,
+    background: options.background ?? null,
+  };
+  const height = options.height ?? 0.35;
+  const material = new SpriteMaterial({
+    transparent: true,
+    depthWrite: false,
+    depthTest: !options.onTop,
+    sizeAttenuation: true,
+    premultipliedAlpha: true,
+  });
+  const sprite = new Sprite(material);
+  sprite.renderOrder = options.onTop ? 20 : 10; // after the opaque objects it is drawn over
+  const [ax, ay] = options.anchor ?? [0.5, 0.5];
+  sprite.center.set(ax, ay);
+
+  let current = '';
+  const setText = (next: string): void => {
+    if (next === current && material.map) return;
+    current = next;
+    const canvas = drawText(next, style);
+    const texture = new CanvasTexture(canvas);
+    texture.colorSpace = SRGBColorSpace;
+    texture.premultiplyAlpha = true;
+    // A texture's size cannot change once on the GPU (immutable storage): a new text of
+    // another width gets a new texture, and the old one is freed.
+    material.map?.dispose();
+    material.map = texture;
+    material.needsUpdate = true;
+    const aspect = canvas.height > 0 ? canvas.width / canvas.height : 1;
+    sprite.scale.set(height * aspect, height, 1);
+  };
+  setText(text);
+
+  return {
+    object: sprite,
+    get text() {
+      return current;
+    },
+    setText,
+    setPosition(p) {
+      sprite.position.set(p[0], p[1], p[2]);
+    },
+    setVisible(visible) {
+      sprite.visible = visible;
+    },
+    dispose() {
+      material.map?.dispose();
+      material.dispose();
+    },
+  };
+}
