@@ -1,6 +1,7 @@
 import { readdirSync, existsSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { defineConfig, type Plugin } from 'vite';
+import { lessonText } from './src/kit/build/vite-plugin';
 
 const root = import.meta.dirname;
 
@@ -29,9 +30,11 @@ for (const slug of discoverLessons()) input[`lessons/${slug}`] = resolve(root, '
 export default defineConfig({
   // Relative base: the built site works from any sub-folder (GitHub Pages, a course server, file shares).
   base: './',
-  plugins: [builtLessons()],
+  plugins: [lessonText(), builtLessons()],
   build: {
     target: 'es2022',
+    // three.js is one ~570 kB chunk (141 kB gzipped), loaded after the formulas are on screen
+    chunkSizeWarningLimit: 800,
     rollupOptions: { input },
   },
   preview: { port: 4173, strictPort: false },

@@ -1,12 +1,16 @@
 import { defineConfig } from 'vitest/config';
+import { lessonText } from './src/kit/build/vite-plugin';
 
 // Two projects: `unit` runs in Node (src/math, lesson compute, the kit's pure parts, benchmarks);
 // `e2e` drives the built site in one headless Chromium against one `vite preview` server,
 // both started once by tests/e2e/global-setup.ts.
 export default defineConfig({
+  // lesson text (.md) and formulas (?tex) are typeset at import time, in Node as in the build
+  plugins: [lessonText()],
   test: {
     projects: [
       {
+        extends: true,
         test: {
           name: 'unit',
           environment: 'node',
@@ -20,6 +24,7 @@ export default defineConfig({
           name: 'e2e',
           environment: 'node',
           include: ['tests/e2e/**/*.test.ts'],
+          setupFiles: ['tests/support/matchers.ts'],
           globalSetup: ['tests/e2e/global-setup.ts'],
           fileParallelism: false,
           testTimeout: 60_000,

@@ -61,6 +61,9 @@ export async function open(path: string, options: OpenOptions = {}): Promise<Ope
   const page = await context.newPage();
   const problems: string[] = [];
   page.on('console', (m) => {
+    // SwiftShader reports a "GPU stall due to ReadPixels" whenever the test takes a screenshot of
+    // the WebGL canvas: that message is caused by the test harness, not by the page.
+    if (/GL Driver Message .*ReadPixels/.test(m.text())) return;
     if (m.type() === 'error' || m.type() === 'warning') problems.push(`${m.type()}: ${m.text()}`);
   });
   page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));

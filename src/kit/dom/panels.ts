@@ -1,0 +1,180 @@
+/**
+ * Live formula panels. Each panel pairs the slide's symbolic formula (typeset at build time) with
+ * a DOM grid of the live numbers: `data-matrix="<name>"`, `data-values` = the rows as written,
+ * full precision, kept current. The grid is shown in one of three readings — as written, transposed
+ * (row-vector convention) or memory order — and focusing or hovering a number lights up the
+ * symbolic entry it comes from. Cells are updated in place (textContent only when it changes).
+ */
+import type { Lang, UiStrings } from '../i18n';
+import { fill } from '../i18n';
+import { formatNumber, type Decimals } from '../format';
+import { asWritten, dataValues, entryAt, vectorDataValues } from '../matrix-views';
+import { CODE_TARGETS, matrixCode, type CodeTarget } from '../code-export';
+import type { Formulas, PanelSpec, PanelValue } from '../lesson';
+import { h, trustedHtml } from './html';
+
+export type MatrixView = 'written' | 'transposed' | 'memory';
+
+export interface PanelSet<M> {
+  readonly element: HTMLElement;
+  update(model: M, decimals: Decimals, view: MatrixView): void;
+  setStep(step: number): void;
+  setLang(lang: Lang, strings: UiStrings, captions: Readonly<Record<string, string>>): void;
+}
+
+interface Cell {
+  td: HTMLTableCellElement;
+  text: string;
+}
+
+function isMatrix(v: PanelValue): v is Float64Array {
+  return v instanceof Float64Array && (v.length === 16 || v.length === 9);
+}
+
+export function buildPanels<M>(panels: readonly PanelSpec<M>[], formulas: Formulas, onCopy: (text: string) => Promise<boolean>): PanelSet<M> {
+  const element = h('div', { class: 'panels__list' });
+  let strings: UiStrings | null = null;
+  const views = panels.map((spec) => {
+    const caption = h('figcaption', { class: 'panel__caption' });
+    const figure = h('figure', { class: `panel panel--${spec.kind}`, 'data-panel': spec.name, id: `panel-${spec.name}` }, caption);
+    const formula = spec.formula ? trustedHtml('div', { class: 'panel__formula' }, formulas[spec.formula]!.html) : null;
+    if (formula) figure.append(formula);
+    const table = h('table', { class: 'matrix', 'data-matrix': spec.name, 'data-values': '[]' });
+    const tbody = h('tbody');
+    table.append(tbody);
+    figure.append(h('div', { class: 'panel__live' }, table));
+    let cells: Cell[] = [];
+    let layout = '';
+    let lastValue: PanelValue = null;
+
+    // Copy as code: a menu of targets and the code itself, visible so it can be selected by hand.
+    let codeTarget: CodeTarget = 'gl-matrix';
+    const codeBlock = h('code');
+    const copyStatus = h('span', { class: 'panel__copy-status', role: 'status' });
+    const summary = h('summary');
+    const targetButtons = CODE_TARGETS.map((t) => {
+      const b = h('button', { type: 'button', class: 'chip', 'data-target': t.id, 'aria-pressed': String(t.id === codeTarget) }, t.label);
+      b.addEventListener('click', async () => {
+        codeTarget = t.id;
+        targetButtons.forEach((x) => x.setAttribute('aria-pressed', String(x.dataset.target === codeTarget)));
+        renderCode();
+        const ok = await onCopy(codeBlock.textContent ?? '');
+        copyStatus.textContent = strings ? (ok ? strings.copied : strings.copyFailed) : '';
+      });
+      return b;
+    });
+    const renderCode = () => {
+      // matrixCode refuses non-finite entries (no language can spell them): show nothing then
+      if (isMatrix(lastValue) && lastValue.every(Number.isFinite)) codeBlock.textContent = matrixCode(lastValue, codeTarget, spec.name);
+      else codeBlock.textContent = '';
+    };
+    if (spec.code && spec.kind === 'matrix') {
+      figure.append(h('details', { class: 'panel__code' }, summary, h('div', { class: 'panel__targets' }, ...targetButtons), h('pre', {}, codeBlock), copyStatus));
+    }
+
+    // Light up the symbolic entry a live number comes from.
+    const link = (entry: string | undefined, on: boolean) => {
+      if (!formula || !entry) return;
+      formula.querySelectorAll(`[data-entry="${entry}"]`).forEach((e) => e.classList.toggle('is-linked', on));
+    };
+    for (const type of ['focusin', 'mouseover'] as const) table.addEventListener(type, (e) => link((e.target as HTMLElement).closest<HTMLElement>('td')?.dataset.entry, true));
+    for (const type of ['focusout', 'mouseout'] as const) table.addEventListener(type, (e) => link((e.target as HTMLElement).closest<HTMLElement>('td')?.dataset.entry, false));
+
+    /** Rebuild the grid when its shape or reading changes; otherwise keep the cells. */
+    const ensureLayout = (shape: string, rows: number, cols: number, entryOf: (r: number, c: number) => string, label?: (r: number, c: number) => string) => {
+      if (shape === layout) return;
+      layout = shape;
+      tbody.replaceChildren();
+      cells = [];
+      for (let r = 0; r < rows; r++) {
+        const tr = h('tr');
+        for (let c = 0; c < cols; c++) {
+          const entry = entryOf(r, c);
+          const td = h('td', { tabindex: 0, 'data-entry': entry });
+          if (label) td.dataset.label = label(r, c);
+          const title = strings ? fill(strings.entryFrom, { entry: label ? label(r, c) : `M${entry.replace('-', '')}` }) : '';
+          if (title) td.title = title;
+          tr.append(td);
+          cells.push({ td, text: '' });
+        }
+        tbody.append(tr);
+      }
+    };
+
+    const write = (k: number, x: number, decimals: Decimals) => {
+      const cell = cells[k]!;
+      const text = formatNumber(x, decimals);
+      if (cell.text !== text) {
+        cell.text = text;
+        cell.td.textContent = text;
+        cell.td.classList.toggle('is-undefined', !Number.isFinite(x));
+        cell.td.classList.toggle('is-exact', Number.isInteger(x));
+      }
+    };
+
+    const update = (model: M, decimals: Decimals, view: MatrixView) => {
+      const value = spec.value(model);
+      lastValue = value;
+      if (isMatrix(value)) {
+        const n = value.length === 16 ? 4 : 3;
+        const rows = asWritten(value);
+        table.dataset.values = dataValues(value);
+        if (view === 'memory') {
+          ensureLayout(`memory${n}`, n, n, (r, c) => {
+            const { i, j } = entryAt(r * n + c, n);
+            return `${i}-${j}`;
+          }, (r, c) => `m[${r * n + c}]`);
+          for (let k = 0; k < n * n; k++) write(k, value[k]!, decimals);
+        } else {
+          const t = view === 'transposed';
+          ensureLayout(`${view}${n}`, n, n, (r, c) => (t ? `${c + 1}-${r + 1}` : `${r + 1}-${c + 1}`));
+          for (let r = 0; r < n; r++) for (let c = 0; c < n; c++) write(r * n + c, t ? rows[c]![r]! : rows[r]![c]!, decimals);
+        }
+        table.classList.toggle('matrix--memory', view === 'memory');
+        table.classList.toggle('matrix--transposed', view === 'transposed');
+        renderCode();
+      } else if (value === null) {
+        table.dataset.values = 'null';
+        ensureLayout('undefined', 1, 1, () => '');
+        write(0, NaN, decimals);
+      } else if (typeof value === 'number') {
+        table.dataset.values = vectorDataValues([value]);
+        ensureLayout('scalar', 1, 1, () => '');
+        write(0, value, decimals);
+      } else {
+        table.dataset.values = vectorDataValues(value);
+        ensureLayout(`vector${value.length}`, value.length, 1, (r) => `${r + 1}`);
+        value.forEach((x, r) => write(r, x, decimals));
+      }
+      figure.classList.toggle('is-undefined', value === null);
+    };
+
+    return {
+      spec,
+      figure,
+      update,
+      setLang(s: UiStrings, captions: Readonly<Record<string, string>>) {
+        caption.innerHTML = captions[`panel-${spec.name}`] ?? spec.name;
+        summary.textContent = s.copyAsCode;
+        copyStatus.textContent = '';
+        table.setAttribute('aria-label', spec.name);
+        layout = ''; // entry titles are translated: rebuild on next update
+      },
+    };
+  });
+  views.forEach((v) => element.append(v.figure));
+
+  return {
+    element,
+    update(model, decimals, view) {
+      for (const v of views) v.update(model, decimals, view);
+    },
+    setStep(step) {
+      for (const v of views) v.figure.classList.toggle('is-current', v.spec.steps?.includes(step) ?? false);
+    },
+    setLang(_lang, s, captions) {
+      strings = s;
+      for (const v of views) v.setLang(s, captions);
+    },
+  };
+}

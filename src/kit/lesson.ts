@@ -1,0 +1,149 @@
+/**
+ * A lesson is data: its parameters, steps, a pure `compute`, the panels that show the model,
+ * its exercises, a lazily loaded three.js scene and its text in two languages.
+ * `defineLesson` checks the declaration and keeps its types; `mountLesson` (mount.ts) runs it.
+ * Everything here is pure and runs in Node, so a lesson's compute is unit-tested without a browser.
+ */
+import type { Mat3, Mat4 } from '../math/types';
+import type { Lang } from './i18n';
+import type { Label, ParamSpec, ParamValues } from './params';
+import type { Viewport } from '../three/viewport';
+
+/** The lesson's text in one language: named slots of HTML, typeset at build time. */
+export interface LessonText {
+  readonly slots: Readonly<Record<string, string>>;
+}
+
+/** Typeset formulas of a lesson (`import formulas from './formulas.ts?tex'`). */
+export type Formulas = Readonly<Record<string, { html: string; rows?: number; cols?: number }>>;
+
+/** What a panel shows: a matrix (rows as on the slide), a vector or quaternion, or one number. */
+export type PanelValue = Mat4 | Mat3 | readonly number[] | number | null;
+
+export interface PanelSpec<M> {
+  /** The name the slide writes (`C`, `T`, `Rz`…): the `data-matrix` attribute. */
+  readonly name: string;
+  readonly kind: 'matrix' | 'vector' | 'scalar';
+  /** The live value; null where the model has none (shown as —, never NaN). */
+  readonly value: (model: M) => PanelValue;
+  /** Key of the symbolic formula in the lesson's formulas (for a matrix: its entries are linked). */
+  readonly formula?: string;
+  /** The steps (indices) at which this panel is the one being explained; highlighted then. */
+  readonly steps?: readonly number[];
+  /** Offer "copy as code" (matrices only). */
+  readonly code?: boolean;
+}
+
+export interface StepSpec {
+  /** Stable id: the text slot `step-<id>` explains the step. */
+  readonly id: string;
+}
+
+export type ExerciseSpec<P, M> =
+  | {
+      /** Slots: `exercise-<id>` (the question), `exercise-<id>-done` (shown once it is met). */
+      readonly id: string;
+      readonly kind: 'state';
+      /** Met by the current state of the controls. */
+      readonly check: (params: P, model: M) => boolean;
+    }
+  | {
+      /** Slots: `exercise-<id>`, `exercise-<id>-<option>` per option, `exercise-<id>-right`, `exercise-<id>-wrong`. */
+      readonly id: string;
+      readonly kind: 'choice';
+      readonly options: readonly string[];
+      readonly answer: string;
+    };
+
+/** What the page says about the current model, in role="status": a text slot id. */
+export interface LessonStatus {
+  /** 'degenerate': the model has no answer here and the scene keeps its last valid picture. */
+  readonly kind: 'degenerate' | 'info';
+  readonly slot: string;
+}
+
+export interface SceneContext {
+  readonly viewport: Viewport;
+  readonly lang: Lang;
+  /** Ask for one frame (the viewport renders on demand). */
+  readonly requestRender: () => void;
+}
+
+export interface SceneHandle<M> {
+  /** Bring the three.js objects up to date; `animate` is false under prefers-reduced-motion. */
+  update(model: M, step: number, options: { animate: boolean }): void;
+  /** The language changed (labels drawn in the scene). */
+  setLang?(lang: Lang): void;
+  dispose?(): void;
+}
+
+export interface SceneModule<M> {
+  createScene(ctx: SceneContext): SceneHandle<M>;
+}
+
+export interface LessonSpec<S extends readonly ParamSpec[], M> {
+  readonly slug: string;
+  readonly title: Label;
+  /** The seed slides this lesson teaches, by their French titles. */
+  readonly slides: readonly string[];
+  readonly params: S;
+  readonly steps: readonly StepSpec[];
+  readonly compute: (params: ParamValues<S>) => M;
+  readonly status?: (model: M, params: ParamValues<S>) => LessonStatus | null;
+  /** Every slot `status` may name, so the text files are checked for them. */
+  readonly statusSlots?: readonly string[];
+  readonly panels: readonly PanelSpec<M>[];
+  readonly formulas: Formulas;
+  /** Prose slots shown in order after `intro` (hidden in presentation mode). */
+  readonly prose: readonly string[];
+  readonly exercises: readonly ExerciseSpec<ParamValues<S>, M>[];
+  /** Short live values for `{{name}}` placeholders in the text. */
+  readonly live?: (model: M, params: ParamValues<S>, lang: Lang) => Readonly<Record<string, string>>;
+  readonly scene: () => Promise<SceneModule<M>>;
+  readonly text: Readonly<Record<Lang, LessonText>>;
+  /** The view's accessible description, per language. */
+  readonly viewLabel: Label;
+}
+
+/** Every slot the kit itself reads for this lesson, whatever the language. */
+export function requiredSlots(spec: LessonSpec<readonly ParamSpec[], unknown>): string[] {
+  const slots = ['intro', ...spec.prose, ...spec.steps.map((s) => `step-${s.id}`), ...spec.panels.map((p) => `panel-${p.name}`)];
+  if (spec.status) slots.push(...(spec.statusSlots ?? []));
+  for (const e of spec.exercises) {
+    slots.push(`exercise-${e.id}`);
+    if (e.kind === 'state') slots.push(`exercise-${e.id}-done`);
+    else slots.push(...e.options.map((o) => `exercise-${e.id}-${o}`), `exercise-${e.id}-right`, `exercise-${e.id}-wrong`);
+  }
+  return slots;
+}
+
+/** The slot ids one language has and the other lacks (empty when the two are in step). */
+export function slotDifferences(a: LessonText, b: LessonText): { onlyInFirst: string[]; onlyInSecond: string[] } {
+  const ka = Object.keys(a.slots);
+  const kb = Object.keys(b.slots);
+  return { onlyInFirst: ka.filter((k) => !kb.includes(k)), onlyInSecond: kb.filter((k) => !ka.includes(k)) };
+}
+
+/**
+ * Declare a lesson. Throws at load time on a declaration the page could not show: a missing
+ * text slot, FR/EN slots out of step, a panel formula that does not exist, duplicate names.
+ */
+export function defineLesson<const S extends readonly ParamSpec[], M>(spec: LessonSpec<S, M>): LessonSpec<S, M> {
+  const problems: string[] = [];
+  const generic = spec as unknown as LessonSpec<readonly ParamSpec[], unknown>;
+  for (const lang of ['fr', 'en'] as const) {
+    for (const slot of requiredSlots(generic)) {
+      if (!(slot in spec.text[lang].slots)) problems.push(`text.${lang}.md lacks slot "${slot}"`);
+    }
+  }
+  const diff = slotDifferences(spec.text.fr, spec.text.en);
+  for (const s of diff.onlyInFirst) problems.push(`slot "${s}" is in French only`);
+  for (const s of diff.onlyInSecond) problems.push(`slot "${s}" is in English only`);
+  for (const p of spec.panels) {
+    if (p.formula && !(p.formula in spec.formulas)) problems.push(`panel ${p.name}: no formula "${p.formula}"`);
+  }
+  const names = spec.panels.map((p) => p.name);
+  if (new Set(names).size !== names.length) problems.push('two panels share a name');
+  if (problems.length) throw new Error(`lesson ${spec.slug}: ${problems.join('; ')}`);
+  return spec;
+}

@@ -1,0 +1,177 @@
+// The camera lesson in a real browser: the page contract (name=, data-matrix/data-values,
+// data-viewport, role=status), the 3D view, the URL, languages, presentation, keyboard, axe, no WebGL.
+import { afterAll, describe, expect, it } from 'vitest';
+import type { Page } from 'playwright';
+import { cameraMatrix } from '../../src/math/camera';
+import { toRows } from '../../src/math/mat4';
+import { axeViolations, closeBrowser, open, reviewSizes, screenshot } from './support';
+import { pixelDifference, pixelStats } from './pixels';
+
+afterAll(closeBrowser);
+
+const rad = Math.PI / 180;
+const values = async (page: Page, name: string) => JSON.parse((await page.getAttribute(`[data-matrix="${name}"]`, 'data-values'))!) as number[][];
+const canvas = (page: Page) => page.locator('canvas[data-viewport="main"]');
+
+/** Wait until the 3D view has drawn (the scene is a lazily loaded chunk) and settled. */
+async function sceneReady(page: Page) {
+  await page.locator('#viewport[data-scene="ready"]').waitFor({ timeout: 30_000 });
+  await page.waitForTimeout(500);
+}
+
+describe('camera lesson', () => {
+  it('loads with no console error or warning, draws the scene and shows every panel', async () => {
+    const { page, problems, close } = await open('/lessons/camera/?lang=en');
+    await sceneReady(page);
+    for (const name of ['T', 'Rz', 'Ru', 'Mu', 'MuRuRzT', 'C', 'maxDiff']) await page.locator(`[data-matrix="${name}"]`).waitFor();
+    const stats = await pixelStats(page, await canvas(page).screenshot());
+    expect(stats.colours).toBeGreaterThan(20);
+    expect(stats.nonBackground).toBeGreaterThan(0.05);
+    expect(await values(page, 'C')).toBeCloseToArray(toRows(cameraMatrix(8, 30 * rad, 60 * rad)), 1e-12);
+    expect(await page.locator('body').textContent()).not.toMatch(/NaN|undefined/);
+    expect(problems).toEqual([]);
+    await close();
+  });
+
+  it('moving θ with its control changes C’s data-values and the picture', async () => {
+    const { page, problems, close } = await open('/lessons/camera/?lang=en');
+    await sceneReady(page);
+    const before = await canvas(page).screenshot();
+    const cBefore = await values(page, 'C');
+    await page.locator('input[name="theta"]').fill('120');
+    await page.waitForTimeout(400);
+    const cAfter = await values(page, 'C');
+    expect(cAfter).not.toEqual(cBefore);
+    expect(cAfter).toBeCloseToArray(toRows(cameraMatrix(8, 120 * rad, 60 * rad)), 1e-12);
+    const after = await canvas(page).screenshot();
+    expect(await pixelDifference(page, before, after)).toBeGreaterThan(0.01);
+    await page.waitForFunction(() => new URL(location.href).searchParams.get('theta') === '120');
+    expect(problems).toEqual([]);
+    await close();
+  });
+
+  it('a URL with parameters restores them', async () => {
+    const { page, close } = await open('/lessons/camera/?rho=4.5&theta=-75&phi=110&lang=fr&step=2');
+    expect(await page.inputValue('input[name="rho"]')).toBe('4.5');
+    expect(await page.inputValue('input[name="theta"]')).toBe('-75');
+    expect(await page.inputValue('input[name="phi"]')).toBe('110');
+    expect(await values(page, 'C')).toBeCloseToArray(toRows(cameraMatrix(4.5, -75 * rad, 110 * rad)), 1e-12);
+    expect(await page.locator('.steps__label').textContent()).toBe('Étape 3 sur 5');
+    await close();
+  });
+
+  it('hostile URL values give the defaults and a visible notice, never NaN', async () => {
+    const { page, problems, close } = await open(`/lessons/camera/?rho=NaN&theta=%3Cscript%3Ealert(1)%3C%2Fscript%3E&phi=1e308&lang=en`);
+    const status = page.locator('[role="status"]').first();
+    await expect.poll(() => status.textContent()).toMatch(/ρ \(distance\)/);
+    expect(await status.textContent()).toMatch(/θ \(azimuth\)/);
+    expect(await status.textContent()).toMatch(/outside the allowed range/);
+    expect(await page.locator('script:not([src])').count()).toBe(0);
+    expect(await page.inputValue('input[name="rho"]')).toBe('8');
+    expect(await page.inputValue('input[name="phi"]')).toBe('180');
+    // the notice quotes the bad input as given; the controls and panels never read NaN
+    expect(await page.locator('.panels').textContent()).not.toMatch(/NaN|Infinity/);
+    expect(await page.locator('.steps').textContent()).not.toMatch(/NaN|Infinity/);
+    expect(problems).toEqual([]);
+    await close();
+  });
+
+  it('at φ = 0 the page says what happens and C stays defined from θ', async () => {
+    const { page, close } = await open('/lessons/camera/?phi=0&theta=25&lang=en');
+    await expect.poll(() => page.locator('[data-status="info"]').textContent()).toMatch(/N is parallel to k/);
+    const C = await values(page, 'C');
+    expect(C[0]).toBeCloseToArray([-Math.sin(25 * rad), Math.cos(25 * rad), 0, 0], 1e-12);
+    await close();
+  });
+
+  it('the language switch changes the text', async () => {
+    const { page, close } = await open('/lessons/camera/?lang=fr');
+    expect(await page.locator('h1').textContent()).toBe('Matrice de caméra');
+    await page.getByRole('button', { name: 'English' }).click();
+    expect(await page.locator('h1').textContent()).toBe('The camera matrix');
+    expect(await page.getAttribute('html', 'lang')).toBe('en');
+    expect(await page.locator('.prose').first().textContent()).toMatch(/viewing direction/);
+    await close();
+  });
+
+  it('presentation mode hides the prose and steps with the arrow keys; P toggles it', async () => {
+    const { page, close } = await open('/lessons/camera/?present=1&lang=en');
+    expect(await page.locator('.lesson__prose').isVisible()).toBe(false);
+    expect(await page.locator('[data-matrix="C"]').isVisible()).toBe(true);
+    await page.locator('h1').click();
+    await page.keyboard.press('ArrowLeft');
+    expect(await page.locator('.steps__label').textContent()).toBe('Step 4 of 5');
+    expect(await page.locator('#panel-Ru').getAttribute('class')).toMatch(/is-current/);
+    await page.keyboard.press('p');
+    expect(await page.locator('.lesson__prose').isVisible()).toBe(true);
+    await page.keyboard.press('?');
+    expect(await page.locator('dialog.help').isVisible()).toBe(true);
+    await page.keyboard.press('Escape');
+    expect(await page.locator('dialog.help').isVisible()).toBe(false);
+    await close();
+  });
+
+  it('works from the keyboard alone: Tab to θ, arrow keys move it and C follows', async () => {
+    const { page, close } = await open('/lessons/camera/?lang=en');
+    let guard = 0;
+    while (guard++ < 40) {
+      await page.keyboard.press('Tab');
+      if (await page.evaluate(() => (document.activeElement as HTMLInputElement | null)?.name === 'theta')) break;
+    }
+    expect(await page.evaluate(() => (document.activeElement as HTMLInputElement).name)).toBe('theta');
+    await page.keyboard.press('ArrowRight');
+    await page.keyboard.press('ArrowRight');
+    expect(await page.inputValue('input[name="theta"]')).toBe('32');
+    expect(await values(page, 'C')).toBeCloseToArray(toRows(cameraMatrix(8, 32 * rad, 60 * rad)), 1e-12);
+    // focusing a live entry lights up its symbolic entry in the slide's formula
+    await page.locator('[data-matrix="C"] td[data-entry="2-3"]').focus();
+    expect(await page.locator('#panel-C .panel__formula .is-linked').count()).toBeGreaterThan(0);
+    await close();
+  });
+
+  it('shows the transposed and memory readings of the same matrix', async () => {
+    const { page, close } = await open('/lessons/camera/?lang=en');
+    await page.locator('label[for="view-memory"]').click();
+    const cells = await page.locator('[data-matrix="C"] td').evaluateAll((tds) => tds.map((td) => (td as HTMLElement).dataset.label));
+    expect(cells.slice(0, 5)).toEqual(['m[0]', 'm[1]', 'm[2]', 'm[3]', 'm[4]']);
+    // memory m[1] is M21 (column-major)
+    expect(await page.locator('[data-matrix="C"] td').nth(1).getAttribute('data-entry')).toBe('2-1');
+    await page.locator('label[for="view-transposed"]').click();
+    expect(await page.locator('[data-matrix="C"] tr').nth(0).locator('td').nth(1).getAttribute('data-entry')).toBe('2-1');
+    await close();
+  });
+
+  it('has no axe-core violation, in both languages and in presentation mode', async () => {
+    for (const q of ['lang=fr', 'lang=en', 'lang=en&present=1']) {
+      const { page, close } = await open(`/lessons/camera/?${q}`);
+      await sceneReady(page);
+      expect(await axeViolations(page), q).toEqual([]);
+      await close();
+    }
+  });
+
+  it('without WebGL the formulas, controls and a clear message still show', async () => {
+    const { page, problems, close } = await open('/lessons/camera/?lang=en', { noWebGL: true });
+    await expect.poll(() => page.locator('.viewport__message').textContent()).toMatch(/WebGL is not available/);
+    await page.locator('input[name="theta"]').fill('90');
+    await expect.poll(async () => (await values(page, 'C'))[0]![0]).toBeCloseTo(-1, 12);
+    expect(await page.locator('.panel__formula .katex').count()).toBeGreaterThan(5);
+    expect(problems).toEqual([]);
+    await close();
+  });
+
+  it('writes review screenshots at phone and projector sizes in both languages', async () => {
+    for (const size of reviewSizes) {
+      for (const lang of ['fr', 'en']) {
+        const { page, close } = await open(`/lessons/camera/?lang=${lang}`, size);
+        await sceneReady(page);
+        await screenshot(page, `camera-${lang}-${size.name}`);
+        await close();
+      }
+      const { page, close } = await open(`/lessons/camera/?lang=en&present=1`, size);
+      await sceneReady(page);
+      await screenshot(page, `camera-en-${size.name}-present`);
+      await close();
+    }
+  });
+});
