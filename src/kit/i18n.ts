@@ -68,6 +68,7 @@ const fr = {
   valueUndefined: 'non défini',
   entryFrom: 'coefficient {entry}',
   unitDegrees: '°',
+  numberInvalid: 'Ce n’est pas un nombre : la dernière valeur valable est gardée.',
   footer: 'D’après « Univers Virtuels — Transformations », A. Nédélec, ENIB (CERV).',
 } as const;
 
@@ -137,6 +138,7 @@ const en: UiStrings = {
   valueUndefined: 'undefined',
   entryFrom: 'entry {entry}',
   unitDegrees: '°',
+  numberInvalid: 'Not a number: the last valid value is kept.',
   footer: 'After “Univers Virtuels — Transformations”, A. Nédélec, ENIB (CERV).',
 };
 

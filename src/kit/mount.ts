@@ -117,7 +117,7 @@ export function mountLesson<const S extends readonly ParamSpec[], M>(spec: Lesso
   const controls = buildControls(spec.params, state.params as Record<string, ParamValue>, state.lang, (name, value) => {
     state.params = { ...state.params, [name]: value };
     update();
-  }, (l) => (l === 'fr' ? 'Ce n’est pas un nombre : la dernière valeur valable est gardée.' : 'Not a number: the last valid value is kept.'));
+  }, (l) => ui[l].numberInvalid);
   controlsSection.append(controls.element, h('div', { class: 'controls__tools' }, resetButton, h('span', { class: 'precision' }, precisionLabel, precision)), viewField);
 
   const panels = buildPanels(spec.panels, spec.formulas, async (code) => {

@@ -160,6 +160,44 @@ describe('camera lesson', () => {
     await close();
   });
 
+  it('says when the WebGL context is lost and comes back when it is restored', async () => {
+    const { page, problems, close } = await open('/lessons/camera/?lang=en');
+    await sceneReady(page);
+    await page.evaluate(() => {
+      const gl = document.querySelector<HTMLCanvasElement>('canvas[data-viewport="main"]')!.getContext('webgl2')!;
+      (window as unknown as { loseContext: WEBGL_lose_context }).loseContext = gl.getExtension('WEBGL_lose_context')!;
+      (window as unknown as { loseContext: WEBGL_lose_context }).loseContext.loseContext();
+    });
+    await expect.poll(() => page.locator('.viewport__message').textContent()).toMatch(/WebGL context was lost/);
+    // the formulas keep working meanwhile
+    await page.locator('input[name="theta"]').fill('0');
+    await expect.poll(async () => (await values(page, 'C'))[0]![1]).toBeCloseTo(1, 12);
+    await page.evaluate(() => (window as unknown as { loseContext: WEBGL_lose_context }).loseContext.restoreContext());
+    await expect.poll(() => page.locator('.viewport__message').isVisible()).toBe(false);
+    await page.waitForTimeout(500);
+    const stats = await pixelStats(page, await canvas(page).screenshot());
+    expect(stats.colours).toBeGreaterThan(20);
+    // WebGL's own "context lost" notice is expected here; nothing else may be logged
+    expect(problems.filter((p) => !/CONTEXT_LOST_WEBGL|context lost/i.test(p))).toEqual([]);
+    await close();
+  });
+
+  it('the number field rejects text that is not a number, keeps the last valid value and says why', async () => {
+    const { page, close } = await open('/lessons/camera/?lang=en');
+    const field = page.locator('[data-param="theta"] input[type="number"]');
+    const before = await values(page, 'C');
+    await field.fill('');
+    await field.press('Enter');
+    await field.blur();
+    expect(await page.locator('[data-param="theta"] .control__error').textContent()).toMatch(/Not a number/);
+    expect(await values(page, 'C')).toEqual(before);
+    await field.fill('400');
+    await field.press('Enter');
+    // θ wraps (400° is the same direction as 40°); φ would be clamped
+    expect(await page.inputValue('input[name="theta"]')).toBe('40');
+    await close();
+  });
+
   it('writes review screenshots at phone and projector sizes in both languages', async () => {
     for (const size of reviewSizes) {
       for (const lang of ['fr', 'en']) {
