@@ -15,7 +15,9 @@ import {
 } from '../../../src/math/mat3';
 import type { Mat3, Vec3 } from '../../../src/math/types';
 
-const num = fc.double({ min: -10, max: 10, noNaN: true, noDefaultInfinity: true });
+// Entries in [−10, 10] on a 1e-9 grid: random enough, without the subnormal corner cases
+// (1e-215 next to 1) where every determinant is underflow noise.
+const num = fc.integer({ min: -10e9, max: 10e9 }).map((k) => k / 1e9);
 const vec: fc.Arbitrary<Vec3> = fc.tuple(num, num, num);
 const rowsArb = fc.tuple(vec, vec, vec);
 const matArb = rowsArb.map((rows) => fromRows3(rows));

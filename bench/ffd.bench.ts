@@ -1,0 +1,89 @@
+/**
+ * Deformation throughput on a 100k-vertex mesh (budget, DESIGN.md "Budgets": dragging one control
+ * point of a 100k-vertex mesh keeps 60 updates per second on a 2-core machine without a GPU, so
+ * the per-frame drag update must stay well under 16 ms).
+ *
+ *   npx vitest bench --run --project unit bench/ffd.bench.ts
+ *
+ * Vitest prints the mean time per call (ms). What each case is:
+ * - deformPositions, perturbed 4×4×4 lattice: the full triple Bernstein sum per vertex (what runs
+ *   when the lattice changes in a way the drag path cannot express: degree change, reset, load);
+ * - deformPositions, rest lattice: the identity short cut (a copy);
+ * - controlPointWeights: once per drag start;
+ * - applyControlPointDelta: once per drag frame (THE budgeted path);
+ * - deformPositionsCylindrical: EFFD, an 8×3×4 cylindrical lattice with perturbed handles;
+ * - handleWeights: once per EFFD drag start (the EFFD drag frame is applyControlPointDelta again).
+ */
+import { bench, describe } from 'vitest';
+import {
+  applyControlPointDelta,
+  controlPoint,
+  controlPointWeights,
+  createLattice,
+  deformPositions,
+  setControlPoint,
+  type Lattice,
+} from '../src/math/ffd';
+import { createCylindricalLattice, deformPositionsCylindrical, handleOf, handleWeights, withHandles } from '../src/math/effd';
+
+const VERTICES = 100_000;
+
+// A fixed-seed generator so every run deforms the same mesh.
+function prng(seed: number): () => number {
+  let a = seed >>> 0;
+  return () => {
+    a = (a + 0x6d2b79f5) >>> 0;
+    let t = a;
+    t = Math.imul(t ^ (t >>> 15), t | 1);
+    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
+    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+  };
+}
+
+const rnd = prng(20261213);
+const mesh = new Float32Array(VERTICES * 3);
+for (let q = 0; q < mesh.length; q++) mesh[q] = rnd(); // random points in the unit cube
+
+const rest = createLattice([0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1], 3, 3, 3);
+let perturbed: Lattice = rest;
+for (let i = 0; i <= 3; i++)
+  for (let j = 0; j <= 3; j++)
+    for (let k = 0; k <= 3; k++) {
+      const p = controlPoint(rest, i, j, k);
+      perturbed = setControlPoint(perturbed, i, j, k, [p[0] + 0.15 * (rnd() - 0.5), p[1] + 0.15 * (rnd() - 0.5), p[2] + 0.15 * (rnd() - 0.5)]);
+    }
+
+const out = new Float32Array(mesh.length);
+const base = new Float32Array(mesh.length);
+deformPositions(perturbed, mesh, base);
+const weights = new Float32Array(VERTICES);
+controlPointWeights(perturbed, mesh, 1, 2, 1, weights);
+let frame = 0;
+
+const cylinderRest = createCylindricalLattice([0.5, 0.5, 0], 0.75, 1, 8, 2, 3);
+const cylinder = withHandles(cylinderRest, cylinderRest.handles.map((x) => x + 0.1 * (rnd() - 0.5)));
+
+describe('FFD on 100k vertices, 4×4×4 lattice (l = m = n = 3)', () => {
+  bench('deformPositions, perturbed lattice (full sum)', () => {
+    deformPositions(perturbed, mesh, out);
+  });
+  bench('deformPositions, rest lattice (identity short cut)', () => {
+    deformPositions(rest, mesh, out);
+  });
+  bench('controlPointWeights (drag start)', () => {
+    controlPointWeights(perturbed, mesh, 1, 2, 1, weights);
+  });
+  bench('applyControlPointDelta (one drag frame)', () => {
+    frame++;
+    applyControlPointDelta(base, weights, [0.01 * Math.sin(frame), 0.02, -0.01], out);
+  });
+});
+
+describe('EFFD on 100k vertices, cylindrical lattice l = 8, m = 2, n = 3', () => {
+  bench('deformPositionsCylindrical, perturbed handles', () => {
+    deformPositionsCylindrical(cylinder, mesh, out);
+  });
+  bench('handleWeights of a rim handle (drag start)', () => {
+    handleWeights(cylinder, mesh, handleOf(cylinder, 3, 2, 1), weights);
+  });
+});

@@ -1,0 +1,417 @@
+/**
+ * Extended free-form deformation on a cylindrical lattice (S. Coquillart, SIGGRAPH '90). Slides:
+ * "Extended Free Form Deformation", "EFFD : Extended Free Form Deformation", "On fait coïncider les
+ * points de contrôle".
+ *
+ * The box of FFD becomes a cylinder about the vertical axis through `baseCenter` (the world is
+ * z-up): a point X is described by cylindrical parameters
+ *   r = angle/2π ∈ [0, 1) (the angle about the axis, from the x direction, counter-clockwise),
+ *   s = ρ/radius ∈ [0, 1] (ρ, the distance from the axis),
+ *   t = (z − z_base)/height ∈ [0, 1],
+ * and moves to the same triple Bernstein sum as in FFD (`bernsteinVolume` of ffd.ts). The rest
+ * control point P_ijk sits at angle 2πi/l, distance (j/m)·radius, height (k/n)·height; nodes are
+ * stored as in ffd.ts, at ((i·(m+1) + j)·(n+1) + k)·3 of `points`.
+ *
+ * Merged control points ("On fait coïncider les points de contrôle"), represented explicitly: the
+ * lattice holds a list of distinct HANDLES (the points a learner moves) and, for every node, the
+ * handle it is bound to; `points` is the expansion handles → nodes. Merges:
+ * - the seam, r = 0 and r = 1: P_ljk = P_0jk for every j, k (the angle 2π is the angle 0);
+ * - the axis, s = 0: the slide merges P_i00 = P_i'00 (bottom centre) and P_i0n = P_i'0n (top
+ *   centre). By default (`axisMerge: 'whole-axis'`, Coquillart's choice) every P_i0k with the same k
+ *   is merged, for all k: the points on the axis have no angle, so unless all nodes of a level are
+ *   one point, moving one of them would tear the axis open (the image of an axis point would depend
+ *   on the angle it is approached from). `axisMerge: 'caps'` merges only k = 0 and k = n, literally
+ *   as the slide lists them, so the lesson can show that tear.
+ *
+ * Trap: the rest lattice is NOT the identity. Along the angle, the sum is a Bézier curve whose
+ * control polygon is the regular l-gon of the nodes, and a Bézier curve does not run along its
+ * polygon's circumscribed circle: it cuts inside it. With l = 4 the rim half a turn from the seam
+ * lands at 0.25 of the radius, a quarter turn round at 0.39 of it (and at 74°, not 90°); with l = 8,
+ * 16, 32 the half-turn point lands at 0.53, 0.73, 0.86 of the radius (about exp(−2π²r(1−r)/l)), so
+ * a lesson should show the rest image, not promise the identity. What does hold at rest (and is
+ * tested): heights are kept, the axis maps to itself, the map is linear along each ray from the
+ * axis, the angle 0 maps to itself, and the mirror y → −y is respected; after any move of the
+ * handles: continuity across the seam and (whole-axis) across the axis, and partition of unity
+ * (moving every handle by Δ moves every inside point by Δ).
+ *
+ * Dragging a handle on a big mesh: `handleWeights` once at drag start, then ffd.ts's
+ * `applyControlPointDelta` per frame (the sum is linear in the handles, as in FFD).
+ */
+import { bernsteinVolume, fillBernsteinWeights } from './ffd';
+import type { Vec3 } from './types';
+
+/** Which axis nodes are merged: all of them level by level (default), or only the two disc centres. */
+export type AxisMerge = 'whole-axis' | 'caps';
+
+/** A cylindrical EFFD lattice with its merged control points (see the module header). */
+export type CylindricalLattice = {
+  /** The centre of the bottom disc (length units); the axis is vertical (z-up) through it. */
+  readonly baseCenter: Vec3;
+  /** The cylinder's radius and height (length units); radius > 0 and height ≠ 0 to deform. */
+  readonly radius: number;
+  readonly height: number;
+  /** The Bernstein degrees in r (around; l ≥ 3 distinct angles), s (outwards), t (up). */
+  readonly l: number;
+  readonly m: number;
+  readonly n: number;
+  readonly axisMerge: AxisMerge;
+  /** The distinct control points, x, y, z per handle. */
+  readonly handles: Float64Array;
+  /** For node (i, j, k), at flat index (i·(m+1) + j)·(n+1) + k, the index of its handle. */
+  readonly nodeHandle: Int32Array;
+  /** Every node's position P_ijk (its handle's), at ((i·(m+1) + j)·(n+1) + k)·3; derived, read-only. */
+  readonly points: Float64Array;
+};
+
+// Cylindrical parameters within this of their range count as inside (and are clamped), so that a
+// vertex exactly on the cylinder's wall or caps is not left behind by rounding.
+const INSIDE_TOLERANCE = 1e-9;
+const TWO_PI = 2 * Math.PI;
+
+function checkDegree(name: string, d: number, min: number): void {
+  if (!Number.isInteger(d) || d < min) throw new RangeError(`${name} must be an integer ≥ ${min}, got ${d}`);
+}
+
+/**
+ * A cylindrical lattice in its rest state, its merged nodes bound to shared handles. The rest
+ * position of P_ijk is baseCenter + ((j/m)·radius·cos(2πi/l), (j/m)·radius·sin(2πi/l), (k/n)·height).
+ * Handles are numbered in the order their first node appears in the flat node order (i slowest,
+ * k fastest), so the handles of i = 0 come first.
+ * @param baseCenter the centre of the bottom disc (length units).
+ * @param radius the cylinder's radius; height its height (length units). Not checked here: a
+ *   radius ≤ 0 or a zero height makes the deforming functions return null / false.
+ * @param l the degree around the axis, an integer ≥ 3 (l distinct angles, node l is node 0).
+ * @param m the degree outwards (integer ≥ 1); n the degree up (integer ≥ 1).
+ * @param axisMerge 'whole-axis' (default) or 'caps' (see the module header).
+ * @returns a new CylindricalLattice.
+ * @throws RangeError for degrees that are not integers in range, or an unknown axisMerge.
+ */
+export function createCylindricalLattice(
+  baseCenter: Vec3,
+  radius: number,
+  height: number,
+  l: number,
+  m: number,
+  n: number,
+  axisMerge: AxisMerge = 'whole-axis',
+): CylindricalLattice {
+  checkDegree('l', l, 3);
+  checkDegree('m', m, 1);
+  checkDegree('n', n, 1);
+  if (axisMerge !== 'whole-axis' && axisMerge !== 'caps') {
+    throw new RangeError(`unknown axisMerge ${String(axisMerge)}`);
+  }
+  const nodeCount = (l + 1) * (m + 1) * (n + 1);
+  const nodeHandle = new Int32Array(nodeCount).fill(-1);
+  const handleList: number[] = [];
+  const axisMerged = (k: number) => axisMerge === 'whole-axis' || k === 0 || k === n;
+  for (let i = 0; i <= l; i++) {
+    for (let j = 0; j <= m; j++) {
+      for (let k = 0; k <= n; k++) {
+        // the node this one is merged into: the seam folds i = l onto i = 0, the axis folds i onto 0
+        const ci = i === l || (j === 0 && axisMerged(k)) ? 0 : i;
+        const canonical = (ci * (m + 1) + j) * (n + 1) + k;
+        const node = (i * (m + 1) + j) * (n + 1) + k;
+        if (nodeHandle[canonical] === -1) {
+          nodeHandle[canonical] = handleList.length / 3;
+          const angle = (TWO_PI * ci) / l, rho = (j / m) * radius;
+          handleList.push(
+            baseCenter[0] + rho * Math.cos(angle),
+            baseCenter[1] + rho * Math.sin(angle),
+            baseCenter[2] + (k / n) * height,
+          );
+        }
+        nodeHandle[node] = nodeHandle[canonical]!;
+      }
+    }
+  }
+  const handles = Float64Array.from(handleList);
+  const points = expand(handles, nodeHandle);
+  return { baseCenter: [...baseCenter], radius, height, l, m, n, axisMerge, handles, nodeHandle, points };
+}
+
+// points[node] = handles[nodeHandle[node]].
+function expand(handles: Float64Array, nodeHandle: Int32Array): Float64Array {
+  const points = new Float64Array(nodeHandle.length * 3);
+  for (let q = 0; q < nodeHandle.length; q++) {
+    const h = nodeHandle[q]! * 3;
+    points[3 * q] = handles[h]!;
+    points[3 * q + 1] = handles[h + 1]!;
+    points[3 * q + 2] = handles[h + 2]!;
+  }
+  return points;
+}
+
+function nodeIndex(lattice: CylindricalLattice, i: number, j: number, k: number): number {
+  const { l, m, n } = lattice;
+  const ok = (v: number, max: number) => Number.isInteger(v) && v >= 0 && v <= max;
+  if (!ok(i, l) || !ok(j, m) || !ok(k, n)) {
+    throw new RangeError(`node (${i}, ${j}, ${k}) is outside 0..${l} × 0..${m} × 0..${n}`);
+  }
+  return (i * (m + 1) + j) * (n + 1) + k;
+}
+
+function checkHandle(lattice: CylindricalLattice, h: number): void {
+  if (!Number.isInteger(h) || h < 0 || h >= handleCount(lattice)) {
+    throw new RangeError(`handle ${h} is outside 0..${handleCount(lattice) - 1}`);
+  }
+}
+
+/**
+ * The number of distinct handles: (n + 1)(1 + l·m) with the whole axis merged, (n + 1)·l·m + 2 +
+ * (n − 1)·l with only the caps merged.
+ */
+export function handleCount(lattice: CylindricalLattice): number {
+  return lattice.handles.length / 3;
+}
+
+/** The handle node (i, j, k) is bound to. @throws RangeError for indices outside the lattice. */
+export function handleOf(lattice: CylindricalLattice, i: number, j: number, k: number): number {
+  return lattice.nodeHandle[nodeIndex(lattice, i, j, k)]!;
+}
+
+/** Every node (i, j, k) bound to handle h, in flat order. @throws RangeError for an unknown handle. */
+export function handleNodes(lattice: CylindricalLattice, h: number): [number, number, number][] {
+  checkHandle(lattice, h);
+  const { m, n } = lattice;
+  const nodes: [number, number, number][] = [];
+  lattice.nodeHandle.forEach((bound, q) => {
+    if (bound === h) nodes.push([Math.floor(q / ((m + 1) * (n + 1))), Math.floor(q / (n + 1)) % (m + 1), q % (n + 1)]);
+  });
+  return nodes;
+}
+
+/** The position of handle h. @throws RangeError for an unknown handle. */
+export function handlePosition(lattice: CylindricalLattice, h: number): Vec3 {
+  checkHandle(lattice, h);
+  const H = lattice.handles;
+  return [H[3 * h]!, H[3 * h + 1]!, H[3 * h + 2]!];
+}
+
+/** The control point P_ijk (the position of its handle). @throws RangeError for indices outside the lattice. */
+export function cylindricalControlPoint(lattice: CylindricalLattice, i: number, j: number, k: number): Vec3 {
+  const o = nodeIndex(lattice, i, j, k) * 3;
+  const P = lattice.points;
+  return [P[o]!, P[o + 1]!, P[o + 2]!];
+}
+
+/**
+ * The lattice with handle h moved to p: every node merged into h moves with it.
+ * @returns a new CylindricalLattice; the given one is unchanged.
+ * @throws RangeError for an unknown handle.
+ */
+export function moveHandle(lattice: CylindricalLattice, h: number, p: Vec3): CylindricalLattice {
+  checkHandle(lattice, h);
+  const handles = Float64Array.from(lattice.handles);
+  handles[3 * h] = p[0];
+  handles[3 * h + 1] = p[1];
+  handles[3 * h + 2] = p[2];
+  return { ...lattice, handles, points: expand(handles, lattice.nodeHandle) };
+}
+
+/**
+ * The lattice with every handle set at once (a reset, an animation frame, or a scripted edit):
+ * handle h moves to (handles[3h], handles[3h+1], handles[3h+2]), and its nodes with it.
+ * @returns a new CylindricalLattice (the array is copied); the given one is unchanged.
+ * @throws RangeError when handles does not hold exactly handleCount(lattice) points.
+ */
+export function withHandles(lattice: CylindricalLattice, handles: Float64Array): CylindricalLattice {
+  if (handles.length !== lattice.handles.length) {
+    throw new RangeError(
+      `expected ${handleCount(lattice)} handles (${lattice.handles.length} numbers), got ${handles.length} numbers`,
+    );
+  }
+  const copy = Float64Array.from(handles);
+  return { ...lattice, handles: copy, points: expand(copy, lattice.nodeHandle) };
+}
+
+function degenerate(lattice: CylindricalLattice): boolean {
+  const { radius, height, baseCenter: c } = lattice;
+  const badRadius = !(radius > 0) || !Number.isFinite(radius);
+  const badHeight = height === 0 || !Number.isFinite(height);
+  return badRadius || badHeight || !c.every(Number.isFinite);
+}
+
+/**
+ * The cylindrical parameters of X: r = angle/2π with the angle atan2(y − y_c, x − x_c) taken in
+ * [0, 2π), s = ρ/radius with ρ = √((x − x_c)² + (y − y_c)²), t = (z − z_c)/height (the module's
+ * cylindrical coordinates (ρ, angle, z) of DESIGN.md, relative to the base centre). On the axis
+ * (ρ = 0) the angle is undefined and r = 0 is returned. Not clamped: X is inside the cylinder when
+ * s ≤ 1 and 0 ≤ t ≤ 1.
+ * @param lattice the cylindrical lattice (its base centre, radius and height).
+ * @param X a point (length units).
+ * @returns (r, s, t), or null when the cylinder is degenerate (radius ≤ 0, height 0, not finite).
+ */
+export function cylindricalLocalCoords(lattice: CylindricalLattice, X: Vec3): Vec3 | null {
+  if (degenerate(lattice)) return null;
+  const c = lattice.baseCenter;
+  const dx = X[0] - c[0], dy = X[1] - c[1], dz = X[2] - c[2];
+  let angle = Math.atan2(dy, dx);
+  if (angle < 0) angle += TWO_PI;
+  const r = angle / TWO_PI;
+  return [r < 1 ? r : 0, Math.sqrt(dx * dx + dy * dy) / lattice.radius, dz / lattice.height];
+}
+
+// s and t clamped when inside up to INSIDE_TOLERANCE, NaN when outside.
+function insideRadial(s: number): number {
+  return s <= 1 ? s : s <= 1 + INSIDE_TOLERANCE ? 1 : NaN;
+}
+function insideHeight(t: number): number {
+  if (t >= 0 && t <= 1) return t;
+  if (t >= -INSIDE_TOLERANCE && t < 0) return 0;
+  if (t > 1 && t <= 1 + INSIDE_TOLERANCE) return 1;
+  return NaN;
+}
+
+/**
+ * The EFFD image of X (slide "Extended Free Form Deformation"): with (r, s, t) its cylindrical
+ * parameters, X_def = Σ_{i=0..l} B_{l,i}(r) [ Σ_{j=0..m} B_{m,j}(s) ( Σ_{k=0..n} B_{n,k}(t) P_ijk ) ],
+ * the merged nodes sharing their handle's position; X itself outside the cylinder.
+ * @param lattice the cylindrical lattice.
+ * @param X a point (length units).
+ * @returns X_def, or null when the cylinder is degenerate.
+ */
+export function deformPointCylindrical(lattice: CylindricalLattice, X: Vec3): Vec3 | null {
+  const rst = cylindricalLocalCoords(lattice, X);
+  if (rst === null) return null;
+  const s = insideRadial(rst[1]), t = insideHeight(rst[2]);
+  if (Number.isNaN(s) || Number.isNaN(t)) return [X[0], X[1], X[2]];
+  return bernsteinVolume(lattice.points, lattice.l, lattice.m, lattice.n, rst[0], s, t);
+}
+
+// Per-lattice Bernstein scratch on a WeakMap (no module-level mutable state shared across lattices).
+type Scratch = { wr: Float64Array; ws: Float64Array; wt: Float64Array };
+const scratchOf = new WeakMap<CylindricalLattice, Scratch>();
+
+function scratch(lattice: CylindricalLattice): Scratch {
+  let sc = scratchOf.get(lattice);
+  if (sc === undefined) {
+    const { l, m, n } = lattice;
+    if (lattice.points.length !== (l + 1) * (m + 1) * (n + 1) * 3) {
+      throw new RangeError('lattice.points has the wrong length');
+    }
+    sc = { wr: new Float64Array(l + 1), ws: new Float64Array(m + 1), wt: new Float64Array(n + 1) };
+    scratchOf.set(lattice, sc);
+  }
+  return sc;
+}
+
+function checkMesh(src: Float32Array, out: Float32Array, perVertex: number): void {
+  if (src.length % 3 !== 0) throw new RangeError('src must hold x, y, z per vertex (length a multiple of 3)');
+  if (out.length < (src.length / 3) * perVertex) throw new RangeError('out is too short for src');
+}
+
+/**
+ * Deforms a whole mesh by EFFD (`deformPointCylindrical` per vertex, in Float32), allocation-free in
+ * steady state (per-lattice scratch on a WeakMap; nothing per vertex). Vertices outside the cylinder
+ * are copied unchanged.
+ * @param lattice the cylindrical lattice.
+ * @param src vertex positions x, y, z, … (length a multiple of 3); not modified unless out is src.
+ * @param out receives the deformed positions (length ≥ src.length); may be src itself.
+ * @returns true, or false when the cylinder is degenerate (out is then a copy of src).
+ * @throws RangeError for mis-sized arrays.
+ */
+export function deformPositionsCylindrical(lattice: CylindricalLattice, src: Float32Array, out: Float32Array): boolean {
+  checkMesh(src, out, 3);
+  if (degenerate(lattice)) {
+    if (out !== src) out.set(src);
+    return false;
+  }
+  const { l, m, n, points: P, radius, height } = lattice;
+  const { wr, ws, wt } = scratch(lattice);
+  const c = lattice.baseCenter, cx = c[0], cy = c[1], cz = c[2];
+  for (let v = 0; v < src.length; v += 3) {
+    const x = src[v]!, y = src[v + 1]!, z = src[v + 2]!;
+    const dx = x - cx, dy = y - cy;
+    // the same parameters as cylindricalLocalCoords, written the same way (so both agree bit for bit)
+    const s = insideRadial(Math.sqrt(dx * dx + dy * dy) / radius);
+    const t = insideHeight((z - cz) / height);
+    if (s !== s || t !== t) {
+      out[v] = x;
+      out[v + 1] = y;
+      out[v + 2] = z;
+      continue;
+    }
+    let angle = Math.atan2(dy, dx);
+    if (angle < 0) angle += TWO_PI;
+    let r = angle / TWO_PI;
+    if (!(r < 1)) r = 0;
+    fillBernsteinWeights(wr, l, r);
+    fillBernsteinWeights(ws, m, s);
+    fillBernsteinWeights(wt, n, t);
+    // contract over k, then j, then i, as the slide nests the sum (k is contiguous in P)
+    let X = 0, Y = 0, Z = 0;
+    let p = 0;
+    for (let i = 0; i <= l; i++) {
+      let Xi = 0, Yi = 0, Zi = 0;
+      for (let j = 0; j <= m; j++) {
+        let Xj = 0, Yj = 0, Zj = 0;
+        for (let k = 0; k <= n; k++, p += 3) {
+          const w = wt[k]!;
+          Xj += w * P[p]!;
+          Yj += w * P[p + 1]!;
+          Zj += w * P[p + 2]!;
+        }
+        const w = ws[j]!;
+        Xi += w * Xj;
+        Yi += w * Yj;
+        Zi += w * Zj;
+      }
+      const w = wr[i]!;
+      X += w * Xi;
+      Y += w * Yi;
+      Z += w * Zi;
+    }
+    out[v] = X;
+    out[v + 1] = Y;
+    out[v + 2] = Z;
+  }
+  return true;
+}
+
+/**
+ * The weight of one handle in every vertex, for dragging it: X_def is linear in the handles, and a
+ * handle stands for all the nodes merged into it, so moving handle h by Δ moves a vertex by
+ * w·Δ with w = Σ_{(i,j,k) bound to h} B_{l,i}(r)·B_{m,j}(s)·B_{n,k}(t) (0 outside the cylinder).
+ * Compute it once when the drag starts; per frame, ffd.ts's `applyControlPointDelta(base, weights,
+ * Δ, out)` then gives the mesh.
+ * @param lattice the cylindrical lattice.
+ * @param src vertex positions x, y, z, … (length a multiple of 3), the UNDEFORMED mesh.
+ * @param h the handle (0 ≤ h < handleCount).
+ * @param out receives one weight per vertex (length ≥ src.length / 3).
+ * @returns true, or false when the cylinder is degenerate (all weights 0).
+ * @throws RangeError for an unknown handle or mis-sized arrays.
+ */
+export function handleWeights(lattice: CylindricalLattice, src: Float32Array, h: number, out: Float32Array): boolean {
+  checkHandle(lattice, h);
+  checkMesh(src, out, 1);
+  const count = src.length / 3;
+  if (degenerate(lattice)) {
+    out.fill(0, 0, count);
+    return false;
+  }
+  const { l, m, n, radius, height } = lattice;
+  const nodes = Int32Array.from(handleNodes(lattice, h).flat()); // i, j, k per merged node
+  const { wr, ws, wt } = scratch(lattice);
+  const c = lattice.baseCenter, cx = c[0], cy = c[1], cz = c[2];
+  for (let v = 0; v < count; v++) {
+    const dx = src[3 * v]! - cx, dy = src[3 * v + 1]! - cy;
+    const s = insideRadial(Math.sqrt(dx * dx + dy * dy) / radius);
+    const t = insideHeight((src[3 * v + 2]! - cz) / height);
+    if (s !== s || t !== t) {
+      out[v] = 0;
+      continue;
+    }
+    let angle = Math.atan2(dy, dx);
+    if (angle < 0) angle += TWO_PI;
+    let r = angle / TWO_PI;
+    if (!(r < 1)) r = 0;
+    fillBernsteinWeights(wr, l, r);
+    fillBernsteinWeights(ws, m, s);
+    fillBernsteinWeights(wt, n, t);
+    let w = 0;
+    for (let q = 0; q < nodes.length; q += 3) w += wr[nodes[q]!]! * ws[nodes[q + 1]!]! * wt[nodes[q + 2]!]!;
+    out[v] = w;
+  }
+  return true;
+}

@@ -1,0 +1,590 @@
+/**
+ * Free-form deformation (T. Sederberg and S. R. Parry, SIGGRAPH '86). Slides: "Modèles de
+ * Sedberg/Parry", "FFD : Free Form Deformation", "Calcul des paramètres 0 ≤ (r, s, t) ≤ 1",
+ * "Grille de points de contrôles", "Calcul de déformation".
+ *
+ * A lattice is a parallelepiped X = X0 + rR + sS + tT, 0 ≤ r, s, t ≤ 1, cut by (l + 1) planes along
+ * R (index i), (m + 1) along S (index j) and (n + 1) along T (index k). Its control points P_ijk
+ * are stored flat, three numbers each, with k varying fastest:
+ *   lattice.points[((i·(m+1) + j)·(n+1) + k)·3 + c],  c = 0, 1, 2 for x, y, z.
+ * A point inside the box moves to the triple Bernstein sum of the control points; a point outside
+ * stays where it is. Every function returns new values, except the mesh hot paths
+ * (`deformPositions`, `controlPointWeights`, `applyControlPointDelta`), which write into
+ * caller-given Float32Arrays (x, y, z per vertex) and allocate nothing per vertex.
+ */
+import type { Vec3 } from './types';
+
+/** A Sederberg–Parry lattice: its frame (X0; R, S, T), its degrees l, m, n and its control points. */
+export type Lattice = {
+  /** X0, the origin of the deformation frame (length units). */
+  readonly origin: Vec3;
+  /** R, S, T, the edges of the box (length units); they must not be coplanar. */
+  readonly R: Vec3;
+  readonly S: Vec3;
+  readonly T: Vec3;
+  /** The Bernstein degrees along R, S, T: l + 1, m + 1, n + 1 planes of control points. */
+  readonly l: number;
+  readonly m: number;
+  readonly n: number;
+  /** P_ijk at ((i·(m+1) + j)·(n+1) + k)·3; treat as read-only (use setControlPoint). */
+  readonly points: Float64Array;
+};
+
+// A point counts as inside the box when its (r, s, t) are within this of [0, 1] (and are then
+// clamped): rounding on a face (r = 1 + 2e-16 for a vertex exactly on it) must not decide whether a
+// mesh's boundary vertex is deformed or left behind.
+const INSIDE_TOLERANCE = 1e-9;
+// Axes are coplanar when |R·(S∧T)| ≤ this·‖R‖‖S‖‖T‖ (the volume of the box relative to its edges).
+const COPLANAR_RATIO = 1e-12;
+// A lattice is treated as affine when every P_ijk is within this (relative to the lattice's size)
+// of the affine grid through its corners; since Bernstein weights are ≥ 0 and sum to 1, the error of
+// the affine shortcut is at most that distance, far below Float32 precision.
+const AFFINE_RATIO = 1e-12;
+
+function checkDegree(name: string, d: number): void {
+  if (!Number.isInteger(d) || d < 1) throw new RangeError(`${name} must be an integer ≥ 1, got ${d}`);
+}
+
+/** The binomial coefficient n! / (i!(n − i)!), exact in doubles for the degrees lattices use. */
+function binomial(n: number, i: number): number {
+  let c = 1;
+  for (let q = 1; q <= i; q++) c = (c * (n - i + q)) / q;
+  return c;
+}
+
+/**
+ * The Bernstein polynomial (slide "Calcul de déformation"):
+ * B_{n,i}(u) = n! / (i!(n − i)!) · uⁱ (1 − u)ⁿ⁻ⁱ.
+ * @param n the degree, an integer ≥ 0.
+ * @param i the index; 0 when i is outside 0..n.
+ * @param u the parameter (any real; the lattice uses 0 ≤ u ≤ 1).
+ * @returns B_{n,i}(u).
+ * @throws RangeError when n or i is not an integer, or n < 0.
+ */
+export function bernstein(n: number, i: number, u: number): number {
+  if (!Number.isInteger(n) || n < 0) throw new RangeError(`bernstein: the degree n must be an integer ≥ 0, got ${n}`);
+  if (!Number.isInteger(i)) throw new RangeError(`bernstein: the index i must be an integer, got ${i}`);
+  if (i < 0 || i > n) return 0;
+  return binomial(n, i) * u ** i * (1 - u) ** (n - i);
+}
+
+/**
+ * All n + 1 Bernstein weights B_{n,0}(u) … B_{n,n}(u), by the de Casteljau recurrence
+ * B_{d,i} = (1 − u)·B_{d−1,i} + u·B_{d−1,i−1} (what the probe panel of the FFD lesson shows).
+ * @param n the degree, an integer ≥ 0.
+ * @param u the parameter.
+ * @returns a new Float64Array of n + 1 weights (they sum to 1).
+ * @throws RangeError when n is not an integer ≥ 0.
+ */
+export function bernsteinWeights(n: number, u: number): Float64Array {
+  if (!Number.isInteger(n) || n < 0) throw new RangeError(`bernsteinWeights: n must be an integer ≥ 0, got ${n}`);
+  const w = new Float64Array(n + 1);
+  fillBernsteinWeights(w, n, u);
+  return w;
+}
+
+/**
+ * The allocation-free twin of `bernsteinWeights` for hot loops: w[i] = B_{n,i}(u) for i = 0..n.
+ * @param w receives the weights (length ≥ n + 1; not checked, for speed).
+ * @param n the degree (an integer ≥ 0; not checked).
+ * @param u the parameter.
+ */
+export function fillBernsteinWeights(w: Float64Array, n: number, u: number): void {
+  const v = 1 - u;
+  w[0] = 1;
+  for (let d = 1; d <= n; d++) {
+    w[d] = u * w[d - 1]!;
+    for (let i = d - 1; i >= 1; i--) w[i] = v * w[i]! + u * w[i - 1]!;
+    w[0] = v * w[0]!;
+  }
+}
+
+/**
+ * A lattice in its rest state (slide "Grille de points de contrôles"):
+ * P_ijk = X0 + (i/l)R + (j/m)S + (k/n)T, 0 ≤ i ≤ l, 0 ≤ j ≤ m, 0 ≤ k ≤ n.
+ * @param origin X0 (length units).
+ * @param R the box edge along which r (and i) runs; S for s (j); T for t (k).
+ * @param l the degree along R (l + 1 planes), an integer ≥ 1; m along S; n along T.
+ * @returns a new Lattice (coplanar axes are allowed here; the functions that use them return null).
+ * @throws RangeError when l, m or n is not an integer ≥ 1.
+ */
+export function createLattice(origin: Vec3, R: Vec3, S: Vec3, T: Vec3, l: number, m: number, n: number): Lattice {
+  checkDegree('l', l);
+  checkDegree('m', m);
+  checkDegree('n', n);
+  const points = new Float64Array((l + 1) * (m + 1) * (n + 1) * 3);
+  let p = 0;
+  for (let i = 0; i <= l; i++) {
+    for (let j = 0; j <= m; j++) {
+      for (let k = 0; k <= n; k++) {
+        for (let c = 0; c < 3; c++) points[p++] = origin[c]! + (i / l) * R[c]! + (j / m) * S[c]! + (k / n) * T[c]!;
+      }
+    }
+  }
+  return { origin: [...origin], R: [...R], S: [...S], T: [...T], l, m, n, points };
+}
+
+/**
+ * The flat offset of P_ijk in lattice.points: ((i·(m+1) + j)·(n+1) + k)·3.
+ * @throws RangeError when i, j, k are not integers in 0..l, 0..m, 0..n.
+ */
+export function controlPointOffset(lattice: Lattice, i: number, j: number, k: number): number {
+  const { l, m, n } = lattice;
+  const ok = (v: number, max: number) => Number.isInteger(v) && v >= 0 && v <= max;
+  if (!ok(i, l) || !ok(j, m) || !ok(k, n)) {
+    throw new RangeError(`control point (${i}, ${j}, ${k}) is outside 0..${l} × 0..${m} × 0..${n}`);
+  }
+  return ((i * (m + 1) + j) * (n + 1) + k) * 3;
+}
+
+/** The control point P_ijk. @throws RangeError for indices outside the lattice. */
+export function controlPoint(lattice: Lattice, i: number, j: number, k: number): Vec3 {
+  const o = controlPointOffset(lattice, i, j, k);
+  const P = lattice.points;
+  return [P[o]!, P[o + 1]!, P[o + 2]!];
+}
+
+/**
+ * The same lattice with P_ijk moved to p (the learner drags one control point).
+ * @returns a new Lattice; the given one is unchanged.
+ * @throws RangeError for indices outside the lattice.
+ */
+export function setControlPoint(lattice: Lattice, i: number, j: number, k: number, p: Vec3): Lattice {
+  const o = controlPointOffset(lattice, i, j, k);
+  const points = Float64Array.from(lattice.points);
+  points[o] = p[0];
+  points[o + 1] = p[1];
+  points[o + 2] = p[2];
+  return { ...lattice, points };
+}
+
+// Per-lattice scratch: the Bernstein weights of one vertex, the dual frame and the affine grid. Kept on a WeakMap
+// keyed by the lattice (so it dies with it) rather than in module-level variables.
+type Scratch = { wr: Float64Array; ws: Float64Array; wt: Float64Array; dual: Float64Array; affine: Float64Array };
+const scratchOf = new WeakMap<Lattice, Scratch>();
+
+function scratch(lattice: Lattice): Scratch {
+  let s = scratchOf.get(lattice);
+  if (s === undefined) {
+    const { l, m, n } = lattice;
+    checkDegree('l', l);
+    checkDegree('m', m);
+    checkDegree('n', n);
+    if (lattice.points.length !== (l + 1) * (m + 1) * (n + 1) * 3) {
+      throw new RangeError('lattice.points does not hold (l+1)(m+1)(n+1) control points');
+    }
+    s = {
+      wr: new Float64Array(l + 1),
+      ws: new Float64Array(m + 1),
+      wt: new Float64Array(n + 1),
+      dual: new Float64Array(9),
+      affine: new Float64Array(12),
+    };
+    scratchOf.set(lattice, s);
+  }
+  return s;
+}
+
+/**
+ * The dual frame of (R, S, T): the rows (S∧T)/(R·(S∧T)), (R∧T)/(S·(R∧T)), (R∧S)/(T·(R∧S)) of the
+ * slide's formulas, so that r = dual₀·(X − X0) and so on. Writes them into `dual`.
+ * @returns false when the axes are coplanar.
+ */
+function fillDual(lattice: Lattice, dual: Float64Array): boolean {
+  const { R, S, T } = lattice;
+  const Rx = R[0], Ry = R[1], Rz = R[2], Sx = S[0], Sy = S[1], Sz = S[2], Tx = T[0], Ty = T[1], Tz = T[2];
+  // S∧T, R∧T, R∧S written out: this runs once per mesh pass, which allocates nothing
+  const STx = Sy * Tz - Sz * Ty, STy = Sz * Tx - Sx * Tz, STz = Sx * Ty - Sy * Tx;
+  const RTx = Ry * Tz - Rz * Ty, RTy = Rz * Tx - Rx * Tz, RTz = Rx * Ty - Ry * Tx;
+  const RSx = Ry * Sz - Rz * Sy, RSy = Rz * Sx - Rx * Sz, RSz = Rx * Sy - Ry * Sx;
+  const dr = Rx * STx + Ry * STy + Rz * STz; // R·(S∧T), the box's signed volume
+  const scale = Math.hypot(Rx, Ry, Rz) * Math.hypot(Sx, Sy, Sz) * Math.hypot(Tx, Ty, Tz);
+  if (!(Math.abs(dr) > COPLANAR_RATIO * scale) || !Number.isFinite(dr)) return false;
+  const ds = Sx * RTx + Sy * RTy + Sz * RTz; // S·(R∧T) = −R·(S∧T)
+  const dt = Tx * RSx + Ty * RSy + Tz * RSz; // T·(R∧S) = R·(S∧T)
+  dual[0] = STx / dr;
+  dual[1] = STy / dr;
+  dual[2] = STz / dr;
+  dual[3] = RTx / ds;
+  dual[4] = RTy / ds;
+  dual[5] = RTz / ds;
+  dual[6] = RSx / dt;
+  dual[7] = RSy / dt;
+  dual[8] = RSz / dt;
+  return true;
+}
+
+/**
+ * The lattice coordinates of X (slide "Calcul des paramètres 0 ≤ (r, s, t) ≤ 1"):
+ * r = (S∧T)·(X − X0) / R·(S∧T),  s = (R∧T)·(X − X0) / S·(R∧T),  t = (R∧S)·(X − X0) / T·(R∧S),
+ * so that X = X0 + rR + sS + tT. Not clamped: X is inside the box when all three are in [0, 1].
+ * The three quotients' vectors (S∧T)/R·(S∧T), … are formed once (the dual frame), as the mesh
+ * functions do, so that a vertex gets bit for bit the same (r, s, t) here and there.
+ * @param lattice the lattice (only its frame is used).
+ * @param X a point (length units).
+ * @returns (r, s, t), or null when R, S, T are coplanar (|R·(S∧T)| ≤ 1e-12·‖R‖‖S‖‖T‖).
+ */
+export function localCoords(lattice: Lattice, X: Vec3): Vec3 | null {
+  const dual = new Float64Array(9);
+  if (!fillDual(lattice, dual)) return null;
+  const o = lattice.origin;
+  const dx = X[0] - o[0], dy = X[1] - o[1], dz = X[2] - o[2];
+  return [
+    dual[0]! * dx + dual[1]! * dy + dual[2]! * dz,
+    dual[3]! * dx + dual[4]! * dy + dual[5]! * dz,
+    dual[6]! * dx + dual[7]! * dy + dual[8]! * dz,
+  ];
+}
+
+// Clamps u to [0, 1] when it is inside up to INSIDE_TOLERANCE; NaN when it is outside.
+function insideParameter(u: number): number {
+  if (u >= 0 && u <= 1) return u;
+  if (u >= -INSIDE_TOLERANCE && u < 0) return 0;
+  if (u > 1 && u <= 1 + INSIDE_TOLERANCE) return 1;
+  return NaN;
+}
+
+/**
+ * The slide's triple sum at given parameters (slide "Calcul de déformation"), for any net of
+ * control points laid out as `Lattice.points` (the cylindrical lattice of EFFD uses it too):
+ * X(r, s, t) = Σ_{i=0..l} B_{l,i}(r) [ Σ_{j=0..m} B_{m,j}(s) ( Σ_{k=0..n} B_{n,k}(t) P_ijk ) ].
+ * @param points P_ijk at ((i·(m+1) + j)·(n+1) + k)·3.
+ * @param l the degree in r (integer ≥ 1); m in s; n in t.
+ * @param r the parameters, normally in [0, 1] (not clamped here); s; t.
+ * @returns the point X(r, s, t).
+ * @throws RangeError when the degrees are not integers ≥ 1 or points has the wrong length.
+ */
+export function bernsteinVolume(
+  points: Float64Array,
+  l: number,
+  m: number,
+  n: number,
+  r: number,
+  s: number,
+  t: number,
+): Vec3 {
+  checkDegree('l', l);
+  checkDegree('m', m);
+  checkDegree('n', n);
+  if (points.length !== (l + 1) * (m + 1) * (n + 1) * 3) {
+    throw new RangeError('points does not hold (l+1)(m+1)(n+1) control points');
+  }
+  const wr = bernsteinWeights(l, r), ws = bernsteinWeights(m, s), wt = bernsteinWeights(n, t);
+  let X = 0, Y = 0, Z = 0;
+  for (let i = 0; i <= l; i++) {
+    let Xi = 0, Yi = 0, Zi = 0;
+    for (let j = 0; j <= m; j++) {
+      let Xj = 0, Yj = 0, Zj = 0;
+      for (let k = 0; k <= n; k++) {
+        const o = ((i * (m + 1) + j) * (n + 1) + k) * 3;
+        Xj += wt[k]! * points[o]!;
+        Yj += wt[k]! * points[o + 1]!;
+        Zj += wt[k]! * points[o + 2]!;
+      }
+      Xi += ws[j]! * Xj;
+      Yi += ws[j]! * Yj;
+      Zi += ws[j]! * Zj;
+    }
+    X += wr[i]! * Xi;
+    Y += wr[i]! * Yi;
+    Z += wr[i]! * Zi;
+  }
+  return [X, Y, Z];
+}
+
+/**
+ * The deformed point (slide "Calcul de déformation"):
+ * X_def = Σ_{i=0..l} B_{l,i}(r) [ Σ_{j=0..m} B_{m,j}(s) ( Σ_{k=0..n} B_{n,k}(t) P_ijk ) ]
+ * for (r, s, t) = localCoords(X) in [0, 1]³ (within 1e-9, then clamped); X itself outside the box.
+ * @param lattice the lattice.
+ * @param X a point (length units).
+ * @returns X_def, or null only when the axes are coplanar.
+ */
+export function deformPoint(lattice: Lattice, X: Vec3): Vec3 | null {
+  const rst = localCoords(lattice, X);
+  if (rst === null) return null;
+  const r = insideParameter(rst[0]), s = insideParameter(rst[1]), t = insideParameter(rst[2]);
+  if (Number.isNaN(r) || Number.isNaN(s) || Number.isNaN(t)) return [X[0], X[1], X[2]]; // outside: unchanged
+  return bernsteinVolume(lattice.points, lattice.l, lattice.m, lattice.n, r, s, t);
+}
+
+// The mesh kernel for any degree: the same sum as deformPoint, contracted as the slide nests it
+// (over k, then j, then i; k is contiguous in P), so a vertex costs (l+1)(m+1)(n+1) + (l+1)(m+1) + (l+1)
+// multiply-adds per coordinate instead of 3 multiplications more per control point.
+function deformMesh(lattice: Lattice, sc: Scratch, src: Float32Array, out: Float32Array): void {
+  const { l, m, n, points: P } = lattice;
+  const o = lattice.origin, ox = o[0], oy = o[1], oz = o[2];
+  const { wr, ws, wt, dual: d } = sc;
+  const d0 = d[0]!, d1 = d[1]!, d2 = d[2]!, d3 = d[3]!, d4 = d[4]!, d5 = d[5]!, d6 = d[6]!, d7 = d[7]!, d8 = d[8]!;
+  for (let v = 0; v < src.length; v += 3) {
+    const x = src[v]!, y = src[v + 1]!, z = src[v + 2]!;
+    const dx = x - ox, dy = y - oy, dz = z - oz;
+    const r = insideParameter(d0 * dx + d1 * dy + d2 * dz);
+    const s = insideParameter(d3 * dx + d4 * dy + d5 * dz);
+    const t = insideParameter(d6 * dx + d7 * dy + d8 * dz);
+    if (r !== r || s !== s || t !== t) {
+      // a NaN parameter: outside the box, the vertex stays where it is
+      out[v] = x;
+      out[v + 1] = y;
+      out[v + 2] = z;
+      continue;
+    }
+    fillBernsteinWeights(wr, l, r);
+    fillBernsteinWeights(ws, m, s);
+    fillBernsteinWeights(wt, n, t);
+    let X = 0, Y = 0, Z = 0;
+    let p = 0;
+    for (let i = 0; i <= l; i++) {
+      let Xi = 0, Yi = 0, Zi = 0;
+      for (let j = 0; j <= m; j++) {
+        let Xj = 0, Yj = 0, Zj = 0;
+        for (let k = 0; k <= n; k++, p += 3) {
+          const w = wt[k]!;
+          Xj += w * P[p]!;
+          Yj += w * P[p + 1]!;
+          Zj += w * P[p + 2]!;
+        }
+        const w = ws[j]!;
+        Xi += w * Xj;
+        Yi += w * Yj;
+        Zi += w * Zj;
+      }
+      const w = wr[i]!;
+      X += w * Xi;
+      Y += w * Yi;
+      Z += w * Zi;
+    }
+    out[v] = X;
+    out[v + 1] = Y;
+    out[v + 2] = Z;
+  }
+}
+
+// The same kernel with the innermost sum written out for n = 3 (cubic in t, the usual 4×4×4
+// lattice): B_{3,k}(t) = (1−t)³, 3t(1−t)², 3t²(1−t), t³ held in locals. About 30% faster than
+// the loop over k in V8, and the innermost sum is where the time goes.
+function deformMeshCubicT(lattice: Lattice, sc: Scratch, src: Float32Array, out: Float32Array): void {
+  const { l, m, points: P } = lattice;
+  const o = lattice.origin, ox = o[0], oy = o[1], oz = o[2];
+  const { wr, ws, dual: d } = sc;
+  const d0 = d[0]!, d1 = d[1]!, d2 = d[2]!, d3 = d[3]!, d4 = d[4]!, d5 = d[5]!, d6 = d[6]!, d7 = d[7]!, d8 = d[8]!;
+  for (let v = 0; v < src.length; v += 3) {
+    const x = src[v]!, y = src[v + 1]!, z = src[v + 2]!;
+    const dx = x - ox, dy = y - oy, dz = z - oz;
+    const r = insideParameter(d0 * dx + d1 * dy + d2 * dz);
+    const s = insideParameter(d3 * dx + d4 * dy + d5 * dz);
+    const t = insideParameter(d6 * dx + d7 * dy + d8 * dz);
+    if (r !== r || s !== s || t !== t) {
+      out[v] = x;
+      out[v + 1] = y;
+      out[v + 2] = z;
+      continue;
+    }
+    fillBernsteinWeights(wr, l, r);
+    fillBernsteinWeights(ws, m, s);
+    const u = 1 - t, t2 = t * t, u2 = u * u;
+    const w0 = u2 * u, w1 = 3 * t * u2, w2 = 3 * t2 * u, w3 = t2 * t;
+    let X = 0, Y = 0, Z = 0;
+    let p = 0;
+    for (let i = 0; i <= l; i++) {
+      let Xi = 0, Yi = 0, Zi = 0;
+      for (let j = 0; j <= m; j++, p += 12) {
+        const w = ws[j]!;
+        Xi += w * (w0 * P[p]! + w1 * P[p + 3]! + w2 * P[p + 6]! + w3 * P[p + 9]!);
+        Yi += w * (w0 * P[p + 1]! + w1 * P[p + 4]! + w2 * P[p + 7]! + w3 * P[p + 10]!);
+        Zi += w * (w0 * P[p + 2]! + w1 * P[p + 5]! + w2 * P[p + 8]! + w3 * P[p + 11]!);
+      }
+      const w = wr[i]!;
+      X += w * Xi;
+      Y += w * Yi;
+      Z += w * Zi;
+    }
+    out[v] = X;
+    out[v + 1] = Y;
+    out[v + 2] = Z;
+  }
+}
+
+/**
+ * Whether the control points form an affine grid P_ijk = A + (i/l)a + (j/m)b + (k/n)c (A = P_000,
+ * a = P_l00 − A, b = P_0m0 − A, c = P_00n − A), up to AFFINE_RATIO of the lattice's size. Then, by
+ * the linear precision of Bernstein polynomials (Σᵢ B_{l,i}(r)·i/l = r), X_def = A + r a + s b + t c.
+ * Writes A, a, b, c into `affine` (12 numbers).
+ */
+function affineGrid(lattice: Lattice, affine: Float64Array): boolean {
+  const { l, m, n, points: P } = lattice;
+  const il = ((l * (m + 1)) * (n + 1)) * 3, jm = (m * (n + 1)) * 3, kn = n * 3;
+  let size = 0;
+  for (let c = 0; c < 3; c++) {
+    const A = P[c]!;
+    affine[c] = A;
+    affine[3 + c] = P[il + c]! - A;
+    affine[6 + c] = P[jm + c]! - A;
+    affine[9 + c] = P[kn + c]! - A;
+    size = Math.max(size, Math.abs(A), Math.abs(affine[3 + c]!), Math.abs(affine[6 + c]!), Math.abs(affine[9 + c]!));
+  }
+  const tol = AFFINE_RATIO * size;
+  let p = 0;
+  for (let i = 0; i <= l; i++) {
+    for (let j = 0; j <= m; j++) {
+      for (let k = 0; k <= n; k++) {
+        for (let c = 0; c < 3; c++) {
+          const expected = affine[c]! + (i / l) * affine[3 + c]! + (j / m) * affine[6 + c]! + (k / n) * affine[9 + c]!;
+          if (!(Math.abs(P[p++]! - expected) <= tol)) return false;
+        }
+      }
+    }
+  }
+  return true;
+}
+
+/** Whether the affine grid (A; a, b, c) is the lattice's rest state (X0; R, S, T): the identity map. */
+function isRestState(lattice: Lattice, affine: Float64Array): boolean {
+  const { origin, R, S, T } = lattice;
+  let size = 0;
+  for (let c = 0; c < 3; c++) size = Math.max(size, Math.abs(origin[c]!), Math.abs(R[c]!), Math.abs(S[c]!), Math.abs(T[c]!));
+  const tol = AFFINE_RATIO * size;
+  for (let c = 0; c < 3; c++) {
+    if (!(Math.abs(affine[c]! - origin[c]!) <= tol)) return false;
+    if (!(Math.abs(affine[3 + c]! - R[c]!) <= tol)) return false;
+    if (!(Math.abs(affine[6 + c]! - S[c]!) <= tol)) return false;
+    if (!(Math.abs(affine[9 + c]! - T[c]!) <= tol)) return false;
+  }
+  return true;
+}
+
+function checkMesh(src: Float32Array, out: Float32Array): void {
+  if (src.length % 3 !== 0) throw new RangeError('src must hold x, y, z per vertex (length a multiple of 3)');
+  if (out.length < src.length) throw new RangeError('out must be at least as long as src');
+}
+
+/**
+ * Deforms a whole mesh (the slide's sum for every vertex; `deformPoint` per vertex, in Float32).
+ * Allocation-free in steady state: per-lattice scratch lives on a WeakMap; nothing per vertex.
+ * Vertices outside the box are copied unchanged. When the control points are an affine grid (in
+ * particular the rest state, where FFD is the identity) the sum reduces to X_def = A + r a + s b + t c
+ * and is evaluated that way (a plain copy for the rest state).
+ * @param lattice the lattice.
+ * @param src vertex positions x, y, z, x, y, z, … (length a multiple of 3); not modified unless out is src.
+ * @param out receives the deformed positions (length ≥ src.length); may be src itself.
+ * @returns true, or false when the axes are coplanar (out is then a copy of src).
+ * @throws RangeError when src.length is not a multiple of 3 or out is shorter than src.
+ */
+export function deformPositions(lattice: Lattice, src: Float32Array, out: Float32Array): boolean {
+  checkMesh(src, out);
+  const sc = scratch(lattice);
+  if (!fillDual(lattice, sc.dual)) {
+    if (out !== src) out.set(src);
+    return false;
+  }
+  const affine = sc.affine;
+  if (affineGrid(lattice, affine)) {
+    if (isRestState(lattice, affine)) {
+      if (out !== src) out.set(src);
+      return true;
+    }
+    deformAffine(lattice, sc.dual, affine, src, out);
+    return true;
+  }
+  if (lattice.n === 3) deformMeshCubicT(lattice, sc, src, out);
+  else deformMesh(lattice, sc, src, out);
+  return true;
+}
+
+// The affine-lattice path: X_def = A + r a + s b + t c inside the box, X outside.
+function deformAffine(lattice: Lattice, d: Float64Array, f: Float64Array, src: Float32Array, out: Float32Array): void {
+  const o = lattice.origin, ox = o[0], oy = o[1], oz = o[2];
+  for (let v = 0; v < src.length; v += 3) {
+    const x = src[v]!, y = src[v + 1]!, z = src[v + 2]!;
+    const dx = x - ox, dy = y - oy, dz = z - oz;
+    const r = insideParameter(d[0]! * dx + d[1]! * dy + d[2]! * dz);
+    const s = insideParameter(d[3]! * dx + d[4]! * dy + d[5]! * dz);
+    const t = insideParameter(d[6]! * dx + d[7]! * dy + d[8]! * dz);
+    if (r !== r || s !== s || t !== t) {
+      out[v] = x;
+      out[v + 1] = y;
+      out[v + 2] = z;
+      continue;
+    }
+    out[v] = f[0]! + r * f[3]! + s * f[6]! + t * f[9]!;
+    out[v + 1] = f[1]! + r * f[4]! + s * f[7]! + t * f[10]!;
+    out[v + 2] = f[2]! + r * f[5]! + s * f[8]! + t * f[11]!;
+  }
+}
+
+/**
+ * The weight of one control point in every vertex, for dragging it (slide "Calcul de déformation":
+ * X_def is linear in each P_ijk, so moving P_ijk by Δ moves a vertex by B_{l,i}(r)B_{m,j}(s)B_{n,k}(t)·Δ):
+ * weights[v] = B_{l,i}(r_v)·B_{m,j}(s_v)·B_{n,k}(t_v) inside the box, 0 outside.
+ * Compute it once when the drag starts; `applyControlPointDelta` then updates the mesh per frame.
+ * @param lattice the lattice (only its frame and degrees matter, not where its points are).
+ * @param src vertex positions x, y, z, … (length a multiple of 3), the UNDEFORMED mesh.
+ * @param i the control point's index along R (0..l); j along S (0..m); k along T (0..n).
+ * @param out receives one weight per vertex (length ≥ src.length / 3).
+ * @returns true, or false when the axes are coplanar (all weights 0, matching deformPositions,
+ *   which then leaves the mesh unchanged).
+ * @throws RangeError for indices outside the lattice or mis-sized arrays.
+ */
+export function controlPointWeights(
+  lattice: Lattice,
+  src: Float32Array,
+  i: number,
+  j: number,
+  k: number,
+  out: Float32Array,
+): boolean {
+  controlPointOffset(lattice, i, j, k); // validates the indices
+  if (src.length % 3 !== 0) throw new RangeError('src must hold x, y, z per vertex (length a multiple of 3)');
+  const count = src.length / 3;
+  if (out.length < count) throw new RangeError('out needs one weight per vertex');
+  const sc = scratch(lattice);
+  if (!fillDual(lattice, sc.dual)) {
+    out.fill(0, 0, count);
+    return false;
+  }
+  const { origin, l, m, n } = lattice;
+  const d = sc.dual;
+  const bi = binomial(l, i), bj = binomial(m, j), bk = binomial(n, k);
+  for (let v = 0; v < count; v++) {
+    const dx = src[3 * v]! - origin[0], dy = src[3 * v + 1]! - origin[1], dz = src[3 * v + 2]! - origin[2];
+    const r = insideParameter(d[0]! * dx + d[1]! * dy + d[2]! * dz);
+    const s = insideParameter(d[3]! * dx + d[4]! * dy + d[5]! * dz);
+    const t = insideParameter(d[6]! * dx + d[7]! * dy + d[8]! * dz);
+    if (r !== r || s !== s || t !== t) {
+      out[v] = 0;
+      continue;
+    }
+    out[v] =
+      bi * r ** i * (1 - r) ** (l - i) *
+      (bj * s ** j * (1 - s) ** (m - j)) *
+      (bk * t ** k * (1 - t) ** (n - k));
+  }
+  return true;
+}
+
+/**
+ * The drag update: out = base + weights·Δ per vertex (out_v = base_v + w_v Δ), i.e. the mesh after
+ * the control point whose `controlPointWeights` these are has moved by Δ since `base` was deformed.
+ * @param base the deformed positions before the move (x, y, z per vertex).
+ * @param weights one weight per vertex, from controlPointWeights.
+ * @param delta Δ, the control point's displacement (length units).
+ * @param out receives the positions (length ≥ base.length); may be base itself (then Δ accumulates).
+ * @throws RangeError for mis-sized arrays.
+ */
+export function applyControlPointDelta(
+  base: Float32Array,
+  weights: Float32Array,
+  delta: Vec3,
+  out: Float32Array,
+): void {
+  checkMesh(base, out);
+  const count = base.length / 3;
+  if (weights.length < count) throw new RangeError('weights needs one weight per vertex');
+  const ddx = delta[0], ddy = delta[1], ddz = delta[2];
+  for (let v = 0, p = 0; v < count; v++, p += 3) {
+    const w = weights[v]!;
+    out[p] = base[p]! + w * ddx;
+    out[p + 1] = base[p + 1]! + w * ddy;
+    out[p + 2] = base[p + 2]! + w * ddz;
+  }
+}
