@@ -1,6 +1,7 @@
 #!/usr/bin/env node
 // Budgets of DESIGN.md, measured on the built site (run `npm run build` first):
 //  - gzipped JavaScript each page loads (every script response, gzipped here at level 9);
+//    the site is served from dist/ with gzip, like any production host;
 //  - script time of one parameter change (the kit's `lesson-update` measure: model, panels, scene update);
 //  - Lighthouse 12 scores, mobile and desktop presets, in headless Chromium.
 // Usage: node scripts/budgets.mjs [path ...]   (default: / and every lesson). Prints a Markdown table.
@@ -12,14 +13,15 @@ import * as chromeLauncher from 'chrome-launcher';
 import lighthouse from 'lighthouse';
 import desktopConfig from 'lighthouse/core/config/desktop-config.js';
 import { chromiumArgs, chromiumPath } from './chromium-path.mjs';
-import { startPreview } from './preview-server.mjs';
+import { startStaticServer } from './static-server.mjs';
 
 const root = resolve(import.meta.dirname, '..');
 const lessons = readdirSync(resolve(root, 'lessons')).filter((d) => existsSync(resolve(root, 'lessons', d, 'index.html')));
 const paths = process.argv.slice(2).length ? process.argv.slice(2) : ['/', ...lessons.map((s) => `/lessons/${s}/`)];
 const skipLighthouse = process.env.SKIP_LIGHTHOUSE === '1';
 
-const preview = await startPreview(root);
+// dist/ served with gzip, as a real host would (vite preview does not compress)
+const preview = await startStaticServer(resolve(root, 'dist'));
 const browser = await chromium.launch({ executablePath: chromiumPath, args: chromiumArgs });
 const rows = [];
 try {

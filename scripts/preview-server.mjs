@@ -5,11 +5,13 @@ import { existsSync } from 'node:fs';
 import { resolve } from 'node:path';
 
 export async function startPreview(root = process.cwd()) {
-  if (!existsSync(resolve(root, 'dist/index.html'))) {
-    throw new Error('dist/ is missing: run `npm run build` first (npm test does).');
+  // DIST_DIR: serve another build folder (several people testing at once each build their own)
+  const outDir = process.env.DIST_DIR ? resolve(process.env.DIST_DIR) : resolve(root, 'dist');
+  if (!existsSync(resolve(outDir, 'index.html'))) {
+    throw new Error(`${outDir} has no build: run \`npm run build\` first (npm test does).`);
   }
   const vite = resolve(root, 'node_modules/.bin/vite');
-  const child = spawn(vite, ['preview', '--host', '127.0.0.1', '--port', '4173'], {
+  const child = spawn(vite, ['preview', '--host', '127.0.0.1', '--port', '4173', '--outDir', outDir], {
     cwd: root,
     stdio: ['ignore', 'pipe', 'pipe'],
     detached: false,

@@ -67,6 +67,11 @@ export interface SceneContext {
   readonly lang: Lang;
   /** Ask for one frame (the viewport renders on demand). */
   readonly requestRender: () => void;
+  /**
+   * Change parameters from the scene (a dragged point): they are validated and clamped like any
+   * input, the controls and the URL follow, and the model is recomputed.
+   */
+  readonly setParams: (values: Readonly<Record<string, unknown>>) => void;
 }
 
 export interface SceneHandle<M> {

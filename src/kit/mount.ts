@@ -5,12 +5,13 @@
  * no browser throttling warning). A degenerate model is announced in role="status" and the scene
  * keeps its last valid picture. Without WebGL, everything but the 3D view still works.
  */
-import 'katex/dist/katex.min.css';
+// the font-display: swap variant: text shows at once, the maths fonts swap in when they arrive
+import 'katex/dist/katex-swap.min.css';
 import '../styles/base.css';
 import '../styles/lesson.css';
 import { chooseLang, fill, ui, type Lang, type UiStrings } from './i18n';
 import type { Decimals } from './format';
-import { defaults, parseKitOptions, parseParams, serializeParams, type Notice, type ParamSpec, type ParamValue, type ParamValues } from './params';
+import { clampValue, defaults, parseKitOptions, parseParams, serializeParams, type Notice, type ParamSpec, type ParamValue, type ParamValues } from './params';
 import type { LessonSpec, SceneHandle } from './lesson';
 import { buildControls } from './dom/controls';
 import { buildPanels, type MatrixView } from './dom/panels';
@@ -369,6 +370,17 @@ export function mountLesson<const S extends readonly ParamSpec[], M>(spec: Lesso
     e.preventDefault();
   });
 
+  /** Parameters changed from the scene (a drag): validated like any input, then one update. */
+  function setParams(values: Readonly<Record<string, unknown>>): void {
+    const next: Record<string, ParamValue> = { ...(state.params as Record<string, ParamValue>) };
+    for (const p of spec.params as readonly ParamSpec[]) {
+      if (p.name in values) next[p.name] = clampValue(p, values[p.name] as never) as ParamValue;
+    }
+    state.params = next as ParamValues<S>;
+    controls.set(next);
+    update();
+  }
+
   // ---- the 3D view (loaded after the formulas are on screen) -------------------------------
   const startScene = async () => {
     // three.js arrives in its own chunk, after the formulas and controls are on screen
@@ -395,7 +407,7 @@ export function mountLesson<const S extends readonly ParamSpec[], M>(spec: Lesso
     try {
       const module = await spec.scene();
       const vp = viewport;
-      scene = module.createScene({ viewport: vp, lang: state.lang, requestRender: () => vp.requestRender() });
+      scene = module.createScene({ viewport: vp, lang: state.lang, requestRender: () => vp.requestRender(), setParams });
       viewportProblem = null;
       viewportBox.dataset.scene = 'ready';
     } catch (err) {

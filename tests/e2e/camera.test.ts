@@ -4,59 +4,32 @@ import { afterAll, describe, expect, it } from 'vitest';
 import type { Page } from 'playwright';
 import { cameraMatrix } from '../../src/math/camera';
 import { toRows } from '../../src/math/mat4';
-import { axeViolations, closeBrowser, open, reviewSizes, screenshot } from './support';
-import { pixelDifference, pixelStats } from './pixels';
+import { closeBrowser, open } from './support';
+import { pixelStats } from './pixels';
+import { dataValues, lessonContract, mainCanvas as canvas, sceneReady } from './lesson-contract';
 
 afterAll(closeBrowser);
 
 const rad = Math.PI / 180;
-const values = async (page: Page, name: string) => JSON.parse((await page.getAttribute(`[data-matrix="${name}"]`, 'data-values'))!) as number[][];
-const canvas = (page: Page) => page.locator('canvas[data-viewport="main"]');
+const values = async (page: Page, name: string) => (await dataValues(page, name)) as number[][];
 
-/** Wait until the 3D view has drawn (the scene is a lazily loaded chunk) and settled. */
-async function sceneReady(page: Page) {
-  await page.locator('#viewport[data-scene="ready"]').waitFor({ timeout: 30_000 });
-  await page.waitForTimeout(500);
-}
+lessonContract({
+  slug: 'camera',
+  panels: ['T', 'Rz', 'Ru', 'Mu', 'MuRuRzT', 'C', 'maxDiff'],
+  control: { name: 'theta', value: '120' },
+  changes: { matrix: 'C', expected: toRows(cameraMatrix(8, 120 * rad, 60 * rad)) },
+  restore: {
+    query: 'rho=4.5&theta=-75&phi=110&lang=fr&step=2',
+    inputs: { rho: '4.5', theta: '-75', phi: '110' },
+    matrix: { name: 'C', expected: toRows(cameraMatrix(4.5, -75 * rad, 110 * rad)) },
+  },
+});
 
-describe('camera lesson', () => {
-  it('loads with no console error or warning, draws the scene and shows every panel', async () => {
-    const { page, problems, close } = await open('/lessons/camera/?lang=en');
-    await sceneReady(page);
-    for (const name of ['T', 'Rz', 'Ru', 'Mu', 'MuRuRzT', 'C', 'maxDiff']) await page.locator(`[data-matrix="${name}"]`).waitFor();
-    const stats = await pixelStats(page, await canvas(page).screenshot());
-    expect(stats.colours).toBeGreaterThan(20);
-    expect(stats.nonBackground).toBeGreaterThan(0.05);
-    expect(await values(page, 'C')).toBeCloseToArray(toRows(cameraMatrix(8, 30 * rad, 60 * rad)), 1e-12);
-    expect(await page.locator('body').textContent()).not.toMatch(/NaN|undefined/);
-    expect(problems).toEqual([]);
-    await close();
-  });
-
-  it('moving θ with its control changes C’s data-values and the picture', async () => {
-    const { page, problems, close } = await open('/lessons/camera/?lang=en');
-    await sceneReady(page);
-    const before = await canvas(page).screenshot();
-    const cBefore = await values(page, 'C');
-    await page.locator('input[name="theta"]').fill('120');
-    await page.waitForTimeout(400);
-    const cAfter = await values(page, 'C');
-    expect(cAfter).not.toEqual(cBefore);
-    expect(cAfter).toBeCloseToArray(toRows(cameraMatrix(8, 120 * rad, 60 * rad)), 1e-12);
-    const after = await canvas(page).screenshot();
-    expect(await pixelDifference(page, before, after)).toBeGreaterThan(0.01);
-    await page.waitForFunction(() => new URL(location.href).searchParams.get('theta') === '120');
-    expect(problems).toEqual([]);
-    await close();
-  });
-
-  it('a URL with parameters restores them', async () => {
-    const { page, close } = await open('/lessons/camera/?rho=4.5&theta=-75&phi=110&lang=fr&step=2');
-    expect(await page.inputValue('input[name="rho"]')).toBe('4.5');
-    expect(await page.inputValue('input[name="theta"]')).toBe('-75');
-    expect(await page.inputValue('input[name="phi"]')).toBe('110');
-    expect(await values(page, 'C')).toBeCloseToArray(toRows(cameraMatrix(4.5, -75 * rad, 110 * rad)), 1e-12);
+describe('camera lesson: what is its own', () => {
+  it('a URL restores the step too', async () => {
+    const { page, close } = await open('/lessons/camera/?lang=fr&step=2');
     expect(await page.locator('.steps__label').textContent()).toBe('Étape 3 sur 5');
+    expect(await page.locator('#panel-Rz').getAttribute('class')).toMatch(/is-current/);
     await close();
   });
 
@@ -141,15 +114,6 @@ describe('camera lesson', () => {
     await close();
   });
 
-  it('has no axe-core violation, in both languages and in presentation mode', async () => {
-    for (const q of ['lang=fr', 'lang=en', 'lang=en&present=1']) {
-      const { page, close } = await open(`/lessons/camera/?${q}`);
-      await sceneReady(page);
-      expect(await axeViolations(page), q).toEqual([]);
-      await close();
-    }
-  });
-
   it('without WebGL the formulas, controls and a clear message still show', async () => {
     const { page, problems, close } = await open('/lessons/camera/?lang=en', { noWebGL: true });
     await expect.poll(() => page.locator('.viewport__message').textContent()).toMatch(/WebGL is not available/);
@@ -196,20 +160,5 @@ describe('camera lesson', () => {
     // θ wraps (400° is the same direction as 40°); φ would be clamped
     expect(await page.inputValue('input[name="theta"]')).toBe('40');
     await close();
-  });
-
-  it('writes review screenshots at phone and projector sizes in both languages', async () => {
-    for (const size of reviewSizes) {
-      for (const lang of ['fr', 'en']) {
-        const { page, close } = await open(`/lessons/camera/?lang=${lang}`, size);
-        await sceneReady(page);
-        await screenshot(page, `camera-${lang}-${size.name}`);
-        await close();
-      }
-      const { page, close } = await open(`/lessons/camera/?lang=en&present=1`, size);
-      await sceneReady(page);
-      await screenshot(page, `camera-en-${size.name}-present`);
-      await close();
-    }
   });
 });

@@ -164,6 +164,27 @@ export function buildPanels<M>(panels: readonly PanelSpec<M>[], formulas: Formul
   });
   views.forEach((v) => element.append(v.figure));
 
+  // A formula wider than its panel scrolls; a scrolling region must be reachable from the
+  // keyboard, so it becomes focusable exactly while it overflows (and only then: no extra tab stops).
+  const scrollables = [...element.querySelectorAll<HTMLElement>('.panel__formula, .panel__live')];
+  const checkOverflow = () => {
+    for (const el of scrollables) {
+      if (el.scrollWidth > el.clientWidth + 1) {
+        el.tabIndex = 0;
+        el.setAttribute('role', 'group');
+        el.setAttribute('aria-label', el.closest('figure')?.querySelector('figcaption')?.textContent ?? '');
+      } else {
+        el.removeAttribute('tabindex');
+        el.removeAttribute('role');
+        el.removeAttribute('aria-label');
+      }
+    }
+  };
+  if (typeof ResizeObserver !== 'undefined') {
+    const observer = new ResizeObserver(checkOverflow);
+    scrollables.forEach((el) => observer.observe(el));
+  }
+
   return {
     element,
     update(model, decimals, view) {

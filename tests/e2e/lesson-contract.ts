@@ -1,0 +1,92 @@
+// What every lesson page must do, checked the same way for each (DESIGN.md "What every page
+// exposes"): it loads with no console error or warning, draws its 3D view, a control changes a
+// data-values matrix and the picture, a parameter URL restores the state, axe-core finds nothing
+// in either language or in presentation mode, and review screenshots are written.
+import { describe, expect, it } from 'vitest';
+import type { Page } from 'playwright';
+import { axeViolations, open, reviewSizes, screenshot } from './support';
+import { pixelDifference, pixelStats } from './pixels';
+
+export interface LessonContract {
+  slug: string;
+  /** Panels that must be on the page (data-matrix names). */
+  panels: readonly string[];
+  /** Move this control (`name=`) to this value... */
+  control: { name: string; value: string };
+  /** ...and this panel's data-values must change (to `expected` rows, when given). */
+  changes: { matrix: string; expected?: unknown };
+  /** Open this query: the named inputs must show these values and the panel these data-values. */
+  restore: { query: string; inputs: Readonly<Record<string, string>>; matrix?: { name: string; expected: unknown } };
+}
+
+export const dataValues = async (page: Page, name: string): Promise<unknown> =>
+  JSON.parse((await page.getAttribute(`[data-matrix="${name}"]`, 'data-values'))!);
+
+export const mainCanvas = (page: Page) => page.locator('canvas[data-viewport="main"]');
+
+/** Wait until the 3D view (a lazily loaded chunk) has drawn and settled. */
+export async function sceneReady(page: Page): Promise<void> {
+  await page.locator('#viewport[data-scene="ready"]').waitFor({ timeout: 30_000 });
+  await page.waitForTimeout(500);
+}
+
+export function lessonContract(c: LessonContract): void {
+  const path = `/lessons/${c.slug}/`;
+  describe(`${c.slug}: the page contract`, () => {
+    it('loads with no console error or warning, draws the 3D view and shows its panels', async () => {
+      const { page, problems, close } = await open(`${path}?lang=en`);
+      await sceneReady(page);
+      for (const name of c.panels) await page.locator(`[data-matrix="${name}"]`).waitFor();
+      const stats = await pixelStats(page, await mainCanvas(page).screenshot());
+      expect(stats.colours, 'distinct colours in the canvas').toBeGreaterThan(20);
+      expect(stats.nonBackground, 'share of the canvas that is not background').toBeGreaterThan(0.05);
+      expect(await page.locator('.panels').textContent()).not.toMatch(/NaN|undefined|Infinity/);
+      expect(problems).toEqual([]);
+      await close();
+    });
+
+    it(`moving ${c.control.name} changes ${c.changes.matrix}’s data-values and the picture`, async () => {
+      const { page, problems, close } = await open(`${path}?lang=en`);
+      await sceneReady(page);
+      const before = await mainCanvas(page).screenshot();
+      const valuesBefore = await dataValues(page, c.changes.matrix);
+      await page.locator(`input[name="${c.control.name}"]`).first().fill(c.control.value);
+      await page.waitForTimeout(500);
+      const valuesAfter = await dataValues(page, c.changes.matrix);
+      expect(valuesAfter).not.toEqual(valuesBefore);
+      if (c.changes.expected !== undefined) expect(valuesAfter).toBeCloseToArray(c.changes.expected as number[], 1e-12);
+      const after = await mainCanvas(page).screenshot();
+      expect(await pixelDifference(page, before, after), 'share of pixels changed').toBeGreaterThan(0.005);
+      expect(problems).toEqual([]);
+      await close();
+    });
+
+    it('a URL with parameters restores them', async () => {
+      const { page, close } = await open(`${path}?${c.restore.query}`);
+      for (const [name, value] of Object.entries(c.restore.inputs)) expect(await page.inputValue(`input[name="${name}"]`), name).toBe(value);
+      if (c.restore.matrix) expect(await dataValues(page, c.restore.matrix.name)).toBeCloseToArray(c.restore.matrix.expected as number[], 1e-12);
+      await page.waitForFunction(() => location.search.includes('lang='));
+      await close();
+    });
+
+    it('has no axe-core violation in French, in English, and in presentation mode', async () => {
+      for (const q of ['lang=fr', 'lang=en', 'lang=en&present=1']) {
+        const { page, close } = await open(`${path}?${q}`);
+        await sceneReady(page);
+        expect(await axeViolations(page), q).toEqual([]);
+        await close();
+      }
+    });
+
+    it('writes review screenshots at phone and projector sizes, in both languages and presenting', async () => {
+      for (const size of reviewSizes) {
+        for (const q of ['lang=fr', 'lang=en', 'lang=en&present=1']) {
+          const { page, close } = await open(`${path}?${q}`, size);
+          await sceneReady(page);
+          await screenshot(page, `${c.slug}-${q.replace(/lang=|&present=1/g, (m) => (m === 'lang=' ? '' : '-present'))}-${size.name}`);
+          await close();
+        }
+      }
+    });
+  });
+}
