@@ -110,10 +110,28 @@ function minors(m: Mat4): number[] {
   ];
 }
 
+// ‖(a, b, c, d)‖: a sum of squares, unless a square over- or underflows (entries beyond about
+// 1e±150), where Math.hypot, slower but exact in range, takes over.
+function norm4(a: number, b: number, c: number, d: number): number {
+  const s = a * a + b * b + c * c + d * d;
+  return s > 1e-300 && s < 1e300 ? Math.sqrt(s) : Math.hypot(a, b, c, d);
+}
+
+// Hadamard's inequality: |det M| ≤ ∏‖column‖ and |det M| ≤ ∏‖row‖, with equality for
+// orthogonal columns (rows). The smaller product, the scale against which det is judged.
+function hadamardBound(m: Mat4): number {
+  const columns = norm4(m[0]!, m[1]!, m[2]!, m[3]!) * norm4(m[4]!, m[5]!, m[6]!, m[7]!) *
+    norm4(m[8]!, m[9]!, m[10]!, m[11]!) * norm4(m[12]!, m[13]!, m[14]!, m[15]!);
+  const rows = norm4(m[0]!, m[4]!, m[8]!, m[12]!) * norm4(m[1]!, m[5]!, m[9]!, m[13]!) *
+    norm4(m[2]!, m[6]!, m[10]!, m[14]!) * norm4(m[3]!, m[7]!, m[11]!, m[15]!);
+  return Math.min(columns, rows);
+}
+
 /**
  * Inverse M⁻¹ = adj(M) / det(M) (the "transformation inverse" of the slides, in general).
- * @returns null when M is singular: det(M) is 0 (or so small relative to M's entries that the
- *   inverse would not be finite).
+ * @returns null when M is singular: det(M) is 0, or below 1e-12 of the Hadamard bound
+ *   min(∏‖column‖, ∏‖row‖) (the rounding noise of a rank < 4 matrix), or the inverse is not
+ *   finite.
  */
 export function invert(m: Mat4): Mat4 | null {
   const a00 = m[0]!, a01 = m[1]!, a02 = m[2]!, a03 = m[3]!;
@@ -125,25 +143,30 @@ export function invert(m: Mat4): Mat4 | null {
   ];
   const det = b00 * b11 - b01 * b10 + b02 * b09 + b03 * b08 - b04 * b07 + b05 * b06;
   if (det === 0 || !Number.isFinite(det)) return null;
+  // A rank < 4 matrix rarely has det exactly 0 in floating point: det sums products of four
+  // entries, so its rounding noise scales with them. |det| ≤ hadamardBound(m); below 1e-12 of
+  // it, det is noise, not a value. (Should the bound itself over- or underflow, for entries of
+  // wildly different magnitudes, det ≠ 0 alone decides, as before.)
+  const bound = hadamardBound(m);
+  if (bound > 0 && bound < Infinity && !(Math.abs(det) > 1e-12 * bound)) return null;
   const d = 1 / det;
-  const out = new Float64Array([
-    (a11 * b11 - a12 * b10 + a13 * b09) * d,
-    (a02 * b10 - a01 * b11 - a03 * b09) * d,
-    (a31 * b05 - a32 * b04 + a33 * b03) * d,
-    (a22 * b04 - a21 * b05 - a23 * b03) * d,
-    (a12 * b08 - a10 * b11 - a13 * b07) * d,
-    (a00 * b11 - a02 * b08 + a03 * b07) * d,
-    (a32 * b02 - a30 * b05 - a33 * b01) * d,
-    (a20 * b05 - a22 * b02 + a23 * b01) * d,
-    (a10 * b10 - a11 * b08 + a13 * b06) * d,
-    (a01 * b08 - a00 * b10 - a03 * b06) * d,
-    (a30 * b04 - a31 * b02 + a33 * b00) * d,
-    (a21 * b02 - a20 * b04 - a23 * b00) * d,
-    (a11 * b07 - a10 * b09 - a12 * b06) * d,
-    (a00 * b09 - a01 * b07 + a02 * b06) * d,
-    (a31 * b01 - a30 * b03 - a32 * b00) * d,
-    (a20 * b03 - a21 * b01 + a22 * b00) * d,
-  ]);
+  const out = new Float64Array(16); // entries written one by one: no intermediate array
+  out[0] = (a11 * b11 - a12 * b10 + a13 * b09) * d;
+  out[1] = (a02 * b10 - a01 * b11 - a03 * b09) * d;
+  out[2] = (a31 * b05 - a32 * b04 + a33 * b03) * d;
+  out[3] = (a22 * b04 - a21 * b05 - a23 * b03) * d;
+  out[4] = (a12 * b08 - a10 * b11 - a13 * b07) * d;
+  out[5] = (a00 * b11 - a02 * b08 + a03 * b07) * d;
+  out[6] = (a32 * b02 - a30 * b05 - a33 * b01) * d;
+  out[7] = (a20 * b05 - a22 * b02 + a23 * b01) * d;
+  out[8] = (a10 * b10 - a11 * b08 + a13 * b06) * d;
+  out[9] = (a01 * b08 - a00 * b10 - a03 * b06) * d;
+  out[10] = (a30 * b04 - a31 * b02 + a33 * b00) * d;
+  out[11] = (a21 * b02 - a20 * b04 - a23 * b00) * d;
+  out[12] = (a11 * b07 - a10 * b09 - a12 * b06) * d;
+  out[13] = (a00 * b09 - a01 * b07 + a02 * b06) * d;
+  out[14] = (a31 * b01 - a30 * b03 - a32 * b00) * d;
+  out[15] = (a20 * b03 - a21 * b01 + a22 * b00) * d;
   for (let k = 0; k < 16; k++) if (!Number.isFinite(out[k]!)) return null;
   return out;
 }
