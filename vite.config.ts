@@ -2,6 +2,8 @@ import { readdirSync, existsSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { defineConfig, type Plugin } from 'vite';
 import { lessonText } from './src/kit/build/vite-plugin';
+import { renderHome } from './src/home/render';
+import { langBootScript } from './src/kit/i18n';
 
 const root = import.meta.dirname;
 
@@ -14,13 +16,20 @@ export function discoverLessons(dir = resolve(root, 'lessons')): string[] {
     .sort();
 }
 
-/** `import built from 'virtual:built-lessons'`: the slugs that have a page in this build. */
-function builtLessons(): Plugin {
-  const id = 'virtual:built-lessons';
+/** The home page is rendered here, in both languages, so it shows at once and nothing moves. */
+function homePage(): Plugin {
   return {
-    name: 'built-lessons',
-    resolveId: (source) => (source === id ? '\0' + id : null),
-    load: (resolved) => (resolved === '\0' + id ? `export default ${JSON.stringify(discoverLessons())};` : null),
+    name: 'home-page',
+    transformIndexHtml: {
+      order: 'pre',
+      handler(html) {
+        if (!html.includes('<!--home:content-->')) return html;
+        const built = discoverLessons();
+        return html
+          .replace('<!--home:lang-boot-->', `<script>${langBootScript()}</script>`)
+          .replace('<!--home:content-->', renderHome('fr', built) + renderHome('en', built));
+      },
+    },
   };
 }
 
@@ -30,7 +39,7 @@ for (const slug of discoverLessons()) input[`lessons/${slug}`] = resolve(root, '
 export default defineConfig({
   // Relative base: the built site works from any sub-folder (GitHub Pages, a course server, file shares).
   base: './',
-  plugins: [lessonText(), builtLessons()],
+  plugins: [lessonText(), homePage()],
   build: {
     target: 'es2022',
     // three.js is one ~570 kB chunk (141 kB gzipped), loaded after the formulas are on screen

@@ -1,8 +1,4 @@
 /// <reference types="vite/client" />
-declare module 'virtual:built-lessons' {
-  const slugs: readonly string[];
-  export default slugs;
-}
 declare module '*.md' {
   const text: { slots: Record<string, string> };
   export default text;

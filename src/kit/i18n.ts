@@ -150,14 +150,37 @@ export function isLang(x: unknown): x is Lang {
 
 /** The language to show: ?lang= first, then the last choice, then the browser's, then French (the course's). */
 export function chooseLang(query: string | null, stored: string | null, browser: readonly string[]): Lang {
-  const fromQuery = query === null ? null : new URLSearchParams(query).get('lang');
-  if (isLang(fromQuery)) return fromQuery;
-  if (isLang(stored)) return stored;
-  for (const tag of browser) {
-    const base = tag.toLowerCase().slice(0, 2);
-    if (isLang(base)) return base;
+  return langRule(query, stored, browser) as Lang;
+}
+
+/**
+ * The rule itself, written as self-contained plain JavaScript (no imports, no TypeScript-only
+ * syntax inside) so the very same function text can run inline in a page's <head>, before the
+ * first paint (`langBootScript`): a page that has both languages in its HTML shows the right one
+ * at once, and nothing moves when the rest of the scripts arrive.
+ */
+function langRule(query: string | null, stored: string | null, browser: readonly string[]): string {
+  var ok = function (x: unknown) {
+    return x === 'fr' || x === 'en';
+  };
+  var fromQuery = query === null ? null : new URLSearchParams(query).get('lang');
+  if (ok(fromQuery)) return fromQuery as string;
+  if (ok(stored)) return stored as string;
+  for (var k = 0; k < browser.length; k++) {
+    var base = String(browser[k]).toLowerCase().slice(0, 2);
+    if (ok(base)) return base;
   }
   return 'fr';
+}
+
+/**
+ * An inline <head> script: sets <html lang> and data-lang from the same rule before the body is
+ * painted. (The function's source is compiled JavaScript by the time this runs, at build time.)
+ */
+export function langBootScript(): string {
+  return `(function(){var rule=${langRule.toString()};var stored=null;try{stored=localStorage.getItem('lang')}catch(e){}` +
+    `var l=rule(location.search,stored,navigator.languages||[navigator.language||'']);` +
+    `document.documentElement.lang=l;document.documentElement.setAttribute('data-lang',l)})()`;
 }
 
 /** A UI string with `{name}` placeholders filled in (values are inserted as text by the caller). */

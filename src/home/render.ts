@@ -1,0 +1,61 @@
+/**
+ * The home page's content for one language, as an HTML string. Used at build time (the page is
+ * served with both languages already in it, so nothing moves when the script runs) — see the
+ * `home-page` plugin in vite.config.ts. Pure: no DOM.
+ */
+import { catalogue, type CatalogueEntry } from '../kit/catalogue';
+import { ui, type Lang, type UiKey } from '../kit/i18n';
+import { thumbnail } from './thumbnails';
+
+const partKey: Record<CatalogueEntry['part'], UiKey> = {
+  coordinates: 'partCoordinates',
+  matrices: 'partMatrices',
+  camera: 'partCamera',
+  projection: 'partProjection',
+  quaternions: 'partQuaternions',
+  deformations: 'partDeformations',
+};
+
+function lessonCard(entry: CatalogueEntry, index: number, lang: Lang, available: boolean): string {
+  const s = ui[lang];
+  const body =
+    `<span class="lesson-card__picture" aria-hidden="true">${thumbnail(entry.slug)}</span>` +
+    `<span class="lesson-card__text"><span class="lesson-card__title"><span class="lesson-card__number">${index + 1}</span> ${entry.title[lang]}</span>` +
+    `<span class="lesson-card__summary">${entry.summary[lang]}</span>` +
+    `<span class="lesson-card__slides"><span class="visually-hidden">${s.slidesLabel} : </span>${entry.slides.join(' · ')}</span>` +
+    (available ? '' : `<span class="lesson-card__soon">${s.lessonSoon}</span>`) +
+    `</span>`;
+  const card = available
+    ? `<a class="lesson-card__link" href="lessons/${entry.slug}/?lang=${lang}">${body}</a>`
+    : `<div class="lesson-card__link lesson-card__link--soon">${body}</div>`;
+  return `<li class="lesson-card" data-slug="${entry.slug}">${card}</li>`;
+}
+
+/** The lessons grouped by part of the lecture, numbered in the slides' order. */
+function lessonParts(lang: Lang, built: readonly string[]): string {
+  const out: string[] = [];
+  let part: CatalogueEntry['part'] | null = null;
+  catalogue.forEach((entry, i) => {
+    if (entry.part !== part) {
+      if (part !== null) out.push('</ol></section>');
+      part = entry.part;
+      out.push(`<section class="lesson-part"><h3 class="lesson-part__title">${ui[lang][partKey[entry.part]]}</h3><ol class="lesson-list" start="${i + 1}">`);
+    }
+    out.push(lessonCard(entry, i, lang, built.includes(entry.slug)));
+  });
+  out.push('</ol></section>');
+  return out.join('');
+}
+
+/** The whole visible page in one language: header, lessons, footer. */
+export function renderHome(lang: Lang, built: readonly string[]): string {
+  const s = ui[lang];
+  const other: Lang = lang === 'fr' ? 'en' : 'fr';
+  return `<div class="lang-block" data-lang-block="${lang}" lang="${lang}">
+<header class="site-header"><div class="site-header__inner"><div><h1 class="site-title">${s.siteTitle}</h1><p class="site-subtitle">${s.siteSubtitle}</p></div>
+<button type="button" class="lang-switch" data-switch-to="${other}" lang="${other}">${s.switchTo}</button></div></header>
+<main class="home"><p class="home__intro">${s.homeIntro}</p>
+<aside class="home__conventions" aria-label="${s.conventionsTitle}"><h2>${s.conventionsTitle}</h2><p>${s.conventionsText}</p></aside>
+<h2 class="home__heading">${s.lessonsHeading}</h2><div class="lesson-parts">${lessonParts(lang, built)}</div></main>
+<footer class="site-footer"><p>${s.footer}</p></footer></div>`;
+}
