@@ -10,9 +10,12 @@ const root = import.meta.dirname;
 /** Every lesson folder that has a page: lessons/<slug>/index.html, found on disk, never listed by hand. */
 export function discoverLessons(dir = resolve(root, 'lessons')): string[] {
   if (!existsSync(dir)) return [];
+  // LESSONS=camera,look-at builds only those (quicker while working on one lesson)
+  const only = process.env.LESSONS?.split(',').map((s) => s.trim()).filter(Boolean);
   return readdirSync(dir, { withFileTypes: true })
     .filter((d) => d.isDirectory() && existsSync(resolve(dir, d.name, 'index.html')))
     .map((d) => d.name)
+    .filter((slug) => !only || only.includes(slug))
     .sort();
 }
 

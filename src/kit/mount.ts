@@ -381,10 +381,15 @@ export function mountLesson<const S extends readonly ParamSpec[], M>(spec: Lesso
     update();
   }
 
+  const nextTask = () => new Promise<void>((resolve) => setTimeout(resolve, 0));
+
   // ---- the 3D view (loaded after the formulas are on screen) -------------------------------
   const startScene = async () => {
     // three.js arrives in its own chunk, after the formulas and controls are on screen
+    // (performance marks 'scene:*' let scripts/budgets.mjs say where the start-up time goes)
+    performance.mark('scene:start');
     const { createViewport } = await import('../three/viewport');
+    performance.mark('scene:three-loaded');
     viewport = createViewport(viewportBox, {
       label: spec.viewLabel[state.lang],
       onContextLost: () => {
@@ -402,12 +407,20 @@ export function mountLesson<const S extends readonly ParamSpec[], M>(spec: Lesso
       renderViewportMessage();
       return;
     }
+    performance.mark('scene:viewport');
     viewportProblem = 'sceneLoading';
     renderViewportMessage();
     try {
       const module = await spec.scene();
+      performance.mark('scene:module');
       const vp = viewport;
+      await nextTask(); // let the page answer input between the big pieces of work
       scene = module.createScene({ viewport: vp, lang: state.lang, requestRender: () => vp.requestRender(), setParams });
+      if (lastValid) scene.update(lastValid, state.step, { animate: false });
+      performance.mark('scene:created');
+      await nextTask();
+      await vp.compile(); // shaders compile off the main thread where the browser can
+      performance.mark('scene:compiled');
       viewportProblem = null;
       viewportBox.dataset.scene = 'ready';
     } catch (err) {

@@ -113,6 +113,12 @@ export interface Viewport {
   /** Draw now, synchronously (tests, or right after a resize). */
   renderNow(): void;
   /**
+   * Compile the shaders of everything in the scene(s) without blocking the page (three.js's
+   * compileAsync, parallel where the browser supports KHR_parallel_shader_compile), so the first
+   * frame does not freeze the main thread. Await it before the first `requestRender()`.
+   */
+  compile(): Promise<void>;
+  /**
    * Run `step(dt)` every frame (dt: seconds since its previous frame, 0 the first time, at
    * most 0.1) and render, for as long as it returns true.
    * @returns a function that stops it.
@@ -470,6 +476,11 @@ export function createViewport(container: HTMLElement, options: ViewportOptions)
     },
     requestRender,
     renderNow,
+    async compile() {
+      const pairs = new Map<Scene, View['camera']>([[scene, camera]]);
+      for (const v of views) if (!pairs.has(v.scene ?? scene)) pairs.set(v.scene ?? scene, v.camera);
+      for (const [s, c] of pairs) await renderer.compileAsync(s, c);
+    },
     animate(step) {
       const a: Running = { step, last: -1 };
       running.add(a);
