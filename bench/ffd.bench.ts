@@ -25,20 +25,10 @@ import {
   type Lattice,
 } from '../src/math/ffd';
 import { createCylindricalLattice, deformPositionsCylindrical, handleOf, handleWeights, withHandles } from '../src/math/effd';
+import { prng } from './prng';
 
 const VERTICES = 100_000;
 
-// A fixed-seed generator so every run deforms the same mesh.
-function prng(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 const rnd = prng(20261213);
 const mesh = new Float32Array(VERTICES * 3);

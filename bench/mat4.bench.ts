@@ -14,21 +14,11 @@ import { mat4 as glMat4 } from 'gl-matrix';
 import { Matrix4 } from 'three';
 import { bench, describe } from 'vitest';
 import { invert, multiply, multiplyInto } from '../src/math/mat4';
+import { prng } from './prng';
 
 const POOL = 256; // operations per bench call
 
-// mulberry32: a tiny seeded PRNG, so every run benchmarks the same inputs
-function mulberry32(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
-const random = mulberry32(20261213);
+const random = prng(20261213);
 // entries in [−1, 1] plus 4 on the diagonal: products stay bounded and every matrix is invertible
 function randomMatrix(): Float64Array {
   const m = new Float64Array(16);

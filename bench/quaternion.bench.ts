@@ -20,6 +20,7 @@ import { Quaternion, Vector3 } from 'three';
 import { afterAll, bench, describe } from 'vitest';
 import { mul, mulInto, normalize, rotatePoint, rotatePointUnit, toXYZW } from '../src/math/quaternion';
 import type { Quat, Vec3 } from '../src/math/types';
+import { prng } from './prng';
 
 const glMatrixEsm = glMatrixEsmUntyped as typeof import('gl-matrix');
 const glQuat = glMatrixEsm.quat;
@@ -27,17 +28,6 @@ const glVec3 = glMatrixEsm.vec3;
 
 const N = 1024;
 
-// mulberry32: a tiny seeded PRNG, so every run benchmarks the same inputs.
-function prng(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 const rand = prng(20261213);
 const signed = () => 2 * rand() - 1;
 

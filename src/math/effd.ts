@@ -37,7 +37,7 @@
  * Dragging a handle on a big mesh: `handleWeights` once at drag start, then ffd.ts's
  * `applyControlPointDelta` per frame (the sum is linear in the handles, as in FFD).
  */
-import { bernsteinVolume, fillBernsteinWeights } from './ffd';
+import { bernsteinVolume, contractInto, fillBernsteinWeights } from './ffd';
 import type { Vec3 } from './types';
 
 /** Which axis nodes are merged: all of them level by level (default), or only the two disc centres. */
@@ -339,32 +339,7 @@ export function deformPositionsCylindrical(lattice: CylindricalLattice, src: Flo
     fillBernsteinWeights(wr, l, r);
     fillBernsteinWeights(ws, m, s);
     fillBernsteinWeights(wt, n, t);
-    // contract over k, then j, then i, as the slide nests the sum (k is contiguous in P)
-    let X = 0, Y = 0, Z = 0;
-    let p = 0;
-    for (let i = 0; i <= l; i++) {
-      let Xi = 0, Yi = 0, Zi = 0;
-      for (let j = 0; j <= m; j++) {
-        let Xj = 0, Yj = 0, Zj = 0;
-        for (let k = 0; k <= n; k++, p += 3) {
-          const w = wt[k]!;
-          Xj += w * P[p]!;
-          Yj += w * P[p + 1]!;
-          Zj += w * P[p + 2]!;
-        }
-        const w = ws[j]!;
-        Xi += w * Xj;
-        Yi += w * Yj;
-        Zi += w * Zj;
-      }
-      const w = wr[i]!;
-      X += w * Xi;
-      Y += w * Yi;
-      Z += w * Zi;
-    }
-    out[v] = X;
-    out[v + 1] = Y;
-    out[v + 2] = Z;
+    contractInto(out, v, P, wr, ws, wt, l, m, n);
   }
   return true;
 }

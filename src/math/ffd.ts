@@ -308,6 +308,43 @@ export function deformPoint(lattice: Lattice, X: Vec3): Vec3 | null {
   return bernsteinVolume(lattice.points, lattice.l, lattice.m, lattice.n, r, s, t);
 }
 
+/**
+ * The slide's triple sum Σᵢ B_l,i(r) [Σⱼ B_m,j(s) (Σₖ B_n,k(t) P_ijk)] for weights already
+ * evaluated (wr, ws, wt), contracted as the slide nests it (over k, then j, then i; k is
+ * contiguous in P), written into out[v], out[v+1], out[v+2]. The mesh kernels of FFD and EFFD
+ * share it; it allocates nothing.
+ */
+export function contractInto(
+  out: Float32Array, v: number, P: Float64Array,
+  wr: Float64Array, ws: Float64Array, wt: Float64Array, l: number, m: number, n: number,
+): void {
+  let X = 0, Y = 0, Z = 0;
+  let p = 0;
+  for (let i = 0; i <= l; i++) {
+    let Xi = 0, Yi = 0, Zi = 0;
+    for (let j = 0; j <= m; j++) {
+      let Xj = 0, Yj = 0, Zj = 0;
+      for (let k = 0; k <= n; k++, p += 3) {
+        const w = wt[k]!;
+        Xj += w * P[p]!;
+        Yj += w * P[p + 1]!;
+        Zj += w * P[p + 2]!;
+      }
+      const w = ws[j]!;
+      Xi += w * Xj;
+      Yi += w * Yj;
+      Zi += w * Zj;
+    }
+    const w = wr[i]!;
+    X += w * Xi;
+    Y += w * Yi;
+    Z += w * Zi;
+  }
+  out[v] = X;
+  out[v + 1] = Y;
+  out[v + 2] = Z;
+}
+
 // The mesh kernel for any degree: the same sum as deformPoint, contracted as the slide nests it
 // (over k, then j, then i; k is contiguous in P), so a vertex costs (l+1)(m+1)(n+1) + (l+1)(m+1) + (l+1)
 // multiply-adds per coordinate instead of 3 multiplications more per control point.
@@ -332,31 +369,7 @@ function deformMesh(lattice: Lattice, sc: Scratch, src: Float32Array, out: Float
     fillBernsteinWeights(wr, l, r);
     fillBernsteinWeights(ws, m, s);
     fillBernsteinWeights(wt, n, t);
-    let X = 0, Y = 0, Z = 0;
-    let p = 0;
-    for (let i = 0; i <= l; i++) {
-      let Xi = 0, Yi = 0, Zi = 0;
-      for (let j = 0; j <= m; j++) {
-        let Xj = 0, Yj = 0, Zj = 0;
-        for (let k = 0; k <= n; k++, p += 3) {
-          const w = wt[k]!;
-          Xj += w * P[p]!;
-          Yj += w * P[p + 1]!;
-          Zj += w * P[p + 2]!;
-        }
-        const w = ws[j]!;
-        Xi += w * Xj;
-        Yi += w * Yj;
-        Zi += w * Zj;
-      }
-      const w = wr[i]!;
-      X += w * Xi;
-      Y += w * Yi;
-      Z += w * Zi;
-    }
-    out[v] = X;
-    out[v + 1] = Y;
-    out[v + 2] = Z;
+    contractInto(out, v, P, wr, ws, wt, l, m, n);
   }
 }
 
