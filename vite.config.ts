@@ -1,9 +1,9 @@
 import { readdirSync, existsSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { defineConfig, type Plugin } from 'vite';
-import { lessonText } from './src/kit/build/vite-plugin';
-import { renderHome } from './src/home/render';
-import { langBootScript } from './src/kit/i18n';
+import { lessonText } from './src/kit/build/vite-plugin.ts';
+import { renderHome } from './src/home/render.ts';
+import { langBootScript } from './src/kit/i18n.ts';
 
 const root = import.meta.dirname;
 

@@ -1,5 +1,5 @@
 import { defineConfig } from 'vitest/config';
-import { lessonText } from './src/kit/build/vite-plugin';
+import { lessonText } from './src/kit/build/vite-plugin.ts';
 
 // Two projects: `unit` runs in Node (src/math, lesson compute, the kit's pure parts, benchmarks);
 // `e2e` drives the built site in one headless Chromium against one `vite preview` server,

@@ -3,9 +3,9 @@
  * served with both languages already in it, so nothing moves when the script runs) — see the
  * `home-page` plugin in vite.config.ts. Pure: no DOM.
  */
-import { catalogue, type CatalogueEntry } from '../kit/catalogue';
-import { ui, type Lang, type UiKey } from '../kit/i18n';
-import { thumbnail } from './thumbnails';
+import { catalogue, type CatalogueEntry } from '../kit/catalogue.ts';
+import { ui, type Lang, type UiKey } from '../kit/i18n.ts';
+import { thumbnail } from './thumbnails.ts';
 
 const partKey: Record<CatalogueEntry['part'], UiKey> = {
   coordinates: 'partCoordinates',

@@ -7,7 +7,7 @@
 import { readFileSync } from 'node:fs';
 import ts from 'typescript';
 import type { Plugin } from 'vite';
-import { parseLessonText, tex, texMatrix } from './markdown';
+import { parseLessonText, tex, texMatrix } from './markdown.ts';
 
 export interface TexFormula {
   tex: string;
