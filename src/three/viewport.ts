@@ -113,9 +113,10 @@ export interface Viewport {
   /** Draw now, synchronously (tests, or right after a resize). */
   renderNow(): void;
   /**
-   * Compile the shaders of everything in the scene(s) without blocking the page (three.js's
-   * compileAsync, parallel where the browser supports KHR_parallel_shader_compile), so the first
-   * frame does not freeze the main thread. Await it before the first `requestRender()`.
+   * Compile the shaders of everything in the scene(s) before the first frame: in parallel,
+   * without blocking the page, where the browser has KHR_parallel_shader_compile (three.js's
+   * compileAsync); elsewhere (software WebGL) in a task of its own, so that the first frame is
+   * not one long freeze. Await it before the first `requestRender()`.
    */
   compile(): Promise<void>;
   /**
@@ -479,7 +480,11 @@ export function createViewport(container: HTMLElement, options: ViewportOptions)
     async compile() {
       const pairs = new Map<Scene, View['camera']>([[scene, camera]]);
       for (const v of views) if (!pairs.has(v.scene ?? scene)) pairs.set(v.scene ?? scene, v.camera);
-      for (const [s, c] of pairs) await renderer.compileAsync(s, c);
+      const parallel = renderer.extensions.has('KHR_parallel_shader_compile');
+      for (const [s, c] of pairs) {
+        if (parallel) await renderer.compileAsync(s, c);
+        else renderer.compile(s, c); // compileAsync would only warn and do this anyway
+      }
     },
     animate(step) {
       const a: Running = { step, last: -1 };
