@@ -41,8 +41,8 @@ export function mountLesson<const S extends readonly ParamSpec[], M>(spec: Lesso
   const query = location.search;
   const parsed = parseParams(spec.params, query);
   const kit = parseKitOptions(query);
-  const stepQuery = new URLSearchParams(query).get("step");
-  const stepParam = stepQuery === null || stepQuery.trim() === "" ? NaN : Number(stepQuery);
+  const stepQuery = new URLSearchParams(query).get('step');
+  const stepParam = stepQuery === null || stepQuery.trim() === '' ? NaN : Number(stepQuery);
   const state: State<S> = {
     params: parsed.values,
     step: Number.isInteger(stepParam) && stepParam >= 0 && stepParam < spec.steps.length ? stepParam : spec.steps.length - 1,
@@ -276,9 +276,8 @@ export function mountLesson<const S extends readonly ParamSpec[], M>(spec: Lesso
     precisionLabel.textContent = strings.precision;
     viewLegend.textContent = strings.viewMode;
     const viewNames = { written: strings.viewWritten, transposed: strings.viewTransposed, memory: strings.viewMemory };
-    const viewHelps = { written: strings.viewWrittenHelp, transposed: strings.viewTransposedHelp, memory: strings.viewMemoryHelp };
     viewRadios.forEach((r) => (r.label.lastElementChild!.textContent = viewNames[r.v]));
-    viewHelp.textContent = viewHelps[state.view];
+    renderViewHelp();
     formulasHeading.textContent = strings.formulasHeading;
     exercisesHeading.textContent = strings.exercisesHeading;
     prose.innerHTML = ['intro', ...spec.prose].map((slot) => `<section class="prose__section" data-slot="${slot}">${text[slot]}</section>`).join('');
@@ -344,13 +343,13 @@ export function mountLesson<const S extends readonly ParamSpec[], M>(spec: Lesso
     r.input.addEventListener('change', () => {
       if (!r.input.checked) return;
       state.view = r.v;
-      applyLangViewHelp();
+      renderViewHelp();
       update();
     }),
   );
-  const applyLangViewHelp = () => {
+  function renderViewHelp(): void {
     viewHelp.textContent = { written: strings.viewWrittenHelp, transposed: strings.viewTransposedHelp, memory: strings.viewMemoryHelp }[state.view];
-  };
+  }
   helpButton.addEventListener('click', () => dialog.showModal());
   dialogClose.addEventListener('click', () => dialog.close());
 
