@@ -16,12 +16,14 @@ import { chromiumArgs, chromiumPath } from './chromium-path.mjs';
 import { startStaticServer } from './static-server.mjs';
 
 const root = resolve(import.meta.dirname, '..');
-const lessons = readdirSync(resolve(root, 'lessons')).filter((d) => existsSync(resolve(root, 'lessons', d, 'index.html')));
+const lessonDir = (d) => resolve(process.env.DIST_DIR ? resolve(process.env.DIST_DIR) : resolve(root, 'dist'), 'lessons', d);
+const lessons = existsSync(lessonDir('')) ? readdirSync(lessonDir('')).filter((d) => existsSync(resolve(lessonDir(d), 'index.html'))) : [];
 const paths = process.argv.slice(2).length ? process.argv.slice(2) : ['/', ...lessons.map((s) => `/lessons/${s}/`)];
 const skipLighthouse = process.env.SKIP_LIGHTHOUSE === '1';
 
 // dist/ served with gzip, as a real host would (vite preview does not compress)
-const preview = await startStaticServer(resolve(root, 'dist'));
+const dist = process.env.DIST_DIR ? resolve(process.env.DIST_DIR) : resolve(root, 'dist');
+const preview = await startStaticServer(dist);
 const browser = await chromium.launch({ executablePath: chromiumPath, args: chromiumArgs });
 const rows = [];
 try {
@@ -35,7 +37,7 @@ try {
     let raw = 0;
     let gz = 0;
     for (const s of scripts) {
-      const file = readFileSync(resolve(root, 'dist', s.slice(1)));
+      const file = readFileSync(resolve(dist, s.slice(1)));
       raw += file.length;
       gz += gzipSync(file, { level: 9 }).length;
     }
