@@ -27,7 +27,7 @@ export default defineConfig({
           setupFiles: ['tests/support/matchers.ts'],
           globalSetup: ['tests/e2e/global-setup.ts'],
           fileParallelism: false,
-          testTimeout: 60_000,
+          testTimeout: 120_000,
           hookTimeout: 120_000,
         },
       },

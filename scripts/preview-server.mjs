@@ -1,6 +1,7 @@
 // Start `vite preview` on the built site (dist/) from node_modules/.bin/vite and resolve with its
 // address once it prints it; stop() kills it by its PID. Used by the browser tests and the budgets script.
 import { spawn } from 'node:child_process';
+import { createServer } from 'node:net';
 import { existsSync } from 'node:fs';
 import { resolve } from 'node:path';
 
@@ -11,7 +12,10 @@ export async function startPreview(root = process.cwd()) {
     throw new Error(`${outDir} has no build: run \`npm run build\` first (npm test does).`);
   }
   const vite = resolve(root, 'node_modules/.bin/vite');
-  const child = spawn(vite, ['preview', '--host', '127.0.0.1', '--port', '4173', '--outDir', outDir], {
+  // A free port of our own, held strictly, and no project lock: several people (or test runs)
+  // may preview at once, and each must talk to its own server, never to another one's.
+  const port = await freePort();
+  const child = spawn(vite, ['preview', '--host', '127.0.0.1', '--port', String(port), '--strictPort', '--bypass-lock', '--outDir', outDir], {
     cwd: root,
     stdio: ['ignore', 'pipe', 'pipe'],
     detached: false,
@@ -22,7 +26,7 @@ export async function startPreview(root = process.cwd()) {
     const onData = (chunk) => {
       out += chunk.toString();
       // strip colour codes, then find the first http address
-      const m = out.replace(/\u001b\[[0-9;]*m/g, '').match(/http:\/\/127\.0\.0\.1:\d+\//);
+      const m = out.replace(/\u001b\[[0-9;]*m/g, '').match(new RegExp(`http://127\\.0\\.0\\.1:${port}/`));
       if (m) {
         clearTimeout(timer);
         ok(m[0]);
@@ -38,4 +42,15 @@ export async function startPreview(root = process.cwd()) {
       if (child.exitCode === null) child.kill('SIGTERM');
     },
   };
+}
+
+function freePort() {
+  return new Promise((ok, fail) => {
+    const probe = createServer();
+    probe.on('error', fail);
+    probe.listen(0, '127.0.0.1', () => {
+      const { port } = probe.address();
+      probe.close(() => ok(port));
+    });
+  });
 }
