@@ -1,0 +1,195 @@
+/**
+ * The frames lesson (slides "Transformation de repères", "Repères usuels : WCS, OCS, CCS",
+ * "Repère orthonormé"): an object frame (U, V, N, O) given by its world components, the matrix
+ * [C] whose rows are U, V, N (the slide's c_ij) and whose last column is −R·O, a point P read in
+ * the world (WCS), in the object frame (OCS) and in a camera frame (CCS, the camera lesson's
+ * closed form). The axes may be anything: the page says what breaks when they are not
+ * orthonormal.
+ */
+import { cameraMatrix, cameraPosition } from '../../src/math/camera';
+import { frameMatrix, frameToWorld, orthonormality, type Orthonormality } from '../../src/math/frames';
+import { invert, transformPoint } from '../../src/math/mat4';
+import { fromRows3 } from '../../src/math/mat3';
+import { cross, dot, length as norm, sub } from '../../src/math/vec3';
+import type { Mat3, Mat4, Vec3 } from '../../src/math/types';
+import { defineLesson } from '../../src/kit/lesson';
+import { choice, vec3 } from '../../src/kit/params';
+import { formatNumber } from '../../src/kit/format';
+import type { Lang } from '../../src/kit/i18n';
+import { CAMERA, PRESETS } from './presets';
+import formulas from './formulas.ts?tex';
+import fr from './text.fr.md';
+import en from './text.en.md';
+
+/** How the triad (U, V, N) departs from an orthonormal one. */
+export type Shape = 'orthonormal' | 'scaled' | 'skewed' | 'flat';
+
+export interface FramesModel {
+  U: Vec3;
+  V: Vec3;
+  N: Vec3;
+  origin: Vec3;
+  /** World → object (OCS): rows U, V, N, last column −R·O (`frameMatrix`). */
+  C: Mat4;
+  /** The true inverse of C (object → world), null when U, V, N are coplanar. */
+  Cinv: Mat4 | null;
+  /** Columns U, V, N, O (`frameToWorld`): the inverse one would write by transposing R; the object's model matrix. */
+  F: Mat4;
+  /** R·Rᵀ: the dot products of U, V, N (the identity exactly when the frame is orthonormal). */
+  RRt: Mat3;
+  /** det R = (U ∧ V)·N: +1 for an orthonormal direct frame, −1 for an indirect one, 0 when flat. */
+  det: number;
+  ortho: Orthonormality;
+  shape: Shape;
+  pWorld: Vec3;
+  /** C·P = (U·(P−O), V·(P−O), N·(P−O)). */
+  pObject: Vec3;
+  /** The camera's matrix (the camera lesson's closed form at CAMERA) applied to P. */
+  pCamera: Vec3;
+  /** F·pObject = O + u U + v V + n N: P again only when the frame is orthonormal. */
+  pBack: Vec3;
+  /** ‖pBack − P‖. */
+  backError: number;
+  /** ‖P − O‖ measured in the world, and the length of pObject: equal in an orthonormal frame. */
+  distWorld: number;
+  distObject: number;
+  camera: { C: Mat4; position: Vec3; U: Vec3; V: Vec3; N: Vec3 };
+}
+
+const AXIS = { min: -2, max: 2, step: 0.01 } as const;
+const POINT = { min: -4, max: 4, step: 0.1 } as const;
+
+const presetLabels = {
+  world: { fr: 'le monde (identité)', en: 'the world (identity)' },
+  object: { fr: 'objet orthonormé', en: 'orthonormal object' },
+  camera: { fr: 'la caméra (CCS)', en: 'the camera (CCS)' },
+  skewed: { fr: 'axes non orthogonaux', en: 'skewed axes' },
+  scaled: { fr: 'axes non unitaires', en: 'scaled axes' },
+  custom: { fr: 'le vôtre', en: 'your own' },
+} as const;
+
+export const params = [
+  choice('preset', { fr: 'Repère de départ', en: 'Start from' }, {
+    options: (['world', 'object', 'camera', 'skewed', 'scaled', 'custom'] as const).map((value) => ({ value, label: presetLabels[value] })),
+    default: 'object',
+  }),
+  vec3('U', { fr: 'U (c₁₁, c₁₂, c₁₃)', en: 'U (c₁₁, c₁₂, c₁₃)' }, { ...AXIS, default: PRESETS.object.U }),
+  vec3('V', { fr: 'V (c₂₁, c₂₂, c₂₃)', en: 'V (c₂₁, c₂₂, c₂₃)' }, { ...AXIS, default: PRESETS.object.V }),
+  vec3('N', { fr: 'N (c₃₁, c₃₂, c₃₃)', en: 'N (c₃₁, c₃₂, c₃₃)' }, { ...AXIS, default: PRESETS.object.N }),
+  vec3('origin', { fr: 'origine O de l’objet', en: 'object origin O' }, { ...POINT, default: PRESETS.object.origin }),
+  vec3('p', { fr: 'point P (dans le monde)', en: 'point P (in the world)' }, { ...POINT, default: [1, 1, 2] }),
+] as const;
+
+// Far below a slider step (0.01), far above rounding: the tolerance of `orthonormality` itself.
+const TOL = 1e-9;
+
+/** Which of the slide's conditions fail, from the measures of `orthonormality`. */
+export function shapeOf(o: Orthonormality, Cinv: Mat4 | null): Shape {
+  if (o.handedness === null || Cinv === null) return 'flat';
+  if (o.isOrthonormal) return 'orthonormal';
+  const [nu, nv, nn] = o.norms;
+  // orthogonal: each cosine is 0 (dots relative to the lengths, so a long axis is not "less orthogonal")
+  const orthogonal = Math.abs(o.dots.UV) <= TOL * nu * nv && Math.abs(o.dots.UN) <= TOL * nu * nn && Math.abs(o.dots.VN) <= TOL * nv * nn;
+  return orthogonal ? 'scaled' : 'skewed';
+}
+
+const point = (m: Mat4, p: Vec3): Vec3 => transformPoint(m, p)!; // w stays 1: these matrices are affine
+const rowsOf = (m: Mat4): Vec3[] => [0, 1, 2].map((i) => [m[i]!, m[4 + i]!, m[8 + i]!] as Vec3);
+
+export function compute(p: { U: Vec3; V: Vec3; N: Vec3; origin: Vec3; p: Vec3 }): FramesModel {
+  const { U, V, N, origin } = p;
+  const C = frameMatrix(U, V, N, origin);
+  const F = frameToWorld(U, V, N, origin);
+  const Cinv = invert(C);
+  const ortho = orthonormality(U, V, N);
+  const RRt = fromRows3([U, V, N].map((a) => [dot(a, U), dot(a, V), dot(a, N)]));
+  const pObject = point(C, p.p);
+  const pBack = point(F, pObject);
+  const Ccam = cameraMatrix(CAMERA.rho, CAMERA.theta, CAMERA.phi);
+  const [Uc, Vc, Nc] = rowsOf(Ccam) as [Vec3, Vec3, Vec3];
+  return {
+    U, V, N, origin, C, Cinv, F, RRt,
+    det: dot(cross(U, V), N),
+    ortho,
+    shape: shapeOf(ortho, Cinv),
+    pWorld: p.p,
+    pObject,
+    pCamera: point(Ccam, p.p),
+    pBack,
+    backError: norm(sub(pBack, p.p)),
+    distWorld: norm(sub(p.p, origin)),
+    distObject: norm(pObject),
+    camera: { C: Ccam, position: cameraPosition(CAMERA.rho, CAMERA.theta, CAMERA.phi), U: Uc, V: Vc, N: Nc },
+  };
+}
+
+/** The status slot: what holds and what breaks, for the current triad. */
+export function statusSlot(m: FramesModel): string {
+  if (m.shape === 'flat') return 'status-flat';
+  return `status-${m.shape}-${m.ortho.handedness}`;
+}
+
+const num = (x: number) => formatNumber(x, 2);
+const vectorText = (v: Vec3, lang: Lang) => `(${v.map(num).join(lang === 'fr' ? ' ; ' : ', ')})`;
+
+export default defineLesson({
+  slug: 'frames',
+  title: { fr: 'Changements de repère', en: 'Changes of frame' },
+  slides: ['Transformation de repères', 'Repères usuels : WCS, OCS, CCS', 'Repère orthonormé'],
+  params,
+  steps: [{ id: 'wcs' }, { id: 'ocs' }, { id: 'matrix' }, { id: 'coordinates' }, { id: 'ccs' }, { id: 'orthonormal' }],
+  compute: (p) => compute(p),
+  status: (m) => ({ kind: m.shape === 'flat' ? 'degenerate' : 'info', slot: statusSlot(m) }),
+  statusSlots: [
+    'status-orthonormal-direct', 'status-orthonormal-indirect', 'status-scaled-direct', 'status-scaled-indirect',
+    'status-skewed-direct', 'status-skewed-indirect', 'status-flat',
+  ],
+  panels: [
+    { name: 'C', kind: 'matrix', value: (m) => m.C, formula: 'C', steps: [2], code: true },
+    { name: 'pWorld', kind: 'vector', value: (m) => m.pWorld, formula: 'pWorld', steps: [0] },
+    { name: 'pObject', kind: 'vector', value: (m) => m.pObject, formula: 'pObject', steps: [3] },
+    { name: 'pCamera', kind: 'vector', value: (m) => m.pCamera, formula: 'pCamera', steps: [4] },
+    { name: 'RRt', kind: 'matrix', value: (m) => m.RRt, formula: 'RRt', steps: [5] },
+    { name: 'det', kind: 'scalar', value: (m) => m.det, formula: 'det', steps: [5] },
+    { name: 'Cinv', kind: 'matrix', value: (m) => m.Cinv, formula: 'Cinv', steps: [5], code: true },
+    { name: 'pBack', kind: 'vector', value: (m) => m.pBack, formula: 'pBack', steps: [3, 5] },
+    // the frame itself, last: the controls above already show these numbers
+    { name: 'U', kind: 'vector', value: (m) => m.U, formula: 'U', steps: [1] },
+    { name: 'V', kind: 'vector', value: (m) => m.V, formula: 'V', steps: [1] },
+    { name: 'N', kind: 'vector', value: (m) => m.N, formula: 'N', steps: [1] },
+    { name: 'origin', kind: 'vector', value: (m) => m.origin, formula: 'origin', steps: [1] },
+  ],
+  formulas,
+  prose: ['frames', 'matrix', 'camera', 'inverse', 'breaks'],
+  exercises: [
+    {
+      id: 'unit-u',
+      kind: 'state',
+      // P = O + U in an orthonormal frame reads (1, 0, 0) in the OCS
+      check: (_p, m) => m.shape === 'orthonormal' && Math.abs(m.pObject[0] - 1) < 1e-6 && Math.abs(m.pObject[1]) < 1e-6 && Math.abs(m.pObject[2]) < 1e-6,
+    },
+    {
+      id: 'left-handed',
+      kind: 'state',
+      check: (_p, m) => m.shape === 'orthonormal' && m.ortho.handedness === 'indirect',
+    },
+    { id: 'inverse', kind: 'choice', options: ['same', 'transpose', 'negated', 'none'], answer: 'transpose' },
+  ],
+  live: (m, _p, lang) => ({
+    pObject: vectorText(m.pObject, lang),
+    pBack: vectorText(m.pBack, lang),
+    backError: num(m.backError),
+    distWorld: num(m.distWorld),
+    distObject: num(m.distObject),
+    norms: m.ortho.norms.map(num).join(lang === 'fr' ? ' ; ' : ', '),
+    dots: [m.ortho.dots.UV, m.ortho.dots.UN, m.ortho.dots.VN].map(num).join(lang === 'fr' ? ' ; ' : ', '),
+    det: num(m.det),
+    cameraPosition: vectorText(m.camera.position, lang),
+  }),
+  scene: () => import('./scene'),
+  text: { fr, en },
+  viewLabel: {
+    fr: 'Vue 3D : le repère du monde i, j, k, le repère de l’objet U, V, N à son origine O avec l’objet, la caméra et son repère, et le point P avec ses coordonnées lues le long des axes de l’objet.',
+    en: '3D view: the world frame i, j, k, the object frame U, V, N at its origin O with the object, the camera and its frame, and the point P with its coordinates read along the object’s axes.',
+  },
+});

@@ -1,0 +1,7 @@
+import { mountLesson } from '../../src/kit/mount';
+import lesson from './lesson';
+import { syncPresets } from './preset-sync';
+import './frames.css';
+
+mountLesson(lesson);
+syncPresets();
