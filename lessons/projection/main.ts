@@ -1,0 +1,4 @@
+import { mountLesson } from '../../src/kit/mount';
+import lesson from './lesson';
+
+mountLesson(lesson);
