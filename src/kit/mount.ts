@@ -108,7 +108,8 @@ export function mountLesson<const S extends readonly ParamSpec[], M>(spec: Lesso
   const main = h(
     'main',
     { class: 'lesson', id: 'main' },
-    h('div', { class: 'lesson__stage' }, viewportBox, steps),
+    // the stage sticks while the side column scrolls, and only then: its wrapper spans the first row
+    h('div', { class: 'lesson__stage' }, h('div', { class: 'lesson__stage-sticky' }, viewportBox, steps)),
     h('div', { class: 'lesson__side' }, status, controlsSection, panelsSection),
     h('div', { class: 'lesson__prose' }, prose, exercisesSection),
   );
