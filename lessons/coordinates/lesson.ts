@@ -1,0 +1,153 @@
+/**
+ * The coordinates lesson (slides "Systèmes de coordonnées", "Trièdres directs/indirects",
+ * "Coordonnées cartésiennes, sphériques, cylindriques"): one point P, held as its Cartesian
+ * coordinates `p = x,y,z` (the one parameter, the canonical value), read in spherical
+ * (ρ, θ, φ) and cylindrical (r, θ, z) form; and a triad of axes, the world's (i, j, k) with
+ * one axis possibly flipped, direct or indirect by the sign of (i ∧ j) · k.
+ *
+ * The spherical and cylindrical editors (editors.ts, mounted by the scene) do not hold values
+ * of their own: they convert what the learner types back to p with src/math and set p.
+ */
+import { cartesianToCylindrical, cartesianToSpherical, handedness, tripleProduct, type Handedness } from '../../src/math/coordinates';
+import { fromRows3 } from '../../src/math/mat3';
+import type { Mat3, Vec3 } from '../../src/math/types';
+import { defineLesson } from '../../src/kit/lesson';
+import { choice, degrees, vec3 } from '../../src/kit/params';
+import { formatNumber } from '../../src/kit/format';
+import formulas from './formulas.ts?tex';
+import fr from './text.fr.md';
+import en from './text.en.md';
+
+/** Which axis of (i, j, k) is turned round: none, or one of the three. */
+export type Flip = 'none' | 'x' | 'y' | 'z';
+
+/** The lesson's model: everything the panels, the text and the scene show. */
+export interface CoordinatesModel {
+  /** P in Cartesian coordinates. */
+  p: Vec3;
+  /** Spherical coordinates of P, angles in radians (θ in (−π, π], φ in [0, π]). */
+  spherical: { rho: number; theta: number; phi: number };
+  /** Cylindrical coordinates of P, θ in radians. */
+  cylindrical: { r: number; theta: number; z: number };
+  /** The foot of P on the plane Oxy, H = (x, y, 0). */
+  foot: Vec3;
+  /** Where an angle is undefined: at O (θ and φ), on the z axis (θ); null elsewhere. */
+  undefinedAngles: 'origin' | 'z-axis' | null;
+  /** The drawn triad: the world's axes, one of them negated when `flip` says so. */
+  triad: { i: Vec3; j: Vec3; k: Vec3 };
+  /** The triad as the columns of a 3×3 matrix [i j k] (its determinant is the triple product). */
+  triadMatrix: Mat3;
+  /** (i ∧ j) · k of the drawn triad: +1 direct, −1 indirect. */
+  triple: number;
+  /** The triad's handedness, from src/math (never null here: the axes are orthonormal). */
+  handedness: Handedness;
+}
+
+/** P stays in the box [−5, 5]³. */
+const LIMIT = 5;
+
+export const params = [
+  vec3('p', { fr: 'P (x, y, z)', en: 'P (x, y, z)' }, { min: -LIMIT, max: LIMIT, step: 0.01, default: [2, 1.5, 2] }),
+  choice('flip', { fr: 'Axe retourné du trièdre', en: 'Flipped axis of the triad' }, {
+    options: [
+      { value: 'none', label: { fr: 'aucun', en: 'none' } },
+      { value: 'x', label: { fr: 'i → −i', en: 'i → −i' } },
+      { value: 'y', label: { fr: 'j → −j', en: 'j → −j' } },
+      { value: 'z', label: { fr: 'k → −k', en: 'k → −k' } },
+    ],
+    default: 'none',
+  }),
+] as const;
+
+const negate = (v: Vec3): Vec3 => [-v[0] + 0, -v[1] + 0, -v[2] + 0];
+
+/** The world's triad with the `flip` axis negated. */
+export function flippedTriad(flip: Flip): { i: Vec3; j: Vec3; k: Vec3 } {
+  const i: Vec3 = [1, 0, 0], j: Vec3 = [0, 1, 0], k: Vec3 = [0, 0, 1];
+  return { i: flip === 'x' ? negate(i) : i, j: flip === 'y' ? negate(j) : j, k: flip === 'z' ? negate(k) : k };
+}
+
+export function compute(params: { p: Vec3; flip: Flip }): CoordinatesModel {
+  const p: Vec3 = [params.p[0], params.p[1], params.p[2]];
+  const spherical = cartesianToSpherical(p);
+  const cylindrical = cartesianToCylindrical(p);
+  const triad = flippedTriad(params.flip);
+  const triple = tripleProduct(triad.i, triad.j, triad.k);
+  const hand = handedness(triad.i, triad.j, triad.k);
+  if (hand === null) throw new Error('unreachable: a flipped orthonormal triad is never flat');
+  const { i, j, k } = triad;
+  return {
+    p,
+    spherical: { ...spherical },
+    cylindrical: { ...cylindrical },
+    foot: [p[0], p[1], 0],
+    undefinedAngles: spherical.rho === 0 ? 'origin' : cylindrical.r === 0 ? 'z-axis' : null,
+    triad,
+    triadMatrix: fromRows3([[i[0], j[0], k[0]], [i[1], j[1], k[1]], [i[2], j[2], k[2]]]),
+    triple,
+    handedness: hand,
+  };
+}
+
+/** (ρ, θ, φ) as the panel shows them: ρ, then θ and φ in degrees. */
+export const sphericalShown = (m: CoordinatesModel): Vec3 => [m.spherical.rho, degrees(m.spherical.theta), degrees(m.spherical.phi)];
+/** (r, θ, z) as the panel shows them: θ in degrees. */
+export const cylindricalShown = (m: CoordinatesModel): Vec3 => [m.cylindrical.r, degrees(m.cylindrical.theta), m.cylindrical.z];
+
+const near = (a: number, b: number, tol: number) => Math.abs(a - b) <= tol;
+
+const axisNames: Record<Flip, string> = { none: '(i, j, k)', x: '(−i, j, k)', y: '(i, −j, k)', z: '(i, j, −k)' };
+
+export default defineLesson({
+  slug: 'coordinates',
+  title: { fr: 'Systèmes de coordonnées', en: 'Coordinate systems' },
+  slides: ['Systèmes de coordonnées', 'Trièdres directs/indirects', 'Coordonnées cartésiennes, sphériques, cylindriques'],
+  params,
+  steps: [{ id: 'triads' }, { id: 'cartesian' }, { id: 'spherical' }, { id: 'cylindrical' }],
+  compute,
+  status: (m) => (m.undefinedAngles === 'origin' ? { kind: 'info', slot: 'at-origin' } : m.undefinedAngles === 'z-axis' ? { kind: 'info', slot: 'on-z-axis' } : null),
+  statusSlots: ['at-origin', 'on-z-axis'],
+  panels: [
+    { name: 'p', kind: 'vector', value: (m) => m.p, formula: 'p', steps: [1] },
+    { name: 'spherical', kind: 'vector', value: sphericalShown, formula: 'spherical', steps: [2] },
+    { name: 'cylindrical', kind: 'vector', value: cylindricalShown, formula: 'cylindrical', steps: [3] },
+    { name: 'triad', kind: 'matrix', value: (m) => m.triadMatrix, formula: 'triad', steps: [0] },
+    { name: 'triple', kind: 'scalar', value: (m) => m.triple, formula: 'triple', steps: [0] },
+  ],
+  formulas,
+  prose: ['triads', 'right-hand', 'cartesian', 'spherical', 'cylindrical', 'undefined-angles', 'three-trap'],
+  exercises: [
+    {
+      id: 'minus-y',
+      kind: 'state',
+      // P on the negative y axis at distance 3: p = (0, −3, 0), i.e. ρ = 3, θ = −90°, φ = 90°
+      check: (p) => near(p.p[0], 0, 0.02) && near(p.p[1], -3, 0.02) && near(p.p[2], 0, 0.02),
+    },
+    { id: 'cyclic', kind: 'choice', options: ['jik', 'ikj', 'jki'], answer: 'jki' },
+    {
+      id: 'theta-undefined',
+      kind: 'state',
+      // on the z axis, away from O: x = y = 0, z ≠ 0 (θ is undefined, φ is 0 or 180°)
+      check: (_p, m) => m.undefinedAngles === 'z-axis',
+    },
+    { id: 'rho-from-cyl', kind: 'choice', options: ['sum', 'root', 'product'], answer: 'root' },
+  ],
+  live: (m, params, lang) => {
+    const sep = lang === 'fr' ? ' ; ' : ', ';
+    const deg = (x: number) => `${formatNumber(degrees(x), 2)}°`;
+    return {
+      triad: axisNames[params.flip],
+      handedness: m.handedness, // the same word in French and English
+      triple: formatNumber(m.triple, 2),
+      p: `(${m.p.map((x) => formatNumber(x, 2)).join(sep)})`,
+      spherical: `(${formatNumber(m.spherical.rho, 2)}${sep}${deg(m.spherical.theta)}${sep}${deg(m.spherical.phi)})`,
+      cylindrical: `(${formatNumber(m.cylindrical.r, 2)}${sep}${deg(m.cylindrical.theta)}${sep}${formatNumber(m.cylindrical.z, 2)})`,
+    };
+  },
+  scene: () => import('./scene'),
+  text: { fr, en },
+  viewLabel: {
+    fr: 'Vue 3D : les axes i, j, k du monde, le point P relié à O, sa projection H sur le plan Oxy, les angles θ (dans Oxy depuis i) et φ (depuis k) dessinés en arcs ; à côté, le trièdre choisi avec la règle de la main droite. On peut faire glisser P.',
+    en: '3D view: the world axes i, j, k, the point P joined to O, its projection H on the plane Oxy, the angles θ (in Oxy from i) and φ (from k) drawn as arcs; beside them, the chosen triad with the right-hand rule. P can be dragged.',
+  },
+});
