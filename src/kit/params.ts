@@ -17,6 +17,13 @@
  * - Snapping onto the step grid is silent: it is what the control would do.
  * A bad declaration (default out of range, step ≤ 0, a reserved name) is a programming
  * error and throws when the lesson is loaded.
+ *
+ * A chain (`chain(...)`) is a list of steps written `T(1,0,0);Rz(30);S(2,1,1)`: each step an
+ * operation the lesson declares and its numbers, each number fitted like a scalar (clamped or
+ * wrapped, snapped). A step that cannot be read (unknown operation, wrong count, not a number)
+ * or beyond the maximum length is dropped with an 'invalid' notice; a text none of whose steps
+ * can be read, or one left with fewer steps than the minimum, takes the default. The empty text
+ * is the empty chain.
  */
 import type { Quat, Vec3 } from '../math/types';
 import { shortest } from './format';
@@ -95,17 +102,65 @@ export interface QuaternionSpec<N extends string = string> extends SpecBase<N> {
   readonly default: Quat;
 }
 
-/** Any parameter declaration, discriminated by `kind`. */
-export type ParamSpec = AngleSpec | LengthSpec | IntegerSpec | ChoiceSpec | Vec3Spec | QuaternionSpec;
+/** One number of a chain step (`x` of a translation, `θ` of a rotation), fitted like a scalar. */
+export interface ChainField {
+  /** Short name, also the end of the control's `name` (`chain-2-x`). */
+  readonly name: string;
+  readonly label: Label;
+  readonly min: number;
+  readonly max: number;
+  readonly step: number;
+  /** The value a new step starts with. */
+  readonly default: number;
+  /** Out-of-range values wrap into [min, max] instead of being clamped (angles). */
+  readonly wrap?: boolean;
+  /** Printed after the field ('°' for degrees); default none. */
+  readonly unit?: string;
+}
 
-/** The value type of one declaration: number, the choice's union of values, Vec3 or Quat. */
+/** One kind of step a chain may hold, written `<id>(<field>,<field>…)` in the URL: `T(1,0,0)`, `Rz(30)`. */
+export interface ChainOp {
+  /** A letter then letters or digits, case-sensitive: `T`, `Rz`, `S`. */
+  readonly id: string;
+  readonly label: Label;
+  readonly fields: readonly ChainField[];
+}
+
+/** One step of a chain's value: its operation's id and its numbers, in the order of the op's fields. */
+export interface ChainStep {
+  readonly op: string;
+  readonly args: readonly number[];
+}
+
+/**
+ * An ordered list of steps (a chain of transformations M1, M2…), written `T(1,0,0);Rz(30)` in
+ * the URL. The value is a frozen array of `ChainStep`. Its range is that of its LENGTH.
+ */
+export interface ChainSpec<N extends string = string> extends SpecBase<N> {
+  readonly kind: 'chain';
+  readonly ops: readonly ChainOp[];
+  /** The fewest steps (0 allows the empty chain). */
+  readonly min: number;
+  /** The most steps. */
+  readonly max: number;
+  /** What a step is called on screen, followed by its 1-based index: 'M' gives M1, M2… */
+  readonly prefix: string;
+  readonly default: readonly ChainStep[];
+}
+
+/** Any parameter declaration, discriminated by `kind`. */
+export type ParamSpec = AngleSpec | LengthSpec | IntegerSpec | ChoiceSpec | Vec3Spec | QuaternionSpec | ChainSpec;
+
+/** The value type of one declaration: number, the choice's union of values, Vec3, Quat or a list of chain steps. */
 export type ValueOf<P extends ParamSpec> = P extends ChoiceSpec<string, infer V>
   ? V
   : P extends Vec3Spec
     ? Vec3
     : P extends QuaternionSpec
       ? Quat
-      : number;
+      : P extends ChainSpec
+        ? readonly ChainStep[]
+        : number;
 
 /** Any parameter value. */
 export type ParamValue = ValueOf<ParamSpec>;
@@ -240,6 +295,31 @@ export function quaternion<N extends string>(
   });
 }
 
+/**
+ * A chain of steps: a list the learner edits (adds, removes, reorders), `T(1,0,0);Rz(30)` in the URL.
+ * @example chain('chain', { fr: 'Transformations', en: 'Transformations' }, {
+ *   ops: [{ id: 'T', label: …, fields: [{ name: 'x', label: …, min: -5, max: 5, step: 0.1, default: 0 }, …] }, …],
+ *   maxLength: 5, default: [{ op: 'T', args: [1, 0, 0] }] })
+ * @throws RangeError on an invalid declaration (no ops, duplicate or malformed ids, a bad field,
+ *   lengths not integers with 0 ≤ minLength ≤ maxLength and maxLength ≥ 1, a default that is not a valid chain)
+ */
+export function chain<N extends string>(
+  name: N,
+  label: Label,
+  o: { ops: readonly ChainOp[]; maxLength: number; minLength?: number; default: readonly ChainStep[]; prefix?: string },
+): ChainSpec<N> {
+  const ops = Object.freeze(
+    o.ops.map((op) => Object.freeze({ id: op.id, label: op.label, fields: Object.freeze(op.fields.map((f) => Object.freeze({ ...f }))) })),
+  );
+  const steps = Object.freeze(o.default.map((st) => Object.freeze({ op: st.op, args: Object.freeze([...st.args]) })));
+  return checked({ kind: 'chain', name, label, ops, min: o.minLength ?? 0, max: o.maxLength, prefix: o.prefix ?? 'M', default: steps });
+}
+
+/** The declaration of a chain step's operation, or undefined for an id the chain does not offer. */
+export function chainOp(spec: ChainSpec, id: string): ChainOp | undefined {
+  return spec.ops.find((op) => op.id === id);
+}
+
 // ---------------------------------------------------------------------------------------
 // Values
 
@@ -331,7 +411,7 @@ export function serializeParams<S extends readonly ParamSpec[]>(
   extra: { lang?: 'fr' | 'en' | null; present?: boolean } = {},
 ): string {
   const byName = values as Record<string, ParamValue>;
-  const parts = specs.map((s) => `${s.name}=${encodeValue(writeValue(normalize(s, byName[s.name]).value))}`);
+  const parts = specs.map((s) => `${s.name}=${encodeValue(writeValue(normalize(s, byName[s.name]).value), s.kind === 'chain')}`);
   if (extra.lang) parts.push(`lang=${extra.lang}`);
   if (extra.present) parts.push('present=1');
   return parts.join('&');
@@ -343,6 +423,9 @@ export function serializeParams<S extends readonly ParamSpec[]>(
 type Status = 'ok' | 'clamped' | 'invalid';
 
 const NAME = /^[A-Za-z][A-Za-z0-9_]*$/;
+const OP_ID = /^[A-Za-z][A-Za-z0-9]*$/;
+// One chain step as written in the URL: `Rz(30)`, `T(1,0,0)`.
+const STEP_TEXT = /^([A-Za-z][A-Za-z0-9]*)\(([^()]*)\)$/;
 // A plain decimal or exponent number; no hex, no 'Infinity', no empty string (Number('') is 0).
 const NUMBER = /^[+-]?(?:\d+\.?\d*|\.\d+)(?:e[+-]?\d+)?$/i;
 const MAX_NUMBER_TEXT = 100;
@@ -365,6 +448,24 @@ function checked<P extends ParamSpec>(spec: P): P {
     if (values.length === 0) fail(spec, 'a choice needs options');
     if (values.some((v) => v === '')) fail(spec, 'an option value may not be empty');
     if (new Set(values).size !== values.length) fail(spec, 'option values must be distinct');
+  } else if (spec.kind === 'chain') {
+    if (!(Number.isInteger(spec.min) && Number.isInteger(spec.max) && spec.min >= 0 && spec.max >= Math.max(1, spec.min))) {
+      fail(spec, 'lengths must be integers with 0 ≤ minLength ≤ maxLength and maxLength ≥ 1');
+    }
+    if (spec.ops.length === 0) fail(spec, 'a chain needs operations');
+    const ids = spec.ops.map((op) => op.id);
+    if (ids.some((id) => !OP_ID.test(id))) fail(spec, 'an operation id is a letter then letters or digits');
+    if (new Set(ids).size !== ids.length) fail(spec, 'operation ids must be distinct');
+    for (const op of spec.ops) {
+      const names = op.fields.map((f) => f.name);
+      if (names.some((n) => !OP_ID.test(n)) || new Set(names).size !== names.length) fail(spec, `${op.id}: field names are distinct, a letter then letters or digits`);
+      for (const f of op.fields) {
+        if (!(f.step > 0 && Number.isFinite(f.step))) fail(spec, `${op.id}.${f.name}: step must be finite and > 0`);
+        if (!(Number.isFinite(f.min) && Number.isFinite(f.max) && f.min <= f.max)) fail(spec, `${op.id}.${f.name}: min and max must be finite with min ≤ max`);
+        const fit = fitNumber(f.default, f.min, f.max, f.step, f.wrap ?? false);
+        if (fit === null || fit.clamped || fit.value !== f.default) fail(spec, `${op.id}.${f.name}: default ${f.default} is not a valid value`);
+      }
+    }
   } else {
     const step = spec.kind === 'integer' ? 1 : spec.step;
     if (!(step > 0 && Number.isFinite(step))) fail(spec, 'step must be finite and > 0');
@@ -397,6 +498,19 @@ function readText(spec: ParamSpec, text: string): ParamValue | undefined {
   switch (spec.kind) {
     case 'choice':
       return spec.options.some((o) => o.value === text) ? text : undefined;
+    case 'chain': {
+      if (text.length > spec.max * 8 * MAX_NUMBER_TEXT) return undefined;
+      // Unreadable steps become steps no op matches, so that `normalize` drops them and says so.
+      return text
+        .split(';')
+        .filter((entry) => entry.trim() !== '')
+        .map((entry): ChainStep => {
+          const m = STEP_TEXT.exec(entry.trim());
+          if (!m) return { op: '', args: [] };
+          const args = m[2]!.trim() === '' ? [] : m[2]!.split(',').map((x) => readNumber(x) ?? NaN);
+          return { op: m[1]!, args };
+        });
+    }
     case 'vec3':
     case 'quaternion': {
       const size = spec.kind === 'vec3' ? 3 : 4;
@@ -428,6 +542,22 @@ function normalize(spec: ParamSpec, value: unknown): { value: ParamValue; status
   switch (spec.kind) {
     case 'choice':
       return spec.options.some((o) => o.value === value) ? { value: value as string, status: 'ok' } : invalid;
+    case 'chain': {
+      if (!Array.isArray(value)) return invalid;
+      const steps: ChainStep[] = [];
+      let status: Status = 'ok';
+      for (const entry of value as unknown[]) {
+        const fitted = fitChainStep(spec, entry);
+        if (fitted === null || steps.length >= spec.max) {
+          status = 'invalid';
+          continue;
+        }
+        if (fitted.clamped && status === 'ok') status = 'clamped';
+        steps.push(fitted.step);
+      }
+      if ((value.length > 0 && steps.length === 0) || steps.length < spec.min) return invalid;
+      return { value: Object.freeze(steps), status };
+    }
     case 'vec3':
     case 'quaternion': {
       const size = spec.kind === 'vec3' ? 3 : 4;
@@ -463,6 +593,17 @@ function fitNumber(given: unknown, min: number, max: number, step: number, wrap:
   return { value: snap(x, min, max, step), clamped };
 }
 
+// One step of a chain brought onto its op's ranges and grids, or null when it is not a step of this chain.
+function fitChainStep(spec: ChainSpec, entry: unknown): { step: ChainStep; clamped: boolean } | null {
+  if (typeof entry !== 'object' || entry === null) return null;
+  const { op, args } = entry as { op?: unknown; args?: unknown };
+  const decl = typeof op === 'string' ? chainOp(spec, op) : undefined;
+  if (!decl || !Array.isArray(args) || args.length !== decl.fields.length) return null;
+  const fits = decl.fields.map((f, k) => fitNumber(args[k], f.min, f.max, f.step, f.wrap ?? false));
+  if (fits.some((f) => f === null)) return null;
+  return { step: Object.freeze({ op: decl.id, args: Object.freeze(fits.map((f) => f!.value)) }), clamped: fits.some((f) => f!.clamped) };
+}
+
 // Nearest grid value min + k·step not above max, rounded to the grid's decimals (so no
 // 29.999999999), −0 made 0.
 function snap(x: number, min: number, max: number, step: number): number {
@@ -480,19 +621,30 @@ function decimalsOf(x: number): number {
 }
 
 function sameValue(a: unknown, b: unknown): boolean {
-  if (Array.isArray(a) && Array.isArray(b)) return a.length === b.length && a.every((x, k) => x === b[k]);
+  if (Array.isArray(a) && Array.isArray(b)) return a.length === b.length && a.every((x, k) => sameValue(x, b[k]));
+  if (isChainStep(a) && isChainStep(b)) return a.op === b.op && sameValue(a.args, b.args);
   return a === b;
+}
+
+function isChainStep(x: unknown): x is ChainStep {
+  return typeof x === 'object' && x !== null && !Array.isArray(x) && 'op' in x && 'args' in x;
 }
 
 function writeValue(value: unknown): string {
   if (typeof value === 'number') return shortest(value);
-  if (Array.isArray(value)) return value.map((x: number) => shortest(x)).join(',');
+  if (Array.isArray(value)) {
+    // a chain: `T(1,0,0);Rz(30)` (the empty chain: ''); a vector or quaternion: `0,-1,1`
+    if (value.every(isChainStep)) return value.map((s) => `${s.op}(${s.args.map((x) => shortest(x)).join(',')})`).join(';');
+    return value.map((x: number) => shortest(x)).join(',');
+  }
   return String(value);
 }
 
-// Percent-encodes for a query but keeps the commas of vectors readable (`axis=0,-1,1`).
-function encodeValue(text: string): string {
-  return encodeURIComponent(text).replace(/%2C/gi, ',');
+// Percent-encodes for a query but keeps the commas of vectors readable (`axis=0,-1,1`), and
+// for a chain its semicolons (`chain=T(1,0,0);Rz(30)`; parentheses are never encoded).
+function encodeValue(text: string, chain = false): string {
+  const encoded = encodeURIComponent(text).replace(/%2C/gi, ',');
+  return chain ? encoded.replace(/%3B/gi, ';') : encoded;
 }
 
 // The raw text as a notice may show it: at most 40 characters (then '…'), with control
