@@ -5,6 +5,13 @@
  * position. The orbit controls pause while a handle is held, so the two never fight.
  * Keyboard users edit the same values with the form controls; dragging is a shortcut, not the
  * only way.
+ *
+ * Details (changed when the look-at lesson first used it; the API is unchanged):
+ * - Only the main view is draggable: a pointer over a view drawn on top of it (an inset through a
+ *   lesson camera) grabs nothing, since the handle under it is hidden by that view.
+ * - The handle keeps the offset between where it was grabbed and its position, so it does not
+ *   jump by its radius when the drag starts.
+ * - A drag also ends when the pointer capture is lost (the browser or a dialog took the pointer).
  */
 import { Plane, Raycaster, Vector2, Vector3, type Object3D } from 'three';
 import type { Vec3 } from '../math/types';
@@ -34,6 +41,20 @@ function toNdc(canvas: HTMLCanvasElement, e: PointerEvent, out: Vector2): Vector
   return out.set(((e.clientX - r.left) / r.width) * 2 - 1, -((e.clientY - r.top) / r.height) * 2 + 1);
 }
 
+/** Whether the pointer is over a view drawn after (on top of) the main view, such as an inset. */
+function overOtherView(viewport: Viewport, e: PointerEvent): boolean {
+  const r = viewport.canvas.getBoundingClientRect();
+  const { width, height } = viewport.size();
+  // view rectangles are in CSS px from the canvas's BOTTOM-left corner
+  const x = e.clientX - r.left;
+  const y = r.height - (e.clientY - r.top);
+  return viewport.views.some((v) => {
+    if (v === viewport.mainView) return false;
+    const rect = v.rect(width, height);
+    return x >= rect.x && x <= rect.x + rect.w && y >= rect.y && y <= rect.y + rect.h;
+  });
+}
+
 /**
  * Let the learner drag these handles in the viewport's main view.
  * @example enableDragging(vp, [{ object: eyeMarker.object, position: () => eye, onDrag: (p) => ctx.setParams({ eye: p }) }])
@@ -48,7 +69,9 @@ export function enableDragging(viewport: Viewport, handles: readonly DragHandle[
   let active: DragHandle | null = null;
   let pointerId = -1;
 
+  const offset = new Vector3();
   const pick = (e: PointerEvent): DragHandle | null => {
+    if (overOtherView(viewport, e)) return null;
     raycaster.setFromCamera(toNdc(canvas, e, ndc), camera);
     let best: { handle: DragHandle; distance: number } | null = null;
     for (const handle of handles) {
@@ -71,7 +94,11 @@ export function enableDragging(viewport: Viewport, handles: readonly DragHandle[
     const p = handle.position();
     if (handle.plane === undefined || handle.plane === 'view') camera.getWorldDirection(normal);
     else normal.set(handle.plane[0], handle.plane[1], handle.plane[2]).normalize();
-    plane.setFromNormalAndCoplanarPoint(normal, new Vector3(p[0], p[1], p[2]));
+    const start = new Vector3(p[0], p[1], p[2]);
+    plane.setFromNormalAndCoplanarPoint(normal, start);
+    // where the grabbing ray meets the plane; the handle then moves by the pointer's displacement
+    if (raycaster.ray.intersectPlane(plane, hit)) offset.subVectors(start, hit);
+    else offset.set(0, 0, 0);
     if (viewport.controls) viewport.controls.enabled = false;
     canvas.style.cursor = 'grabbing';
   };
@@ -83,7 +110,14 @@ export function enableDragging(viewport: Viewport, handles: readonly DragHandle[
     }
     if (e.pointerId !== pointerId) return;
     raycaster.setFromCamera(toNdc(canvas, e, ndc), camera);
-    if (raycaster.ray.intersectPlane(plane, hit)) active.onDrag([hit.x, hit.y, hit.z]);
+    if (raycaster.ray.intersectPlane(plane, hit)) {
+      hit.add(offset);
+      active.onDrag([hit.x, hit.y, hit.z]);
+    }
+  };
+
+  const onLeave = () => {
+    if (!active) canvas.style.cursor = '';
   };
 
   const onUp = (e: PointerEvent) => {
@@ -101,12 +135,16 @@ export function enableDragging(viewport: Viewport, handles: readonly DragHandle[
   canvas.addEventListener('pointermove', onMove);
   canvas.addEventListener('pointerup', onUp);
   canvas.addEventListener('pointercancel', onUp);
+  canvas.addEventListener('lostpointercapture', onUp);
+  canvas.addEventListener('pointerleave', onLeave);
   return {
     dispose() {
       canvas.removeEventListener('pointerdown', onDown, { capture: true });
       canvas.removeEventListener('pointermove', onMove);
       canvas.removeEventListener('pointerup', onUp);
       canvas.removeEventListener('pointercancel', onUp);
+      canvas.removeEventListener('lostpointercapture', onUp);
+      canvas.removeEventListener('pointerleave', onLeave);
     },
   };
 }

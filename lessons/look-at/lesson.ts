@@ -1,0 +1,197 @@
+/**
+ * The look-at lesson (slide "Choix de direction de visée"): the camera sits at an eye point C and
+ * aims at a chosen point O′. N is the viewing direction, U = N∧k/‖N∧k‖ and V = N∧U/‖N∧U‖ exactly
+ * as the slide writes them; that frame is right-handed with V pointing down, so beside it the page
+ * shows the fix V = U∧N, which gives the camera lesson's left-handed frame and matrix.
+ *
+ * Conventions (DESIGN.md "Where the slides disagree"): N goes FROM the eye TO the aimed point
+ * (N = CO′/‖CO′‖, the default case's CO read with O′ for O); the slide writes O′C, which reads the
+ * other way. Mat4 column-major, column vectors, P_c = C·P_w, z-up world.
+ */
+import { lookAtFrame, lookAtFrameFixed, lookAtMatrix } from '../../src/math/camera';
+import { cartesianToSpherical, handedness, tripleProduct } from '../../src/math/coordinates';
+import { frameMatrix } from '../../src/math/frames';
+import { invert, multiply } from '../../src/math/mat4';
+import { normalize, sub } from '../../src/math/vec3';
+import type { Mat4, Vec3 } from '../../src/math/types';
+import { defineLesson } from '../../src/kit/lesson';
+import { degrees, vec3 } from '../../src/kit/params';
+import { formatNumber } from '../../src/kit/format';
+import type { Lang } from '../../src/kit/i18n';
+import formulas from './formulas.ts?tex';
+import fr from './text.fr.md';
+import en from './text.en.md';
+
+/** The spherical position that opens the camera lesson at the same place (its parameters' grid). */
+export interface CameraLink {
+  /** ρ, θ, φ of eye − target, in the camera lesson's units and steps (0.1; 1°; 1°). */
+  readonly rho: number;
+  readonly theta: number;
+  readonly phi: number;
+  /** ρ had to be brought into the camera lesson's range [1, 20]. */
+  readonly clamped: boolean;
+  /** The target is not O: the camera lesson (which always aims at O) gets the eye relative to the target. */
+  readonly relative: boolean;
+  /** `rho=…&theta=…&phi=…` */
+  readonly query: string;
+}
+
+export interface LookAtModel {
+  eye: Vec3;
+  target: Vec3;
+  /** target − eye, the vector CO′ before it is normalised. */
+  sight: Vec3;
+  /** The viewing direction CO′/‖CO′‖; null when eye = target. */
+  N: Vec3 | null;
+  /** The slide's U = N∧k/‖N∧k‖; null when N ∥ k (or N is undefined). */
+  U: Vec3 | null;
+  /** The slide's V = N∧U/‖N∧U‖ (points down). */
+  V: Vec3 | null;
+  /** (U ∧ V)·N of the slide's frame: +1, right-handed (direct). */
+  handedness: number | null;
+  /** The fix V = U∧N (points up), as in the camera lesson's closed form. */
+  Vfix: Vec3 | null;
+  /** (U ∧ Vfix)·N: −1, left-handed (indirect), like the camera lesson's frame. */
+  handednessFix: number | null;
+  /** The slide's frame as a camera matrix: rows U, V, N, translation −R·C (frameMatrix). */
+  Cslide: Mat4 | null;
+  /** lookAtMatrix(eye, target): rows U, Vfix, N; the camera lesson's convention. */
+  C: Mat4 | null;
+  /**
+   * C⁻¹·Cslide: the world motion that the slide's frame adds to the fixed camera (Cslide = C·W).
+   * It is the mirror in the plane through C spanned by U and N, so the slide's picture is the
+   * fixed camera's picture of the mirrored world: upside down.
+   */
+  mirror: Mat4 | null;
+  /** 'same-point': eye = target, no N; 'down'/'up': N ∥ k, U undefined; null otherwise. */
+  degenerate: 'same-point' | 'down' | 'up' | null;
+  /** The camera lesson's ρ, θ, φ for the same position of the eye relative to the target. */
+  camera: CameraLink;
+}
+
+// The eye box and the target box keep ‖eye − target‖ ≤ 11√3 ≈ 19.05, inside the camera lesson's ρ ≤ 20.
+export const params = [
+  vec3('eye', { fr: 'Œil C (position de la caméra)', en: 'Eye C (camera position)' }, { min: -8, max: 8, step: 0.1, default: [6, 3.5, 4] }),
+  vec3('target', { fr: 'Point visé O′', en: 'Aimed point O′' }, { min: -3, max: 3, step: 0.1, default: [0, 0, 0] }),
+] as const;
+
+/** The camera lesson's parameter ranges (lessons/camera/lesson.ts): ρ ∈ [1, 20] step 0.1, θ ∈ [−180, 180], φ ∈ [0, 180], steps 1°. */
+const CAMERA_RHO = { min: 1, max: 20 };
+
+/** ρ, θ, φ of eye − target on the camera lesson's grid, and its query. */
+export function cameraLink(eye: Vec3, target: Vec3): CameraLink {
+  const s = cartesianToSpherical(sub(eye, target));
+  const rawRho = Math.round(s.rho * 10) / 10;
+  const rho = Math.min(CAMERA_RHO.max, Math.max(CAMERA_RHO.min, rawRho));
+  const theta = Math.round(degrees(s.theta)) + 0;
+  const phi = Math.round(degrees(s.phi)) + 0;
+  const relative = target.some((x) => x !== 0);
+  return { rho, theta, phi, clamped: rho !== rawRho, relative, query: `rho=${rho}&theta=${theta}&phi=${phi}` };
+}
+
+/** The address of the camera lesson at this position, from this lesson's folder. */
+export function cameraHref(model: LookAtModel, lang: Lang): string {
+  return `../camera/?${model.camera.query}&lang=${lang}`;
+}
+
+export function compute(p: { eye: Vec3; target: Vec3 }): LookAtModel {
+  const { eye, target } = p;
+  const sight = sub(target, eye);
+  const slide = lookAtFrame(sight);
+  const fixed = lookAtFrameFixed(sight);
+  const C = lookAtMatrix(eye, target);
+  // the same normalisation lookAtFrame applies; defined even when U is not (N ∥ k)
+  const N = normalize(sight);
+  const Cslide = slide ? frameMatrix(slide.U, slide.V, slide.N, eye) : null;
+  const Cinv = C ? invert(C) : null;
+  let degenerate: LookAtModel['degenerate'] = null;
+  if (N === null) degenerate = 'same-point';
+  else if (slide === null) degenerate = N[2] < 0 ? 'down' : 'up';
+  return {
+    eye, target, sight, N,
+    U: slide?.U ?? null,
+    V: slide?.V ?? null,
+    handedness: slide ? tripleProduct(slide.U, slide.V, slide.N) : null,
+    Vfix: fixed?.V ?? null,
+    handednessFix: fixed ? tripleProduct(fixed.U, fixed.V, fixed.N) : null,
+    Cslide, C,
+    mirror: Cinv && Cslide ? multiply(Cinv, Cslide) : null,
+    degenerate,
+    camera: cameraLink(eye, target),
+  };
+}
+
+const DASH = '—';
+const vectorText = (v: Vec3 | null, lang: Lang) => (v ? `(${v.map((x) => formatNumber(x, 2)).join(lang === 'fr' ? ' ; ' : ', ')})` : DASH);
+const handednessWord = (h: 'direct' | 'indirect' | null, lang: Lang) =>
+  h === null ? DASH : lang === 'fr' ? (h === 'direct' ? 'direct' : 'indirect') : h === 'direct' ? 'right-handed (direct)' : 'left-handed (indirect)';
+
+/** The sentence under the link to the camera lesson: what it opens, and what differs. */
+function cameraNote(m: LookAtModel, lang: Lang): string {
+  const { rho, theta, phi, clamped, relative } = m.camera;
+  const parts = [`ρ = ${rho}, θ = ${theta}°, φ = ${phi}°`];
+  if (relative) {
+    parts.push(lang === 'fr'
+      ? 'la leçon sur la caméra vise toujours O : elle s’ouvre avec l’œil placé par rapport au point visé (C − O′)'
+      : 'the camera lesson always aims at O: it opens with the eye placed relative to the aimed point (C − O′)');
+  }
+  if (clamped) parts.push(lang === 'fr' ? 'ρ est ramené dans [1, 20], l’intervalle de cette leçon' : 'ρ is brought into [1, 20], that lesson’s range');
+  return parts.join(lang === 'fr' ? ' ; ' : '; ');
+}
+
+export default defineLesson({
+  slug: 'look-at',
+  title: { fr: 'Choisir la direction de visée', en: 'Choosing where to look' },
+  slides: ['Choix de direction de visée', 'Matrice de Caméra'],
+  params,
+  steps: [{ id: 'N' }, { id: 'U' }, { id: 'V' }, { id: 'fix' }],
+  compute,
+  status: (m) => (m.degenerate ? { kind: 'degenerate', slot: `degenerate-${m.degenerate}` } : null),
+  statusSlots: ['degenerate-same-point', 'degenerate-down', 'degenerate-up'],
+  panels: [
+    { name: 'N', kind: 'vector', value: (m) => m.N, formula: 'N', steps: [0] },
+    { name: 'U', kind: 'vector', value: (m) => m.U, formula: 'U', steps: [1] },
+    { name: 'V', kind: 'vector', value: (m) => m.V, formula: 'V', steps: [2] },
+    { name: 'UVN', kind: 'scalar', value: (m) => m.handedness, formula: 'UVN', steps: [2] },
+    { name: 'Cslide', kind: 'matrix', value: (m) => m.Cslide, formula: 'Cslide', steps: [2], code: true },
+    { name: 'Vfix', kind: 'vector', value: (m) => m.Vfix, formula: 'Vfix', steps: [3] },
+    { name: 'UVNfix', kind: 'scalar', value: (m) => m.handednessFix, formula: 'UVNfix', steps: [3] },
+    { name: 'C', kind: 'matrix', value: (m) => m.C, formula: 'C', steps: [3], code: true },
+  ],
+  formulas,
+  prose: ['slide', 'notation', 'handedness', 'picture', 'fix', 'degenerate', 'camera-link'],
+  exercises: [
+    {
+      id: 'right-is-j',
+      kind: 'state',
+      // U = N∧k/‖N∧k‖ = (N_y, −N_x, 0)/‖…‖ is j exactly when N_y = 0 and N_x < 0: looking along −i (tilted or not)
+      check: (_p, m) => m.U !== null && Math.abs(m.U[0]) < 1e-3 && Math.abs(m.U[1] - 1) < 1e-3,
+    },
+    { id: 'slide-hand', kind: 'choice', options: ['direct', 'indirect', 'depends'], answer: 'direct' },
+    { id: 'picture', kind: 'choice', options: ['same', 'flipped', 'rotated'], answer: 'flipped' },
+    {
+      id: 'break-it',
+      kind: 'state',
+      // eye straight above the aimed point: N = −k, N∧k = 0
+      check: (_p, m) => m.degenerate === 'down',
+    },
+  ],
+  live: (m, _p, lang) => ({
+    eye: vectorText(m.eye, lang),
+    target: vectorText(m.target, lang),
+    N: vectorText(m.N, lang),
+    U: vectorText(m.U, lang),
+    V: vectorText(m.V, lang),
+    Vfix: vectorText(m.Vfix, lang),
+    uvn: m.handedness === null ? DASH : formatNumber(m.handedness, 2),
+    hand: handednessWord(m.U && m.V && m.N ? handedness(m.U, m.V, m.N) : null, lang),
+    handFix: handednessWord(m.U && m.Vfix && m.N ? handedness(m.U, m.Vfix, m.N) : null, lang),
+    cameraNote: cameraNote(m, lang),
+  }),
+  scene: () => import('./scene'),
+  text: { fr, en },
+  viewLabel: {
+    fr: 'Vue 3D : la théière, l’œil C et le point visé O′ (déplaçables à la souris ou au doigt), les vecteurs N, U, V de la diapositive et V corrigé ; en médaillons, l’image que donne le repère de la diapositive (à gauche, à l’envers) et celle du repère corrigé (à droite).',
+    en: '3D view: the teapot, the eye C and the aimed point O′ (draggable with a mouse or a finger), the slide’s N, U, V and the fixed V; inset, the picture the slide’s frame gives (left, upside down) and the fixed frame’s (right).',
+  },
+});
