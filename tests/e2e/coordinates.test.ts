@@ -7,6 +7,7 @@ import { cartesianToCylindrical, cartesianToSpherical } from '../../src/math/coo
 import type { Vec3 } from '../../src/math/types';
 import { closeBrowser, open } from './support';
 import { dataValues, lessonContract, mainCanvas, sceneReady } from './lesson-contract';
+import { pixelDifference } from './pixels';
 
 afterAll(closeBrowser);
 
@@ -69,30 +70,6 @@ async function markerCentre(page: Page): Promise<{ x: number; y: number }> {
   return { x: box.x + found.x * scale, y: box.y + found.y * scale };
 }
 
-/**
- * Share of pixels that differ between two same-size screenshots, computed inside the page (only
- * the PNGs go in and one number comes out: quicker than shipping every pixel back to Node).
- */
-async function changedShare(page: Page, a: Buffer, b: Buffer): Promise<number> {
-  return page.evaluate(async ([pa, pb]) => {
-    const pixels = async (b64: string) => {
-      const img = new Image();
-      img.src = `data:image/png;base64,${b64}`;
-      await img.decode();
-      const c = document.createElement('canvas');
-      c.width = img.width;
-      c.height = img.height;
-      const ctx = c.getContext('2d')!;
-      ctx.drawImage(img, 0, 0);
-      return ctx.getImageData(0, 0, c.width, c.height).data;
-    };
-    const [x, y] = [await pixels(pa!), await pixels(pb!)];
-    let diff = 0;
-    for (let k = 0; k < x.length; k += 4) if (Math.abs(x[k]! - y[k]!) + Math.abs(x[k + 1]! - y[k + 1]!) + Math.abs(x[k + 2]! - y[k + 2]!) > 24) diff++;
-    return diff / (x.length / 4);
-  }, [a.toString('base64'), b.toString('base64')]);
-}
-
 describe('coordinates lesson: what is its own', () => {
   it('the spherical and cylindrical editors rewrite p; the three forms stay in sync', async () => {
     const { page, problems, close } = await open('/lessons/coordinates/?lang=en');
@@ -149,7 +126,7 @@ describe('coordinates lesson: what is its own', () => {
     expect(await dataValues(page, 'triad')).toEqual([[1, 0, 0], [0, 1, 0], [0, 0, -1]]);
     expect(await page.locator('.prose').first().textContent()).toMatch(/\(i, j, −k\), which is indirect/);
     await page.waitForTimeout(300);
-    expect(await changedShare(page, before, await mainCanvas(page).screenshot()), 'share of pixels changed').toBeGreaterThan(0.002);
+    expect(await pixelDifference(page, before, await mainCanvas(page).screenshot()), 'share of pixels changed').toBeGreaterThan(0.002);
     await page.locator('label[for="param-flip-x"]').click();
     await expect.poll(() => dataValues(page, 'triad')).toEqual([[-1, 0, 0], [0, 1, 0], [0, 0, 1]]);
     expect(await values(page, 'triple')).toEqual([-1]);
