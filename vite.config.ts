@@ -43,6 +43,9 @@ export default defineConfig({
   // Relative base: the built site works from any sub-folder (GitHub Pages, a course server, file shares).
   base: './',
   plugins: [lessonText(), homePage()],
+  // The 3D view renders in a module worker (src/three/worker.ts) that loads one scene chunk of
+  // many: ES output is what allows code splitting in a worker.
+  worker: { format: 'es', plugins: () => [lessonText()] },
   build: {
     target: 'es2022',
     // three.js is one ~570 kB chunk (141 kB gzipped), loaded after the formulas are on screen

@@ -46,12 +46,9 @@ export function createScene(ctx: SceneContext): SceneHandle<CameraModel> {
   };
   viewport.setViews([viewport.mainView, inset]);
 
-  // A caption over the inset says what it is (the canvas itself is one picture for assistive tech).
-  const caption = document.createElement('p');
-  caption.className = 'viewport__caption';
-  caption.setAttribute('aria-hidden', 'true');
-  viewport.canvas.parentElement?.append(caption);
-  const setCaption = (lang: 'fr' | 'en') => (caption.textContent = lang === 'fr' ? 'Vu par la caméra' : 'Through the camera');
+  // A caption over the inset says what it is (the canvas itself is one picture for assistive tech);
+  // the kit's .viewport__caption CSS puts it on the inset's top edge.
+  const setCaption = (lang: 'fr' | 'en') => ctx.caption('inset', { text: lang === 'fr' ? 'Vu par la caméra' : 'Through the camera' });
   setCaption(ctx.lang);
 
   let shown: Frame | null = null;
@@ -89,7 +86,7 @@ export function createScene(ctx: SceneContext): SceneHandle<CameraModel> {
     setLang: setCaption,
     dispose() {
       stopAnimation?.();
-      caption.remove();
+      ctx.caption('inset', null);
     },
   };
 }

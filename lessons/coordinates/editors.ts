@@ -8,8 +8,8 @@
  * to its box, snapped to its 0.01 grid), so the three forms can never disagree; a typed angle
  * may come back a hair different (36.9° for 37°), which is the point's true angle on that grid.
  *
- * Writing p needs `setParams`, which the kit hands to the scene: the editors are built by
- * main.ts at once (no layout shift), disabled, and the scene connects them when it starts.
+ * Writing p needs `setParams`: main.ts builds the editors as a page part of the kit, at once (no
+ * layout shift), and connects them; they work with or without the 3D view.
  */
 import { cylindricalToCartesian, sphericalToCartesian } from '../../src/math/coordinates';
 import type { Vec3 } from '../../src/math/types';
@@ -78,20 +78,12 @@ export function pointFromEdit(model: CoordinatesModel, form: Form, index: 0 | 1 
 /** Text for a field: lengths to 0.01, angles to 0.1°, never "-0". */
 const fieldText = (x: number, angle: boolean) => String(Number(x.toFixed(angle ? 1 : 2)) + 0);
 
-const mounted = new WeakMap<Element, Editors>();
 
 /** Build the editors and put them on the page just after `anchor` (the kit's controls). */
 export function mountEditors(anchor: Element, initial: CoordinatesModel, lang: Lang): Editors {
   const editors = createEditors(initial, lang);
   anchor.after(editors.element);
-  mounted.set(editors.element, editors);
   return editors;
-}
-
-/** The editors main.ts mounted on this page, for the scene to connect (null if none). */
-export function findEditors(): Editors | null {
-  const el = document.getElementById('coord-editors');
-  return el ? (mounted.get(el) ?? null) : null;
 }
 
 export function createEditors(initial: CoordinatesModel, lang: Lang): Editors {

@@ -5,7 +5,7 @@
  * (ρ, θ, φ) and cylindrical (r, θ, z) form; and a triad of axes, the world's (i, j, k) with
  * one axis possibly flipped, direct or indirect by the sign of (i ∧ j) · k.
  *
- * The spherical and cylindrical editors (editors.ts, mounted by the scene) do not hold values
+ * The spherical and cylindrical editors (editors.ts, a page part of main.ts) do not hold values
  * of their own: they convert what the learner types back to p with src/math and set p.
  */
 import { cartesianToCylindrical, cartesianToSpherical, handedness, tripleProduct, type Handedness } from '../../src/math/coordinates';

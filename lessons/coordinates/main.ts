@@ -1,15 +1,16 @@
 import { mountLesson } from '../../src/kit/mount';
 import { parseParams } from '../../src/kit/params';
-import lesson from './lesson';
+import type { PagePart } from '../../src/kit/lesson';
+import lesson, { type CoordinatesModel } from './lesson';
 import { mountEditors } from './editors';
 import './coordinates.css';
 
-mountLesson(lesson);
+// The spherical and cylindrical editors, right after the kit's controls: they show the model's
+// other forms of p and write p back through the kit, with or without the 3D view.
+const editors: PagePart<CoordinatesModel, unknown> = (ctx) => {
+  const e = mountEditors(ctx.regions.controls, lesson.compute(parseParams(lesson.params, location.search).values), ctx.lang);
+  e.connect((p) => ctx.setParams({ p }));
+  return { update: (model) => e.show(model), setLang: (lang) => e.setLang(lang) };
+};
 
-// The spherical and cylindrical editors go right after the kit's controls, now, so nothing
-// moves when the 3D scene (which connects them to p) arrives.
-const controls = document.querySelector('.lesson__side .controls');
-if (controls) {
-  const lang = document.documentElement.lang === 'en' ? 'en' : 'fr';
-  mountEditors(controls, lesson.compute(parseParams(lesson.params, location.search).values), lang);
-}
+mountLesson(lesson, { parts: [editors] });

@@ -15,7 +15,6 @@ import { enableDragging } from '../../src/three/drag';
 import { add, cross, length, normalize, scale } from '../../src/math/vec3';
 import type { Vec3 } from '../../src/math/types';
 import type { CoordinatesModel } from './lesson';
-import { findEditors } from './editors';
 
 const COLORS = {
   point: '#b8323f',
@@ -64,7 +63,7 @@ export function createScene(ctx: SceneContext): SceneHandle<CoordinatesModel> {
   const { scene } = viewport;
   // Seen from the front right (i towards the viewer, j to the right); further back on a narrow
   // (phone) canvas, whose horizontal field of view is smaller, so the triad stays in the picture.
-  const { width, height } = viewport.canvas.getBoundingClientRect();
+  const { width, height } = viewport.size();
   const back = width > 0 && height > 0 && width / height < 1.2 ? 1.15 : 1;
   const target: Vec3 = [0.4, -1.35, 1.1];
   viewport.setHome(add(target, scale([9.2, 0.9, 4.5], back)), target);
@@ -111,11 +110,6 @@ export function createScene(ctx: SceneContext): SceneHandle<CoordinatesModel> {
   const dragging = enableDragging(viewport, [
     { object: marker.object, position: () => current?.p ?? [0, 0, 0], onDrag: (p) => ctx.setParams({ p }) },
   ]);
-
-  // The spherical and cylindrical editors (built by main.ts) write p from here on.
-  const editors = findEditors();
-  editors?.setLang(ctx.lang);
-  editors?.connect((p) => ctx.setParams({ p }));
 
   const drawPoint = (m: CoordinatesModel, step: number) => {
     const { p, foot } = m;
@@ -202,10 +196,8 @@ export function createScene(ctx: SceneContext): SceneHandle<CoordinatesModel> {
       current = model;
       drawPoint(model, step);
       drawTriad(model);
-      editors?.show(model);
     },
     setLang(l) {
-      editors?.setLang(l);
       for (const h of ['direct', 'indirect'] as const) handLabels[h].setText(handText(h, l));
     },
     dispose() {

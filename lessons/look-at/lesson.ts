@@ -189,6 +189,8 @@ export default defineLesson({
     cameraNote: cameraNote(m, lang),
   }),
   scene: () => import('./scene'),
+  // N ∥ k and C = O′ are drawn as what they are (N without U, the ring of horizontal directions, no picture)
+  degenerateScene: 'current',
   text: { fr, en },
   viewLabel: {
     fr: 'Vue 3D : la théière, l’œil C et le point visé O′ (déplaçables à la souris ou au doigt), les vecteurs N, U, V de la diapositive et V corrigé ; en médaillons, l’image que donne le repère de la diapositive (à gauche, à l’envers) et celle du repère corrigé (à droite).',

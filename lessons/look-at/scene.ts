@@ -122,27 +122,24 @@ export function createScene(ctx: SceneContext): SceneHandle<LookAtModel> {
   scene.add(fixCamera);
   mirrorScene.add(slideCamera);
 
-  const box = viewport.canvas.parentElement;
-  const caption = (): HTMLParagraphElement => {
-    const p = document.createElement('p');
-    p.className = 'viewport__caption';
-    p.setAttribute('aria-hidden', 'true'); // the canvas's label says what the insets show
-    box?.append(p);
-    return p;
-  };
-  const slideCaption = caption();
-  const fixCaption = caption();
-  const place = (p: HTMLElement) => (r: ViewRect) => {
-    const left = `${r.x - 2}px`, bottom = `${r.y + r.h + 2}px`, maxWidth = `${r.w + 4}px`;
-    if (p.style.left === left && p.style.bottom === bottom) return;
-    Object.assign(p.style, { left, right: 'auto', bottom, maxWidth });
-    p.dataset.rect = `${r.x},${r.y},${r.w},${r.h}`; // the inset's rectangle (from the bottom-left), for tests
+  // Each inset's caption sits on its top edge: the rectangle is known when the view is drawn.
+  interface InsetCaption { readonly id: 'slide' | 'fix'; rect: ViewRect | null; shown: boolean }
+  const slideCaption: InsetCaption = { id: 'slide', rect: null, shown: false };
+  const fixCaption: InsetCaption = { id: 'fix', rect: null, shown: false };
+  let captionLang: Lang = ctx.lang;
+  const showCaption = (c: InsetCaption) =>
+    ctx.caption(c.id, c.shown && c.rect ? { text: CAPTIONS[captionLang][c.id], rect: c.rect } : null);
+  const place = (c: InsetCaption) => (r: ViewRect) => {
+    if (c.rect && c.rect.x === r.x && c.rect.y === r.y && c.rect.w === r.w && c.rect.h === r.h) return;
+    c.rect = r;
+    showCaption(c);
   };
   const slideView: View = { camera: slideCamera, scene: mirrorScene, rect: insetPair(0, place(slideCaption)), background: '#ffffff', border: '#14213d' };
   const fixView: View = { camera: fixCamera, rect: insetPair(1, place(fixCaption)), background: '#ffffff', border: '#14213d', hide: outside };
   const setLang = (lang: Lang) => {
-    slideCaption.textContent = CAPTIONS[lang].slide;
-    fixCaption.textContent = CAPTIONS[lang].fix;
+    captionLang = lang;
+    showCaption(slideCaption);
+    showCaption(fixCaption);
   };
   setLang(ctx.lang);
 
@@ -206,15 +203,17 @@ export function createScene(ctx: SceneContext): SceneHandle<LookAtModel> {
       const views: View[] = [viewport.mainView];
       if (hasFrame && step >= 2) views.push(slideView);
       if (hasFrame && step >= 3) views.push(fixView);
-      slideCaption.hidden = !views.includes(slideView);
-      fixCaption.hidden = !views.includes(fixView);
+      slideCaption.shown = views.includes(slideView);
+      fixCaption.shown = views.includes(fixView);
+      showCaption(slideCaption);
+      showCaption(fixCaption);
       viewport.setViews(views);
     },
     setLang,
     dispose() {
       dragging.dispose();
-      slideCaption.remove();
-      fixCaption.remove();
+      ctx.caption('slide', null);
+      ctx.caption('fix', null);
     },
   };
 }

@@ -7,6 +7,7 @@
  * The distances d_x, d_y, d_z are choices whose URL values are numbers or `inf` (`dx=inf`): the
  * kit's numeric parameters are finite, and a choice keeps the URL readable.
  */
+import { GRID } from './grid';
 import { parallel, perspective, perspective3, projectSteps, vanishingPoint } from '../../src/math/projection';
 import { cross, dot, normalize, scale, sub } from '../../src/math/vec3';
 import type { Mat4, Vec3, Vec4 } from '../../src/math/types';
@@ -24,37 +25,8 @@ export type Distance = (typeof DISTANCES)[number];
 /** A distance choice as a number: `inf` is Infinity. */
 export const distanceValue = (d: Distance): number => (d === 'inf' ? Infinity : Number(d));
 
-/** The grid of cubes of the three-axis slide: 2 × 2 × 2 unit cubes filling [2, 4]³. */
-export const GRID_LINES = [2, 3, 4] as const;
-
-/** A segment of the cube grid along one axis (0: x, 1: y, 2: z). */
-export interface GridSegment {
-  readonly axis: 0 | 1 | 2;
-  readonly from: Vec3;
-  readonly to: Vec3;
-}
-
-/** The 27 edges of the grid: for each axis, the 3 × 3 lines along it. */
-export const GRID: readonly GridSegment[] = (() => {
-  const lo = GRID_LINES[0];
-  const hi = GRID_LINES[GRID_LINES.length - 1]!;
-  const out: GridSegment[] = [];
-  for (const axis of [0, 1, 2] as const) {
-    for (const a of GRID_LINES) {
-      for (const b of GRID_LINES) {
-        const from = [0, 0, 0] as [number, number, number];
-        const to = [0, 0, 0] as [number, number, number];
-        const [u, v] = [(axis + 1) % 3, (axis + 2) % 3];
-        from[axis] = lo;
-        to[axis] = hi;
-        from[u] = to[u] = a;
-        from[v] = to[v] = b;
-        out.push({ axis, from, to });
-      }
-    }
-  }
-  return out;
-})();
+// The grid of cubes lives in grid.ts: the scene (in a worker) uses it without this file's text.
+export { GRID, GRID_LINES, type GridSegment } from './grid';
 
 /** The picture plane of a projection: its points X satisfy n·X = 1 (perspective) or z = 0 (parallel). */
 export interface PicturePlane {

@@ -1,4 +1,5 @@
 import { mountLesson } from '../../src/kit/mount';
 import lesson from './lesson';
+import { projectionFigure } from './page';
 
-mountLesson(lesson);
+mountLesson(lesson, { parts: [projectionFigure] });

@@ -16,13 +16,10 @@ import type { SceneContext, SceneHandle } from '../../src/kit/lesson';
 import { AXIS_COLORS, createAxes, createLabel, createPointMarker, type Label } from '../../src/three/helpers';
 import type { View, ViewRect } from '../../src/three/viewport';
 import type { Vec3 } from '../../src/math/types';
-import { GRID, type ProjectionModel } from './lesson';
-import { createDiagram } from './diagram';
+import type { ProjectionModel } from './lesson';
+import { GRID } from './grid';
+import { SPACE_SHARE, STACK_BELOW } from './layout';
 
-/** Below this canvas width the two parts are stacked (space on top), as on a phone. */
-const STACK_BELOW = 560;
-/** Share of the canvas given to the space view. */
-const SPACE_SHARE = 0.58;
 const GAP = 2;
 
 function spaceRect(width: number, height: number): ViewRect {
@@ -41,20 +38,6 @@ function pictureRect(width: number, height: number): ViewRect {
   const w0 = Math.round(width * SPACE_SHARE);
   return { x: w0 + GAP / 2, y: 0, w: width - w0 - GAP / 2, h: height };
 }
-
-// The caption of the picture part sits at its top-right corner, in both layouts (fit() leaves room for it).
-const CSS = `
-.projection-caption { position: absolute; top: 8px; right: 8px; margin: 0; padding: 0.1rem 0.5rem;
-  background: var(--ink, #14213d); color: #fff; font-size: 0.8rem; border-radius: 4px; pointer-events: none; }
-.projection-diagram { margin: 0; padding: 0.5rem 0.75rem; background: var(--card, #fff); border: 1px solid var(--line, #d0d5dd);
-  border-radius: var(--radius, 10px); }
-.projection-diagram svg { display: block; max-height: 190px; }
-.projection-diagram figcaption { font-size: 0.9rem; margin-top: 0.25rem; }
-@media (max-width: 600px) { #viewport { aspect-ratio: 4 / 5; } }
-body.present #viewport { max-height: 58vh; }
-@container (max-width: ${STACK_BELOW - 1}px) { .projection-caption { top: calc(${SPACE_SHARE * 100}% + 8px); } }
-body.present .projection-diagram svg { max-height: 150px; }
-`;
 
 /** A LineSegments whose positions (and colours) are rewritten in place; `capacity` segments at most. */
 function segments(capacity: number, material: LineBasicMaterial) {
@@ -203,24 +186,17 @@ export function createScene(ctx: SceneContext): SceneHandle<ProjectionModel> {
   pictureScene.visible = false;
   let started = false;
 
-  const style = document.createElement('style');
-  style.textContent = CSS;
-  document.head.append(style);
-  const caption = document.createElement('p');
-  caption.className = 'projection-caption';
-  caption.setAttribute('aria-hidden', 'true');
-  viewport.canvas.parentElement?.append(caption);
-  // the slide's figure of the similar triangles, live, under the 3D view
-  const diagram = createDiagram(ctx.lang);
-  viewport.canvas.parentElement?.after(diagram.element);
   let lang = ctx.lang;
   let lastModel: ProjectionModel | null = null;
   const setCaption = () => {
-    caption.hidden = lastModel === null;
     const parallel = lastModel?.mode === 'parallel';
-    caption.textContent = lang === 'fr'
-      ? parallel ? 'Image sur le plan z = 0' : 'Image sur le plan de projection'
-      : parallel ? 'Picture on the plane z = 0' : 'Picture on the projection plane';
+    // the caption of the picture part, at its top-right corner (page.ts's CSS; fit() leaves room for it)
+    ctx.caption('picture', lastModel === null ? null : {
+      className: 'projection-caption',
+      text: lang === 'fr'
+        ? parallel ? 'Image sur le plan z = 0' : 'Image sur le plan de projection'
+        : parallel ? 'Picture on the plane z = 0' : 'Picture on the projection plane',
+    });
     noVanishing.setText(lastModel && lastModel.picture && lastModel.picture.vanishing.length === 0 ? (lang === 'fr' ? 'aucun point de fuite' : 'no vanishing point') : '');
   };
 
@@ -311,19 +287,15 @@ export function createScene(ctx: SceneContext): SceneHandle<ProjectionModel> {
       });
       noVanishing.setPosition([0, half[1] + 0.03, 0.02]);
       setCaption();
-      diagram.update(model);
       ctx.requestRender();
     },
     setLang(l) {
       lang = l;
       setCaption();
-      diagram.setLang(l);
       ctx.requestRender();
     },
     dispose() {
-      caption.remove();
-      style.remove();
-      diagram.element.remove();
+      ctx.caption('picture', null);
     },
   };
 }

@@ -62,6 +62,18 @@ export interface LessonStatus {
   readonly slot: string;
 }
 
+/**
+ * A caption over the 3D view (a short text naming an inset), drawn by the page as HTML over the
+ * canvas with aria-hidden (the canvas's label says what the view shows).
+ */
+export interface Caption {
+  readonly text: string;
+  /** Where: the view rectangle it names, in CSS px from the canvas's BOTTOM-left (a View's rect); the caption sits on its top edge. Without it the class's CSS places it. */
+  readonly rect?: { readonly x: number; readonly y: number; readonly w: number; readonly h: number };
+  /** Extra class names (the lesson's CSS, loaded by its page). */
+  readonly className?: string;
+}
+
 export interface SceneContext {
   readonly viewport: Viewport;
   readonly lang: Lang;
@@ -72,7 +84,35 @@ export interface SceneContext {
    * input, the controls and the URL follow, and the model is recomputed.
    */
   readonly setParams: (values: Readonly<Record<string, unknown>>) => void;
+  /**
+   * Show, change or (with null) remove the caption `id` over the view. The scene may run in a
+   * worker, with no DOM: this is its only way to put text on the page (labels inside the 3D
+   * view are drawn by src/three/label.ts).
+   */
+  readonly caption: (id: string, caption: Caption | null) => void;
 }
+
+/**
+ * A page part: a lesson's own main-thread DOM beyond the kit's (editors, a 2D figure, links),
+ * that follows the model and may set parameters. Given to `mountLesson(spec, { parts })` by
+ * the lesson's main.ts (lesson.ts stays pure), built right after the kit's layout, with or
+ * without WebGL.
+ */
+export interface PageContext {
+  readonly lang: Lang;
+  /** The page's main regions, for a part to place its DOM. */
+  readonly regions: { readonly viewport: HTMLElement; readonly controls: HTMLElement; readonly panels: HTMLElement; readonly prose: HTMLElement };
+  /** Change parameters (validated and clamped; the controls, the URL and the model follow). */
+  readonly setParams: (values: Readonly<Record<string, unknown>>) => void;
+}
+
+export interface PagePartHandle<M, P> {
+  /** After every change of the model (the current one, degenerate or not). */
+  update?(model: M, params: P, step: number): void;
+  setLang?(lang: Lang): void;
+}
+
+export type PagePart<M, P> = (ctx: PageContext) => PagePartHandle<M, P>;
 
 export interface SceneHandle<M> {
   /** Bring the three.js objects up to date; `animate` is false under prefers-reduced-motion. */
@@ -104,7 +144,18 @@ export interface LessonSpec<S extends readonly ParamSpec[], M> {
   readonly exercises: readonly ExerciseSpec<ParamValues<S>, M>[];
   /** Short live values for `{{name}}` placeholders in the text. */
   readonly live?: (model: M, params: ParamValues<S>, lang: Lang) => Readonly<Record<string, string>>;
+  /**
+   * The lesson's three.js scene (scene.ts). It runs in a Web Worker where the browser can
+   * (src/three/worker.ts finds it by the lesson's slug), else on the page through this import,
+   * so it must not touch the DOM, and the model must be plain data (structured-cloneable).
+   */
   readonly scene: () => Promise<SceneModule<M>>;
+  /**
+   * What the scene is given when the status is 'degenerate': by default the last valid model
+   * (the picture stays); 'current' for a lesson whose scene draws the degenerate case itself.
+   */
+  readonly degenerateScene?: 'last-valid' | 'current';
+
   readonly text: Readonly<Record<Lang, LessonText>>;
   /** The view's accessible description, per language. */
   readonly viewLabel: Label;

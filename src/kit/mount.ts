@@ -12,11 +12,11 @@ import '../styles/lesson.css';
 import { chooseLang, fill, ui, type Lang, type UiStrings } from './i18n';
 import type { Decimals } from './format';
 import { clampValue, defaults, parseKitOptions, parseParams, serializeParams, type Notice, type ParamSpec, type ParamValue, type ParamValues } from './params';
-import type { LessonSpec, SceneHandle } from './lesson';
+import type { LessonSpec, PagePart, PagePartHandle, SceneModule } from './lesson';
 import { buildControls } from './dom/controls';
 import { buildPanels, type MatrixView } from './dom/panels';
 import { h, trustedHtml } from './dom/html';
-import type { Viewport } from '../three/viewport';
+import { startViewportClient, type ViewportClient } from './viewport-client';
 
 interface State<S extends readonly ParamSpec[]> {
   params: ParamValues<S>;
@@ -37,7 +37,15 @@ function storedLang(): string | null {
 
 const reducedMotion = () => matchMedia('(prefers-reduced-motion: reduce)').matches;
 
-export function mountLesson<const S extends readonly ParamSpec[], M>(spec: LessonSpec<S, M>, root: HTMLElement = document.body): void {
+export interface MountOptions<M, P> {
+  /** Where the page goes; default document.body. */
+  readonly root?: HTMLElement;
+  /** The lesson's own page parts (main-thread DOM), in order. */
+  readonly parts?: readonly PagePart<M, P>[];
+}
+
+export function mountLesson<const S extends readonly ParamSpec[], M>(spec: LessonSpec<S, M>, options: MountOptions<M, ParamValues<S>> = {}): void {
+  const root = options.root ?? document.body;
   const query = location.search;
   const parsed = parseParams(spec.params, query);
   const kit = parseKitOptions(query);
@@ -182,8 +190,9 @@ export function mountLesson<const S extends readonly ParamSpec[], M>(spec: Lesso
   // ---- model ----------------------------------------------------------------------------------
   let model: M = spec.compute(state.params);
   let lastValid: M | null = null;
-  let scene: SceneHandle<M> | null = null;
-  let viewport: Viewport | null = null;
+  let client: ViewportClient | null = null;
+  let sceneReady = false;
+  let partHandles: PagePartHandle<M, ParamValues<S>>[] = [];
   let viewportProblem: 'noWebGL' | 'contextLost' | 'sceneFailed' | 'sceneLoading' | null = null;
 
   const renderStatus = () => {
@@ -218,10 +227,11 @@ export function mountLesson<const S extends readonly ParamSpec[], M>(spec: Lesso
     panels.setStep(state.step);
   };
 
+  // The scene may be in a worker: it gets a copy of the model (plain data) and the step.
   const updateScene = () => {
-    if (!scene || !lastValid) return;
-    scene.update(lastValid, state.step, { animate: !reducedMotion() });
-    viewport?.requestRender();
+    const shown = spec.degenerateScene === 'current' ? model : lastValid;
+    if (!client || shown === null) return;
+    client.send({ type: 'update', model: shown, step: state.step, animate: sceneReady && !reducedMotion() });
   };
 
   let urlTimer: number | undefined;
@@ -243,6 +253,7 @@ export function mountLesson<const S extends readonly ParamSpec[], M>(spec: Lesso
     exerciseViews.forEach((e) => e.refresh());
     renderLive();
     renderStatus();
+    for (const part of partHandles) part.update?.(model, state.params, state.step);
     updateScene();
     performance.measure('lesson-update', { start: t0, end: performance.now() });
     writeUrl();
@@ -289,7 +300,9 @@ export function mountLesson<const S extends readonly ParamSpec[], M>(spec: Lesso
     controls.setLang(state.lang);
     panels.setLang(state.lang, strings, text);
     exerciseViews.forEach((e) => e.setLang());
-    scene?.setLang?.(state.lang);
+    client?.send({ type: 'lang', lang: state.lang });
+    client?.setLabel(spec.viewLabel[state.lang]);
+    for (const part of partHandles) part.setLang?.(state.lang);
     renderViewportMessage();
     renderSteps();
   };
@@ -306,6 +319,7 @@ export function mountLesson<const S extends readonly ParamSpec[], M>(spec: Lesso
     if (next === state.step) return;
     state.step = next;
     renderSteps();
+    for (const part of partHandles) part.update?.(model, state.params, state.step);
     updateScene();
     writeUrl();
   }
@@ -381,59 +395,60 @@ export function mountLesson<const S extends readonly ParamSpec[], M>(spec: Lesso
     update();
   }
 
-  const nextTask = () => new Promise<void>((resolve) => setTimeout(resolve, 0));
-
-  // ---- the 3D view (loaded after the formulas are on screen) -------------------------------
-  const startScene = async () => {
-    // three.js arrives in its own chunk, after the formulas and controls are on screen
-    // (performance marks 'scene:*' let scripts/budgets.mjs say where the start-up time goes)
+  // ---- the 3D view (after the formulas are on screen; in a worker where the browser can) -----
+  const startScene = () => {
+    // 'scene:*' performance marks let scripts/budgets.mjs say where the start-up time goes
     performance.mark('scene:start');
-    const { createViewport } = await import('../three/viewport');
-    performance.mark('scene:three-loaded');
-    viewport = createViewport(viewportBox, {
-      label: spec.viewLabel[state.lang],
-      onContextLost: () => {
-        viewportProblem = 'contextLost';
-        renderViewportMessage();
-      },
-      onContextRestored: () => {
-        viewportProblem = null;
-        renderViewportMessage();
-        updateScene();
-      },
-    });
-    if (!viewport) {
-      viewportProblem = 'noWebGL';
-      renderViewportMessage();
-      return;
-    }
-    performance.mark('scene:viewport');
     viewportProblem = 'sceneLoading';
     renderViewportMessage();
-    try {
-      const module = await spec.scene();
-      performance.mark('scene:module');
-      const vp = viewport;
-      await nextTask(); // let the page answer input between the big pieces of work
-      scene = module.createScene({ viewport: vp, lang: state.lang, requestRender: () => vp.requestRender(), setParams });
-      if (lastValid) scene.update(lastValid, state.step, { animate: false });
-      performance.mark('scene:created');
-      await nextTask();
-      await vp.compile(); // shaders compile off the main thread where the browser can
-      performance.mark('scene:compiled');
-      viewportProblem = null;
-      viewportBox.dataset.scene = 'ready';
-    } catch (err) {
-      viewportProblem = 'sceneFailed';
-      console.error(err);
-    }
-    renderViewportMessage();
+    client = startViewportClient({
+      box: viewportBox,
+      slug: spec.slug,
+      lang: state.lang,
+      label: spec.viewLabel[state.lang],
+      loadScene: spec.scene as () => Promise<SceneModule<unknown>>,
+      onSetParams: setParams,
+      onStatus: (status) => {
+        performance.mark(`scene:${status}`);
+        if (status === 'ready') {
+          sceneReady = true;
+          viewportProblem = null;
+          viewportBox.dataset.scene = 'ready';
+          viewportBox.dataset.sceneThread = client?.mode ?? '';
+        } else if (status === 'contextRestored') viewportProblem = null;
+        else viewportProblem = status === 'noWebGL' ? 'noWebGL' : status === 'contextLost' ? 'contextLost' : 'sceneFailed';
+        if (status === 'noWebGL') viewportBox.querySelector('canvas')?.remove();
+        renderViewportMessage();
+      },
+    });
     updateScene();
+    // Simulate a lost GPU (the browser tests check the page's recovery; no user can reach this).
+    viewportBox.addEventListener('simulate-context', (e) => {
+      const action = (e as CustomEvent<string>).detail === 'restore' ? 'restore-context' : 'lose-context';
+      client?.send({ type: 'simulate', action });
+    });
+  };
+
+  partHandles = (options.parts ?? []).map((part) =>
+    part({ lang: state.lang, setParams, regions: { viewport: viewportBox, controls: controlsSection, panels: panelsSection, prose } }),
+  );
+  // The panels, the prose and the exercises are laid out one per frame after the first paint,
+  // so that no single task lays out the whole page (a slow phone stays responsive meanwhile).
+  // They are appended below what is already on screen: nothing moves.
+  const later = [...panels.element.children, prose, ...exerciseViews.map((e) => e.box)] as HTMLElement[];
+  for (const el of later) el.classList.add('is-pending');
+  const revealLater = async () => {
+    for (const el of later) {
+      await new Promise<void>((resolve) => requestAnimationFrame(() => setTimeout(resolve, 0)));
+      el.classList.remove('is-pending');
+    }
+    root.dataset.laidOut = 'true';
   };
 
   setPresent(state.present);
   applyLang();
   update();
-  void startScene();
+  startScene();
+  void revealLater();
   if (notices.length) status.focus?.();
 }

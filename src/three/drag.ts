@@ -36,14 +36,14 @@ export interface Dragging {
 }
 
 /** Pointer position in normalised device coordinates of the main view (the whole canvas). */
-function toNdc(canvas: HTMLCanvasElement, e: PointerEvent, out: Vector2): Vector2 {
-  const r = canvas.getBoundingClientRect();
+function toNdc(element: HTMLElement, e: PointerEvent, out: Vector2): Vector2 {
+  const r = element.getBoundingClientRect();
   return out.set(((e.clientX - r.left) / r.width) * 2 - 1, -((e.clientY - r.top) / r.height) * 2 + 1);
 }
 
 /** Whether the pointer is over a view drawn after (on top of) the main view, such as an inset. */
 function overOtherView(viewport: Viewport, e: PointerEvent): boolean {
-  const r = viewport.canvas.getBoundingClientRect();
+  const r = viewport.element.getBoundingClientRect();
   const { width, height } = viewport.size();
   // view rectangles are in CSS px from the canvas's BOTTOM-left corner
   const x = e.clientX - r.left;
@@ -60,7 +60,8 @@ function overOtherView(viewport: Viewport, e: PointerEvent): boolean {
  * @example enableDragging(vp, [{ object: eyeMarker.object, position: () => eye, onDrag: (p) => ctx.setParams({ eye: p }) }])
  */
 export function enableDragging(viewport: Viewport, handles: readonly DragHandle[]): Dragging {
-  const { canvas, camera } = viewport;
+  // the canvas on the main thread, its event proxy in a worker (worker.ts): the same calls work on both
+  const { element: canvas, camera } = viewport;
   const raycaster = new Raycaster();
   const ndc = new Vector2();
   const plane = new Plane();

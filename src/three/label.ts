@@ -75,8 +75,9 @@ interface TextStyle {
 }
 
 /** Draw `text` on a new canvas sized to it, plus a margin that holds the halo. */
-function drawText(text: string, o: TextStyle): HTMLCanvasElement {
-  const canvas = document.createElement('canvas');
+function drawText(text: string, o: TextStyle): HTMLCanvasElement | OffscreenCanvas {
+  // a worker has no document: an OffscreenCanvas draws the same text there (CanvasTexture takes both)
+  const canvas = typeof OffscreenCanvas === 'function' ? new OffscreenCanvas(1, 1) : document.createElement('canvas');
   const font = `${o.italic ? 'italic ' : ''}${o.weight} ${FONT_PX}px ${o.font}`;
   let ctx = canvas.getContext('2d');
   if (ctx === null) return canvas;

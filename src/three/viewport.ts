@@ -14,8 +14,9 @@
  *   when it is constructed, so the up vector is set first.
  * - View rectangles are in CSS pixels measured from the BOTTOM-left corner (WebGL's
  *   convention, that of `renderer.setViewport`), not from the top-left like the DOM.
- * - The container needs a definite size (CSS height or aspect-ratio): the canvas fills it
- *   (width and height 100%) and follows it with a ResizeObserver.
+ * - The viewport draws on a `ViewportTarget`: the page's canvas (main thread, `canvasTarget`) or
+ *   an OffscreenCanvas in a Web Worker whose events and size the page forwards (worker.ts).
+ *   Nothing here touches the DOM, so the same code runs in both places.
  */
 import {
   Color, PerspectiveCamera, Scene, SRGBColorSpace, WebGLRenderer,
@@ -62,8 +63,6 @@ export interface View {
 
 /** Options of `createViewport`. */
 export interface ViewportOptions {
-  /** Accessible name of the canvas (`aria-label`, with role img): what the picture shows. */
-  readonly label: string;
   /** Clear colour; default `VIEWPORT_BACKGROUND`. */
   readonly background?: ColorRepresentation;
   /** Main camera position; default `DEFAULT_CAMERA_POSITION`. */
@@ -87,8 +86,48 @@ export interface ViewportOptions {
 }
 
 /** What `createViewport` returns. */
+/**
+ * Where a viewport draws and listens: a canvas (the page's, or an OffscreenCanvas in a worker),
+ * the element that receives pointer and wheel events and has a size (the canvas itself on the
+ * main thread; an event proxy in a worker), and its size in CSS pixels with the pixel ratio.
+ */
+export interface ViewportTarget {
+  readonly canvas: HTMLCanvasElement | OffscreenCanvas;
+  /** Pointer/wheel events, `getBoundingClientRect`, pointer capture and `style.cursor` (OrbitControls and drag.ts use these). */
+  readonly element: HTMLElement;
+  size(): { width: number; height: number; pixelRatio: number };
+  /** Call `listener` whenever the size or the pixel ratio changes; returns a function that stops. */
+  onResize(listener: () => void): () => void;
+}
+
+/**
+ * The target for a canvas on the page (main thread): it fills `container` (CSS 100%), which needs
+ * a definite size, and follows it with a ResizeObserver and the window's resize (browser zoom
+ * changes devicePixelRatio without resizing anything else).
+ */
+export function canvasTarget(canvas: HTMLCanvasElement, container: HTMLElement): ViewportTarget {
+  return {
+    canvas,
+    element: canvas,
+    size: () => ({ width: container.clientWidth, height: container.clientHeight, pixelRatio: Math.min(globalThis.devicePixelRatio || 1, 2) }),
+    onResize(listener) {
+      const observer = typeof ResizeObserver === 'function' ? new ResizeObserver(listener) : null;
+      observer?.observe(container);
+      const win = container.ownerDocument.defaultView;
+      win?.addEventListener('resize', listener);
+      return () => {
+        observer?.disconnect();
+        win?.removeEventListener('resize', listener);
+      };
+    },
+  };
+}
+
 export interface Viewport {
-  readonly canvas: HTMLCanvasElement;
+  /** The canvas drawn on (an OffscreenCanvas when the viewport runs in a worker). */
+  readonly canvas: HTMLCanvasElement | OffscreenCanvas;
+  /** The element that receives the pointer events (the canvas, or its proxy in a worker). */
+  readonly element: HTMLElement;
   readonly renderer: WebGLRenderer;
   /** The one scene, z-up. Add the lesson's objects here. */
   readonly scene: Scene;
@@ -104,8 +143,6 @@ export interface Viewport {
   readonly contextLost: boolean;
   /** Size of the canvas in CSS pixels. */
   size(): { width: number; height: number };
-  /** Change the canvas's accessible name (on a language switch). */
-  setLabel(label: string): void;
   /** Replace the list of views (and render). */
   setViews(views: readonly View[]): void;
   /** Draw once at the next animation frame (calls within a frame coalesce). */
@@ -129,7 +166,7 @@ export interface Viewport {
   setHome(position: Vec3, target?: Vec3): void;
   /** Put the main camera back at its home pose. */
   resetView(): void;
-  /** Free the renderer, the controls, the observers, everything in the scene; remove the canvas. */
+  /** Free the renderer, the controls, the observers, everything in the scene. */
   dispose(): void;
 }
 
@@ -273,16 +310,16 @@ export function disposeObject(root: Object3D): void {
 }
 
 /**
- * Create the page's 3D viewport inside `container`: a canvas with `data-viewport="main"`,
- * role img and `aria-label` = options.label, filling the container.
- * @returns the viewport, or null when WebGL 2 is not available (no canvas is added and
- *   nothing is logged), so the page can show its formulas and a message instead.
+ * Create the page's 3D viewport on `target` (its canvas is made, labelled and placed by the
+ * page: src/kit/viewport-client.ts).
+ * @returns the viewport, or null when WebGL 2 is not available (nothing is logged), so the page
+ *   can show its formulas and a message instead.
  * @example
- *   const vp = createViewport(el, { label: 'The camera and the teapot, seen from outside' });
+ *   const vp = createViewport(canvasTarget(canvas, box), {});
  *   if (vp) { vp.scene.add(createAxes({ length: 2 }).object); vp.requestRender(); }
  */
-export function createViewport(container: HTMLElement, options: ViewportOptions): Viewport | null {
-  const canvas = container.ownerDocument.createElement('canvas');
+export function createViewport(target: ViewportTarget, options: ViewportOptions = {}): Viewport | null {
+  const { canvas, element } = target;
 
   let lost = false;
   let disposed = false;
@@ -319,7 +356,7 @@ export function createViewport(container: HTMLElement, options: ViewportOptions)
   };
   let gl: WebGL2RenderingContext | null = null;
   try {
-    gl = canvas.getContext('webgl2', attributes);
+    gl = canvas.getContext('webgl2', attributes) as WebGL2RenderingContext | null;
   } catch {
     gl = null;
   }
@@ -339,14 +376,6 @@ export function createViewport(container: HTMLElement, options: ViewportOptions)
   const background = new Color(options.background ?? VIEWPORT_BACKGROUND);
   renderer.setClearColor(background, 1);
 
-  canvas.dataset.viewport = 'main';
-  canvas.setAttribute('role', 'img');
-  canvas.setAttribute('aria-label', options.label);
-  canvas.style.display = 'block';
-  canvas.style.width = '100%';
-  canvas.style.height = '100%';
-  container.appendChild(canvas);
-
   const scene = new Scene();
   const camera = createCamera({
     fov: options.fov ?? 40,
@@ -360,7 +389,7 @@ export function createViewport(container: HTMLElement, options: ViewportOptions)
 
   let controls: OrbitControls | null = null;
   if (options.controls !== false) {
-    controls = new OrbitControls(camera, canvas); // after camera.up = +z: it reads up now
+    controls = new OrbitControls(camera, element); // after camera.up = +z: it reads up now
     controls.enableDamping = false; // damping needs a continuous loop; we render on demand
     controls.minDistance = options.minDistance ?? 1;
     controls.maxDistance = options.maxDistance ?? 200;
@@ -437,8 +466,7 @@ export function createViewport(container: HTMLElement, options: ViewportOptions)
 
   const resize = (): void => {
     if (disposed) return;
-    const w = container.clientWidth, h = container.clientHeight;
-    const ratio = Math.min(globalThis.devicePixelRatio || 1, 2);
+    const { width: w, height: h, pixelRatio: ratio } = target.size();
     if (w === width && h === height && ratio === renderer.getPixelRatio()) return;
     width = w;
     height = h;
@@ -448,16 +476,12 @@ export function createViewport(container: HTMLElement, options: ViewportOptions)
     // blank frame flashes while the window is resized.
     renderNow();
   };
-  const observer = typeof ResizeObserver === 'function' ? new ResizeObserver(resize) : null;
-  observer?.observe(container);
-  // Browser zoom changes devicePixelRatio without resizing the container: the window's
-  // 'resize' event catches it.
-  const win = container.ownerDocument.defaultView;
-  win?.addEventListener('resize', resize);
+  const stopResizing = target.onResize(resize);
   resize();
 
   const viewport: Viewport = {
     canvas,
+    element,
     renderer,
     scene,
     camera,
@@ -470,7 +494,6 @@ export function createViewport(container: HTMLElement, options: ViewportOptions)
       return lost;
     },
     size: () => ({ width, height }),
-    setLabel: (label) => canvas.setAttribute('aria-label', label),
     setViews(next) {
       views = [...next];
       requestRender();
@@ -516,8 +539,7 @@ export function createViewport(container: HTMLElement, options: ViewportOptions)
       if (rafId) cancelAnimationFrame(rafId);
       rafId = 0;
       running.clear();
-      observer?.disconnect();
-      win?.removeEventListener('resize', resize);
+      stopResizing();
       controls?.dispose();
       removeContextListeners();
       const scenes = new Set<Scene>([scene]);
@@ -529,7 +551,6 @@ export function createViewport(container: HTMLElement, options: ViewportOptions)
       } catch {
         // no WEBGL_lose_context: the browser frees it later
       }
-      canvas.remove();
     },
   };
   return viewport;

@@ -127,16 +127,13 @@ describe('camera lesson: what is its own', () => {
   it('says when the WebGL context is lost and comes back when it is restored', async () => {
     const { page, problems, close } = await open('/lessons/camera/?lang=en');
     await sceneReady(page);
-    await page.evaluate(() => {
-      const gl = document.querySelector<HTMLCanvasElement>('canvas[data-viewport="main"]')!.getContext('webgl2')!;
-      (window as unknown as { loseContext: WEBGL_lose_context }).loseContext = gl.getExtension('WEBGL_lose_context')!;
-      (window as unknown as { loseContext: WEBGL_lose_context }).loseContext.loseContext();
-    });
+    // the canvas belongs to the rendering worker: the kit asks it to lose its context (WEBGL_lose_context)
+    await page.evaluate(() => document.getElementById('viewport')!.dispatchEvent(new CustomEvent('simulate-context', { detail: 'lose' })));
     await expect.poll(() => page.locator('.viewport__message').textContent()).toMatch(/WebGL context was lost/);
     // the formulas keep working meanwhile
     await page.locator('input[name="theta"]').fill('0');
     await expect.poll(async () => (await values(page, 'C'))[0]![1]).toBeCloseTo(1, 12);
-    await page.evaluate(() => (window as unknown as { loseContext: WEBGL_lose_context }).loseContext.restoreContext());
+    await page.evaluate(() => document.getElementById('viewport')!.dispatchEvent(new CustomEvent('simulate-context', { detail: 'restore' })));
     await expect.poll(() => page.locator('.viewport__message').isVisible()).toBe(false);
     await page.waitForTimeout(500);
     const stats = await pixelStats(page, await canvas(page).screenshot());

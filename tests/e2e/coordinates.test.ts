@@ -6,7 +6,7 @@ import type { Page } from 'playwright';
 import { cartesianToCylindrical, cartesianToSpherical } from '../../src/math/coordinates';
 import type { Vec3 } from '../../src/math/types';
 import { closeBrowser, open } from './support';
-import { dataValues, lessonContract, mainCanvas, sceneReady } from './lesson-contract';
+import { dataValues, settled, lessonContract, mainCanvas, sceneReady } from './lesson-contract';
 import { pixelDifference } from './pixels';
 
 afterAll(closeBrowser);
@@ -107,8 +107,7 @@ describe('coordinates lesson: what is its own', () => {
     await page.mouse.move(x - 30, y + 20, { steps: 4 });
     await page.mouse.move(x - 60, y + 40, { steps: 4 });
     await page.mouse.up();
-    await page.waitForTimeout(300);
-    const after = await values(page, 'p');
+    const after = await settled(() => values(page, 'p'), before);
     expect(after).not.toEqual(before);
     expect(await values(page, 'spherical')).toBeCloseToArray(spherical(after as unknown as Vec3), 1e-12);
     await expect.poll(() => page.evaluate(() => location.search)).toContain(`p=${after.join(',')}`);
@@ -164,12 +163,15 @@ describe('coordinates lesson: what is its own', () => {
     await close();
   });
 
-  it('without WebGL the panels and x, y, z still work, and the editors that need the scene are hidden', async () => {
+  it('without WebGL the panels, x, y, z and the spherical editors still work', async () => {
     const { page, problems, close } = await open('/lessons/coordinates/?lang=en', { noWebGL: true });
     await expect.poll(() => page.locator('.viewport__message').textContent()).toMatch(/WebGL is not available/);
-    expect(await page.locator('.coord-editors').isVisible()).toBe(false);
     await page.locator('input[name="p-y"]').fill('-1.5');
     await expect.poll(() => values(page, 'cylindrical')).toEqual(cylindrical([2, -1.5, 2]));
+    // the editors are page DOM: they write p without the 3D view
+    await page.locator('input[data-edit-number="cyl-z"]').fill('1');
+    await page.locator('input[data-edit-number="cyl-z"]').press('Enter');
+    await expect.poll(async () => (await values(page, 'p'))[2]).toBe(1);
     expect(problems).toEqual([]);
     await close();
   });

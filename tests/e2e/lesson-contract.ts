@@ -24,6 +24,23 @@ export const dataValues = async (page: Page, name: string): Promise<unknown> =>
 
 export const mainCanvas = (page: Page) => page.locator('canvas[data-viewport="main"]');
 
+/**
+ * The value `read` gives once it has stopped changing (two reads 150 ms apart agree) and, with
+ * `differsFrom`, differs from it. The 3D view runs in a worker: what a drag sets arrives a few
+ * messages after the last pointer event.
+ */
+export async function settled<T>(read: () => Promise<T>, differsFrom?: T): Promise<T> {
+  const same = (a: unknown, b: unknown) => JSON.stringify(a) === JSON.stringify(b);
+  let last = await read();
+  for (let k = 0; k < 60; k++) {
+    await new Promise((resolve) => setTimeout(resolve, 150));
+    const now = await read();
+    if (same(now, last) && (differsFrom === undefined || !same(now, differsFrom))) return now;
+    last = now;
+  }
+  return last;
+}
+
 /** Wait until the 3D view (a lazily loaded chunk) has drawn and settled. */
 export async function sceneReady(page: Page): Promise<void> {
   await page.locator('#viewport[data-scene="ready"]').waitFor({ timeout: 30_000 });

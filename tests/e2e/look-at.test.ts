@@ -8,7 +8,7 @@ import { cameraMatrix, lookAtMatrix } from '../../src/math/camera';
 import { toRows } from '../../src/math/mat4';
 import type { Vec3 } from '../../src/math/types';
 import { closeBrowser, open } from './support';
-import { dataValues, lessonContract, mainCanvas as canvas, sceneReady } from './lesson-contract';
+import { dataValues, lessonContract, settled, mainCanvas as canvas, sceneReady } from './lesson-contract';
 import { HOME } from '../../lessons/look-at/scene';
 
 afterAll(closeBrowser);
@@ -143,7 +143,7 @@ describe('look-at lesson: what is its own', () => {
     await page.mouse.move(start.x - 40, start.y + 30, { steps: 4 });
     await page.mouse.move(start.x - 80, start.y + 60, { steps: 4 });
     await page.mouse.up();
-    const after = await eyeOf(page);
+    const after = await settled(() => eyeOf(page), before);
     expect(after).not.toEqual(before);
     const eye = after.map(Number) as unknown as Vec3;
     expect(await dataValues(page, 'C')).toBeCloseToArray(C(eye), 1e-12);
@@ -154,7 +154,7 @@ describe('look-at lesson: what is its own', () => {
     await page.mouse.down();
     await page.mouse.move(box.x + 90, box.y + 60, { steps: 4 });
     await page.mouse.up();
-    expect(await eyeOf(page)).toEqual(after);
+    expect(await settled(() => eyeOf(page))).toEqual(after);
     expect(problems).toEqual([]);
     await close();
   }, SLOW);
@@ -180,7 +180,7 @@ describe('look-at lesson: what is its own', () => {
     await page.mouse.down();
     await page.mouse.move(p.x + 60, p.y - 40, { steps: 4 });
     await page.mouse.up();
-    expect(await eyeOf(page)).toEqual(hidden!.map(String));
+    expect(await settled(() => eyeOf(page))).toEqual(hidden!.map(String));
     expect(problems).toEqual([]);
     await close();
   }, SLOW);
@@ -212,7 +212,8 @@ describe('look-at lesson: what is its own', () => {
     expect(await page.locator('#viewport .viewport__caption').first().textContent()).toMatch(/diapositive/);
     await page.getByRole('button', { name: 'English' }).click();
     expect(await page.locator('h1').textContent()).toBe('Choosing where to look');
-    expect(await page.locator('#viewport .viewport__caption').first().textContent()).toMatch(/slide/);
+    // the captions come from the scene (in its worker): they follow a message later
+    await expect.poll(() => page.locator('#viewport .viewport__caption').first().textContent()).toMatch(/slide/);
     await expect.poll(() => page.locator('a[href^="../camera/"]').getAttribute('href')).toMatch(/lang=en$/);
     await close();
   });

@@ -51,6 +51,9 @@ export async function open(path: string, options: OpenOptions = {}): Promise<Ope
   });
   if (options.noWebGL) {
     await context.addInitScript(() => {
+      // A worker's canvas is out of reach of this script: without OffscreenCanvas the kit renders
+      // on the page, where getContext is the one below.
+      delete (HTMLCanvasElement.prototype as Partial<HTMLCanvasElement>).transferControlToOffscreen;
       const original = HTMLCanvasElement.prototype.getContext;
       HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, type: string, ...rest: unknown[]) {
         if (/webgl/i.test(type)) return null;

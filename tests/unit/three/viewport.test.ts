@@ -3,7 +3,7 @@
 // browser has no WebGL 2. The rendering itself is checked in a real Chromium by tests/e2e.
 import { OrthographicCamera } from 'three';
 import { afterEach, describe, expect, it, vi } from 'vitest';
-import { createCamera, createViewport, fullRect, insetRect, splitRect } from '../../../src/three/viewport';
+import { createCamera, createViewport, fullRect, insetRect, splitRect, type ViewportTarget } from '../../../src/three/viewport';
 
 describe('view rectangles (CSS px from the bottom-left)', () => {
   it('fullRect is the canvas', () => {
@@ -39,19 +39,21 @@ describe('createCamera', () => {
 describe('createViewport without WebGL', () => {
   afterEach(() => vi.restoreAllMocks());
 
-  it('returns null, adds no canvas and logs nothing', () => {
+  const targetOf = (canvas: object) => ({ canvas, element: canvas, size: () => ({ width: 10, height: 10, pixelRatio: 1 }), onResize: vi.fn(() => () => undefined) }) as unknown as ViewportTarget;
+
+  it('returns null, listens to nothing and logs nothing', () => {
     const listeners = new Map<string, unknown>();
     const canvas = {
       getContext: vi.fn(() => null),
       addEventListener: (t: string, f: unknown) => listeners.set(t, f),
       removeEventListener: (t: string) => listeners.delete(t),
     };
-    const container = { ownerDocument: { createElement: () => canvas }, appendChild: vi.fn() };
     const error = vi.spyOn(console, 'error');
     const warn = vi.spyOn(console, 'warn');
-    expect(createViewport(container as unknown as HTMLElement, { label: 'scene' })).toBeNull();
+    const target = targetOf(canvas);
+    expect(createViewport(target)).toBeNull();
     expect(canvas.getContext).toHaveBeenCalledWith('webgl2', expect.objectContaining({ alpha: false, antialias: true }));
-    expect(container.appendChild).not.toHaveBeenCalled();
+    expect(target.onResize).not.toHaveBeenCalled();
     expect(listeners.size).toBe(0);
     expect(error).not.toHaveBeenCalled();
     expect(warn).not.toHaveBeenCalled();
@@ -59,7 +61,6 @@ describe('createViewport without WebGL', () => {
 
   it('returns null when getContext throws', () => {
     const canvas = { getContext: () => { throw new Error('blocked'); }, addEventListener() {}, removeEventListener() {} };
-    const container = { ownerDocument: { createElement: () => canvas }, appendChild: vi.fn() };
-    expect(createViewport(container as unknown as HTMLElement, { label: 'scene' })).toBeNull();
+    expect(createViewport(targetOf(canvas))).toBeNull();
   });
 });

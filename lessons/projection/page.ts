@@ -1,0 +1,39 @@
+/**
+ * The projection lesson's own page parts (main thread): the CSS of its caption and figure, and
+ * the slide's xOz figure of the similar triangles (diagram.ts), live under the 3D view. The
+ * figure follows the last valid model (a degenerate one has no image point to draw).
+ */
+import type { PagePart } from '../../src/kit/lesson';
+import type { ParamValues } from '../../src/kit/params';
+import { createDiagram } from './diagram';
+import { SPACE_SHARE, STACK_BELOW } from './layout';
+import lesson, { type ProjectionModel } from './lesson';
+
+// The caption of the picture part sits at its top-right corner, in both layouts.
+const CSS = `
+.viewport__caption.projection-caption { top: 8px; right: 8px; bottom: auto; border-radius: 4px; }
+.projection-diagram { margin: 0; padding: 0.5rem 0.75rem; background: var(--card, #fff); border: 1px solid var(--line, #d0d5dd);
+  border-radius: var(--radius, 10px); }
+.projection-diagram svg { display: block; max-height: 190px; }
+.projection-diagram figcaption { font-size: 0.9rem; margin-top: 0.25rem; }
+@media (max-width: 600px) { #viewport { aspect-ratio: 4 / 5; } }
+body.present #viewport { max-height: 58vh; }
+@container (max-width: ${STACK_BELOW - 1}px) { .viewport__caption.projection-caption { top: calc(${SPACE_SHARE * 100}% + 8px); } }
+body.present .projection-diagram svg { max-height: 150px; }
+`;
+
+type Params = ParamValues<typeof lesson.params>;
+
+export const projectionFigure: PagePart<ProjectionModel, Params> = (ctx) => {
+  const style = document.createElement('style');
+  style.textContent = CSS;
+  document.head.append(style);
+  const diagram = createDiagram(ctx.lang);
+  ctx.regions.viewport.after(diagram.element);
+  return {
+    update(model, params) {
+      if (lesson.status?.(model, params)?.kind !== 'degenerate') diagram.update(model);
+    },
+    setLang: (lang) => diagram.setLang(lang),
+  };
+};

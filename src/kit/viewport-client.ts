@@ -1,0 +1,212 @@
+/**
+ * The page's side of the 3D view. It makes the canvas (`data-viewport="main"`, role img, the
+ * view's label) and hands it to the scene host (src/three/host.ts):
+ * - in a Web Worker, as an OffscreenCanvas, where the browser can: three.js then loads,
+ *   compiles its shaders and renders there, and the page's thread stays free for the controls
+ *   and the formulas. The page forwards the canvas's pointer and wheel events and its size;
+ * - else on this thread (the same host, the page's canvas, no forwarding).
+ * Either way the page sends plain messages (model, step, language) and receives plain ones
+ * (status, parameters set by a drag, the cursor, captions, console lines).
+ */
+import type { Lang } from './i18n';
+import type { Caption, SceneModule } from './lesson';
+import type { FromHost, ToHost } from '../three/host';
+import { FORWARDED_EVENTS, type ForwardedEvent } from '../three/event-proxy';
+
+export type HostStatus = Extract<FromHost, { type: 'status' }>['status'];
+
+export interface ViewportClientOptions {
+  /** The element the canvas fills (it needs a definite size). */
+  readonly box: HTMLElement;
+  readonly slug: string;
+  readonly lang: Lang;
+  readonly label: string;
+  /** The lesson's scene module, for the main-thread host. */
+  readonly loadScene: () => Promise<SceneModule<unknown>>;
+  readonly onStatus: (status: HostStatus) => void;
+  readonly onSetParams: (values: Readonly<Record<string, unknown>>) => void;
+}
+
+export interface ViewportClient {
+  /** 'worker' or 'page': where the scene runs. */
+  readonly mode: 'worker' | 'page';
+  send(message: ToHost): void;
+  setLabel(label: string): void;
+}
+
+const pixelRatio = () => Math.min(globalThis.devicePixelRatio || 1, 2);
+
+/** Can this browser render WebGL in a worker? (OffscreenCanvas with transferControlToOffscreen, module workers.) */
+function workerRendering(canvas: HTMLCanvasElement): boolean {
+  return typeof canvas.transferControlToOffscreen === 'function' && typeof Worker === 'function' && typeof OffscreenCanvas === 'function';
+}
+
+function makeCanvas(box: HTMLElement, label: string): HTMLCanvasElement {
+  const canvas = document.createElement('canvas');
+  canvas.dataset.viewport = 'main';
+  canvas.setAttribute('role', 'img');
+  canvas.setAttribute('aria-label', label);
+  canvas.className = 'viewport__canvas';
+  box.append(canvas);
+  return canvas;
+}
+
+/** Start the 3D view in `box`. */
+export function startViewportClient(o: ViewportClientOptions): ViewportClient {
+  const { box } = o;
+  let canvas = makeCanvas(box, o.label);
+  const captions = new Map<string, HTMLElement>();
+
+  const showCaption = (id: string, caption: Caption | null) => {
+    let p = captions.get(id);
+    if (!caption) {
+      p?.remove();
+      captions.delete(id);
+      return;
+    }
+    if (!p) {
+      p = document.createElement('p');
+      p.setAttribute('aria-hidden', 'true'); // the canvas's label says what the view shows
+      p.dataset.caption = id;
+      box.append(p);
+      captions.set(id, p);
+    }
+    p.className = `viewport__caption${caption.className ? ` ${caption.className}` : ''}`;
+    if (p.textContent !== caption.text) p.textContent = caption.text;
+    const r = caption.rect;
+    if (r) {
+      // on the rectangle's top edge (rectangles are measured from the canvas's bottom-left)
+      Object.assign(p.style, { left: `${r.x - 2}px`, right: 'auto', bottom: `${r.y + r.h + 2}px`, maxWidth: `${r.w + 4}px` });
+      p.dataset.rect = `${r.x},${r.y},${r.w},${r.h}`; // the view's rectangle, for tests
+    } else {
+      p.removeAttribute('style');
+      delete p.dataset.rect;
+    }
+  };
+
+  const receive = (m: FromHost) => {
+    switch (m.type) {
+      case 'status':
+        o.onStatus(m.status);
+        break;
+      case 'setParams':
+        o.onSetParams(m.values);
+        break;
+      case 'cursor':
+        canvas.style.cursor = m.value;
+        break;
+      case 'caption':
+        showCaption(m.id, m.caption);
+        break;
+      case 'log':
+        console[m.level](m.text);
+        break;
+    }
+  };
+
+  const size = () => ({ width: box.clientWidth, height: box.clientHeight, pixelRatio: pixelRatio() });
+
+  // ---- on this thread ---------------------------------------------------------------------
+  let pageHost: ((m: ToHost) => void) | null = null;
+  const queued: ToHost[] = [];
+  const startOnPage = async () => {
+    const [{ startHost }, { canvasTarget }] = await Promise.all([import('../three/host'), import('../three/viewport')]);
+    pageHost = startHost({ target: canvasTarget(canvas, box), lang: o.lang, loadScene: o.loadScene, send: receive });
+    for (const m of queued.splice(0)) pageHost(m);
+  };
+
+  if (!workerRendering(canvas)) {
+    void startOnPage();
+    return {
+      mode: 'page',
+      send: (m) => (pageHost ? pageHost(m) : queued.push(m)),
+      setLabel: (label) => canvas.setAttribute('aria-label', label),
+    };
+  }
+
+  // ---- in a worker ------------------------------------------------------------------------
+  let worker: Worker | null = new Worker(new URL('../three/worker.ts', import.meta.url), { type: 'module', name: `scene-${o.slug}` });
+  let answered = false;
+  const offscreen = canvas.transferControlToOffscreen();
+  const s = size();
+  worker.postMessage({ type: 'init', slug: o.slug, lang: o.lang, canvas: offscreen, ...s }, [offscreen]);
+  const sent: ToHost[] = []; // replayed if the worker cannot start and the page takes over
+  worker.onmessage = (e: MessageEvent<FromHost>) => {
+    answered = true;
+    receive(e.data);
+  };
+  worker.onerror = (e) => {
+    if (answered || !worker) return;
+    // The worker did not even start (no module workers here): the page renders instead, on a
+    // fresh canvas (the first one belongs to the OffscreenCanvas now).
+    e.preventDefault();
+    worker.terminate();
+    worker = null;
+    stopForwarding();
+    const fresh = makeCanvas(box, canvas.getAttribute('aria-label') ?? o.label);
+    canvas.replaceWith(fresh);
+    canvas = fresh;
+    queued.push(...sent.filter((m) => m.type !== 'event' && m.type !== 'resize'));
+    void startOnPage();
+  };
+
+  const send = (m: ToHost) => {
+    if (worker) {
+      worker.postMessage(m);
+      if (m.type === 'update' || m.type === 'lang') sent.splice(0, sent.length, ...sent.filter((x) => x.type !== m.type), m);
+    } else if (pageHost) pageHost(m);
+    else queued.push(m);
+  };
+
+  // The canvas's events, replayed in the worker on its proxy element (coordinates from the canvas's top-left).
+  const forward = (e: Event) => {
+    const p = e as PointerEvent & WheelEvent;
+    if (e.type === 'wheel' || e.type === 'contextmenu') e.preventDefault(); // zoom the view, not the page
+    if (e.type === 'pointerdown') {
+      try {
+        canvas.setPointerCapture(p.pointerId); // moves and the release keep coming while the pointer is down
+      } catch {
+        /* the pointer is already gone */
+      }
+    }
+    const r = canvas.getBoundingClientRect();
+    const event: ForwardedEvent = {
+      type: e.type,
+      clientX: p.clientX - r.left,
+      clientY: p.clientY - r.top,
+      button: p.button,
+      buttons: p.buttons,
+      ctrlKey: p.ctrlKey,
+      shiftKey: p.shiftKey,
+      altKey: p.altKey,
+      metaKey: p.metaKey,
+      ...('pointerId' in p ? { pointerId: p.pointerId, pointerType: p.pointerType, isPrimary: p.isPrimary } : {}),
+      ...(e.type === 'wheel' ? { deltaX: p.deltaX, deltaY: p.deltaY, deltaZ: p.deltaZ, deltaMode: p.deltaMode } : {}),
+    };
+    send({ type: 'event', event });
+  };
+  for (const type of FORWARDED_EVENTS) canvas.addEventListener(type, forward, { passive: type !== 'wheel' && type !== 'contextmenu' });
+  let last = s;
+  const onResize = () => {
+    const now = size();
+    if (now.width === last.width && now.height === last.height && now.pixelRatio === last.pixelRatio) return;
+    last = now;
+    send({ type: 'resize', ...now });
+  };
+  const observer = new ResizeObserver(onResize);
+  observer.observe(box);
+  window.addEventListener('resize', onResize);
+  function stopForwarding(): void {
+    for (const type of FORWARDED_EVENTS) canvas.removeEventListener(type, forward);
+    observer.disconnect();
+    window.removeEventListener('resize', onResize);
+  }
+
+  return {
+    get mode() {
+      return worker ? 'worker' : 'page';
+    },
+    send,
+    setLabel: (label) => canvas.setAttribute('aria-label', label),
+  } as ViewportClient;
+}
