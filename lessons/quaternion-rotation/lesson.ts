@@ -1,0 +1,438 @@
+/**
+ * The quaternion rotation lesson (slides "Quaternions et rotations", "Enchaînement de rotations"
+ * and the annex's PyOpenGL animation). Five sections, one per presentation step:
+ *   rotate  — p' = q p q⁻¹ with q = [cos θ/2, sin θ/2 q̂]: the point, the circle it travels;
+ *   compose — q2(q1 p q1⁻¹)q2⁻¹ = (q2q1) p (q2q1)⁻¹, and the other order q1q2;
+ *   euler   — q = q_pitch q_yaw q_roll as the slide writes it, the other orders, gimbal lock;
+ *   annex   — the sphere turning about (√2/2, −√2/2, 0) and why the annex needed xyz_to_zxy;
+ *   slerp   — slerp(q_a, ±q_b, t), the short and the long way, the path of a point.
+ *
+ * Conventions: quaternions scalar first [q0, q1, q2, q3]; Hamilton's product, so q2q1 rotates by
+ * q1 first; z-up world: roll about i (x), pitch about j (y), yaw about k (z), every angle by the
+ * right-hand rule about its axis. Angles are degrees in the URL and the controls, radians in
+ * src/math. compute returns plain data (arrays, numbers, strings, null): structured-cloneable.
+ */
+import {
+  dot as qdot, fromAxisAngle, fromPitchYawRoll, fromVector, inverse, mul, norm as qnorm, rotatePoint, scale as qscale, slerp, vectorPart,
+} from '../../src/math/quaternion';
+import { cross, dot, length as vlength, normalize, scale, sub } from '../../src/math/vec3';
+import type { Quat, Vec3 } from '../../src/math/types';
+import { defineLesson } from '../../src/kit/lesson';
+import { angle, choice, degrees, length, radians, vec3, type ParamValues } from '../../src/kit/params';
+import { formatNumber } from '../../src/kit/format';
+import type { Lang } from '../../src/kit/i18n';
+import formulas from './formulas.ts?tex';
+import fr from './text.fr.md';
+import en from './text.en.md';
+
+export const SECTIONS = ['rotate', 'compose', 'euler', 'annex', 'slerp'] as const;
+export type Section = (typeof SECTIONS)[number];
+
+/** The six orders of three rotations about j (pitch), k (yaw) and i (roll); the slide's is `pyr`. */
+export const ORDERS = ['pyr', 'pry', 'ypr', 'yrp', 'rpy', 'ryp'] as const;
+export type Order = (typeof ORDERS)[number];
+const FACTOR_NAME = { p: 'pitch', y: 'yaw', r: 'roll' } as const;
+
+/** The annex's animation: `axe=[sqrt(2)/2,-sqrt(2)/2,0.0]`, `point=[0,delta,delta,delta]` with delta = 0.5. */
+export const ANNEX_AXIS: Vec3 = [Math.SQRT2 / 2, -Math.SQRT2 / 2, 0];
+export const ANNEX_POINT: Vec3 = [0.5, 0.5, 0.5];
+
+/** The annex's `xyz_to_zxy`, as its Python writes it: `x,y,z=point; z,x,y=x,y,z; return x,y,z`, i.e. (y, z, x). */
+export function xyzToZxy(point: Vec3): Vec3 {
+  let [x, y, z] = point;
+  [z, x, y] = [x, y, z];
+  return [x, y, z];
+}
+
+/** Points of the model drawn on the slerp section (in the body frame of the little plane). */
+export const BODY_NOSE: Vec3 = [1.6, 0, 0];
+export const BODY_WING: Vec3 = [0, 1.1, 0];
+/** Samples of the slerp paths (t = 0 … 1). */
+export const SLERP_SAMPLES = 48;
+
+export interface EulerModel {
+  qPitch: Quat;
+  qYaw: Quat;
+  qRoll: Quat;
+  /** q_pitch q_yaw q_roll: src/math fromPitchYawRoll, the slide's order. */
+  q: Quat;
+  /** The product in the chosen other order. */
+  qOrder: Quat;
+  order: Order;
+  /** The angle (degrees) of the rotation that takes the slide's orientation to the other order's: 2 acos |q·q_other|. */
+  orderAngle: number;
+  /**
+   * The world axes each angle turns about at this orientation, for the slide's order
+   * (q_pitch outermost): pitch about j, yaw about R_pitch k, roll about R_pitch R_yaw i.
+   */
+  axes: { pitch: Vec3; yaw: Vec3; roll: Vec3 };
+  /** det(a_pitch, a_yaw, a_roll) = cos(yaw): 0 exactly when two Euler axes coincide (gimbal lock). */
+  det: number;
+  /** The slide's order is locked (yaw = ±90°): pitch and roll turn about the same axis. */
+  lock: 'plus' | 'minus' | null;
+  /** The other order is locked (its middle angle is ±90°). */
+  orderLock: boolean;
+}
+
+export interface SlerpModel {
+  qa: Quat | null;
+  /** q_b as the path uses it: +q2 or −q2 (short: the one with q_a·q_b ≥ 0). */
+  qb: Quat | null;
+  /** q_a·q_b = cos Ω. */
+  cosOmega: number | null;
+  /** Ω in degrees, the angle between q_a and q_b on the unit sphere of quaternions. */
+  omega: number | null;
+  /** slerp(q_a, q_b, t); null for exactly opposite q_a and q_b. */
+  q: Quat | null;
+  /** The nose and wing tip of the plane along the chosen path, t = 0 … 1. */
+  path: { nose: Vec3[]; wing: Vec3[] } | null;
+  /** The same along the other path (the other sign of q_b). */
+  otherPath: { nose: Vec3[]; wing: Vec3[] } | null;
+  /** The rotation angle (degrees) the chosen path turns through in all: 2Ω. */
+  turn: number | null;
+}
+
+export interface RotationModel {
+  section: Section;
+  // -- rotate
+  axis: Vec3;
+  /** q̂ = axis/‖axis‖; null for a zero axis. */
+  axisUnit: Vec3 | null;
+  /** θ in radians. */
+  theta: number;
+  q: Quat | null;
+  qInv: Quat | null;
+  p: Vec3;
+  /** p = [0, p⃗]. */
+  pQuat: Quat;
+  /** q p (the annex prints it as Q*P), then p' = q p q⁻¹ as a quaternion, then its vector part. */
+  qp: Quat | null;
+  pPrimeQuat: Quat | null;
+  pPrime: Vec3 | null;
+  /** The circle p travels: centre (p·q̂) q̂ on the axis, radius the distance from the axis. */
+  circle: { center: Vec3; radius: number } | null;
+  // -- compose
+  axis2: Vec3;
+  axis2Unit: Vec3 | null;
+  theta2: number;
+  q2: Quat | null;
+  q2q1: Quat | null;
+  q1q2: Quat | null;
+  /** q1 p q1⁻¹, then q2 (…) q2⁻¹: one rotation after the other. */
+  p1: Vec3 | null;
+  pCompose: Vec3 | null;
+  /** (q2q1) p (q2q1)⁻¹: the product first. */
+  pProduct: Vec3 | null;
+  /** q2 p q2⁻¹, then (q1q2) p (q1q2)⁻¹: the other order. */
+  p2: Vec3 | null;
+  pSwapped: Vec3 | null;
+  /** ‖q2(q1 p q1⁻¹)q2⁻¹ − (q2q1)p(q2q1)⁻¹‖: rounding only (associativity). */
+  assocGap: number | null;
+  /** ‖(q2q1)p(q2q1)⁻¹ − (q1q2)p(q1q2)⁻¹‖: the order matters. */
+  orderGap: number | null;
+  /** q2q1 = ±q1q2: the two rotations commute (the same rotation either way). */
+  commute: boolean | null;
+  euler: EulerModel;
+  annex: {
+    /** θ of the animation, radians (the URL's `phase`, degrees). */
+    theta: number;
+    /** The same in degrees, as the parameter holds it (the scene's animation starts from it). */
+    phase: number;
+    playing: boolean;
+    /** Degrees per second. */
+    speed: number;
+    q: Quat;
+    pPrime: Vec3;
+    /** xyz_to_zxy(p⃗′): the same point in the annex's y-up OpenGL frame. */
+    gl: Vec3;
+    circleCenter: Vec3;
+    radius: number;
+  };
+  slerp: SlerpModel;
+  /** What cannot be computed in the section shown. */
+  degenerate: 'axis-zero' | 'axis2-zero' | 'antipodal' | null;
+}
+
+export const params = [
+  choice('section', { fr: 'Partie', en: 'Section' }, {
+    options: [
+      { value: 'rotate', label: { fr: '1. Rotation p′ = q p q⁻¹', en: '1. Rotation p′ = q p q⁻¹' } },
+      { value: 'compose', label: { fr: '2. Enchaînement', en: '2. Composition' } },
+      { value: 'euler', label: { fr: '3. Tangage, lacet, roulis', en: '3. Pitch, yaw, roll' } },
+      { value: 'annex', label: { fr: '4. L’animation de l’annexe', en: '4. The annex’s animation' } },
+      { value: 'slerp', label: { fr: '5. Interpolation (slerp)', en: '5. Interpolation (slerp)' } },
+    ],
+    default: 'rotate',
+  }),
+  vec3('axis', { fr: 'Axe q⃗ (q₁)', en: 'Axis q⃗ (q₁)' }, { min: -2, max: 2, step: 0.01, default: [0, -1, 1] }),
+  angle('angle', { fr: 'Angle θ (q₁)', en: 'Angle θ (q₁)' }, { min: -360, max: 360, step: 1, default: 90 }),
+  vec3('point', { fr: 'Point p⃗', en: 'Point p⃗' }, { min: -2, max: 2, step: 0.01, default: [1, 1, 1] }),
+  vec3('axis2', { fr: 'Axe de q₂', en: 'Axis of q₂' }, { min: -2, max: 2, step: 0.01, default: [0, 0, 1] }),
+  angle('angle2', { fr: 'Angle θ₂ (q₂)', en: 'Angle θ₂ (q₂)' }, { min: -360, max: 360, step: 1, default: 90 }),
+  angle('pitch', { fr: 'Tangage (pitch, autour de j)', en: 'Pitch (about j)' }, { min: -180, max: 180, step: 1, default: 30, wrap: true }),
+  angle('yaw', { fr: 'Lacet (yaw, autour de k)', en: 'Yaw (about k)' }, { min: -180, max: 180, step: 1, default: 50, wrap: true }),
+  angle('roll', { fr: 'Roulis (roll, autour de i)', en: 'Roll (about i)' }, { min: -180, max: 180, step: 1, default: 20, wrap: true }),
+  choice('order', { fr: 'Autre ordre comparé', en: 'Other order compared' }, {
+    options: ORDERS.filter((o) => o !== 'pyr').map((o) => ({ value: o, label: { fr: orderText(o), en: orderText(o) } })),
+    default: 'ypr',
+  }),
+  choice('play', { fr: 'Animation', en: 'Animation' }, {
+    options: [
+      { value: 'play', label: { fr: 'Lecture', en: 'Play' } },
+      { value: 'pause', label: { fr: 'Pause', en: 'Pause' } },
+    ],
+    default: 'play',
+  }),
+  length('speed', { fr: 'Vitesse', en: 'Speed' }, { min: 0, max: 180, step: 1, default: 40, unit: '°/s' }),
+  angle('phase', { fr: 'θ de l’animation', en: 'θ of the animation' }, { min: 0, max: 360, step: 0.1, default: 0, wrap: true }),
+  length('t', { fr: 'Paramètre t', en: 'Parameter t' }, { min: 0, max: 1, step: 0.01, default: 0.35 }),
+  choice('path', { fr: 'Chemin', en: 'Path' }, {
+    options: [
+      { value: 'short', label: { fr: 'court (q_a·q_b ≥ 0)', en: 'short (q_a·q_b ≥ 0)' } },
+      { value: 'long', label: { fr: 'long (l’autre signe de q_b)', en: 'long (the other sign of q_b)' } },
+    ],
+    default: 'short',
+  }),
+] as const;
+
+export type Params = ParamValues<typeof params>;
+
+/** `q_pitch q_yaw q_roll` for 'pyr', and so on. */
+export function orderText(order: Order): string {
+  return [...order].map((c) => `q_${FACTOR_NAME[c as 'p' | 'y' | 'r']}`).join(' ');
+}
+
+/** The product of the three elementary quaternions in the given order (left to right as written). */
+export function orderedProduct(order: Order, f: { p: Quat; y: Quat; r: Quat }): Quat {
+  const [a, b, c] = [...order] as ('p' | 'y' | 'r')[];
+  return mul(mul(f[a!], f[b!]), f[c!]);
+}
+
+/** Where each control, panel, prose slot and exercise belongs (main.ts shows only the current section's). */
+export const SECTION_OF = {
+  params: {
+    section: SECTIONS, axis: ['rotate', 'compose', 'slerp'], angle: ['rotate', 'compose', 'slerp'], point: ['rotate', 'compose'],
+    axis2: ['compose', 'slerp'], angle2: ['compose', 'slerp'], pitch: ['euler'], yaw: ['euler'], roll: ['euler'], order: ['euler'],
+    play: ['annex'], speed: ['annex'], phase: ['annex'], t: ['slerp'], path: ['slerp'],
+  },
+  panels: {
+    axisUnit: ['rotate'], q: ['rotate', 'compose'], p: ['rotate'], qp: ['rotate'], pPrime: ['rotate'],
+    q2: ['compose'], q2q1: ['compose'], q1q2: ['compose'], pCompose: ['compose'], pProduct: ['compose'], pSwapped: ['compose'], assocGap: ['compose'],
+    qPitch: ['euler'], qYaw: ['euler'], qRoll: ['euler'], qPYR: ['euler'], qOrder: ['euler'], orderAngle: ['euler'], eulerDet: ['euler'],
+    qAnnex: ['annex'], pAnnex: ['annex'], pGL: ['annex'],
+    qa: ['slerp'], qb: ['slerp'], cosOmega: ['slerp'], slerp: ['slerp'],
+  },
+  prose: {
+    rotation: ['rotate'], 'normalised-axis': ['rotate'], composition: ['compose'], euler: ['euler'], gimbal: ['euler'],
+    annex: ['annex'], 'y-up': ['annex'], slerp: ['slerp'], 'q-and-minus-q': ['slerp', 'rotate'],
+  },
+  exercises: { 'annex-test': ['rotate'], 'full-turn': ['rotate'], commute: ['compose'], lock: ['euler'], 'gl-up': ['annex'], 'long-way': ['slerp'] },
+} as const satisfies Record<string, Record<string, readonly Section[]>>;
+
+const EPS = 1e-9;
+
+function eulerOf(p: Params): EulerModel {
+  const [pitch, yaw, roll] = [radians(p.pitch), radians(p.yaw), radians(p.roll)];
+  const f = {
+    p: [Math.cos(pitch / 2), 0, Math.sin(pitch / 2), 0] as Quat,
+    y: [Math.cos(yaw / 2), 0, 0, Math.sin(yaw / 2)] as Quat,
+    r: [Math.cos(roll / 2), Math.sin(roll / 2), 0, 0] as Quat,
+  };
+  const q = fromPitchYawRoll(pitch, yaw, roll);
+  const qOrder = orderedProduct(p.order, f);
+  const c = Math.min(1, Math.abs(qdot(q, qOrder)));
+  const axes = {
+    pitch: [0, 1, 0] as Vec3,
+    yaw: rotatePoint(f.p, [0, 0, 1])!,
+    roll: rotatePoint(mul(f.p, f.y), [1, 0, 0])!,
+  };
+  const det = dot(axes.pitch, cross(axes.yaw, axes.roll));
+  const middle = p.order[1] === 'p' ? p.pitch : p.order[1] === 'y' ? p.yaw : p.roll;
+  return {
+    qPitch: f.p, qYaw: f.y, qRoll: f.r, q, qOrder, order: p.order,
+    orderAngle: degrees(2 * Math.acos(c)),
+    axes, det,
+    lock: p.yaw === 90 ? 'plus' : p.yaw === -90 ? 'minus' : null,
+    orderLock: Math.abs(middle) === 90,
+  };
+}
+
+function pathOf(qa: Quat, qb: Quat): { nose: Vec3[]; wing: Vec3[] } | null {
+  const nose: Vec3[] = [];
+  const wing: Vec3[] = [];
+  for (let k = 0; k <= SLERP_SAMPLES; k++) {
+    const s = slerp(qa, qb, k / SLERP_SAMPLES);
+    if (s === null) return null;
+    nose.push(rotatePoint(s, BODY_NOSE)!);
+    wing.push(rotatePoint(s, BODY_WING)!);
+  }
+  return { nose, wing };
+}
+
+function slerpOf(q1: Quat | null, q2: Quat | null, p: Params): SlerpModel {
+  if (q1 === null || q2 === null) return { qa: null, qb: null, cosOmega: null, omega: null, q: null, path: null, otherPath: null, turn: null };
+  const shortB = qdot(q1, q2) >= 0 ? q2 : qscale(q2, -1);
+  const longB = qscale(shortB, -1);
+  const qb = p.path === 'short' ? shortB : longB;
+  const other = p.path === 'short' ? longB : shortB;
+  const cosOmega = qdot(q1, qb);
+  // the same Ω as src/math slerp: atan2(‖b − (a·b)a‖, a·b), accurate at every angle
+  const omega = Math.atan2(qnorm([qb[0] - cosOmega * q1[0], qb[1] - cosOmega * q1[1], qb[2] - cosOmega * q1[2], qb[3] - cosOmega * q1[3]]), cosOmega);
+  const q = slerp(q1, qb, p.t);
+  return {
+    qa: q1, qb, cosOmega, omega: degrees(omega), q,
+    path: pathOf(q1, qb), otherPath: pathOf(q1, other),
+    turn: q === null ? null : degrees(2 * omega),
+  };
+}
+
+const distance = (a: Vec3 | null, b: Vec3 | null): number | null => (a && b ? vlength(sub(a, b)) : null);
+
+export function compute(p: Params): RotationModel {
+  const theta = radians(p.angle);
+  const theta2 = radians(p.angle2);
+  const q = fromAxisAngle(p.axis, theta);
+  const q2 = fromAxisAngle(p.axis2, theta2);
+  const qInv = q ? inverse(q) : null;
+  const pQuat = fromVector(p.point);
+  const qp = q ? mul(q, pQuat) : null;
+  const pPrimeQuat = qp && qInv ? mul(qp, qInv) : null;
+  const pPrime = pPrimeQuat ? vectorPart(pPrimeQuat) : null;
+  const axisUnit = normalize(p.axis);
+  const circle = axisUnit ? (() => {
+    const center = scale(axisUnit, dot(p.point, axisUnit));
+    return { center, radius: vlength(sub(p.point, center)) };
+  })() : null;
+
+  const q2q1 = q && q2 ? mul(q2, q) : null;
+  const q1q2 = q && q2 ? mul(q, q2) : null;
+  const p1 = q ? rotatePoint(q, p.point) : null;
+  const pCompose = q2 && p1 ? rotatePoint(q2, p1) : null;
+  const pProduct = q2q1 ? rotatePoint(q2q1, p.point) : null;
+  const p2 = q2 ? rotatePoint(q2, p.point) : null;
+  const pSwapped = q1q2 ? rotatePoint(q1q2, p.point) : null;
+  const commute = q2q1 && q1q2 ? Math.abs(Math.abs(qdot(q2q1, q1q2)) - 1) < EPS : null;
+
+  const annexTheta = radians(p.phase);
+  const annexQ = fromAxisAngle(ANNEX_AXIS, annexTheta)!;
+  const annexP = rotatePoint(annexQ, ANNEX_POINT)!;
+  const annexCenter = scale(ANNEX_AXIS, dot(ANNEX_POINT, ANNEX_AXIS));
+
+  const slerpModel = slerpOf(q, q2, p);
+  const needs1 = p.section === 'rotate' || p.section === 'compose' || p.section === 'slerp';
+  const needs2 = p.section === 'compose' || p.section === 'slerp';
+  let degenerate: RotationModel['degenerate'] = null;
+  if (needs1 && q === null) degenerate = 'axis-zero';
+  else if (needs2 && q2 === null) degenerate = 'axis2-zero';
+  else if (p.section === 'slerp' && slerpModel.q === null) degenerate = 'antipodal';
+
+  return {
+    section: p.section,
+    axis: p.axis, axisUnit, theta, q, qInv, p: p.point, pQuat, qp, pPrimeQuat, pPrime, circle,
+    axis2: p.axis2, axis2Unit: normalize(p.axis2), theta2, q2, q2q1, q1q2, p1, pCompose, pProduct, p2, pSwapped,
+    assocGap: distance(pCompose, pProduct), orderGap: distance(pProduct, pSwapped), commute,
+    euler: eulerOf(p),
+    annex: { theta: annexTheta, phase: p.phase, playing: p.play === 'play', speed: p.speed, q: annexQ, pPrime: annexP, gl: xyzToZxy(annexP), circleCenter: annexCenter, radius: vlength(sub(ANNEX_POINT, annexCenter)) },
+    slerp: slerpModel,
+    degenerate,
+  };
+}
+
+const DASH = '—';
+const vectorText = (v: readonly number[] | null, lang: Lang) => (v ? `(${v.map((x) => formatNumber(x, 2)).join(lang === 'fr' ? ' ; ' : ', ')})` : DASH);
+const quatText = (v: Quat | null, lang: Lang) => (v ? `[${formatNumber(v[0], 2)}${lang === 'fr' ? ' ; ' : ', '}${vectorText(vectorPart(v), lang)}]` : DASH);
+
+export default defineLesson({
+  slug: 'quaternion-rotation',
+  title: { fr: 'Quaternions et rotations', en: 'Quaternions and rotations' },
+  slides: ['Quaternions et rotations', 'Rotation autour d’un vecteur', 'Enchaînement de rotations', 'Annexes : Quaternion : Application PyOpenGL', 'Annexes : Quaternions : Tests'],
+  params,
+  steps: SECTIONS.map((id) => ({ id })),
+  compute,
+  status: (m) => {
+    if (m.degenerate) return { kind: 'degenerate', slot: `degenerate-${m.degenerate}` };
+    if (m.section === 'euler' && m.euler.lock) return { kind: 'info', slot: `gimbal-${m.euler.lock}` };
+    if (m.section === 'euler' && m.euler.orderLock) return { kind: 'info', slot: 'gimbal-other' };
+    if (m.section === 'compose' && m.commute) return { kind: 'info', slot: 'commute' };
+    return null;
+  },
+  statusSlots: ['degenerate-axis-zero', 'degenerate-axis2-zero', 'degenerate-antipodal', 'gimbal-plus', 'gimbal-minus', 'gimbal-other', 'commute'],
+  panels: [
+    { name: 'axisUnit', kind: 'vector', value: (m) => m.axisUnit, formula: 'axisUnit', steps: [0] },
+    { name: 'q', kind: 'vector', value: (m) => m.q, formula: 'q', steps: [0, 1] },
+    { name: 'p', kind: 'vector', value: (m) => m.pQuat, formula: 'p' },
+    { name: 'qp', kind: 'vector', value: (m) => m.qp, formula: 'qp' },
+    { name: 'pPrime', kind: 'vector', value: (m) => m.pPrime, formula: 'pPrime', steps: [0] },
+    { name: 'q2', kind: 'vector', value: (m) => m.q2, formula: 'q2' },
+    { name: 'q2q1', kind: 'vector', value: (m) => m.q2q1, formula: 'q2q1', steps: [1] },
+    { name: 'q1q2', kind: 'vector', value: (m) => m.q1q2, formula: 'q1q2', steps: [1] },
+    { name: 'pCompose', kind: 'vector', value: (m) => m.pCompose, formula: 'pCompose' },
+    { name: 'pProduct', kind: 'vector', value: (m) => m.pProduct, formula: 'pProduct', steps: [1] },
+    { name: 'pSwapped', kind: 'vector', value: (m) => m.pSwapped, formula: 'pSwapped', steps: [1] },
+    { name: 'assocGap', kind: 'scalar', value: (m) => m.assocGap, formula: 'assocGap' },
+    { name: 'qPitch', kind: 'vector', value: (m) => m.euler.qPitch, formula: 'qPitch' },
+    { name: 'qYaw', kind: 'vector', value: (m) => m.euler.qYaw, formula: 'qYaw' },
+    { name: 'qRoll', kind: 'vector', value: (m) => m.euler.qRoll, formula: 'qRoll' },
+    { name: 'qPYR', kind: 'vector', value: (m) => m.euler.q, formula: 'qPYR', steps: [2] },
+    { name: 'qOrder', kind: 'vector', value: (m) => m.euler.qOrder, formula: 'qOrder', steps: [2] },
+    { name: 'orderAngle', kind: 'scalar', value: (m) => m.euler.orderAngle, formula: 'orderAngle' },
+    { name: 'eulerDet', kind: 'scalar', value: (m) => m.euler.det, formula: 'eulerDet', steps: [2] },
+    { name: 'qAnnex', kind: 'vector', value: (m) => m.annex.q, formula: 'qAnnex', steps: [3] },
+    { name: 'pAnnex', kind: 'vector', value: (m) => m.annex.pPrime, formula: 'pAnnex', steps: [3] },
+    { name: 'pGL', kind: 'vector', value: (m) => m.annex.gl, formula: 'pGL', steps: [3] },
+    { name: 'qa', kind: 'vector', value: (m) => m.slerp.qa, formula: 'qa' },
+    { name: 'qb', kind: 'vector', value: (m) => m.slerp.qb, formula: 'qb' },
+    { name: 'cosOmega', kind: 'scalar', value: (m) => m.slerp.cosOmega, formula: 'cosOmega' },
+    { name: 'slerp', kind: 'vector', value: (m) => m.slerp.q, formula: 'slerp', steps: [4] },
+  ],
+  formulas,
+  prose: ['rotation', 'normalised-axis', 'composition', 'euler', 'gimbal', 'annex', 'y-up', 'slerp', 'q-and-minus-q'],
+  exercises: [
+    {
+      id: 'annex-test',
+      kind: 'state',
+      // the annex's test: (1, 1, 1) turned by π about (0, −√2/2, √2/2) gives (−1, −1, −1); any half-turn about an axis ⊥ (1,1,1) does
+      check: (p, m) => p.point.every((x) => x === 1) && m.pPrime !== null && m.pPrime.every((x) => Math.abs(x + 1) < 1e-9),
+    },
+    { id: 'full-turn', kind: 'choice', options: ['same', 'inverse', 'identity'], answer: 'same' },
+    {
+      id: 'commute',
+      kind: 'state',
+      // two rotations about different axes, neither the identity, whose products agree as rotations (q2q1 = ±q1q2)
+      check: (_p, m) => {
+        if (!m.commute || !m.axisUnit || !m.axis2Unit || !m.q || !m.q2) return false;
+        const apart = vlength(cross(m.axisUnit, m.axis2Unit)) > 1e-6;
+        const turns = Math.abs(Math.abs(m.q[0]) - 1) > 1e-9 && Math.abs(Math.abs(m.q2[0]) - 1) > 1e-9;
+        return apart && turns;
+      },
+    },
+    { id: 'lock', kind: 'state', check: (p) => p.section === 'euler' && Math.abs(p.yaw) === 90 },
+    { id: 'gl-up', kind: 'choice', options: ['x', 'y', 'z'], answer: 'z' },
+    { id: 'long-way', kind: 'choice', options: ['same', 'reverse', 'other'], answer: 'other' },
+  ],
+  live: (m, _p, lang) => ({
+    axisUnit: vectorText(m.axisUnit, lang),
+    rawAngle: (() => {
+      // the angle of [cos θ/2, sin θ/2 q⃗] with q⃗ NOT normalised: 2 atan2(‖q⃗‖ sin θ/2, cos θ/2)
+      const l = vlength(m.axis);
+      return l > 0 ? `${formatNumber(degrees(2 * Math.atan2(l * Math.sin(m.theta / 2), Math.cos(m.theta / 2))), 2)}°` : DASH;
+    })(),
+    q: quatText(m.q, lang),
+    pPrime: vectorText(m.pPrime, lang),
+    assocGap: m.assocGap === null ? DASH : m.assocGap.toExponential(1),
+    orderGap: m.orderGap === null ? DASH : formatNumber(m.orderGap, 2),
+    order: orderText(m.euler.order),
+    orderAngle: `${formatNumber(m.euler.orderAngle, 2)}°`,
+    det: formatNumber(m.euler.det, 2),
+    annexP: vectorText(m.annex.pPrime, lang),
+    annexGL: vectorText(m.annex.gl, lang),
+    omega: m.slerp.omega === null ? DASH : `${formatNumber(m.slerp.omega, 2)}°`,
+    turn: m.slerp.turn === null ? DASH : `${formatNumber(m.slerp.turn, 2)}°`,
+  }),
+  scene: () => import('./scene'),
+  text: { fr, en },
+  viewLabel: {
+    fr: 'Vue 3D selon la partie choisie : l’axe de rotation (son extrémité se déplace à la souris), le point p et son image p′ avec le cercle parcouru ; deux rotations enchaînées dans les deux ordres ; un petit avion orienté par tangage, lacet et roulis, ses trois axes d’Euler et un autre ordre à côté ; la sphère de l’annexe qui tourne ; l’interpolation slerp et le chemin du nez de l’avion.',
+    en: '3D view for the chosen section: the rotation axis (drag its tip), the point p and its image p′ with the circle it travels; two rotations composed in both orders; a small plane oriented by pitch, yaw and roll, its three Euler axes and another order beside it; the annex’s turning sphere; slerp and the path of the plane’s nose.',
+  },
+});
