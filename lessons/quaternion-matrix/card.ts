@@ -1,0 +1,177 @@
+/**
+ * Page glue of the quaternion ⇄ matrix lesson, on the main thread (the kit offers no hook for
+ * these, so main.ts calls `show` from the lesson's `live`, which the kit runs after every update):
+ * - the "case taken" box: max(Trace, M11, M22, M33) with its numbers, the chosen case's four
+ *   formulas with the numbers substituted, the round trip (+q or −q), and the half-turn table
+ *   (θ = 180° − δ about the current axis: the Trace case alone against the pivot);
+ * - the largest candidate marked in the `pivot` panel;
+ * - only the active input mode's controls shown.
+ * Everything shown is read from the model (lesson.ts, cases.ts): no state, no maths of its own.
+ */
+import { formatNumber, MINUS } from '../../src/kit/format';
+import type { Lang } from '../../src/kit/i18n';
+import { h } from '../../src/kit/dom/html';
+import { caseLines, CASES } from './cases';
+import { formatError, MODE_PARAMS, pivotText, type Mode, type QuaternionMatrixModel } from './lesson';
+
+const SUB = ['₀', '₁', '₂', '₃'];
+
+const TEXT = {
+  fr: {
+    title: 'M → q : le cas pris, avec les nombres',
+    max: 'max(Trace, M₁₁, M₂₂, M₃₃)',
+    taken: 'cas pris',
+    none: 'Pas de rotation pour l’entrée actuelle (voir le message plus haut) : voici la dernière rotation valide.',
+    noAnswer: 'sans réponse (division par 0)',
+    back: (s: string, gap: string) => `Aller-retour q → M → q : ${s} (écart ${gap}).`,
+    backMatrix: (gap: string) => `Aller-retour M → q → M : écart ${gap} sur les coefficients.`,
+    plus: '+q, le même quaternion',
+    minus: `${MINUS}q, l’opposé (même rotation)`,
+    study: 'Près d’un demi-tour autour de cet axe',
+    caption: 'Erreur (au signe près) du seul cas de la trace et du pivot, pour θ = 180° − δ',
+    cols: ['θ', 'vrai q₀', 'cas de la trace', 'pivot', 'cas'],
+    divides: '÷ 0',
+  },
+  en: {
+    title: 'M → q: the case taken, with the numbers',
+    max: 'max(Trace, M₁₁, M₂₂, M₃₃)',
+    taken: 'case taken',
+    none: 'No rotation for the current input (see the message above): this is the last valid rotation.',
+    noAnswer: 'no answer (division by 0)',
+    back: (s: string, gap: string) => `Round trip q → M → q: ${s} (gap ${gap}).`,
+    backMatrix: (gap: string) => `Round trip M → q → M: gap ${gap} on the entries.`,
+    plus: '+q, the same quaternion',
+    minus: `${MINUS}q, its opposite (the same rotation)`,
+    study: 'Near a half-turn about this axis',
+    caption: 'Error (up to sign) of the Trace case alone and of the pivot, for θ = 180° − δ',
+    cols: ['θ', 'true q₀', 'Trace case', 'pivot', 'case'],
+    divides: '÷ 0',
+  },
+} as const;
+
+const fmt = (x: number) => formatNumber(x, 4);
+
+/** θ = 180° − δ written with as many decimals as δ needs (179.99°, 180°). */
+function thetaText(delta: number): string {
+  const decimals = delta === 0 ? 0 : Math.max(0, Math.ceil(-Math.log10(delta)));
+  return `${(180 - delta).toFixed(decimals)}°`;
+}
+
+/** Width of an error's bar: log scale from 10⁻¹⁷ (empty) to 1 (full). */
+const barWidth = (e: number | null) => (e === null ? 1 : e === 0 ? 0 : Math.min(1, Math.max(0, (17 + Math.log10(e)) / 17)));
+
+function setText(el: Element, text: string): void {
+  if (el.textContent !== text) el.textContent = text;
+}
+
+export interface Card {
+  readonly element: HTMLElement;
+  show(model: QuaternionMatrixModel, params: { mode: Mode }, lang: Lang): void;
+}
+
+export function createCard(): Card {
+  const title = h('h2', { class: 'section-title', id: 'qm-card-title' });
+  const note = h('p', { class: 'qm-card__note' });
+  const maxLine = h('p', { class: 'qm-card__max' });
+  const lines = h('ol', { class: 'qm-card__lines' });
+  const roundTrip = h('p', { class: 'qm-card__round-trip' });
+  const studyTitle = h('h3', { class: 'qm-card__study-title' });
+  const caption = h('caption');
+  const headRow = h('tr');
+  const body = h('tbody');
+  const table = h('table', { class: 'qm-study' }, caption, h('thead', {}, headRow), body);
+  const element = h(
+    'section',
+    { class: 'qm-card', id: 'qm-card', 'aria-labelledby': title.id },
+    title, note, maxLine, lines, roundTrip, studyTitle, h('div', { class: 'qm-study__scroll' }, table),
+  );
+  // A table wider than the column scrolls; a scrolling region must be reachable from the keyboard,
+  // so it is focusable exactly while it overflows (as the kit does for its panels).
+  const scroll = element.querySelector<HTMLElement>('.qm-study__scroll')!;
+  const checkOverflow = () => {
+    const over = scroll.scrollWidth > scroll.clientWidth + 1;
+    if (over) {
+      scroll.tabIndex = 0;
+      scroll.setAttribute('role', 'group');
+      scroll.setAttribute('aria-label', caption.textContent ?? '');
+    } else {
+      scroll.removeAttribute('tabindex');
+      scroll.removeAttribute('role');
+      scroll.removeAttribute('aria-label');
+    }
+  };
+  if (typeof ResizeObserver !== 'undefined') new ResizeObserver(checkOverflow).observe(scroll);
+  let lastValid: QuaternionMatrixModel | null = null;
+  let shownLang: Lang | null = null;
+
+  const errorCell = (e: number | null, t: (typeof TEXT)[Lang]) => {
+    const bar = h('span', { class: 'qm-bar', 'aria-hidden': 'true' });
+    bar.style.setProperty('--w', String(barWidth(e)));
+    if (e === null || e > 1e-6) bar.classList.add('qm-bar--bad');
+    return h('td', {}, h('span', { class: 'qm-study__num' }, e === null ? t.divides : formatError(e)), bar);
+  };
+
+  function render(m: QuaternionMatrixModel, lang: Lang): void {
+    const t = TEXT[lang];
+    const R = m.R!;
+    const c = m.candidates!;
+    const pivot = m.pivot!;
+    const sep = lang === 'fr' ? ' ; ' : ', ';
+    const colon = lang === 'fr' ? ' : ' : ': ';
+    setText(maxLine, `${t.max} = max(${c.map(fmt).join(sep)}) → ${t.taken}${colon}${pivotText(pivot)}`);
+    const rows = caseLines(R, pivot, fmt).map((line) => {
+      const value = line.value === null ? t.noAnswer : fmt(line.value);
+      return h('li', { class: 'qm-card__line' },
+        h('span', { class: 'qm-card__lhs' }, `q${SUB[line.component]} = ${line.formula}`),
+        h('span', { class: 'qm-card__rhs' }, `= ${line.numbers} = ${value}`));
+    });
+    lines.replaceChildren(...rows);
+    if (m.mode === 'matrix') setText(roundTrip, t.backMatrix(formatError(m.roundTrip)));
+    else setText(roundTrip, t.back(m.sign === -1 ? t.minus : t.plus, formatError(m.roundTrip)));
+    setText(studyTitle, t.study);
+    setText(caption, t.caption);
+    if (shownLang !== lang) {
+      headRow.replaceChildren(...t.cols.map((col) => h('th', { scope: 'col' }, col)));
+      shownLang = lang;
+    }
+    body.replaceChildren(
+      ...m.sweep.map((row) =>
+        h('tr', {},
+          h('th', { scope: 'row' }, thetaText(row.delta)),
+          h('td', {}, row.q0 === null ? '—' : formatError(Math.abs(row.q0))),
+          errorCell(row.errTrace, t),
+          errorCell(row.errPivot, t),
+          h('td', {}, pivotText(row.pivot))),
+      ),
+    );
+  }
+
+  return {
+    element,
+    show(model, params, lang) {
+      const t = TEXT[lang];
+      setText(title, t.title);
+      if (model.problem === null && model.R && model.candidates && model.pivot) lastValid = model;
+      note.hidden = model.problem === null;
+      setText(note, t.none);
+      if (lastValid) render(lastValid, lang);
+      element.hidden = lastValid === null;
+      markPivot(model);
+      showMode(params.mode);
+    },
+  };
+}
+
+/** Mark the largest candidate's cell in the `pivot` panel (the kit draws the cells). */
+function markPivot(model: QuaternionMatrixModel): void {
+  const cells = document.querySelectorAll<HTMLElement>('[data-matrix="pivot"] td');
+  const index = model.pivot ? CASES.indexOf(model.pivot) : -1;
+  cells.forEach((td, k) => td.classList.toggle('qm-is-pivot', k === index));
+}
+
+/** Show only the controls the current input mode reads. */
+function showMode(mode: Mode): void {
+  for (const [m, names] of Object.entries(MODE_PARAMS) as [Mode, readonly string[]][]) {
+    for (const name of names) document.querySelector(`.controls [data-param="${name}"]`)?.classList.toggle('qm-off', m !== mode);
+  }
+}

@@ -1,0 +1,16 @@
+import { mountLesson } from '../../src/kit/mount';
+import lesson from './lesson';
+import { createCard } from './card';
+import './quaternion-matrix.css';
+
+// The "case taken" box follows every update through the lesson's `live` (run by the kit after
+// the panels are drawn); it goes right after the panels, before the scene arrives.
+const card = createCard();
+mountLesson({
+  ...lesson,
+  live: (model, params, lang) => {
+    card.show(model, params, lang);
+    return lesson.live!(model, params, lang);
+  },
+});
+document.querySelector('.lesson__side .panels')?.after(card.element);
