@@ -25,6 +25,7 @@ import { add, normalize, scale, sub } from '../../src/math/vec3';
 import type { Vec3 } from '../../src/math/types';
 import { ANNEX_AXIS, ANNEX_POINT, BODY_NOSE, orderText, SECTIONS, SLERP_SAMPLES, type RotationModel, type Section } from './lesson';
 import { createPlane } from './plane';
+import { EULER_AT, HOMES } from './views';
 
 const INK = '#14213d';
 const Q1 = '#e65100'; // q₁ (and q of part 1): orange
@@ -34,18 +35,6 @@ const SWAPPED = '#5e35b1'; // the other order: deep purple
 const FAINT = '#9aa5b8';
 const GL = '#6b7280'; // OpenGL's axis names
 const ANNEX_GREEN = '#2e9d3a'; // glColor3f(0.0,1.0,0.0), a little darker so it reads on light grey
-
-/** The main camera's home pose for each section (z-up; the viewport's field of view is 40°). */
-export const HOMES: Record<Section, { position: Vec3; target: Vec3 }> = {
-  // seen from well off the plane of the default circle (⊥ (0, −1, 1)), so it reads as a wide ellipse
-  rotate: { position: [4.6, -3.8, 3.7], target: [0, 0, 0.2] },
-  compose: { position: [5.2, -2.6, 3.8], target: [0, 0, 0.2] },
-  euler: { position: [9.2, -1.3, 4.4], target: [0, 0, 0.1] },
-  annex: { position: [3.1, 2.0, 2.1], target: [0.05, 0, 0.25] },
-  slerp: { position: [5.6, 3.6, 3.4], target: [0, 0, 0] },
-};
-/** Where the two planes of the euler section sit: the slide's order on the left, the other on the right. */
-export const EULER_AT: { main: Vec3; other: Vec3 } = { main: [0, -2.6, 0], other: [0, 2.6, 0] };
 
 const WORDS: Record<Lang, { pitch: string; yaw: string; roll: string }> = {
   fr: { pitch: 'tangage', yaw: 'lacet', roll: 'roulis' },
@@ -243,7 +232,7 @@ export function createScene(ctx: SceneContext): SceneHandle<RotationModel> {
     const side = normalize([u[1] - u[2], u[2] - u[0], u[0] - u[1]]) ?? [0, 0, 1];
     R.unitLabel.setPosition(add(u, scale(side, 0.22)));
     R.p.setPosition(m.p);
-    R.pLabel.setPosition(beyond(m.p, circle.center, 0.25));
+    R.pLabel.setPosition(add(beyond(m.p, circle.center, 0.22), [0, 0, 0.12]));
     R.image.setPosition(pPrime);
     R.imageLabel.setPosition(beyond(pPrime, circle.center, 0.25));
     const onAxis = circle.radius < 1e-9;
