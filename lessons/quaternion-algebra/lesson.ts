@@ -1,0 +1,214 @@
+/**
+ * The quaternion-algebra lesson (slides "Quaternions : Définition", "Groupe algébrique", "Lois de
+ * compositions", and the annex's Python class and test). Two quaternions p and q, scalar first
+ * ([q0, q1, q2, q3] = [q0, q⃗] = q0 + q1 i + q2 j + q3 k): Hamilton's rules, the conjugate, the
+ * norm, the inverse, p + q, pq and qp side by side with pq − qp = [0, 2 p⃗∧q⃗], the annex's
+ * complex-pair product beside Hamilton's, and the annex's printed test reproduced.
+ *
+ * Panels (`data-matrix` names; every value a flat array, scalar first, or one number):
+ * - `p`, `q`           the two quaternions as the controls hold them
+ * - `pPlusQ`           p + q = [p0 + q0, p⃗ + q⃗]
+ * - `pq`, `qp`         the Hamilton products in both orders
+ * - `pqMinusQp`        pq − qp, always [0, 2 p⃗∧q⃗]
+ * - `pCrossQ`          p⃗ ∧ q⃗ (three numbers)
+ * - `qConj`            q̄ = [q0, −q⃗]
+ * - `qNorm`            ‖q‖ (one number)
+ * - `qInv`             q⁻¹ = q̄/‖q‖²  (null, shown —, when q = 0)
+ * - `qqInv`            q q⁻¹, the check [1, (0, 0, 0)] (null when q = 0)
+ * - `complexPair`      pq computed by the annex's pairs: c = a a' − b conj(b'), d = a b' + b conj(a')
+ * - `pairGap`          max |complexPair − pq| over the four components
+ * - `qpqInv`           q p q⁻¹ from the controls (the annex's rotation; null when q = 0)
+ * - `annexQP`, `annexResult`, `annexPoint`, `annexGap`: the annex's test with its own numbers
+ *   (Q*P, Q*P*Q⁻¹, its vector part, and the largest gap to the printed digits)
+ */
+import { add, complexPairMul, conjugate, inverse, mul, norm, sub, toComplexPair, vectorPart } from '../../src/math/quaternion';
+import { cross, dot, length, scale } from '../../src/math/vec3';
+import type { Quat, Vec3 } from '../../src/math/types';
+import { defineLesson } from '../../src/kit/lesson';
+import { quaternion } from '../../src/kit/params';
+import { formatNumber, MINUS } from '../../src/kit/format';
+import type { Lang } from '../../src/kit/i18n';
+import { runAnnex, type AnnexRun } from './annex';
+import formulas from './formulas.ts?tex';
+import fr from './text.fr.md';
+import en from './text.en.md';
+
+export interface AlgebraModel {
+  p: Quat;
+  q: Quat;
+  pVec: Vec3;
+  qVec: Vec3;
+  sum: Quat;
+  pq: Quat;
+  qp: Quat;
+  /** pq − qp, as src/math's products give it. */
+  diff: Quat;
+  /** p⃗ ∧ q⃗. */
+  cross: Vec3;
+  /** q0 p⃗ + p0 q⃗: the part of the vector the two products share (pq⃗ = common + p⃗∧q⃗, qp⃗ = common − p⃗∧q⃗). */
+  common: Vec3;
+  /** max |(pq − qp) − [0, 2 p⃗∧q⃗]|: rounding only. */
+  diffGap: number;
+  /** p⃗ ∧ q⃗ = 0 (to rounding): the vector parts are parallel (or one is zero) and pq = qp. */
+  commute: boolean;
+  qConj: Quat;
+  pNorm: number;
+  qNorm: number;
+  /** null for q = 0: it has no inverse. */
+  qInv: Quat | null;
+  qqInv: Quat | null;
+  /** max |q q⁻¹ − [1, (0, 0, 0)]|, null for q = 0. */
+  qqInvGap: number | null;
+  /** q p q⁻¹ (p as a whole quaternion, as the annex computes it), null for q = 0. */
+  qpqInv: Quat | null;
+  /** The rotation q p q⁻¹ applies to p⃗: angle 2 atan2(‖q⃗‖, q0) about q⃗/‖q⃗‖ (null when q⃗ = 0 or q = 0). */
+  rotation: { axis: Vec3; theta: number } | null;
+  /** pq by the annex's complex pairs, and its largest gap to Hamilton's pq. */
+  complexPair: Quat;
+  pairGap: number;
+  /** The annex's test with its own numbers (does not depend on the controls). */
+  annex: AnnexRun;
+}
+
+export const params = [
+  quaternion('p', { fr: 'p = [p₀, p⃗]', en: 'p = [p₀, p⃗]' }, { min: -2, max: 2, step: 0.01, default: [1, 1, 0.5, 0], allowZero: true }),
+  quaternion('q', { fr: 'q = [q₀, q⃗]', en: 'q = [q₀, q⃗]' }, { min: -2, max: 2, step: 0.01, default: [0.5, 0, 1, 0.5], allowZero: true }),
+] as const;
+
+const maxAbs = (xs: readonly number[]) => xs.reduce((m, x) => Math.max(m, Math.abs(x)), 0);
+
+/** Computed once: the annex's numbers are its own, not the controls'. */
+const annex = runAnnex();
+
+export function compute(v: { p: Quat; q: Quat }): AlgebraModel {
+  const { p, q } = v;
+  const pVec = vectorPart(p);
+  const qVec = vectorPart(q);
+  const pq = mul(p, q);
+  const qp = mul(q, p);
+  const diff = sub(pq, qp);
+  const c = cross(pVec, qVec);
+  const common: Vec3 = [q[0] * pVec[0] + p[0] * qVec[0], q[0] * pVec[1] + p[0] * qVec[1], q[0] * pVec[2] + p[0] * qVec[2]];
+  const diffGap = maxAbs(sub(diff, [0, 2 * c[0], 2 * c[1], 2 * c[2]]));
+  const pL = length(pVec);
+  const qL = length(qVec);
+  // parallel to rounding: |p⃗ ∧ q⃗| ≤ 1e-12 |p⃗||q⃗| (exactly 0 when either vector part is 0)
+  const commute = length(c) <= 1e-12 * pL * qL;
+  const qInv = inverse(q);
+  const qqInv = qInv === null ? null : mul(q, qInv);
+  const qpqInv = qInv === null ? null : mul(mul(q, p), qInv);
+  const complexPair = complexPairMul(p, q);
+  const qN = norm(q);
+  return {
+    p, q, pVec, qVec,
+    sum: add(p, q),
+    pq, qp, diff, cross: c, common, diffGap, commute,
+    qConj: conjugate(q),
+    pNorm: norm(p),
+    qNorm: qN,
+    qInv, qqInv,
+    qqInvGap: qqInv === null ? null : maxAbs(sub(qqInv, [1, 0, 0, 0])),
+    qpqInv,
+    rotation: qInv !== null && qL > 0 ? { axis: scale(qVec, 1 / qL), theta: 2 * Math.atan2(qL, q[0]) } : null,
+    complexPair,
+    pairGap: maxAbs(sub(complexPair, pq)),
+    annex,
+  };
+}
+
+// ---- short live values for the text -------------------------------------------------------
+
+const num = (x: number, d: 2 | 4 = 2) => formatNumber(x, d);
+const sep = (lang: Lang) => (lang === 'fr' ? ' ; ' : ', ');
+/** [q0, (q1, q2, q3)] */
+export const bracketText = (q: Quat, lang: Lang) => `[${num(q[0])}${sep(lang)}(${[q[1], q[2], q[3]].map((x) => num(x)).join(sep(lang))})]`;
+/** q0 + q1 i + q2 j + q3 k, zero terms left out. */
+export function hamiltonText(q: Quat): string {
+  const parts: string[] = [];
+  ['', 'i', 'j', 'k'].forEach((unit, k) => {
+    const x = q[k]!;
+    if (x === 0) return;
+    const mag = num(Math.abs(x));
+    const body = unit && mag === '1' ? unit : `${mag}${unit ? ' ' + unit : ''}`;
+    parts.push(parts.length === 0 ? (x < 0 ? MINUS + body : body) : `${x < 0 ? MINUS : '+'} ${body}`);
+  });
+  return parts.length ? parts.join(' ') : '0';
+}
+/** The annex's pair of q: a = q0 + q1 i, b = q2 + q3 i. */
+export function pairText(q: Quat): string {
+  const { a, b } = toComplexPair(q);
+  const z = (re: number, im: number) => `${num(re)} ${im < 0 ? MINUS : '+'} ${num(Math.abs(im))} i`;
+  return `a = ${z(a.re, a.im)}, b = ${z(b.re, b.im)}`;
+}
+const gapText = (x: number | null) => (x === null ? '\u2014' : x === 0 ? '0' : x.toExponential(1).replace('-', MINUS));
+
+export default defineLesson({
+  slug: 'quaternion-algebra',
+  title: { fr: 'Algèbre des quaternions', en: 'Quaternion algebra' },
+  slides: ['Quaternions : Définition', 'Groupe algébrique', 'Lois de compositions', 'Quaternions : Classe', 'Quaternions : Tests', 'Quaternions : Affichage'],
+  params,
+  steps: [{ id: 'parts' }, { id: 'rules' }, { id: 'group' }, { id: 'pairs' }, { id: 'annex' }, { id: 'commute' }],
+  compute,
+  status: (m) => (m.qInv === null ? { kind: 'degenerate', slot: 'status-q-zero' } : m.commute ? { kind: 'info', slot: 'status-commute' } : null),
+  statusSlots: ['status-q-zero', 'status-commute'],
+  panels: [
+    { name: 'p', kind: 'vector', value: (m) => m.p, formula: 'p', steps: [0] },
+    { name: 'q', kind: 'vector', value: (m) => m.q, formula: 'q', steps: [0] },
+    { name: 'pPlusQ', kind: 'vector', value: (m) => m.sum, formula: 'sum', steps: [1] },
+    { name: 'pq', kind: 'vector', value: (m) => m.pq, formula: 'pq', steps: [1, 3, 5] },
+    { name: 'qp', kind: 'vector', value: (m) => m.qp, formula: 'qp', steps: [5] },
+    { name: 'pqMinusQp', kind: 'vector', value: (m) => m.diff, formula: 'diff', steps: [5] },
+    { name: 'pCrossQ', kind: 'vector', value: (m) => m.cross, formula: 'cross', steps: [5] },
+    { name: 'qConj', kind: 'vector', value: (m) => m.qConj, formula: 'conj', steps: [2] },
+    { name: 'qNorm', kind: 'scalar', value: (m) => m.qNorm, formula: 'norm', steps: [2] },
+    { name: 'qInv', kind: 'vector', value: (m) => m.qInv, formula: 'inv', steps: [2] },
+    { name: 'qqInv', kind: 'vector', value: (m) => m.qqInv, formula: 'qqInv', steps: [2] },
+    { name: 'complexPair', kind: 'vector', value: (m) => m.complexPair, formula: 'pairs', steps: [3] },
+    { name: 'pairGap', kind: 'scalar', value: (m) => m.pairGap, formula: 'pairGap', steps: [3] },
+    { name: 'qpqInv', kind: 'vector', value: (m) => m.qpqInv, formula: 'qpqInv', steps: [4] },
+    { name: 'annexQP', kind: 'vector', value: (m) => m.annex.qp, formula: 'annexQP', steps: [4] },
+    { name: 'annexResult', kind: 'vector', value: (m) => m.annex.result, formula: 'annexResult', steps: [4] },
+    { name: 'annexPoint', kind: 'vector', value: (m) => m.annex.point, formula: 'annexPoint', steps: [4] },
+    { name: 'annexGap', kind: 'scalar', value: (m) => m.annex.gap, formula: 'annexGap', steps: [4] },
+  ],
+  formulas,
+  prose: ['rules', 'group', 'product', 'commute', 'pairs', 'annex'],
+  exercises: [
+    { id: 'ji', kind: 'choice', options: ['k', 'minus-k', 'i', 'minus-one'], answer: 'minus-k' },
+    {
+      id: 'commute',
+      kind: 'state',
+      // pq = qp with both vector parts non-zero: p⃗ ∥ q⃗
+      check: (_p, m) => m.commute && length(m.pVec) > 0 && length(m.qVec) > 0,
+    },
+    {
+      id: 'unit',
+      kind: 'state',
+      // q⁻¹ = q̄ exactly when ‖q‖ = 1; q⃗ ≠ 0 rules out the trivial ±1
+      check: (_p, m) => m.qInv !== null && Math.abs(m.qNorm - 1) < 1e-9 && length(m.qVec) > 0,
+    },
+    { id: 'difference', kind: 'choice', options: ['zero', 'pure', 'real'], answer: 'pure' },
+  ],
+  live: (m, _p, lang) => ({
+    pBracket: bracketText(m.p, lang),
+    qBracket: bracketText(m.q, lang),
+    pHamilton: hamiltonText(m.p),
+    qHamilton: hamiltonText(m.q),
+    pPair: pairText(m.p),
+    qPair: pairText(m.q),
+    scalarPart: num(m.pq[0]),
+    dot: num(dot(m.pVec, m.qVec)),
+    diffGap: gapText(m.diffGap),
+    pairGap: gapText(m.pairGap),
+    qqInvGap: gapText(m.qqInvGap),
+    qNorm2: m.qNorm === 0 ? '0' : num(m.qNorm * m.qNorm, 4),
+    annexGap: gapText(m.annex.gap),
+    normProduct: `${num(norm(m.pq), 4)} = ${num(m.pNorm, 4)} × ${num(m.qNorm, 4)}`,
+  }),
+  scene: () => import('./scene'),
+  text: { fr, en },
+  viewLabel: {
+    fr: 'Vue 3D : les parties vectorielles p⃗ et q⃗, leur produit vectoriel p⃗ ∧ q⃗, et les parties vectorielles de pq et de qp, qui diffèrent de 2 p⃗ ∧ q⃗.',
+    en: '3D view: the vector parts p⃗ and q⃗, their cross product p⃗ ∧ q⃗, and the vector parts of pq and qp, which differ by 2 p⃗ ∧ q⃗.',
+  },
+});

@@ -1,0 +1,27 @@
+/**
+ * Mounts the quaternion-algebra lesson, then the page's own parts (page.ts: examples, Hamilton's
+ * table, the annex's console). They follow the model through the lesson's `live` hook, which
+ * the kit calls after every compute and language switch, on the main thread.
+ */
+import { mountLesson } from '../../src/kit/mount';
+import type { Lang } from '../../src/kit/i18n';
+import lesson, { type AlgebraModel } from './lesson';
+import { mountExtras, relabelComponents, type Extras } from './page';
+import './quaternion-algebra.css';
+
+let extras: Extras | null = null;
+const latest: { current: { model: AlgebraModel; lang: Lang } | null } = { current: null };
+
+mountLesson({
+  ...lesson,
+  live: (model, p, lang) => {
+    latest.current = { model, lang };
+    extras?.update(model, lang);
+    relabelComponents(lang, { p: lesson.params[0].label[lang], q: lesson.params[1].label[lang] });
+    return lesson.live!(model, p, lang);
+  },
+});
+
+// The kit has built the page and run its first update: add ours with that model, at once.
+extras = mountExtras();
+if (latest.current) extras?.update(latest.current.model, latest.current.lang);

@@ -1,0 +1,158 @@
+/**
+ * The lesson's own page DOM (main thread), beside what the kit draws:
+ * - example buttons that write p and q through the kit's own number fields (the page's
+ *   contract, `[data-param] input[type=number]`), so the kit validates, the URL follows, and
+ *   nothing here holds lesson state;
+ * - Hamilton's table (table.ts);
+ * - the annex's console: the lines the slide shows the Python program printing, and the same
+ *   lines printed from this page's port of the class (annex.ts), with the largest gap.
+ */
+import type { Lang } from '../../src/kit/i18n';
+import { h } from '../../src/kit/dom/html';
+import type { Quat } from '../../src/math/types';
+import { PRINTED_LINES } from './annex';
+import { createHamiltonTable } from './table';
+import type { AlgebraModel } from './lesson';
+
+/** Examples: each one p and q, on the controls' 0.01 grid. */
+export const PRESETS: readonly { id: string; p: Quat; q: Quat; label: Record<Lang, string> }[] = [
+  { id: 'ij', p: [0, 1, 0, 0], q: [0, 0, 1, 0], label: { fr: 'p = i, q = j', en: 'p = i, q = j' } },
+  { id: 'parallel', p: [1, 0.5, 1, 0], q: [0.5, 1, 2, 0], label: { fr: 'Parties vectorielles colinéaires', en: 'Parallel vector parts' } },
+  { id: 'annex', p: [0, 1, 1, 1], q: [0, 0, -0.71, 0.71], label: { fr: 'p et q de l’annexe', en: 'The annex’s p and q' } },
+  { id: 'unit', p: [1, 1, 0.5, 0], q: [0.6, 0, 0.8, 0], label: { fr: 'q unitaire', en: 'A unit q' } },
+  { id: 'zero', p: [1, 1, 0.5, 0], q: [0, 0, 0, 0], label: { fr: 'q = 0', en: 'q = 0' } },
+];
+
+const WORDS = {
+  fr: {
+    presets: 'Exemples',
+    presetsNote: 'Chaque bouton règle p et q (les curseurs, les panneaux et l’URL suivent).',
+    loaded: 'Chargé : {name}.',
+    console: 'La console de l’annexe',
+    printed: 'Affiché sur la diapositive',
+    ours: 'Recalculé ici (même classe, mêmes opérations)',
+    gap: 'Plus grand écart entre les deux : ',
+  },
+  en: {
+    presets: 'Examples',
+    presetsNote: 'Each button sets p and q (the sliders, panels and URL follow).',
+    loaded: 'Loaded: {name}.',
+    console: 'The annex’s console',
+    printed: 'Printed on the slide',
+    ours: 'Computed here (same class, same operations)',
+    gap: 'Largest gap between the two: ',
+  },
+} as const satisfies Record<Lang, Record<string, string>>;
+
+/** Write a quaternion parameter through the kit's four number fields, as a learner typing would. */
+export function writeQuaternion(name: string, value: Quat): boolean {
+  const fields = document.querySelectorAll<HTMLInputElement>(`.lesson__side [data-param="${name}"] input[type="number"]`);
+  if (fields.length !== 4) return false;
+  fields.forEach((field, k) => {
+    field.value = String(value[k]);
+    field.dispatchEvent(new Event('change', { bubbles: true }));
+  });
+  return true;
+}
+
+/**
+ * The kit names a quaternion's components q0…q3 whatever the parameter (src/kit/dom/controls.ts):
+ * for p that misreads. Relabel the visible component labels and the number fields' names with the
+ * parameter's own letter, p₀…p₃ and q₀…q₃ (the fields' `name` attributes, p-q0…, stay the kit's).
+ * Called after every update, since the kit rewrites the fields' labels on a language switch.
+ */
+export function relabelComponents(lang: Lang, labels: Readonly<Record<string, string>>): void {
+  for (const name of ['p', 'q']) {
+    const box = document.querySelector(`.lesson__side [data-param="${name}"]`);
+    if (!box) continue;
+    box.querySelectorAll('label.control__component').forEach((label, k) => {
+      const text = `${name}${'₀₁₂₃'[k]}`;
+      if (label.textContent !== text) label.textContent = text;
+    });
+    box.querySelectorAll('input[type="number"]').forEach((field, k) => {
+      const text = `${labels[name]}${lang === 'fr' ? ' : ' : ': '}${name}${'₀₁₂₃'[k]}`;
+      if (field.getAttribute('aria-label') !== text) field.setAttribute('aria-label', text);
+    });
+  }
+}
+
+export interface Extras {
+  update(model: AlgebraModel, lang: Lang): void;
+}
+
+export function mountExtras(): Extras | null {
+  const controls = document.querySelector('.lesson__side .controls');
+  const panels = document.querySelector('.lesson__side .panels');
+  if (!controls || !panels) return null;
+
+  // ---- examples
+  const presetsHeading = h('h2', { class: 'section-title', id: 'qa-presets-heading' });
+  const presetsNote = h('p', { class: 'qa-note' });
+  const said = h('p', { class: 'visually-hidden', 'aria-live': 'polite' });
+  let lang: Lang = document.documentElement.lang === 'en' ? 'en' : 'fr';
+  const buttons = PRESETS.map((preset) => {
+    const b = h('button', { type: 'button', class: 'chip', 'data-preset': preset.id });
+    b.addEventListener('click', () => {
+      writeQuaternion('p', preset.p);
+      writeQuaternion('q', preset.q);
+      said.textContent = WORDS[lang].loaded.replace('{name}', preset.label[lang]);
+    });
+    return { b, preset };
+  });
+  const presets = h(
+    'section',
+    { class: 'controls qa-presets', id: 'qa-presets', 'aria-labelledby': presetsHeading.id },
+    presetsHeading,
+    h('div', { class: 'qa-presets__list' }, ...buttons.map((x) => x.b)),
+    presetsNote,
+    said,
+  );
+
+  // ---- the table
+  const table = createHamiltonTable(lang);
+  controls.after(presets, table.element);
+
+  // ---- the annex's console, placed after the annex panels
+  const consoleTitle = h('figcaption', { class: 'panel__caption' });
+  const printedTitle = h('p', { class: 'qa-console__title' });
+  const oursTitle = h('p', { class: 'qa-console__title' });
+  const printed = h('pre', { class: 'qa-console', 'data-console': 'printed' }, ['{logname@hostname} python quaternions.py', ...PRINTED_LINES].join('\n'));
+  const ours = h('pre', { class: 'qa-console', 'data-console': 'ours' });
+  const gapLabel = h('span');
+  const gapValue = h('span', { class: 'live', 'data-console': 'gap' });
+  const consoleFigure = h(
+    'figure',
+    { class: 'panel panel--wide qa-console-panel', id: 'qa-console' },
+    consoleTitle,
+    printedTitle,
+    h('div', { class: 'qa-console__scroll', tabindex: 0, role: 'group', 'aria-label': 'python quaternions.py' }, printed),
+    oursTitle,
+    h('div', { class: 'qa-console__scroll', tabindex: 0, role: 'group', 'aria-label': 'JavaScript' }, ours),
+    h('p', { class: 'qa-console__gap' }, gapLabel, gapValue),
+  );
+  const anchor = panels.querySelector('#panel-annexGap');
+  if (anchor) anchor.after(consoleFigure);
+  else panels.append(consoleFigure);
+
+  let shownLang: Lang | null = null;
+  return {
+    update(model, l) {
+      lang = l;
+      if (shownLang !== l) {
+        shownLang = l;
+        const w = WORDS[l];
+        presetsHeading.textContent = w.presets;
+        presetsNote.textContent = w.presetsNote;
+        buttons.forEach(({ b, preset }) => (b.textContent = preset.label[l]));
+        consoleTitle.textContent = w.console;
+        printedTitle.textContent = w.printed;
+        oursTitle.textContent = w.ours;
+        gapLabel.textContent = w.gap;
+      }
+      const lines = model.annex.lines.join('\n');
+      if (ours.textContent !== lines) ours.textContent = lines;
+      gapValue.textContent = model.annex.gap === 0 ? '0' : model.annex.gap.toExponential(1);
+      table.update(model.p, model.q, model.pq, model.qp, l);
+    },
+  };
+}

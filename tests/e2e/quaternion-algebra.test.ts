@@ -1,0 +1,124 @@
+// The quaternion-algebra lesson in a real browser: the page contract, then what is its own —
+// Hamilton's table driven from the keyboard, the example buttons writing p and q through the
+// kit's fields, the annex's console printing the slide's digits, q = 0 announced with no NaN,
+// presentation steps, and the page without WebGL.
+import { afterAll, describe, expect, it } from 'vitest';
+import type { Page } from 'playwright';
+import { mul } from '../../src/math/quaternion';
+import type { Quat } from '../../src/math/types';
+import { closeBrowser, open } from './support';
+import { dataValues, lessonContract, mainCanvas, sceneReady } from './lesson-contract';
+import { pixelDifference } from './pixels';
+
+afterAll(closeBrowser);
+
+const values = async (page: Page, name: string) => (await dataValues(page, name)) as number[] | null;
+const P: Quat = [1, 1, 0.5, 0];
+const Q: Quat = [0.5, 0, 1, 0.5];
+
+lessonContract({
+  slug: 'quaternion-algebra',
+  panels: ['p', 'q', 'pPlusQ', 'pq', 'qp', 'pqMinusQp', 'pCrossQ', 'qConj', 'qNorm', 'qInv', 'qqInv', 'complexPair', 'pairGap', 'qpqInv', 'annexQP', 'annexResult', 'annexPoint', 'annexGap'],
+  control: { name: 'p-q1', value: '-1' },
+  changes: { matrix: 'pq', expected: mul([1, -1, 0.5, 0], Q) },
+  restore: {
+    query: 'p=0,1,1,1&q=0,0,-0.71,0.71&lang=fr&step=4',
+    inputs: { 'p-q0': '0', 'p-q1': '1', 'p-q3': '1', 'q-q2': '-0.71', 'q-q3': '0.71' },
+    matrix: { name: 'qpqInv', expected: [0, -1, -1, -1] },
+  },
+});
+
+describe('quaternion-algebra: what is its own', () => {
+  it('Hamilton’s table from the keyboard, the examples, the annex’s console and q = 0', async () => {
+    const { page, problems, close } = await open('/lessons/quaternion-algebra/?lang=en');
+    await sceneReady(page);
+    const steps = page.locator('.steps__label');
+    const stepBefore = await steps.textContent();
+
+    // the table opens on i·j = k; the arrow keys move inside the grid, not through the steps
+    const selected = page.locator('.qa-table td[aria-selected="true"]');
+    expect(await selected.getAttribute('data-cell')).toBe('1-2');
+    await selected.focus();
+    await page.keyboard.press('ArrowDown');
+    await page.keyboard.press('ArrowLeft');
+    expect(await page.evaluate(() => (document.activeElement as HTMLElement).dataset.cell)).toBe('2-1');
+    expect(await selected.locator('.qa-cell__unit').textContent()).toBe('−k');
+    expect(await page.locator('.qa-detail__rule').textContent()).toMatch(/ji = −k, while ij = k/);
+    expect(await steps.textContent()).toBe(stepBefore);
+    // the four cells that land on k are lit, and j·i's mirror i·j is outlined
+    expect(await page.locator('.qa-table td.is-same-unit').count()).toBe(4);
+    expect(await page.locator('.qa-table td.is-mirror').getAttribute('data-cell')).toBe('1-2');
+    // the sums the table writes for the k component are the panels' pq and qp
+    const pq = (await values(page, 'pq'))!;
+    const qp = (await values(page, 'qp'))!;
+    expect(pq).toBeCloseToArray(mul(P, Q), 1e-15);
+    const total = (sel: string) => page.locator(sel).textContent().then((t) => Number(t!.split('=').pop()!.trim().replace('−', '-')));
+    expect(await total('.qa-detail__sum--pq')).toBeCloseTo(pq[3]!, 2);
+    expect(await total('.qa-detail__sum--qp')).toBeCloseTo(qp[3]!, 2);
+    await page.keyboard.press('Home');
+    expect(await page.evaluate(() => (document.activeElement as HTMLElement).dataset.cell)).toBe('2-0');
+
+    // the annex's p and q, through the kit's own fields: the URL follows, q p q⁻¹ = (−1, −1, −1)
+    const canvasBefore = await mainCanvas(page).screenshot();
+    await page.getByRole('button', { name: 'The annex’s p and q' }).click();
+    expect(await values(page, 'p')).toEqual([0, 1, 1, 1]);
+    expect(await values(page, 'q')).toEqual([0, 0, -0.71, 0.71]);
+    expect(await values(page, 'qpqInv')).toBeCloseToArray([0, -1, -1, -1], 1e-15);
+    await expect.poll(() => page.evaluate(() => location.search)).toMatch(/p=0%2C1%2C1%2C1|p=0,1,1,1/);
+    await page.waitForTimeout(300);
+    expect(await pixelDifference(page, canvasBefore, await mainCanvas(page).screenshot())).toBeGreaterThan(0.003);
+    // the console prints the slide's lines, digit for digit, and the gap panel says 0
+    const printed = (await page.locator('[data-console="printed"]').textContent())!.split('\n').slice(1);
+    expect(await page.locator('[data-console="ours"]').textContent()).toBe(printed.join('\n'));
+    expect(printed[0]).toBe('Q*P:(0.0)+(-1.4142135623730951)i+(0.7071067811865477)j+(0.7071067811865477)k');
+    expect(await values(page, 'annexGap')).toEqual([0]);
+    expect(await values(page, 'annexQP')).toEqual([0, -1.4142135623730951, 0.7071067811865477, 0.7071067811865477]);
+
+    // q = 0: announced as degenerate, q⁻¹ has no value (—), nothing reads NaN
+    await page.getByRole('button', { name: 'q = 0' }).click();
+    await expect.poll(() => page.locator('[data-status="degenerate"]').textContent()).toMatch(/has no inverse/);
+    expect(await values(page, 'qInv')).toBeNull();
+    expect(await values(page, 'qqInv')).toBeNull();
+    expect(await page.locator('[data-matrix="qInv"]').textContent()).toBe('—');
+    expect(await page.locator('.lesson__side').textContent()).not.toMatch(/NaN|Infinity|undefined/);
+
+    // parallel vector parts: they commute, the page says so and exercise 2 is met
+    await page.getByRole('button', { name: 'Parallel vector parts' }).click();
+    await expect.poll(() => page.locator('[data-status="info"]').textContent()).toMatch(/pq = qp/);
+    expect(await values(page, 'pqMinusQp')).toBeCloseToArray([0, 0, 0, 0], 1e-15);
+    expect(await page.locator('[data-exercise="commute"]').getAttribute('class')).toMatch(/is-done/);
+    // a wrong then the right answer to exercise 1
+    await page.locator('label[for="exercise-ji-k"]').click();
+    expect(await page.locator('[data-exercise="ji"]').getAttribute('class')).toMatch(/is-wrong/);
+    await page.locator('label[for="exercise-ji-minus-k"]').click();
+    expect(await page.locator('[data-exercise="ji"]').getAttribute('class')).toMatch(/is-done/);
+    expect(problems).toEqual([]);
+    await close();
+  });
+
+  it('presentation steps light the panels of each step; the French page names p’s components p₀…p₃', async () => {
+    const { page, close } = await open('/lessons/quaternion-algebra/?lang=fr&present=1');
+    expect(await page.locator('.lesson__prose').isVisible()).toBe(false);
+    expect(await page.locator('.steps__label').textContent()).toBe('Étape 6 sur 6');
+    expect(await page.locator('#panel-pqMinusQp').getAttribute('class')).toMatch(/is-current/);
+    await page.locator('h1').click();
+    await page.keyboard.press('ArrowLeft');
+    expect(await page.locator('.steps__label').textContent()).toBe('Étape 5 sur 6');
+    expect(await page.locator('#panel-annexQP').getAttribute('class')).toMatch(/is-current/);
+    expect(await page.locator('[data-param="p"] label.control__component').allTextContents()).toEqual(['p₀', 'p₁', 'p₂', 'p₃']);
+    expect(await page.locator('[data-param="p"] input[type="number"]').first().getAttribute('aria-label')).toBe('p = [p₀, p⃗] : p₀');
+    await close();
+  });
+
+  it('without WebGL the table, the examples and the panels still work', async () => {
+    const { page, problems, close } = await open('/lessons/quaternion-algebra/?lang=en', { noWebGL: true });
+    await expect.poll(() => page.locator('.viewport__message').textContent()).toMatch(/WebGL is not available/);
+    await page.getByRole('button', { name: 'p = i, q = j' }).click();
+    expect(await values(page, 'pq')).toEqual([0, 0, 0, 1]);
+    expect(await values(page, 'qp')).toEqual([0, 0, 0, -1]);
+    await page.locator('.qa-table td[data-cell="3-1"]').click();
+    expect(await page.locator('.qa-detail__rule').textContent()).toMatch(/ki = j/);
+    expect(problems).toEqual([]);
+    await close();
+  });
+});
