@@ -96,7 +96,7 @@ export const params = [
     ],
     default: 'quaternion',
   }),
-  quaternion('q', { fr: 'Quaternion q', en: 'Quaternion q' }, { min: -2, max: 2, step: 0.001, default: [0.8, -0.2, 0.4, 0.4], allowZero: true }),
+  quaternion('q', { fr: 'Quaternion q', en: 'Quaternion q' }, { min: -2, max: 2, step: 0.001, default: [0.9, -0.3, 0.1, 0.3], allowZero: true }),
   vec3('axis', { fr: 'Axe de rotation', en: 'Rotation axis' }, { min: -1, max: 1, step: 0.01, default: [0, -1, 1] }),
   angle('theta', degreeLabel('θ (angle autour de l’axe)', 'θ (angle about the axis)'), { min: -360, max: 360, step: 0.01, default: 180 }),
   angle('pitch', degreeLabel('Tangage (autour de j)', 'Pitch (about j)'), { min: -180, max: 180, step: 0.1, default: 30, wrap: true }),

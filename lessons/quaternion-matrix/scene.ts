@@ -50,7 +50,7 @@ export function createScene(ctx: SceneContext): SceneHandle<QuaternionMatrixMode
   const { scene } = viewport;
   const { width, height } = viewport.size();
   // a narrow canvas (a phone held upright) sees less to the sides: back away along the same line
-  const back = width / Math.max(1, height) < 1.2 ? 1.45 : 1;
+  const back = width / Math.max(1, height) < 1.2 ? 1.12 : 1;
   viewport.setHome([5.9 * back, 2.7 * back, 3.3 * back], [0, 0, 0.15]);
 
   const lights = createLights();
@@ -112,8 +112,8 @@ export function createScene(ctx: SceneContext): SceneHandle<QuaternionMatrixMode
         positions.setXYZ(1, AXIS_LENGTH * u[0], AXIS_LENGTH * u[1], AXIS_LENGTH * u[2]);
         positions.needsUpdate = true;
         lineGeometry.computeBoundingSphere();
-        const centre = scaleV(u, 2.05);
-        const start = addV(centre, scaleV(perpendicular(u), 0.5));
+        const centre = scaleV(u, 1.95);
+        const start = addV(centre, scaleV(perpendicular(u), 0.68));
         arc.update(centre, start, start, u, angle);
         angleLabel.setText(`θ = ${((angle * 180) / Math.PI).toFixed(angle * 180 / Math.PI >= 100 ? 1 : 2)}°`);
         angleLabel.setPosition(addV(start, scaleV(perpendicular(u), 0.12)));

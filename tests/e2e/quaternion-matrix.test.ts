@@ -19,8 +19,8 @@ lessonContract({
   slug: 'quaternion-matrix',
   panels: ['q', 'qBack', 'M', 'pivot', 'qTrace', 'errTrace', 'errPivot', 'det', 'orthoError'],
   control: { name: 'q-q0', value: '0.2' },
-  // q = [0.2, −0.2, 0.4, 0.4]: the general form as src/math computes it (M44 = ‖q‖² = 0.4)
-  changes: { matrix: 'M', expected: toRows(toMatrix([0.2, -0.2, 0.4, 0.4])) },
+  // q = [0.2, −0.3, 0.1, 0.3]: the general form as src/math computes it (M44 = ‖q‖² = 0.23)
+  changes: { matrix: 'M', expected: toRows(toMatrix([0.2, -0.3, 0.1, 0.3])) },
   restore: {
     query: 'mode=axis&axis=0,0,1&theta=90&lang=fr&step=1',
     inputs: { theta: '90', 'axis-z': '1' },
@@ -116,8 +116,8 @@ describe('quaternion-matrix lesson: what is its own', () => {
     const { page, problems, close } = await open(`${path}?lang=en`, { noWebGL: true });
     await expect.poll(() => page.locator('.viewport__message').textContent()).toMatch(/WebGL is not available/);
     await page.locator('input[name="q-q0"]').fill('0');
-    await expect.poll(async () => ((await dataValues(page, 'M')) as number[][])[3]![3]).toBeCloseTo(0.36, 12);
-    expect(await page.locator('.qm-card__max').textContent()).toMatch(/M₂₂|M₃₃/);
+    await expect.poll(async () => ((await dataValues(page, 'M')) as number[][])[3]![3]).toBeCloseTo(0.19, 12);
+    expect(await page.locator('.qm-card__max').textContent()).toMatch(/M₁₁|M₃₃/);
     expect(problems).toEqual([]);
     await close();
   });

@@ -50,20 +50,22 @@ describe('q → M: the slide’s general form', () => {
     );
   });
 
-  it('the default q = [0.8, −0.2, 0.4, 0.4] gives the matrix worked by hand from the slide’s entries', () => {
+  it('the default q = [0.9, −0.3, 0.1, 0.3] gives the matrix worked by hand from the slide’s entries', () => {
     const m = compute(base);
-    // M11 = q0² + q1² − q2² − q3² = .64 + .04 − .16 − .16 = .36; M12 = 2q1q2 − 2q0q3 = −.16 − .64 = −.8; …
+    // M11 = q0² + q1² − q2² − q3² = .81 + .09 − .01 − .09 = .8; M12 = 2q1q2 − 2q0q3 = −.06 − .54 = −.6;
+    // M13 = 2q1q3 + 2q0q2 = −.18 + .18 = 0; M21 = 2q1q2 + 2q0q3 = −.06 + .54 = .48; …
     const rows = [
-      [0.36, -0.8, 0.48, 0],
-      [0.48, 0.6, 0.64, 0],
-      [-0.8, 0, 0.6, 0],
+      [0.8, -0.6, 0, 0],
+      [0.48, 0.64, 0.6, 0],
+      [-0.36, -0.48, 0.8, 0],
       [0, 0, 0, 1],
     ];
     const colMajor = [0, 1, 2, 3].flatMap((j) => rows.map((r) => r[j]!));
     expect(m.M).toBeCloseToArray(colMajor, 1e-15);
-    expect(m.candidates).toBeCloseToArray([1.56, 0.36, 0.6, 0.6], 1e-15);
+    expect(m.candidates).toBeCloseToArray([2.24, 0.8, 0.64, 0.8], 1e-15);
     expect(m.pivot).toBe('trace');
-    expect(m.qBack).toBeCloseToArray([0.8, -0.2, 0.4, 0.4], 1e-15);
+    expect(m.qBack).toBeCloseToArray([0.9, -0.3, 0.1, 0.3], 1e-15);
+    expect(m.angle! / rad).toBeCloseTo((2 * Math.acos(0.9)) / rad, 12);
     expect(status(m)).toBeNull();
   });
 
@@ -127,7 +129,7 @@ describe('M → q: the four cases', () => {
     const lines = caseLines(m.R!, 'trace', (x) => String(x));
     expect(lines.map((l) => l.component)).toEqual([0, 1, 2, 3]);
     expect(lines[0]!.numbers).toBe(`½√(${m.candidates![0]} + 1)`);
-    expect(lines[1]!.numbers).toBe(`(0 − 0.64) / (4 × ${m.qBack![0]})`);
+    expect(lines[1]!.numbers).toBe(`(${m.R![6]} − ${m.R![9]}) / (4 × ${m.qBack![0]})`);
     expect(lines[1]!.formula).toBe('(M₃₂ − M₂₃) / 4q₀');
     expect(lines.map((l) => l.value)).toEqual([...m.qBack!]);
     const m22 = caseLines(m.R!, 'M22', (x) => String(x));
