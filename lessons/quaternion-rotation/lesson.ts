@@ -430,6 +430,8 @@ export default defineLesson({
     turn: m.slerp.turn === null ? DASH : `${formatNumber(m.slerp.turn, 2)}°`,
   }),
   scene: () => import('./scene'),
+  // each section of the scene keeps its own last valid picture, so it is given every model
+  degenerateScene: 'current',
   text: { fr, en },
   viewLabel: {
     fr: 'Vue 3D selon la partie choisie : l’axe de rotation (son extrémité se déplace à la souris), le point p et son image p′ avec le cercle parcouru ; deux rotations enchaînées dans les deux ordres ; un petit avion orienté par tangage, lacet et roulis, ses trois axes d’Euler et un autre ordre à côté ; la sphère de l’annexe qui tourne ; l’interpolation slerp et le chemin du nez de l’avion.',

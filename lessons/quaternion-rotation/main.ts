@@ -6,31 +6,15 @@
  *    the section, by operating the kit's own controls. Only the current section's controls,
  *    panels, prose and exercises are shown (SECTION_OF in lesson.ts), so the page is never a wall.
  *    At load an explicit `section=` wins, else an explicit `step=`, else the first section.
- * 2. The scene always gets the latest model. For a 'degenerate' status the kit would hand it the
- *    last valid model, whatever section that was; each section of the scene keeps its own last
- *    valid picture instead (scene.ts), so a zero axis in one part never freezes another part.
+ * The scene always gets the latest model (`degenerateScene: 'current'` in lesson.ts): each section
+ * of the scene keeps its own last valid picture (scene.ts), so a zero axis in one part never
+ * freezes another part.
  */
 import { mountLesson } from '../../src/kit/mount';
-import lesson, { SECTION_OF, SECTIONS, type RotationModel, type Section } from './lesson';
+import lesson, { SECTION_OF, SECTIONS, type Section } from './lesson';
 import './quaternion-rotation.css';
 
-let latest: RotationModel | null = null;
-
-mountLesson({
-  ...lesson,
-  compute: (p) => (latest = lesson.compute(p)),
-  scene: async () => {
-    const module = await lesson.scene();
-    return {
-      createScene(ctx) {
-        const handle = module.createScene(ctx);
-        // the kit skips the scene while it has no valid model (a degenerate URL): draw what is valid now
-        if (latest?.degenerate) handle.update(latest, SECTIONS.indexOf(latest.section), { animate: false });
-        return { ...handle, update: (model, step, options) => handle.update(latest ?? model, step, options) };
-      },
-    };
-  },
-});
+mountLesson(lesson);
 
 const query = new URLSearchParams(location.search);
 const sectionRadio = (s: Section) => document.querySelector<HTMLInputElement>(`input[name="section"][value="${s}"]`);
@@ -79,20 +63,6 @@ if (dots) {
     if (s && s !== currentSection()) sectionRadio(s)?.click();
   }).observe(dots, { subtree: true, attributes: true, attributeFilter: ['aria-current'], childList: true });
 }
-
-// The kit fills {{live}} values on each update, but a step change rewrites the step's text without
-// an update, leaving its live values empty: fill them from the latest model (live reads the model only).
-const stepBox = document.querySelector('.steps__text');
-const fillLive = () => {
-  if (!latest || !lesson.live) return;
-  const lang = document.documentElement.lang === 'en' ? 'en' : 'fr';
-  const values = lesson.live(latest, undefined as never, lang);
-  for (const el of stepBox?.querySelectorAll<HTMLElement>('[data-live]') ?? []) {
-    const v = values[el.dataset.live!];
-    if (v !== undefined && el.textContent !== v) el.textContent = v;
-  }
-};
-if (stepBox) new MutationObserver(fillLive).observe(stepBox, { childList: true });
 
 // the prose is rewritten on a language switch: mark its sections again
 const prose = document.querySelector('.prose');

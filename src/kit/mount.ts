@@ -251,8 +251,8 @@ export function mountLesson<const S extends readonly ParamSpec[], M>(spec: Lesso
     if (s?.kind !== 'degenerate') lastValid = model;
     panels.update(model, state.decimals, state.view);
     exerciseViews.forEach((e) => e.refresh());
-    renderLive();
     renderStatus();
+    renderLive(); // after the status: its text may hold {{live}} values too
     for (const part of partHandles) part.update?.(model, state.params, state.step);
     updateScene();
     performance.measure('lesson-update', { start: t0, end: performance.now() });
@@ -319,6 +319,7 @@ export function mountLesson<const S extends readonly ParamSpec[], M>(spec: Lesso
     if (next === state.step) return;
     state.step = next;
     renderSteps();
+    renderLive(); // the step's text was rewritten: fill its {{live}} values
     for (const part of partHandles) part.update?.(model, state.params, state.step);
     updateScene();
     writeUrl();

@@ -8,7 +8,7 @@ import { PerspectiveCamera, Vector3 } from 'three';
 import { fromAxisAngle, fromPitchYawRoll, mul, rotatePoint } from '../../src/math/quaternion';
 import type { Vec3 } from '../../src/math/types';
 import { closeBrowser, open } from './support';
-import { dataValues, lessonContract, mainCanvas as canvas, sceneReady } from './lesson-contract';
+import { dataValues, lessonContract, mainCanvas as canvas, sceneReady, settled } from './lesson-contract';
 import { pixelDifference } from './pixels';
 import { HOMES } from '../../lessons/quaternion-rotation/views';
 
@@ -131,7 +131,7 @@ describe('quaternion-rotation: what is its own', () => {
     await page.mouse.move(start.x + 30, start.y - 20, { steps: 4 });
     await page.mouse.move(start.x + 60, start.y - 40, { steps: 4 });
     await page.mouse.up();
-    const after = await axisOf(page);
+    const after = await settled(() => axisOf(page), before);
     expect(after).not.toEqual(before);
     const axis = after.map(Number) as unknown as Vec3;
     expect(await values(page, 'q')).toBeCloseToArray([...fromAxisAngle(axis, 90 * rad)!], 1e-12);
