@@ -71,8 +71,8 @@ export interface AlgebraModel {
 }
 
 export const params = [
-  quaternion('p', { fr: 'p = [p₀, p⃗]', en: 'p = [p₀, p⃗]' }, { min: -2, max: 2, step: 0.01, default: [1, 1, 0.5, 0], allowZero: true }),
-  quaternion('q', { fr: 'q = [q₀, q⃗]', en: 'q = [q₀, q⃗]' }, { min: -2, max: 2, step: 0.01, default: [0.5, 0, 1, 0.5], allowZero: true }),
+  quaternion('p', { fr: 'p = [p₀, p⃗]', en: 'p = [p₀, p⃗]' }, { min: -2, max: 2, step: 0.01, default: [1, 0.5, 0.5, 1.5], allowZero: true }),
+  quaternion('q', { fr: 'q = [q₀, q⃗]', en: 'q = [q₀, q⃗]' }, { min: -2, max: 2, step: 0.01, default: [0.5, -0.5, 1, 0.5], allowZero: true }),
 ] as const;
 
 const maxAbs = (xs: readonly number[]) => xs.reduce((m, x) => Math.max(m, Math.abs(x)), 0);

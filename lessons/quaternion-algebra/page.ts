@@ -19,8 +19,8 @@ export const PRESETS: readonly { id: string; p: Quat; q: Quat; label: Record<Lan
   { id: 'ij', p: [0, 1, 0, 0], q: [0, 0, 1, 0], label: { fr: 'p = i, q = j', en: 'p = i, q = j' } },
   { id: 'parallel', p: [1, 0.5, 1, 0], q: [0.5, 1, 2, 0], label: { fr: 'Parties vectorielles colinéaires', en: 'Parallel vector parts' } },
   { id: 'annex', p: [0, 1, 1, 1], q: [0, 0, -0.71, 0.71], label: { fr: 'p et q de l’annexe', en: 'The annex’s p and q' } },
-  { id: 'unit', p: [1, 1, 0.5, 0], q: [0.6, 0, 0.8, 0], label: { fr: 'q unitaire', en: 'A unit q' } },
-  { id: 'zero', p: [1, 1, 0.5, 0], q: [0, 0, 0, 0], label: { fr: 'q = 0', en: 'q = 0' } },
+  { id: 'unit', p: [1, 0.5, 0.5, 1.5], q: [0.6, 0, 0.8, 0], label: { fr: 'q unitaire', en: 'A unit q' } },
+  { id: 'zero', p: [1, 0.5, 0.5, 1.5], q: [0, 0, 0, 0], label: { fr: 'q = 0', en: 'q = 0' } },
 ];
 
 const WORDS = {

@@ -58,7 +58,11 @@ function labelAt(from: Vec3, to: Vec3, gap = 0.28): Vec3 {
 export function createScene(ctx: SceneContext): SceneHandle<AlgebraModel> {
   const { viewport } = ctx;
   const { scene } = viewport;
-  viewport.setHome([6.2, 3.6, 4.2], [0, 0, 0.4]);
+  // From azimuth −55°, elevation 30° (x to the right, y going away, z up): the annex's axis
+  // (0, −1, 1)/√2 is 31° from the line of sight, so the half-turn's arc is seen open, and its
+  // point (1, 1, 1) at 80°, seen side-on. The default p and q were chosen for this pose: no
+  // vector of the picture within 53° of the line of sight, none along an axis.
+  viewport.setHome([4.3, -6.1, 4.6], [0, 0, 0.4]);
 
   const axes = createAxes({ length: 2.2, radius: 0.016 });
   const grid = createGroundGrid({ size: 8, divisions: 8 });

@@ -13,14 +13,14 @@ import { pixelDifference } from './pixels';
 afterAll(closeBrowser);
 
 const values = async (page: Page, name: string) => (await dataValues(page, name)) as number[] | null;
-const P: Quat = [1, 1, 0.5, 0];
-const Q: Quat = [0.5, 0, 1, 0.5];
+const P: Quat = [1, 0.5, 0.5, 1.5];
+const Q: Quat = [0.5, -0.5, 1, 0.5];
 
 lessonContract({
   slug: 'quaternion-algebra',
   panels: ['p', 'q', 'pPlusQ', 'pq', 'qp', 'pqMinusQp', 'pCrossQ', 'qConj', 'qNorm', 'qInv', 'qqInv', 'complexPair', 'pairGap', 'qpqInv', 'annexQP', 'annexResult', 'annexPoint', 'annexGap'],
   control: { name: 'p-q1', value: '-1' },
-  changes: { matrix: 'pq', expected: mul([1, -1, 0.5, 0], Q) },
+  changes: { matrix: 'pq', expected: mul([1, -1, 0.5, 1.5], Q) },
   restore: {
     query: 'p=0,1,1,1&q=0,0,-0.71,0.71&lang=fr&step=4',
     inputs: { 'p-q0': '0', 'p-q1': '1', 'p-q3': '1', 'q-q2': '-0.71', 'q-q3': '0.71' },

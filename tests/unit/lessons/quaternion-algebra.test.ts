@@ -283,7 +283,7 @@ describe('quaternion-algebra declaration', () => {
         expect(back.notices).toEqual([]);
       }),
     );
-    expect(defaults(lesson.params)).toEqual({ p: [1, 1, 0.5, 0], q: [0.5, 0, 1, 0.5] });
+    expect(defaults(lesson.params)).toEqual({ p: [1, 0.5, 0.5, 1.5], q: [0.5, -0.5, 1, 0.5] });
     expect(parseParams(lesson.params, 'q=0,0,0,0').notices).toEqual([]);
   });
 
