@@ -29,7 +29,7 @@ const TEXT = {
     minus: `${MINUS}q, l’opposé (même rotation)`,
     study: 'Près d’un demi-tour autour de cet axe',
     caption: 'Erreur (au signe près) du seul cas de la trace et du pivot, pour θ = 180° − δ',
-    cols: ['θ', 'vrai q₀', 'cas de la trace', 'pivot', 'cas'],
+    cols: ['δ', 'vrai q₀', 'cas de la trace', 'pivot', 'cas'],
     divides: '÷ 0',
   },
   en: {
@@ -44,17 +44,20 @@ const TEXT = {
     minus: `${MINUS}q, its opposite (the same rotation)`,
     study: 'Near a half-turn about this axis',
     caption: 'Error (up to sign) of the Trace case alone and of the pivot, for θ = 180° − δ',
-    cols: ['θ', 'true q₀', 'Trace case', 'pivot', 'case'],
+    cols: ['δ', 'true q₀', 'Trace case', 'pivot', 'case'],
     divides: '÷ 0',
   },
 } as const;
 
 const fmt = (x: number) => formatNumber(x, 4);
 
-/** θ = 180° − δ written with as many decimals as δ needs (179.99°, 180°). */
-function thetaText(delta: number): string {
-  const decimals = delta === 0 ? 0 : Math.max(0, Math.ceil(-Math.log10(delta)));
-  return `${(180 - delta).toFixed(decimals)}°`;
+/** δ written short: 10°, 1°, 0.1°, 0.01°, then powers of ten (10⁻³°), and 0. */
+function deltaText(delta: number): string {
+  if (delta === 0) return '0';
+  const k = Math.round(Math.log10(delta));
+  if (k >= -2) return `${delta}°`;
+  const sup = String(-k).replace(/\d/g, (d) => '⁰¹²³⁴⁵⁶⁷⁸⁹'[Number(d)]!);
+  return `10⁻${sup}°`;
 }
 
 /** Width of an error's bar: log scale from 10⁻¹⁷ (empty) to 1 (full). */
@@ -76,14 +79,15 @@ export function createCard(): Card {
   const lines = h('ol', { class: 'qm-card__lines' });
   const roundTrip = h('p', { class: 'qm-card__round-trip' });
   const studyTitle = h('h3', { class: 'qm-card__study-title' });
-  const caption = h('caption');
+  const caption = h('caption', { class: 'visually-hidden' });
+  const legend = h('p', { class: 'qm-study__legend', 'aria-hidden': 'true' });
   const headRow = h('tr');
   const body = h('tbody');
   const table = h('table', { class: 'qm-study' }, caption, h('thead', {}, headRow), body);
   const element = h(
     'section',
     { class: 'qm-card', id: 'qm-card', 'aria-labelledby': title.id },
-    title, note, maxLine, lines, roundTrip, studyTitle, h('div', { class: 'qm-study__scroll' }, table),
+    title, note, maxLine, lines, roundTrip, studyTitle, legend, h('div', { class: 'qm-study__scroll' }, table),
   );
   // A table wider than the column scrolls; a scrolling region must be reachable from the keyboard,
   // so it is focusable exactly while it overflows (as the kit does for its panels).
@@ -130,6 +134,7 @@ export function createCard(): Card {
     else setText(roundTrip, t.back(m.sign === -1 ? t.minus : t.plus, formatError(m.roundTrip)));
     setText(studyTitle, t.study);
     setText(caption, t.caption);
+    setText(legend, t.caption);
     if (shownLang !== lang) {
       headRow.replaceChildren(...t.cols.map((col) => h('th', { scope: 'col' }, col)));
       shownLang = lang;
@@ -137,7 +142,7 @@ export function createCard(): Card {
     body.replaceChildren(
       ...m.sweep.map((row) =>
         h('tr', {},
-          h('th', { scope: 'row' }, thetaText(row.delta)),
+          h('th', { scope: 'row' }, deltaText(row.delta)),
           h('td', {}, row.q0 === null ? '—' : formatError(Math.abs(row.q0))),
           errorCell(row.errTrace, t),
           errorCell(row.errPivot, t),

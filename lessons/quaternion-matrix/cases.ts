@@ -127,7 +127,12 @@ export function caseLines(m: Mat4, c: MatrixPivot, format: (x: number) => string
   const e = entries(m);
   const q = caseQuaternion(m, c);
   const p = PIVOT_COMPONENT[c];
-  const paren = (x: number) => (x < 0 ? `(${format(x)})` : format(x));
+  // a negative number goes in parentheses after an operator; judged on its printed text, so a
+  // tiny negative printed as 0 is not wrapped
+  const paren = (x: number) => {
+    const text = format(x);
+    return /^[-\u2212]/.test(text) ? `(${text})` : text;
+  };
   const root = c === 'trace'
     ? { formula: '½√(Trace + 1)', numbers: `½√(${format(e.trace)} + 1)` }
     : { formula: `½√(2${subscript(c)} − Trace + 1)`, numbers: `½√(2 × ${paren(e[c])} − ${paren(e.trace)} + 1)` };

@@ -48,7 +48,8 @@ describe('quaternion-matrix lesson: what is its own', () => {
     await expect.poll(() => page.locator('[data-status="info"]').textContent()).toMatch(/half-turn/);
     // the study: ten rows, the pivot at rounding level in every one
     expect(await page.locator('.qm-study tbody tr').count()).toBe(10);
-    expect(await page.locator('.qm-study tbody tr').last().locator('th').textContent()).toBe('180°');
+    expect(await page.locator('.qm-study tbody tr').last().locator('th').textContent()).toBe('0');
+    expect(await page.locator('.qm-study tbody tr').nth(4).locator('th').textContent()).toBe('10⁻³°');
     // switch to Euler angles: its three controls appear, M follows
     await page.locator('label[for="param-mode-euler"]').click();
     expect(await page.locator('[data-param="pitch"]').isVisible()).toBe(true);

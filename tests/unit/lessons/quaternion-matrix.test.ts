@@ -8,6 +8,7 @@ import { caseLines, caseQuaternion, CASES, distanceUpToSign, halfTurnSweep, SWEE
 import { fromMatrix, normalize, toMatrix } from '../../../src/math/quaternion';
 import { transformPoint } from '../../../src/math/mat4';
 import { defaults, parseParams, serializeParams } from '../../../src/kit/params';
+import { formatNumber } from '../../../src/kit/format';
 import type { Quat, Vec3 } from '../../../src/math/types';
 
 const rad = Math.PI / 180;
@@ -135,6 +136,11 @@ describe('M → q: the four cases', () => {
     const m22 = caseLines(m.R!, 'M22', (x) => String(x));
     expect(m22[0]!.formula).toBe('½√(2M₂₂ − Trace + 1)');
     expect(m22.map((l) => l.component)).toEqual([2, 0, 1, 3]);
+    // a negative entry is parenthesised after an operator, but not a tiny one printed as 0
+    const half = compute(withParams({ mode: 'axis', axis: [0, -1, 1], theta: 180 })).R!;
+    const printed = caseLines(half, 'M22', (x) => formatNumber(x, 4));
+    expect(printed[0]!.numbers).toBe('½√(2 × 0 − (−1) + 1)');
+    expect(printed.map((l) => l.numbers).join(' ')).not.toMatch(/\(0\)/);
   });
 
   it('the annex’s example: π about (0, −√2/2, √2/2) takes the M22 case, maps (1,1,1) to (−1,−1,−1), and the Trace case fails', () => {
