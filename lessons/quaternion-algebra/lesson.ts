@@ -75,6 +75,7 @@ export const params = [
   quaternion('q', { fr: 'q = [q₀, q⃗]', en: 'q = [q₀, q⃗]' }, { min: -2, max: 2, step: 0.01, default: [0.5, -0.5, 1, 0.5], allowZero: true }),
 ] as const;
 
+const sameQuat = (a: Quat, b: Quat) => a.every((x, k) => x === b[k]);
 const maxAbs = (xs: readonly number[]) => xs.reduce((m, x) => Math.max(m, Math.abs(x)), 0);
 
 /** Computed once: the annex's numbers are its own, not the controls'. */
@@ -178,14 +179,15 @@ export default defineLesson({
     {
       id: 'commute',
       kind: 'state',
-      // pq = qp with both vector parts non-zero: p⃗ ∥ q⃗
-      check: (_p, m) => m.commute && length(m.pVec) > 0 && length(m.qVec) > 0,
+      // the default p kept, q changed so that pq = qp with q⃗ ≠ 0: q⃗ must be a multiple of p⃗
+      // (the example buttons change p too, so none of them answers this)
+      check: (p, m) => sameQuat(p.p, params[0].default) && m.commute && length(m.qVec) > 0,
     },
     {
       id: 'unit',
       kind: 'state',
-      // q⁻¹ = q̄ exactly when ‖q‖ = 1; q⃗ ≠ 0 rules out the trivial ±1
-      check: (_p, m) => m.qInv !== null && Math.abs(m.qNorm - 1) < 1e-9 && length(m.qVec) > 0,
+      // q⁻¹ = q̄ exactly when ‖q‖ = 1; four non-zero components rule out ±1 and the example button
+      check: (_p, m) => m.qInv !== null && Math.abs(m.qNorm - 1) < 1e-9 && m.q.every((x) => x !== 0),
     },
     { id: 'difference', kind: 'choice', options: ['zero', 'pure', 'real'], answer: 'pure' },
   ],

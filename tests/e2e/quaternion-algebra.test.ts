@@ -86,6 +86,15 @@ describe('quaternion-algebra: what is its own', () => {
     await page.getByRole('button', { name: 'Parallel vector parts' }).click();
     await expect.poll(() => page.locator('[data-status="info"]').textContent()).toMatch(/pq = qp/);
     expect(await values(page, 'pqMinusQp')).toBeCloseToArray([0, 0, 0, 0], 1e-15);
+    // exercise 2 wants the default p kept: the button changed p, so it is not met; typing q⃗ ∥ p⃗ meets it
+    expect(await page.locator('[data-exercise="commute"]').getAttribute('class')).not.toMatch(/is-done/);
+    await page.locator('#reset').click();
+    const qFields = page.locator('[data-param="q"] input[type="number"]');
+    for (const [k, x] of ['0.3', '0.2', '0.2', '0.6'].entries()) {
+      await qFields.nth(k).fill(x);
+      await qFields.nth(k).press('Enter');
+    }
+    expect(await values(page, 'q')).toEqual([0.3, 0.2, 0.2, 0.6]);
     expect(await page.locator('[data-exercise="commute"]').getAttribute('class')).toMatch(/is-done/);
     // a wrong then the right answer to exercise 1
     await page.locator('label[for="exercise-ji-k"]').click();

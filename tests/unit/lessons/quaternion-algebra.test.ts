@@ -265,14 +265,22 @@ describe('quaternion-algebra declaration', () => {
     // pq − qp has scalar part 0 always
     expect(difference.answer).toBe('pure');
     const check = (ex: typeof commute, p: Quat, q: Quat) => ex.check({ p, q }, compute({ p, q }));
-    expect(check(commute, [1, 0.5, 1, 0], [0.5, 1, 2, 0])).toBe(true);
-    expect(check(commute, [1, 0, 0, 0], [0.5, 1, 2, 0])).toBe(false); // p⃗ = 0: commutes, but trivially
-    expect(check(commute, [1, 1, 0.5, 0], [0.5, 0, 1, 1])).toBe(false);
-    expect(check(unit, [1, 1, 0.5, 0], [0.6, 0, 0.8, 0])).toBe(true);
-    expect(check(unit, [1, 1, 0.5, 0], [0.5, 0.5, 0.5, 0.5])).toBe(true);
-    expect(check(unit, [1, 1, 0.5, 0], [-1, 0, 0, 0])).toBe(false); // ±1: excluded
-    expect(check(unit, [1, 1, 0.5, 0], [0.6, 0, 0.81, 0])).toBe(false);
-    expect(check(unit, [1, 1, 0.5, 0], [0, 0, 0, 0])).toBe(false);
+    const p0: Quat = [1, 0.5, 0.5, 1.5]; // the default p
+    // q⃗ a multiple of p⃗ = (0.5, 0.5, 1.5), any q0
+    expect(check(commute, p0, [0.3, 0.2, 0.2, 0.6])).toBe(true);
+    expect(check(commute, p0, [-2, -0.5, -0.5, -1.5])).toBe(true);
+    expect(check(commute, p0, [0.5, 0, 0, 0])).toBe(false); // q⃗ = 0: commutes, but trivially
+    expect(check(commute, p0, [0.5, -0.5, 1, 0.5])).toBe(false); // the default q
+    expect(check(commute, [1, 0.5, 1, 0], [0.5, 1, 2, 0])).toBe(false); // parallel, but p was changed
+    // no example button answers either exercise
+    for (const x of PRESETS) expect(check(commute, x.p, x.q) || check(unit, x.p, x.q), x.id).toBe(false);
+    expect(check(unit, p0, [0.5, 0.5, 0.5, 0.5])).toBe(true);
+    expect(check(unit, p0, [0.1, -0.1, 0.7, 0.7])).toBe(true);
+    expect(check(unit, p0, [0.2, 0.4, -0.4, 0.8])).toBe(true);
+    expect(check(unit, p0, [0.6, 0, 0.8, 0])).toBe(false); // unit, but two components are 0
+    expect(check(unit, p0, [-1, 0, 0, 0])).toBe(false);
+    expect(check(unit, p0, [0.5, 0.5, 0.5, 0.51])).toBe(false);
+    expect(check(unit, p0, [0, 0, 0, 0])).toBe(false);
   });
 
   it('its parameters round-trip through the URL; the zero quaternion is a valid value', () => {
