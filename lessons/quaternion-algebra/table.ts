@@ -162,6 +162,10 @@ export function createHamiltonTable(lang: Lang): HamiltonTable {
         : kind === 'square'
           ? fill(words.square, { a })
           : fill(inCycle(r, c) ? words.pairCycle : words.pairAgainst, { a, b, r: unitText(product), m: unitText(mirror) });
+    // the component this cell lands on, marked in the live pq and qp panels (page contract:
+    // data-matrix, and data-entry = the 1-based index in [q0, q1, q2, q3])
+    for (const el of document.querySelectorAll('.qa-from-table')) el.classList.remove('qa-from-table');
+    for (const name of ['pq', 'qp']) document.querySelector(`[data-matrix="${name}"] td[data-entry="${product.unit + 1}"]`)?.classList.add('qa-from-table');
     if (!latest) return;
     const { p, q } = latest;
     const u = UNIT_NAMES[product.unit]!;

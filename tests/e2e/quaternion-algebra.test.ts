@@ -48,6 +48,8 @@ describe('quaternion-algebra: what is its own', () => {
     // the four cells that land on k are lit, and j·i's mirror i·j is outlined
     expect(await page.locator('.qa-table td.is-same-unit').count()).toBe(4);
     expect(await page.locator('.qa-table td.is-mirror').getAttribute('data-cell')).toBe('1-2');
+    // and the k component (entry 4) of the pq and qp panels is marked
+    expect(await page.locator('.qa-from-table').evaluateAll((tds) => tds.map((td) => `${td.closest('[data-matrix]')!.getAttribute('data-matrix')}:${(td as HTMLElement).dataset.entry}`))).toEqual(['pq:4', 'qp:4']);
     // the sums the table writes for the k component are the panels' pq and qp
     const pq = (await values(page, 'pq'))!;
     const qp = (await values(page, 'qp'))!;
