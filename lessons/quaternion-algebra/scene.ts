@@ -70,8 +70,8 @@ export function createScene(ctx: SceneContext): SceneHandle<AlgebraModel> {
 
   const arrow = (color: string, radius = 0.035): Arrow => createArrow([0, 0, 0], [1, 0, 0], color, { radius });
   const arrows: Record<ArrowName, Arrow> = {
-    p: arrow(COLORS.p, 0.04),
-    q: arrow(COLORS.q, 0.04),
+    p: arrow(COLORS.p, 0.035),
+    q: arrow(COLORS.q, 0.035),
     qConj: arrow(COLORS.qConj, 0.03),
     cross: arrow(COLORS.cross, 0.04),
     pq: arrow(COLORS.pq, 0.034),
@@ -89,8 +89,9 @@ export function createScene(ctx: SceneContext): SceneHandle<AlgebraModel> {
   const common = createPointMarker({ color: COLORS.cross, radius: 0.06 });
   scene.add(common.object);
   // the tips of p⃗ and q⃗: draggable handles
-  const pTip = createPointMarker({ color: COLORS.p, radius: 0.1 });
-  const qTip = createPointMarker({ color: COLORS.q, radius: 0.1 });
+  // a little wider than the arrow heads (3 × 0.035): the handle is what the pointer finds at the tip
+  const pTip = createPointMarker({ color: COLORS.p, radius: 0.13 });
+  const qTip = createPointMarker({ color: COLORS.q, radius: 0.13 });
   scene.add(pTip.object, qTip.object);
 
   // the rotation axis of q (through O along q⃗), dashed, and the arc from p⃗ to q p q⁻¹

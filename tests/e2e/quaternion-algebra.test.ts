@@ -12,6 +12,41 @@ import { pixelDifference } from './pixels';
 
 afterAll(closeBrowser);
 
+/**
+ * Centre of the p⃗ tip handle (colour #d35400) in page coordinates: the point of that colour with
+ * the most hits around it, topmost first (the handle is the widest part of the arrow, at its tip).
+ */
+async function pTipCentre(page: Page): Promise<{ x: number; y: number }> {
+  const canvas = mainCanvas(page);
+  const box = (await canvas.boundingBox())!;
+  const png = (await canvas.screenshot()).toString('base64');
+  const found = await page.evaluate(async (b64) => {
+    const img = new Image();
+    img.src = `data:image/png;base64,${b64}`;
+    await img.decode();
+    const c = document.createElement('canvas');
+    c.width = img.width;
+    c.height = img.height;
+    const ctx = c.getContext('2d')!;
+    ctx.drawImage(img, 0, 0);
+    const { data, width, height } = ctx.getImageData(0, 0, c.width, c.height);
+    const hit = new Uint8Array(width * height);
+    for (let k = 0; k < width * height; k++) hit[k] = Math.abs(data[4 * k]! - 211) + Math.abs(data[4 * k + 1]! - 84) + Math.abs(data[4 * k + 2]!) < 40 ? 1 : 0;
+    let best = { x: -1, y: -1, n: 0 };
+    for (let y = 8; y < height - 8; y++)
+      for (let x = 8; x < width - 8; x++) {
+        if (!hit[y * width + x]) continue;
+        let n = 0;
+        for (let dy = -8; dy <= 8; dy += 2) for (let dx = -8; dx <= 8; dx += 2) n += hit[(y + dy) * width + x + dx]!;
+        if (n > best.n) best = { x, y, n };
+      }
+    return { ...best, width };
+  }, png);
+  expect(found.n, 'the p⃗ tip is drawn').toBeGreaterThan(40);
+  const scale = box.width / found.width;
+  return { x: box.x + found.x * scale, y: box.y + found.y * scale };
+}
+
 const values = async (page: Page, name: string) => (await dataValues(page, name)) as number[] | null;
 const P: Quat = [1, 0.5, 0.5, 1.5];
 const Q: Quat = [0.5, -0.5, 1, 0.5];
@@ -103,6 +138,20 @@ describe('quaternion-algebra: what is its own', () => {
     expect(await page.locator('[data-exercise="ji"]').getAttribute('class')).toMatch(/is-wrong/);
     await page.locator('label[for="exercise-ji-minus-k"]').click();
     expect(await page.locator('[data-exercise="ji"]').getAttribute('class')).toMatch(/is-done/);
+
+    // dragging the tip of p⃗ changes p's vector part and keeps its scalar part; the URL follows
+    await page.locator('#reset').click();
+    await page.waitForTimeout(300);
+    const at = await pTipCentre(page);
+    await page.mouse.move(at.x, at.y);
+    await page.mouse.down();
+    for (let k = 1; k <= 8; k++) await page.mouse.move(at.x + 7 * k, at.y + 4 * k);
+    await page.mouse.up();
+    const dragged = (await values(page, 'p'))!;
+    expect(dragged[0]).toBe(1);
+    expect(dragged.slice(1)).not.toEqual([0.5, 0.5, 1.5]);
+    expect(await values(page, 'pq')).toBeCloseToArray(mul(dragged as unknown as Quat, Q), 1e-15);
+    await expect.poll(() => page.evaluate(() => location.search)).toContain(`p=${dragged.join(',')}`);
     expect(problems).toEqual([]);
     await close();
   });
