@@ -12,15 +12,50 @@ import { pixelDifference } from './pixels';
 
 afterAll(closeBrowser);
 
+/**
+ * Centre of the p⃗ tip handle (colour #d35400) in page coordinates: the point of that colour with
+ * the most hits around it, topmost first (the handle is the widest part of the arrow, at its tip).
+ */
+async function pTipCentre(page: Page): Promise<{ x: number; y: number }> {
+  const canvas = mainCanvas(page);
+  const box = (await canvas.boundingBox())!;
+  const png = (await canvas.screenshot()).toString('base64');
+  const found = await page.evaluate(async (b64) => {
+    const img = new Image();
+    img.src = `data:image/png;base64,${b64}`;
+    await img.decode();
+    const c = document.createElement('canvas');
+    c.width = img.width;
+    c.height = img.height;
+    const ctx = c.getContext('2d')!;
+    ctx.drawImage(img, 0, 0);
+    const { data, width, height } = ctx.getImageData(0, 0, c.width, c.height);
+    const hit = new Uint8Array(width * height);
+    for (let k = 0; k < width * height; k++) hit[k] = Math.abs(data[4 * k]! - 211) + Math.abs(data[4 * k + 1]! - 84) + Math.abs(data[4 * k + 2]!) < 40 ? 1 : 0;
+    let best = { x: -1, y: -1, n: 0 };
+    for (let y = 8; y < height - 8; y++)
+      for (let x = 8; x < width - 8; x++) {
+        if (!hit[y * width + x]) continue;
+        let n = 0;
+        for (let dy = -8; dy <= 8; dy += 2) for (let dx = -8; dx <= 8; dx += 2) n += hit[(y + dy) * width + x + dx]!;
+        if (n > best.n) best = { x, y, n };
+      }
+    return { ...best, width };
+  }, png);
+  expect(found.n, 'the p⃗ tip is drawn').toBeGreaterThan(40);
+  const scale = box.width / found.width;
+  return { x: box.x + found.x * scale, y: box.y + found.y * scale };
+}
+
 const values = async (page: Page, name: string) => (await dataValues(page, name)) as number[] | null;
-const P: Quat = [1, 1, 0.5, 0];
-const Q: Quat = [0.5, 0, 1, 0.5];
+const P: Quat = [1, 0.5, 0.5, 1.5];
+const Q: Quat = [0.5, -0.5, 1, 0.5];
 
 lessonContract({
   slug: 'quaternion-algebra',
   panels: ['p', 'q', 'pPlusQ', 'pq', 'qp', 'pqMinusQp', 'pCrossQ', 'qConj', 'qNorm', 'qInv', 'qqInv', 'complexPair', 'pairGap', 'qpqInv', 'annexQP', 'annexResult', 'annexPoint', 'annexGap'],
   control: { name: 'p-q1', value: '-1' },
-  changes: { matrix: 'pq', expected: mul([1, -1, 0.5, 0], Q) },
+  changes: { matrix: 'pq', expected: mul([1, -1, 0.5, 1.5], Q) },
   restore: {
     query: 'p=0,1,1,1&q=0,0,-0.71,0.71&lang=fr&step=4',
     inputs: { 'p-q0': '0', 'p-q1': '1', 'p-q3': '1', 'q-q2': '-0.71', 'q-q3': '0.71' },
@@ -48,6 +83,8 @@ describe('quaternion-algebra: what is its own', () => {
     // the four cells that land on k are lit, and j·i's mirror i·j is outlined
     expect(await page.locator('.qa-table td.is-same-unit').count()).toBe(4);
     expect(await page.locator('.qa-table td.is-mirror').getAttribute('data-cell')).toBe('1-2');
+    // and the k component (entry 4) of the pq and qp panels is marked
+    expect(await page.locator('.qa-from-table').evaluateAll((tds) => tds.map((td) => `${td.closest('[data-matrix]')!.getAttribute('data-matrix')}:${(td as HTMLElement).dataset.entry}`))).toEqual(['pq:4', 'qp:4']);
     // the sums the table writes for the k component are the panels' pq and qp
     const pq = (await values(page, 'pq'))!;
     const qp = (await values(page, 'qp'))!;
@@ -86,12 +123,35 @@ describe('quaternion-algebra: what is its own', () => {
     await page.getByRole('button', { name: 'Parallel vector parts' }).click();
     await expect.poll(() => page.locator('[data-status="info"]').textContent()).toMatch(/pq = qp/);
     expect(await values(page, 'pqMinusQp')).toBeCloseToArray([0, 0, 0, 0], 1e-15);
+    // exercise 2 wants the default p kept: the button changed p, so it is not met; typing q⃗ ∥ p⃗ meets it
+    expect(await page.locator('[data-exercise="commute"]').getAttribute('class')).not.toMatch(/is-done/);
+    await page.locator('#reset').click();
+    const qFields = page.locator('[data-param="q"] input[type="number"]');
+    for (const [k, x] of ['0.3', '0.2', '0.2', '0.6'].entries()) {
+      await qFields.nth(k).fill(x);
+      await qFields.nth(k).press('Enter');
+    }
+    expect(await values(page, 'q')).toEqual([0.3, 0.2, 0.2, 0.6]);
     expect(await page.locator('[data-exercise="commute"]').getAttribute('class')).toMatch(/is-done/);
     // a wrong then the right answer to exercise 1
     await page.locator('label[for="exercise-ji-k"]').click();
     expect(await page.locator('[data-exercise="ji"]').getAttribute('class')).toMatch(/is-wrong/);
     await page.locator('label[for="exercise-ji-minus-k"]').click();
     expect(await page.locator('[data-exercise="ji"]').getAttribute('class')).toMatch(/is-done/);
+
+    // dragging the tip of p⃗ changes p's vector part and keeps its scalar part; the URL follows
+    await page.locator('#reset').click();
+    await page.waitForTimeout(300);
+    const at = await pTipCentre(page);
+    await page.mouse.move(at.x, at.y);
+    await page.mouse.down();
+    for (let k = 1; k <= 8; k++) await page.mouse.move(at.x + 7 * k, at.y + 4 * k);
+    await page.mouse.up();
+    const dragged = (await values(page, 'p'))!;
+    expect(dragged[0]).toBe(1);
+    expect(dragged.slice(1)).not.toEqual([0.5, 0.5, 1.5]);
+    expect(await values(page, 'pq')).toBeCloseToArray(mul(dragged as unknown as Quat, Q), 1e-15);
+    await expect.poll(() => page.evaluate(() => location.search)).toContain(`p=${dragged.join(',')}`);
     expect(problems).toEqual([]);
     await close();
   });
