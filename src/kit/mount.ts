@@ -371,6 +371,7 @@ export function mountLesson<const S extends readonly ParamSpec[], M>(spec: Lesso
 
   document.addEventListener('keydown', (e) => {
     if (e.ctrlKey || e.metaKey || e.altKey) return;
+    if (e.defaultPrevented) return; // a widget (a grid, a lesson's table) used the key already
     const target = e.target as HTMLElement;
     const typing = target.closest('input, select, textarea, [contenteditable="true"]') !== null;
     if (typing || dialog.open) return;

@@ -7,7 +7,7 @@ import type { Page } from 'playwright';
 import { mul } from '../../src/math/quaternion';
 import type { Quat } from '../../src/math/types';
 import { closeBrowser, open } from './support';
-import { dataValues, lessonContract, mainCanvas, sceneReady } from './lesson-contract';
+import { dataValues, lessonContract, mainCanvas, sceneReady, settled } from './lesson-contract';
 import { pixelDifference } from './pixels';
 
 afterAll(closeBrowser);
@@ -147,7 +147,7 @@ describe('quaternion-algebra: what is its own', () => {
     await page.mouse.down();
     for (let k = 1; k <= 8; k++) await page.mouse.move(at.x + 7 * k, at.y + 4 * k);
     await page.mouse.up();
-    const dragged = (await values(page, 'p'))!;
+    const dragged = (await settled(() => values(page, 'p'), [1, 0.5, 0.5, 1.5]))!;
     expect(dragged[0]).toBe(1);
     expect(dragged.slice(1)).not.toEqual([0.5, 0.5, 1.5]);
     expect(await values(page, 'pq')).toBeCloseToArray(mul(dragged as unknown as Quat, Q), 1e-15);
