@@ -113,13 +113,14 @@ export function mountLesson<const S extends readonly ParamSpec[], M>(spec: Lesso
   const dialogClose = h('button', { type: 'button', class: 'button' });
   const dialog = h('dialog', { class: 'help', 'aria-labelledby': 'help-title' }, dialogTitle, dialogList, dialogClose);
 
+  const proseColumn = h('div', { class: 'lesson__prose' }, prose, exercisesSection);
   const main = h(
     'main',
     { class: 'lesson', id: 'main' },
     // the stage sticks while the side column scrolls, and only then: its wrapper spans the first row
     h('div', { class: 'lesson__stage' }, h('div', { class: 'lesson__stage-sticky' }, viewportBox, steps)),
     h('div', { class: 'lesson__side' }, status, controlsSection, panelsSection),
-    h('div', { class: 'lesson__prose' }, prose, exercisesSection),
+    proseColumn,
   );
   root.replaceChildren(header, main, dialog);
 
@@ -437,7 +438,8 @@ export function mountLesson<const S extends readonly ParamSpec[], M>(spec: Lesso
   // The panels, the prose and the exercises are laid out one per frame after the first paint,
   // so that no single task lays out the whole page (a slow phone stays responsive meanwhile).
   // They are appended below what is already on screen: nothing moves.
-  const later = [...panels.element.children, prose, ...exerciseViews.map((e) => e.box)] as HTMLElement[];
+  // (The prose and the exercises come last, all at once: until then nothing is below the panels.)
+  const later = [...panels.element.children, proseColumn] as HTMLElement[];
   for (const el of later) el.classList.add('is-pending');
   const revealLater = async () => {
     for (const el of later) {
