@@ -11,8 +11,6 @@ import { defineLesson } from '../../src/kit/lesson';
 import { angle, length, radians } from '../../src/kit/params';
 import { formatNumber } from '../../src/kit/format';
 import formulas from './formulas.ts?tex';
-import fr from './text.fr.md';
-import en from './text.en.md';
 
 export interface Frame {
   U: Vec3;
@@ -118,7 +116,7 @@ export default defineLesson({
     maxDiff: m.maxDiff.toExponential(1),
   }),
   scene: () => import('./scene'),
-  text: { fr, en },
+  text: { fr: () => import('./text.fr.md'), en: () => import('./text.en.md') },
   viewLabel: {
     fr: 'Vue 3D : la scène vue de l’extérieur avec la caméra, son repère U, V, N et sa pyramide de vision ; en médaillon, l’image vue par la caméra.',
     en: '3D view: the scene from outside with the camera, its U, V, N frame and its viewing pyramid; inset, the picture the camera sees.',

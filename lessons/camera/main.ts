@@ -1,4 +1,4 @@
 import { mountLesson } from '../../src/kit/mount';
 import lesson from './lesson';
 
-mountLesson(lesson);
+await mountLesson(lesson);

@@ -15,8 +15,6 @@ import { defineLesson } from '../../src/kit/lesson';
 import { choice, degrees, vec3 } from '../../src/kit/params';
 import { formatNumber } from '../../src/kit/format';
 import formulas from './formulas.ts?tex';
-import fr from './text.fr.md';
-import en from './text.en.md';
 
 /** Which axis of (i, j, k) is turned round: none, or one of the three. */
 export type Flip = 'none' | 'x' | 'y' | 'z';
@@ -145,7 +143,7 @@ export default defineLesson({
     };
   },
   scene: () => import('./scene'),
-  text: { fr, en },
+  text: { fr: () => import('./text.fr.md'), en: () => import('./text.en.md') },
   viewLabel: {
     fr: 'Vue 3D : les axes i, j, k du monde, le point P relié à O, sa projection H sur le plan Oxy, les angles θ (dans Oxy depuis i) et φ (depuis k) dessinés en arcs ; à côté, le trièdre choisi avec la règle de la main droite. On peut faire glisser P.',
     en: '3D view: the world axes i, j, k, the point P joined to O, its projection H on the plane Oxy, the angles θ (in Oxy from i) and φ (from k) drawn as arcs; beside them, the chosen triad with the right-hand rule. P can be dragged.',

@@ -13,4 +13,4 @@ const editors: PagePart<CoordinatesModel, unknown> = (ctx) => {
   return { update: (model) => e.show(model), setLang: (lang) => e.setLang(lang) };
 };
 
-mountLesson(lesson, { parts: [editors] });
+await mountLesson(lesson, { parts: [editors] });

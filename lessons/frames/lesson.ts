@@ -18,8 +18,6 @@ import { formatNumber } from '../../src/kit/format';
 import type { Lang } from '../../src/kit/i18n';
 import { CAMERA, PRESETS } from './presets';
 import formulas from './formulas.ts?tex';
-import fr from './text.fr.md';
-import en from './text.en.md';
 
 /** How the triad (U, V, N) departs from an orthonormal one. */
 export type Shape = 'orthonormal' | 'scaled' | 'skewed' | 'flat';
@@ -187,7 +185,7 @@ export default defineLesson({
     cameraPosition: vectorText(m.camera.position, lang),
   }),
   scene: () => import('./scene'),
-  text: { fr, en },
+  text: { fr: () => import('./text.fr.md'), en: () => import('./text.en.md') },
   viewLabel: {
     fr: 'Vue 3D : le repère du monde i, j, k, le repère de l’objet U, V, N à son origine O avec l’objet, la caméra et son repère, et le point P avec ses coordonnées lues le long des axes de l’objet.',
     en: '3D view: the world frame i, j, k, the object frame U, V, N at its origin O with the object, the camera and its frame, and the point P with its coordinates read along the object’s axes.',

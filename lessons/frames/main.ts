@@ -3,5 +3,5 @@ import lesson from './lesson';
 import { syncPresets } from './preset-sync';
 import './frames.css';
 
-mountLesson(lesson);
+await mountLesson(lesson);
 syncPresets();

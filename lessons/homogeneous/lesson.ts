@@ -16,8 +16,6 @@ import { chain, choice, length, radians, vec3, type ChainField, type ChainStep }
 import { formatNumber } from '../../src/kit/format';
 import { oneSign, RIDGE_END, W_EPSILON, wOver } from './house';
 import formulas from './formulas.ts?tex';
-import fr from './text.fr.md';
-import en from './text.en.md';
 
 /** The most factors a chain may hold (and the number of M1… panels). */
 export const MAX_FACTORS = 5;
@@ -264,7 +262,7 @@ export default defineLesson({
     return values;
   },
   scene: () => import('./scene'),
-  text: { fr, en },
+  text: { fr: () => import('./text.fr.md'), en: () => import('./text.en.md') },
   viewLabel: {
     fr: 'Vue 3D : la maison de départ en gris clair, la maison transformée par M en couleurs, en orange transparent le fantôme de l’autre ordre, le point P et son image P′.',
     en: '3D view: the starting house in light grey, the house transformed by M in colour, the ghost of the other order in transparent orange, the point P and its image P′.',

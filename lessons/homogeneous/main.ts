@@ -2,7 +2,7 @@ import { mountLesson } from '../../src/kit/mount';
 import './homogeneous.css';
 import lesson from './lesson';
 
-mountLesson(lesson);
+await mountLesson(lesson);
 
 // A display formula of the prose wider than the column (the elementary matrices on a phone)
 // scrolls; a scrolling region must be reachable from the keyboard, so it becomes focusable

@@ -19,8 +19,6 @@ import { degrees, vec3 } from '../../src/kit/params';
 import { formatNumber } from '../../src/kit/format';
 import type { Lang } from '../../src/kit/i18n';
 import formulas from './formulas.ts?tex';
-import fr from './text.fr.md';
-import en from './text.en.md';
 
 /** The spherical position that opens the camera lesson at the same place (its parameters' grid). */
 export interface CameraLink {
@@ -191,7 +189,7 @@ export default defineLesson({
   scene: () => import('./scene'),
   // N ∥ k and C = O′ are drawn as what they are (N without U, the ring of horizontal directions, no picture)
   degenerateScene: 'current',
-  text: { fr, en },
+  text: { fr: () => import('./text.fr.md'), en: () => import('./text.en.md') },
   viewLabel: {
     fr: 'Vue 3D : la théière, l’œil C et le point visé O′ (déplaçables à la souris ou au doigt), les vecteurs N, U, V de la diapositive et V corrigé ; en médaillons, l’image que donne le repère de la diapositive (à gauche, à l’envers) et celle du repère corrigé (à droite).',
     en: '3D view: the teapot, the eye C and the aimed point O′ (draggable with a mouse or a finger), the slide’s N, U, V and the fixed V; inset, the picture the slide’s frame gives (left, upside down) and the fixed frame’s (right).',

@@ -29,4 +29,4 @@ const cameraLinks: PagePart<LookAtModel, unknown> = (ctx) => {
   };
 };
 
-mountLesson(lesson, { parts: [cameraLinks] });
+await mountLesson(lesson, { parts: [cameraLinks] });

@@ -15,8 +15,6 @@ import { defineLesson } from '../../src/kit/lesson';
 import { choice, length, vec3 } from '../../src/kit/params';
 import { formatNumber } from '../../src/kit/format';
 import formulas from './formulas.ts?tex';
-import fr from './text.fr.md';
-import en from './text.en.md';
 
 /** The values offered for d_x, d_y, d_z; `inf` is ∞ (no vanishing point on that axis). */
 export const DISTANCES = ['1', '2', '4', 'inf'] as const;
@@ -241,7 +239,7 @@ export default defineLesson({
     count: String(m.F.filter((f) => f !== null).length),
   }),
   scene: () => import('./scene'),
-  text: { fr, en },
+  text: { fr: () => import('./text.fr.md'), en: () => import('./text.en.md') },
   viewLabel: {
     fr: 'Vue 3D : à gauche (ou en haut), le centre O, le plan z = d, le point Pₒ, son image Pd et les triangles semblables de Thalès, avec la grille de cubes et son image ; à droite (ou en bas), l’image de la grille sur le plan de projection, avec ses points de fuite.',
     en: '3D view: on the left (or at the top), the centre O, the plane z = d, the point Pₒ, its image Pd and the similar triangles of Thalès, with the grid of cubes and its image; on the right (or at the bottom), the picture of the grid on the projection plane, with its vanishing points.',

@@ -2,4 +2,4 @@ import { mountLesson } from '../../src/kit/mount';
 import lesson from './lesson';
 import { projectionFigure } from './page';
 
-mountLesson(lesson, { parts: [projectionFigure] });
+await mountLesson(lesson, { parts: [projectionFigure] });

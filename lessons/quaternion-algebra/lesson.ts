@@ -30,8 +30,6 @@ import { formatNumber, MINUS } from '../../src/kit/format';
 import type { Lang } from '../../src/kit/i18n';
 import { runAnnex, type AnnexRun } from './annex';
 import formulas from './formulas.ts?tex';
-import fr from './text.fr.md';
-import en from './text.en.md';
 
 export interface AlgebraModel {
   p: Quat;
@@ -208,7 +206,7 @@ export default defineLesson({
     normProduct: `${num(norm(m.pq), 4)} = ${num(m.pNorm, 4)} × ${num(m.qNorm, 4)}`,
   }),
   scene: () => import('./scene'),
-  text: { fr, en },
+  text: { fr: () => import('./text.fr.md'), en: () => import('./text.en.md') },
   viewLabel: {
     fr: 'Vue 3D : les parties vectorielles p⃗ et q⃗, leur produit vectoriel p⃗ ∧ q⃗, et les parties vectorielles de pq et de qp, qui diffèrent de 2 p⃗ ∧ q⃗.',
     en: '3D view: the vector parts p⃗ and q⃗, their cross product p⃗ ∧ q⃗, and the vector parts of pq and qp, which differ by 2 p⃗ ∧ q⃗.',

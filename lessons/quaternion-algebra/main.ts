@@ -12,7 +12,7 @@ import './quaternion-algebra.css';
 let extras: Extras | null = null;
 const latest: { current: { model: AlgebraModel; lang: Lang } | null } = { current: null };
 
-mountLesson({
+await mountLesson({
   ...lesson,
   live: (model, p, lang) => {
     latest.current = { model, lang };

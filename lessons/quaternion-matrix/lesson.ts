@@ -22,8 +22,6 @@ import { angle, choice, quaternion, radians, vec3 } from '../../src/kit/params';
 import { formatNumber, MINUS } from '../../src/kit/format';
 import { candidates, caseQuaternion, distanceUpToSign, halfTurnSweep, type SweepRow } from './cases';
 import formulas from './formulas.ts?tex';
-import fr from './text.fr.md';
-import en from './text.en.md';
 
 export type Mode = 'quaternion' | 'axis' | 'euler' | 'matrix';
 
@@ -302,7 +300,7 @@ export default defineLesson({
     angle: m.angle === null ? '—' : `${formatNumber((m.angle * 180) / Math.PI, 2)}°`,
   }),
   scene: () => import('./scene'),
-  text: { fr, en },
+  text: { fr: () => import('./text.fr.md'), en: () => import('./text.en.md') },
   viewLabel: {
     fr: 'Vue 3D : les axes i, j, k du monde, les colonnes de M (les images M·i, M·j, M·k), la théière tournée par M et l’axe du quaternion avec son angle.',
     en: '3D view: the world axes i, j, k, the columns of M (the images M·i, M·j, M·k), the teapot turned by M, and the quaternion’s axis with its angle.',

@@ -6,7 +6,7 @@ import './quaternion-matrix.css';
 // The "case taken" box follows every update through the lesson's `live` (run by the kit after
 // the panels are drawn); it goes right after the panels, before the scene arrives.
 const card = createCard();
-mountLesson({
+await mountLesson({
   ...lesson,
   live: (model, params, lang) => {
     card.show(model, params, lang);

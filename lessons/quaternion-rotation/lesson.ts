@@ -21,21 +21,11 @@ import { defineLesson } from '../../src/kit/lesson';
 import { angle, choice, degrees, length, radians, vec3, type ParamValues } from '../../src/kit/params';
 import { formatNumber } from '../../src/kit/format';
 import type { Lang } from '../../src/kit/i18n';
+import { ANNEX_AXIS, ANNEX_POINT, BODY_NOSE, BODY_WING, ORDERS, SECTIONS, SLERP_SAMPLES, orderText, type Order, type Section } from './constants';
 import formulas from './formulas.ts?tex';
-import fr from './text.fr.md';
-import en from './text.en.md';
 
-export const SECTIONS = ['rotate', 'compose', 'euler', 'annex', 'slerp'] as const;
-export type Section = (typeof SECTIONS)[number];
-
-/** The six orders of three rotations about j (pitch), k (yaw) and i (roll); the slide's is `pyr`. */
-export const ORDERS = ['pyr', 'pry', 'ypr', 'yrp', 'rpy', 'ryp'] as const;
-export type Order = (typeof ORDERS)[number];
-const FACTOR_NAME = { p: 'pitch', y: 'yaw', r: 'roll' } as const;
-
-/** The annex's animation: `axe=[sqrt(2)/2,-sqrt(2)/2,0.0]`, `point=[0,delta,delta,delta]` with delta = 0.5. */
-export const ANNEX_AXIS: Vec3 = [Math.SQRT2 / 2, -Math.SQRT2 / 2, 0];
-export const ANNEX_POINT: Vec3 = [0.5, 0.5, 0.5];
+// The constants the scene needs too live in constants.ts (the scene runs in a worker without this file's text).
+export { ANNEX_AXIS, ANNEX_POINT, BODY_NOSE, BODY_WING, ORDERS, SECTIONS, SLERP_SAMPLES, orderText, type Order, type Section } from './constants';
 
 /** The annex's `xyz_to_zxy`, as its Python writes it: `x,y,z=point; z,x,y=x,y,z; return x,y,z`, i.e. (y, z, x). */
 export function xyzToZxy(point: Vec3): Vec3 {
@@ -44,11 +34,6 @@ export function xyzToZxy(point: Vec3): Vec3 {
   return [x, y, z];
 }
 
-/** Points of the model drawn on the slerp section (in the body frame of the little plane). */
-export const BODY_NOSE: Vec3 = [1.6, 0, 0];
-export const BODY_WING: Vec3 = [0, 1.1, 0];
-/** Samples of the slerp paths (t = 0 … 1). */
-export const SLERP_SAMPLES = 48;
 
 export interface EulerModel {
   qPitch: Quat;
@@ -196,11 +181,6 @@ export const params = [
 ] as const;
 
 export type Params = ParamValues<typeof params>;
-
-/** `q_pitch q_yaw q_roll` for 'pyr', and so on. */
-export function orderText(order: Order): string {
-  return [...order].map((c) => `q_${FACTOR_NAME[c as 'p' | 'y' | 'r']}`).join(' ');
-}
 
 /** The product of the three elementary quaternions in the given order (left to right as written). */
 export function orderedProduct(order: Order, f: { p: Quat; y: Quat; r: Quat }): Quat {
@@ -432,7 +412,7 @@ export default defineLesson({
   scene: () => import('./scene'),
   // each section of the scene keeps its own last valid picture, so it is given every model
   degenerateScene: 'current',
-  text: { fr, en },
+  text: { fr: () => import('./text.fr.md'), en: () => import('./text.en.md') },
   viewLabel: {
     fr: 'Vue 3D selon la partie choisie : l’axe de rotation (son extrémité se déplace à la souris), le point p et son image p′ avec le cercle parcouru ; deux rotations enchaînées dans les deux ordres ; un petit avion orienté par tangage, lacet et roulis, ses trois axes d’Euler et un autre ordre à côté ; la sphère de l’annexe qui tourne ; l’interpolation slerp et le chemin du nez de l’avion.',
     en: '3D view for the chosen section: the rotation axis (drag its tip), the point p and its image p′ with the circle it travels; two rotations composed in both orders; a small plane oriented by pitch, yaw and roll, its three Euler axes and another order beside it; the annex’s turning sphere; slerp and the path of the plane’s nose.',

@@ -14,7 +14,7 @@ import { mountLesson } from '../../src/kit/mount';
 import lesson, { SECTION_OF, SECTIONS, type Section } from './lesson';
 import './quaternion-rotation.css';
 
-mountLesson(lesson);
+await mountLesson(lesson);
 
 const query = new URLSearchParams(location.search);
 const sectionRadio = (s: Section) => document.querySelector<HTMLInputElement>(`input[name="section"][value="${s}"]`);

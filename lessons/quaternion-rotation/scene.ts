@@ -23,7 +23,8 @@ import { enableDragging } from '../../src/three/drag';
 import { rotatePoint } from '../../src/math/quaternion';
 import { add, normalize, scale, sub } from '../../src/math/vec3';
 import type { Vec3 } from '../../src/math/types';
-import { ANNEX_AXIS, ANNEX_POINT, BODY_NOSE, orderText, SECTIONS, SLERP_SAMPLES, type RotationModel, type Section } from './lesson';
+import type { RotationModel } from './lesson';
+import { ANNEX_AXIS, ANNEX_POINT, BODY_NOSE, orderText, SECTIONS, SLERP_SAMPLES, type Section } from './constants';
 import { createPlane } from './plane';
 import { EULER_AT, HOMES } from './views';
 

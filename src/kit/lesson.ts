@@ -14,6 +14,12 @@ export interface LessonText {
   readonly slots: Readonly<Record<string, string>>;
 }
 
+/**
+ * One language's text, loaded on demand (`() => import('./text.fr.md')`): a page downloads only
+ * the language it shows, and the other one when the learner switches.
+ */
+export type LessonTextLoader = () => Promise<{ readonly default: LessonText }>;
+
 /** Typeset formulas of a lesson (`import formulas from './formulas.ts?tex'`). */
 export type Formulas = Readonly<Record<string, { html: string; rows?: number; cols?: number }>>;
 
@@ -156,7 +162,7 @@ export interface LessonSpec<S extends readonly ParamSpec[], M> {
    */
   readonly degenerateScene?: 'last-valid' | 'current';
 
-  readonly text: Readonly<Record<Lang, LessonText>>;
+  readonly text: Readonly<Record<Lang, LessonTextLoader>>;
   /** The view's accessible description, per language. */
   readonly viewLabel: Label;
 }
@@ -180,21 +186,30 @@ export function slotDifferences(a: LessonText, b: LessonText): { onlyInFirst: st
   return { onlyInFirst: ka.filter((k) => !kb.includes(k)), onlyInSecond: kb.filter((k) => !ka.includes(k)) };
 }
 
+/** The slots of `requiredSlots` that one language's text lacks, as messages. */
+export function missingSlots(spec: LessonSpec<readonly ParamSpec[], unknown>, lang: Lang, text: LessonText): string[] {
+  return requiredSlots(spec).filter((slot) => !(slot in text.slots)).map((slot) => `text.${lang}.md lacks slot "${slot}"`);
+}
+
 /**
- * Declare a lesson. Throws at load time on a declaration the page could not show: a missing
- * text slot, FR/EN slots out of step, a panel formula that does not exist, duplicate names.
+ * What keeps a lesson's two texts from being shown: missing slots, or FR/EN out of step (the
+ * unit tests run it on every lesson; the page checks the language it loads with missingSlots).
+ */
+export function textProblems(spec: LessonSpec<readonly ParamSpec[], unknown>, fr: LessonText, en: LessonText): string[] {
+  const problems = [...missingSlots(spec, 'fr', fr), ...missingSlots(spec, 'en', en)];
+  const diff = slotDifferences(fr, en);
+  for (const s of diff.onlyInFirst) problems.push(`slot "${s}" is in French only`);
+  for (const s of diff.onlyInSecond) problems.push(`slot "${s}" is in English only`);
+  return problems;
+}
+
+/**
+ * Declare a lesson. Throws at load time on a declaration the page could not show: a panel
+ * formula that does not exist, duplicate names (the texts are checked when they load, and for
+ * every lesson by tests/unit/kit/lesson-text.test.ts).
  */
 export function defineLesson<const S extends readonly ParamSpec[], M>(spec: LessonSpec<S, M>): LessonSpec<S, M> {
   const problems: string[] = [];
-  const generic = spec as unknown as LessonSpec<readonly ParamSpec[], unknown>;
-  for (const lang of ['fr', 'en'] as const) {
-    for (const slot of requiredSlots(generic)) {
-      if (!(slot in spec.text[lang].slots)) problems.push(`text.${lang}.md lacks slot "${slot}"`);
-    }
-  }
-  const diff = slotDifferences(spec.text.fr, spec.text.en);
-  for (const s of diff.onlyInFirst) problems.push(`slot "${s}" is in French only`);
-  for (const s of diff.onlyInSecond) problems.push(`slot "${s}" is in English only`);
   for (const p of spec.panels) {
     if (p.formula && !(p.formula in spec.formulas)) problems.push(`panel ${p.name}: no formula "${p.formula}"`);
   }

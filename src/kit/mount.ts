@@ -12,7 +12,7 @@ import '../styles/lesson.css';
 import { chooseLang, fill, ui, type Lang, type UiStrings } from './i18n';
 import type { Decimals } from './format';
 import { clampValue, defaults, parseKitOptions, parseParams, serializeParams, type Notice, type ParamSpec, type ParamValue, type ParamValues } from './params';
-import type { LessonSpec, PagePart, PagePartHandle, SceneModule } from './lesson';
+import { missingSlots, type LessonSpec, type PagePart, type PagePartHandle, type SceneModule } from './lesson';
 import { buildControls } from './dom/controls';
 import { buildPanels, type MatrixView } from './dom/panels';
 import { h, trustedHtml } from './dom/html';
@@ -44,7 +44,7 @@ export interface MountOptions<M, P> {
   readonly parts?: readonly PagePart<M, P>[];
 }
 
-export function mountLesson<const S extends readonly ParamSpec[], M>(spec: LessonSpec<S, M>, options: MountOptions<M, ParamValues<S>> = {}): void {
+export async function mountLesson<const S extends readonly ParamSpec[], M>(spec: LessonSpec<S, M>, options: MountOptions<M, ParamValues<S>> = {}): Promise<void> {
   const root = options.root ?? document.body;
   const query = location.search;
   const parsed = parseParams(spec.params, query);
@@ -61,7 +61,18 @@ export function mountLesson<const S extends readonly ParamSpec[], M>(spec: Lesso
   };
   let notices: readonly Notice[] = [...parsed.notices, ...kit.notices];
   let strings: UiStrings = ui[state.lang];
-  let text = spec.text[state.lang].slots;
+  // Only the language shown is loaded; the other one when the learner switches.
+  const texts: Partial<Record<Lang, Readonly<Record<string, string>>>> = {};
+  const loadText = async (lang: Lang) => {
+    if (!texts[lang]) {
+      const loaded = (await spec.text[lang]()).default;
+      const missing = missingSlots(spec as unknown as LessonSpec<readonly ParamSpec[], unknown>, lang, loaded);
+      if (missing.length) throw new Error(`lesson ${spec.slug}: ${missing.join('; ')}`);
+      texts[lang] = loaded.slots;
+    }
+    return texts[lang]!;
+  };
+  let text = await loadText(state.lang);
 
   // ---- layout -------------------------------------------------------------------------------
   const homeLink = h('a', { class: 'lesson-header__home', href: '../../' });
@@ -263,7 +274,7 @@ export function mountLesson<const S extends readonly ParamSpec[], M>(spec: Lesso
   // ---- language -------------------------------------------------------------------------------
   const applyLang = () => {
     strings = ui[state.lang];
-    text = spec.text[state.lang].slots;
+    text = texts[state.lang]!;
     document.documentElement.lang = state.lang;
     document.title = `${spec.title[state.lang]} — ${strings.siteTitle}`;
     homeLink.textContent = strings.siteTitle;
@@ -336,8 +347,10 @@ export function mountLesson<const S extends readonly ParamSpec[], M>(spec: Lesso
     writeUrl();
   };
   presentButton.addEventListener('click', () => setPresent(!state.present));
-  langButton.addEventListener('click', () => {
-    state.lang = state.lang === 'fr' ? 'en' : 'fr';
+  langButton.addEventListener('click', async () => {
+    const next: Lang = state.lang === 'fr' ? 'en' : 'fr';
+    await loadText(next);
+    state.lang = next;
     try {
       localStorage.setItem('lang', state.lang);
     } catch {

@@ -61,7 +61,8 @@ describe('camera lesson: what is its own', () => {
     const { page, close } = await open('/lessons/camera/?lang=fr');
     expect(await page.locator('h1').textContent()).toBe('Matrice de caméra');
     await page.getByRole('button', { name: 'English' }).click();
-    expect(await page.locator('h1').textContent()).toBe('The camera matrix');
+    // the English text is loaded on demand: it arrives a moment later
+    await expect.poll(() => page.locator('h1').textContent()).toBe('The camera matrix');
     expect(await page.getAttribute('html', 'lang')).toBe('en');
     expect(await page.locator('.prose').first().textContent()).toMatch(/viewing direction/);
     await close();

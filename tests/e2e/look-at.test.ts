@@ -211,7 +211,7 @@ describe('look-at lesson: what is its own', () => {
     expect(await page.locator('h1').textContent()).toBe('Choisir la direction de visée');
     expect(await page.locator('#viewport .viewport__caption').first().textContent()).toMatch(/diapositive/);
     await page.getByRole('button', { name: 'English' }).click();
-    expect(await page.locator('h1').textContent()).toBe('Choosing where to look');
+    await expect.poll(() => page.locator('h1').textContent()).toBe('Choosing where to look');
     // the captions come from the scene (in its worker): they follow a message later
     await expect.poll(() => page.locator('#viewport .viewport__caption').first().textContent()).toMatch(/slide/);
     await expect.poll(() => page.locator('a[href^="../camera/"]').getAttribute('href')).toMatch(/lang=en$/);

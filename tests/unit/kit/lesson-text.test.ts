@@ -4,7 +4,8 @@ import { readdirSync, readFileSync, existsSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { parseLessonText, renderMarkdown, texMatrix, tex } from '../../../src/kit/build/markdown';
-import { slotDifferences } from '../../../src/kit/lesson';
+import { slotDifferences, textProblems, type LessonSpec } from '../../../src/kit/lesson';
+import type { ParamSpec } from '../../../src/kit/params';
 
 const lessonsDir = resolve(import.meta.dirname, '../../../lessons');
 const slugs = readdirSync(lessonsDir).filter((d) => existsSync(resolve(lessonsDir, d, 'index.html')));
@@ -52,5 +53,24 @@ describe('renderMarkdown', () => {
   it('texMatrix tags every entry with its 1-based row and column', () => {
     const html = tex(texMatrix([['a', 'b'], ['c', 'd']]), true);
     for (const e of ['1-1', '1-2', '2-1', '2-2']) expect(html).toContain(`data-entry="${e}"`);
+  });
+});
+
+describe('every lesson declares the slots its page reads, in both languages', () => {
+  const lessons = import.meta.glob<{ default: LessonSpec<readonly ParamSpec[], unknown> }>('../../../lessons/*/lesson.ts', { eager: true });
+  it('finds the lessons', () => expect(Object.keys(lessons).length).toBe(slugs.length));
+  for (const mod of Object.values(lessons)) {
+    const spec = mod.default;
+    it(`${spec.slug}: no required slot is missing and FR/EN are in step`, async () => {
+      const [fr, en] = [(await spec.text.fr()).default, (await spec.text.en()).default];
+      expect(textProblems(spec, fr, en)).toEqual([]);
+    });
+  }
+
+  it('the check names what is missing', () => {
+    const spec = Object.values(lessons)[0]!.default;
+    const problems = textProblems(spec, { slots: { intro: 'x' } }, { slots: { intro: 'x', extra: 'y' } });
+    expect(problems).toContain('text.fr.md lacks slot "prose"'.replace('prose', spec.prose[0] ?? 'prose'));
+    expect(problems).toContain('slot "extra" is in English only');
   });
 });

@@ -156,10 +156,11 @@ describe('projection lesson: degenerate cases and status', () => {
     expect(status({})).toBeNull();
   });
 
-  it('every slot the status may name exists in both languages', () => {
+  it('every slot the status may name exists in both languages', async () => {
+    const [fr, en] = [(await lesson.text.fr()).default, (await lesson.text.en()).default];
     for (const slot of lesson.statusSlots!) {
-      expect(lesson.text.fr.slots[slot], slot).toBeTruthy();
-      expect(lesson.text.en.slots[slot], slot).toBeTruthy();
+      expect(fr.slots[slot], slot).toBeTruthy();
+      expect(en.slots[slot], slot).toBeTruthy();
     }
   });
 });
