@@ -7,7 +7,7 @@ import { cartesianToCylindrical, cartesianToSpherical } from '../../src/math/coo
 import type { Vec3 } from '../../src/math/types';
 import { closeBrowser, open } from './support';
 import { dataValues, settled, lessonContract, mainCanvas, sceneReady } from './lesson-contract';
-import { pixelDifference } from './pixels';
+import { densestColour, pixelDifference } from './pixels';
 
 afterAll(closeBrowser);
 
@@ -36,38 +36,10 @@ lessonContract({
 
 /** Centre of the point marker P (colour #b8323f) in page coordinates, from a screenshot of the canvas. */
 async function markerCentre(page: Page): Promise<{ x: number; y: number }> {
-  const canvas = mainCanvas(page);
-  const box = (await canvas.boundingBox())!;
-  const png = (await canvas.screenshot()).toString('base64');
-  const found = await page.evaluate(async (b64) => {
-    const img = new Image();
-    img.src = `data:image/png;base64,${b64}`;
-    await img.decode();
-    const c = document.createElement('canvas');
-    c.width = img.width;
-    c.height = img.height;
-    const ctx = c.getContext('2d')!;
-    ctx.drawImage(img, 0, 0);
-    const { data, width, height } = ctx.getImageData(0, 0, c.width, c.height);
-    const hit = new Uint8Array(width * height);
-    for (let k = 0; k < width * height; k++) {
-      const [r, g, b] = [data[4 * k]!, data[4 * k + 1]!, data[4 * k + 2]!];
-      hit[k] = Math.abs(r - 184) + Math.abs(g - 50) + Math.abs(b - 63) < 40 ? 1 : 0;
-    }
-    // the disk, not the thin strokes of the label "P": the hit pixel with the most hits around it
-    let best = { x: -1, y: -1, n: 0 };
-    for (let y = 6; y < height - 6; y++)
-      for (let x = 6; x < width - 6; x++) {
-        if (!hit[y * width + x]) continue;
-        let n = 0;
-        for (let dy = -6; dy <= 6; dy += 2) for (let dx = -6; dx <= 6; dx += 2) n += hit[(y + dy) * width + x + dx]!;
-        if (n > best.n) best = { x, y, n };
-      }
-    return { ...best, width };
-  }, png);
-  expect(found.n, 'the marker of P is drawn').toBeGreaterThan(30);
-  const scale = box.width / found.width; // screenshot pixels to CSS pixels
-  return { x: box.x + found.x * scale, y: box.y + found.y * scale };
+  // the disk, not the thin strokes of the label "P": the densest spot of its colour
+  const found = await densestColour(page, mainCanvas(page), [184, 50, 63]);
+  expect(found.hits, 'the marker of P is drawn').toBeGreaterThan(30);
+  return found;
 }
 
 describe('coordinates lesson: what is its own', () => {

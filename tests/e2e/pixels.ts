@@ -1,6 +1,6 @@
 // Pixel checks on screenshots, decoded and counted by the browser itself (no image library, and
 // only the counts travel back to the test).
-import type { Page } from 'playwright';
+import type { Locator, Page } from 'playwright';
 
 export interface PixelStats {
   /** Distinct colours (quantised to 5 bits a channel). */
@@ -55,4 +55,46 @@ export async function pixelDifference(page: Page, a: Buffer, b: Buffer): Promise
     },
     [a.toString('base64'), b.toString('base64')],
   );
+}
+
+/**
+ * Where a colour is drawn the most densely in a locator's screenshot (a point marker, an arrow's
+ * tip handle), in page CSS pixels: the pixel of that colour (within `tolerance`, summed over the
+ * channels) with the most such pixels in the square of side 2·radius around it.
+ */
+export async function densestColour(
+  page: Page,
+  target: Locator,
+  rgb: readonly [number, number, number],
+  { tolerance = 40, radius = 6 }: { tolerance?: number; radius?: number } = {},
+): Promise<{ x: number; y: number; hits: number }> {
+  const box = (await target.boundingBox())!;
+  const png = (await target.screenshot()).toString('base64');
+  const found = await page.evaluate(
+    async ([b64, [r0, g0, b0], tol, rad]) => {
+      const img = new Image();
+      img.src = `data:image/png;base64,${b64}`;
+      await img.decode();
+      const c = document.createElement('canvas');
+      c.width = img.width;
+      c.height = img.height;
+      const ctx = c.getContext('2d')!;
+      ctx.drawImage(img, 0, 0);
+      const { data, width, height } = ctx.getImageData(0, 0, c.width, c.height);
+      const hit = new Uint8Array(width * height);
+      for (let k = 0; k < width * height; k++) hit[k] = Math.abs(data[4 * k]! - r0) + Math.abs(data[4 * k + 1]! - g0) + Math.abs(data[4 * k + 2]! - b0) < tol ? 1 : 0;
+      let best = { x: -1, y: -1, n: 0 };
+      for (let y = rad; y < height - rad; y++)
+        for (let x = rad; x < width - rad; x++) {
+          if (!hit[y * width + x]) continue;
+          let n = 0;
+          for (let dy = -rad; dy <= rad; dy += 2) for (let dx = -rad; dx <= rad; dx += 2) n += hit[(y + dy) * width + x + dx]!;
+          if (n > best.n) best = { x, y, n };
+        }
+      return { ...best, width };
+    },
+    [png, rgb, tolerance, radius] as const,
+  );
+  const scale = box.width / found.width; // screenshot pixels to CSS pixels
+  return { x: box.x + found.x * scale, y: box.y + found.y * scale, hits: found.n };
 }

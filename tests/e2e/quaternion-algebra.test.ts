@@ -8,7 +8,7 @@ import { mul } from '../../src/math/quaternion';
 import type { Quat } from '../../src/math/types';
 import { closeBrowser, open } from './support';
 import { dataValues, lessonContract, mainCanvas, sceneReady, settled } from './lesson-contract';
-import { pixelDifference } from './pixels';
+import { densestColour, pixelDifference } from './pixels';
 
 afterAll(closeBrowser);
 
@@ -17,34 +17,9 @@ afterAll(closeBrowser);
  * the most hits around it, topmost first (the handle is the widest part of the arrow, at its tip).
  */
 async function pTipCentre(page: Page): Promise<{ x: number; y: number }> {
-  const canvas = mainCanvas(page);
-  const box = (await canvas.boundingBox())!;
-  const png = (await canvas.screenshot()).toString('base64');
-  const found = await page.evaluate(async (b64) => {
-    const img = new Image();
-    img.src = `data:image/png;base64,${b64}`;
-    await img.decode();
-    const c = document.createElement('canvas');
-    c.width = img.width;
-    c.height = img.height;
-    const ctx = c.getContext('2d')!;
-    ctx.drawImage(img, 0, 0);
-    const { data, width, height } = ctx.getImageData(0, 0, c.width, c.height);
-    const hit = new Uint8Array(width * height);
-    for (let k = 0; k < width * height; k++) hit[k] = Math.abs(data[4 * k]! - 211) + Math.abs(data[4 * k + 1]! - 84) + Math.abs(data[4 * k + 2]!) < 40 ? 1 : 0;
-    let best = { x: -1, y: -1, n: 0 };
-    for (let y = 8; y < height - 8; y++)
-      for (let x = 8; x < width - 8; x++) {
-        if (!hit[y * width + x]) continue;
-        let n = 0;
-        for (let dy = -8; dy <= 8; dy += 2) for (let dx = -8; dx <= 8; dx += 2) n += hit[(y + dy) * width + x + dx]!;
-        if (n > best.n) best = { x, y, n };
-      }
-    return { ...best, width };
-  }, png);
-  expect(found.n, 'the p⃗ tip is drawn').toBeGreaterThan(40);
-  const scale = box.width / found.width;
-  return { x: box.x + found.x * scale, y: box.y + found.y * scale };
+  const found = await densestColour(page, mainCanvas(page), [211, 84, 0], { radius: 8 });
+  expect(found.hits, 'the p⃗ tip is drawn').toBeGreaterThan(40);
+  return found;
 }
 
 const values = async (page: Page, name: string) => (await dataValues(page, name)) as number[] | null;
