@@ -304,7 +304,7 @@ export async function mountLesson<const S extends readonly ParamSpec[], M>(spec:
     renderViewHelp();
     formulasHeading.textContent = strings.formulasHeading;
     exercisesHeading.textContent = strings.exercisesHeading;
-    prose.innerHTML = ['intro', ...spec.prose].map((slot) => `<section class="prose__section" data-slot="${slot}">${text[slot]}</section>`).join('');
+    renderProse();
     dialogTitle.textContent = strings.shortcutsTitle;
     dialogList.replaceChildren(...[strings.shortcutPresent, strings.shortcutSteps, strings.shortcutFullscreen, strings.shortcutHelp, strings.shortcutEscape].map((s) => h('li', {}, s)));
     dialogClose.textContent = strings.close;
@@ -318,6 +318,13 @@ export async function mountLesson<const S extends readonly ParamSpec[], M>(spec:
     renderViewportMessage();
     renderSteps();
   };
+
+  // The prose is the page's largest HTML: it is parsed when its column is first shown (below).
+  let proseShown = false;
+  function renderProse(): void {
+    if (!proseShown) return;
+    prose.innerHTML = ['intro', ...spec.prose].map((slot) => `<section class="prose__section" data-slot="${slot}">${text[slot]}</section>`).join('');
+  }
 
   const renderViewportMessage = () => {
     viewportMessage.hidden = viewportProblem === null;
@@ -457,6 +464,12 @@ export async function mountLesson<const S extends readonly ParamSpec[], M>(spec:
   const revealLater = async () => {
     for (const el of later) {
       await new Promise<void>((resolve) => requestAnimationFrame(() => setTimeout(resolve, 0)));
+      if (el === proseColumn) {
+        proseShown = true;
+        renderProse();
+        renderLive(); // its {{live}} values, and the parts that reach into it (links), catch up
+        for (const part of partHandles) part.update?.(model, state.params, state.step);
+      }
       el.classList.remove('is-pending');
     }
     root.dataset.laidOut = 'true';
@@ -465,7 +478,8 @@ export async function mountLesson<const S extends readonly ParamSpec[], M>(spec:
   setPresent(state.present);
   applyLang();
   update();
-  startScene();
+  // after the first paint: the canvas measures its box, which would force a layout of the page being built
+  requestAnimationFrame(() => setTimeout(startScene, 0));
   void revealLater();
   if (notices.length) status.focus?.();
 }
