@@ -75,6 +75,9 @@ export async function open(path: string, options: OpenOptions = {}): Promise<Ope
     if (r.status() >= 400) problems.push(`http ${r.status()}: ${r.url()}`);
   });
   await page.goto(url(path), { waitUntil: 'load' });
+  // A lesson page builds itself once its language's text has loaded, then lays out its panels
+  // and prose one per frame (src/kit/mount.ts): tests start from the page a reader sees settled.
+  if (path.includes('/lessons/')) await page.locator('body[data-laid-out="true"]').waitFor({ state: 'attached', timeout: 30_000 });
   return { page, context, problems, close: () => context.close() };
 }
 
