@@ -6,7 +6,7 @@
 import { mountLesson } from '../../src/kit/mount';
 import type { Lang } from '../../src/kit/i18n';
 import lesson, { type AlgebraModel } from './lesson';
-import { mountExtras, relabelComponents, type Extras } from './page';
+import { mountExtras, type Extras } from './page';
 import './quaternion-algebra.css';
 
 let extras: Extras | null = null;
@@ -17,7 +17,6 @@ await mountLesson({
   live: (model, p, lang) => {
     latest.current = { model, lang };
     extras?.update(model, lang);
-    relabelComponents(lang, { p: lesson.params[0].label[lang], q: lesson.params[1].label[lang] });
     return lesson.live!(model, p, lang);
   },
 });

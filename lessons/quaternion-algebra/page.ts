@@ -55,27 +55,6 @@ export function writeQuaternion(name: string, value: Quat): boolean {
   return true;
 }
 
-/**
- * The kit names a quaternion's components q0…q3 whatever the parameter (src/kit/dom/controls.ts):
- * for p that misreads. Relabel the visible component labels and the number fields' names with the
- * parameter's own letter, p₀…p₃ and q₀…q₃ (the fields' `name` attributes, p-q0…, stay the kit's).
- * Called after every update, since the kit rewrites the fields' labels on a language switch.
- */
-export function relabelComponents(lang: Lang, labels: Readonly<Record<string, string>>): void {
-  for (const name of ['p', 'q']) {
-    const box = document.querySelector(`.lesson__side [data-param="${name}"]`);
-    if (!box) continue;
-    box.querySelectorAll('label.control__component').forEach((label, k) => {
-      const text = `${name}${'₀₁₂₃'[k]}`;
-      if (label.textContent !== text) label.textContent = text;
-    });
-    box.querySelectorAll('input[type="number"]').forEach((field, k) => {
-      const text = `${labels[name]}${lang === 'fr' ? ' : ' : ': '}${name}${'₀₁₂₃'[k]}`;
-      if (field.getAttribute('aria-label') !== text) field.setAttribute('aria-label', text);
-    });
-  }
-}
-
 export interface Extras {
   update(model: AlgebraModel, lang: Lang): void;
 }

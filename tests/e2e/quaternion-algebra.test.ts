@@ -141,7 +141,7 @@ describe('quaternion-algebra: what is its own', () => {
     expect(await page.locator('.steps__label').textContent()).toBe('Étape 5 sur 6');
     expect(await page.locator('#panel-annexQP').getAttribute('class')).toMatch(/is-current/);
     expect(await page.locator('[data-param="p"] label.control__component').allTextContents()).toEqual(['p₀', 'p₁', 'p₂', 'p₃']);
-    expect(await page.locator('[data-param="p"] input[type="number"]').first().getAttribute('aria-label')).toBe('p = [p₀, p⃗] : p₀');
+    expect(await page.locator('[data-param="p"] input[type="number"]').first().getAttribute('aria-label')).toBe('p = [p₀, p⃗] p₀');
     await close();
   });
 

@@ -91,6 +91,8 @@ export function buildControls(
     labelSetters.push((l) => (title.textContent = spec.label[l]));
 
     const pairs = components.map((component, k) => {
+      // what the learner reads: a quaternion's own letter with a subscript (p₀ … p₃); `name=` keeps p-q0 …
+      const shown = component && spec.kind === 'quaternion' ? `${spec.name}${'₀₁₂₃'[k]}` : component;
       const r = scalarRange(spec, k);
       const rangeId = component ? `${id}-${component}` : id;
       const range = h('input', {
@@ -104,7 +106,7 @@ export function buildControls(
       const error = h('span', { class: 'control__error', 'aria-live': 'polite' });
       const row = h('div', { class: 'control__inputs' });
       if (component) {
-        const compLabel = h('label', { class: 'control__component', for: rangeId }, component);
+        const compLabel = h('label', { class: 'control__component', for: rangeId }, shown!);
         row.append(compLabel);
       }
       row.append(range, number);
@@ -112,7 +114,7 @@ export function buildControls(
       row.append(error);
       wrapper.append(row);
       labelSetters.push((l) => {
-        const base = spec.label[l] + (component ? ` ${component}` : '');
+        const base = spec.label[l] + (shown ? ` ${shown}` : '');
         number.setAttribute('aria-label', `${base}${unitOf(spec) ? ` (${unitOf(spec)})` : ''}`);
       });
 
