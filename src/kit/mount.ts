@@ -15,6 +15,7 @@ import { clampValue, defaults, parseKitOptions, parseParams, serializeParams, ty
 import { missingSlots, type LessonSpec, type PagePart, type PagePartHandle, type SceneModule } from './lesson';
 import { buildControls } from './dom/controls';
 import { buildPanels, type MatrixView } from './dom/panels';
+import { focusableWhileOverflowing } from './dom/scrollable';
 import { h, trustedHtml } from './dom/html';
 import { startViewportClient, type ViewportClient } from './viewport-client';
 
@@ -324,6 +325,7 @@ export async function mountLesson<const S extends readonly ParamSpec[], M>(spec:
   function renderProse(): void {
     if (!proseShown) return;
     prose.innerHTML = ['intro', ...spec.prose].map((slot) => `<section class="prose__section" data-slot="${slot}">${text[slot]}</section>`).join('');
+    focusableWhileOverflowing(prose.querySelectorAll<HTMLElement>('div.formula'), () => strings.formulaScrolls);
   }
 
   const renderViewportMessage = () => {
@@ -478,8 +480,8 @@ export async function mountLesson<const S extends readonly ParamSpec[], M>(spec:
   setPresent(state.present);
   applyLang();
   update();
-  // after the first paint: the canvas measures its box, which would force a layout of the page being built
-  requestAnimationFrame(() => setTimeout(startScene, 0));
-  void revealLater();
+  // The 3D view starts once the page is laid out: measuring its box earlier would force a layout
+  // of the page being built, and on a phone its worker would compete with that work for the CPU.
+  void revealLater().then(startScene);
   if (notices.length) status.focus?.();
 }

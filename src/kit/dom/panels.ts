@@ -5,6 +5,7 @@
  * (row-vector convention) or memory order — and focusing or hovering a number lights up the
  * symbolic entry it comes from. Cells are updated in place (textContent only when it changes).
  */
+import { focusableWhileOverflowing } from './scrollable';
 import type { Lang, UiStrings } from '../i18n';
 import { fill } from '../i18n';
 import { formatNumber, type Decimals } from '../format';
@@ -164,26 +165,7 @@ export function buildPanels<M>(panels: readonly PanelSpec<M>[], formulas: Formul
   });
   views.forEach((v) => element.append(v.figure));
 
-  // A formula wider than its panel scrolls; a scrolling region must be reachable from the
-  // keyboard, so it becomes focusable exactly while it overflows (and only then: no extra tab stops).
-  const scrollables = [...element.querySelectorAll<HTMLElement>('.panel__formula, .panel__live')];
-  const checkOverflow = () => {
-    for (const el of scrollables) {
-      if (el.scrollWidth > el.clientWidth + 1) {
-        el.tabIndex = 0;
-        el.setAttribute('role', 'group');
-        el.setAttribute('aria-label', el.closest('figure')?.querySelector('figcaption')?.textContent ?? '');
-      } else {
-        el.removeAttribute('tabindex');
-        el.removeAttribute('role');
-        el.removeAttribute('aria-label');
-      }
-    }
-  };
-  if (typeof ResizeObserver !== 'undefined') {
-    const observer = new ResizeObserver(checkOverflow);
-    scrollables.forEach((el) => observer.observe(el));
-  }
+  focusableWhileOverflowing(element.querySelectorAll<HTMLElement>('.panel__formula, .panel__live'), (el) => el.closest('figure')?.querySelector('figcaption')?.textContent ?? '');
 
   return {
     element,
