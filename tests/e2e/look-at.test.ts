@@ -199,6 +199,7 @@ describe('look-at lesson: what is its own', () => {
     await expect.poll(() => link.getAttribute('href')).toBe('../camera/?rho=6&theta=90&phi=90&lang=en');
     await link.click();
     await page.waitForURL(/\/lessons\/camera\//);
+    await page.locator('body[data-laid-out="true"]').waitFor({ state: 'attached' }); // its text loads first
     expect(await page.inputValue('input[name="rho"]')).toBe('6');
     expect(await dataValues(page, 'C')).toBeCloseToArray(here as number[][], 1e-12);
     expect(problems).toEqual([]);
