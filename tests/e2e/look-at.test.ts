@@ -187,6 +187,8 @@ describe('look-at lesson: what is its own', () => {
 
   it('the link opens the camera lesson at the same position, with the same C', async () => {
     const { page, problems, close } = await open('/lessons/look-at/?eye=0,6,0&target=0,0,0&lang=en');
+    // (leaving while the 3D view still loads would abort its requests: that is not what is tested here)
+    await sceneReady(page);
     const link = page.locator('a[href^="../camera/"]');
     await expect.poll(() => link.getAttribute('href')).toBe('../camera/?rho=6&theta=90&phi=90&lang=en');
     const here = await dataValues(page, 'C');
