@@ -106,7 +106,7 @@ export interface SceneContext {
  */
 export interface PageContext {
   readonly lang: Lang;
-  /** The page's main regions, for a part to place its DOM. */
+  /** The page's main regions, for a part to place its DOM (the prose is filled once its column is first shown; parts get an `update` then). */
   readonly regions: { readonly viewport: HTMLElement; readonly controls: HTMLElement; readonly panels: HTMLElement; readonly prose: HTMLElement };
   /** Change parameters (validated and clamped; the controls, the URL and the model follow). */
   readonly setParams: (values: Readonly<Record<string, unknown>>) => void;
