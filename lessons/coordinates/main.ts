@@ -1,4 +1,5 @@
 import { mountLesson } from '../../src/kit/mount';
+import { startViewportClient } from '../../src/runtime/viewport-client';
 import { parseParams } from '../../src/kit/params';
 import type { PagePart } from '../../src/kit/lesson';
 import lesson, { type CoordinatesModel } from './lesson';
@@ -13,4 +14,4 @@ const editors: PagePart<CoordinatesModel, unknown> = (ctx) => {
   return { update: (model) => e.show(model), setLang: (lang) => e.setLang(lang) };
 };
 
-await mountLesson(lesson, { parts: [editors] });
+await mountLesson(lesson, { parts: [editors], scene: startViewportClient });

@@ -4,6 +4,7 @@
  * update and language switch.
  */
 import { mountLesson } from '../../src/kit/mount';
+import { startViewportClient } from '../../src/runtime/viewport-client';
 import type { PagePart } from '../../src/kit/lesson';
 import lesson, { cameraHref, type LookAtModel } from './lesson';
 
@@ -29,4 +30,4 @@ const cameraLinks: PagePart<LookAtModel, unknown> = (ctx) => {
   };
 };
 
-await mountLesson(lesson, { parts: [cameraLinks] });
+await mountLesson(lesson, { parts: [cameraLinks], scene: startViewportClient });

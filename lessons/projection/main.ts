@@ -1,5 +1,6 @@
 import { mountLesson } from '../../src/kit/mount';
+import { startViewportClient } from '../../src/runtime/viewport-client';
 import lesson from './lesson';
 import { projectionFigure } from './page';
 
-await mountLesson(lesson, { parts: [projectionFigure] });
+await mountLesson(lesson, { parts: [projectionFigure], scene: startViewportClient });

@@ -4,6 +4,7 @@
  * the kit calls after every compute and language switch, on the main thread.
  */
 import { mountLesson } from '../../src/kit/mount';
+import { startViewportClient } from '../../src/runtime/viewport-client';
 import type { Lang } from '../../src/kit/i18n';
 import lesson, { type AlgebraModel } from './lesson';
 import { mountExtras, type Extras } from './page';
@@ -19,7 +20,7 @@ await mountLesson({
     extras?.update(model, lang);
     return lesson.live!(model, p, lang);
   },
-});
+}, { scene: startViewportClient });
 
 // The kit has built the page and run its first update: add ours with that model, at once.
 extras = mountExtras();

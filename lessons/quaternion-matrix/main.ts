@@ -1,4 +1,5 @@
 import { mountLesson } from '../../src/kit/mount';
+import { startViewportClient } from '../../src/runtime/viewport-client';
 import lesson from './lesson';
 import { createCard } from './card';
 import './quaternion-matrix.css';
@@ -12,5 +13,5 @@ await mountLesson({
     card.show(model, params, lang);
     return lesson.live!(model, params, lang);
   },
-});
+}, { scene: startViewportClient });
 document.querySelector('.lesson__side .panels')?.after(card.element);

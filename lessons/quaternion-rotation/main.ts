@@ -11,10 +11,11 @@
  * freezes another part.
  */
 import { mountLesson } from '../../src/kit/mount';
+import { startViewportClient } from '../../src/runtime/viewport-client';
 import lesson, { SECTION_OF, SECTIONS, type Section } from './lesson';
 import './quaternion-rotation.css';
 
-await mountLesson(lesson);
+await mountLesson(lesson, { scene: startViewportClient });
 
 const query = new URLSearchParams(location.search);
 const sectionRadio = (s: Section) => document.querySelector<HTMLInputElement>(`input[name="section"][value="${s}"]`);

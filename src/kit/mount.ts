@@ -12,12 +12,12 @@ import '../styles/lesson.css';
 import { chooseLang, fill, ui, type Lang, type UiStrings } from './i18n';
 import type { Decimals } from './format';
 import { clampValue, defaults, parseKitOptions, parseParams, serializeParams, type Notice, type ParamSpec, type ParamValue, type ParamValues } from './params';
-import { missingSlots, type LessonSpec, type PagePart, type PagePartHandle, type SceneModule } from './lesson';
+import { missingSlots, type LessonSpec, type PagePart, type PagePartHandle } from './lesson';
 import { buildControls } from './dom/controls';
 import { buildPanels, type MatrixView } from './dom/panels';
 import { focusableWhileOverflowing } from './dom/scrollable';
 import { h, trustedHtml } from './dom/html';
-import { startViewportClient, type ViewportClient } from './viewport-client';
+import type { SceneClient, StartSceneClient } from './scene-port';
 
 interface State<S extends readonly ParamSpec[]> {
   params: ParamValues<S>;
@@ -43,6 +43,8 @@ export interface MountOptions<M, P> {
   readonly root?: HTMLElement;
   /** The lesson's own page parts (main-thread DOM), in order. */
   readonly parts?: readonly PagePart<M, P>[];
+  /** Starts the 3D view (src/runtime/viewport-client.ts, handed in by the page's entry); without it the page has no 3D view. */
+  readonly scene?: StartSceneClient;
 }
 
 export async function mountLesson<const S extends readonly ParamSpec[], M>(spec: LessonSpec<S, M>, options: MountOptions<M, ParamValues<S>> = {}): Promise<void> {
@@ -203,7 +205,7 @@ export async function mountLesson<const S extends readonly ParamSpec[], M>(spec:
   // ---- model ----------------------------------------------------------------------------------
   let model: M = spec.compute(state.params);
   let lastValid: M | null = null;
-  let client: ViewportClient | null = null;
+  let client: SceneClient | null = null;
   let sceneReady = false;
   let partHandles: PagePartHandle<M, ParamValues<S>>[] = [];
   let viewportProblem: 'noWebGL' | 'contextLost' | 'sceneFailed' | 'sceneLoading' | null = null;
@@ -422,16 +424,17 @@ export async function mountLesson<const S extends readonly ParamSpec[], M>(spec:
 
   // ---- the 3D view (after the formulas are on screen; in a worker where the browser can) -----
   const startScene = () => {
+    if (!options.scene) return;
     // 'scene:*' performance marks let scripts/budgets.mjs say where the start-up time goes
     performance.mark('scene:start');
     viewportProblem = 'sceneLoading';
     renderViewportMessage();
-    client = startViewportClient({
+    client = options.scene({
       box: viewportBox,
       slug: spec.slug,
       lang: state.lang,
       label: spec.viewLabel[state.lang],
-      loadScene: spec.scene as () => Promise<SceneModule<unknown>>,
+      loadScene: spec.scene,
       onSetParams: setParams,
       onStatus: (status) => {
         performance.mark(`scene:${status}`);

@@ -311,7 +311,7 @@ export function disposeObject(root: Object3D): void {
 
 /**
  * Create the page's 3D viewport on `target` (its canvas is made, labelled and placed by the
- * page: src/kit/viewport-client.ts).
+ * page: src/runtime/viewport-client.ts).
  * @returns the viewport, or null when WebGL 2 is not available (nothing is logged), so the page
  *   can show its formulas and a message instead.
  * @example

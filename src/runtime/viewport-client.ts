@@ -1,6 +1,6 @@
 /**
  * The page's side of the 3D view. It makes the canvas (`data-viewport="main"`, role img, the
- * view's label) and hands it to the scene host (src/three/host.ts):
+ * view's label) and hands it to the scene host (src/runtime/host.ts):
  * - in a Web Worker, as an OffscreenCanvas, where the browser can: three.js then loads,
  *   compiles its shaders and renders there, and the page's thread stays free for the controls
  *   and the formulas. The page forwards the canvas's pointer and wheel events and its size;
@@ -8,31 +8,16 @@
  * Either way the page sends plain messages (model, step, language) and receives plain ones
  * (status, parameters set by a drag, the cursor, captions, console lines).
  */
-import type { Lang } from './i18n';
-import type { Caption, SceneModule } from './lesson';
-import type { FromHost, ToHost } from '../three/host';
-import { FORWARDED_EVENTS, type ForwardedEvent } from '../three/event-proxy';
+import type { Lang } from '../kit/i18n';
+import type { Caption, SceneModule } from '../kit/lesson';
+import type { SceneClient, SceneClientOptions, StartSceneClient } from '../kit/scene-port';
+import type { FromHost, ToHost } from './host';
+import { FORWARDED_EVENTS, type ForwardedEvent } from './event-proxy';
 
 export type HostStatus = Extract<FromHost, { type: 'status' }>['status'];
 
-export interface ViewportClientOptions {
-  /** The element the canvas fills (it needs a definite size). */
-  readonly box: HTMLElement;
-  readonly slug: string;
-  readonly lang: Lang;
-  readonly label: string;
-  /** The lesson's scene module, for the main-thread host. */
-  readonly loadScene: () => Promise<SceneModule<unknown>>;
-  readonly onStatus: (status: HostStatus) => void;
-  readonly onSetParams: (values: Readonly<Record<string, unknown>>) => void;
-}
-
-export interface ViewportClient {
-  /** 'worker' or 'page': where the scene runs. */
-  readonly mode: 'worker' | 'page';
-  send(message: ToHost): void;
-  setLabel(label: string): void;
-}
+export type ViewportClientOptions = SceneClientOptions;
+export type ViewportClient = SceneClient;
 
 const pixelRatio = () => Math.min(globalThis.devicePixelRatio || 1, 2);
 
@@ -52,7 +37,7 @@ function makeCanvas(box: HTMLElement, label: string): HTMLCanvasElement {
 }
 
 /** Start the 3D view in `box`. */
-export function startViewportClient(o: ViewportClientOptions): ViewportClient {
+export const startViewportClient: StartSceneClient = (o: ViewportClientOptions): ViewportClient => {
   const { box } = o;
   let canvas = makeCanvas(box, o.label);
   const captions = new Map<string, HTMLElement>();
@@ -110,8 +95,8 @@ export function startViewportClient(o: ViewportClientOptions): ViewportClient {
   let pageHost: ((m: ToHost) => void) | null = null;
   const queued: ToHost[] = [];
   const startOnPage = async () => {
-    const [{ startHost }, { canvasTarget }] = await Promise.all([import('../three/host'), import('../three/viewport')]);
-    pageHost = startHost({ target: canvasTarget(canvas, box), lang: o.lang, loadScene: o.loadScene, send: receive });
+    const [{ startHost }, { canvasTarget }] = await Promise.all([import('./host'), import('../three/viewport')]);
+    pageHost = startHost({ target: canvasTarget(canvas, box), lang: o.lang, loadScene: o.loadScene as () => Promise<SceneModule<unknown>>, send: receive });
     for (const m of queued.splice(0)) pageHost(m);
   };
 
@@ -125,7 +110,7 @@ export function startViewportClient(o: ViewportClientOptions): ViewportClient {
   }
 
   // ---- in a worker ------------------------------------------------------------------------
-  let worker: Worker | null = new Worker(new URL('../three/worker.ts', import.meta.url), { type: 'module', name: `scene-${o.slug}` });
+  let worker: Worker | null = new Worker(new URL('./worker.ts', import.meta.url), { type: 'module', name: `scene-${o.slug}` });
   let answered = false;
   const offscreen = canvas.transferControlToOffscreen();
   const s = size();
@@ -209,4 +194,4 @@ export function startViewportClient(o: ViewportClientOptions): ViewportClient {
     send,
     setLabel: (label) => canvas.setAttribute('aria-label', label),
   } as ViewportClient;
-}
+};

@@ -1,6 +1,6 @@
 /**
  * In a worker there is no canvas element to listen to: the page forwards its canvas's pointer
- * and wheel events (src/kit/viewport-client.ts) and this proxy replays them to the listeners that
+ * and wheel events (src/runtime/viewport-client.ts) and this proxy replays them to the listeners that
  * OrbitControls and drag.ts registered, with the parts of HTMLElement they read: the size,
  * `getBoundingClientRect`, pointer capture, `style.cursor` and an `ownerDocument` that receives
  * the moves and releases (OrbitControls listens to those on the document).

@@ -2,7 +2,7 @@
 // (capture listeners first, stopImmediatePropagation honoured, moves reaching the document),
 // and a change of cursor is sent back to the page.
 import { describe, expect, it, vi } from 'vitest';
-import { ElementProxy, ListenerList, type ForwardedEvent } from '../../../src/three/event-proxy';
+import { ElementProxy, ListenerList, type ForwardedEvent } from '../../../src/runtime/event-proxy';
 
 const pointer = (type: string, extra: Partial<ForwardedEvent> = {}): ForwardedEvent => ({
   type, clientX: 10, clientY: 20, pointerId: 1, pointerType: 'mouse', button: 0, buttons: 1,

@@ -5,12 +5,12 @@
  *
  * It runs in a Web Worker on an OffscreenCanvas (worker.ts), so three.js's start-up, shader
  * compilation and software-rendered frames never block the page; or, where a browser cannot
- * do that, on the main thread with the page's own canvas (src/kit/viewport-client.ts). The
+ * do that, on the main thread with the page's own canvas (src/runtime/viewport-client.ts). The
  * messages are the same either way and are plain data.
  */
 import type { Lang } from '../kit/i18n';
 import type { Caption, SceneHandle, SceneModule } from '../kit/lesson';
-import { createViewport, type Viewport, type ViewportTarget } from './viewport';
+import { createViewport, type Viewport, type ViewportTarget } from '../three/viewport';
 import type { ForwardedEvent } from './event-proxy';
 
 /** Page → host. */

@@ -1,6 +1,6 @@
 /**
  * The Web Worker that renders a lesson's 3D view on an OffscreenCanvas (see host.ts). The page
- * (src/kit/viewport-client.ts) sends `init` with the transferred canvas, then the host's
+ * (src/runtime/viewport-client.ts) sends `init` with the transferred canvas, then the host's
  * messages; pointer and wheel events are replayed on an ElementProxy that stands in for the
  * canvas element.
  */
@@ -8,7 +8,7 @@ import type { Lang } from '../kit/i18n';
 import type { SceneModule } from '../kit/lesson';
 import { ElementProxy } from './event-proxy';
 import { startHost, type FromHost, type ToHost } from './host';
-import type { ViewportTarget } from './viewport';
+import type { ViewportTarget } from '../three/viewport';
 
 /** The first message: the canvas (transferred), the lesson and the size. */
 export interface WorkerInit {

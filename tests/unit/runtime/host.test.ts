@@ -1,7 +1,7 @@
 // The scene host without WebGL: it says so once, in a message the page turns into its notice,
 // and ignores what the page sends afterwards.
 import { describe, expect, it, vi } from 'vitest';
-import { startHost, type FromHost } from '../../../src/three/host';
+import { startHost, type FromHost } from '../../../src/runtime/host';
 import type { ViewportTarget } from '../../../src/three/viewport';
 
 describe('startHost', () => {

@@ -1,0 +1,37 @@
+/**
+ * What the kit needs of the 3D view, as types only: the page's entry hands the kit a
+ * `StartSceneClient` (src/runtime/viewport-client.ts), so the kit never imports the runtime,
+ * three.js or src/three (the layering is checked in `npm test`).
+ */
+import type { Lang } from './i18n';
+
+/** Where the scene stands, as the runtime reports it. */
+export type SceneStatus = 'noWebGL' | 'ready' | 'failed' | 'contextLost' | 'contextRestored';
+
+/** Page → scene: what the kit sends. The model is plain data (structured-cloneable). */
+export type ToScene<M = unknown> =
+  | { readonly type: 'update'; readonly model: M; readonly step: number; readonly animate: boolean }
+  | { readonly type: 'lang'; readonly lang: Lang }
+  /** What a lost GPU does, on demand (WEBGL_lose_context): lets a test check the page's recovery. */
+  | { readonly type: 'simulate'; readonly action: 'lose-context' | 'restore-context' };
+
+export interface SceneClientOptions {
+  /** The element the canvas fills (it needs a definite size). */
+  readonly box: HTMLElement;
+  readonly slug: string;
+  readonly lang: Lang;
+  readonly label: string;
+  /** The lesson's scene module (`lesson.scene`), for a host on the page's thread. */
+  readonly loadScene: () => Promise<unknown>;
+  readonly onStatus: (status: SceneStatus) => void;
+  readonly onSetParams: (values: Readonly<Record<string, unknown>>) => void;
+}
+
+export interface SceneClient<M = unknown> {
+  /** 'worker' or 'page': where the scene runs. */
+  readonly mode: 'worker' | 'page';
+  send(message: ToScene<M>): void;
+  setLabel(label: string): void;
+}
+
+export type StartSceneClient = (options: SceneClientOptions) => SceneClient;
