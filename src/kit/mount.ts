@@ -246,7 +246,7 @@ export async function mountLesson<const S extends readonly ParamSpec[], M>(spec:
   const updateScene = () => {
     const shown = spec.degenerateScene === 'current' ? model : lastValid;
     if (!client || shown === null) return;
-    client.send({ type: 'update', model: shown, step: state.step, animate: sceneReady && !reducedMotion() });
+    client.send({ type: 'update', model: shown, step: state.step, animate: sceneReady && !reducedMotion(), rev: 0 }); // rev: the store's revision (the kit issue)
   };
 
   let urlTimer: number | undefined;

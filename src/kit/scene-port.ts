@@ -10,7 +10,8 @@ export type SceneStatus = 'noWebGL' | 'ready' | 'failed' | 'contextLost' | 'cont
 
 /** Page → scene: what the kit sends. The model is plain data (structured-cloneable). */
 export type ToScene<M = unknown> =
-  | { readonly type: 'update'; readonly model: M; readonly step: number; readonly animate: boolean }
+  /** `rev`: the store's revision of this model; the runtime answers `onDrawn(rev)` once a frame shows it. */
+  | { readonly type: 'update'; readonly model: M; readonly step: number; readonly animate: boolean; readonly rev: number }
   | { readonly type: 'lang'; readonly lang: Lang }
   /** What a lost GPU does, on demand (WEBGL_lose_context): lets a test check the page's recovery. */
   | { readonly type: 'simulate'; readonly action: 'lose-context' | 'restore-context' };
@@ -25,6 +26,11 @@ export interface SceneClientOptions {
   readonly loadScene: () => Promise<unknown>;
   readonly onStatus: (status: SceneStatus) => void;
   readonly onSetParams: (values: Readonly<Record<string, unknown>>) => void;
+  /**
+   * A frame showing the update of revision `rev` (or a later one) has been drawn. The kit writes it
+   * on the viewport as `data-rev`, so tests wait for state, not for time.
+   */
+  readonly onDrawn?: (rev: number) => void;
 }
 
 export interface SceneClient<M = unknown> {

@@ -15,7 +15,7 @@ import type { ForwardedEvent } from './event-proxy';
 
 /** Page → host. */
 export type ToHost =
-  | { readonly type: 'update'; readonly model: unknown; readonly step: number; readonly animate: boolean }
+  | { readonly type: 'update'; readonly model: unknown; readonly step: number; readonly animate: boolean; readonly rev: number }
   | { readonly type: 'lang'; readonly lang: Lang }
   | { readonly type: 'resize'; readonly width: number; readonly height: number; readonly pixelRatio: number }
   | { readonly type: 'event'; readonly event: ForwardedEvent }
