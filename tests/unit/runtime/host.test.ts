@@ -12,7 +12,7 @@ describe('startHost', () => {
     const loadScene = vi.fn();
     const error = vi.spyOn(console, 'error');
     const handle = startHost({ target, lang: 'en', loadScene, send: (m) => sent.push(m) });
-    handle({ type: 'update', model: { x: 1 }, step: 0, animate: false });
+    handle({ type: 'update', model: { x: 1 }, step: 0, animate: false, rev: 1 });
     handle({ type: 'lang', lang: 'fr' });
     expect(sent).toEqual([{ type: 'status', status: 'noWebGL' }]);
     expect(loadScene).not.toHaveBeenCalled();
