@@ -43,6 +43,7 @@ try {
     }
     // One parameter change, many times: drive the first range control through its values.
     const update = await page.evaluate(async () => {
+      /* global document, Event, requestAnimationFrame -- this callback runs in the page */
       const range = document.querySelector('input[type="range"]');
       if (!range) return null;
       const min = Number(range.min), max = Number(range.max), step = Number(range.step) || 1;

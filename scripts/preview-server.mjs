@@ -4,6 +4,7 @@ import { spawn } from 'node:child_process';
 import { createServer } from 'node:net';
 import { existsSync } from 'node:fs';
 import { resolve } from 'node:path';
+import { stripVTControlCharacters } from 'node:util';
 
 export async function startPreview(root = process.cwd()) {
   // DIST_DIR: serve another build folder (several people testing at once each build their own)
@@ -26,7 +27,7 @@ export async function startPreview(root = process.cwd()) {
     const onData = (chunk) => {
       out += chunk.toString();
       // strip colour codes, then find the first http address
-      const m = out.replace(/\u001b\[[0-9;]*m/g, '').match(new RegExp(`http://127\\.0\\.0\\.1:${port}/`));
+      const m = stripVTControlCharacters(out).match(new RegExp(`http://127\\.0\\.0\\.1:${port}/`));
       if (m) {
         clearTimeout(timer);
         ok(m[0]);

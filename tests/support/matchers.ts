@@ -61,6 +61,7 @@ expect.extend({
 });
 
 declare module 'vitest' {
+  // eslint-disable-next-line @typescript-eslint/no-explicit-any -- an augmentation must repeat vitest's own `<T = any>`
   interface Matchers<T = any> {
     /** Every entry of received (nested arrays and typed arrays are flattened) is within tolerance of expected's. */
     toBeCloseToArray(expected: Numeric, tol?: Tolerance): T;

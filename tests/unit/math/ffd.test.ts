@@ -549,7 +549,7 @@ describe('controlPointWeights / applyControlPointDelta (the drag fast path)', ()
 
   it('the weights of all control points sum to 1 at every vertex inside the box', () => {
     const L = jitter(createLattice([0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1], 3, 2, 3), 7, 0.1);
-    const { src, params } = meshIn(L, 30, 11);
+    const { src } = meshIn(L, 30, 11);
     const total = new Float64Array(30);
     const w = new Float32Array(30);
     for (let i = 0; i <= 3; i++)

@@ -63,7 +63,6 @@ function gl(n: number, f: (out: Float64Array) => unknown): Float64Array {
 const fromThree = (m: Matrix4): Mat4 => Float64Array.from(m.elements);
 const threeOf = (m: Mat4): Matrix4 => new Matrix4().fromArray(Array.from(m));
 const allFinite = (v: ArrayLike<number>) => Array.from(v).every(Number.isFinite);
-const I4 = [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]];
 
 // The slides' camera factors, "transformation inverse" forms, typed from the slides row by row.
 const slideT = (x0: number, y0: number, z0: number) => fromRows([[1, 0, 0, -x0], [0, 1, 0, -y0], [0, 0, 1, -z0], [0, 0, 0, 1]]);
