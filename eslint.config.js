@@ -1,5 +1,6 @@
 // ESLint 9 flat config: the recommended rules of ESLint and typescript-eslint, nothing stricter.
 // `npm run lint` runs it with --max-warnings 0, so a warning fails as an error does.
+import { defineConfig, globalIgnores } from 'eslint/config';
 import js from '@eslint/js';
 import tseslint from 'typescript-eslint';
 
@@ -13,12 +14,17 @@ const nodeGlobals = Object.fromEntries(
   ].map((name) => [name, 'readonly']),
 );
 
-export default tseslint.config(
-  { ignores: ['dist/**', 'test-output/**', 'node_modules/**'] },
+export default defineConfig(
+  globalIgnores(['dist/**', 'test-output/**', 'node_modules/**']),
   js.configs.recommended,
   tseslint.configs.recommended,
   {
     files: ['scripts/**/*.mjs', 'eslint.config.js'],
     languageOptions: { globals: nodeGlobals },
+  },
+  {
+    // dependency-cruiser reads its config with require()
+    files: ['**/*.cjs'],
+    languageOptions: { sourceType: 'commonjs', globals: { module: 'writable', require: 'readonly' } },
   },
 );

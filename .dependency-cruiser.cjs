@@ -1,0 +1,110 @@
+// The layering of DESIGN.md ("One direction of dependency") as rules, checked by `npm run lint`:
+//   src/math    -> nothing outside src/math
+//   src/three   -> src/math, three
+//   src/kit     -> src/math (plus its own styles; src/kit/build may use katex, markdown-it, typescript, vite, Node)
+//   src/runtime -> src/kit, src/three, src/math, three, the lessons' scene modules
+//   lessons/<a> -> src/kit, src/three, src/runtime, src/math, three, and never lessons/<b>
+// and no cycles. Type-only imports count (tsPreCompilationDeps): a type is a dependency too.
+// Each rule lists what a layer MAY import, so a new kind of import has to be allowed on purpose.
+
+/** A resolved path inside node_modules of one of these packages (its code or its @types). */
+const pkg = (...names) => `^node_modules/(@types/)?(${names.join('|')})/`;
+
+/** @type {import('dependency-cruiser').IConfiguration} */
+module.exports = {
+  forbidden: [
+    {
+      name: 'no-circular',
+      severity: 'error',
+      comment: 'A cycle means two modules are one module in two files: cut it where the arrow points up the layers.',
+      from: { path: '^src/' },
+      to: { circular: true },
+    },
+    {
+      name: 'no-circular-in-lessons',
+      severity: 'error',
+      comment:
+        'No cycle that runs on import. Allowed: a lesson.ts that loads its scene.ts lazily (import()) while the scene ' +
+        'imports the type of the lesson\'s model (import type), the one way a scene is typed by its model.',
+      from: { path: '^lessons/' },
+      to: { circular: true, viaOnly: { dependencyTypesNot: ['type-only'] } },
+    },
+    {
+      name: 'not-to-unresolvable',
+      severity: 'error',
+      comment: 'An import the checker cannot resolve escapes every other rule.',
+      from: {},
+      to: { couldNotResolve: true },
+    },
+    {
+      name: 'math-imports-nothing',
+      severity: 'error',
+      comment: 'src/math is pure: it runs in Node and in the worker, and imports nothing outside src/math.',
+      from: { path: '^src/math/' },
+      to: { pathNot: '^src/math/' },
+    },
+    {
+      name: 'three-imports-math-and-three',
+      severity: 'error',
+      comment: 'src/three knows three.js and src/math, nothing of the kit, the runtime or the lessons.',
+      from: { path: '^src/three/' },
+      to: { pathNot: ['^src/(three|math)/', pkg('three')] },
+    },
+    {
+      name: 'kit-imports-math',
+      severity: 'error',
+      comment:
+        'The kit imports neither three.js, src/three nor src/runtime: the page entry hands it the viewport client. ' +
+        'It may load its own styles and KaTeX\'s stylesheet.',
+      from: { path: '^src/kit/', pathNot: '^src/kit/build/' },
+      to: { pathNot: ['^src/(kit|math)/', '^src/styles/[^/]+\\.css$', '^node_modules/katex/dist/[^/]+\\.css$'] },
+    },
+    {
+      name: 'kit-build-imports-math-and-build-tools',
+      severity: 'error',
+      comment: 'src/kit/build runs at build time in Node: it may use katex, markdown-it, typescript, vite and Node, never three or the runtime.',
+      from: { path: '^src/kit/build/' },
+      to: {
+        pathNot: ['^src/(kit|math)/', pkg('katex', 'markdown-it[^/]*', 'typescript', 'vite')],
+        dependencyTypesNot: ['core'],
+      },
+    },
+    {
+      name: 'runtime-imports-kit-three-math-scenes',
+      severity: 'error',
+      comment: 'src/runtime is the one place that knows the lessons\' scene modules; nothing else of a lesson.',
+      from: { path: '^src/runtime/' },
+      to: { pathNot: ['^src/(runtime|kit|three|math)/', '^lessons/[^/]+/scene\\.ts$', pkg('three')] },
+    },
+    {
+      name: 'lesson-imports-kit-three-runtime-math',
+      severity: 'error',
+      comment: 'A lesson is built on src/kit, src/three, src/runtime, src/math and three.js; anything two lessons need goes there.',
+      // imports between lessons are the next rule's business
+      from: { path: '^lessons/' },
+      to: { pathNot: ['^lessons/', '^src/(kit|three|runtime|math)/', pkg('three')] },
+    },
+    {
+      name: 'lesson-never-imports-another-lesson',
+      severity: 'error',
+      comment: 'A lesson never imports another lesson: what two lessons share belongs in the kit or src/three.',
+      from: { path: '^lessons/([^/]+)/' },
+      to: { path: '^lessons/', pathNot: '^lessons/$1/' },
+    },
+  ],
+  options: {
+    doNotFollow: { path: 'node_modules' },
+    exclude: { path: '^(dist|test-output)/' },
+    tsPreCompilationDeps: true,
+    tsConfig: { fileName: 'tsconfig.json' },
+    // node_modules is a symlink in some checkouts: name packages by where they are imported from
+    preserveSymlinks: true,
+    enhancedResolveOptions: {
+      // resolve as Vite does, through package.json "exports" (three/addons/..., vite's types)
+      exportsFields: ['exports'],
+      conditionNames: ['import', 'types', 'browser', 'default'],
+      mainFields: ['module', 'main', 'types', 'typings'],
+      extensions: ['.ts', '.d.ts', '.js', '.mjs', '.cjs', '.json'],
+    },
+  },
+};
