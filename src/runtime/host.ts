@@ -28,6 +28,8 @@ export type FromHost =
   | { readonly type: 'setParams'; readonly values: Readonly<Record<string, unknown>> }
   | { readonly type: 'cursor'; readonly value: string }
   | { readonly type: 'caption'; readonly id: string; readonly caption: Caption | null }
+  /** A frame showing the update of revision `rev` (or a later one) has been drawn and handed to the page. */
+  | { readonly type: 'drawn'; readonly rev: number }
   | { readonly type: 'log'; readonly level: 'error' | 'warn'; readonly text: string };
 
 export interface HostOptions {
@@ -35,6 +37,8 @@ export interface HostOptions {
   readonly lang: Lang;
   readonly loadScene: () => Promise<SceneModule<unknown>>;
   readonly send: (message: FromHost) => void;
+  /** Makes the viewport (tests give a fake one); default src/three's `createViewport`. */
+  readonly createViewport?: typeof createViewport;
 }
 
 const nextTask = () => new Promise<void>((resolve) => setTimeout(resolve, 0));
@@ -46,27 +50,71 @@ const nextTask = () => new Promise<void>((resolve) => setTimeout(resolve, 0));
 export function startHost(options: HostOptions): (message: ToHost) => void {
   const { send } = options;
   let lang = options.lang;
-  let latest = null as Extract<ToHost, { type: 'update' }> | null;
+  type Update = Extract<ToHost, { type: 'update' }>;
+  /** The newest update received, and the one the scene shows (they differ until the next frame). */
+  let latest: Update | null = null;
+  let applied: Update | null = null;
+  let applyPending = false;
+  /** The revision shown by the last frame drawn, and the last one reported to the page. */
+  let drawnRev = -1;
+  let reportedRev = -1;
+  let reportPending = false;
+  let ready = false;
   let scene: SceneHandle<unknown> | null = null;
   let loseContext: WEBGL_lose_context | null = null;
   const captions = new Map<string, string>();
 
-  const viewport: Viewport | null = createViewport(options.target, {
+  const report = (): void => {
+    if (ready && drawnRev > reportedRev) {
+      reportedRev = drawnRev;
+      send({ type: 'drawn', rev: drawnRev });
+    }
+  };
+
+  const viewport: Viewport | null = (options.createViewport ?? createViewport)(options.target, {
     onContextLost: () => send({ type: 'status', status: 'contextLost' }),
     onContextRestored: () => {
       send({ type: 'status', status: 'contextRestored' });
-      if (scene && latest) scene.update(latest.model, latest.step, { animate: false });
+      if (scene && latest) {
+        scene.update(latest.model, latest.step, { animate: false });
+        applied = latest;
+      }
+    },
+    onRender: () => {
+      if (applied) drawnRev = Math.max(drawnRev, applied.rev);
+      // A frame drawn in an animation frame reaches the screen when that callback returns: say
+      // so at the next one.
+      if (!ready || drawnRev <= reportedRev || reportPending) return;
+      reportPending = true;
+      requestAnimationFrame(() => {
+        reportPending = false;
+        report();
+      });
     },
   });
+
+  /** Show the newest model: called in an animation frame, right before it is drawn. */
+  const applyLatest = (): void => {
+    if (!scene || !latest || latest === applied) return;
+    const next = latest;
+    applied = next;
+    scene.update(next.model, next.step, { animate: next.animate });
+  };
 
   const apply = (message: ToHost): void => {
     if (!viewport) return;
     switch (message.type) {
       case 'update':
+        // Only the newest model reaches the scene, once per frame however many arrive (a drag
+        // sends one per pointer move): older ones waiting for that frame are dropped.
         latest = message;
-        if (scene) {
-          scene.update(message.model, message.step, { animate: message.animate });
-          viewport.requestRender();
+        if (scene && !applyPending) {
+          applyPending = true;
+          viewport.animate(() => {
+            applyPending = false;
+            applyLatest();
+            return false;
+          });
         }
         break;
       case 'lang':
@@ -107,13 +155,19 @@ export function startHost(options: HostOptions): (message: ToHost) => void {
           send({ type: 'caption', id, caption });
         },
       });
-      if (latest) scene.update(latest.model, latest.step, { animate: false });
+      const first = latest as Update | null; // (set by messages while the module loaded)
+      if (first) {
+        scene.update(first.model, first.step, { animate: false });
+        applied = first;
+      }
       await nextTask();
       await viewport.compile(); // shaders compile before the first frame
       // 'ready' once the first frame is drawn and handed to the page (the next animation frame)
       viewport.renderNow();
       await new Promise((resolve) => requestAnimationFrame(resolve));
+      ready = true;
       send({ type: 'status', status: 'ready' });
+      report();
     } catch (err) {
       send({ type: 'log', level: 'error', text: err instanceof Error ? `${err.message}\n${err.stack ?? ''}` : String(err) });
       send({ type: 'status', status: 'failed' });

@@ -86,6 +86,9 @@ export const startViewportClient: StartSceneClient = (o: ViewportClientOptions):
       case 'log':
         console[m.level](m.text);
         break;
+      case 'drawn':
+        o.onDrawn?.(m.rev);
+        break;
     }
   };
 

@@ -83,6 +83,8 @@ export interface ViewportOptions {
   readonly onContextLost?: () => void;
   /** Called when the context is back (the viewport re-renders by itself). */
   readonly onContextRestored?: () => void;
+  /** Called after each frame actually drawn (not while the context is lost or the canvas has no size). */
+  readonly onRender?: () => void;
 }
 
 /** What `createViewport` returns. */
@@ -406,6 +408,10 @@ export function createViewport(target: ViewportTarget, options: ViewportOptions 
   const scratch = new Color();
   const renderNow = (): void => {
     if (disposed || lost || width === 0 || height === 0) return;
+    draw();
+    options.onRender?.();
+  };
+  const draw = (): void => {
     renderer.setScissorTest(true);
     renderer.setViewport(0, 0, width, height);
     renderer.setScissor(0, 0, width, height);
@@ -439,9 +445,21 @@ export function createViewport(target: ViewportTarget, options: ViewportOptions 
 
   interface Running { step: (dt: number) => boolean; last: number }
   const running = new Set<Running>();
+  // True while a frame runs its steps: a requestRender then needs no frame of its own (this one draws).
+  let stepping = false;
   const frame = (now: number): void => {
     rafId = 0;
     if (disposed || lost) return;
+    stepping = true;
+    try {
+      runSteps(now);
+    } finally {
+      stepping = false;
+    }
+    renderNow();
+    if (running.size > 0) schedule();
+  };
+  const runSteps = (now: number): void => {
     for (const a of Array.from(running)) {
       const dt = a.last < 0 ? 0 : Math.min((now - a.last) / 1000, 0.1);
       a.last = now;
@@ -454,11 +472,9 @@ export function createViewport(target: ViewportTarget, options: ViewportOptions 
       }
       if (!more) running.delete(a);
     }
-    renderNow();
-    if (running.size > 0) schedule();
   };
   const schedule = (): void => {
-    if (!rafId && !disposed && !lost) rafId = requestAnimationFrame(frame);
+    if (!rafId && !stepping && !disposed && !lost) rafId = requestAnimationFrame(frame);
   };
   function requestRender(): void {
     schedule();
