@@ -4,7 +4,7 @@
  * the camera, whose pose comes from C alone (three.js view matrix = diag(1, 1, −1, 1)·C).
  */
 import { PerspectiveCamera } from 'three';
-import type { SceneContext, SceneHandle } from '../../src/kit/lesson';
+import { defineScene } from '../../src/runtime/scene';
 import { createArrow, createAxes, createFrameGizmo, createFrustum, createGroundGrid, createLights, createTeapot } from '../../src/three/helpers';
 import { setCameraFromViewMatrix } from '../../src/three/convert';
 import { insetRect } from '../../src/three/viewport';
@@ -19,7 +19,7 @@ const lerp = (a: Vec3, b: Vec3, t: number): Vec3 => [a[0] + (b[0] - a[0]) * t, a
 const lerpFrame = (a: Frame, b: Frame, t: number): Frame => ({ U: lerp(a.U, b.U, t), V: lerp(a.V, b.V, t), N: lerp(a.N, b.N, t), origin: lerp(a.origin, b.origin, t) });
 const ease = (t: number) => t * t * (3 - 2 * t);
 
-export function createScene(ctx: SceneContext): SceneHandle<CameraModel> {
+export const createScene = defineScene<CameraModel>((ctx) => {
   const { viewport } = ctx;
   const { scene } = viewport;
   // Seen from the side of the default camera (θ = 30°): from azimuth −60°, a little above.
@@ -89,4 +89,4 @@ export function createScene(ctx: SceneContext): SceneHandle<CameraModel> {
       ctx.caption('inset', null);
     },
   };
-}
+});

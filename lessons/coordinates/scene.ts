@@ -8,7 +8,7 @@
  * Steps add the constructions one by one: triads, then Cartesian, spherical, cylindrical.
  */
 import { BufferAttribute, BufferGeometry, LineDashedMaterial, LineSegments } from 'three';
-import type { SceneContext, SceneHandle } from '../../src/kit/lesson';
+import { defineScene } from '../../src/runtime/scene';
 import type { Lang } from '../../src/kit/i18n';
 import { createArc, createArrow, createAxes, createFrameGizmo, createGroundGrid, createLabel, createPointMarker, type Helper } from '../../src/three/helpers';
 import { enableDragging } from '../../src/three/drag';
@@ -58,7 +58,7 @@ function createDashes(count: number, color: string): Helper<LineSegments> & { up
 
 const handText = (h: 'direct' | 'indirect', lang: Lang) => (lang === 'fr' ? (h === 'direct' ? 'trièdre direct' : 'trièdre indirect') : h === 'direct' ? 'direct triad' : 'indirect triad');
 
-export function createScene(ctx: SceneContext): SceneHandle<CoordinatesModel> {
+export const createScene = defineScene<CoordinatesModel>((ctx) => {
   const { viewport } = ctx;
   const { scene } = viewport;
   // Seen from the front right (i towards the viewer, j to the right); further back on a narrow
@@ -204,4 +204,4 @@ export function createScene(ctx: SceneContext): SceneHandle<CoordinatesModel> {
       dragging.dispose();
     },
   };
-}
+});

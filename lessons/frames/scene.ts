@@ -8,7 +8,7 @@
  * P can be dragged (in the plane facing the view); the sliders do the same from the keyboard.
  */
 import { BufferAttribute, BufferGeometry, DoubleSide, LineBasicMaterial, LineSegments, MeshBasicMaterial } from 'three';
-import type { SceneContext, SceneHandle } from '../../src/kit/lesson';
+import { defineScene } from '../../src/runtime/scene';
 import {
   FRAME_COLORS, createArrow, createAxes, createFrameGizmo, createFrustum, createGroundGrid, createLabel, createLights,
   createPointMarker, createTeapot,
@@ -51,7 +51,7 @@ function segments(count: number, color: string, opacity = 1) {
   };
 }
 
-export function createScene(ctx: SceneContext): SceneHandle<FramesModel> {
+export const createScene = defineScene<FramesModel>((ctx) => {
   const { viewport } = ctx;
   const { scene } = viewport;
   const { width, height } = viewport.size();
@@ -151,4 +151,4 @@ export function createScene(ctx: SceneContext): SceneHandle<FramesModel> {
       for (const h of [worldPath, cameraPath, ghostGap]) h.dispose();
     },
   };
-}
+});

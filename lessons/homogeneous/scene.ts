@@ -8,7 +8,7 @@
  * so what is drawn is exactly M·P for each corner, projective part and all.
  */
 import { BufferAttribute, BufferGeometry, DoubleSide, Group, LineBasicMaterial, LineSegments, Mesh, MeshStandardMaterial, Color } from 'three';
-import type { SceneContext, SceneHandle } from '../../src/kit/lesson';
+import { defineScene } from '../../src/runtime/scene';
 import { createArrow, createAxes, createFrameGizmo, createGroundGrid, createLabel, createLights, createPointMarker } from '../../src/three/helpers';
 import { transformPoint } from '../../src/math/mat4';
 import type { Mat4, Vec3 } from '../../src/math/types';
@@ -103,7 +103,7 @@ function createHouse(style: HouseStyle): House {
   };
 }
 
-export function createScene(ctx: SceneContext): SceneHandle<HomogeneousModel> {
+export const createScene = defineScene<HomogeneousModel>((ctx) => {
   const { viewport } = ctx;
   const { scene } = viewport;
   viewport.setHome([4.6, -6.4, 4.4], [0.9, 0.6, 0.9]);
@@ -185,4 +185,4 @@ export function createScene(ctx: SceneContext): SceneHandle<HomogeneousModel> {
       }
     },
   };
-}
+});

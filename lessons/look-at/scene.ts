@@ -14,7 +14,7 @@
  * horizontal directions that would fit.
  */
 import { Group, PerspectiveCamera, Scene, type Object3D } from 'three';
-import type { SceneContext, SceneHandle } from '../../src/kit/lesson';
+import { defineScene } from '../../src/runtime/scene';
 import type { Lang } from '../../src/kit/i18n';
 import {
   createArc, createArrow, createAxes, createFrustum, createGroundGrid, createLabel, createLights, createPointMarker, createTeapot,
@@ -64,7 +64,7 @@ function insetPair(part: 0 | 1, onRect: (r: ViewRect) => void): (width: number, 
   };
 }
 
-export function createScene(ctx: SceneContext): SceneHandle<LookAtModel> {
+export const createScene = defineScene<LookAtModel>((ctx) => {
   const { viewport } = ctx;
   const { scene } = viewport;
   viewport.setHome(HOME.position, HOME.target);
@@ -216,4 +216,4 @@ export function createScene(ctx: SceneContext): SceneHandle<LookAtModel> {
       ctx.caption('fix', null);
     },
   };
-}
+});

@@ -12,7 +12,7 @@ import {
   BufferAttribute, BufferGeometry, CircleGeometry, Color, DoubleSide, Group, LineBasicMaterial, LineSegments, Mesh,
   MeshBasicMaterial, OrthographicCamera, PlaneGeometry, Scene, type ColorRepresentation,
 } from 'three';
-import type { SceneContext, SceneHandle } from '../../src/kit/lesson';
+import { defineScene } from '../../src/runtime/scene';
 import { AXIS_COLORS, createAxes, createLabel, createPointMarker, type Label } from '../../src/three/helpers';
 import type { View, ViewRect } from '../../src/three/viewport';
 import type { Vec3 } from '../../src/math/types';
@@ -87,7 +87,7 @@ const PROBE = '#c1121f';
 const IMAGE = '#0b6e4f';
 const VANISH = '#e85d04';
 
-export function createScene(ctx: SceneContext): SceneHandle<ProjectionModel> {
+export const createScene = defineScene<ProjectionModel>((ctx) => {
   const { viewport } = ctx;
   const { scene } = viewport;
   viewport.setHome([11.5, -7.5, 7.3], [2, 2, 2.4]);
@@ -298,4 +298,4 @@ export function createScene(ctx: SceneContext): SceneHandle<ProjectionModel> {
       ctx.caption('picture', null);
     },
   };
-}
+});

@@ -10,7 +10,7 @@
  * Works on the model only (plain data), never on the page: no DOM here.
  */
 import { BufferGeometry, Float32BufferAttribute, Line, LineDashedMaterial } from 'three';
-import type { SceneContext, SceneHandle } from '../../src/kit/lesson';
+import { defineScene } from '../../src/runtime/scene';
 import type { Lang } from '../../src/kit/i18n';
 import { createArc, createArrow, createAxes, createGroundGrid, createLabel, createPointMarker, type Arrow, type Label } from '../../src/three/helpers';
 import { enableDragging } from '../../src/three/drag';
@@ -55,7 +55,7 @@ function labelAt(from: Vec3, to: Vec3, gap = 0.28): Vec3 {
   return l > 0 ? add(to, scale(d, gap / l)) : to;
 }
 
-export function createScene(ctx: SceneContext): SceneHandle<AlgebraModel> {
+export const createScene = defineScene<AlgebraModel>((ctx) => {
   const { viewport } = ctx;
   const { scene } = viewport;
   // From azimuth −55°, elevation 30° (x to the right, y going away, z up): the annex's axis
@@ -173,4 +173,4 @@ export function createScene(ctx: SceneContext): SceneHandle<AlgebraModel> {
       axisMaterial.dispose();
     },
   };
-}
+});

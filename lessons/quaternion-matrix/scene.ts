@@ -9,7 +9,7 @@
  * to the rotation as given, so a q with q0 < 0 visibly takes the long way (θ > 180°).
  */
 import { BufferGeometry, Float32BufferAttribute, Line, LineBasicMaterial } from 'three';
-import type { SceneContext, SceneHandle } from '../../src/kit/lesson';
+import { defineScene } from '../../src/runtime/scene';
 import { createArc, createArrow, createAxes, createFrameGizmo, createLabel, createLights, createTeapot, FRAME_COLORS } from '../../src/three/helpers';
 import { setObjectMatrix } from '../../src/three/convert';
 import { slerp, toMatrix } from '../../src/math/quaternion';
@@ -45,7 +45,7 @@ function rotationOnly(m: Mat4): Mat4 {
 
 const columns = (m: Mat4): [Vec3, Vec3, Vec3] => [0, 4, 8].map((o) => [m[o]!, m[o + 1]!, m[o + 2]!] as Vec3) as [Vec3, Vec3, Vec3];
 
-export function createScene(ctx: SceneContext): SceneHandle<QuaternionMatrixModel> {
+export const createScene = defineScene<QuaternionMatrixModel>((ctx) => {
   const { viewport } = ctx;
   const { scene } = viewport;
   const { width, height } = viewport.size();
@@ -163,4 +163,4 @@ export function createScene(ctx: SceneContext): SceneHandle<QuaternionMatrixMode
       lineMaterial.dispose();
     },
   };
-}
+});

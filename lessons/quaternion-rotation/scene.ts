@@ -16,7 +16,7 @@
  * URL follow it.
  */
 import { BufferAttribute, BufferGeometry, Group, Line, LineBasicMaterial, Mesh, MeshBasicMaterial, MeshStandardMaterial, SphereGeometry } from 'three';
-import type { SceneContext, SceneHandle } from '../../src/kit/lesson';
+import { defineScene } from '../../src/runtime/scene';
 import type { Lang } from '../../src/kit/i18n';
 import { createArc, createArrow, createAxes, createGroundGrid, createLabel, createLights, createPointMarker, type Arc } from '../../src/three/helpers';
 import { enableDragging } from '../../src/three/drag';
@@ -74,7 +74,7 @@ function createPolyline(color: string, capacity: number, opacity = 1): Polyline 
 /** The foot of the perpendicular from p on the line through O along the unit vector u. */
 const foot = (p: Vec3, u: Vec3): Vec3 => scale(u, p[0] * u[0] + p[1] * u[1] + p[2] * u[2]);
 
-export function createScene(ctx: SceneContext): SceneHandle<RotationModel> {
+export const createScene = defineScene<RotationModel>((ctx) => {
   const { viewport } = ctx;
   const { scene } = viewport;
   const disposers: (() => void)[] = [];
@@ -395,5 +395,4 @@ export function createScene(ctx: SceneContext): SceneHandle<RotationModel> {
       disposers.forEach((d) => d());
     },
   };
-}
-
+});

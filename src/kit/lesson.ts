@@ -7,7 +7,6 @@
 import type { Mat3, Mat4 } from '../math/types';
 import type { Lang } from './i18n';
 import type { Label, ParamSpec, ParamValues } from './params';
-import type { Viewport } from '../three/viewport';
 
 /** The lesson's text in one language: named slots of HTML, typeset at build time. */
 export interface LessonText {
@@ -69,36 +68,6 @@ export interface LessonStatus {
 }
 
 /**
- * A caption over the 3D view (a short text naming an inset), drawn by the page as HTML over the
- * canvas with aria-hidden (the canvas's label says what the view shows).
- */
-export interface Caption {
-  readonly text: string;
-  /** Where: the view rectangle it names, in CSS px from the canvas's BOTTOM-left (a View's rect); the caption sits on its top edge. Without it the class's CSS places it. */
-  readonly rect?: { readonly x: number; readonly y: number; readonly w: number; readonly h: number };
-  /** Extra class names (the lesson's CSS, loaded by its page). */
-  readonly className?: string;
-}
-
-export interface SceneContext {
-  readonly viewport: Viewport;
-  readonly lang: Lang;
-  /** Ask for one frame (the viewport renders on demand). */
-  readonly requestRender: () => void;
-  /**
-   * Change parameters from the scene (a dragged point): they are validated and clamped like any
-   * input, the controls and the URL follow, and the model is recomputed.
-   */
-  readonly setParams: (values: Readonly<Record<string, unknown>>) => void;
-  /**
-   * Show, change or (with null) remove the caption `id` over the view. The scene may run in a
-   * worker, with no DOM: this is its only way to put text on the page (labels inside the 3D
-   * view are drawn by src/three/label.ts).
-   */
-  readonly caption: (id: string, caption: Caption | null) => void;
-}
-
-/**
  * A page part: a lesson's own main-thread DOM beyond the kit's (editors, a 2D figure, links),
  * that follows the model and may set parameters. Given to `mountLesson(spec, { parts })` by
  * the lesson's main.ts (lesson.ts stays pure), built right after the kit's layout, with or
@@ -120,16 +89,13 @@ export interface PagePartHandle<M, P> {
 
 export type PagePart<M, P> = (ctx: PageContext) => PagePartHandle<M, P>;
 
-export interface SceneHandle<M> {
-  /** Bring the three.js objects up to date; `animate` is false under prefers-reduced-motion. */
-  update(model: M, step: number, options: { animate: boolean }): void;
-  /** The language changed (labels drawn in the scene). */
-  setLang?(lang: Lang): void;
-  dispose?(): void;
-}
-
-export interface SceneModule<M> {
-  createScene(ctx: SceneContext): SceneHandle<M>;
+/**
+ * A lesson's scene module as the kit sees it: only that its scene takes this lesson's model
+ * (the runtime runs it: src/runtime/scene.ts, `defineScene`). Structural, so the kit needs no
+ * three.js; `update` is a property, so a scene written for another model type does not fit.
+ */
+export interface LessonSceneModule<M> {
+  readonly createScene: (ctx: never) => { readonly update: (model: M, step: number, options: { animate: boolean }) => void };
 }
 
 export interface LessonSpec<S extends readonly ParamSpec[], M> {
@@ -152,10 +118,10 @@ export interface LessonSpec<S extends readonly ParamSpec[], M> {
   readonly live?: (model: M, params: ParamValues<S>, lang: Lang) => Readonly<Record<string, string>>;
   /**
    * The lesson's three.js scene (scene.ts). It runs in a Web Worker where the browser can
-   * (src/three/worker.ts finds it by the lesson's slug), else on the page through this import,
+   * (src/runtime/worker.ts finds it by the lesson's slug), else on the page through this import,
    * so it must not touch the DOM, and the model must be plain data (structured-cloneable).
    */
-  readonly scene: () => Promise<SceneModule<M>>;
+  readonly scene: () => Promise<LessonSceneModule<M>>;
   /**
    * What the scene is given when the status is 'degenerate': by default the last valid model
    * (the picture stays); 'current' for a lesson whose scene draws the degenerate case itself.

@@ -40,4 +40,5 @@ export interface SceneClient<M = unknown> {
   setLabel(label: string): void;
 }
 
-export type StartSceneClient = (options: SceneClientOptions) => SceneClient;
+/** Start the scene client; `M`: the lesson's model type (what `send` takes in an update). */
+export type StartSceneClient = <M = unknown>(options: SceneClientOptions) => SceneClient<M>;

@@ -9,22 +9,25 @@
  * messages are the same either way and are plain data.
  */
 import type { Lang } from '../kit/i18n';
-import type { Caption, SceneHandle, SceneModule } from '../kit/lesson';
-import { createViewport, type Viewport, type ViewportTarget } from '../three/viewport';
+import type { SceneStatus, ToScene } from '../kit/scene-port';
+import { createViewport, disposeObject, type Viewport, type ViewportTarget } from '../three/viewport';
 import type { ForwardedEvent } from './event-proxy';
+import type { Caption, SceneContext, SceneHandle, SceneModule } from './scene';
 
-/** Page → host. */
-export type ToHost =
-  | { readonly type: 'update'; readonly model: unknown; readonly step: number; readonly animate: boolean; readonly rev: number }
-  | { readonly type: 'lang'; readonly lang: Lang }
+/**
+ * Page → host, for a lesson whose model is `M`: what the kit sends (`ToScene`), and what the
+ * runtime's client adds (the size, the forwarded pointer events, the end).
+ */
+export type ToHost<M = unknown> =
+  | ToScene<M>
   | { readonly type: 'resize'; readonly width: number; readonly height: number; readonly pixelRatio: number }
   | { readonly type: 'event'; readonly event: ForwardedEvent }
-  /** What a lost GPU does, on demand (WEBGL_lose_context): lets a test check the page's recovery. */
-  | { readonly type: 'simulate'; readonly action: 'lose-context' | 'restore-context' };
+  /** The view goes away (the page is hidden or unloaded): dispose the scene and the viewport. */
+  | { readonly type: 'stop' };
 
 /** Host → page. */
 export type FromHost =
-  | { readonly type: 'status'; readonly status: 'noWebGL' | 'ready' | 'failed' | 'contextLost' | 'contextRestored' }
+  | { readonly type: 'status'; readonly status: SceneStatus }
   | { readonly type: 'setParams'; readonly values: Readonly<Record<string, unknown>> }
   | { readonly type: 'cursor'; readonly value: string }
   | { readonly type: 'caption'; readonly id: string; readonly caption: Caption | null }
@@ -32,10 +35,10 @@ export type FromHost =
   | { readonly type: 'drawn'; readonly rev: number }
   | { readonly type: 'log'; readonly level: 'error' | 'warn'; readonly text: string };
 
-export interface HostOptions {
+export interface HostOptions<M> {
   readonly target: ViewportTarget;
   readonly lang: Lang;
-  readonly loadScene: () => Promise<SceneModule<unknown>>;
+  readonly loadScene: () => Promise<SceneModule<M>>;
   readonly send: (message: FromHost) => void;
   /** Makes the viewport (tests give a fake one); default src/three's `createViewport`. */
   readonly createViewport?: typeof createViewport;
@@ -43,14 +46,16 @@ export interface HostOptions {
 
 const nextTask = () => new Promise<void>((resolve) => setTimeout(resolve, 0));
 
+const errorText = (err: unknown) => (err instanceof Error ? `${err.message}\n${err.stack ?? ''}` : String(err));
+
 /**
  * Start the host. Returns the function that takes the page's messages; messages that arrive
  * while the scene is loading are kept (the latest model wins) and applied once it exists.
  */
-export function startHost(options: HostOptions): (message: ToHost) => void {
+export function startHost<M>(options: HostOptions<M>): (message: ToHost<M>) => void {
   const { send } = options;
   let lang = options.lang;
-  type Update = Extract<ToHost, { type: 'update' }>;
+  type Update = Extract<ToHost<M>, { type: 'update' }>;
   /** The newest update received, and the one the scene shows (they differ until the next frame). */
   let latest: Update | null = null;
   let applied: Update | null = null;
@@ -60,12 +65,16 @@ export function startHost(options: HostOptions): (message: ToHost) => void {
   let reportedRev = -1;
   let reportPending = false;
   let ready = false;
-  let scene: SceneHandle<unknown> | null = null;
+  let stopped = false;
+  let module: SceneModule<M> | null = null;
+  let scene: SceneHandle<M> | null = null;
+  /** A scene whose update threw is replaced once; a second failure leaves the view failed. */
+  let replaced = false;
   let loseContext: WEBGL_lose_context | null = null;
   const captions = new Map<string, string>();
 
   const report = (): void => {
-    if (ready && drawnRev > reportedRev) {
+    if (ready && !stopped && drawnRev > reportedRev) {
       reportedRev = drawnRev;
       send({ type: 'drawn', rev: drawnRev });
     }
@@ -75,13 +84,10 @@ export function startHost(options: HostOptions): (message: ToHost) => void {
     onContextLost: () => send({ type: 'status', status: 'contextLost' }),
     onContextRestored: () => {
       send({ type: 'status', status: 'contextRestored' });
-      if (scene && latest) {
-        scene.update(latest.model, latest.step, { animate: false });
-        applied = latest;
-      }
+      if (latest) show(latest, false);
     },
     onRender: () => {
-      if (applied) drawnRev = Math.max(drawnRev, applied.rev);
+      if (applied && scene) drawnRev = Math.max(drawnRev, applied.rev); // (a failed scene shows nothing)
       // A frame drawn in an animation frame reaches the screen when that callback returns: say
       // so at the next one.
       if (!ready || drawnRev <= reportedRev || reportPending) return;
@@ -93,16 +99,74 @@ export function startHost(options: HostOptions): (message: ToHost) => void {
     },
   });
 
-  /** Show the newest model: called in an animation frame, right before it is drawn. */
-  const applyLatest = (): void => {
-    if (!scene || !latest || latest === applied) return;
-    const next = latest;
-    applied = next;
-    scene.update(next.model, next.step, { animate: next.animate });
+  const context = (vp: Viewport): SceneContext => ({
+    viewport: vp,
+    lang,
+    requestRender: () => vp.requestRender(),
+    setParams: (values) => send({ type: 'setParams', values }),
+    caption: (id, caption) => {
+      const key = JSON.stringify(caption);
+      if (captions.get(id) === key) return;
+      captions.set(id, key);
+      send({ type: 'caption', id, caption });
+    },
+  });
+
+  /** The scene goes away: its own dispose, then the three.js objects it left in the viewport. */
+  const disposeScene = (vp: Viewport): void => {
+    const gone = scene;
+    scene = null;
+    try {
+      gone?.dispose?.();
+    } catch (err) {
+      send({ type: 'log', level: 'error', text: errorText(err) });
+    }
+    for (const id of captions.keys()) send({ type: 'caption', id, caption: null });
+    captions.clear();
+    const scenes = new Set([vp.scene, ...vp.views.map((v) => v.scene ?? vp.scene)]);
+    scenes.forEach((s) => {
+      disposeObject(s);
+      s.clear();
+    });
+    vp.setViews([vp.mainView]);
   };
 
-  const apply = (message: ToHost): void => {
-    if (!viewport) return;
+  /** Give the scene `update`; a scene that throws is disposed and replaced (once) by a fresh one. */
+  const show = (update: Update, animate: boolean): void => {
+    if (!scene || !viewport) return;
+    applied = update;
+    try {
+      scene.update(update.model, update.step, { animate });
+      return;
+    } catch (err) {
+      send({ type: 'log', level: 'error', text: errorText(err) });
+    }
+    disposeScene(viewport);
+    if (replaced || !module) {
+      send({ type: 'status', status: 'failed' });
+      return;
+    }
+    replaced = true;
+    try {
+      scene = module.createScene(context(viewport));
+      scene.update(update.model, update.step, { animate: false });
+      viewport.requestRender();
+    } catch (err) {
+      send({ type: 'log', level: 'error', text: errorText(err) });
+      disposeScene(viewport);
+      send({ type: 'status', status: 'failed' });
+    }
+  };
+
+  const stop = (vp: Viewport): void => {
+    if (stopped) return;
+    stopped = true;
+    disposeScene(vp);
+    vp.dispose();
+  };
+
+  const apply = (message: ToHost<M>): void => {
+    if (!viewport || stopped) return;
     switch (message.type) {
       case 'update':
         // Only the newest model reaches the scene, once per frame however many arrive (a drag
@@ -112,7 +176,7 @@ export function startHost(options: HostOptions): (message: ToHost) => void {
           applyPending = true;
           viewport.animate(() => {
             applyPending = false;
-            applyLatest();
+            if (latest && latest !== applied) show(latest, latest.animate);
             return false;
           });
         }
@@ -128,6 +192,9 @@ export function startHost(options: HostOptions): (message: ToHost) => void {
         else loseContext?.restoreContext();
         break;
       }
+      case 'stop':
+        stop(viewport);
+        break;
       // 'resize' and 'event' go to the target (worker.ts); nothing else arrives here
       default:
         break;
@@ -141,35 +208,29 @@ export function startHost(options: HostOptions): (message: ToHost) => void {
 
   void (async () => {
     try {
-      const module = await options.loadScene();
+      module = await options.loadScene();
       await nextTask(); // let the thread answer messages between the big pieces of work
-      scene = module.createScene({
-        viewport,
-        lang,
-        requestRender: () => viewport.requestRender(),
-        setParams: (values) => send({ type: 'setParams', values }),
-        caption: (id, caption) => {
-          const key = JSON.stringify(caption);
-          if (captions.get(id) === key) return;
-          captions.set(id, key);
-          send({ type: 'caption', id, caption });
-        },
-      });
+      if (stopped) return;
+      scene = module.createScene(context(viewport));
       const first = latest as Update | null; // (set by messages while the module loaded)
       if (first) {
-        scene.update(first.model, first.step, { animate: false });
         applied = first;
+        scene.update(first.model, first.step, { animate: false });
       }
       await nextTask();
+      if (stopped) return;
       await viewport.compile(); // shaders compile before the first frame
+      if (stopped) return;
       // 'ready' once the first frame is drawn and handed to the page (the next animation frame)
       viewport.renderNow();
       await new Promise((resolve) => requestAnimationFrame(resolve));
+      if (stopped) return;
       ready = true;
       send({ type: 'status', status: 'ready' });
       report();
     } catch (err) {
-      send({ type: 'log', level: 'error', text: err instanceof Error ? `${err.message}\n${err.stack ?? ''}` : String(err) });
+      send({ type: 'log', level: 'error', text: errorText(err) });
+      if (!stopped) disposeScene(viewport);
       send({ type: 'status', status: 'failed' });
     }
   })();

@@ -6,18 +6,22 @@
  *   and the formulas. The page forwards the canvas's pointer and wheel events and its size;
  * - else on this thread (the same host, the page's canvas, no forwarding).
  * Either way the page sends plain messages (model, step, language) and receives plain ones
- * (status, parameters set by a drag, the cursor, captions, console lines).
+ * (status, parameters set by a drag, the cursor, captions, frames drawn, console lines).
+ *
+ * When the page is hidden or unloaded (`pagehide`) the scene and its renderer are disposed; a
+ * page restored from the back/forward cache (`pageshow`, persisted) starts them again on a
+ * fresh canvas, with the last model and language.
  */
-import type { Lang } from '../kit/i18n';
-import type { Caption, SceneModule } from '../kit/lesson';
 import type { SceneClient, SceneClientOptions, StartSceneClient } from '../kit/scene-port';
 import type { FromHost, ToHost } from './host';
 import { FORWARDED_EVENTS, type ForwardedEvent } from './event-proxy';
+import type { Caption, SceneModule } from './scene';
+import type { ToWorker } from './worker';
 
 export type HostStatus = Extract<FromHost, { type: 'status' }>['status'];
 
 export type ViewportClientOptions = SceneClientOptions;
-export type ViewportClient = SceneClient;
+export type ViewportClient<M = unknown> = SceneClient<M>;
 
 const pixelRatio = () => Math.min(globalThis.devicePixelRatio || 1, 2);
 
@@ -36,10 +40,20 @@ function makeCanvas(box: HTMLElement, label: string): HTMLCanvasElement {
   return canvas;
 }
 
+/** One run of the host: on a canvas of its own, in a worker or on this thread, until `stop`. */
+interface Session<M> {
+  readonly mode: () => 'worker' | 'page';
+  readonly send: (message: ToHost<M>) => void;
+  readonly canvas: () => HTMLCanvasElement;
+  /** Dispose the scene and the renderer, and remove the canvas. */
+  readonly stop: () => void;
+}
+
 /** Start the 3D view in `box`. */
-export const startViewportClient: StartSceneClient = (o: ViewportClientOptions): ViewportClient => {
+export const startViewportClient: StartSceneClient = <M>(o: ViewportClientOptions): ViewportClient<M> => {
   const { box } = o;
-  let canvas = makeCanvas(box, o.label);
+  let label = o.label;
+  let lang = o.lang;
   const captions = new Map<string, HTMLElement>();
 
   const showCaption = (id: string, caption: Caption | null) => {
@@ -78,123 +92,180 @@ export const startViewportClient: StartSceneClient = (o: ViewportClientOptions):
         o.onSetParams(m.values);
         break;
       case 'cursor':
-        canvas.style.cursor = m.value;
+        if (session) session.canvas().style.cursor = m.value;
         break;
       case 'caption':
         showCaption(m.id, m.caption);
         break;
-      case 'log':
-        console[m.level](m.text);
-        break;
       case 'drawn':
         o.onDrawn?.(m.rev);
         break;
+      case 'log':
+        console[m.level](m.text);
+        break;
     }
   };
 
-  const size = () => ({ width: box.clientWidth, height: box.clientHeight, pixelRatio: pixelRatio() });
+  // The newest model: a restarted session starts from it (and from the current language).
+  let lastUpdate: Extract<ToHost<M>, { type: 'update' }> | null = null;
 
-  // ---- on this thread ---------------------------------------------------------------------
-  let pageHost: ((m: ToHost) => void) | null = null;
-  const queued: ToHost[] = [];
-  const startOnPage = async () => {
-    const [{ startHost }, { canvasTarget }] = await Promise.all([import('./host'), import('../three/viewport')]);
-    pageHost = startHost({ target: canvasTarget(canvas, box), lang: o.lang, loadScene: o.loadScene as () => Promise<SceneModule<unknown>>, send: receive });
-    for (const m of queued.splice(0)) pageHost(m);
-  };
-
-  if (!workerRendering(canvas)) {
-    void startOnPage();
-    return {
-      mode: 'page',
-      send: (m) => (pageHost ? pageHost(m) : queued.push(m)),
-      setLabel: (label) => canvas.setAttribute('aria-label', label),
+  const start = (): Session<M> => {
+    let canvas = makeCanvas(box, label);
+    let stopped = false;
+    const size = () => ({ width: box.clientWidth, height: box.clientHeight, pixelRatio: pixelRatio() });
+    // Messages from a stopped session's host (a worker finishing its work) are not the page's concern.
+    const receiveLive = (m: FromHost) => {
+      if (!stopped) receive(m);
     };
-  }
 
-  // ---- in a worker ------------------------------------------------------------------------
-  let worker: Worker | null = new Worker(new URL('./worker.ts', import.meta.url), { type: 'module', name: `scene-${o.slug}` });
-  let answered = false;
-  const offscreen = canvas.transferControlToOffscreen();
-  const s = size();
-  worker.postMessage({ type: 'init', slug: o.slug, lang: o.lang, canvas: offscreen, ...s }, [offscreen]);
-  const sent: ToHost[] = []; // replayed if the worker cannot start and the page takes over
-  worker.onmessage = (e: MessageEvent<FromHost>) => {
-    answered = true;
-    receive(e.data);
-  };
-  worker.onerror = (e) => {
-    if (answered || !worker) return;
-    // The worker did not even start (no module workers here): the page renders instead, on a
-    // fresh canvas (the first one belongs to the OffscreenCanvas now).
-    e.preventDefault();
-    worker.terminate();
-    worker = null;
-    stopForwarding();
-    const fresh = makeCanvas(box, canvas.getAttribute('aria-label') ?? o.label);
-    canvas.replaceWith(fresh);
-    canvas = fresh;
-    queued.push(...sent.filter((m) => m.type !== 'event' && m.type !== 'resize'));
-    void startOnPage();
-  };
+    // ---- on this thread -------------------------------------------------------------------
+    let pageHost: ((m: ToHost<M>) => void) | null = null;
+    const queued: ToHost<M>[] = [];
+    const startOnPage = async () => {
+      const [{ startHost }, { canvasTarget }] = await Promise.all([import('./host'), import('../three/viewport')]);
+      if (stopped) return;
+      pageHost = startHost<M>({ target: canvasTarget(canvas, box), lang, loadScene: o.loadScene as () => Promise<SceneModule<M>>, send: receiveLive });
+      for (const m of queued.splice(0)) pageHost(m);
+    };
 
-  const send = (m: ToHost) => {
-    if (worker) {
-      worker.postMessage(m);
-      if (m.type === 'update' || m.type === 'lang') sent.splice(0, sent.length, ...sent.filter((x) => x.type !== m.type), m);
-    } else if (pageHost) pageHost(m);
-    else queued.push(m);
-  };
+    if (!workerRendering(canvas)) {
+      void startOnPage();
+      return {
+        mode: () => 'page',
+        send: (m) => (pageHost ? pageHost(m) : queued.push(m)),
+        canvas: () => canvas,
+        stop() {
+          stopped = true;
+          pageHost?.({ type: 'stop' });
+          canvas.remove();
+        },
+      };
+    }
 
-  // The canvas's events, replayed in the worker on its proxy element (coordinates from the canvas's top-left).
-  const forward = (e: Event) => {
-    const p = e as PointerEvent & WheelEvent;
-    if (e.type === 'wheel' || e.type === 'contextmenu') e.preventDefault(); // zoom the view, not the page
-    if (e.type === 'pointerdown') {
-      try {
-        canvas.setPointerCapture(p.pointerId); // moves and the release keep coming while the pointer is down
-      } catch {
-        /* the pointer is already gone */
+    // ---- in a worker ----------------------------------------------------------------------
+    let worker: Worker | null = new Worker(new URL('./worker.ts', import.meta.url), { type: 'module', name: `scene-${o.slug}` });
+    const post = (w: Worker, message: ToWorker<M>, transfer: Transferable[] = []) => w.postMessage(message, transfer);
+    let answered = false;
+    const offscreen = canvas.transferControlToOffscreen();
+    const s = size();
+    post(worker, { type: 'init', slug: o.slug, lang, canvas: offscreen, ...s }, [offscreen]);
+    const sent: ToHost<M>[] = []; // replayed if the worker cannot start and the page takes over
+    worker.onmessage = (e: MessageEvent<FromHost>) => {
+      answered = true;
+      receiveLive(e.data);
+    };
+    worker.onerror = (e) => {
+      if (answered || !worker || stopped) return;
+      // The worker did not even start (no module workers here): the page renders instead, on a
+      // fresh canvas (the first one belongs to the OffscreenCanvas now).
+      e.preventDefault();
+      worker.terminate();
+      worker = null;
+      stopForwarding();
+      const fresh = makeCanvas(box, canvas.getAttribute('aria-label') ?? label);
+      canvas.replaceWith(fresh);
+      canvas = fresh;
+      queued.push(...sent.filter((m) => m.type !== 'event' && m.type !== 'resize'));
+      void startOnPage();
+    };
+
+    const send = (m: ToHost<M>) => {
+      if (worker) {
+        post(worker, m);
+        if (m.type === 'update' || m.type === 'lang') sent.splice(0, sent.length, ...sent.filter((x) => x.type !== m.type), m);
+      } else if (pageHost) pageHost(m);
+      else queued.push(m);
+    };
+
+    // The canvas's events, replayed in the worker on its proxy element (coordinates from the canvas's top-left).
+    const forward = (e: Event) => {
+      const p = e as PointerEvent & WheelEvent;
+      if (e.type === 'wheel' || e.type === 'contextmenu') e.preventDefault(); // zoom the view, not the page
+      if (e.type === 'pointerdown') {
+        try {
+          canvas.setPointerCapture(p.pointerId); // moves and the release keep coming while the pointer is down
+        } catch {
+          /* the pointer is already gone */
+        }
       }
-    }
-    const r = canvas.getBoundingClientRect();
-    const event: ForwardedEvent = {
-      type: e.type,
-      clientX: p.clientX - r.left,
-      clientY: p.clientY - r.top,
-      button: p.button,
-      buttons: p.buttons,
-      ctrlKey: p.ctrlKey,
-      shiftKey: p.shiftKey,
-      altKey: p.altKey,
-      metaKey: p.metaKey,
-      ...('pointerId' in p ? { pointerId: p.pointerId, pointerType: p.pointerType, isPrimary: p.isPrimary } : {}),
-      ...(e.type === 'wheel' ? { deltaX: p.deltaX, deltaY: p.deltaY, deltaZ: p.deltaZ, deltaMode: p.deltaMode } : {}),
+      const r = canvas.getBoundingClientRect();
+      const event: ForwardedEvent = {
+        type: e.type,
+        clientX: p.clientX - r.left,
+        clientY: p.clientY - r.top,
+        button: p.button,
+        buttons: p.buttons,
+        ctrlKey: p.ctrlKey,
+        shiftKey: p.shiftKey,
+        altKey: p.altKey,
+        metaKey: p.metaKey,
+        ...('pointerId' in p ? { pointerId: p.pointerId, pointerType: p.pointerType, isPrimary: p.isPrimary } : {}),
+        ...(e.type === 'wheel' ? { deltaX: p.deltaX, deltaY: p.deltaY, deltaZ: p.deltaZ, deltaMode: p.deltaMode } : {}),
+      };
+      send({ type: 'event', event });
     };
-    send({ type: 'event', event });
+    for (const type of FORWARDED_EVENTS) canvas.addEventListener(type, forward, { passive: type !== 'wheel' && type !== 'contextmenu' });
+    let last = s;
+    const onResize = () => {
+      const now = size();
+      if (now.width === last.width && now.height === last.height && now.pixelRatio === last.pixelRatio) return;
+      last = now;
+      send({ type: 'resize', ...now });
+    };
+    const observer = new ResizeObserver(onResize);
+    observer.observe(box);
+    window.addEventListener('resize', onResize);
+    function stopForwarding(): void {
+      for (const type of FORWARDED_EVENTS) canvas.removeEventListener(type, forward);
+      observer.disconnect();
+      window.removeEventListener('resize', onResize);
+    }
+
+    return {
+      mode: () => (worker ? 'worker' : 'page'),
+      send,
+      canvas: () => canvas,
+      stop() {
+        if (worker) {
+          stopForwarding();
+          // The worker disposes the scene and the renderer, then closes itself (terminating it
+          // now would skip that).
+          post(worker, { type: 'stop' });
+        } else pageHost?.({ type: 'stop' });
+        stopped = true;
+        canvas.remove();
+      },
+    };
   };
-  for (const type of FORWARDED_EVENTS) canvas.addEventListener(type, forward, { passive: type !== 'wheel' && type !== 'contextmenu' });
-  let last = s;
-  const onResize = () => {
-    const now = size();
-    if (now.width === last.width && now.height === last.height && now.pixelRatio === last.pixelRatio) return;
-    last = now;
-    send({ type: 'resize', ...now });
+
+  let session: Session<M> | null = start();
+
+  const send = (m: ToHost<M>) => {
+    if (m.type === 'update') lastUpdate = m;
+    else if (m.type === 'lang') lang = m.lang;
+    session?.send(m);
   };
-  const observer = new ResizeObserver(onResize);
-  observer.observe(box);
-  window.addEventListener('resize', onResize);
-  function stopForwarding(): void {
-    for (const type of FORWARDED_EVENTS) canvas.removeEventListener(type, forward);
-    observer.disconnect();
-    window.removeEventListener('resize', onResize);
-  }
+
+  // The view goes away with the page; a page restored from the back/forward cache gets it back.
+  addEventListener('pagehide', () => {
+    session?.stop();
+    session = null;
+    for (const id of [...captions.keys()]) showCaption(id, null);
+  });
+  addEventListener('pageshow', (e) => {
+    if (!e.persisted || session) return;
+    session = start();
+    if (lastUpdate) session.send({ ...lastUpdate, animate: false });
+  });
 
   return {
     get mode() {
-      return worker ? 'worker' : 'page';
+      return session?.mode() ?? 'page';
     },
     send,
-    setLabel: (label) => canvas.setAttribute('aria-label', label),
-  } as ViewportClient;
+    setLabel: (next) => {
+      label = next;
+      session?.canvas().setAttribute('aria-label', next);
+    },
+  };
 };

@@ -5,10 +5,10 @@
  * canvas element.
  */
 import type { Lang } from '../kit/i18n';
-import type { SceneModule } from '../kit/lesson';
+import type { ViewportTarget } from '../three/viewport';
 import { ElementProxy } from './event-proxy';
 import { startHost, type FromHost, type ToHost } from './host';
-import type { ViewportTarget } from '../three/viewport';
+import type { SceneModule } from './scene';
 
 /** The first message: the canvas (transferred), the lesson and the size. */
 export interface WorkerInit {
@@ -20,6 +20,12 @@ export interface WorkerInit {
   readonly height: number;
   readonly pixelRatio: number;
 }
+
+/**
+ * Everything the page posts to the worker: `init`, then the host's messages. The worker serves
+ * any lesson, so the model is `unknown` here; the page's side is typed by the lesson's model.
+ */
+export type ToWorker<M = unknown> = WorkerInit | ToHost<M>;
 
 // Every lesson's scene module, each its own chunk: the worker loads only the one it is given.
 const scenes = import.meta.glob<SceneModule<unknown>>('../../lessons/*/scene.ts');
@@ -40,12 +46,12 @@ for (const level of ['warn', 'error'] as const) {
 self.addEventListener('error', (e) => post({ type: 'log', level: 'error', text: `worker: ${e.message}` }));
 self.addEventListener('unhandledrejection', (e) => post({ type: 'log', level: 'error', text: `worker: ${String(e.reason)}` }));
 
-let handle: ((message: ToHost) => void) | null = null;
+let handle: ((message: ToHost<unknown>) => void) | null = null;
 let proxy: ElementProxy | null = null;
 const resizeListeners = new Set<() => void>();
 let size = { width: 0, height: 0, pixelRatio: 1 };
 
-self.onmessage = (e: MessageEvent<WorkerInit | ToHost>) => {
+self.onmessage = (e: MessageEvent<ToWorker>) => {
   const message = e.data;
   if (message.type === 'init') {
     const element = new ElementProxy(post);
@@ -76,6 +82,12 @@ self.onmessage = (e: MessageEvent<WorkerInit | ToHost>) => {
     resizeListeners.forEach((l) => l());
   } else if (message.type === 'event') {
     proxy?.deliver(message.event);
+  } else if (message.type === 'stop') {
+    // the page is hidden or unloaded: the host disposes the scene and the renderer, and the worker ends
+    handle?.(message);
+    handle = null;
+    resizeListeners.clear();
+    self.close();
   } else {
     handle?.(message);
   }

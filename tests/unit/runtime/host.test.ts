@@ -1,8 +1,11 @@
 // The scene host, in Node: without WebGL it says so once and ignores what the page sends; with
 // a fake viewport (animation frames run by hand) and a fake scene module it shows only the
-// newest model, once per frame, and answers `drawn` once a frame showing it has been handed over.
+// newest model, once per frame, answers `drawn` once a frame showing it has been handed over,
+// and disposes the scene whenever it goes away.
+import { Mesh, MeshBasicMaterial, Scene, SphereGeometry } from 'three';
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
 import { startHost, type FromHost, type ToHost } from '../../../src/runtime/host';
+import type { SceneContext } from '../../../src/runtime/scene';
 import type { Viewport, ViewportOptions, ViewportTarget } from '../../../src/three/viewport';
 
 describe('startHost without WebGL', () => {
@@ -40,8 +43,11 @@ function fakeViewport() {
   let scheduled = false;
   let steps: ((dt: number) => boolean)[] = [];
   const draws: number[] = [];
+  const mainView = { camera: null, rect: () => ({ x: 0, y: 0, w: 1, h: 1 }) };
+  let views: readonly unknown[] = [mainView];
+  let disposed = false;
   const schedule = () => {
-    if (scheduled) return;
+    if (scheduled || disposed) return;
     scheduled = true;
     requestAnimationFrame(() => {
       scheduled = false;
@@ -63,8 +69,14 @@ function fakeViewport() {
       schedule();
       return () => void (steps = steps.filter((s) => s !== step));
     },
-    compile: async () => undefined,
-    dispose: vi.fn(),
+    compile: vi.fn(async () => undefined),
+    dispose: vi.fn(() => void (disposed = true)),
+    scene: new Scene(),
+    mainView,
+    get views() {
+      return views;
+    },
+    setViews: (next: readonly unknown[]) => void (views = next),
   } as unknown as Viewport;
   const create = (_target: ViewportTarget, o: ViewportOptions = {}) => {
     options = o;
@@ -77,15 +89,23 @@ interface Model {
   readonly n: number;
 }
 
-function hostWithScene() {
+/** A host on the fake viewport with a fake scene module; the first `failures` updates to the model n = 2 throw. */
+function hostWithScene(failures = 0) {
   const fake = fakeViewport();
   const updates: { model: Model; step: number; animate: boolean }[] = [];
   const dispose = vi.fn();
   const scene = {
-    createScene: vi.fn(() => ({
-      update: (model: Model, step: number, { animate }: { animate: boolean }) => updates.push({ model, step, animate }),
-      dispose,
-    })),
+    createScene: vi.fn(({ viewport }: SceneContext) => {
+      // the scene's own objects, which the host frees when the scene goes away
+      viewport.scene.add(new Mesh(new SphereGeometry(1), new MeshBasicMaterial()));
+      return {
+        update: (model: Model, step: number, { animate }: { animate: boolean }) => {
+          if (model.n === 2 && failures-- > 0) throw new Error(`cannot show ${model.n}`);
+          updates.push({ model, step, animate });
+        },
+        dispose,
+      };
+    }),
   };
   const sent: FromHost[] = [];
   const handle = startHost({
@@ -95,7 +115,7 @@ function hostWithScene() {
     send: (m) => sent.push(m),
     createViewport: fake.create,
   });
-  const update = (n: number, animate = true): ToHost => ({ type: 'update', model: { n }, step: 0, animate, rev: n });
+  const update = (n: number, animate = true): ToHost<Model> => ({ type: 'update', model: { n }, step: 0, animate, rev: n });
   const drawn = () => sent.filter((m) => m.type === 'drawn').map((m) => (m as { rev: number }).rev);
   return { fake, updates, dispose, scene, sent, handle, update, drawn };
 }
@@ -170,5 +190,95 @@ describe('startHost with a scene', () => {
     await settle();
     expect(h.updates).toEqual([{ model: { n: 5 }, step: 0, animate: false }]);
     expect(h.drawn()).toEqual([5]);
+  });
+
+  /** Start a host and let it show model 1 (ready, drawn). */
+  const started = async (failures = 0) => {
+    const h = hostWithScene(failures);
+    h.handle(h.update(1));
+    await settle();
+    tick();
+    await settle();
+    expect(h.drawn()).toEqual([1]);
+    return h;
+  };
+
+  it('disposes the scene, its objects and the viewport when stopped, and ignores what comes after', async () => {
+    const h = await started();
+    const mesh = h.fake.viewport.scene.children[0] as Mesh;
+    const freed = vi.fn();
+    mesh.geometry.addEventListener('dispose', freed);
+    h.handle({ type: 'stop' });
+    expect(h.dispose).toHaveBeenCalledTimes(1);
+    expect(freed).toHaveBeenCalledTimes(1);
+    expect(h.fake.viewport.scene.children).toEqual([]);
+    expect(h.fake.viewport.dispose).toHaveBeenCalledTimes(1);
+    const count = h.sent.length;
+    h.handle(h.update(2));
+    h.handle({ type: 'stop' });
+    tick();
+    tick();
+    expect(h.updates.map((u) => u.model.n)).toEqual([1]);
+    expect(h.sent.length).toBe(count);
+    expect(h.dispose).toHaveBeenCalledTimes(1);
+  });
+
+  it('stopped while the scene module loads: no scene is built, the viewport is disposed, nothing is reported', async () => {
+    const h = hostWithScene();
+    h.handle(h.update(1));
+    h.handle({ type: 'stop' });
+    await settle();
+    tick();
+    await settle();
+    expect(h.scene.createScene).not.toHaveBeenCalled();
+    expect(h.fake.viewport.dispose).toHaveBeenCalledTimes(1);
+    expect(h.sent).toEqual([]);
+  });
+
+  it('replaces a scene whose update throws by a fresh one showing the newest model, after disposing it', async () => {
+    const error = vi.spyOn(console, 'error');
+    const h = await started(1);
+    h.handle(h.update(2));
+    tick();
+    expect(h.dispose).toHaveBeenCalledTimes(1);
+    expect(h.scene.createScene).toHaveBeenCalledTimes(2);
+    expect(h.fake.viewport.scene.children.length).toBe(1); // the old scene's objects are gone, the new one's are there
+    expect(h.sent).toContainEqual(expect.objectContaining({ type: 'log', level: 'error', text: expect.stringMatching(/cannot show 2/) }));
+    expect(h.sent).not.toContainEqual({ type: 'status', status: 'failed' });
+    expect(h.updates.at(-1)).toEqual({ model: { n: 2 }, step: 0, animate: false }); // the fresh scene's first picture
+    h.handle(h.update(3));
+    tick();
+    tick();
+    expect(h.updates.at(-1)).toEqual({ model: { n: 3 }, step: 0, animate: true });
+    expect(h.drawn().at(-1)).toBe(3);
+    expect(error).not.toHaveBeenCalled(); // said to the page, which logs it
+    error.mockRestore();
+  });
+
+  it('a scene that fails again is disposed and the view reports failed', async () => {
+    const h = await started(2);
+    h.handle(h.update(2));
+    tick();
+    tick();
+    expect(h.scene.createScene).toHaveBeenCalledTimes(2);
+    expect(h.dispose).toHaveBeenCalledTimes(2);
+    expect(h.fake.viewport.scene.children).toEqual([]);
+    expect(h.sent.at(-1)).toEqual({ type: 'status', status: 'failed' });
+    expect(h.drawn()).toEqual([1]); // the model it could not show is never said to be drawn
+    h.handle(h.update(4));
+    tick();
+    tick();
+    expect(h.updates.map((u) => u.model.n)).toEqual([1]);
+  });
+
+  it('a start that fails after the scene is built disposes it and reports failed', async () => {
+    const h = hostWithScene();
+    vi.mocked(h.fake.viewport.compile).mockRejectedValueOnce(new Error('no shaders'));
+    h.handle(h.update(1));
+    await settle();
+    expect(h.dispose).toHaveBeenCalledTimes(1);
+    expect(h.fake.viewport.scene.children).toEqual([]);
+    expect(h.sent.at(-1)).toEqual({ type: 'status', status: 'failed' });
+    expect(h.sent.some((m) => m.type === 'status' && m.status === 'ready')).toBe(false);
   });
 });
