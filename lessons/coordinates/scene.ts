@@ -7,10 +7,11 @@
  * the curl from i′ to j′ and the thumb i′ ∧ j′, along k′ for a direct triad, against it otherwise.
  * Steps add the constructions one by one: triads, then Cartesian, spherical, cylindrical.
  */
-import { BufferAttribute, BufferGeometry, LineDashedMaterial, LineSegments } from 'three';
+import { LineDashedMaterial } from 'three';
 import { defineScene } from '../../src/runtime/scene';
 import type { Lang } from '../../src/kit/i18n';
-import { createArc, createArrow, createAxes, createFrameGizmo, createGroundGrid, createLabel, createPointMarker, type Helper } from '../../src/three/helpers';
+import { createArc, createArrow, createAxes, createFrameGizmo, createGroundGrid, createLabel, createPointMarker } from '../../src/three/helpers';
+import { createSegments } from '../../src/three/segments';
 import { enableDragging } from '../../src/three/drag';
 import { add, cross, length, normalize, scale } from '../../src/math/vec3';
 import type { Vec3 } from '../../src/math/types';
@@ -32,30 +33,6 @@ const TRIAD_ORIGIN: Vec3 = [0.8, -3.9, 0];
 const TRIAD_LENGTH = 1.5;
 const CURL_RADIUS = 0.95;
 
-/** Dashed segments, redrawn from a list of point pairs (the Cartesian construction). */
-function createDashes(count: number, color: string): Helper<LineSegments> & { update(pairs: readonly (readonly [Vec3, Vec3])[]): void } {
-  const positions = new Float32Array(count * 6);
-  const geometry = new BufferGeometry();
-  geometry.setAttribute('position', new BufferAttribute(positions, 3));
-  const material = new LineDashedMaterial({ color, dashSize: 0.14, gapSize: 0.1 });
-  const lines = new LineSegments(geometry, material);
-  return {
-    object: lines,
-    update(pairs) {
-      positions.fill(0);
-      pairs.forEach(([a, b], k) => positions.set([...a, ...b], k * 6));
-      geometry.attributes.position!.needsUpdate = true;
-      geometry.computeBoundingSphere();
-      lines.computeLineDistances();
-    },
-    setVisible: (v) => void (lines.visible = v),
-    dispose() {
-      geometry.dispose();
-      material.dispose();
-    },
-  };
-}
-
 const handText = (h: 'direct' | 'indirect', lang: Lang) => (lang === 'fr' ? (h === 'direct' ? 'trièdre direct' : 'trièdre indirect') : h === 'direct' ? 'direct triad' : 'indirect triad');
 
 export const createScene = defineScene<CoordinatesModel>((ctx) => {
@@ -75,7 +52,7 @@ export const createScene = defineScene<CoordinatesModel>((ctx) => {
   const pLabel = createLabel('P', { color: COLORS.point, anchor: [0, 0], italic: true, height: 0.45 });
   const hLabel = createLabel('H', { color: COLORS.dashed, anchor: [0, 1], italic: true, height: 0.36 });
 
-  const dashes = createDashes(4, COLORS.dashed);
+  const dashes = createSegments(4, new LineDashedMaterial({ color: COLORS.dashed, dashSize: 0.14, gapSize: 0.1 }));
   // where the dashed lines meet the axes: the coordinates x, y, z
   const ticks = (['x', 'y', 'z'] as const).map((name) => createLabel(name, { color: COLORS.dashed, italic: true, height: 0.36 }));
   const rhoArrow = createArrow([0, 0, 0], [1, 0, 0], COLORS.rho, { radius: 0.022 });
@@ -124,7 +101,7 @@ export const createScene = defineScene<CoordinatesModel>((ctx) => {
     hLabel.setVisible(showFoot || (step >= 3 && r > 0));
 
     // Cartesian: P to H, H to the x and y axes, P to the z axis.
-    dashes.update([
+    dashes.set([
       [p, foot],
       [foot, [p[0], 0, 0]],
       [foot, [0, p[1], 0]],

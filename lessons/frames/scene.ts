@@ -7,16 +7,16 @@
  * camera. Where the frame is not orthonormal the U, V, N path ends at a ghost P′ ≠ P.
  * P can be dragged (in the plane facing the view); the sliders do the same from the keyboard.
  */
-import { BufferAttribute, BufferGeometry, DoubleSide, LineBasicMaterial, LineSegments, MeshBasicMaterial } from 'three';
+import { DoubleSide, LineBasicMaterial, MeshBasicMaterial } from 'three';
 import { defineScene } from '../../src/runtime/scene';
 import {
   FRAME_COLORS, createArrow, createAxes, createFrameGizmo, createFrustum, createGroundGrid, createLabel, createLights,
   createPointMarker, createTeapot,
 } from '../../src/three/helpers';
 import { setObjectMatrix } from '../../src/three/convert';
+import { createPolyline, createSegments } from '../../src/three/segments';
 import { enableDragging } from '../../src/three/drag';
 import { add, scale } from '../../src/math/vec3';
-import type { Vec3 } from '../../src/math/types';
 import type { FramesModel } from './lesson';
 import { homePose } from './view';
 
@@ -28,28 +28,6 @@ const PATH_GREY = '#5b6472';
 const FROM_STEP = { object: 1, objectPath: 3, camera: 4 } as const;
 /** Below this distance P′ and P are one point (rounding only). */
 const GHOST_MIN = 1e-6;
-
-/** Thin line segments between consecutive pairs of points, updated in place. */
-function segments(count: number, color: string, opacity = 1) {
-  const positions = new Float32Array(count * 2 * 3);
-  const geometry = new BufferGeometry();
-  const attribute = new BufferAttribute(positions, 3);
-  geometry.setAttribute('position', attribute);
-  const material = new LineBasicMaterial({ color, transparent: opacity < 1, opacity });
-  const object = new LineSegments(geometry, material);
-  return {
-    object,
-    set(points: readonly Vec3[]) {
-      points.forEach((p, k) => positions.set(p, k * 3));
-      attribute.needsUpdate = true;
-      geometry.computeBoundingSphere();
-    },
-    dispose() {
-      geometry.dispose();
-      material.dispose();
-    },
-  };
-}
 
 export const createScene = defineScene<FramesModel>((ctx) => {
   const { viewport } = ctx;
@@ -79,16 +57,16 @@ export const createScene = defineScene<FramesModel>((ctx) => {
 
   const pMarker = createPointMarker({ color: POINT_COLOR, radius: 0.1 });
   const pLabel = createLabel('P', { color: POINT_COLOR, height: 0.34, anchor: [0, 0] });
-  const worldPath = segments(3, PATH_GREY, 0.8);
+  const worldPath = createPolyline(4, new LineBasicMaterial({ color: PATH_GREY, transparent: true, opacity: 0.8 }));
   const objectPath = FRAME_COLORS.map((c) => createArrow([0, 0, 0], [1, 0, 0], c, { radius: 0.014, headLength: 0.12 }));
-  const cameraPath = segments(3, CAMERA_COLORS[2], 0.55);
+  const cameraPath = createPolyline(4, new LineBasicMaterial({ color: CAMERA_COLORS[2], transparent: true, opacity: 0.55 }));
 
   const ghost = createPointMarker({ color: POINT_COLOR, radius: 0.09 });
   const ghostMaterial = ghost.object.material as MeshBasicMaterial;
   ghostMaterial.transparent = true;
   ghostMaterial.opacity = 0.45;
   const ghostLabel = createLabel('P′', { color: POINT_COLOR, height: 0.32, anchor: [0, 1] });
-  const ghostGap = segments(1, POINT_COLOR, 0.7);
+  const ghostGap = createSegments(1, new LineBasicMaterial({ color: POINT_COLOR, transparent: true, opacity: 0.7 }));
 
   const objectGroup = [teapot.object, objectFrame.object, ocsLabel.object];
   const objectPathGroup = [...objectPath.map((a) => a.object)];
@@ -112,7 +90,7 @@ export const createScene = defineScene<FramesModel>((ctx) => {
       const P = m.pWorld;
       pMarker.setPosition(P);
       pLabel.setPosition(add(P, [0.08, 0.08, 0.1]));
-      worldPath.set([[0, 0, 0], [P[0], 0, 0], [P[0], 0, 0], [P[0], P[1], 0], [P[0], P[1], 0], P]);
+      worldPath.set([[0, 0, 0], [P[0], 0, 0], [P[0], P[1], 0], P]);
 
       setObjectMatrix(teapot.object, m.F);
       objectFrame.setFrame(m.U, m.V, m.N, m.origin);
@@ -127,7 +105,7 @@ export const createScene = defineScene<FramesModel>((ctx) => {
       const showGhost = step >= FROM_STEP.objectPath && m.backError > GHOST_MIN;
       ghost.setPosition(m.pBack);
       ghostLabel.setPosition(add(m.pBack, [0.08, 0.08, -0.1]));
-      ghostGap.set([m.pBack, P]);
+      ghostGap.set([[m.pBack, P]]);
 
       const cam = m.camera;
       cameraFrame.setFrame(cam.U, cam.V, cam.N, cam.position);
@@ -136,7 +114,7 @@ export const createScene = defineScene<FramesModel>((ctx) => {
       const [uc, vc] = m.pCamera;
       const Ac = add(cam.position, scale(cam.U, uc));
       const Bc = add(Ac, scale(cam.V, vc));
-      cameraPath.set([cam.position, Ac, Ac, Bc, Bc, P]);
+      cameraPath.set([cam.position, Ac, Bc, P]);
 
       for (const o of objectGroup) o.visible = step >= FROM_STEP.object;
       for (const o of objectPathGroup) o.visible = step >= FROM_STEP.objectPath;

@@ -7,9 +7,10 @@
  * Every vertex is moved on the CPU with src/math's transformPoint, the divide by w' included,
  * so what is drawn is exactly M·P for each corner, projective part and all.
  */
-import { BufferAttribute, BufferGeometry, DoubleSide, Group, LineBasicMaterial, LineSegments, Mesh, MeshStandardMaterial, Color } from 'three';
+import { BufferAttribute, BufferGeometry, DoubleSide, Group, LineBasicMaterial, Mesh, MeshStandardMaterial, Color } from 'three';
 import { defineScene } from '../../src/runtime/scene';
 import { createArrow, createAxes, createFrameGizmo, createGroundGrid, createLabel, createLights, createPointMarker } from '../../src/three/helpers';
+import { createSegments, type Segment } from '../../src/three/segments';
 import { transformPoint } from '../../src/math/mat4';
 import type { Mat4, Vec3 } from '../../src/math/types';
 import { edges, faces, oneSign, RIDGE_END, wOver, type Face } from './house';
@@ -47,7 +48,6 @@ function createHouse(style: HouseStyle): House {
       }
     }
   }
-  const segmentPoints = edges.flatMap((e) => [e[0], e[1]]);
   const group = new Group();
   const facePositions = new Float32Array(triangles.length * 3);
   const faceGeometry = new BufferGeometry();
@@ -60,12 +60,9 @@ function createHouse(style: HouseStyle): House {
   });
   const mesh = new Mesh(faceGeometry, faceMaterial);
   mesh.visible = style.faces;
-  const edgePositions = new Float32Array(segmentPoints.length * 3);
-  const edgeGeometry = new BufferGeometry();
-  edgeGeometry.setAttribute('position', new BufferAttribute(edgePositions, 3));
   const edgeMaterial = new LineBasicMaterial({ color: style.edgeColor, transparent, opacity: transparent ? Math.min(1, (style.opacity ?? 1) * 2.5) : 1 });
-  const lines = new LineSegments(edgeGeometry, edgeMaterial);
-  group.add(mesh, lines);
+  const outline = createSegments(edges.length, edgeMaterial);
+  group.add(mesh, outline.object);
 
   const fill = (points: readonly Vec3[], out: Float32Array, M: Mat4): boolean => {
     for (let k = 0; k < points.length; k++) {
@@ -77,17 +74,26 @@ function createHouse(style: HouseStyle): House {
     }
     return true;
   };
+  /** The edges under M, or null when a corner has no image. */
+  const movedEdges = (M: Mat4): Segment[] | null => {
+    const out: Segment[] = [];
+    for (const [a, b] of edges) {
+      const p = transformPoint(M, a), q = transformPoint(M, b);
+      if (!p || !q) return null;
+      out.push([p, q]);
+    }
+    return out;
+  };
   return {
     object: group,
     set(M) {
-      const ok = oneSign(wOver(M)) && fill(triangles, facePositions, M) && fill(segmentPoints, edgePositions, M);
-      group.visible = ok;
-      if (!ok) return false;
+      const moved = oneSign(wOver(M)) && fill(triangles, facePositions, M) ? movedEdges(M) : null;
+      group.visible = moved !== null;
+      if (!moved) return false;
       faceGeometry.attributes.position!.needsUpdate = true;
       faceGeometry.computeVertexNormals();
       faceGeometry.computeBoundingSphere();
-      edgeGeometry.attributes.position!.needsUpdate = true;
-      edgeGeometry.computeBoundingSphere();
+      outline.set(moved);
       return true;
     },
     setOpacity(opacity) {

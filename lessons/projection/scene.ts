@@ -9,11 +9,12 @@
  * Everything drawn comes from the model (src/math through compute); nothing is re-derived here.
  */
 import {
-  BufferAttribute, BufferGeometry, CircleGeometry, Color, DoubleSide, Group, LineBasicMaterial, LineSegments, Mesh,
+  BufferAttribute, BufferGeometry, CircleGeometry, Color, DoubleSide, Group, LineBasicMaterial, Mesh,
   MeshBasicMaterial, OrthographicCamera, PlaneGeometry, Scene, type ColorRepresentation,
 } from 'three';
 import { defineScene } from '../../src/runtime/scene';
 import { AXIS_COLORS, createAxes, createLabel, createPointMarker, type Label } from '../../src/three/helpers';
+import { createSegments, type RGB } from '../../src/three/segments';
 import type { View, ViewRect } from '../../src/three/viewport';
 import type { Vec3 } from '../../src/math/types';
 import type { ProjectionModel } from './lesson';
@@ -39,33 +40,9 @@ function pictureRect(width: number, height: number): ViewRect {
   return { x: w0 + GAP / 2, y: 0, w: width - w0 - GAP / 2, h: height };
 }
 
-/** A LineSegments whose positions (and colours) are rewritten in place; `capacity` segments at most. */
-function segments(capacity: number, material: LineBasicMaterial) {
-  const geometry = new BufferGeometry();
-  const positions = new BufferAttribute(new Float32Array(capacity * 6), 3);
-  const colors = new BufferAttribute(new Float32Array(capacity * 6), 3);
-  geometry.setAttribute('position', positions);
-  if (material.vertexColors) geometry.setAttribute('color', colors);
-  const object = new LineSegments(geometry, material);
-  object.frustumCulled = false;
-  const palette = AXIS_COLORS.map((c) => new Color(c).toArray() as [number, number, number]);
-  return {
-    object,
-    set(list: readonly { a: Vec3; b: Vec3; axis?: number }[]) {
-      const n = Math.min(list.length, capacity);
-      for (let k = 0; k < n; k++) {
-        const { a, b, axis } = list[k]!;
-        positions.array.set([a[0], a[1], a[2], b[0], b[1], b[2]], k * 6);
-        const c = palette[axis ?? 0]!;
-        colors.array.set([...c, ...c], k * 6);
-      }
-      geometry.setDrawRange(0, n * 2);
-      positions.needsUpdate = true;
-      colors.needsUpdate = true;
-      geometry.computeBoundingSphere();
-    },
-  };
-}
+/** Each axis's colour as vertex colours take it (one per segment of that axis's family). */
+const AXIS_RGB: readonly RGB[] = AXIS_COLORS.map((c) => new Color(c).toArray() as [number, number, number]);
+const colorsOf = (list: readonly { readonly axis: number }[]) => list.map((s) => AXIS_RGB[s.axis]!);
 
 function triangle(color: ColorRepresentation, opacity: number) {
   const geometry = new BufferGeometry();
@@ -117,15 +94,15 @@ export const createScene = defineScene<ProjectionModel>((ctx) => {
   const pLabel = label('P', INK, 0.5, [1, 0.5]);
   const qLabel = label('Q', INK, 0.5, [1, 0.5]);
 
-  const construction = segments(4, new LineBasicMaterial({ color: INK }));
+  const construction = createSegments(4, new LineBasicMaterial({ color: INK }));
   scene.add(construction.object);
   const big = triangle('#f4a261', 0.28);
   const small = triangle(IMAGE, 0.35);
   scene.add(big.object, small.object);
 
-  const cube = segments(GRID.length, new LineBasicMaterial({ color: '#8d99ae' }));
-  cube.set(GRID.map((s) => ({ a: s.from, b: s.to })));
-  const imageGrid = segments(GRID.length, new LineBasicMaterial({ vertexColors: true }));
+  const cube = createSegments(GRID.length, new LineBasicMaterial({ color: '#8d99ae' }));
+  cube.set(GRID.map((s) => [s.from, s.to]));
+  const imageGrid = createSegments(GRID.length, new LineBasicMaterial({ vertexColors: true }));
   const cubeGroup = new Group();
   cubeGroup.add(cube.object, imageGrid.object);
   scene.add(cubeGroup);
@@ -138,8 +115,8 @@ export const createScene = defineScene<ProjectionModel>((ctx) => {
   const pictureScene = new Scene();
   const pictureCamera = new OrthographicCamera(-1, 1, 1, -1, -10, 10);
   pictureCamera.position.set(0, 0, 5);
-  const pictureLines = segments(GRID.length, new LineBasicMaterial({ vertexColors: true }));
-  const convergence = segments(GRID.length, new LineBasicMaterial({ vertexColors: true, transparent: true, opacity: 0.3 }));
+  const pictureLines = createSegments(GRID.length, new LineBasicMaterial({ vertexColors: true }));
+  const convergence = createSegments(GRID.length, new LineBasicMaterial({ vertexColors: true, transparent: true, opacity: 0.3 }));
   pictureScene.add(convergence.object, pictureLines.object);
   const pictureMarks = [0, 1, 2].map(() => {
     const m = new Mesh(new CircleGeometry(0.035, 24), new MeshBasicMaterial({ color: VANISH }));
@@ -231,18 +208,18 @@ export const createScene = defineScene<ProjectionModel>((ctx) => {
       big.object.visible = small.object.visible = persp;
       if (persp) {
         // Thalès: O, P, Pₒ and O, Q, Pd; the ray from O through Pd and Pₒ
-        construction.set([{ a: [0, 0, 0], b: Po }, { a: [0, 0, 0], b: Pd }, { a: foot, b: Po }, { a: Q, b: Pd }]);
+        construction.set([[[0, 0, 0], Po], [[0, 0, 0], Pd], [foot, Po], [Q, Pd]]);
         big.set([0, 0, 0], foot, Po);
         small.set([0, 0, 0], Q, Pd);
       } else {
         // the ray through Pₒ parallel to k
-        construction.set([{ a: Po, b: Pd }]);
+        construction.set([[Po, Pd]]);
       }
 
       // the grid of cubes and its image in space; the vanishing points on the axes
       cubeGroup.visible = step === 0 || step === 4;
       const picture = model.picture!;
-      imageGrid.set(picture.segments.map((s) => ({ a: s.from, b: s.to, axis: s.axis })));
+      imageGrid.set(picture.segments.map((s) => [s.from, s.to]), colorsOf(picture.segments));
       vanishing.forEach((v, k) => {
         const f = picture.vanishing.find((x) => x.axis === k);
         v.setVisible(f !== undefined);
@@ -263,7 +240,7 @@ export const createScene = defineScene<ProjectionModel>((ctx) => {
       const cu = (u0 + u1) / 2, cv = (v0 + v1) / 2;
       const at = (u: number, v: number): Vec3 => [(u - cu) * scale, (v - cv) * scale, 0];
       half = [((u1 - u0) / 2) * scale, ((v1 - v0) / 2) * scale];
-      pictureLines.set(picture.segments.map((s) => ({ a: at(s.uv[0], s.uv[1]), b: at(s.uv[2], s.uv[3]), axis: s.axis })));
+      pictureLines.set(picture.segments.map((s) => [at(s.uv[0], s.uv[1]), at(s.uv[2], s.uv[3])]), colorsOf(picture.segments));
       const towards = picture.segments.flatMap((s) => {
         const f = picture.vanishing.find((x) => x.axis === s.axis);
         if (!f) return [];
@@ -271,7 +248,7 @@ export const createScene = defineScene<ProjectionModel>((ctx) => {
         const nearer = Math.hypot(a[0] - F[0], a[1] - F[1]) < Math.hypot(b[0] - F[0], b[1] - F[1]) ? a : b;
         return [{ a: nearer, b: F, axis: s.axis }];
       });
-      convergence.set(towards);
+      convergence.set(towards.map((t) => [t.a, t.b]), colorsOf(towards));
       pictureMarks.forEach((m, k) => {
         const f = picture.vanishing.find((x) => x.axis === k);
         m.visible = f !== undefined;

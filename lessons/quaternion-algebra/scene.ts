@@ -9,11 +9,12 @@
  *   pq⃗ is 2 p⃗∧q⃗.
  * Works on the model only (plain data), never on the page: no DOM here.
  */
-import { BufferGeometry, Float32BufferAttribute, Line, LineDashedMaterial } from 'three';
+import { LineDashedMaterial } from 'three';
 import { defineScene } from '../../src/runtime/scene';
 import type { Lang } from '../../src/kit/i18n';
 import { createArc, createArrow, createAxes, createGroundGrid, createLabel, createPointMarker, type Arrow, type Label } from '../../src/three/helpers';
 import { enableDragging } from '../../src/three/drag';
+import { createSegments } from '../../src/three/segments';
 import { add, dot, length, scale, sub } from '../../src/math/vec3';
 import type { Vec3 } from '../../src/math/types';
 import type { AlgebraModel } from './lesson';
@@ -95,11 +96,8 @@ export const createScene = defineScene<AlgebraModel>((ctx) => {
   scene.add(pTip.object, qTip.object);
 
   // the rotation axis of q (through O along q⃗), dashed, and the arc from p⃗ to q p q⁻¹
-  const axisGeometry = new BufferGeometry();
-  axisGeometry.setAttribute('position', new Float32BufferAttribute([0, 0, 0, 0, 0, 1], 3));
-  const axisMaterial = new LineDashedMaterial({ color: COLORS.q, dashSize: 0.15, gapSize: 0.1 });
-  const axisLine = new Line(axisGeometry, axisMaterial);
-  scene.add(axisLine);
+  const axisLine = createSegments(1, new LineDashedMaterial({ color: COLORS.q, dashSize: 0.15, gapSize: 0.1 }));
+  scene.add(axisLine.object);
   const arc = createArc([0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1], COLORS.rotated);
   scene.add(arc.object);
 
@@ -146,16 +144,11 @@ export const createScene = defineScene<AlgebraModel>((ctx) => {
       show('rotated', O, rotated ?? O, shown.has('rotated') && rotated !== null);
       const rot = model.rotation;
       const annexOn = shown.has('rotated') && rot !== null;
-      axisLine.visible = annexOn;
+      axisLine.setVisible(annexOn);
       arc.setVisible(annexOn);
       if (annexOn && rot && rotated) {
         const reach = Math.max(2.5, length(pVec) * 1.2);
-        const pos = axisGeometry.getAttribute('position') as Float32BufferAttribute;
-        pos.setXYZ(0, -rot.axis[0] * reach, -rot.axis[1] * reach, -rot.axis[2] * reach);
-        pos.setXYZ(1, rot.axis[0] * reach, rot.axis[1] * reach, rot.axis[2] * reach);
-        pos.needsUpdate = true;
-        axisGeometry.computeBoundingSphere();
-        axisLine.computeLineDistances();
+        axisLine.set([[scale(rot.axis, -reach), scale(rot.axis, reach)]]);
         // the circle p⃗ travels on: centred on the axis at the foot of p⃗, turning by θ
         const centre = scale(rot.axis, dot(pVec, rot.axis));
         arc.update(centre, pVec, rotated, rot.axis, rot.theta);
@@ -169,8 +162,7 @@ export const createScene = defineScene<AlgebraModel>((ctx) => {
     },
     dispose() {
       dragging.dispose();
-      axisGeometry.dispose();
-      axisMaterial.dispose();
+      axisLine.dispose();
     },
   };
 });

@@ -8,10 +8,11 @@
  * The model is plain data; the teapot's turn between steps 0 and 1 is a slerp from the identity
  * to the rotation as given, so a q with q0 < 0 visibly takes the long way (θ > 180°).
  */
-import { BufferGeometry, Float32BufferAttribute, Line, LineBasicMaterial } from 'three';
+import { LineBasicMaterial } from 'three';
 import { defineScene } from '../../src/runtime/scene';
 import { createArc, createArrow, createAxes, createFrameGizmo, createLabel, createLights, createTeapot, FRAME_COLORS } from '../../src/three/helpers';
 import { setObjectMatrix } from '../../src/three/convert';
+import { createSegments } from '../../src/three/segments';
 import { slerp, toMatrix } from '../../src/math/quaternion';
 import type { Mat4, Quat, Vec3 } from '../../src/math/types';
 import type { QuaternionMatrixModel } from './lesson';
@@ -65,13 +66,10 @@ export const createScene = defineScene<QuaternionMatrixModel>((ctx) => {
   const angleLabel = createLabel('θ', { color: AXIS_INK, height: 0.24, anchor: [0, 0.5] });
 
   // the whole axis line, through O in both directions (thin, so the arrow stays the one to read)
-  const lineGeometry = new BufferGeometry();
-  lineGeometry.setAttribute('position', new Float32BufferAttribute(new Float32Array(6), 3));
-  const lineMaterial = new LineBasicMaterial({ color: AXIS_INK, transparent: true, opacity: 0.45 });
-  const axisLine = new Line(lineGeometry, lineMaterial);
+  const axisLine = createSegments(1, new LineBasicMaterial({ color: AXIS_INK, transparent: true, opacity: 0.45 }));
 
   for (const o of [lights, axes, frame, teapot, axisArrow, backArrow, arc, axisLabel, backLabel, angleLabel]) scene.add(o.object);
-  scene.add(axisLine);
+  scene.add(axisLine.object);
 
   let shown: Quat = IDENTITY;
   let stopAnimation: (() => void) | null = null;
@@ -103,15 +101,11 @@ export const createScene = defineScene<QuaternionMatrixModel>((ctx) => {
       arc.setVisible(hasAxis);
       axisLabel.setVisible(hasAxis);
       angleLabel.setVisible(hasAxis);
-      axisLine.visible = hasAxis;
+      axisLine.setVisible(hasAxis);
       if (hasAxis) {
         axisArrow.update([0, 0, 0], scaleV(u, AXIS_LENGTH));
         axisLabel.setPosition(scaleV(u, AXIS_LENGTH + 0.3));
-        const positions = lineGeometry.getAttribute('position') as Float32BufferAttribute;
-        positions.setXYZ(0, -AXIS_LENGTH * u[0], -AXIS_LENGTH * u[1], -AXIS_LENGTH * u[2]);
-        positions.setXYZ(1, AXIS_LENGTH * u[0], AXIS_LENGTH * u[1], AXIS_LENGTH * u[2]);
-        positions.needsUpdate = true;
-        lineGeometry.computeBoundingSphere();
+        axisLine.set([[scaleV(u, -AXIS_LENGTH), scaleV(u, AXIS_LENGTH)]]);
         const centre = scaleV(u, 1.95);
         const start = addV(centre, scaleV(perpendicular(u), 0.68));
         arc.update(centre, start, start, u, angle);
@@ -159,8 +153,7 @@ export const createScene = defineScene<QuaternionMatrixModel>((ctx) => {
     },
     dispose() {
       stopAnimation?.();
-      lineGeometry.dispose();
-      lineMaterial.dispose();
+      axisLine.dispose();
     },
   };
 });

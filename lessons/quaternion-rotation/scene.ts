@@ -15,11 +15,12 @@
  * viewport.animate and advances the `phase` parameter with ctx.setParams, so the panels and the
  * URL follow it.
  */
-import { BufferAttribute, BufferGeometry, Group, Line, LineBasicMaterial, Mesh, MeshBasicMaterial, MeshStandardMaterial, SphereGeometry } from 'three';
+import { Group, LineBasicMaterial, Mesh, MeshBasicMaterial, MeshStandardMaterial, SphereGeometry } from 'three';
 import { defineScene } from '../../src/runtime/scene';
 import type { Lang } from '../../src/kit/i18n';
 import { createArc, createArrow, createAxes, createGroundGrid, createLabel, createLights, createPointMarker, type Arc } from '../../src/three/helpers';
 import { enableDragging } from '../../src/three/drag';
+import { createPolyline, type Polyline } from '../../src/three/segments';
 import { rotatePoint } from '../../src/math/quaternion';
 import { add, normalize, scale, sub } from '../../src/math/vec3';
 import type { Vec3 } from '../../src/math/types';
@@ -41,35 +42,6 @@ const WORDS: Record<Lang, { pitch: string; yaw: string; roll: string }> = {
   fr: { pitch: 'tangage', yaw: 'lacet', roll: 'roulis' },
   en: { pitch: 'pitch', yaw: 'yaw', roll: 'roll' },
 };
-
-interface Polyline {
-  readonly object: Line;
-  set(points: readonly Vec3[]): void;
-  dispose(): void;
-}
-
-function createPolyline(color: string, capacity: number, opacity = 1): Polyline {
-  const positions = new Float32Array(capacity * 3);
-  const geometry = new BufferGeometry();
-  const attribute = new BufferAttribute(positions, 3);
-  geometry.setAttribute('position', attribute);
-  const material = new LineBasicMaterial({ color, transparent: opacity < 1, opacity });
-  const line = new Line(geometry, material);
-  return {
-    object: line,
-    set(points) {
-      const n = Math.min(points.length, capacity);
-      for (let k = 0; k < n; k++) positions.set(points[k]!, k * 3);
-      attribute.needsUpdate = true;
-      geometry.setDrawRange(0, n);
-      geometry.computeBoundingSphere();
-    },
-    dispose() {
-      geometry.dispose();
-      material.dispose();
-    },
-  };
-}
 
 /** The foot of the perpendicular from p on the line through O along the unit vector u. */
 const foot = (p: Vec3, u: Vec3): Vec3 => scale(u, p[0] * u[0] + p[1] * u[1] + p[2] * u[2]);
@@ -96,7 +68,7 @@ export const createScene = defineScene<RotationModel>((ctx) => {
   const marker = (color: string, radius: number) => keep(createPointMarker({ color, radius }));
   const arrow = (color: string, radius: number) => keep(createArrow([0, 0, 0], [0, 0, 1], color, { radius }));
   const arc = (color: string, arrowHead = true) => keep(createArc([0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1], color, { arrowHead }));
-  const line = (color: string, opacity = 1) => keep(createPolyline(color, SLERP_SAMPLES + 1, opacity));
+  const line = (color: string, opacity = 1) => keep(createPolyline(SLERP_SAMPLES + 1, new LineBasicMaterial({ color, transparent: opacity < 1, opacity })));
 
   // ---- rotate --------------------------------------------------------------------------------
   const R = {

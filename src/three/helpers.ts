@@ -19,7 +19,7 @@
  */
 import {
   BufferAttribute, BufferGeometry, ConeGeometry, CylinderGeometry, GridHelper, Group,
-  HemisphereLight, DirectionalLight, Line, LineBasicMaterial, LineSegments, Matrix4, Mesh,
+  HemisphereLight, DirectionalLight, LineBasicMaterial, LineSegments, Matrix4, Mesh,
   MeshBasicMaterial, MeshStandardMaterial, SphereGeometry, BoxGeometry, Vector3,
   type ColorRepresentation, type Object3D,
 } from 'three';
@@ -28,6 +28,7 @@ import type { Vec3 } from '../math/types';
 import { add, cross, length as norm, normalize, scale, sub } from '../math/vec3';
 import { arcPoints, arrowLayout, flatten, frustumCorners, frustumSegments, type ArcOptions } from './geometry';
 import { createLabel, LABEL_INK, type Label, type LabelOptions } from './label';
+import { createPolyline } from './segments';
 
 export { createLabel, type Label, type LabelOptions } from './label';
 
@@ -508,13 +509,9 @@ export interface Arc extends Helper<Group> {
 export function createArc(center: Vec3, from: Vec3, to: Vec3, normal: Vec3, color: ColorRepresentation = LABEL_INK, style: ArcStyle = {}): Arc {
   const group = new Group();
   group.name = 'arc';
-  let capacity = 65;
-  const geometry = new BufferGeometry();
-  let attribute = new BufferAttribute(new Float32Array(capacity * 3), 3);
-  geometry.setAttribute('position', attribute);
   const material = new LineBasicMaterial({ color });
-  const line = new Line(geometry, material);
-  group.add(line);
+  const line = createPolyline(65, material);
+  group.add(line.object);
   const headLength = style.headLength ?? 0.16;
   const headMaterial = new MeshBasicMaterial({ color });
   const head = style.arrowHead === false ? null : new Mesh(new ConeGeometry(headLength * 0.34, headLength, 14, 1).translate(0, -headLength / 2, 0), headMaterial);
@@ -530,15 +527,7 @@ export function createArc(center: Vec3, from: Vec3, to: Vec3, normal: Vec3, colo
     degenerate = points === null || points.length < 2;
     group.visible = wanted && !degenerate;
     if (points === null || points.length < 2) return;
-    if (points.length > capacity) {
-      capacity = points.length;
-      attribute = new BufferAttribute(new Float32Array(capacity * 3), 3);
-      geometry.setAttribute('position', attribute); // the old buffer is released by the renderer
-    }
-    flatten(points, attribute.array as Float32Array);
-    attribute.needsUpdate = true;
-    geometry.setDrawRange(0, points.length);
-    geometry.computeBoundingSphere();
+    line.set(points);
     if (head) {
       // Tip at the last point, pointing along the last segment (the direction of turn).
       const end = points[points.length - 1]!;
@@ -568,8 +557,7 @@ export function createArc(center: Vec3, from: Vec3, to: Vec3, normal: Vec3, colo
       group.visible = wanted && !degenerate;
     },
     dispose() {
-      geometry.dispose();
-      material.dispose();
+      line.dispose();
       head?.geometry.dispose();
       headMaterial.dispose();
     },

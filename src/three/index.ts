@@ -5,9 +5,11 @@
  * - convert.ts: src/math values <-> three.js math objects, cameras from the slides' frames;
  * - viewport.ts: the page's one renderer, scene, orbiting camera and split views;
  * - helpers.ts / label.ts: axes, frames, frustum, grid, teapot, lights, arrows, points, arcs, labels;
+ * - segments.ts: lines whose points change (point pairs, polylines);
  * - geometry.ts: the pure point lists behind the helpers.
  */
 export * from './convert';
 export * from './viewport';
 export * from './helpers';
+export * from './segments';
 export * from './geometry';
