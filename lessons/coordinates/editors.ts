@@ -8,8 +8,8 @@
  * to its box, snapped to its 0.01 grid), so the three forms can never disagree; a typed angle
  * may come back a hair different (36.9° for 37°), which is the point's true angle on that grid.
  *
- * Writing p needs `setParams`: main.ts builds the editors as a page part of the kit, at once (no
- * layout shift), and connects them; they work with or without the 3D view.
+ * Writing p goes through the lesson's store: main.ts builds the editors as a page part of the kit,
+ * at once (no layout shift), and connects them; they work with or without the 3D view.
  */
 import { cylindricalToCartesian, sphericalToCartesian } from '../../src/math/coordinates';
 import type { Vec3 } from '../../src/math/types';
@@ -79,13 +79,7 @@ export function pointFromEdit(model: CoordinatesModel, form: Form, index: 0 | 1 
 const fieldText = (x: number, angle: boolean) => String(Number(x.toFixed(angle ? 1 : 2)) + 0);
 
 
-/** Build the editors and put them on the page just after `anchor` (the kit's controls). */
-export function mountEditors(anchor: Element, initial: CoordinatesModel, lang: Lang): Editors {
-  const editors = createEditors(initial, lang);
-  anchor.after(editors.element);
-  return editors;
-}
-
+/** Build the editors (main.ts places them after the kit's controls). */
 export function createEditors(initial: CoordinatesModel, lang: Lang): Editors {
   let model = initial;
   let setP: ((p: Vec3) => void) | null = null;

@@ -16,7 +16,7 @@ import { defineLesson } from '../../src/kit/lesson';
 import { choice, vec3 } from '../../src/kit/params';
 import { formatNumber } from '../../src/kit/format';
 import type { Lang } from '../../src/kit/i18n';
-import { CAMERA, PRESETS } from './presets';
+import { CAMERA, matchingPreset, PRESETS, type PresetName } from './presets';
 import formulas from './formulas.ts?tex';
 
 /** How the triad (U, V, N) departs from an orthonormal one. */
@@ -130,6 +130,19 @@ export function statusSlot(m: FramesModel): string {
 const num = (x: number) => formatNumber(x, 2);
 const vectorText = (v: Vec3, lang: Lang) => `(${v.map(num).join(lang === 'fr' ? ' ; ' : ', ')})`;
 
+const VECTORS = ['U', 'V', 'N', 'origin'] as const;
+
+/**
+ * The "Start from" choice and the four vectors kept in step: picking a preset writes its U, V,
+ * N and origin; editing a vector selects the preset it now equals, or "your own". At load the
+ * URL's vectors win; a URL naming a preset but no vectors (`?preset=skewed`) opens on that preset.
+ */
+export function derivePreset(changed: ReadonlySet<string>, p: { preset: string; U: Vec3; V: Vec3; N: Vec3; origin: Vec3 }): Record<string, unknown> | null {
+  if (VECTORS.some((v) => changed.has(v))) return { preset: matchingPreset(p) ?? 'custom' };
+  if (changed.has('preset') && p.preset !== 'custom') return { ...PRESETS[p.preset as PresetName] };
+  return null;
+}
+
 export default defineLesson({
   slug: 'frames',
   title: { fr: 'Changements de repère', en: 'Changes of frame' },
@@ -137,6 +150,7 @@ export default defineLesson({
   params,
   steps: [{ id: 'wcs' }, { id: 'ocs' }, { id: 'matrix' }, { id: 'coordinates' }, { id: 'ccs' }, { id: 'orthonormal' }],
   compute: (p) => compute(p),
+  derive: derivePreset,
   status: (m) => ({ kind: m.shape === 'flat' ? 'degenerate' : 'info', slot: statusSlot(m) }),
   statusSlots: [
     'status-orthonormal-direct', 'status-orthonormal-indirect', 'status-scaled-direct', 'status-scaled-indirect',

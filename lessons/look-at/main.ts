@@ -1,6 +1,6 @@
 /**
- * Mounts the look-at lesson, with one page part of its own: the link to the camera lesson
- * carries the current position (ρ, θ, φ of C − O′), so its href follows the model on every
+ * Mounts the look-at lesson, with one page part of its own: the links to the camera lesson carry
+ * the current position (ρ, θ, φ of C − O′), so the kit points them at `cameraHref` on every
  * update and language switch.
  */
 import { mountLesson } from '../../src/kit/mount';
@@ -8,16 +8,11 @@ import { startViewportClient } from '../../src/runtime/viewport-client';
 import type { PagePart } from '../../src/kit/lesson';
 import lesson, { cameraHref, type LookAtModel } from './lesson';
 
-const cameraLinks: PagePart<LookAtModel, unknown> = (ctx) => {
+const cameraLinks: PagePart<LookAtModel> = (ctx) => {
   let lang = ctx.lang;
-  let latest: LookAtModel | null = null;
-  const sync = () => {
-    if (!latest) return;
-    const href = cameraHref(latest, lang);
-    for (const a of document.querySelectorAll<HTMLAnchorElement>('a[href^="../camera/"]')) {
-      if (a.getAttribute('href') !== href) a.setAttribute('href', href);
-    }
-  };
+  let latest = ctx.model;
+  const sync = () => ctx.setLinks('../camera/', cameraHref(latest, lang));
+  sync();
   return {
     update(model) {
       latest = model;

@@ -29,7 +29,7 @@ export const projectionFigure: PagePart<ProjectionModel, Params> = (ctx) => {
   style.textContent = CSS;
   document.head.append(style);
   const diagram = createDiagram(ctx.lang);
-  ctx.regions.viewport.after(diagram.element);
+  ctx.place(diagram.element, 'below-viewport');
   return {
     update(model, params) {
       if (lesson.status?.(model, params)?.kind !== 'degenerate') diagram.update(model);

@@ -1,27 +1,22 @@
 /**
- * Mounts the quaternion-algebra lesson, then the page's own parts (page.ts: examples, Hamilton's
- * table, the annex's console). They follow the model through the lesson's `live` hook, which
- * the kit calls after every compute and language switch, on the main thread.
+ * Mounts the quaternion-algebra lesson with the page's own parts (page.ts: examples, Hamilton's
+ * table, the annex's console), which follow every update of the store.
  */
 import { mountLesson } from '../../src/kit/mount';
 import { startViewportClient } from '../../src/runtime/viewport-client';
+import type { PagePart } from '../../src/kit/lesson';
 import type { Lang } from '../../src/kit/i18n';
 import lesson, { type AlgebraModel } from './lesson';
-import { mountExtras, type Extras } from './page';
+import { mountExtras } from './page';
 import './quaternion-algebra.css';
 
-let extras: Extras | null = null;
-const latest: { current: { model: AlgebraModel; lang: Lang } | null } = { current: null };
+const extras: PagePart<AlgebraModel> = (ctx) => {
+  const parts = mountExtras(ctx);
+  let lang: Lang = ctx.lang;
+  return {
+    update: (model) => parts.update(model, lang),
+    setLang: (l) => (lang = l),
+  };
+};
 
-await mountLesson({
-  ...lesson,
-  live: (model, p, lang) => {
-    latest.current = { model, lang };
-    extras?.update(model, lang);
-    return lesson.live!(model, p, lang);
-  },
-}, { scene: startViewportClient });
-
-// The kit has built the page and run its first update: add ours with that model, at once.
-extras = mountExtras();
-if (latest.current) extras?.update(latest.current.model, latest.current.lang);
+await mountLesson(lesson, { parts: [extras], scene: startViewportClient });

@@ -1,13 +1,13 @@
 /**
  * The lesson's own page DOM (main thread), beside what the kit draws:
- * - example buttons that write p and q through the kit's own number fields (the page's
- *   contract, `[data-param] input[type=number]`), so the kit validates, the URL follows, and
- *   nothing here holds lesson state;
+ * - example buttons that set p and q through the lesson's store, so the kit validates, the URL
+ *   follows, and nothing here holds lesson state;
  * - Hamilton's table (table.ts);
  * - the annex's console: the lines the slide shows the Python program printing, and the same
  *   lines printed from this page's port of the class (annex.ts), with the largest gap.
  */
 import type { Lang } from '../../src/kit/i18n';
+import type { PageContext } from '../../src/kit/lesson';
 import { h } from '../../src/kit/dom/html';
 import type { Quat } from '../../src/math/types';
 import { PRINTED_LINES } from './annex';
@@ -44,36 +44,25 @@ const WORDS = {
   },
 } as const satisfies Record<Lang, Record<string, string>>;
 
-/** Write a quaternion parameter through the kit's four number fields, as a learner typing would. */
-export function writeQuaternion(name: string, value: Quat): boolean {
-  const fields = document.querySelectorAll<HTMLInputElement>(`.lesson__side [data-param="${name}"] input[type="number"]`);
-  if (fields.length !== 4) return false;
-  fields.forEach((field, k) => {
-    field.value = String(value[k]);
-    field.dispatchEvent(new Event('change', { bubbles: true }));
-  });
-  return true;
-}
-
 export interface Extras {
   update(model: AlgebraModel, lang: Lang): void;
 }
 
-export function mountExtras(): Extras | null {
-  const controls = document.querySelector('.lesson__side .controls');
-  const panels = document.querySelector('.lesson__side .panels');
-  if (!controls || !panels) return null;
-
+/**
+ * The page's own parts, placed through the kit: the examples and the table after the controls,
+ * the console after the annex's panels. An example sets p and q through the store (validated like
+ * any input; the controls, panels and URL follow).
+ */
+export function mountExtras(ctx: PageContext<AlgebraModel>): Extras {
   // ---- examples
   const presetsHeading = h('h2', { class: 'section-title', id: 'qa-presets-heading' });
   const presetsNote = h('p', { class: 'qa-note' });
   const said = h('p', { class: 'visually-hidden', 'aria-live': 'polite' });
-  let lang: Lang = document.documentElement.lang === 'en' ? 'en' : 'fr';
+  let lang: Lang = ctx.lang;
   const buttons = PRESETS.map((preset) => {
     const b = h('button', { type: 'button', class: 'chip', 'data-preset': preset.id });
     b.addEventListener('click', () => {
-      writeQuaternion('p', preset.p);
-      writeQuaternion('q', preset.q);
+      ctx.store.setParams({ p: preset.p, q: preset.q });
       said.textContent = WORDS[lang].loaded.replace('{name}', preset.label[lang]);
     });
     return { b, preset };
@@ -88,9 +77,11 @@ export function mountExtras(): Extras | null {
   );
 
   // ---- the table
-  const table = createHamiltonTable(lang);
-  controls.after(presets, table.element);
-
+  const table = createHamiltonTable(lang, (entries) => {
+    for (const name of ['pq', 'qp']) ctx.markEntries(name, entries, 'qa-from-table');
+  });
+  ctx.place(presets, 'after-controls');
+  ctx.place(table.element, 'after-controls');
   // ---- the annex's console, placed after the annex panels
   const consoleTitle = h('figcaption', { class: 'panel__caption' });
   const printedTitle = h('p', { class: 'qa-console__title' });
@@ -109,9 +100,7 @@ export function mountExtras(): Extras | null {
     h('div', { class: 'qa-console__scroll', tabindex: 0, role: 'group', 'aria-label': 'JavaScript' }, ours),
     h('p', { class: 'qa-console__gap' }, gapLabel, gapValue),
   );
-  const anchor = panels.querySelector('#panel-annexGap');
-  if (anchor) anchor.after(consoleFigure);
-  else panels.append(consoleFigure);
+  ctx.place(consoleFigure, { afterPanel: 'annexGap' });
 
   let shownLang: Lang | null = null;
   return {

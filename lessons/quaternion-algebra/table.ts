@@ -75,7 +75,11 @@ function sumText(a: Quat, b: Quat, unit: Unit, la: string, lb: string): { terms:
   return { terms: names.join(' '), values: values.join(' '), total };
 }
 
-export function createHamiltonTable(lang: Lang): HamiltonTable {
+/**
+ * Build the table; `markComponent(entries)` marks the component a cell lands on (data-entry,
+ * 1-based) in the live pq and qp panels, through the kit.
+ */
+export function createHamiltonTable(lang: Lang, markComponent: (entries: readonly number[]) => void): HamiltonTable {
   let words: (typeof WORDS)[Lang] = WORDS[lang];
   let selected: [Unit, Unit] = [1, 2];
   let latest: { p: Quat; q: Quat; pq: Quat; qp: Quat } | null = null;
@@ -164,8 +168,7 @@ export function createHamiltonTable(lang: Lang): HamiltonTable {
           : fill(inCycle(r, c) ? words.pairCycle : words.pairAgainst, { a, b, r: unitText(product), m: unitText(mirror) });
     // the component this cell lands on, marked in the live pq and qp panels (page contract:
     // data-matrix, and data-entry = the 1-based index in [q0, q1, q2, q3])
-    for (const el of document.querySelectorAll('.qa-from-table')) el.classList.remove('qa-from-table');
-    for (const name of ['pq', 'qp']) document.querySelector(`[data-matrix="${name}"] td[data-entry="${product.unit + 1}"]`)?.classList.add('qa-from-table');
+    markComponent([product.unit + 1]);
     if (!latest) return;
     const { p, q } = latest;
     const u = UNIT_NAMES[product.unit]!;

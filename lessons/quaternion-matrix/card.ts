@@ -1,18 +1,17 @@
 /**
- * Page glue of the quaternion ⇄ matrix lesson, on the main thread (the kit offers no hook for
- * these, so main.ts calls `show` from the lesson's `live`, which the kit runs after every update):
+ * The quaternion ⇄ matrix lesson's page part, on the main thread (main.ts places it after the
+ * panels and shows every update in it):
  * - the "case taken" box: max(Trace, M11, M22, M33) with its numbers, the chosen case's four
  *   formulas with the numbers substituted, the round trip (+q or −q), and the half-turn table
  *   (θ = 180° − δ about the current axis: the Trace case alone against the pivot);
- * - the largest candidate marked in the `pivot` panel;
- * - only the active input mode's controls shown.
+ * - the largest candidate marked in the `pivot` panel (through the kit: `markPivot`).
  * Everything shown is read from the model (lesson.ts, cases.ts): no state, no maths of its own.
  */
 import { formatNumber, MINUS } from '../../src/kit/format';
 import type { Lang } from '../../src/kit/i18n';
 import { h } from '../../src/kit/dom/html';
 import { caseLines, CASES } from './cases';
-import { formatError, MODE_PARAMS, pivotText, type Mode, type QuaternionMatrixModel } from './lesson';
+import { formatError, pivotText, type QuaternionMatrixModel } from './lesson';
 
 const SUB = ['₀', '₁', '₂', '₃'];
 
@@ -69,10 +68,14 @@ function setText(el: Element, text: string): void {
 
 export interface Card {
   readonly element: HTMLElement;
-  show(model: QuaternionMatrixModel, params: { mode: Mode }, lang: Lang): void;
+  show(model: QuaternionMatrixModel, lang: Lang): void;
 }
 
-export function createCard(): Card {
+/**
+ * Build the card; `markPivot(entries)` marks the `pivot` panel's cells (data-entry, 1-based) of
+ * the largest candidate ([] for none).
+ */
+export function createCard(markPivot: (entries: readonly number[]) => void): Card {
   const title = h('h2', { class: 'section-title', id: 'qm-card-title' });
   const note = h('p', { class: 'qm-card__note' });
   const maxLine = h('p', { class: 'qm-card__max' });
@@ -153,7 +156,7 @@ export function createCard(): Card {
 
   return {
     element,
-    show(model, params, lang) {
+    show(model, lang) {
       const t = TEXT[lang];
       setText(title, t.title);
       if (model.problem === null && model.R && model.candidates && model.pivot) lastValid = model;
@@ -161,22 +164,8 @@ export function createCard(): Card {
       setText(note, t.none);
       if (lastValid) render(lastValid, lang);
       element.hidden = lastValid === null;
-      markPivot(model);
-      showMode(params.mode);
+      const index = model.pivot ? CASES.indexOf(model.pivot) : -1;
+      markPivot(index >= 0 ? [index + 1] : []);
     },
   };
-}
-
-/** Mark the largest candidate's cell in the `pivot` panel (the kit draws the cells). */
-function markPivot(model: QuaternionMatrixModel): void {
-  const cells = document.querySelectorAll<HTMLElement>('[data-matrix="pivot"] td');
-  const index = model.pivot ? CASES.indexOf(model.pivot) : -1;
-  cells.forEach((td, k) => td.classList.toggle('qm-is-pivot', k === index));
-}
-
-/** Show only the controls the current input mode reads. */
-function showMode(mode: Mode): void {
-  for (const [m, names] of Object.entries(MODE_PARAMS) as [Mode, readonly string[]][]) {
-    for (const name of names) document.querySelector(`.controls [data-param="${name}"]`)?.classList.toggle('qm-off', m !== mode);
-  }
 }

@@ -268,6 +268,8 @@ export default defineLesson({
   params,
   steps: [{ id: 'q' }, { id: 'M' }, { id: 'pivot' }, { id: 'back' }, { id: 'precision' }],
   compute,
+  // only the active input mode's controls are shown
+  groups: { param: 'mode', params: Object.fromEntries(Object.entries(MODE_PARAMS).flatMap(([mode, names]) => names.map((n) => [n, [mode]]))) },
   status,
   statusSlots: STATUS_SLOTS,
   panels: [

@@ -1,17 +1,23 @@
+/**
+ * Mounts the quaternion ⇄ matrix lesson with its page part: the "case taken" card (card.ts),
+ * right after the panels, following every update; it marks the largest candidate in the `pivot`
+ * panel through the kit. The input mode's controls are shown by the kit (`groups` in lesson.ts).
+ */
 import { mountLesson } from '../../src/kit/mount';
 import { startViewportClient } from '../../src/runtime/viewport-client';
-import lesson from './lesson';
+import type { PagePart } from '../../src/kit/lesson';
+import lesson, { type QuaternionMatrixModel } from './lesson';
 import { createCard } from './card';
 import './quaternion-matrix.css';
 
-// The "case taken" box follows every update through the lesson's `live` (run by the kit after
-// the panels are drawn); it goes right after the panels, before the scene arrives.
-const card = createCard();
-await mountLesson({
-  ...lesson,
-  live: (model, params, lang) => {
-    card.show(model, params, lang);
-    return lesson.live!(model, params, lang);
-  },
-}, { scene: startViewportClient });
-document.querySelector('.lesson__side .panels')?.after(card.element);
+const caseCard: PagePart<QuaternionMatrixModel> = (ctx) => {
+  const card = createCard((entries) => ctx.markEntries('pivot', entries, 'qm-is-pivot'));
+  ctx.place(card.element, 'after-panels');
+  let lang = ctx.lang;
+  return {
+    update: (model) => card.show(model, lang),
+    setLang: (l) => (lang = l),
+  };
+};
+
+await mountLesson(lesson, { parts: [caseCard], scene: startViewportClient });

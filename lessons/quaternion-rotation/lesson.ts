@@ -329,6 +329,9 @@ export default defineLesson({
   params,
   steps: SECTIONS.map((id) => ({ id })),
   compute,
+  // the five sections are the five steps; each shows only its own controls, panels, prose and exercises
+  stepsFollow: 'section',
+  groups: { param: 'section', ...SECTION_OF },
   status: (m) => {
     if (m.degenerate) return { kind: 'degenerate', slot: `degenerate-${m.degenerate}` };
     if (m.section === 'euler' && m.euler.lock) return { kind: 'info', slot: `gimbal-${m.euler.lock}` };

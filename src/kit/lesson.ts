@@ -8,6 +8,8 @@ import type { Mat3, Mat4 } from '../math/types';
 import type { Lang } from './i18n';
 import type { Label, ParamSpec, ParamValues } from './params';
 import type { Viewport } from '../three/viewport';
+import type { Derive, LessonStore } from './store';
+import { exerciseSlots } from './exercises';
 
 /** The lesson's text in one language: named slots of HTML, typeset at build time. */
 export interface LessonText {
@@ -99,17 +101,32 @@ export interface SceneContext {
 }
 
 /**
- * A page part: a lesson's own main-thread DOM beyond the kit's (editors, a 2D figure, links),
- * that follows the model and may set parameters. Given to `mountLesson(spec, { parts })` by
- * the lesson's main.ts (lesson.ts stays pure), built right after the kit's layout, with or
- * without WebGL.
+ * Where a page part puts its element: under the 3D view, after the controls, after the panels,
+ * or right after one panel. Several parts placed at one spot follow each other in order.
  */
-export interface PageContext {
+export type PartPlace = 'below-viewport' | 'after-controls' | 'after-panels' | { readonly afterPanel: string };
+
+/**
+ * A page part: a lesson's own main-thread DOM beyond the kit's (editors, a 2D figure), that
+ * follows the model and may set parameters. Given to `mountLesson(spec, { parts })` by the
+ * lesson's main.ts (lesson.ts stays pure), built right after the kit's layout, with or without
+ * WebGL. It gets the store and the first model, never the kit's DOM: it places its own element,
+ * reads its words from the lesson's text (`partSlots`), and asks the kit for what it shows.
+ */
+export interface PageContext<M = unknown, P = unknown> {
+  /** The lesson's store: `setParams` to change parameters, `subscribe` to follow them. */
+  readonly store: LessonStore<P, M>;
+  /** The model the page opens with. */
+  readonly model: M;
   readonly lang: Lang;
-  /** The page's main regions, for a part to place its DOM (the prose is filled once its column is first shown; parts get an `update` then). */
-  readonly regions: { readonly viewport: HTMLElement; readonly controls: HTMLElement; readonly panels: HTMLElement; readonly prose: HTMLElement };
-  /** Change parameters (validated and clamped; the controls, the URL and the model follow). */
-  readonly setParams: (values: Readonly<Record<string, unknown>>) => void;
+  /** A slot of the lesson's text (HTML) in the language shown; list it in the lesson's `partSlots`. */
+  text(slot: string): string;
+  /** Put the part's element on the page. */
+  place(element: HTMLElement, where: PartPlace): void;
+  /** Mark these cells (data-entry, 1-based) of a live panel with a class of the lesson's CSS; [] clears. */
+  markEntries(panel: string, entries: readonly number[], className: string): void;
+  /** Point every link of the lesson's text whose href begins with `prefix` at `href` (kept on every redraw of the text). */
+  setLinks(prefix: string, href: string): void;
 }
 
 export interface PagePartHandle<M, P> {
@@ -118,7 +135,7 @@ export interface PagePartHandle<M, P> {
   setLang?(lang: Lang): void;
 }
 
-export type PagePart<M, P> = (ctx: PageContext) => PagePartHandle<M, P>;
+export type PagePart<M, P = unknown> = (ctx: PageContext<M, P>) => PagePartHandle<M, P>;
 
 export interface SceneHandle<M> {
   /** Bring the three.js objects up to date; `animate` is false under prefers-reduced-motion. */
@@ -162,20 +179,38 @@ export interface LessonSpec<S extends readonly ParamSpec[], M> {
    */
   readonly degenerateScene?: 'last-valid' | 'current';
 
+  /** Parameters that set others (a preset sets vectors, vectors select the preset): store.ts. */
+  readonly derive?: Derive<ParamValues<S>>;
+  /** Parts of the page shown only for some values of a choice parameter (a mode's inputs). */
+  readonly groups?: LessonGroups;
+  /** A choice parameter whose k-th option is step k: choosing it moves to its step, stepping chooses it. */
+  readonly stepsFollow?: S[number]['name'];
+  /** The slots the lesson's page parts read (`ctx.text`), checked in both languages like the kit's. */
+  readonly partSlots?: readonly string[];
+
   readonly text: Readonly<Record<Lang, LessonTextLoader>>;
   /** The view's accessible description, per language. */
   readonly viewLabel: Label;
+}
+
+/**
+ * What a choice parameter shows: for each control, panel, prose slot or exercise listed, the
+ * values of `param` where it is shown (anything not listed is always shown).
+ */
+export interface LessonGroups {
+  readonly param: string;
+  readonly params?: Readonly<Record<string, readonly string[]>>;
+  readonly panels?: Readonly<Record<string, readonly string[]>>;
+  readonly prose?: Readonly<Record<string, readonly string[]>>;
+  readonly exercises?: Readonly<Record<string, readonly string[]>>;
 }
 
 /** Every slot the kit itself reads for this lesson, whatever the language. */
 export function requiredSlots(spec: LessonSpec<readonly ParamSpec[], unknown>): string[] {
   const slots = ['intro', ...spec.prose, ...spec.steps.map((s) => `step-${s.id}`), ...spec.panels.map((p) => `panel-${p.name}`)];
   if (spec.status) slots.push(...(spec.statusSlots ?? []));
-  for (const e of spec.exercises) {
-    slots.push(`exercise-${e.id}`);
-    if (e.kind === 'state') slots.push(`exercise-${e.id}-done`);
-    else slots.push(...e.options.map((o) => `exercise-${e.id}-${o}`), `exercise-${e.id}-right`, `exercise-${e.id}-wrong`);
-  }
+  for (const e of spec.exercises) slots.push(...exerciseSlots(e));
+  slots.push(...(spec.partSlots ?? []));
   return slots;
 }
 

@@ -1,32 +1,35 @@
 /**
- * Runs a lesson in the page. One direction of data:
- *   URL query ⇄ params → compute (pure) → model → { panels, scene }
- * The URL follows the state with replaceState (debounced: no history entry per slider tick and
- * no browser throttling warning). A degenerate model is announced in role="status" and the scene
- * keeps its last valid picture. Without WebGL, everything but the 3D view still works.
+ * Runs a lesson in the page: the wiring of the kit's parts. One direction of data:
+ *   URL query ⇄ store (params, step, lang) → compute (pure) → model → { panels, parts, scene }
+ * Every input goes through the store (store.ts), which runs one update per animation frame; its
+ * subscriber below draws that update. The pieces: url-sync.ts (the URL), dom/layout.ts (the
+ * page's regions), dom/steps.ts and steps.ts (the step bar, the keys), dom/exercises.ts,
+ * dom/status.ts (notices, the model's status), dom/controls.ts, dom/panels.ts, dom/groups.ts.
+ * A degenerate model is announced in role="status" and the scene keeps its last valid picture.
+ * Without WebGL, everything but the 3D view still works. The body's `data-rev` is the revision
+ * the panels show; the viewport's, the one the scene has drawn.
  */
 // the font-display: swap variant: text shows at once, the maths fonts swap in when they arrive
 import 'katex/dist/katex-swap.min.css';
 import '../styles/base.css';
 import '../styles/lesson.css';
-import { chooseLang, fill, ui, type Lang, type UiStrings } from './i18n';
+import { chooseLang, ui, type Lang, type UiStrings } from './i18n';
 import type { Decimals } from './format';
-import { clampValue, defaults, parseKitOptions, parseParams, serializeParams, type Notice, type ParamSpec, type ParamValue, type ParamValues } from './params';
-import { missingSlots, type LessonSpec, type PagePart, type PagePartHandle } from './lesson';
+import { defaults, type Notice, type ParamSpec, type ParamValue, type ParamValues } from './params';
+import { missingSlots, type LessonSpec, type PagePart, type PagePartHandle, type PartPlace } from './lesson';
+import { createStore, type LessonStore, type StoreChange, type StoreState } from './store';
+import { createUrlWriter, readUrl, urlQuery } from './url-sync';
+import { keyAction, stepAfter } from './steps';
 import { buildControls } from './dom/controls';
 import { buildPanels, type MatrixView } from './dom/panels';
+import { buildLayout } from './dom/layout';
+import { buildStepBar } from './dom/steps';
+import { buildExercises } from './dom/exercises';
+import { renderStatus } from './dom/status';
+import { showGroups } from './dom/groups';
 import { focusableWhileOverflowing } from './dom/scrollable';
-import { h, trustedHtml } from './dom/html';
+import { h } from './dom/html';
 import type { SceneClient, StartSceneClient } from './scene-port';
-
-interface State<S extends readonly ParamSpec[]> {
-  params: ParamValues<S>;
-  step: number;
-  decimals: Decimals;
-  view: MatrixView;
-  lang: Lang;
-  present: boolean;
-}
 
 function storedLang(): string | null {
   try {
@@ -47,23 +50,16 @@ export interface MountOptions<M, P> {
   readonly scene?: StartSceneClient;
 }
 
-export async function mountLesson<const S extends readonly ParamSpec[], M>(spec: LessonSpec<S, M>, options: MountOptions<M, ParamValues<S>> = {}): Promise<void> {
+/** Build the lesson's page and run it; resolves once the first update is on screen. */
+export async function mountLesson<const S extends readonly ParamSpec[], M>(spec: LessonSpec<S, M>, options: MountOptions<M, ParamValues<S>> = {}): Promise<LessonStore<ParamValues<S>, M>> {
+  type P = ParamValues<S>;
   const root = options.root ?? document.body;
-  const query = location.search;
-  const parsed = parseParams(spec.params, query);
-  const kit = parseKitOptions(query);
-  const stepQuery = new URLSearchParams(query).get('step');
-  const stepParam = stepQuery === null || stepQuery.trim() === '' ? NaN : Number(stepQuery);
-  const state: State<S> = {
-    params: parsed.values,
-    step: Number.isInteger(stepParam) && stepParam >= 0 && stepParam < spec.steps.length ? stepParam : spec.steps.length - 1,
-    decimals: 4,
-    view: 'written',
-    lang: kit.lang ?? chooseLang(null, storedLang(), navigator.languages),
-    present: kit.present,
-  };
-  let notices: readonly Notice[] = [...parsed.notices, ...kit.notices];
-  let strings: UiStrings = ui[state.lang];
+  const opened = readUrl(spec.params, location.search, spec.steps.length);
+  let notices: readonly Notice[] = opened.notices;
+  let present = opened.present;
+  let decimals: Decimals = 4;
+  let view: MatrixView = 'written';
+
   // Only the language shown is loaded; the other one when the learner switches.
   const texts: Partial<Record<Lang, Readonly<Record<string, string>>>> = {};
   const loadText = async (lang: Lang) => {
@@ -75,75 +71,33 @@ export async function mountLesson<const S extends readonly ParamSpec[], M>(spec:
     }
     return texts[lang]!;
   };
-  let text = await loadText(state.lang);
+  const firstLang = opened.lang ?? chooseLang(null, storedLang(), navigator.languages);
+  let text = await loadText(firstLang);
+  let strings: UiStrings = ui[firstLang];
 
-  // ---- layout -------------------------------------------------------------------------------
-  const homeLink = h('a', { class: 'lesson-header__home', href: '../../' });
-  const title = h('h1', { class: 'lesson-header__title' });
-  const langButton = h('button', { type: 'button', class: 'button', id: 'lang-switch' });
-  const presentButton = h('button', { type: 'button', class: 'button', id: 'present-toggle', 'aria-pressed': 'false' });
-  const helpButton = h('button', { type: 'button', class: 'button button--icon', id: 'help-toggle', 'aria-haspopup': 'dialog' }, '?');
-  const header = h(
-    'header',
-    { class: 'site-header lesson-header' },
-    h('div', { class: 'site-header__inner' }, h('div', {}, homeLink, title), h('div', { class: 'lesson-header__tools' }, presentButton, langButton, helpButton)),
-  );
-
-  const status = h('div', { class: 'status', role: 'status', 'aria-live': 'polite' });
-  const viewportBox = h('div', { class: 'viewport', id: 'viewport' });
-  const viewportMessage = h('p', { class: 'viewport__message', hidden: true });
-  viewportBox.append(viewportMessage);
-
-  const stepPrev = h('button', { type: 'button', class: 'button button--step', id: 'step-prev' }, '←');
-  const stepNext = h('button', { type: 'button', class: 'button button--step', id: 'step-next' }, '→');
-  const stepLabel = h('p', { class: 'steps__label', 'aria-live': 'polite' });
-  const stepText = h('div', { class: 'steps__text' });
-  const stepDots = h('ol', { class: 'steps__dots' });
-  const stepsHeading = h('h2', { class: 'visually-hidden' });
-  const steps = h('section', { class: 'steps', 'aria-labelledby': 'steps-heading' }, stepsHeading, h('div', { class: 'steps__bar' }, stepPrev, stepDots, stepNext), stepLabel, stepText);
-  stepsHeading.id = 'steps-heading';
-
-  const controlsHeading = h('h2', { class: 'section-title', id: 'controls-heading' });
-  const resetButton = h('button', { type: 'button', class: 'button button--quiet', id: 'reset' });
-  const precisionLabel = h('label', { for: 'precision' });
-  const precision = h('select', { id: 'precision', name: 'precision' }, ...[2, 4, 6].map((d) => h('option', { value: d, selected: d === state.decimals }, String(d))));
-  const viewLegend = h('legend');
-  const viewHelp = h('p', { class: 'view-help' });
-  const viewRadios = (['written', 'transposed', 'memory'] as const).map((v) => {
-    const input = h('input', { type: 'radio', name: 'matrix-view', value: v, id: `view-${v}`, checked: v === state.view });
-    const label = h('label', { for: input.id, class: 'chip chip--radio' }, input, h('span'));
-    return { v, input, label };
+  const store = createStore<P, M>({
+    specs: spec.params,
+    compute: spec.compute,
+    params: opened.params,
+    given: opened.given,
+    step: opened.step,
+    steps: spec.steps.length,
+    lang: firstLang,
+    derive: spec.derive,
+    stepsFollow: spec.stepsFollow,
+    schedule: (fn) => requestAnimationFrame(fn),
   });
-  const viewField = h('fieldset', { class: 'view-switch' }, viewLegend, ...viewRadios.map((r) => r.label), viewHelp);
+  const now = () => store.get();
 
-  const formulasHeading = h('h2', { class: 'section-title', id: 'formulas-heading' });
-  const panelsSection = h('section', { class: 'panels', 'aria-labelledby': 'formulas-heading' }, formulasHeading);
-  const controlsSection = h('section', { class: 'controls', 'aria-labelledby': 'controls-heading' }, controlsHeading);
-  const prose = h('article', { class: 'prose' });
-  const exercisesSection = h('section', { class: 'exercises prose', 'aria-labelledby': 'exercises-heading' });
-
-  const dialogTitle = h('h2', { id: 'help-title' });
-  const dialogList = h('ul');
-  const dialogClose = h('button', { type: 'button', class: 'button' });
-  const dialog = h('dialog', { class: 'help', 'aria-labelledby': 'help-title' }, dialogTitle, dialogList, dialogClose);
-
-  const proseColumn = h('div', { class: 'lesson__prose' }, prose, exercisesSection);
-  const main = h(
-    'main',
-    { class: 'lesson', id: 'main' },
-    // the stage sticks while the side column scrolls, and only then: its wrapper spans the first row
-    h('div', { class: 'lesson__stage' }, h('div', { class: 'lesson__stage-sticky' }, viewportBox, steps)),
-    h('div', { class: 'lesson__side' }, status, controlsSection, panelsSection),
-    proseColumn,
-  );
-  root.replaceChildren(header, main, dialog);
-
-  // ---- controls and panels --------------------------------------------------------------------
-  const controls = buildControls(spec.params, state.params as Record<string, ParamValue>, state.lang, (name, value) => {
-    state.params = { ...state.params, [name]: value };
-    update();
+  // ---- layout, controls, panels, steps, exercises ---------------------------------------------
+  const L = buildLayout(root, decimals, view);
+  // what each control last reported: the update does not write a value back into the field being typed in
+  const fromControls = new Map<string, ParamValue>();
+  const controls = buildControls(spec.params, now().params as Record<string, ParamValue>, firstLang, (name, value) => {
+    fromControls.set(name, value);
+    store.setParams({ [name]: value });
   }, (l) => ui[l].numberInvalid);
-  controlsSection.append(controls.element, h('div', { class: 'controls__tools' }, resetButton, h('span', { class: 'precision' }, precisionLabel, precision)), viewField);
+  L.controlsSection.append(controls.element, L.controlsTools, L.viewField);
 
   const panels = buildPanels(spec.panels, spec.formulas, async (code) => {
     try {
@@ -153,274 +107,205 @@ export async function mountLesson<const S extends readonly ParamSpec[], M>(spec:
       return false;
     }
   });
-  panelsSection.append(panels.element);
-
-  // ---- exercises ------------------------------------------------------------------------------
-  const exerciseViews = spec.exercises.map((ex) => {
-    const question = h('div', { class: 'exercise__question' });
-    const feedback = h('div', { class: 'exercise__feedback', 'aria-live': 'polite' });
-    const box = h('section', { class: 'exercise', 'data-exercise': ex.id }, question);
-    let answered: string | null = null;
-    const options = ex.kind === 'choice'
-      ? ex.options.map((o) => {
-          const input = h('input', { type: 'radio', name: `exercise-${ex.id}`, value: o, id: `exercise-${ex.id}-${o}` });
-          const label = h('label', { for: input.id, class: 'exercise__option' }, input, h('span'));
-          input.addEventListener('change', () => {
-            answered = o;
-            refresh();
-          });
-          return { o, label };
-        })
-      : [];
-    if (options.length) box.append(h('div', { class: 'exercise__options', role: 'radiogroup' }, ...options.map((x) => x.label)));
-    box.append(feedback);
-    const refresh = () => {
-      if (ex.kind === 'state') {
-        const done = ex.check(state.params, model);
-        box.classList.toggle('is-done', done);
-        feedback.innerHTML = done ? text[`exercise-${ex.id}-done`]! : `<p>${strings.exerciseWaiting}</p>`;
-      } else {
-        box.classList.toggle('is-done', answered === ex.answer);
-        box.classList.toggle('is-wrong', answered !== null && answered !== ex.answer);
-        feedback.innerHTML = answered === null ? '' : text[`exercise-${ex.id}-${answered === ex.answer ? 'right' : 'wrong'}`]!;
-      }
-    };
-    const setLang = () => {
-      question.innerHTML = text[`exercise-${ex.id}`]!;
-      options.forEach(({ o, label }) => {
-        const span = label.lastElementChild!;
-        span.innerHTML = text[`exercise-${ex.id}-${o}`]!;
-        // A typeset option's name for assistive technology: its visible glyphs, not the LaTeX source.
-        const visible = [...span.querySelectorAll('.katex-html')].map((e) => e.textContent).join(' ');
-        label.firstElementChild!.setAttribute('aria-label', (visible || span.textContent || o).replace(/[\u200b\s]+/g, ' ').trim());
-      });
-      refresh();
-    };
-    return { box, refresh, setLang };
-  });
+  L.panelsSection.append(panels.element);
+  const stepBar = buildStepBar(L.steps, spec.steps.length, (k) => store.setStep(k));
+  const exercises = buildExercises(spec.exercises, now());
   const exercisesHeading = h('h2', { id: 'exercises-heading' });
-  exercisesSection.append(exercisesHeading, ...exerciseViews.map((e) => e.box));
-  if (!spec.exercises.length) exercisesSection.hidden = true;
+  L.exercisesSection.append(exercisesHeading, ...exercises.boxes);
+  if (!spec.exercises.length) L.exercisesSection.hidden = true;
 
-  // ---- model ----------------------------------------------------------------------------------
-  let model: M = spec.compute(state.params);
+  // ---- what an update draws ---------------------------------------------------------------------
   let lastValid: M | null = null;
   let client: SceneClient | null = null;
   let sceneReady = false;
-  let partHandles: PagePartHandle<M, ParamValues<S>>[] = [];
+  let partHandles: PagePartHandle<M, P>[] = [];
   let viewportProblem: 'noWebGL' | 'contextLost' | 'sceneFailed' | 'sceneLoading' | null = null;
-
-  const renderStatus = () => {
-    status.replaceChildren();
-    for (const n of notices) {
-      const name = spec.params.find((p) => p.name === n.param)?.label[state.lang] ?? n.param;
-      const template = n.param === 'lang' ? strings.noticeLang : n.kind === 'clamped' ? strings.noticeClamped : strings.noticeInvalid;
-      // given is the raw URL text: inserted as text, never as HTML
-      status.append(h('p', { class: 'status__notice' }, fill(template, { param: name, given: n.given, used: n.used ?? '' })));
-    }
-    const s = spec.status?.(model, state.params);
-    if (s) status.append(trustedHtml('div', { class: `status__model status__model--${s.kind}`, 'data-status': s.kind }, text[s.slot] ?? s.slot));
-    status.hidden = status.childElementCount === 0;
-  };
+  const links = new Map<string, string>();
+  const urlWriter = createUrlWriter(
+    (q) => history.replaceState(null, '', `${location.pathname}?${q}${location.hash}`),
+    120,
+    { set: (fn, ms) => window.setTimeout(fn, ms), clear: (id) => clearTimeout(id) },
+  );
+  const writeUrl = () => urlWriter.write(urlQuery(spec.params, { ...now(), present }, spec.steps.length));
 
   const renderLive = () => {
     if (!spec.live) return;
-    const values = spec.live(model, state.params, state.lang);
+    const s = now();
+    const values = spec.live(s.model, s.params, s.lang);
     for (const el of document.querySelectorAll<HTMLElement>('[data-live]')) {
       const v = values[el.dataset.live!];
       if (v !== undefined && el.textContent !== v) el.textContent = v;
     }
   };
-
+  const applyLinks = () => {
+    for (const [prefix, href] of links) {
+      for (const a of L.main.querySelectorAll<HTMLAnchorElement>(`a[href^="${CSS.escape(prefix)}"]`)) {
+        if (a.getAttribute('href') !== href) a.setAttribute('href', href);
+      }
+    }
+  };
+  const groups = () => {
+    if (spec.groups) showGroups(L.main, spec.groups, String((now().params as Record<string, ParamValue>)[spec.groups.param]));
+  };
+  const renderStatusBox = () => renderStatus(L.status, notices, spec.status?.(now().model, now().params), spec.params, now().lang, strings, text);
   const renderSteps = () => {
-    const n = spec.steps.length;
-    stepPrev.disabled = state.step <= 0;
-    stepNext.disabled = state.step >= n - 1;
-    stepLabel.textContent = fill(strings.stepOf, { n: state.step + 1, total: n });
-    stepText.innerHTML = text[`step-${spec.steps[state.step]!.id}`] ?? '';
-    [...stepDots.children].forEach((li, k) => li.firstElementChild!.setAttribute('aria-current', k === state.step ? 'step' : 'false'));
-    panels.setStep(state.step);
+    const s = now();
+    stepBar.render(s.step, text[`step-${spec.steps[s.step]!.id}`] ?? '');
+    panels.setStep(s.step);
   };
+  const renderPanels = () => panels.update(now().model, decimals, view);
 
-  // The scene may be in a worker: it gets a copy of the model (plain data) and the step.
+  // The scene may be in a worker: it gets a copy of the model (plain data), the step and the revision.
   const updateScene = () => {
-    const shown = spec.degenerateScene === 'current' ? model : lastValid;
+    const s = now();
+    const shown = spec.degenerateScene === 'current' ? s.model : lastValid;
     if (!client || shown === null) return;
-    client.send({ type: 'update', model: shown, step: state.step, animate: sceneReady && !reducedMotion(), rev: 0 }); // rev: the store's revision (the kit issue)
+    client.send({ type: 'update', model: shown, step: s.step, animate: sceneReady && !reducedMotion(), rev: s.rev });
   };
 
-  let urlTimer: number | undefined;
-  const writeUrl = () => {
-    clearTimeout(urlTimer);
-    urlTimer = window.setTimeout(() => {
-      const q = serializeParams(spec.params, state.params, { lang: state.lang, present: state.present });
-      const stepQ = state.step === spec.steps.length - 1 ? '' : `&step=${state.step}`;
-      history.replaceState(null, '', `${location.pathname}?${q}${stepQ}${location.hash}`);
-    }, 120);
-  };
-
-  function update(): void {
+  function draw(s: StoreState<P, M>, change: StoreChange): void {
     const t0 = performance.now();
-    model = spec.compute(state.params);
-    const s = spec.status?.(model, state.params);
-    if (s?.kind !== 'degenerate') lastValid = model;
-    panels.update(model, state.decimals, state.view);
-    exerciseViews.forEach((e) => e.refresh());
-    renderStatus();
-    renderLive(); // after the status: its text may hold {{live}} values too
-    for (const part of partHandles) part.update?.(model, state.params, state.step);
+    if (change.lang) applyLang();
+    if (change.params.size) {
+      const shown: Record<string, ParamValue> = {};
+      for (const name of change.params) {
+        const v = (s.params as Record<string, ParamValue>)[name]!;
+        if (fromControls.get(name) !== v) shown[name] = v;
+      }
+      controls.set(shown);
+      if (spec.status?.(s.model, s.params)?.kind !== 'degenerate') lastValid = s.model;
+      renderPanels();
+      exercises.refresh(s.params, s.model);
+      renderStatusBox();
+      groups();
+    }
+    if (change.step || change.lang) renderSteps();
+    renderLive(); // after the status and the step text: they may hold {{live}} values too
+    applyLinks();
+    for (const part of partHandles) part.update?.(s.model, s.params, s.step);
     updateScene();
+    fromControls.clear();
+    document.body.dataset.rev = String(s.rev);
     performance.measure('lesson-update', { start: t0, end: performance.now() });
     writeUrl();
   }
+  store.subscribe(draw);
 
   // ---- language -------------------------------------------------------------------------------
-  const applyLang = () => {
-    strings = ui[state.lang];
-    text = texts[state.lang]!;
-    document.documentElement.lang = state.lang;
-    document.title = `${spec.title[state.lang]} — ${strings.siteTitle}`;
-    homeLink.textContent = strings.siteTitle;
-    homeLink.setAttribute('href', `../../?lang=${state.lang}`);
-    title.textContent = spec.title[state.lang];
-    langButton.textContent = strings.switchTo;
-    langButton.setAttribute('lang', state.lang === 'fr' ? 'en' : 'fr');
-    presentButton.textContent = state.present ? strings.presentOff : strings.presentOn;
-    helpButton.setAttribute('aria-label', strings.shortcutsTitle);
-    helpButton.title = strings.shortcutsTitle;
-    stepsHeading.textContent = strings.stepsHeading;
-    stepPrev.setAttribute('aria-label', strings.stepPrevious);
-    stepNext.setAttribute('aria-label', strings.stepNext);
-    stepDots.replaceChildren(
-      ...spec.steps.map((s, k) => {
-        const b = h('button', { type: 'button', class: 'steps__dot', 'data-step': k, 'aria-label': fill(strings.stepOf, { n: k + 1, total: spec.steps.length }) }, String(k + 1));
-        b.addEventListener('click', () => goToStep(k));
-        return h('li', {}, b);
-      }),
-    );
-    controlsHeading.textContent = strings.controlsHeading;
-    resetButton.textContent = strings.reset;
-    precisionLabel.textContent = strings.precision;
-    viewLegend.textContent = strings.viewMode;
+  function applyLang(): void {
+    const lang = now().lang;
+    strings = ui[lang];
+    text = texts[lang]!;
+    document.documentElement.lang = lang;
+    document.title = `${spec.title[lang]} — ${strings.siteTitle}`;
+    L.homeLink.textContent = strings.siteTitle;
+    L.homeLink.setAttribute('href', `../../?lang=${lang}`);
+    L.title.textContent = spec.title[lang];
+    L.langButton.textContent = strings.switchTo;
+    L.langButton.setAttribute('lang', lang === 'fr' ? 'en' : 'fr');
+    L.presentButton.textContent = present ? strings.presentOff : strings.presentOn;
+    L.helpButton.setAttribute('aria-label', strings.shortcutsTitle);
+    L.helpButton.title = strings.shortcutsTitle;
+    stepBar.setLang(strings);
+    L.controlsHeading.textContent = strings.controlsHeading;
+    L.resetButton.textContent = strings.reset;
+    L.precisionLabel.textContent = strings.precision;
+    L.viewLegend.textContent = strings.viewMode;
     const viewNames = { written: strings.viewWritten, transposed: strings.viewTransposed, memory: strings.viewMemory };
-    viewRadios.forEach((r) => (r.label.lastElementChild!.textContent = viewNames[r.v]));
+    L.viewRadios.forEach((r) => (r.label.lastElementChild!.textContent = viewNames[r.v]));
     renderViewHelp();
-    formulasHeading.textContent = strings.formulasHeading;
+    L.formulasHeading.textContent = strings.formulasHeading;
     exercisesHeading.textContent = strings.exercisesHeading;
     renderProse();
-    dialogTitle.textContent = strings.shortcutsTitle;
-    dialogList.replaceChildren(...[strings.shortcutPresent, strings.shortcutSteps, strings.shortcutFullscreen, strings.shortcutHelp, strings.shortcutEscape].map((s) => h('li', {}, s)));
-    dialogClose.textContent = strings.close;
-    viewportBox.setAttribute('aria-label', spec.viewLabel[state.lang]);
-    controls.setLang(state.lang);
-    panels.setLang(state.lang, strings, text);
-    exerciseViews.forEach((e) => e.setLang());
-    client?.send({ type: 'lang', lang: state.lang });
-    client?.setLabel(spec.viewLabel[state.lang]);
-    for (const part of partHandles) part.setLang?.(state.lang);
+    L.dialogTitle.textContent = strings.shortcutsTitle;
+    L.dialogList.replaceChildren(...[strings.shortcutPresent, strings.shortcutSteps, strings.shortcutFullscreen, strings.shortcutHelp, strings.shortcutEscape].map((x) => h('li', {}, x)));
+    L.dialogClose.textContent = strings.close;
+    L.viewportBox.setAttribute('aria-label', spec.viewLabel[lang]);
+    controls.setLang(lang);
+    panels.setLang(lang, strings, text);
+    exercises.setText(text, strings);
+    client?.send({ type: 'lang', lang });
+    client?.setLabel(spec.viewLabel[lang]);
+    for (const part of partHandles) part.setLang?.(lang);
+    renderStatusBox();
     renderViewportMessage();
-    renderSteps();
-  };
+  }
 
   // The prose is the page's largest HTML: it is parsed when its column is first shown (below).
   let proseShown = false;
   function renderProse(): void {
     if (!proseShown) return;
-    prose.innerHTML = ['intro', ...spec.prose].map((slot) => `<section class="prose__section" data-slot="${slot}">${text[slot]}</section>`).join('');
-    focusableWhileOverflowing(prose.querySelectorAll<HTMLElement>('div.formula'), () => strings.formulaScrolls);
+    L.prose.innerHTML = ['intro', ...spec.prose].map((slot) => `<section class="prose__section" data-slot="${slot}">${text[slot]}</section>`).join('');
+    focusableWhileOverflowing(L.prose.querySelectorAll<HTMLElement>('div.formula'), () => strings.formulaScrolls);
+    groups();
   }
 
-  const renderViewportMessage = () => {
-    viewportMessage.hidden = viewportProblem === null;
-    viewportMessage.textContent = viewportProblem ? strings[viewportProblem] : '';
-    viewportBox.classList.toggle('viewport--problem', viewportProblem !== null && viewportProblem !== 'sceneLoading');
-  };
-
-  // ---- steps and presentation -----------------------------------------------------------------
-  function goToStep(k: number): void {
-    const next = Math.max(0, Math.min(spec.steps.length - 1, k));
-    if (next === state.step) return;
-    state.step = next;
-    renderSteps();
-    renderLive(); // the step's text was rewritten: fill its {{live}} values
-    for (const part of partHandles) part.update?.(model, state.params, state.step);
-    updateScene();
-    writeUrl();
+  function renderViewportMessage(): void {
+    L.viewportMessage.hidden = viewportProblem === null;
+    L.viewportMessage.textContent = viewportProblem ? strings[viewportProblem] : '';
+    L.viewportBox.classList.toggle('viewport--problem', viewportProblem !== null && viewportProblem !== 'sceneLoading');
   }
-  stepPrev.addEventListener('click', () => goToStep(state.step - 1));
-  stepNext.addEventListener('click', () => goToStep(state.step + 1));
+  function renderViewHelp(): void {
+    L.viewHelp.textContent = { written: strings.viewWrittenHelp, transposed: strings.viewTransposedHelp, memory: strings.viewMemoryHelp }[view];
+  }
 
+  // ---- presentation, language, reset, precision, view, keys -----------------------------------
   const setPresent = (on: boolean) => {
-    state.present = on;
+    present = on;
     document.body.classList.toggle('present', on);
-    presentButton.setAttribute('aria-pressed', String(on));
-    presentButton.textContent = on ? strings.presentOff : strings.presentOn;
+    L.presentButton.setAttribute('aria-pressed', String(on));
+    L.presentButton.textContent = on ? strings.presentOff : strings.presentOn;
     writeUrl();
   };
-  presentButton.addEventListener('click', () => setPresent(!state.present));
-  langButton.addEventListener('click', async () => {
-    const next: Lang = state.lang === 'fr' ? 'en' : 'fr';
+  L.presentButton.addEventListener('click', () => setPresent(!present));
+  L.langButton.addEventListener('click', async () => {
+    const next: Lang = now().lang === 'fr' ? 'en' : 'fr';
     await loadText(next);
-    state.lang = next;
     try {
-      localStorage.setItem('lang', state.lang);
+      localStorage.setItem('lang', next);
     } catch {
       /* the URL keeps the choice */
     }
-    applyLang();
-    update();
+    store.setLang(next);
   });
-  resetButton.addEventListener('click', () => {
-    state.params = defaults(spec.params);
-    controls.set(state.params as Record<string, ParamValue>);
+  L.resetButton.addEventListener('click', () => {
     notices = [];
-    update();
+    renderStatusBox();
+    store.setParams(defaults(spec.params) as Record<string, unknown>);
   });
-  precision.addEventListener('change', () => {
-    state.decimals = Number(precision.value) as Decimals;
-    update();
+  L.precision.addEventListener('change', () => {
+    decimals = Number(L.precision.value) as Decimals;
+    renderPanels();
   });
-  viewRadios.forEach((r) =>
+  L.viewRadios.forEach((r) =>
     r.input.addEventListener('change', () => {
       if (!r.input.checked) return;
-      state.view = r.v;
+      view = r.v;
       renderViewHelp();
-      update();
+      renderPanels();
     }),
   );
-  function renderViewHelp(): void {
-    viewHelp.textContent = { written: strings.viewWrittenHelp, transposed: strings.viewTransposedHelp, memory: strings.viewMemoryHelp }[state.view];
-  }
-  helpButton.addEventListener('click', () => dialog.showModal());
-  dialogClose.addEventListener('click', () => dialog.close());
+  L.helpButton.addEventListener('click', () => L.dialog.showModal());
+  L.dialogClose.addEventListener('click', () => L.dialog.close());
 
   document.addEventListener('keydown', (e) => {
-    if (e.ctrlKey || e.metaKey || e.altKey) return;
-    if (e.defaultPrevented) return; // a widget (a grid, a lesson's table) used the key already
     const target = e.target as HTMLElement;
-    const typing = target.closest('input, select, textarea, [contenteditable="true"]') !== null;
-    if (typing || dialog.open) return;
-    if (e.key === 'p' || e.key === 'P') setPresent(!state.present);
-    else if (e.key === 'ArrowRight' && spec.steps.length > 1) goToStep(state.step + 1);
-    else if (e.key === 'ArrowLeft' && spec.steps.length > 1) goToStep(state.step - 1);
-    else if (e.key === 'f' || e.key === 'F') {
+    const action = keyAction({
+      key: e.key,
+      modified: e.ctrlKey || e.metaKey || e.altKey,
+      handled: e.defaultPrevented,
+      typing: target.closest('input, select, textarea, [contenteditable="true"]') !== null,
+      dialogOpen: L.dialog.open,
+    }, spec.steps.length);
+    if (action === null) return;
+    if (action === 'present') setPresent(!present);
+    else if (action === 'next' || action === 'previous') store.setStep(stepAfter(now().step, action, spec.steps.length));
+    else if (action === 'fullscreen') {
       if (document.fullscreenElement) void document.exitFullscreen();
       else void document.documentElement.requestFullscreen?.().catch(() => undefined);
-    } else if (e.key === '?') dialog.showModal();
-    else return;
+    } else L.dialog.showModal();
     e.preventDefault();
   });
-
-  /** Parameters changed from the scene (a drag): validated like any input, then one update. */
-  function setParams(values: Readonly<Record<string, unknown>>): void {
-    const next: Record<string, ParamValue> = { ...(state.params as Record<string, ParamValue>) };
-    for (const p of spec.params as readonly ParamSpec[]) {
-      if (p.name in values) next[p.name] = clampValue(p, values[p.name] as never) as ParamValue;
-    }
-    state.params = next as ParamValues<S>;
-    controls.set(next);
-    update();
-  }
 
   // ---- the 3D view (after the formulas are on screen; in a worker where the browser can) -----
   const startScene = () => {
@@ -430,61 +315,98 @@ export async function mountLesson<const S extends readonly ParamSpec[], M>(spec:
     viewportProblem = 'sceneLoading';
     renderViewportMessage();
     client = options.scene({
-      box: viewportBox,
+      box: L.viewportBox,
       slug: spec.slug,
-      lang: state.lang,
-      label: spec.viewLabel[state.lang],
+      lang: now().lang,
+      label: spec.viewLabel[now().lang],
       loadScene: spec.scene,
-      onSetParams: setParams,
+      onSetParams: (values) => store.setParams(values),
+      onDrawn: (rev) => {
+        L.viewportBox.dataset.rev = String(rev);
+      },
       onStatus: (status) => {
         performance.mark(`scene:${status}`);
         if (status === 'ready') {
           sceneReady = true;
           viewportProblem = null;
-          viewportBox.dataset.scene = 'ready';
-          viewportBox.dataset.sceneThread = client?.mode ?? '';
+          L.viewportBox.dataset.scene = 'ready';
+          L.viewportBox.dataset.sceneThread = client?.mode ?? '';
         } else if (status === 'contextRestored') viewportProblem = null;
         else viewportProblem = status === 'noWebGL' ? 'noWebGL' : status === 'contextLost' ? 'contextLost' : 'sceneFailed';
-        if (status === 'noWebGL') viewportBox.querySelector('canvas')?.remove();
+        if (status === 'noWebGL') L.viewportBox.querySelector('canvas')?.remove();
         renderViewportMessage();
       },
     });
     updateScene();
     // Simulate a lost GPU (the browser tests check the page's recovery; no user can reach this).
-    viewportBox.addEventListener('simulate-context', (e) => {
+    L.viewportBox.addEventListener('simulate-context', (e) => {
       const action = (e as CustomEvent<string>).detail === 'restore' ? 'restore-context' : 'lose-context';
       client?.send({ type: 'simulate', action });
     });
   };
 
+  // ---- page parts: the store, the first model, their own words, a place ------------------------
+  const placed = new Map<string, Element>();
+  const place = (element: HTMLElement, where: PartPlace) => {
+    const key = typeof where === 'string' ? where : `panel:${where.afterPanel}`;
+    const anchor =
+      placed.get(key) ??
+      (where === 'below-viewport' ? L.viewportBox
+        : where === 'after-controls' ? L.controlsSection
+          : where === 'after-panels' ? L.panelsSection
+            : panels.element.querySelector(`[data-panel="${CSS.escape(where.afterPanel)}"]`));
+    if (anchor) anchor.after(element);
+    else panels.element.append(element);
+    placed.set(key, element);
+  };
+  const markEntries = (panel: string, entries: readonly number[], className: string) => {
+    for (const td of panels.element.querySelectorAll<HTMLElement>(`[data-matrix="${CSS.escape(panel)}"] td`)) {
+      td.classList.toggle(className, entries.includes(Number(td.dataset.entry)));
+    }
+  };
   partHandles = (options.parts ?? []).map((part) =>
-    part({ lang: state.lang, setParams, regions: { viewport: viewportBox, controls: controlsSection, panels: panelsSection, prose } }),
+    part({
+      store,
+      model: now().model,
+      lang: now().lang,
+      text: (slot) => text[slot] ?? '',
+      place,
+      markEntries,
+      setLinks: (prefix, href) => {
+        links.set(prefix, href);
+        applyLinks();
+      },
+    }),
   );
+
   // The panels, the prose and the exercises are laid out one per frame after the first paint,
   // so that no single task lays out the whole page (a slow phone stays responsive meanwhile).
   // They are appended below what is already on screen: nothing moves.
   // (The prose and the exercises come last, all at once: until then nothing is below the panels.)
-  const later = [...panels.element.children, proseColumn] as HTMLElement[];
+  const later = [...panels.element.children, L.proseColumn] as HTMLElement[];
   for (const el of later) el.classList.add('is-pending');
   const revealLater = async () => {
     for (const el of later) {
       await new Promise<void>((resolve) => requestAnimationFrame(() => setTimeout(resolve, 0)));
-      if (el === proseColumn) {
+      if (el === L.proseColumn) {
         proseShown = true;
         renderProse();
-        renderLive(); // its {{live}} values, and the parts that reach into it (links), catch up
-        for (const part of partHandles) part.update?.(model, state.params, state.step);
+        renderLive(); // its {{live}} values, and the links parts point, catch up
+        applyLinks();
+        const s = now();
+        for (const part of partHandles) part.update?.(s.model, s.params, s.step);
       }
       el.classList.remove('is-pending');
     }
     root.dataset.laidOut = 'true';
   };
 
-  setPresent(state.present);
-  applyLang();
-  update();
+  // The first update, at once: the state the page opened on, drawn whole (rev 0).
+  setPresent(present);
+  draw(now(), { params: new Set(spec.params.map((p) => p.name)), step: true, lang: true });
   // The 3D view starts once the page is laid out: measuring its box earlier would force a layout
   // of the page being built, and on a phone its worker would compete with that work for the CPU.
   void revealLater().then(startScene);
-  if (notices.length) status.focus?.();
+  if (notices.length) L.status.focus?.();
+  return store;
 }

@@ -14,7 +14,7 @@ import { h } from './html';
 
 export interface Controls {
   readonly element: HTMLElement;
-  /** Show these values (without reporting them back). */
+  /** Show these values (without reporting them back); parameters not named keep theirs. */
   set(values: Readonly<Record<string, ParamValue>>): void;
   setLang(lang: Lang): void;
 }
@@ -171,8 +171,10 @@ export function buildControls(
     labelSetters.forEach((f) => f(l));
   };
   const set = (values: Readonly<Record<string, ParamValue>>) => {
-    current = { ...values };
-    specs.forEach((spec, k) => setters[k]!(values[spec.name]!));
+    current = { ...current, ...values };
+    specs.forEach((spec, k) => {
+      if (spec.name in values) setters[k]!(values[spec.name]!);
+    });
   };
   setLang(lang);
   set(initial);

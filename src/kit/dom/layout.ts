@@ -1,0 +1,72 @@
+/**
+ * The lesson page's skeleton: header (home link, title, presentation, language, help), the stage
+ * (3D view and the step bar), the side column (status, controls, panels) and the prose column
+ * (prose, exercises), and the shortcuts dialog. Only elements: the wiring is in mount.ts.
+ */
+import type { MatrixView } from './panels';
+import { h } from './html';
+
+export const VIEWS = ['written', 'transposed', 'memory'] as const satisfies readonly MatrixView[];
+
+/** Build the page's regions under `root` (replacing what it held). */
+export function buildLayout(root: HTMLElement, decimals: number, view: MatrixView) {
+  const homeLink = h('a', { class: 'lesson-header__home', href: '../../' });
+  const title = h('h1', { class: 'lesson-header__title' });
+  const langButton = h('button', { type: 'button', class: 'button', id: 'lang-switch' });
+  const presentButton = h('button', { type: 'button', class: 'button', id: 'present-toggle', 'aria-pressed': 'false' });
+  const helpButton = h('button', { type: 'button', class: 'button button--icon', id: 'help-toggle', 'aria-haspopup': 'dialog' }, '?');
+  const header = h(
+    'header',
+    { class: 'site-header lesson-header' },
+    h('div', { class: 'site-header__inner' }, h('div', {}, homeLink, title), h('div', { class: 'lesson-header__tools' }, presentButton, langButton, helpButton)),
+  );
+
+  const status = h('div', { class: 'status', role: 'status', 'aria-live': 'polite' });
+  const viewportBox = h('div', { class: 'viewport', id: 'viewport' });
+  const viewportMessage = h('p', { class: 'viewport__message', hidden: true });
+  viewportBox.append(viewportMessage);
+  const steps = h('section', { class: 'steps', 'aria-labelledby': 'steps-heading' });
+
+  const controlsHeading = h('h2', { class: 'section-title', id: 'controls-heading' });
+  const resetButton = h('button', { type: 'button', class: 'button button--quiet', id: 'reset' });
+  const precisionLabel = h('label', { for: 'precision' });
+  const precision = h('select', { id: 'precision', name: 'precision' }, ...[2, 4, 6].map((d) => h('option', { value: d, selected: d === decimals }, String(d))));
+  const viewLegend = h('legend');
+  const viewHelp = h('p', { class: 'view-help' });
+  const viewRadios = VIEWS.map((v) => {
+    const input = h('input', { type: 'radio', name: 'matrix-view', value: v, id: `view-${v}`, checked: v === view });
+    const label = h('label', { for: input.id, class: 'chip chip--radio' }, input, h('span'));
+    return { v, input, label };
+  });
+  const controlsTools = h('div', { class: 'controls__tools' }, resetButton, h('span', { class: 'precision' }, precisionLabel, precision));
+  const viewField = h('fieldset', { class: 'view-switch' }, viewLegend, ...viewRadios.map((r) => r.label), viewHelp);
+
+  const formulasHeading = h('h2', { class: 'section-title', id: 'formulas-heading' });
+  const panelsSection = h('section', { class: 'panels', 'aria-labelledby': 'formulas-heading' }, formulasHeading);
+  const controlsSection = h('section', { class: 'controls', 'aria-labelledby': 'controls-heading' }, controlsHeading);
+  const prose = h('article', { class: 'prose' });
+  const exercisesSection = h('section', { class: 'exercises prose', 'aria-labelledby': 'exercises-heading' });
+
+  const dialogTitle = h('h2', { id: 'help-title' });
+  const dialogList = h('ul');
+  const dialogClose = h('button', { type: 'button', class: 'button' });
+  const dialog = h('dialog', { class: 'help', 'aria-labelledby': 'help-title' }, dialogTitle, dialogList, dialogClose);
+
+  const proseColumn = h('div', { class: 'lesson__prose' }, prose, exercisesSection);
+  const main = h(
+    'main',
+    { class: 'lesson', id: 'main' },
+    // the stage sticks while the side column scrolls, and only then: its wrapper spans the first row
+    h('div', { class: 'lesson__stage' }, h('div', { class: 'lesson__stage-sticky' }, viewportBox, steps)),
+    h('div', { class: 'lesson__side' }, status, controlsSection, panelsSection),
+    proseColumn,
+  );
+  root.replaceChildren(header, main, dialog);
+  return {
+    main, homeLink, title, langButton, presentButton, helpButton, status, viewportBox, viewportMessage, steps,
+    controlsHeading, controlsSection, controlsTools, resetButton, precisionLabel, precision, viewLegend, viewHelp, viewRadios, viewField,
+    formulasHeading, panelsSection, prose, proseColumn, exercisesSection, dialog, dialogTitle, dialogList, dialogClose,
+  };
+}
+
+export type Layout = ReturnType<typeof buildLayout>;

@@ -1,0 +1,24 @@
+/**
+ * The role="status" region: the URL notices (the raw URL text inserted as text, never as HTML)
+ * and the lesson's word on the current model (a slot of its text).
+ */
+import type { Lang, UiStrings } from '../i18n';
+import type { LessonStatus } from '../lesson';
+import type { Notice, ParamSpec } from '../params';
+import { noticeText } from '../status';
+import { h, trustedHtml } from './html';
+
+/** Redraw `box` with these notices and this model status; hidden when it says nothing. */
+export function renderStatus(
+  box: HTMLElement,
+  notices: readonly Notice[],
+  status: LessonStatus | null | undefined,
+  specs: readonly ParamSpec[],
+  lang: Lang,
+  strings: UiStrings,
+  text: Readonly<Record<string, string>>,
+): void {
+  box.replaceChildren(...notices.map((n) => h('p', { class: 'status__notice' }, noticeText(n, specs, lang, strings))));
+  if (status) box.append(trustedHtml('div', { class: `status__model status__model--${status.kind}`, 'data-status': status.kind }, text[status.slot] ?? status.slot));
+  box.hidden = box.childElementCount === 0;
+}

@@ -1,0 +1,72 @@
+/**
+ * The URL and the store: what a query opens on, and the query the state writes back.
+ * The query holds every parameter in interface units, then `lang`, `present=1` and `step=k`
+ * (only when it is not the last step, the default). Pure, except `createUrlWriter`, which is
+ * handed its clock and its `history.replaceState`.
+ */
+import type { Lang } from './i18n';
+import { parseKitOptions, parseParams, serializeParams, type Notice, type ParamSpec, type ParamValues } from './params';
+
+/** What a page opens on. */
+export interface UrlState<S extends readonly ParamSpec[]> {
+  readonly params: ParamValues<S>;
+  /** The parameters the query names (a lesson's `derive` runs on them at load). */
+  readonly given: ReadonlySet<string>;
+  /** The step the query names, or null (none, or not a step of this lesson). */
+  readonly step: number | null;
+  readonly lang: Lang | null;
+  readonly present: boolean;
+  readonly notices: readonly Notice[];
+}
+
+/** Read a query (`location.search`) for a lesson of `steps` steps; never throws. */
+export function readUrl<const S extends readonly ParamSpec[]>(specs: S, search: string, steps: number): UrlState<S> {
+  const q = new URLSearchParams(search);
+  const parsed = parseParams(specs, q);
+  const kit = parseKitOptions(q);
+  const stepText = q.get('step');
+  const k = stepText === null || stepText.trim() === '' ? NaN : Number(stepText);
+  return {
+    params: parsed.values,
+    given: new Set(specs.map((s) => s.name).filter((n) => q.has(n))),
+    step: Number.isInteger(k) && k >= 0 && k < steps ? k : null,
+    lang: kit.lang,
+    present: kit.present,
+    notices: [...parsed.notices, ...kit.notices],
+  };
+}
+
+/** The query (without '?') for this state: the parameters, lang, present=1, and step unless it is the last. */
+export function urlQuery<const S extends readonly ParamSpec[]>(
+  specs: S,
+  state: { params: ParamValues<S>; lang: Lang; present: boolean; step: number },
+  steps: number,
+): string {
+  const q = serializeParams(specs, state.params, { lang: state.lang, present: state.present });
+  return state.step === steps - 1 ? q : `${q}&step=${state.step}`;
+}
+
+export interface UrlWriter {
+  /** Write this query after `delay` ms of quiet (a newer one replaces it). */
+  write(query: string): void;
+}
+
+/**
+ * A debounced URL writer: no history entry per slider tick and no browser throttling warning.
+ * `replace` is `(query) => history.replaceState(...)` in the page.
+ */
+export function createUrlWriter(replace: (query: string) => void, delay: number, timers: {
+  set: (fn: () => void, ms: number) => number;
+  clear: (id: number) => void;
+}): UrlWriter {
+  let timer: number | undefined;
+  return {
+    write(query) {
+      if (timer !== undefined) timers.clear(timer);
+      timer = timers.set(() => {
+        timer = undefined;
+        replace(query);
+      }, delay);
+    },
+  };
+}
