@@ -1,0 +1,61 @@
+// URL sync: what a query opens on, the query a state writes, and the debounced writer.
+import { describe, expect, it } from 'vitest';
+import fc from 'fast-check';
+import { createUrlWriter, readUrl, urlQuery } from '../../../src/kit/url-sync';
+import { angle, length, vec3 } from '../../../src/kit/params';
+
+const specs = [
+  length('rho', { fr: 'ρ', en: 'ρ' }, { min: 1, max: 20, step: 0.1, default: 6 }),
+  angle('theta', { fr: 'θ', en: 'θ' }, { min: -180, max: 180, step: 1, default: 30, wrap: true }),
+  vec3('axis', { fr: 'axe', en: 'axis' }, { min: -1, max: 1, step: 0.01, default: [0, -1, 1] }),
+] as const;
+
+describe('readUrl', () => {
+  it('reads the parameters, the given keys, step, lang and present', () => {
+    const s = readUrl(specs, '?rho=8&axis=1,0,0&step=1&lang=en&present=1', 4);
+    expect(s.params).toEqual({ rho: 8, theta: 30, axis: [1, 0, 0] });
+    expect([...s.given].sort()).toEqual(['axis', 'rho']);
+    expect(s).toMatchObject({ step: 1, lang: 'en', present: true, notices: [] });
+  });
+
+  it('a step out of range or not an integer is no step; bad values give notices', () => {
+    for (const step of ['9', '-1', '1.5', '', 'x']) expect(readUrl(specs, `?step=${step}`, 4).step, step).toBeNull();
+    const s = readUrl(specs, '?rho=99&lang=de', 4);
+    expect(s.notices.map((n) => `${n.param}:${n.kind}`)).toEqual(['rho:clamped', 'lang:invalid']);
+  });
+});
+
+describe('urlQuery', () => {
+  it('writes step only when it is not the last step, then reads back the same state', () => {
+    expect(urlQuery(specs, { params: { rho: 6, theta: 30, axis: [0, -1, 1] }, lang: 'fr', present: false, step: 3 }, 4)).toBe('rho=6&theta=30&axis=0,-1,1&lang=fr');
+    fc.assert(
+      fc.property(fc.integer({ min: 10, max: 200 }), fc.integer({ min: -180, max: 179 }), fc.integer({ min: 0, max: 3 }), fc.boolean(), (r, t, step, present) => {
+        const params = { rho: r / 10, theta: t, axis: [0, -1, 1] as const };
+        const q = urlQuery(specs, { params, lang: 'en', present, step }, 4);
+        const back = readUrl(specs, `?${q}`, 4);
+        expect(back.params).toEqual(params);
+        expect(back.step ?? 3).toBe(step);
+        expect(back.present).toBe(present);
+        expect(back.notices).toEqual([]);
+      }),
+    );
+  });
+});
+
+describe('createUrlWriter', () => {
+  it('writes the last query once after the quiet delay', () => {
+    const timers = new Map<number, () => void>();
+    let id = 0;
+    const written: string[] = [];
+    const w = createUrlWriter((q) => written.push(q), 120, {
+      set: (fn) => (timers.set(++id, fn), id),
+      clear: (k) => timers.delete(k),
+    });
+    w.write('a=1');
+    w.write('a=2');
+    w.write('a=3');
+    expect(timers.size).toBe(1);
+    [...timers.values()].forEach((fn) => fn());
+    expect(written).toEqual(['a=3']);
+  });
+});
