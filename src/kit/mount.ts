@@ -7,7 +7,8 @@
  * dom/status.ts (notices, the model's status), dom/controls.ts, dom/panels.ts, dom/groups.ts.
  * A degenerate model is announced in role="status" and the scene keeps its last valid picture.
  * Without WebGL, everything but the 3D view still works. The body's `data-rev` is the revision
- * the panels show; the viewport's, the one the scene has drawn.
+ * the panels show (`data-pending` while an update waits for its frame); the viewport's, the one
+ * the scene has drawn.
  */
 // the font-display: swap variant: text shows at once, the maths fonts swap in when they arrive
 import 'katex/dist/katex-swap.min.css';
@@ -85,7 +86,14 @@ export async function mountLesson<const S extends readonly ParamSpec[], M>(spec:
     lang: firstLang,
     derive: spec.derive,
     stepsFollow: spec.stepsFollow,
-    schedule: (fn) => requestAnimationFrame(fn),
+    // body[data-pending] while an update waits for its frame: tests wait for state, not for time
+    schedule: (fn) => {
+      document.body.dataset.pending = '';
+      requestAnimationFrame(() => {
+        delete document.body.dataset.pending;
+        fn();
+      });
+    },
   });
   const now = () => store.get();
 

@@ -136,7 +136,8 @@ describe('camera lesson: what is its own', () => {
     await expect.poll(async () => (await values(page, 'C'))[0]![1]).toBeCloseTo(1, 12);
     await page.evaluate(() => document.getElementById('viewport')!.dispatchEvent(new CustomEvent('simulate-context', { detail: 'restore' })));
     await expect.poll(() => page.locator('.viewport__message').isVisible()).toBe(false);
-    await page.waitForTimeout(500);
+    // the restored context draws again (no new revision: the same update, redrawn)
+    await expect.poll(async () => (await pixelStats(page, await canvas(page).screenshot())).colours).toBeGreaterThan(20);
     const stats = await pixelStats(page, await canvas(page).screenshot());
     expect(stats.colours).toBeGreaterThan(20);
     // WebGL's own "context lost" notice is expected here; nothing else may be logged

@@ -6,7 +6,7 @@ import type { Page } from 'playwright';
 import { cartesianToCylindrical, cartesianToSpherical } from '../../src/math/coordinates';
 import type { Vec3 } from '../../src/math/types';
 import { closeBrowser, open } from './support';
-import { dataValues, settled, lessonContract, mainCanvas, sceneReady } from './lesson-contract';
+import { dataValues, settled, lessonContract, mainCanvas, sceneReady, drawn } from './lesson-contract';
 import { densestColour, pixelDifference } from './pixels';
 
 afterAll(closeBrowser);
@@ -79,7 +79,7 @@ describe('coordinates lesson: what is its own', () => {
     await page.mouse.move(x - 30, y + 20, { steps: 4 });
     await page.mouse.move(x - 60, y + 40, { steps: 4 });
     await page.mouse.up();
-    const after = await settled(() => values(page, 'p'), before);
+    const after = await settled(page, () => values(page, 'p'), before);
     expect(after).not.toEqual(before);
     expect(await values(page, 'spherical')).toBeCloseToArray(spherical(after as unknown as Vec3), 1e-12);
     await expect.poll(() => page.evaluate(() => location.search)).toContain(`p=${after.join(',')}`);
@@ -96,7 +96,7 @@ describe('coordinates lesson: what is its own', () => {
     await expect.poll(() => values(page, 'triple')).toEqual([-1]);
     expect(await dataValues(page, 'triad')).toEqual([[1, 0, 0], [0, 1, 0], [0, 0, -1]]);
     expect(await page.locator('.prose').first().textContent()).toMatch(/\(i, j, −k\), which is indirect/);
-    await page.waitForTimeout(300);
+    await drawn(page);
     expect(await pixelDifference(page, before, await mainCanvas(page).screenshot()), 'share of pixels changed').toBeGreaterThan(0.002);
     await page.locator('label[for="param-flip-x"]').click();
     await expect.poll(() => dataValues(page, 'triad')).toEqual([[-1, 0, 0], [0, 1, 0], [0, 0, 1]]);

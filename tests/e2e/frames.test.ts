@@ -131,7 +131,7 @@ describe('frames lesson: what is its own', () => {
     await page.mouse.move(x + 30, y - 20, { steps: 4 });
     await page.mouse.move(x + 60, y - 40, { steps: 4 });
     await page.mouse.up();
-    const p = await settled(() => vector(page, 'pWorld'), [1, 1, 2]);
+    const p = await settled(page, () => vector(page, 'pWorld'), [1, 1, 2]);
     expect(p).not.toEqual([1, 1, 2]);
     expect(await page.inputValue('input[name="p-x"]')).toBe(String(p[0]));
     // dragged on the step grid of the control, and P_OCS follows from C

@@ -8,7 +8,7 @@ import { radians } from '../../src/kit/params';
 import type { Mat4 } from '../../src/math/types';
 import { closeBrowser, open } from './support';
 import { pixelDifference } from './pixels';
-import { dataValues, lessonContract, mainCanvas, sceneReady } from './lesson-contract';
+import { dataValues, lessonContract, mainCanvas, sceneReady, drawn } from './lesson-contract';
 
 afterAll(closeBrowser);
 
@@ -82,10 +82,10 @@ describe('homogeneous lesson: what is its own', () => {
     // now the chain is S, T, Rz: P′ is where the ghost was, and the ghost shows the old order
     expect(await values(page, 'Pprime')).toBeCloseToArray([0, 2.5, 2.25, 1], 1e-12);
     expect(await ghostText.textContent()).toBe('with M₂ and M₃ swapped, P′ would be at (2, 0.50, 2.25)');
-    await page.waitForTimeout(300);
+    await drawn(page);
     const withGhost = await mainCanvas(page).screenshot();
     await page.locator('label[for="param-swap-none"]').click();
-    await page.waitForTimeout(400);
+    await drawn(page);
     const without = await mainCanvas(page).screenshot();
     expect(await pixelDifference(page, withGhost, without), 'share of pixels the ghost covers').toBeGreaterThan(0.005);
     // two translations commute: the page says so
@@ -119,7 +119,7 @@ describe('homogeneous lesson: what is its own', () => {
     // w′ = 0.3·z + 1 with z = 1.5
     await expect.poll(async () => (await values(page, 'Pprime'))[3]).toBeCloseTo(1.45, 12);
     expect(await dataValues(page, 'M')).toBeCloseToArray(withLastRow(product(translation(2, 0, 0), Rz90, S), [0, 0, 0.3], 1), 1e-12);
-    await page.waitForTimeout(400);
+    await drawn(page);
     expect(await pixelDifference(page, before, await mainCanvas(page).screenshot())).toBeGreaterThan(0.005);
     expect(problems).toEqual([]);
     await close();

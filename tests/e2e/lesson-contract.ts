@@ -19,32 +19,61 @@ export interface LessonContract {
   restore: { query: string; inputs: Readonly<Record<string, string>>; matrix?: { name: string; expected: unknown } };
 }
 
-export const dataValues = async (page: Page, name: string): Promise<unknown> =>
-  JSON.parse((await page.getAttribute(`[data-matrix="${name}"]`, 'data-values'))!);
+/** Wait until no update is queued: the panels show the latest state (body[data-rev], no data-pending). */
+export async function updated(page: Page): Promise<void> {
+  await page.waitForFunction(() => document.body.dataset.rev !== undefined && !('pending' in document.body.dataset), undefined, { timeout: 30_000 });
+}
+
+/**
+ * Wait until the 3D view has drawn the revision the panels show (#viewport[data-rev] equals
+ * body[data-rev], nothing queued) and it stays so for three frames: what a drag in the view sets
+ * comes back from its worker a few messages after the last pointer event.
+ */
+export async function drawn(page: Page): Promise<void> {
+  await page.waitForFunction(() => {
+    const b = document.body.dataset;
+    const w = window as unknown as { stableRev?: string; stableFrames?: number };
+    const ok = b.rev !== undefined && !('pending' in b) && document.getElementById('viewport')?.dataset.rev === b.rev;
+    if (!ok || w.stableRev !== b.rev) {
+      w.stableRev = ok ? b.rev : undefined;
+      w.stableFrames = 0;
+      return false;
+    }
+    w.stableFrames = (w.stableFrames ?? 0) + 1;
+    return w.stableFrames >= 3;
+  }, undefined, { timeout: 30_000, polling: 'raf' });
+}
+
+/** The revision the panels show (body[data-rev]). */
+export const shownRev = async (page: Page): Promise<number> => Number(await page.getAttribute('body', 'data-rev'));
+
+export const dataValues = async (page: Page, name: string): Promise<unknown> => {
+  await updated(page);
+  return JSON.parse((await page.getAttribute(`[data-matrix="${name}"]`, 'data-values'))!);
+};
 
 export const mainCanvas = (page: Page) => page.locator('canvas[data-viewport="main"]');
 
 /**
- * The value `read` gives once it has stopped changing (two reads 150 ms apart agree) and, with
- * `differsFrom`, differs from it. The 3D view runs in a worker: what a drag sets arrives a few
- * messages after the last pointer event.
+ * The value `read` gives once the page is quiet (the view has drawn the latest update, see
+ * `drawn`) and, with `differsFrom`, differs from it; each read that does not yet differ waits for
+ * the next revision.
  */
-export async function settled<T>(read: () => Promise<T>, differsFrom?: T): Promise<T> {
+export async function settled<T>(page: Page, read: () => Promise<T>, differsFrom?: T): Promise<T> {
   const same = (a: unknown, b: unknown) => JSON.stringify(a) === JSON.stringify(b);
-  let last = await read();
-  for (let k = 0; k < 60; k++) {
-    await new Promise((resolve) => setTimeout(resolve, 150));
+  for (;;) {
+    await drawn(page);
+    const rev = await shownRev(page);
     const now = await read();
-    if (same(now, last) && (differsFrom === undefined || !same(now, differsFrom))) return now;
-    last = now;
+    if (differsFrom === undefined || !same(now, differsFrom)) return now;
+    await page.waitForFunction((r) => Number(document.body.dataset.rev) > r, rev, { timeout: 30_000 });
   }
-  return last;
 }
 
-/** Wait until the 3D view (a lazily loaded chunk) has drawn and settled. */
+/** Wait until the 3D view (a lazily loaded chunk) is ready and has drawn the page's latest update. */
 export async function sceneReady(page: Page): Promise<void> {
   await page.locator('#viewport[data-scene="ready"]').waitFor({ timeout: 30_000 });
-  await page.waitForTimeout(500);
+  await drawn(page);
 }
 
 export function lessonContract(c: LessonContract): void {
@@ -68,7 +97,7 @@ export function lessonContract(c: LessonContract): void {
       const before = await mainCanvas(page).screenshot();
       const valuesBefore = await dataValues(page, c.changes.matrix);
       await page.locator(`input[name="${c.control.name}"]`).first().fill(c.control.value);
-      await page.waitForTimeout(500);
+      await drawn(page);
       const valuesAfter = await dataValues(page, c.changes.matrix);
       expect(valuesAfter).not.toEqual(valuesBefore);
       if (c.changes.expected !== undefined) expect(valuesAfter).toBeCloseToArray(c.changes.expected as number[], 1e-12);

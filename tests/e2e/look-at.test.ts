@@ -8,7 +8,7 @@ import { cameraMatrix, lookAtMatrix } from '../../src/math/camera';
 import { toRows } from '../../src/math/mat4';
 import type { Vec3 } from '../../src/math/types';
 import { closeBrowser, open } from './support';
-import { dataValues, lessonContract, settled, mainCanvas as canvas, sceneReady } from './lesson-contract';
+import { dataValues, lessonContract, settled, mainCanvas as canvas, sceneReady, drawn } from './lesson-contract';
 import { HOME } from '../../lessons/look-at/scene';
 
 afterAll(closeBrowser);
@@ -119,7 +119,7 @@ describe('look-at lesson: what is its own', () => {
     await expect.poll(() => page.locator('[data-status="degenerate"]').count()).toBe(0);
     expect(await dataValues(page, 'C')).toBeCloseToArray(C([0.1, 0, 5]), 1e-12);
     expect(await page.locator('#viewport .viewport__caption:visible').count()).toBe(2);
-    await page.waitForTimeout(300);
+    await drawn(page);
     const { pixelDifference } = await import('./pixels');
     expect(await pixelDifference(page, picture, await canvas(page).screenshot())).toBeGreaterThan(0.02);
     expect(problems).toEqual([]);
@@ -143,7 +143,7 @@ describe('look-at lesson: what is its own', () => {
     await page.mouse.move(start.x - 40, start.y + 30, { steps: 4 });
     await page.mouse.move(start.x - 80, start.y + 60, { steps: 4 });
     await page.mouse.up();
-    const after = await settled(() => eyeOf(page), before);
+    const after = await settled(page, () => eyeOf(page), before);
     expect(after).not.toEqual(before);
     const eye = after.map(Number) as unknown as Vec3;
     expect(await dataValues(page, 'C')).toBeCloseToArray(C(eye), 1e-12);
@@ -154,7 +154,7 @@ describe('look-at lesson: what is its own', () => {
     await page.mouse.down();
     await page.mouse.move(box.x + 90, box.y + 60, { steps: 4 });
     await page.mouse.up();
-    expect(await settled(() => eyeOf(page))).toEqual(after);
+    expect(await settled(page, () => eyeOf(page))).toEqual(after);
     expect(problems).toEqual([]);
     await close();
   }, SLOW);
@@ -174,13 +174,13 @@ describe('look-at lesson: what is its own', () => {
     for (let x = -8; x <= 8 && !hidden; x += 2) for (let y = -8; y <= 8 && !hidden; y += 2) for (let z = -8; z <= 8 && !hidden; z += 2) if (await inside([x, y, z])) hidden = [x, y, z];
     expect(hidden, 'an eye position behind the left inset').not.toBeNull();
     for (const [k, c] of ['x', 'y', 'z'].entries()) await page.locator(`input[name="eye-${c}"]`).fill(String(hidden![k]));
-    await page.waitForTimeout(300);
+    await drawn(page);
     const p = await screenPoint(page, hidden!);
     await page.mouse.move(p.x, p.y);
     await page.mouse.down();
     await page.mouse.move(p.x + 60, p.y - 40, { steps: 4 });
     await page.mouse.up();
-    expect(await settled(() => eyeOf(page))).toEqual(hidden!.map(String));
+    expect(await settled(page, () => eyeOf(page))).toEqual(hidden!.map(String));
     expect(problems).toEqual([]);
     await close();
   }, SLOW);

@@ -7,7 +7,7 @@ import { perspective, perspective3 } from '../../src/math/projection';
 import { toRows } from '../../src/math/mat4';
 import { closeBrowser, open } from './support';
 import { pixelDifference } from './pixels';
-import { dataValues, lessonContract, mainCanvas, sceneReady } from './lesson-contract';
+import { dataValues, lessonContract, mainCanvas, sceneReady, drawn } from './lesson-contract';
 
 afterAll(closeBrowser);
 // The contract opens three pages in one test (axe, screenshots); on the shared 2-core machine with
@@ -50,7 +50,7 @@ describe('projection lesson: what is its own', () => {
     await page.check('#param-dx-2');
     await page.check('#param-dy-4');
     await page.check('#param-dz-inf');
-    await page.waitForTimeout(400);
+    await drawn(page);
     expect(await values(page, 'Fx')).toBeCloseToArray([2, 0, 0], 0);
     expect(await values(page, 'Fy')).toBeCloseToArray([0, 4, 0], 0);
     expect(await values(page, 'Fz')).toBeNull();

@@ -7,7 +7,7 @@ import type { Page } from 'playwright';
 import { mul } from '../../src/math/quaternion';
 import type { Quat } from '../../src/math/types';
 import { closeBrowser, open } from './support';
-import { dataValues, lessonContract, mainCanvas, sceneReady, settled } from './lesson-contract';
+import { dataValues, lessonContract, mainCanvas, sceneReady, settled, drawn } from './lesson-contract';
 import { densestColour, pixelDifference } from './pixels';
 
 afterAll(closeBrowser);
@@ -77,7 +77,7 @@ describe('quaternion-algebra: what is its own', () => {
     expect(await values(page, 'q')).toEqual([0, 0, -0.71, 0.71]);
     expect(await values(page, 'qpqInv')).toBeCloseToArray([0, -1, -1, -1], 1e-15);
     await expect.poll(() => page.evaluate(() => location.search)).toMatch(/p=0%2C1%2C1%2C1|p=0,1,1,1/);
-    await page.waitForTimeout(300);
+    await drawn(page);
     expect(await pixelDifference(page, canvasBefore, await mainCanvas(page).screenshot())).toBeGreaterThan(0.003);
     // the console prints the slide's lines, digit for digit, and the gap panel says 0
     const printed = (await page.locator('[data-console="printed"]').textContent())!.split('\n').slice(1);
@@ -116,13 +116,13 @@ describe('quaternion-algebra: what is its own', () => {
 
     // dragging the tip of p⃗ changes p's vector part and keeps its scalar part; the URL follows
     await page.locator('#reset').click();
-    await page.waitForTimeout(300);
+    await drawn(page);
     const at = await pTipCentre(page);
     await page.mouse.move(at.x, at.y);
     await page.mouse.down();
     for (let k = 1; k <= 8; k++) await page.mouse.move(at.x + 7 * k, at.y + 4 * k);
     await page.mouse.up();
-    const dragged = (await settled(() => values(page, 'p'), [1, 0.5, 0.5, 1.5]))!;
+    const dragged = (await settled(page, () => values(page, 'p'), [1, 0.5, 0.5, 1.5]))!;
     expect(dragged[0]).toBe(1);
     expect(dragged.slice(1)).not.toEqual([0.5, 0.5, 1.5]);
     expect(await values(page, 'pq')).toBeCloseToArray(mul(dragged as unknown as Quat, Q), 1e-15);

@@ -8,7 +8,7 @@ import { fromAxisAngle, toMatrix } from '../../src/math/quaternion';
 import { toRows } from '../../src/math/mat4';
 import { closeBrowser, open } from './support';
 import { pixelDifference } from './pixels';
-import { dataValues, lessonContract, mainCanvas, sceneReady } from './lesson-contract';
+import { dataValues, lessonContract, mainCanvas, sceneReady, drawn } from './lesson-contract';
 
 afterAll(closeBrowser);
 
@@ -69,7 +69,7 @@ describe('quaternion-matrix lesson: what is its own', () => {
     // the typed matrix: the default columns are 120° about (1, 1, 1), q = ½(1, 1, 1, 1)
     await page.locator('label[for="param-mode-matrix"]').click();
     await expect.poll(() => dataValues(page, 'q')).toEqual([0.5, 0.5, 0.5, 0.5]);
-    await page.waitForTimeout(400);
+    await drawn(page);
     const before = await mainCanvas(page).screenshot();
     // stretch column 1: not a rotation any more
     const field = page.locator('[data-param="c1"] input[type="number"]').nth(1);
@@ -80,7 +80,7 @@ describe('quaternion-matrix lesson: what is its own', () => {
     expect(await dataValues(page, 'orthoError')).toBeCloseToArray([0.44], 1e-12);
     expect(await page.locator('.qm-card__note').isVisible()).toBe(true);
     expect(await page.locator('.panels').textContent()).not.toMatch(/NaN|undefined|Infinity/);
-    await page.waitForTimeout(400);
+    await drawn(page);
     expect(await pixelDifference(page, before, await mainCanvas(page).screenshot()), 'the last rotation stays drawn').toBeLessThan(0.002);
     // the URL holds the typed matrix
     await page.waitForFunction(() => location.search.includes('c1=0,1.2,0'));

@@ -8,7 +8,7 @@ import { PerspectiveCamera, Vector3 } from 'three';
 import { fromAxisAngle, fromPitchYawRoll, mul, rotatePoint } from '../../src/math/quaternion';
 import type { Vec3 } from '../../src/math/types';
 import { closeBrowser, open } from './support';
-import { dataValues, lessonContract, mainCanvas as canvas, sceneReady, settled } from './lesson-contract';
+import { dataValues, lessonContract, mainCanvas as canvas, sceneReady, settled, drawn } from './lesson-contract';
 import { pixelDifference } from './pixels';
 import { HOMES } from '../../lessons/quaternion-rotation/views';
 
@@ -62,7 +62,7 @@ describe('quaternion-rotation: what is its own', () => {
     expect(await values(page, 'pProduct')).toBeCloseToArray([...rotatePoint(mul(q2, q1), [1, 1, 1])!], 1e-12);
     expect(await values(page, 'pSwapped')).toBeCloseToArray([...rotatePoint(mul(q1, q2), [1, 1, 1])!], 1e-12);
     expect((await values(page, 'assocGap'))![0]).toBeLessThan(1e-14);
-    await page.waitForTimeout(300);
+    await drawn(page);
     expect(await pixelDifference(page, rotatePicture, await canvas(page).screenshot()), 'the view changed with the section').toBeGreaterThan(0.01);
 
     // the arrow key moves to the next step, which chooses the section (and the URL follows)
@@ -85,6 +85,7 @@ describe('quaternion-rotation: what is its own', () => {
     await page.locator('label[for="param-play-pause"]').click();
     const phase = await page.inputValue('[data-param="phase"] input[type="number"]');
     const paused = await values(page, 'pAnnex');
+    // paused means nothing moves over time: this one wait is for time itself
     await page.waitForTimeout(400);
     expect(await values(page, 'pAnnex')).toEqual(paused);
     await expect.poll(() => page.evaluate(() => location.search)).toContain(`phase=${phase}`);
@@ -121,7 +122,7 @@ describe('quaternion-rotation: what is its own', () => {
     await page.locator('input[name="axis-x"]').fill('1');
     await expect.poll(() => page.locator('[data-status="degenerate"]').count()).toBe(0);
     expect(await values(page, 'q')).toBeCloseToArray([Math.SQRT1_2, Math.SQRT1_2, 0, 0], 1e-12);
-    await page.waitForTimeout(300);
+    await drawn(page);
 
     // drag the tip of the axis (now i; back at the section's home view)
     const before = await axisOf(page);
@@ -131,7 +132,7 @@ describe('quaternion-rotation: what is its own', () => {
     await page.mouse.move(start.x + 30, start.y - 20, { steps: 4 });
     await page.mouse.move(start.x + 60, start.y - 40, { steps: 4 });
     await page.mouse.up();
-    const after = await settled(() => axisOf(page), before);
+    const after = await settled(page, () => axisOf(page), before);
     expect(after).not.toEqual(before);
     const axis = after.map(Number) as unknown as Vec3;
     expect(await values(page, 'q')).toBeCloseToArray([...fromAxisAngle(axis, 90 * rad)!], 1e-12);

@@ -1,0 +1,36 @@
+// The lesson store in a real browser: however many inputs arrive in one task, the page runs one
+// update (one 'lesson-update' measure, one revision), and the scene draws that revision.
+import { afterAll, describe, expect, it } from 'vitest';
+import { cameraMatrix } from '../../src/math/camera';
+import { toRows } from '../../src/math/mat4';
+import { closeBrowser, open } from './support';
+import { dataValues, drawn, sceneReady, shownRev } from './lesson-contract';
+
+afterAll(closeBrowser);
+
+describe('the lesson store', () => {
+  it('fifty input events fired in one task lead to exactly one update', async () => {
+    const { page, problems, close } = await open('/lessons/camera/?lang=en');
+    await sceneReady(page);
+    const rev = await shownRev(page);
+    const counted = await page.evaluate(() => {
+      performance.clearMeasures('lesson-update');
+      const range = document.querySelector<HTMLInputElement>('input[type="range"][name="theta"]')!;
+      for (let k = 1; k <= 50; k++) {
+        range.value = String(k);
+        range.dispatchEvent(new Event('input', { bubbles: true }));
+      }
+      // nothing has run yet: the update waits for the next animation frame
+      return performance.getEntriesByName('lesson-update').length;
+    });
+    expect(counted, 'updates run inside the task').toBe(0);
+    await drawn(page);
+    expect(await page.evaluate(() => performance.getEntriesByName('lesson-update').length), 'updates').toBe(1);
+    expect(await shownRev(page), 'revision').toBe(rev + 1);
+    expect(await page.getAttribute('#viewport', 'data-rev'), 'the scene drew it').toBe(String(rev + 1));
+    // the one update shows the last value
+    expect(await dataValues(page, 'C')).toBeCloseToArray(toRows(cameraMatrix(8, (50 * Math.PI) / 180, Math.PI / 3)), 1e-12);
+    expect(problems).toEqual([]);
+    await close();
+  });
+});
