@@ -1,5 +1,8 @@
 /**
- * Lesson parameters: declared as data, validated, and mapped to and from the URL query.
+ * Lesson parameters: declared as data, validated, and mapped to and from the URL query. This is
+ * the facade lessons and tests import: the builders (`angle()`, `vec3()`…), `parseParams`,
+ * `serializeParams`, `clampValue`; each kind's own rules live in its module under params/
+ * (parse, clamp, serialise, compare, control), found through params/registry.ts.
  * Pure: takes URLSearchParams or strings and returns data; no DOM.
  *
  * Units: values are held in INTERFACE units, the numbers the URL and the controls hold —
@@ -26,141 +29,29 @@
  * is the empty chain.
  */
 import type { Quat, Vec3 } from '../math/types';
-import { shortest } from './format';
+import { angleSpec, type AngleSpec } from './params/angle';
+import { lengthSpec, type LengthSpec } from './params/length';
+import { integerSpec, type IntegerSpec } from './params/integer';
+import { choiceSpec, type ChoiceOption, type ChoiceSpec } from './params/choice';
+import { vec3Spec, type Vec3Spec } from './params/vec3';
+import { quaternionSpec, type QuaternionSpec } from './params/quaternion';
+import { chainSpec, type ChainOp, type ChainSpec, type ChainStep } from './params/chain';
+import { kindOf, type ParamSpec } from './params/registry';
+import type { Label } from './params/kind';
 
-/** A text in both languages of the site. */
-export interface Label {
-  readonly fr: string;
-  readonly en: string;
-}
-
-interface SpecBase<N extends string> {
-  /** The URL key and the control's `name` attribute. */
-  readonly name: N;
-  readonly label: Label;
-}
-
-/** An angle in DEGREES (in the URL and the controls); optionally wrapped instead of clamped. */
-export interface AngleSpec<N extends string = string> extends SpecBase<N> {
-  readonly kind: 'angle';
-  readonly min: number;
-  readonly max: number;
-  readonly step: number;
-  /** Out-of-range values wrap into [min, max] (modulo max − min) instead of being clamped. */
-  readonly wrap: boolean;
-  readonly default: number;
-}
-
-/** A length or any real quantity with a range, a step and a unit to print ('' or 'u'). */
-export interface LengthSpec<N extends string = string> extends SpecBase<N> {
-  readonly kind: 'length';
-  readonly min: number;
-  readonly max: number;
-  readonly step: number;
-  readonly unit: string;
-  readonly default: number;
-}
-
-/** An integer in [min, max] (a lattice degree, a number of steps). */
-export interface IntegerSpec<N extends string = string> extends SpecBase<N> {
-  readonly kind: 'integer';
-  readonly min: number;
-  readonly max: number;
-  readonly default: number;
-}
-
-/** One option of a choice: the URL value and its label. */
-export interface ChoiceOption<V extends string = string> {
-  readonly value: V;
-  readonly label: Label;
-}
-
-/** One of a fixed set of string values (`?mode=perspective`). */
-export interface ChoiceSpec<N extends string = string, V extends string = string> extends SpecBase<N> {
-  readonly kind: 'choice';
-  readonly options: readonly ChoiceOption<V>[];
-  readonly default: V;
-}
-
-/** A 3D vector written `x,y,z` in the URL, with a range per component and one step. */
-export interface Vec3Spec<N extends string = string> extends SpecBase<N> {
-  readonly kind: 'vec3';
-  readonly min: Vec3;
-  readonly max: Vec3;
-  readonly step: number;
-  readonly default: Vec3;
-}
-
-/** A quaternion written `q0,q1,q2,q3` (scalar first, as on the slides). */
-export interface QuaternionSpec<N extends string = string> extends SpecBase<N> {
-  readonly kind: 'quaternion';
-  readonly min: Quat;
-  readonly max: Quat;
-  readonly step: number;
-  /** Whether 0,0,0,0 is a valid value (false: it is 'invalid' and gets the default). */
-  readonly allowZero: boolean;
-  readonly default: Quat;
-}
-
-/** One number of a chain step (`x` of a translation, `θ` of a rotation), fitted like a scalar. */
-export interface ChainField {
-  /** Short name, also the end of the control's `name` (`chain-2-x`). */
-  readonly name: string;
-  readonly label: Label;
-  readonly min: number;
-  readonly max: number;
-  readonly step: number;
-  /** The value a new step starts with. */
-  readonly default: number;
-  /** Out-of-range values wrap into [min, max] instead of being clamped (angles). */
-  readonly wrap?: boolean;
-  /** Printed after the field ('°' for degrees); default none. */
-  readonly unit?: string;
-}
-
-/** One kind of step a chain may hold, written `<id>(<field>,<field>…)` in the URL: `T(1,0,0)`, `Rz(30)`. */
-export interface ChainOp {
-  /** A letter then letters or digits, case-sensitive: `T`, `Rz`, `S`. */
-  readonly id: string;
-  readonly label: Label;
-  readonly fields: readonly ChainField[];
-}
-
-/** One step of a chain's value: its operation's id and its numbers, in the order of the op's fields. */
-export interface ChainStep {
-  readonly op: string;
-  readonly args: readonly number[];
-}
-
-/**
- * An ordered list of steps (a chain of transformations M1, M2…), written `T(1,0,0);Rz(30)` in
- * the URL. The value is a frozen array of `ChainStep`. Its range is that of its LENGTH.
- */
-export interface ChainSpec<N extends string = string> extends SpecBase<N> {
-  readonly kind: 'chain';
-  readonly ops: readonly ChainOp[];
-  /** The fewest steps (0 allows the empty chain). */
-  readonly min: number;
-  /** The most steps. */
-  readonly max: number;
-  /** What a step is called on screen, followed by its 1-based index: 'M' gives M1, M2… */
-  readonly prefix: string;
-  readonly default: readonly ChainStep[];
-}
-
-/** Any parameter declaration, discriminated by `kind`. */
-export type ParamSpec = AngleSpec | LengthSpec | IntegerSpec | ChoiceSpec | Vec3Spec | QuaternionSpec | ChainSpec;
+export type { Label } from './params/kind';
+export type { AngleSpec } from './params/angle';
+export type { LengthSpec } from './params/length';
+export type { IntegerSpec } from './params/integer';
+export type { ChoiceOption, ChoiceSpec } from './params/choice';
+export type { Vec3Spec } from './params/vec3';
+export type { QuaternionSpec } from './params/quaternion';
+export type { ChainField, ChainOp, ChainSpec, ChainStep } from './params/chain';
+export { chainOp } from './params/chain';
+export type { ParamSpec } from './params/registry';
 
 /** The value type of one declaration: number, the choice's union of values, Vec3, Quat or a list of chain steps. */
-export type ValueOf<P extends ParamSpec> = P extends ChoiceSpec<string, infer V>
-  ? V
-  : P extends Vec3Spec
-    ? Vec3
-    : P extends QuaternionSpec
-      ? Quat
-      : P extends ChainSpec
-        ? readonly ChainStep[]
-        : number;
+export type ValueOf<P extends ParamSpec> = P['default'];
 
 /** Any parameter value. */
 export type ParamValue = ValueOf<ParamSpec>;
@@ -223,7 +114,7 @@ export function angle<N extends string>(
   label: Label,
   o: { min: number; max: number; step: number; default: number; wrap?: boolean },
 ): AngleSpec<N> {
-  return checked({ kind: 'angle', name, label, min: o.min, max: o.max, step: o.step, wrap: o.wrap ?? false, default: o.default });
+  return checked(angleSpec(name, label, o));
 }
 
 /**
@@ -236,7 +127,7 @@ export function length<N extends string>(
   label: Label,
   o: { min: number; max: number; step: number; default: number; unit?: string },
 ): LengthSpec<N> {
-  return checked({ kind: 'length', name, label, min: o.min, max: o.max, step: o.step, unit: o.unit ?? '', default: o.default });
+  return checked(lengthSpec(name, label, o));
 }
 
 /**
@@ -245,7 +136,7 @@ export function length<N extends string>(
  * @throws RangeError on an invalid declaration (bounds or default not integers)
  */
 export function integer<N extends string>(name: N, label: Label, o: { min: number; max: number; default: number }): IntegerSpec<N> {
-  return checked({ kind: 'integer', name, label, min: o.min, max: o.max, default: o.default });
+  return checked(integerSpec(name, label, o));
 }
 
 /**
@@ -258,8 +149,7 @@ export function choice<N extends string, const V extends string>(
   label: Label,
   o: { options: readonly ChoiceOption<V>[]; default: NoInfer<V> },
 ): ChoiceSpec<N, V> {
-  const options = Object.freeze(o.options.map((opt) => Object.freeze({ value: opt.value, label: opt.label })));
-  return checked({ kind: 'choice', name, label, options, default: o.default });
+  return checked(choiceSpec<N, V>(name, label, o));
 }
 
 /**
@@ -272,10 +162,7 @@ export function vec3<N extends string>(
   label: Label,
   o: { min: number | Vec3; max: number | Vec3; step: number; default: Vec3 },
 ): Vec3Spec<N> {
-  return checked({
-    kind: 'vec3', name, label, step: o.step,
-    min: perComponent(o.min, 3) as Vec3, max: perComponent(o.max, 3) as Vec3, default: Object.freeze([...o.default]) as Vec3,
-  });
+  return checked(vec3Spec(name, label, o));
 }
 
 /**
@@ -289,10 +176,7 @@ export function quaternion<N extends string>(
   label: Label,
   o: { min: number | Quat; max: number | Quat; step: number; default: Quat; allowZero?: boolean },
 ): QuaternionSpec<N> {
-  return checked({
-    kind: 'quaternion', name, label, step: o.step, allowZero: o.allowZero ?? false,
-    min: perComponent(o.min, 4) as Quat, max: perComponent(o.max, 4) as Quat, default: Object.freeze([...o.default]) as Quat,
-  });
+  return checked(quaternionSpec(name, label, o));
 }
 
 /**
@@ -308,16 +192,7 @@ export function chain<N extends string>(
   label: Label,
   o: { ops: readonly ChainOp[]; maxLength: number; minLength?: number; default: readonly ChainStep[]; prefix?: string },
 ): ChainSpec<N> {
-  const ops = Object.freeze(
-    o.ops.map((op) => Object.freeze({ id: op.id, label: op.label, fields: Object.freeze(op.fields.map((f) => Object.freeze({ ...f }))) })),
-  );
-  const steps = Object.freeze(o.default.map((st) => Object.freeze({ op: st.op, args: Object.freeze([...st.args]) })));
-  return checked({ kind: 'chain', name, label, ops, min: o.minLength ?? 0, max: o.maxLength, prefix: o.prefix ?? 'M', default: steps });
-}
-
-/** The declaration of a chain step's operation, or undefined for an id the chain does not offer. */
-export function chainOp(spec: ChainSpec, id: string): ChainOp | undefined {
-  return spec.ops.find((op) => op.id === id);
+  return checked(chainSpec(name, label, o));
 }
 
 // ---------------------------------------------------------------------------------------
@@ -334,17 +209,17 @@ export function defaults<S extends readonly ParamSpec[]>(specs: S): ParamValues<
  * (NaN, a wrong-length vector, an unknown choice, a forbidden zero quaternion) gives the default.
  */
 export function clampValue<P extends ParamSpec>(spec: P, value: ValueOf<P>): ValueOf<P> {
-  return normalize(spec, value).value as ValueOf<P>;
+  return kindOf(spec).fit(spec, value).value as ValueOf<P>;
 }
 
 /** Whether value equals the parameter's default (component by component for vectors). */
 export function isDefault<P extends ParamSpec>(spec: P, value: ValueOf<P>): boolean {
-  return sameValue(spec.default, value);
+  return kindOf(spec).same(spec.default, value);
 }
 
 /** The value in URL syntax: `30`, `0.5`, `0,-1,1`, `perspective` (not percent-encoded). */
 export function paramToString<P extends ParamSpec>(spec: P, value: ValueOf<P>): string {
-  return writeValue(value);
+  return kindOf(spec).write(spec, value);
 }
 
 /**
@@ -353,10 +228,11 @@ export function paramToString<P extends ParamSpec>(spec: P, value: ValueOf<P>): 
  */
 export function parseParam<P extends ParamSpec>(spec: P, text: string | null): { value: ValueOf<P>; notice: Notice | null } {
   if (text === null) return { value: spec.default as ValueOf<P>, notice: null };
-  const candidate = readText(spec, text);
-  const { value, status } = candidate === undefined ? { value: spec.default, status: 'invalid' as const } : normalize(spec, candidate);
+  const kind = kindOf(spec);
+  const candidate = kind.read(spec, text);
+  const { value, status } = candidate === undefined ? { value: spec.default, status: 'invalid' as const } : kind.fit(spec, candidate);
   const notice: Notice | null =
-    status === 'ok' ? null : { param: spec.name, kind: status, given: safeGiven(text), used: writeValue(value) };
+    status === 'ok' ? null : { param: spec.name, kind: status, given: safeGiven(text), used: kind.write(spec, value as never) };
   return { value: value as ValueOf<P>, notice };
 }
 
@@ -411,7 +287,11 @@ export function serializeParams<S extends readonly ParamSpec[]>(
   extra: { lang?: 'fr' | 'en' | null; present?: boolean } = {},
 ): string {
   const byName = values as Record<string, ParamValue>;
-  const parts = specs.map((s) => `${s.name}=${encodeValue(writeValue(normalize(s, byName[s.name]).value), s.kind === 'chain')}`);
+  const parts = specs.map((s) => {
+    const kind = kindOf(s);
+    const text = kind.write(s, kind.fit(s, byName[s.name]).value as never);
+    return `${s.name}=${kind.encode ? kind.encode(text) : encodeValue(text)}`;
+  });
   if (extra.lang) parts.push(`lang=${extra.lang}`);
   if (extra.present) parts.push('present=1');
   return parts.join('&');
@@ -420,67 +300,23 @@ export function serializeParams<S extends readonly ParamSpec[]>(
 // ---------------------------------------------------------------------------------------
 // Internals
 
-type Status = 'ok' | 'clamped' | 'invalid';
-
 const NAME = /^[A-Za-z][A-Za-z0-9_]*$/;
-const OP_ID = /^[A-Za-z][A-Za-z0-9]*$/;
-// One chain step as written in the URL: `Rz(30)`, `T(1,0,0)`.
-const STEP_TEXT = /^([A-Za-z][A-Za-z0-9]*)\(([^()]*)\)$/;
-// A plain decimal or exponent number; no hex, no 'Infinity', no empty string (Number('') is 0).
-const NUMBER = /^[+-]?(?:\d+\.?\d*|\.\d+)(?:e[+-]?\d+)?$/i;
-const MAX_NUMBER_TEXT = 100;
 const GIVEN_LENGTH = 40;
-
-function perComponent(x: number | readonly number[], n: number): readonly number[] {
-  return Object.freeze(typeof x === 'number' ? Array<number>(n).fill(x) : [...x]);
-}
 
 function fail(spec: ParamSpec, why: string): never {
   throw new RangeError(`parameter '${spec.name}': ${why}`);
 }
 
-// Validates a declaration and freezes it.
+// Validates a declaration (its name here, the rest by its kind) and freezes it.
 function checked<P extends ParamSpec>(spec: P): P {
   if (!NAME.test(spec.name)) fail(spec, 'a name is a letter then letters, digits or _');
   if (RESERVED_NAMES.includes(spec.name)) fail(spec, 'the name is reserved by the kit');
-  if (spec.kind === 'choice') {
-    const values = spec.options.map((o) => o.value);
-    if (values.length === 0) fail(spec, 'a choice needs options');
-    if (values.some((v) => v === '')) fail(spec, 'an option value may not be empty');
-    if (new Set(values).size !== values.length) fail(spec, 'option values must be distinct');
-  } else if (spec.kind === 'chain') {
-    if (!(Number.isInteger(spec.min) && Number.isInteger(spec.max) && spec.min >= 0 && spec.max >= Math.max(1, spec.min))) {
-      fail(spec, 'lengths must be integers with 0 ≤ minLength ≤ maxLength and maxLength ≥ 1');
-    }
-    if (spec.ops.length === 0) fail(spec, 'a chain needs operations');
-    const ids = spec.ops.map((op) => op.id);
-    if (ids.some((id) => !OP_ID.test(id))) fail(spec, 'an operation id is a letter then letters or digits');
-    if (new Set(ids).size !== ids.length) fail(spec, 'operation ids must be distinct');
-    for (const op of spec.ops) {
-      const names = op.fields.map((f) => f.name);
-      if (names.some((n) => !OP_ID.test(n)) || new Set(names).size !== names.length) fail(spec, `${op.id}: field names are distinct, a letter then letters or digits`);
-      for (const f of op.fields) {
-        if (!(f.step > 0 && Number.isFinite(f.step))) fail(spec, `${op.id}.${f.name}: step must be finite and > 0`);
-        if (!(Number.isFinite(f.min) && Number.isFinite(f.max) && f.min <= f.max)) fail(spec, `${op.id}.${f.name}: min and max must be finite with min ≤ max`);
-        const fit = fitNumber(f.default, f.min, f.max, f.step, f.wrap ?? false);
-        if (fit === null || fit.clamped || fit.value !== f.default) fail(spec, `${op.id}.${f.name}: default ${f.default} is not a valid value`);
-      }
-    }
-  } else {
-    const step = spec.kind === 'integer' ? 1 : spec.step;
-    if (!(step > 0 && Number.isFinite(step))) fail(spec, 'step must be finite and > 0');
-    const mins: readonly number[] = typeof spec.min === 'number' ? [spec.min] : spec.min;
-    const maxs: readonly number[] = typeof spec.max === 'number' ? [spec.max] : spec.max;
-    if (mins.some((m, k) => !(Number.isFinite(m) && Number.isFinite(maxs[k]!) && m <= maxs[k]!))) {
-      fail(spec, 'min and max must be finite with min ≤ max');
-    }
-    if (spec.kind === 'integer' && !(Number.isInteger(spec.min) && Number.isInteger(spec.max))) {
-      fail(spec, 'integer bounds must be integers');
-    }
-  }
-  const { value, status } = normalize(spec, spec.default);
-  if (status !== 'ok' || !sameValue(value, spec.default)) {
-    fail(spec, `default ${writeValue(spec.default)} is not a valid value (out of range, off the step grid, or not allowed)`);
+  const kind = kindOf(spec);
+  const problem = kind.check(spec);
+  if (problem) fail(spec, problem);
+  const { value, status } = kind.fit(spec, spec.default);
+  if (status !== 'ok' || !kind.same(value, spec.default)) {
+    fail(spec, `default ${kind.write(spec, spec.default as never)} is not a valid value (out of range, off the step grid, or not allowed)`);
   }
   return Object.freeze(spec);
 }
@@ -493,158 +329,9 @@ function assertUniqueNames(specs: readonly ParamSpec[]): void {
   }
 }
 
-// URL text -> a candidate value, or undefined when the text is not a value of this kind.
-function readText(spec: ParamSpec, text: string): ParamValue | undefined {
-  switch (spec.kind) {
-    case 'choice':
-      return spec.options.some((o) => o.value === text) ? text : undefined;
-    case 'chain': {
-      if (text.length > spec.max * 8 * MAX_NUMBER_TEXT) return undefined;
-      // Unreadable steps become steps no op matches, so that `normalize` drops them and says so.
-      return text
-        .split(';')
-        .filter((entry) => entry.trim() !== '')
-        .map((entry): ChainStep => {
-          const m = STEP_TEXT.exec(entry.trim());
-          if (!m) return { op: '', args: [] };
-          const args = m[2]!.trim() === '' ? [] : m[2]!.split(',').map((x) => readNumber(x) ?? NaN);
-          return { op: m[1]!, args };
-        });
-    }
-    case 'vec3':
-    case 'quaternion': {
-      const size = spec.kind === 'vec3' ? 3 : 4;
-      if (text.length > size * MAX_NUMBER_TEXT) return undefined;
-      const parts = text.split(',');
-      if (parts.length !== size) return undefined;
-      const xs = parts.map(readNumber);
-      return xs.every((x) => x !== undefined) ? (xs as unknown as Vec3 | Quat) : undefined;
-    }
-    case 'integer': {
-      const x = readNumber(text);
-      return x !== undefined && Number.isInteger(x) ? x : undefined;
-    }
-    default:
-      return readNumber(text);
-  }
-}
-
-function readNumber(text: string): number | undefined {
-  const t = text.trim(); // a '+' in a query decodes to a space
-  if (t.length > MAX_NUMBER_TEXT || !NUMBER.test(t)) return undefined;
-  const x = Number(t);
-  return Number.isFinite(x) ? x : undefined;
-}
-
-// A candidate value of any provenance -> the valid value and how it was obtained.
-function normalize(spec: ParamSpec, value: unknown): { value: ParamValue; status: Status } {
-  const invalid = { value: spec.default, status: 'invalid' as const };
-  switch (spec.kind) {
-    case 'choice':
-      return spec.options.some((o) => o.value === value) ? { value: value as string, status: 'ok' } : invalid;
-    case 'chain': {
-      if (!Array.isArray(value)) return invalid;
-      const steps: ChainStep[] = [];
-      let status: Status = 'ok';
-      for (const entry of value as unknown[]) {
-        const fitted = fitChainStep(spec, entry);
-        if (fitted === null || steps.length >= spec.max) {
-          status = 'invalid';
-          continue;
-        }
-        if (fitted.clamped && status === 'ok') status = 'clamped';
-        steps.push(fitted.step);
-      }
-      if ((value.length > 0 && steps.length === 0) || steps.length < spec.min) return invalid;
-      return { value: Object.freeze(steps), status };
-    }
-    case 'vec3':
-    case 'quaternion': {
-      const size = spec.kind === 'vec3' ? 3 : 4;
-      if (!Array.isArray(value) || value.length !== size) return invalid;
-      const parts = value.map((x, k) => fitNumber(x, spec.min[k]!, spec.max[k]!, spec.step, false));
-      if (parts.some((p) => p === null)) return invalid;
-      const xs = parts.map((p) => p!.value);
-      if (spec.kind === 'quaternion' && !spec.allowZero && xs.every((x) => x === 0)) return invalid;
-      return { value: xs as unknown as Vec3 | Quat, status: parts.some((p) => p!.clamped) ? 'clamped' : 'ok' };
-    }
-    default: {
-      const step = spec.kind === 'integer' ? 1 : spec.step;
-      const fit = fitNumber(value, spec.min, spec.max, step, spec.kind === 'angle' && spec.wrap);
-      return fit === null ? invalid : { value: fit.value, status: fit.clamped ? 'clamped' : 'ok' };
-    }
-  }
-}
-
-// A number brought into [min, max] (clamped or wrapped) and onto the grid min + k·step.
-function fitNumber(given: unknown, min: number, max: number, step: number, wrap: boolean): { value: number; clamped: boolean } | null {
-  if (typeof given !== 'number' || !Number.isFinite(given)) return null;
-  let x = given;
-  let clamped = false;
-  if (x < min || x > max) {
-    if (wrap && max > min) {
-      const period = max - min;
-      x = min + (((x - min) % period) + period) % period;
-    } else {
-      x = Math.min(max, Math.max(min, x));
-      clamped = true;
-    }
-  }
-  return { value: snap(x, min, max, step), clamped };
-}
-
-// One step of a chain brought onto its op's ranges and grids, or null when it is not a step of this chain.
-function fitChainStep(spec: ChainSpec, entry: unknown): { step: ChainStep; clamped: boolean } | null {
-  if (typeof entry !== 'object' || entry === null) return null;
-  const { op, args } = entry as { op?: unknown; args?: unknown };
-  const decl = typeof op === 'string' ? chainOp(spec, op) : undefined;
-  if (!decl || !Array.isArray(args) || args.length !== decl.fields.length) return null;
-  const fits = decl.fields.map((f, k) => fitNumber(args[k], f.min, f.max, f.step, f.wrap ?? false));
-  if (fits.some((f) => f === null)) return null;
-  return { step: Object.freeze({ op: decl.id, args: Object.freeze(fits.map((f) => f!.value)) }), clamped: fits.some((f) => f!.clamped) };
-}
-
-// Nearest grid value min + k·step not above max, rounded to the grid's decimals (so no
-// 29.999999999), −0 made 0.
-function snap(x: number, min: number, max: number, step: number): number {
-  const top = Math.floor((max - min) / step + 1e-9);
-  const k = Math.min(top, Math.max(0, Math.round((x - min) / step)));
-  const decimals = Math.min(100, Math.max(decimalsOf(step), decimalsOf(min)));
-  return Number((min + k * step).toFixed(decimals)) + 0;
-}
-
-// Digits after the decimal point in the shortest form of x (1e-7 → 7, 0.25 → 2, 30 → 0).
-function decimalsOf(x: number): number {
-  const [mantissa, exponent = '0'] = String(Math.abs(x)).split('e');
-  const fraction = mantissa!.split('.')[1]?.length ?? 0;
-  return Math.max(0, fraction - Number(exponent));
-}
-
-function sameValue(a: unknown, b: unknown): boolean {
-  if (Array.isArray(a) && Array.isArray(b)) return a.length === b.length && a.every((x, k) => sameValue(x, b[k]));
-  if (isChainStep(a) && isChainStep(b)) return a.op === b.op && sameValue(a.args, b.args);
-  return a === b;
-}
-
-function isChainStep(x: unknown): x is ChainStep {
-  return typeof x === 'object' && x !== null && !Array.isArray(x) && 'op' in x && 'args' in x;
-}
-
-function writeValue(value: unknown): string {
-  if (typeof value === 'number') return shortest(value);
-  if (Array.isArray(value)) {
-    // a chain: `T(1,0,0);Rz(30)` (the empty chain: ''); a vector or quaternion: `0,-1,1`
-    if (value.every(isChainStep)) return value.map((s) => `${s.op}(${s.args.map((x) => shortest(x)).join(',')})`).join(';');
-    return value.map((x: number) => shortest(x)).join(',');
-  }
-  return String(value);
-}
-
-// Percent-encodes for a query but keeps the commas of vectors readable (`axis=0,-1,1`), and
-// for a chain its semicolons (`chain=T(1,0,0);Rz(30)`; parentheses are never encoded).
-function encodeValue(text: string, chain = false): string {
-  const encoded = encodeURIComponent(text).replace(/%2C/gi, ',');
-  return chain ? encoded.replace(/%3B/gi, ';') : encoded;
+// Percent-encodes for a query but keeps the commas of vectors readable (`axis=0,-1,1`).
+function encodeValue(text: string): string {
+  return encodeURIComponent(text).replace(/%2C/gi, ',');
 }
 
 // The raw text as a notice may show it: at most 40 characters (then '…'), with control
