@@ -13,7 +13,6 @@
  */
 import { cylindricalToCartesian, sphericalToCartesian } from '../../src/math/coordinates';
 import type { Vec3 } from '../../src/math/types';
-import type { Lang } from '../../src/kit/i18n';
 import { degrees, radians } from '../../src/kit/params';
 import { h } from '../../src/kit/dom/html';
 import type { CoordinatesModel } from './lesson';
@@ -22,7 +21,8 @@ export interface Editors {
   readonly element: HTMLElement;
   /** Show the model's spherical and cylindrical forms (a field being edited is left alone). */
   show(model: CoordinatesModel): void;
-  setLang(lang: Lang): void;
+  /** Redraw the words (a language switch): `words(slot)` is a slot of the lesson's text, as plain text. */
+  setWords(words: (slot: string) => string): void;
   /** Enable the fields: from now on an edit sets p through `setP`. */
   connect(setP: (p: Vec3) => void): void;
 }
@@ -35,7 +35,6 @@ interface FieldSpec {
   readonly index: 0 | 1 | 2;
   readonly name: string;
   readonly symbol: string;
-  readonly label: { fr: string; en: string };
   readonly min: number;
   readonly max: number;
   readonly step: number;
@@ -43,23 +42,15 @@ interface FieldSpec {
 }
 
 const FIELDS: readonly FieldSpec[] = [
-  { form: 'spherical', index: 0, name: 'sph-rho', symbol: 'ρ', label: { fr: 'ρ (distance à O)', en: 'ρ (distance to O)' }, min: 0, max: 5, step: 0.01, angle: false },
-  { form: 'spherical', index: 1, name: 'sph-theta', symbol: 'θ', label: { fr: 'θ (azimut)', en: 'θ (azimuth)' }, min: -180, max: 180, step: 1, angle: true },
-  { form: 'spherical', index: 2, name: 'sph-phi', symbol: 'φ', label: { fr: 'φ (angle depuis k)', en: 'φ (angle from k)' }, min: 0, max: 180, step: 1, angle: true },
-  { form: 'cylindrical', index: 0, name: 'cyl-r', symbol: 'r', label: { fr: 'r (distance à l’axe z)', en: 'r (distance to the z axis)' }, min: 0, max: 5, step: 0.01, angle: false },
-  { form: 'cylindrical', index: 1, name: 'cyl-theta', symbol: 'θ', label: { fr: 'θ (azimut)', en: 'θ (azimuth)' }, min: -180, max: 180, step: 1, angle: true },
-  { form: 'cylindrical', index: 2, name: 'cyl-z', symbol: 'z', label: { fr: 'z (hauteur)', en: 'z (height)' }, min: -5, max: 5, step: 0.01, angle: false },
+  { form: 'spherical', index: 0, name: 'sph-rho', symbol: 'ρ', min: 0, max: 5, step: 0.01, angle: false },
+  { form: 'spherical', index: 1, name: 'sph-theta', symbol: 'θ', min: -180, max: 180, step: 1, angle: true },
+  { form: 'spherical', index: 2, name: 'sph-phi', symbol: 'φ', min: 0, max: 180, step: 1, angle: true },
+  { form: 'cylindrical', index: 0, name: 'cyl-r', symbol: 'r', min: 0, max: 5, step: 0.01, angle: false },
+  { form: 'cylindrical', index: 1, name: 'cyl-theta', symbol: 'θ', min: -180, max: 180, step: 1, angle: true },
+  { form: 'cylindrical', index: 2, name: 'cyl-z', symbol: 'z', min: -5, max: 5, step: 0.01, angle: false },
 ];
 
-const TITLES = {
-  spherical: { fr: 'Modifier P en sphériques (ρ, θ, φ)', en: 'Edit P in spherical form (ρ, θ, φ)' },
-  cylindrical: { fr: 'Modifier P en cylindriques (r, θ, z)', en: 'Edit P in cylindrical form (r, θ, z)' },
-};
-const HEADING = { fr: 'Les autres formes de P', en: 'The other forms of P' };
-const NOTE = {
-  fr: 'Ces champs réécrivent P = (x, y, z), qui reste la seule valeur de la leçon (dans l’URL aussi).',
-  en: 'These fields rewrite P = (x, y, z), which stays the lesson’s one value (in the URL too).',
-};
+// Their words are slots of the lesson's text (`editors-…`, listed in lesson.ts's `partSlots`).
 
 /** The values a form's fields show, in interface units (degrees for θ and φ). */
 function shownValues(m: CoordinatesModel, form: Form): Vec3 {
@@ -80,19 +71,19 @@ const fieldText = (x: number, angle: boolean) => String(Number(x.toFixed(angle ?
 
 
 /** Build the editors (main.ts places them after the kit's controls). */
-export function createEditors(initial: CoordinatesModel, lang: Lang): Editors {
+export function createEditors(initial: CoordinatesModel, words: (slot: string) => string): Editors {
   let model = initial;
   let setP: ((p: Vec3) => void) | null = null;
   let editing: HTMLInputElement | null = null;
   const heading = h('h2', { class: 'section-title', id: 'coord-editors-heading' });
   const note = h('p', { class: 'coord-editors__note' });
   const element = h('section', { class: 'controls coord-editors', id: 'coord-editors', 'aria-labelledby': heading.id }, heading);
-  const labelSetters: ((l: Lang) => void)[] = [];
+  const labelSetters: ((w: (slot: string) => string) => void)[] = [];
 
   const rows = (['spherical', 'cylindrical'] as const).map((form) => {
     const legend = h('legend', { class: 'control__label' });
     const fieldset = h('fieldset', { class: 'control control--vector', 'data-form': form }, legend);
-    labelSetters.push((l) => (legend.textContent = TITLES[form][l]));
+    labelSetters.push((w) => (legend.textContent = w(`editors-${form}`)));
     const fields = FIELDS.filter((f) => f.form === form).map((f) => {
       const id = `edit-${f.name}`;
       const range = h('input', { type: 'range', id, name: f.name, min: f.min, max: f.max, step: f.step, class: 'control__range', disabled: true });
@@ -101,9 +92,9 @@ export function createEditors(initial: CoordinatesModel, lang: Lang): Editors {
       const row = h('div', { class: 'control__inputs' }, label, range, number);
       if (f.angle) row.append(h('span', { class: 'control__unit', 'aria-hidden': 'true' }, '°'));
       fieldset.append(row);
-      labelSetters.push((l) => {
-        range.setAttribute('aria-label', f.label[l] + (f.angle ? ' (°)' : ''));
-        number.setAttribute('aria-label', f.label[l] + (f.angle ? ' (°)' : ''));
+      labelSetters.push((w) => {
+        range.setAttribute('aria-label', w(`editors-${f.name}`) + (f.angle ? ' (°)' : ''));
+        number.setAttribute('aria-label', w(`editors-${f.name}`) + (f.angle ? ' (°)' : ''));
       });
       const commit = (x: number) => {
         if (!setP || !Number.isFinite(x)) return;
@@ -139,9 +130,9 @@ export function createEditors(initial: CoordinatesModel, lang: Lang): Editors {
     return fields;
   });
   element.append(note);
-  labelSetters.push((l) => {
-    heading.textContent = HEADING[l];
-    note.textContent = NOTE[l];
+  labelSetters.push((w) => {
+    heading.textContent = w('editors-heading');
+    note.textContent = w('editors-note');
   });
 
   function show(f: FieldSpec, range: HTMLInputElement, number: HTMLInputElement): void {
@@ -157,8 +148,8 @@ export function createEditors(initial: CoordinatesModel, lang: Lang): Editors {
       model = m;
       for (const { f, range, number } of all) show(f, range, number);
     },
-    setLang(l) {
-      labelSetters.forEach((s) => s(l));
+    setWords(w) {
+      labelSetters.forEach((s) => s(w));
     },
     connect(fn) {
       setP = fn;
@@ -168,7 +159,7 @@ export function createEditors(initial: CoordinatesModel, lang: Lang): Editors {
       }
     },
   };
-  editors.setLang(lang);
+  editors.setWords(words);
   editors.show(initial);
   return editors;
 }

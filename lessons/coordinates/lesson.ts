@@ -103,6 +103,11 @@ export default defineLesson({
   params,
   steps: [{ id: 'triads' }, { id: 'cartesian' }, { id: 'spherical' }, { id: 'cylindrical' }],
   compute,
+  // the words of the spherical and cylindrical editors (editors.ts)
+  partSlots: [
+    'editors-heading', 'editors-note', 'editors-spherical', 'editors-cylindrical',
+    'editors-sph-rho', 'editors-sph-theta', 'editors-sph-phi', 'editors-cyl-r', 'editors-cyl-theta', 'editors-cyl-z',
+  ],
   status: (m) => (m.undefinedAngles === 'origin' ? { kind: 'info', slot: 'at-origin' } : m.undefinedAngles === 'z-axis' ? { kind: 'info', slot: 'on-z-axis' } : null),
   statusSlots: ['at-origin', 'on-z-axis'],
   panels: [

@@ -121,6 +121,8 @@ export interface PageContext<M = unknown, P = unknown> {
   readonly lang: Lang;
   /** A slot of the lesson's text (HTML) in the language shown; list it in the lesson's `partSlots`. */
   text(slot: string): string;
+  /** The same slot as plain text (its HTML's text): for a label, a heading, an aria-label. */
+  words(slot: string): string;
   /** Put the part's element on the page. */
   place(element: HTMLElement, where: PartPlace): void;
   /** Mark these cells (data-entry, 1-based) of a live panel with a class of the lesson's CSS; [] clears. */

@@ -40,6 +40,13 @@ function storedLang(): string | null {
   }
 }
 
+// A slot's HTML as the text it shows (a template parses without running or loading anything).
+function plainText(html: string): string {
+  const t = document.createElement('template');
+  t.innerHTML = html;
+  return (t.content.textContent ?? '').replace(/\s+/g, ' ').trim();
+}
+
 const reducedMotion = () => matchMedia('(prefers-reduced-motion: reduce)').matches;
 
 export interface MountOptions<M, P> {
@@ -378,6 +385,7 @@ export async function mountLesson<const S extends readonly ParamSpec[], M>(spec:
       model: now().model,
       lang: now().lang,
       text: (slot) => text[slot] ?? '',
+      words: (slot) => plainText(text[slot] ?? ''),
       place,
       markEntries,
       setLinks: (prefix, href) => {
