@@ -9,6 +9,8 @@ import { frameMatrix, frameToWorld } from '../../../src/math/frames';
 import { invert, multiply, toRows, transformPoint, identity } from '../../../src/math/mat4';
 import { defaults, parseParams, serializeParams } from '../../../src/kit/params';
 import type { Vec3 } from '../../../src/math/types';
+import { createStore } from '../../../src/kit/store';
+import { readUrl } from '../../../src/kit/url-sync';
 
 // Values on the controls' grids: axes step 0.01 in [−2, 2], points step 0.1 in [−4, 4].
 const axisComponent = fc.integer({ min: -200, max: 200 }).map((x) => x / 100);
@@ -178,5 +180,35 @@ describe('frames lesson compute', () => {
     );
     expect(defaults(lesson.params)).toEqual({ preset: 'object', ...PRESETS.object, p: [1, 1, 2] });
     expect(matchingPreset(defaults(lesson.params))).toBe('object');
+  });
+});
+
+describe('frames: the preset and the vectors kept in step (derivePreset, through the store)', () => {
+  const start = (query: string) => {
+    const opened = readUrl(lesson.params, query, lesson.steps.length);
+    const frames: (() => void)[] = [];
+    const store = createStore({
+      specs: lesson.params, compute: lesson.compute, params: opened.params, given: opened.given, step: null,
+      steps: lesson.steps.length, lang: 'en', derive: lesson.derive, schedule: (fn) => frames.push(fn),
+    });
+    return { store, tick: () => frames.splice(0).forEach((fn) => fn()) };
+  };
+
+  it('picking a preset writes its vectors; editing a vector selects the preset it equals, or custom', () => {
+    const { store, tick } = start('');
+    store.setParams({ preset: 'skewed' });
+    tick();
+    expect(store.get().params).toMatchObject({ preset: 'skewed', ...PRESETS.skewed });
+    store.setParams({ U: [1, 0, 0] });
+    tick();
+    expect(store.get().params.preset).toBe('custom');
+    store.setParams({ ...PRESETS.world });
+    tick();
+    expect(store.get().params.preset).toBe('world');
+  });
+
+  it('at load: ?preset=skewed opens on that preset; vectors in the URL win over the preset', () => {
+    expect(start('?preset=skewed').store.get().params).toMatchObject({ preset: 'skewed', ...PRESETS.skewed });
+    expect(start('?preset=skewed&U=1,0,0&V=0,1,0&N=0,0,1&origin=0,0,0').store.get().params.preset).toBe('world');
   });
 });

@@ -1,0 +1,23 @@
+// The choice kind: only the options offered are values.
+import { describe, expect, it } from 'vitest';
+import { choiceKind, choiceSpec } from '../../../../src/kit/params/choice';
+
+const mode = choiceSpec('mode', { fr: 'mode', en: 'mode' }, {
+  options: [{ value: 'parallel', label: { fr: 'p', en: 'p' } }, { value: 'perspective', label: { fr: 'q', en: 'q' } }],
+  default: 'perspective',
+});
+
+describe('choiceKind', () => {
+  it('reads and fits offered values, gives the default for others', () => {
+    expect(choiceKind.read(mode, 'parallel')).toBe('parallel');
+    expect(choiceKind.read(mode, 'Parallel')).toBeUndefined();
+    expect(choiceKind.fit(mode, 'other')).toEqual({ value: 'perspective', status: 'invalid' });
+    for (const o of mode.options) expect(choiceKind.fit(mode, choiceKind.read(mode, choiceKind.write(mode, o.value)))).toEqual({ value: o.value, status: 'ok' });
+  });
+
+  it('refuses no options, empty or duplicate values', () => {
+    expect(choiceKind.check({ ...mode, options: [] })).toMatch(/options/);
+    expect(choiceKind.check({ ...mode, options: [mode.options[0]!, mode.options[0]!] })).toMatch(/distinct/);
+    expect(choiceKind.check(mode)).toBeNull();
+  });
+});
