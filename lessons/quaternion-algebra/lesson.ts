@@ -148,6 +148,11 @@ export default defineLesson({
   params,
   steps: [{ id: 'parts' }, { id: 'rules' }, { id: 'group' }, { id: 'pairs' }, { id: 'annex' }, { id: 'commute' }],
   compute,
+  // the words of the examples and of the annex's console (page.ts)
+  partSlots: [
+    'examples-heading', 'examples-note', 'examples-loaded', 'console-title', 'console-printed', 'console-ours', 'console-gap',
+    'example-ij', 'example-parallel', 'example-annex', 'example-unit', 'example-zero',
+  ],
   status: (m) => (m.qInv === null ? { kind: 'degenerate', slot: 'status-q-zero' } : m.commute ? { kind: 'info', slot: 'status-commute' } : null),
   statusSlots: ['status-q-zero', 'status-commute'],
   panels: [

@@ -14,35 +14,16 @@ import { PRINTED_LINES } from './annex';
 import { createHamiltonTable } from './table';
 import type { AlgebraModel } from './lesson';
 
-/** Examples: each one p and q, on the controls' 0.01 grid. */
-export const PRESETS: readonly { id: string; p: Quat; q: Quat; label: Record<Lang, string> }[] = [
-  { id: 'ij', p: [0, 1, 0, 0], q: [0, 0, 1, 0], label: { fr: 'p = i, q = j', en: 'p = i, q = j' } },
-  { id: 'parallel', p: [1, 0.5, 1, 0], q: [0.5, 1, 2, 0], label: { fr: 'Parties vectorielles colinéaires', en: 'Parallel vector parts' } },
-  { id: 'annex', p: [0, 1, 1, 1], q: [0, 0, -0.71, 0.71], label: { fr: 'p et q de l’annexe', en: 'The annex’s p and q' } },
-  { id: 'unit', p: [1, 0.5, 0.5, 1.5], q: [0.6, 0, 0.8, 0], label: { fr: 'q unitaire', en: 'A unit q' } },
-  { id: 'zero', p: [1, 0.5, 0.5, 1.5], q: [0, 0, 0, 0], label: { fr: 'q = 0', en: 'q = 0' } },
+/** Examples: each one p and q, on the controls' 0.01 grid; its label is the text slot `example-<id>`. */
+export const PRESETS: readonly { id: string; p: Quat; q: Quat }[] = [
+  { id: 'ij', p: [0, 1, 0, 0], q: [0, 0, 1, 0] },
+  { id: 'parallel', p: [1, 0.5, 1, 0], q: [0.5, 1, 2, 0] },
+  { id: 'annex', p: [0, 1, 1, 1], q: [0, 0, -0.71, 0.71] },
+  { id: 'unit', p: [1, 0.5, 0.5, 1.5], q: [0.6, 0, 0.8, 0] },
+  { id: 'zero', p: [1, 0.5, 0.5, 1.5], q: [0, 0, 0, 0] },
 ];
 
-const WORDS = {
-  fr: {
-    presets: 'Exemples',
-    presetsNote: 'Chaque bouton règle p et q (les curseurs, les panneaux et l’URL suivent).',
-    loaded: 'Chargé : {name}.',
-    console: 'La console de l’annexe',
-    printed: 'Affiché sur la diapositive',
-    ours: 'Recalculé ici (même classe, mêmes opérations)',
-    gap: 'Plus grand écart entre les deux : ',
-  },
-  en: {
-    presets: 'Examples',
-    presetsNote: 'Each button sets p and q (the sliders, panels and URL follow).',
-    loaded: 'Loaded: {name}.',
-    console: 'The annex’s console',
-    printed: 'Printed on the slide',
-    ours: 'Computed here (same class, same operations)',
-    gap: 'Largest gap between the two: ',
-  },
-} as const satisfies Record<Lang, Record<string, string>>;
+// The words are slots of the lesson's text (`examples-…`, `example-<id>`, `console-…`: lesson.ts's `partSlots`).
 
 export interface Extras {
   update(model: AlgebraModel, lang: Lang): void;
@@ -63,7 +44,7 @@ export function mountExtras(ctx: PageContext<AlgebraModel>): Extras {
     const b = h('button', { type: 'button', class: 'chip', 'data-preset': preset.id });
     b.addEventListener('click', () => {
       ctx.store.setParams({ p: preset.p, q: preset.q });
-      said.textContent = WORDS[lang].loaded.replace('{name}', preset.label[lang]);
+      said.textContent = ctx.words('examples-loaded').replace('{name}', ctx.words(`example-${preset.id}`));
     });
     return { b, preset };
   });
@@ -108,14 +89,14 @@ export function mountExtras(ctx: PageContext<AlgebraModel>): Extras {
       lang = l;
       if (shownLang !== l) {
         shownLang = l;
-        const w = WORDS[l];
-        presetsHeading.textContent = w.presets;
-        presetsNote.textContent = w.presetsNote;
-        buttons.forEach(({ b, preset }) => (b.textContent = preset.label[l]));
-        consoleTitle.textContent = w.console;
-        printedTitle.textContent = w.printed;
-        oursTitle.textContent = w.ours;
-        gapLabel.textContent = w.gap;
+        const w = ctx.words;
+        presetsHeading.textContent = w('examples-heading');
+        presetsNote.textContent = w('examples-note');
+        buttons.forEach(({ b, preset }) => (b.textContent = w(`example-${preset.id}`)));
+        consoleTitle.textContent = w('console-title');
+        printedTitle.textContent = w('console-printed');
+        oursTitle.textContent = w('console-ours');
+        gapLabel.textContent = `${w('console-gap')} `;
       }
       const lines = model.annex.lines.join('\n');
       if (ours.textContent !== lines) ours.textContent = lines;
