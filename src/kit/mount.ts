@@ -47,6 +47,13 @@ function plainText(html: string): string {
   return (t.content.textContent ?? '').replace(/\s+/g, ' ').trim();
 }
 
+/** Run one update (compute and draw; `ran` says whether there was one) as the `lesson-update` performance measure scripts/budgets.mjs reads. */
+function measured(update: () => void, ran: () => boolean = () => true): void {
+  const t0 = performance.now();
+  update();
+  if (ran()) performance.measure('lesson-update', { start: t0, end: performance.now() });
+}
+
 const reducedMotion = () => matchMedia('(prefers-reduced-motion: reduce)').matches;
 
 export interface MountOptions<M, P> {
@@ -98,7 +105,8 @@ export async function mountLesson<const S extends readonly ParamSpec[], M>(spec:
       document.body.dataset.pending = '';
       requestAnimationFrame(() => {
         delete document.body.dataset.pending;
-        fn();
+        const rev = store.get().rev;
+        measured(fn, () => store.get().rev !== rev);
       });
     },
   });
@@ -179,7 +187,6 @@ export async function mountLesson<const S extends readonly ParamSpec[], M>(spec:
   };
 
   function draw(s: StoreState<P, M>, change: StoreChange): void {
-    const t0 = performance.now();
     if (change.lang) applyLang();
     if (change.params.size) {
       const shown: Record<string, ParamValue> = {};
@@ -201,7 +208,6 @@ export async function mountLesson<const S extends readonly ParamSpec[], M>(spec:
     updateScene();
     fromControls.clear();
     document.body.dataset.rev = String(s.rev);
-    performance.measure('lesson-update', { start: t0, end: performance.now() });
     writeUrl();
   }
   store.subscribe(draw);
@@ -419,7 +425,7 @@ export async function mountLesson<const S extends readonly ParamSpec[], M>(spec:
 
   // The first update, at once: the state the page opened on, drawn whole (rev 0).
   setPresent(present);
-  draw(now(), { params: new Set(spec.params.map((p) => p.name)), step: true, lang: true });
+  measured(() => draw(now(), { params: new Set(spec.params.map((p) => p.name)), step: true, lang: true }));
   // The 3D view starts once the page is laid out: measuring its box earlier would force a layout
   // of the page being built, and on a phone its worker would compete with that work for the CPU.
   void revealLater().then(startScene);
