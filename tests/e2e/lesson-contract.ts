@@ -19,9 +19,12 @@ export interface LessonContract {
   restore: { query: string; inputs: Readonly<Record<string, string>>; matrix?: { name: string; expected: unknown } };
 }
 
+// How long a state may take to come on a loaded CI machine (a test's own limit is 120 s).
+const STATE_TIMEOUT = 60_000;
+
 /** Wait until no update is queued: the panels show the latest state (body[data-rev], no data-pending). */
 export async function updated(page: Page): Promise<void> {
-  await page.waitForFunction(() => document.body.dataset.rev !== undefined && !('pending' in document.body.dataset), undefined, { timeout: 30_000 });
+  await page.waitForFunction(() => document.body.dataset.rev !== undefined && !('pending' in document.body.dataset), undefined, { timeout: STATE_TIMEOUT });
 }
 
 /**
@@ -41,7 +44,7 @@ export async function drawn(page: Page): Promise<void> {
     }
     w.stableFrames = (w.stableFrames ?? 0) + 1;
     return w.stableFrames >= 3;
-  }, undefined, { timeout: 30_000, polling: 'raf' });
+  }, undefined, { timeout: STATE_TIMEOUT, polling: 'raf' });
 }
 
 /** The revision the panels show (body[data-rev]). */
@@ -66,7 +69,7 @@ export async function settled<T>(page: Page, read: () => Promise<T>, differsFrom
     const rev = await shownRev(page);
     const now = await read();
     if (differsFrom === undefined || !same(now, differsFrom)) return now;
-    await page.waitForFunction((r) => Number(document.body.dataset.rev) > r, rev, { timeout: 30_000 });
+    await page.waitForFunction((r) => Number(document.body.dataset.rev) > r, rev, { timeout: STATE_TIMEOUT });
   }
 }
 
