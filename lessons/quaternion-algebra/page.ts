@@ -1,80 +1,50 @@
 /**
  * The lesson's own page DOM (main thread), beside what the kit draws:
- * - example buttons that write p and q through the kit's own number fields (the page's
- *   contract, `[data-param] input[type=number]`), so the kit validates, the URL follows, and
- *   nothing here holds lesson state;
+ * - example buttons that set p and q through the lesson's store, so the kit validates, the URL
+ *   follows, and nothing here holds lesson state;
  * - Hamilton's table (table.ts);
  * - the annex's console: the lines the slide shows the Python program printing, and the same
  *   lines printed from this page's port of the class (annex.ts), with the largest gap.
  */
 import type { Lang } from '../../src/kit/i18n';
+import type { PageContext } from '../../src/kit/lesson';
 import { h } from '../../src/kit/dom/html';
 import type { Quat } from '../../src/math/types';
 import { PRINTED_LINES } from './annex';
 import { createHamiltonTable } from './table';
 import type { AlgebraModel } from './lesson';
 
-/** Examples: each one p and q, on the controls' 0.01 grid. */
-export const PRESETS: readonly { id: string; p: Quat; q: Quat; label: Record<Lang, string> }[] = [
-  { id: 'ij', p: [0, 1, 0, 0], q: [0, 0, 1, 0], label: { fr: 'p = i, q = j', en: 'p = i, q = j' } },
-  { id: 'parallel', p: [1, 0.5, 1, 0], q: [0.5, 1, 2, 0], label: { fr: 'Parties vectorielles colinéaires', en: 'Parallel vector parts' } },
-  { id: 'annex', p: [0, 1, 1, 1], q: [0, 0, -0.71, 0.71], label: { fr: 'p et q de l’annexe', en: 'The annex’s p and q' } },
-  { id: 'unit', p: [1, 0.5, 0.5, 1.5], q: [0.6, 0, 0.8, 0], label: { fr: 'q unitaire', en: 'A unit q' } },
-  { id: 'zero', p: [1, 0.5, 0.5, 1.5], q: [0, 0, 0, 0], label: { fr: 'q = 0', en: 'q = 0' } },
+/** Examples: each one p and q, on the controls' 0.01 grid; its label is the text slot `example-<id>`. */
+export const PRESETS: readonly { id: string; p: Quat; q: Quat }[] = [
+  { id: 'ij', p: [0, 1, 0, 0], q: [0, 0, 1, 0] },
+  { id: 'parallel', p: [1, 0.5, 1, 0], q: [0.5, 1, 2, 0] },
+  { id: 'annex', p: [0, 1, 1, 1], q: [0, 0, -0.71, 0.71] },
+  { id: 'unit', p: [1, 0.5, 0.5, 1.5], q: [0.6, 0, 0.8, 0] },
+  { id: 'zero', p: [1, 0.5, 0.5, 1.5], q: [0, 0, 0, 0] },
 ];
 
-const WORDS = {
-  fr: {
-    presets: 'Exemples',
-    presetsNote: 'Chaque bouton règle p et q (les curseurs, les panneaux et l’URL suivent).',
-    loaded: 'Chargé : {name}.',
-    console: 'La console de l’annexe',
-    printed: 'Affiché sur la diapositive',
-    ours: 'Recalculé ici (même classe, mêmes opérations)',
-    gap: 'Plus grand écart entre les deux : ',
-  },
-  en: {
-    presets: 'Examples',
-    presetsNote: 'Each button sets p and q (the sliders, panels and URL follow).',
-    loaded: 'Loaded: {name}.',
-    console: 'The annex’s console',
-    printed: 'Printed on the slide',
-    ours: 'Computed here (same class, same operations)',
-    gap: 'Largest gap between the two: ',
-  },
-} as const satisfies Record<Lang, Record<string, string>>;
-
-/** Write a quaternion parameter through the kit's four number fields, as a learner typing would. */
-export function writeQuaternion(name: string, value: Quat): boolean {
-  const fields = document.querySelectorAll<HTMLInputElement>(`.lesson__side [data-param="${name}"] input[type="number"]`);
-  if (fields.length !== 4) return false;
-  fields.forEach((field, k) => {
-    field.value = String(value[k]);
-    field.dispatchEvent(new Event('change', { bubbles: true }));
-  });
-  return true;
-}
+// The words are slots of the lesson's text (`examples-…`, `example-<id>`, `console-…`: lesson.ts's `partSlots`).
 
 export interface Extras {
   update(model: AlgebraModel, lang: Lang): void;
 }
 
-export function mountExtras(): Extras | null {
-  const controls = document.querySelector('.lesson__side .controls');
-  const panels = document.querySelector('.lesson__side .panels');
-  if (!controls || !panels) return null;
-
+/**
+ * The page's own parts, placed through the kit: the examples and the table after the controls,
+ * the console after the annex's panels. An example sets p and q through the store (validated like
+ * any input; the controls, panels and URL follow).
+ */
+export function mountExtras(ctx: PageContext<AlgebraModel>): Extras {
   // ---- examples
   const presetsHeading = h('h2', { class: 'section-title', id: 'qa-presets-heading' });
   const presetsNote = h('p', { class: 'qa-note' });
   const said = h('p', { class: 'visually-hidden', 'aria-live': 'polite' });
-  let lang: Lang = document.documentElement.lang === 'en' ? 'en' : 'fr';
+  let lang: Lang = ctx.lang;
   const buttons = PRESETS.map((preset) => {
     const b = h('button', { type: 'button', class: 'chip', 'data-preset': preset.id });
     b.addEventListener('click', () => {
-      writeQuaternion('p', preset.p);
-      writeQuaternion('q', preset.q);
-      said.textContent = WORDS[lang].loaded.replace('{name}', preset.label[lang]);
+      ctx.store.setParams({ p: preset.p, q: preset.q });
+      said.textContent = ctx.words('examples-loaded').replace('{name}', ctx.words(`example-${preset.id}`));
     });
     return { b, preset };
   });
@@ -88,9 +58,11 @@ export function mountExtras(): Extras | null {
   );
 
   // ---- the table
-  const table = createHamiltonTable(lang);
-  controls.after(presets, table.element);
-
+  const table = createHamiltonTable(lang, (entries) => {
+    for (const name of ['pq', 'qp']) ctx.markEntries(name, entries, 'qa-from-table');
+  });
+  ctx.place(presets, 'after-controls');
+  ctx.place(table.element, 'after-controls');
   // ---- the annex's console, placed after the annex panels
   const consoleTitle = h('figcaption', { class: 'panel__caption' });
   const printedTitle = h('p', { class: 'qa-console__title' });
@@ -109,9 +81,7 @@ export function mountExtras(): Extras | null {
     h('div', { class: 'qa-console__scroll', tabindex: 0, role: 'group', 'aria-label': 'JavaScript' }, ours),
     h('p', { class: 'qa-console__gap' }, gapLabel, gapValue),
   );
-  const anchor = panels.querySelector('#panel-annexGap');
-  if (anchor) anchor.after(consoleFigure);
-  else panels.append(consoleFigure);
+  ctx.place(consoleFigure, { afterPanel: 'annexGap' });
 
   let shownLang: Lang | null = null;
   return {
@@ -119,14 +89,14 @@ export function mountExtras(): Extras | null {
       lang = l;
       if (shownLang !== l) {
         shownLang = l;
-        const w = WORDS[l];
-        presetsHeading.textContent = w.presets;
-        presetsNote.textContent = w.presetsNote;
-        buttons.forEach(({ b, preset }) => (b.textContent = preset.label[l]));
-        consoleTitle.textContent = w.console;
-        printedTitle.textContent = w.printed;
-        oursTitle.textContent = w.ours;
-        gapLabel.textContent = w.gap;
+        const w = ctx.words;
+        presetsHeading.textContent = w('examples-heading');
+        presetsNote.textContent = w('examples-note');
+        buttons.forEach(({ b, preset }) => (b.textContent = w(`example-${preset.id}`)));
+        consoleTitle.textContent = w('console-title');
+        printedTitle.textContent = w('console-printed');
+        oursTitle.textContent = w('console-ours');
+        gapLabel.textContent = `${w('console-gap')} `;
       }
       const lines = model.annex.lines.join('\n');
       if (ours.textContent !== lines) ours.textContent = lines;
