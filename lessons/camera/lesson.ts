@@ -9,7 +9,7 @@ import { cross, dot } from '../../src/math/vec3';
 import type { Mat4, Vec3 } from '../../src/math/types';
 import { defineLesson } from '../../src/kit/lesson';
 import { angle, length, radians } from '../../src/kit/params';
-import { formatNumber } from '../../src/kit/format';
+import { formatExponent, formatNumber, formatVector } from '../../src/kit/format';
 import formulas from './formulas.ts?tex';
 
 export interface Frame {
@@ -72,8 +72,6 @@ export function compute(p: { rho: number; theta: number; phi: number }): CameraM
   };
 }
 
-const vectorText = (v: Vec3, lang: 'fr' | 'en') => `(${v.map((x) => formatNumber(x, 2)).join(lang === 'fr' ? ' ; ' : ', ')})`;
-
 export default defineLesson({
   slug: 'camera',
   title: { fr: 'Matrice de caméra', en: 'The camera matrix' },
@@ -110,10 +108,10 @@ export default defineLesson({
     },
   ],
   live: (m, _p, lang) => ({
-    position: vectorText(m.position, lang),
-    U: vectorText(rowsOf(m.C)[0]!, lang),
-    handedness: formatNumber(m.handedness, 2),
-    maxDiff: m.maxDiff.toExponential(1),
+    position: formatVector(m.position, 2, lang),
+    U: formatVector(rowsOf(m.C)[0]!, 2, lang),
+    handedness: formatNumber(m.handedness, 2, lang),
+    maxDiff: formatExponent(m.maxDiff, lang),
   }),
   scene: () => import('./scene'),
   text: { fr: () => import('./text.fr.md'), en: () => import('./text.en.md') },

@@ -13,7 +13,7 @@ import { fromRows3 } from '../../src/math/mat3';
 import type { Mat3, Vec3 } from '../../src/math/types';
 import { defineLesson } from '../../src/kit/lesson';
 import { choice, degrees, vec3 } from '../../src/kit/params';
-import { formatNumber } from '../../src/kit/format';
+import { formatDegrees, formatNumber, formatVector, listSeparator } from '../../src/kit/format';
 import formulas from './formulas.ts?tex';
 
 /** Which axis of (i, j, k) is turned round: none, or one of the three. */
@@ -131,15 +131,16 @@ export default defineLesson({
     { id: 'rho-from-cyl', kind: 'choice', options: ['sum', 'root', 'product'], answer: 'root' },
   ],
   live: (m, params, lang) => {
-    const sep = lang === 'fr' ? ' ; ' : ', ';
-    const deg = (x: number) => `${formatNumber(degrees(x), 2)}°`;
+    const sep = listSeparator(lang);
+    const num = (x: number) => formatNumber(x, 2, lang);
+    const deg = (x: number) => formatDegrees(degrees(x), 2, lang);
     return {
       triad: axisNames[params.flip],
       handedness: m.handedness, // the same word in French and English
-      triple: formatNumber(m.triple, 2),
-      p: `(${m.p.map((x) => formatNumber(x, 2)).join(sep)})`,
-      spherical: `(${formatNumber(m.spherical.rho, 2)}${sep}${deg(m.spherical.theta)}${sep}${deg(m.spherical.phi)})`,
-      cylindrical: `(${formatNumber(m.cylindrical.r, 2)}${sep}${deg(m.cylindrical.theta)}${sep}${formatNumber(m.cylindrical.z, 2)})`,
+      triple: num(m.triple),
+      p: formatVector(m.p, 2, lang),
+      spherical: `(${num(m.spherical.rho)}${sep}${deg(m.spherical.theta)}${sep}${deg(m.spherical.phi)})`,
+      cylindrical: `(${num(m.cylindrical.r)}${sep}${deg(m.cylindrical.theta)}${sep}${num(m.cylindrical.z)})`,
     };
   },
   scene: () => import('./scene'),

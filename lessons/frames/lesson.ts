@@ -14,8 +14,7 @@ import { cross, dot, length as norm, sub } from '../../src/math/vec3';
 import type { Mat3, Mat4, Vec3 } from '../../src/math/types';
 import { defineLesson } from '../../src/kit/lesson';
 import { choice, vec3 } from '../../src/kit/params';
-import { formatNumber } from '../../src/kit/format';
-import type { Lang } from '../../src/kit/i18n';
+import { formatList, formatNumber, formatVector } from '../../src/kit/format';
 import { CAMERA, PRESETS } from './presets';
 import formulas from './formulas.ts?tex';
 
@@ -127,9 +126,6 @@ export function statusSlot(m: FramesModel): string {
   return `status-${m.shape}-${m.ortho.handedness}`;
 }
 
-const num = (x: number) => formatNumber(x, 2);
-const vectorText = (v: Vec3, lang: Lang) => `(${v.map(num).join(lang === 'fr' ? ' ; ' : ', ')})`;
-
 export default defineLesson({
   slug: 'frames',
   title: { fr: 'Changements de repère', en: 'Changes of frame' },
@@ -174,15 +170,15 @@ export default defineLesson({
     { id: 'inverse', kind: 'choice', options: ['same', 'transpose', 'negated', 'none'], answer: 'transpose' },
   ],
   live: (m, _p, lang) => ({
-    pObject: vectorText(m.pObject, lang),
-    pBack: vectorText(m.pBack, lang),
-    backError: num(m.backError),
-    distWorld: num(m.distWorld),
-    distObject: num(m.distObject),
-    norms: m.ortho.norms.map(num).join(lang === 'fr' ? ' ; ' : ', '),
-    dots: [m.ortho.dots.UV, m.ortho.dots.UN, m.ortho.dots.VN].map(num).join(lang === 'fr' ? ' ; ' : ', '),
-    det: num(m.det),
-    cameraPosition: vectorText(m.camera.position, lang),
+    pObject: formatVector(m.pObject, 2, lang),
+    pBack: formatVector(m.pBack, 2, lang),
+    backError: formatNumber(m.backError, 2, lang),
+    distWorld: formatNumber(m.distWorld, 2, lang),
+    distObject: formatNumber(m.distObject, 2, lang),
+    norms: formatList(m.ortho.norms, 2, lang),
+    dots: formatList([m.ortho.dots.UV, m.ortho.dots.UN, m.ortho.dots.VN], 2, lang),
+    det: formatNumber(m.det, 2, lang),
+    cameraPosition: formatVector(m.camera.position, 2, lang),
   }),
   scene: () => import('./scene'),
   text: { fr: () => import('./text.fr.md'), en: () => import('./text.en.md') },

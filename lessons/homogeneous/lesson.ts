@@ -13,7 +13,7 @@ import type { Mat3, Mat4, Vec3, Vec4 } from '../../src/math/types';
 import { defineLesson } from '../../src/kit/lesson';
 import type { Lang } from '../../src/kit/i18n';
 import { chain, choice, length, radians, vec3, type ChainField, type ChainStep } from '../../src/kit/params';
-import { formatNumber } from '../../src/kit/format';
+import { formatNumber, formatVector } from '../../src/kit/format';
 import { oneSign, RIDGE_END, W_EPSILON, wOver } from './house';
 import formulas from './formulas.ts?tex';
 
@@ -187,13 +187,10 @@ export function compute(p: HomogeneousParams): HomogeneousModel {
 
 // ---- what the page says ------------------------------------------------------------------------
 
-const sep = (lang: Lang) => (lang === 'fr' ? ' ; ' : ', ');
-const num = (x: number) => formatNumber(x, 2);
-const vectorText = (v: readonly number[], lang: Lang) => `(${v.map(num).join(sep(lang))})`;
 
 /** A step as the page writes it: T(2, 0, 0), Rz(90°), S(1, 1, 1.5). */
 export function stepText(step: ChainStep, lang: Lang): string {
-  return step.op === 'T' || step.op === 'S' ? `${step.op}${vectorText(step.args, lang)}` : `${step.op}(${num(step.args[0]!)}°)`;
+  return step.op === 'T' || step.op === 'S' ? `${step.op}${formatVector(step.args, 2, lang)}` : `${step.op}(${formatNumber(step.args[0]!, 2, lang)}°)`;
 }
 
 const subscript = (k: number) => String(k).replace(/\d/g, (d) => '₀₁₂₃₄₅₆₇₈₉'[Number(d)]!);
@@ -205,7 +202,7 @@ function ghostText(m: HomogeneousModel, p: HomogeneousParams, lang: Lang): strin
   if (!m.ghost) return fr ? `il n’y a pas de M${subscript(k + 1)} à échanger avec M${subscript(k)}` : `there is no M${subscript(k + 1)} to swap with M${subscript(k)}`;
   if (m.ghost.same) return fr ? `M${subscript(k)} et M${subscript(k + 1)} commutent : les deux ordres donnent la même matrice` : `M${subscript(k)} and M${subscript(k + 1)} commute: both orders give the same matrix`;
   const w = m.ghost.Pprime[3];
-  const at = Math.abs(w) > W_EPSILON ? vectorText([m.ghost.Pprime[0] / w, m.ghost.Pprime[1] / w, m.ghost.Pprime[2] / w], lang) : fr ? 'à l’infini' : 'at infinity';
+  const at = Math.abs(w) > W_EPSILON ? formatVector([m.ghost.Pprime[0] / w, m.ghost.Pprime[1] / w, m.ghost.Pprime[2] / w], 2, lang) : fr ? 'à l’infini' : 'at infinity';
   return fr ? `avec M${subscript(k)} et M${subscript(k + 1)} échangées, P′ serait en ${at}` : `with M${subscript(k)} and M${subscript(k + 1)} swapped, P′ would be at ${at}`;
 }
 
@@ -254,11 +251,11 @@ export default defineLesson({
     const n = m.factors.length;
     values.product = n === 0 ? 'I' : m.factors.map((_, k) => `M${subscript(k + 1)}`).reverse().join(' ');
     values.rowProduct = n === 0 ? 'I' : m.factors.map((_, k) => `M${subscript(k + 1)}ᵀ`).join(' ');
-    values.point = m.point ? vectorText(m.point, lang) : lang === 'fr' ? 'à l’infini' : 'at infinity';
-    values.w = num(m.Pprime[3]);
+    values.point = m.point ? formatVector(m.point, 2, lang) : lang === 'fr' ? 'à l’infini' : 'at infinity';
+    values.w = formatNumber(m.Pprime[3], 2, lang);
     values.ghost = ghostText(m, p, lang);
-    values.det = num(m.determinant);
-    values.T = vectorText(m.blocks.T, lang);
+    values.det = formatNumber(m.determinant, 2, lang);
+    values.T = formatVector(m.blocks.T, 2, lang);
     return values;
   },
   scene: () => import('./scene'),

@@ -16,7 +16,7 @@ import { normalize, sub } from '../../src/math/vec3';
 import type { Mat4, Vec3 } from '../../src/math/types';
 import { defineLesson } from '../../src/kit/lesson';
 import { degrees, vec3 } from '../../src/kit/params';
-import { formatNumber } from '../../src/kit/format';
+import { formatNumber, formatVector } from '../../src/kit/format';
 import type { Lang } from '../../src/kit/i18n';
 import formulas from './formulas.ts?tex';
 
@@ -120,7 +120,6 @@ export function compute(p: { eye: Vec3; target: Vec3 }): LookAtModel {
 }
 
 const DASH = '—';
-const vectorText = (v: Vec3 | null, lang: Lang) => (v ? `(${v.map((x) => formatNumber(x, 2)).join(lang === 'fr' ? ' ; ' : ', ')})` : DASH);
 const handednessWord = (h: 'direct' | 'indirect' | null, lang: Lang) =>
   h === null ? DASH : lang === 'fr' ? (h === 'direct' ? 'direct' : 'indirect') : h === 'direct' ? 'right-handed (direct)' : 'left-handed (indirect)';
 
@@ -175,13 +174,13 @@ export default defineLesson({
     },
   ],
   live: (m, _p, lang) => ({
-    eye: vectorText(m.eye, lang),
-    target: vectorText(m.target, lang),
-    N: vectorText(m.N, lang),
-    U: vectorText(m.U, lang),
-    V: vectorText(m.V, lang),
-    Vfix: vectorText(m.Vfix, lang),
-    uvn: m.handedness === null ? DASH : formatNumber(m.handedness, 2),
+    eye: formatVector(m.eye, 2, lang),
+    target: formatVector(m.target, 2, lang),
+    N: formatVector(m.N, 2, lang),
+    U: formatVector(m.U, 2, lang),
+    V: formatVector(m.V, 2, lang),
+    Vfix: formatVector(m.Vfix, 2, lang),
+    uvn: m.handedness === null ? DASH : formatNumber(m.handedness, 2, lang),
     hand: handednessWord(m.U && m.V && m.N ? handedness(m.U, m.V, m.N) : null, lang),
     handFix: handednessWord(m.U && m.Vfix && m.N ? handedness(m.U, m.Vfix, m.N) : null, lang),
     cameraNote: cameraNote(m, lang),

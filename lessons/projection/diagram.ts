@@ -119,7 +119,7 @@ export function createDiagram(lang: Lang): Diagram {
     axisName.setAttribute('x', String(W - 14));
     axisName.setAttribute('y', (O[1] - 6).toFixed(1));
 
-    const n = (x: number) => (current === 'fr' ? formatNumber(x, 2).replace('.', ',') : formatNumber(x, 2));
+    const n = (x: number) => formatNumber(x, 2, current);
     const fr = current === 'fr';
     caption.textContent = persp
       ? `${fr ? 'Dans le plan xOz' : 'In the plane xOz'} : x_d = d · x₀ / z = ${n(d)} × ${n(x0)} / ${n(z)} = ${n(xd)}`

@@ -182,10 +182,6 @@ export function compute(p: Params): ProjectionModel {
 
 const same = (a: Mat4, b: Mat4) => a.every((x, k) => Math.abs(x - b[k]!) < 1e-12);
 const near = (a: readonly number[] | null, b: readonly number[], eps = 1e-9) => a !== null && a.every((x, k) => Math.abs(x - b[k]!) < eps);
-const num = (x: number, lang: 'fr' | 'en') => {
-  const s = formatNumber(x, 2);
-  return lang === 'fr' ? s.replace('.', ',') : s;
-};
 
 export default defineLesson({
   slug: 'projection',
@@ -233,9 +229,9 @@ export default defineLesson({
     },
   ],
   live: (m, _p, lang) => ({
-    xd: m.Pd ? num(m.Pd[0], lang) : '—',
-    yd: m.Pd ? num(m.Pd[1], lang) : '—',
-    w: num(m.w, lang),
+    xd: m.Pd ? formatNumber(m.Pd[0], 2, lang) : '—',
+    yd: m.Pd ? formatNumber(m.Pd[1], 2, lang) : '—',
+    w: formatNumber(m.w, 2, lang),
     count: String(m.F.filter((f) => f !== null).length),
   }),
   scene: () => import('./scene'),

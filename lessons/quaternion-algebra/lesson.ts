@@ -26,7 +26,7 @@ import { cross, dot, length, scale } from '../../src/math/vec3';
 import type { Quat, Vec3 } from '../../src/math/types';
 import { defineLesson } from '../../src/kit/lesson';
 import { quaternion } from '../../src/kit/params';
-import { formatNumber, MINUS } from '../../src/kit/format';
+import { formatExponent, formatNumber, formatQuaternion, listSeparator, MINUS } from '../../src/kit/format';
 import type { Lang } from '../../src/kit/i18n';
 import { runAnnex, type AnnexRun } from './annex';
 import formulas from './formulas.ts?tex';
@@ -117,29 +117,26 @@ export function compute(v: { p: Quat; q: Quat }): AlgebraModel {
 
 // ---- short live values for the text -------------------------------------------------------
 
-const num = (x: number, d: 2 | 4 = 2) => formatNumber(x, d);
-const sep = (lang: Lang) => (lang === 'fr' ? ' ; ' : ', ');
 /** [q0, (q1, q2, q3)] */
-export const bracketText = (q: Quat, lang: Lang) => `[${num(q[0])}${sep(lang)}(${[q[1], q[2], q[3]].map((x) => num(x)).join(sep(lang))})]`;
+export const bracketText = (q: Quat, lang: Lang) => formatQuaternion(q, 2, lang);
 /** q0 + q1 i + q2 j + q3 k, zero terms left out. */
-export function hamiltonText(q: Quat): string {
+export function hamiltonText(q: Quat, lang: Lang): string {
   const parts: string[] = [];
   ['', 'i', 'j', 'k'].forEach((unit, k) => {
     const x = q[k]!;
     if (x === 0) return;
-    const mag = num(Math.abs(x));
+    const mag = formatNumber(Math.abs(x), 2, lang);
     const body = unit && mag === '1' ? unit : `${mag}${unit ? ' ' + unit : ''}`;
     parts.push(parts.length === 0 ? (x < 0 ? MINUS + body : body) : `${x < 0 ? MINUS : '+'} ${body}`);
   });
   return parts.length ? parts.join(' ') : '0';
 }
 /** The annex's pair of q: a = q0 + q1 i, b = q2 + q3 i. */
-export function pairText(q: Quat): string {
+export function pairText(q: Quat, lang: Lang): string {
   const { a, b } = toComplexPair(q);
-  const z = (re: number, im: number) => `${num(re)} ${im < 0 ? MINUS : '+'} ${num(Math.abs(im))} i`;
-  return `a = ${z(a.re, a.im)}, b = ${z(b.re, b.im)}`;
+  const z = (re: number, im: number) => `${formatNumber(re, 2, lang)} ${im < 0 ? MINUS : '+'} ${formatNumber(Math.abs(im), 2, lang)} i`;
+  return `a = ${z(a.re, a.im)}${listSeparator(lang)}b = ${z(b.re, b.im)}`;
 }
-const gapText = (x: number | null) => (x === null ? '\u2014' : x === 0 ? '0' : x.toExponential(1).replace('-', MINUS));
 
 export default defineLesson({
   slug: 'quaternion-algebra',
@@ -192,18 +189,18 @@ export default defineLesson({
   live: (m, _p, lang) => ({
     pBracket: bracketText(m.p, lang),
     qBracket: bracketText(m.q, lang),
-    pHamilton: hamiltonText(m.p),
-    qHamilton: hamiltonText(m.q),
-    pPair: pairText(m.p),
-    qPair: pairText(m.q),
-    scalarPart: num(m.pq[0]),
-    dot: num(dot(m.pVec, m.qVec)),
-    diffGap: gapText(m.diffGap),
-    pairGap: gapText(m.pairGap),
-    qqInvGap: gapText(m.qqInvGap),
-    qNorm2: m.qNorm === 0 ? '0' : num(m.qNorm * m.qNorm, 4),
-    annexGap: gapText(m.annex.gap),
-    normProduct: `${num(norm(m.pq), 4)} = ${num(m.pNorm, 4)} × ${num(m.qNorm, 4)}`,
+    pHamilton: hamiltonText(m.p, lang),
+    qHamilton: hamiltonText(m.q, lang),
+    pPair: pairText(m.p, lang),
+    qPair: pairText(m.q, lang),
+    scalarPart: formatNumber(m.pq[0], 2, lang),
+    dot: formatNumber(dot(m.pVec, m.qVec), 2, lang),
+    diffGap: formatExponent(m.diffGap, lang),
+    pairGap: formatExponent(m.pairGap, lang),
+    qqInvGap: formatExponent(m.qqInvGap, lang),
+    qNorm2: m.qNorm === 0 ? '0' : formatNumber(m.qNorm * m.qNorm, 4, lang),
+    annexGap: formatExponent(m.annex.gap, lang),
+    normProduct: `${formatNumber(norm(m.pq), 4, lang)} = ${formatNumber(m.pNorm, 4, lang)} × ${formatNumber(m.qNorm, 4, lang)}`,
   }),
   scene: () => import('./scene'),
   text: { fr: () => import('./text.fr.md'), en: () => import('./text.en.md') },

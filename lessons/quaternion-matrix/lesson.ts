@@ -19,7 +19,7 @@ import { fromAxisAngle, fromMatrix, fromPitchYawRoll, isRotationMatrix, normaliz
 import type { Mat4, Quat, Vec3 } from '../../src/math/types';
 import { defineLesson } from '../../src/kit/lesson';
 import { angle, choice, quaternion, radians, vec3 } from '../../src/kit/params';
-import { formatNumber, MINUS } from '../../src/kit/format';
+import { formatDegrees, formatExponent, formatNumber, MINUS } from '../../src/kit/format';
 import { candidates, caseQuaternion, distanceUpToSign, halfTurnSweep, type SweepRow } from './cases';
 import formulas from './formulas.ts?tex';
 
@@ -251,12 +251,8 @@ export function status(m: QuaternionMatrixModel): { kind: 'degenerate' | 'info';
   return null;
 }
 
-/** A small number in exponent form, `3.1·10⁻⁹` style but plain: `3.1e−9`; exact 0 is `0`. */
-export function formatError(x: number | null): string {
-  if (x === null || !Number.isFinite(x)) return '—';
-  if (x === 0) return '0';
-  return x.toExponential(1).replace('e+', 'e').replace('-', MINUS);
-}
+/** A small number in exponent form, `3.1e−9` (`3,1e−9` in French); exact 0 is `0` (the kit's `formatExponent`). */
+export const formatError = formatExponent;
 
 const PIVOT_TEXT: Readonly<Record<MatrixPivot, string>> = { trace: 'Trace(M)', M11: 'M₁₁', M22: 'M₂₂', M33: 'M₃₃' };
 export const pivotText = (p: MatrixPivot | null) => (p ? PIVOT_TEXT[p] : '—');
@@ -290,14 +286,14 @@ export default defineLesson({
     { id: 'pivot-M22', kind: 'state', check: (_p, m) => m.problem === null && m.pivot === 'M22' },
     { id: 'scale', kind: 'choice', options: ['one', 'two', 'four'], answer: 'four' },
   ],
-  live: (m) => ({
-    normSq: m.normSq === null ? '—' : formatNumber(m.normSq, 4),
+  live: (m, _p, lang) => ({
+    normSq: m.normSq === null ? '—' : formatNumber(m.normSq, 4, lang),
     sign: m.sign === null ? '—' : m.sign === 1 ? '+q' : `${MINUS}q`,
     pivot: pivotText(m.pivot),
-    errTrace: formatError(m.errTrace),
-    errPivot: formatError(m.errPivot),
-    roundTrip: formatError(m.roundTrip),
-    angle: m.angle === null ? '—' : `${formatNumber((m.angle * 180) / Math.PI, 2)}°`,
+    errTrace: formatExponent(m.errTrace, lang),
+    errPivot: formatExponent(m.errPivot, lang),
+    roundTrip: formatExponent(m.roundTrip, lang),
+    angle: m.angle === null ? '—' : formatDegrees((m.angle * 180) / Math.PI, 2, lang),
   }),
   scene: () => import('./scene'),
   text: { fr: () => import('./text.fr.md'), en: () => import('./text.en.md') },

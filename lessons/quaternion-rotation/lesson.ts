@@ -19,8 +19,7 @@ import { cross, dot, length as vlength, normalize, scale, sub } from '../../src/
 import type { Quat, Vec3 } from '../../src/math/types';
 import { defineLesson } from '../../src/kit/lesson';
 import { angle, choice, degrees, length, radians, vec3, type ParamValues } from '../../src/kit/params';
-import { formatNumber } from '../../src/kit/format';
-import type { Lang } from '../../src/kit/i18n';
+import { formatDegrees, formatExponent, formatNumber, formatQuaternion, formatVector } from '../../src/kit/format';
 import { ANNEX_AXIS, ANNEX_POINT, BODY_NOSE, BODY_WING, ORDERS, SECTIONS, SLERP_SAMPLES, orderText, type Order, type Section } from './constants';
 import formulas from './formulas.ts?tex';
 
@@ -319,8 +318,6 @@ export function compute(p: Params): RotationModel {
 }
 
 const DASH = '—';
-const vectorText = (v: readonly number[] | null, lang: Lang) => (v ? `(${v.map((x) => formatNumber(x, 2)).join(lang === 'fr' ? ' ; ' : ', ')})` : DASH);
-const quatText = (v: Quat | null, lang: Lang) => (v ? `[${formatNumber(v[0], 2)}${lang === 'fr' ? ' ; ' : ', '}${vectorText(vectorPart(v), lang)}]` : DASH);
 
 export default defineLesson({
   slug: 'quaternion-rotation',
@@ -391,23 +388,23 @@ export default defineLesson({
     { id: 'long-way', kind: 'choice', options: ['same', 'reverse', 'other'], answer: 'other' },
   ],
   live: (m, _p, lang) => ({
-    axisUnit: vectorText(m.axisUnit, lang),
+    axisUnit: formatVector(m.axisUnit, 2, lang),
     rawAngle: (() => {
       // the angle of [cos θ/2, sin θ/2 q⃗] with q⃗ NOT normalised: 2 atan2(‖q⃗‖ sin θ/2, cos θ/2)
       const l = vlength(m.axis);
-      return l > 0 ? `${formatNumber(degrees(2 * Math.atan2(l * Math.sin(m.theta / 2), Math.cos(m.theta / 2))), 2)}°` : DASH;
+      return l > 0 ? formatDegrees(degrees(2 * Math.atan2(l * Math.sin(m.theta / 2), Math.cos(m.theta / 2))), 2, lang) : DASH;
     })(),
-    q: quatText(m.q, lang),
-    pPrime: vectorText(m.pPrime, lang),
-    assocGap: m.assocGap === null ? DASH : m.assocGap.toExponential(1),
-    orderGap: m.orderGap === null ? DASH : formatNumber(m.orderGap, 2),
+    q: formatQuaternion(m.q, 2, lang),
+    pPrime: formatVector(m.pPrime, 2, lang),
+    assocGap: formatExponent(m.assocGap, lang),
+    orderGap: m.orderGap === null ? DASH : formatNumber(m.orderGap, 2, lang),
     order: orderText(m.euler.order),
-    orderAngle: `${formatNumber(m.euler.orderAngle, 2)}°`,
-    det: formatNumber(m.euler.det, 2),
-    annexP: vectorText(m.annex.pPrime, lang),
-    annexGL: vectorText(m.annex.gl, lang),
-    omega: m.slerp.omega === null ? DASH : `${formatNumber(m.slerp.omega, 2)}°`,
-    turn: m.slerp.turn === null ? DASH : `${formatNumber(m.slerp.turn, 2)}°`,
+    orderAngle: formatDegrees(m.euler.orderAngle, 2, lang),
+    det: formatNumber(m.euler.det, 2, lang),
+    annexP: formatVector(m.annex.pPrime, 2, lang),
+    annexGL: formatVector(m.annex.gl, 2, lang),
+    omega: m.slerp.omega === null ? DASH : formatDegrees(m.slerp.omega, 2, lang),
+    turn: m.slerp.turn === null ? DASH : formatDegrees(m.slerp.turn, 2, lang),
   }),
   scene: () => import('./scene'),
   // each section of the scene keeps its own last valid picture, so it is given every model

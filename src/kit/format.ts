@@ -1,12 +1,17 @@
 /**
- * Numbers as the kit shows them: in formula panels (`formatNumber`), in input fields
- * (`formatForInput`) and in the page contract's `data-values` (`fullPrecision`).
- * Pure: no DOM.
+ * Numbers as the kit shows them: in formula panels (`formatNumber`), in the lessons' text
+ * (`formatNumber` and `formatVector` with a language), in input fields (`formatForInput`) and
+ * in the page contract's `data-values` (`fullPrecision`). Pure: no DOM.
  *
  * A panel distinguishes what is exact from what is rounded: an exact 0, ±1 or integer is
  * printed plainly (`1`), anything else with a fixed number of decimals (`0.50`, `1.00` for
  * 0.9999999). The display minus is U+2212 (−), never a hyphen, and never `-0`.
+ *
+ * Text in a language follows its typography: French writes a decimal comma and separates
+ * coordinates with « ; » (`(0,50 ; −1)`), English a decimal point and « , » (`(0.50, −1)`).
+ * Without a language a number is written with a point, as matrices and exported code are.
  */
+import type { Lang } from './i18n';
 
 /** Decimals a panel may show. */
 export type Decimals = 2 | 4 | 6;
@@ -26,13 +31,83 @@ export const NOT_FINITE = '\u2014';
  *   at that precision is `0` (never `-0.00` nor `0.00`).
  * @param x the value
  * @param decimals 2, 4 or 6 (default 4)
+ * @param lang the language of the text it goes in: `fr` writes a decimal comma (`0,50`);
+ *   `en` or none a point (matrices and exported code are written without one)
  * @returns display text with a U+2212 minus sign
  */
-export function formatNumber(x: number, decimals: Decimals = 4): string {
+export function formatNumber(x: number, decimals: Decimals = 4, lang?: Lang): string {
   if (!Number.isFinite(x)) return NOT_FINITE;
-  if (Number.isInteger(x)) return withMinus(shortest(x));
+  if (Number.isInteger(x)) return inLanguage(withMinus(shortest(x)), lang);
   const fixed = x.toFixed(decimals);
-  return Number(fixed) === 0 ? '0' : withMinus(fixed);
+  return Number(fixed) === 0 ? '0' : inLanguage(withMinus(fixed), lang);
+}
+
+/**
+ * What separates the items of a list of numbers in a language: « ; » in French, where the
+ * comma is the decimal mark, and « , » in English.
+ * @param lang the page's language
+ */
+export function listSeparator(lang: Lang): string {
+  return lang === 'fr' ? ' ; ' : ', ';
+}
+
+/**
+ * Numbers as a list in a language, without brackets: `0,50 ; 1` or `0.50, 1`; each as
+ * `formatNumber` writes it.
+ * @param values the numbers
+ * @param decimals 2, 4 or 6
+ * @param lang the page's language
+ */
+export function formatList(values: readonly number[], decimals: Decimals, lang: Lang): string {
+  return values.map((x) => formatNumber(x, decimals, lang)).join(listSeparator(lang));
+}
+
+/**
+ * A vector (or any tuple of coordinates) in parentheses, in a language: `(0,50 ; −1 ; 2)` in
+ * French, `(0.50, −1, 2)` in English; null (an undefined vector) is `—`.
+ * @param v the coordinates
+ * @param decimals 2, 4 or 6
+ * @param lang the page's language
+ */
+export function formatVector(v: readonly number[] | null, decimals: Decimals, lang: Lang): string {
+  return v === null ? NOT_FINITE : `(${formatList(v, decimals, lang)})`;
+}
+
+/**
+ * A quaternion as the slides bracket it, scalar part first: `[q0 ; (q1 ; q2 ; q3)]` in
+ * French, `[q0, (q1, q2, q3)]` in English; null is `—`.
+ * @param q the quaternion, scalar first
+ * @param decimals 2, 4 or 6
+ * @param lang the page's language
+ */
+export function formatQuaternion(q: readonly [number, number, number, number] | null, decimals: Decimals, lang: Lang): string {
+  if (q === null) return NOT_FINITE;
+  return `[${formatNumber(q[0], decimals, lang)}${listSeparator(lang)}${formatVector(q.slice(1), decimals, lang)}]`;
+}
+
+/**
+ * An angle in degrees with its sign: `30°`, `12,50°`, `−90°`.
+ * @param degrees the angle, in degrees
+ * @param decimals 2, 4 or 6
+ * @param lang the page's language
+ */
+export function formatDegrees(degrees: number, decimals: Decimals, lang: Lang): string {
+  const text = formatNumber(degrees, decimals, lang);
+  return text === NOT_FINITE ? text : `${text}°`;
+}
+
+/**
+ * A small quantity (a rounding error, a gap between two results) in exponent form with one
+ * decimal, `3.1e−9` (`3,1e−9` in French); an exact 0 is `0`, a non-finite or null value `—`.
+ * @param x the value
+ * @param lang the page's language; none writes a point
+ */
+export function formatExponent(x: number | null, lang?: Lang): string {
+  if (x === null || !Number.isFinite(x)) return NOT_FINITE;
+  if (x === 0) return '0';
+  const [mantissa, exponent] = x.toExponential(1).split('e') as [string, string];
+  const power = exponent.startsWith('+') ? exponent.slice(1) : exponent;
+  return inLanguage(withMinus(mantissa), lang) + 'e' + withMinus(power);
 }
 
 /**
@@ -65,4 +140,9 @@ export function fullPrecision(x: number): number | null {
 
 function withMinus(text: string): string {
   return text.startsWith('-') ? MINUS + text.slice(1) : text;
+}
+
+/** Fixed-point text with the decimal mark of the language (a comma in French). */
+function inLanguage(text: string, lang: Lang | undefined): string {
+  return lang === 'fr' ? text.replace('.', ',') : text;
 }

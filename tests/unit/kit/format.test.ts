@@ -1,6 +1,9 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { formatForInput, formatNumber, fullPrecision, MINUS, NOT_FINITE, shortest } from '../../../src/kit/format';
+import {
+  formatDegrees, formatExponent, formatForInput, formatList, formatNumber, formatQuaternion, formatVector, fullPrecision,
+  listSeparator, MINUS, NOT_FINITE, shortest, type Decimals,
+} from '../../../src/kit/format';
 
 describe('formatNumber', () => {
   // [x, decimals, shown]
@@ -62,6 +65,101 @@ describe('formatNumber', () => {
     fc.assert(fc.property(fc.double({ min: -1e6, max: 1e6, noNaN: true }).filter((x) => !Number.isInteger(x)), fc.constantFrom(2, 4, 6), (x, d) => {
       const s = formatNumber(x, d as 2 | 4 | 6);
       if (s !== '0') expect(s.split('.')[1]).toHaveLength(d);
+    }));
+  });
+});
+
+const decimals = fc.constantFrom<Decimals>(2, 4, 6);
+
+describe('formatNumber in a language', () => {
+  it('writes a decimal comma in French, a point in English and without a language', () => {
+    expect(formatNumber(0.5, 2, 'fr')).toBe('0,50');
+    expect(formatNumber(-1.25, 2, 'fr')).toBe('−1,25');
+    expect(formatNumber(0.5, 2, 'en')).toBe('0.50');
+    expect(formatNumber(0.5, 2)).toBe('0.50');
+    expect(formatNumber(1.5e21, 2, 'fr')).toBe('1,5e+21');
+  });
+
+  it('writes integers and values rounding to zero the same in both languages', () => {
+    for (const lang of ['fr', 'en'] as const) {
+      expect(formatNumber(-3, 2, lang)).toBe('−3');
+      expect(formatNumber(-0, 2, lang)).toBe('0');
+      expect(formatNumber(-0.001, 2, lang)).toBe('0');
+      expect(formatNumber(NaN, 2, lang)).toBe(NOT_FINITE);
+    }
+  });
+
+  const finite = fc.double({ min: -1e15, max: 1e15, noNaN: true });
+
+  it('reads back in English as the number rounded to its decimals', () => {
+    fc.assert(fc.property(finite, decimals, (x, d) => {
+      const back = Number(formatNumber(x, d, 'en').replace(MINUS, '-'));
+      const rounded = Number.isInteger(x) ? x : Number(x.toFixed(d));
+      expect(back).toBe(rounded === 0 ? 0 : rounded);
+    }));
+  });
+
+  it('writes French as English with the point made a comma, and never −0', () => {
+    fc.assert(fc.property(fc.double(), decimals, (x, d) => {
+      const en = formatNumber(x, d, 'en');
+      const fr = formatNumber(x, d, 'fr');
+      expect(fr).toBe(en.replace('.', ','));
+      expect(en).toBe(formatNumber(x, d));
+      for (const s of [en, fr]) expect(s).not.toMatch(/^−0([.,]0*)?$|-/);
+      expect(fr).not.toMatch(/\./);
+    }));
+  });
+});
+
+describe('lists, vectors, quaternions, angles and small quantities', () => {
+  it('separates coordinates with « ; » in French and « , » in English', () => {
+    expect(listSeparator('fr')).toBe(' ; ');
+    expect(listSeparator('en')).toBe(', ');
+    expect(formatVector([0.5, -1, 2], 2, 'fr')).toBe('(0,50 ; −1 ; 2)');
+    expect(formatVector([0.5, -1, 2], 2, 'en')).toBe('(0.50, −1, 2)');
+    expect(formatVector([-1e-9, 0, Math.SQRT1_2], 4, 'en')).toBe('(0, 0, 0.7071)');
+    expect(formatVector(null, 2, 'fr')).toBe(NOT_FINITE);
+    expect(formatList([1, 0.25], 2, 'fr')).toBe('1 ; 0,25');
+    expect(formatList([], 2, 'en')).toBe('');
+  });
+
+  it('brackets a quaternion scalar first', () => {
+    expect(formatQuaternion([1, 1, 0.5, 0], 2, 'fr')).toBe('[1 ; (1 ; 0,50 ; 0)]');
+    expect(formatQuaternion([Math.SQRT1_2, 0, 0, -Math.SQRT1_2], 2, 'en')).toBe('[0.71, (0, 0, −0.71)]');
+    expect(formatQuaternion(null, 2, 'en')).toBe(NOT_FINITE);
+  });
+
+  it('writes a vector as its coordinates, each read back in English', () => {
+    fc.assert(fc.property(fc.array(fc.double({ min: -1e6, max: 1e6, noNaN: true }), { maxLength: 5 }), decimals, (v, d) => {
+      const en = formatVector(v, d, 'en');
+      expect(en.startsWith('(') && en.endsWith(')')).toBe(true);
+      const inner = en.slice(1, -1);
+      const back = inner === '' ? [] : inner.split(', ').map((s) => Number(s.replace(MINUS, '-')));
+      expect(back).toEqual(v.map((x) => Number(formatNumber(x, d).replace(MINUS, '-'))));
+      expect(formatVector(v, d, 'fr').split(' ; ')).toHaveLength(Math.max(1, v.length));
+    }));
+  });
+
+  it('writes degrees with their sign', () => {
+    expect(formatDegrees(30, 2, 'en')).toBe('30°');
+    expect(formatDegrees(-12.5, 2, 'fr')).toBe('−12,50°');
+    expect(formatDegrees(NaN, 2, 'fr')).toBe(NOT_FINITE);
+  });
+
+  it('writes a small quantity in exponent form with the display minus', () => {
+    expect(formatExponent(3.14e-9)).toBe('3.1e−9');
+    expect(formatExponent(3.14e-9, 'fr')).toBe('3,1e−9');
+    expect(formatExponent(-2.5e-16, 'en')).toBe('−2.5e−16');
+    expect(formatExponent(1234)).toBe('1.2e3');
+    expect(formatExponent(0, 'fr')).toBe('0');
+    expect(formatExponent(-0)).toBe('0');
+    expect(formatExponent(null)).toBe(NOT_FINITE);
+    expect(formatExponent(Infinity)).toBe(NOT_FINITE);
+    fc.assert(fc.property(fc.double({ min: -1e300, max: 1e300, noNaN: true }).filter((x) => x !== 0), (x) => {
+      const s = formatExponent(x, 'en');
+      expect(s).not.toMatch(/-|\+/);
+      const back = Number(s.replaceAll(MINUS, '-'));
+      expect(Math.abs(back - x)).toBeLessThanOrEqual(Math.abs(x) * 0.051);
     }));
   });
 });
