@@ -74,8 +74,6 @@ export function compute(p: { rho: number; theta: number; phi: number }): CameraM
 
 export default defineLesson({
   slug: 'camera',
-  title: { fr: 'Matrice de caméra', en: 'The camera matrix' },
-  slides: ['Matrice de caméra : direction de visée par défaut', 'Translation au point d’observation', 'Rotation autour de l’axe k de WCS', 'Rotation autour de l’axe U de CCS', 'Inversion de l’axe U de CCS', 'Matrice de Caméra'],
   params,
   steps: [{ id: 'wcs' }, { id: 'T' }, { id: 'Rz' }, { id: 'Ru' }, { id: 'Mu' }],
   compute,

@@ -98,8 +98,6 @@ const axisNames: Record<Flip, string> = { none: '(i, j, k)', x: '(−i, j, k)', 
 
 export default defineLesson({
   slug: 'coordinates',
-  title: { fr: 'Systèmes de coordonnées', en: 'Coordinate systems' },
-  slides: ['Systèmes de coordonnées', 'Trièdres directs/indirects', 'Coordonnées cartésiennes, sphériques, cylindriques'],
   params,
   steps: [{ id: 'triads' }, { id: 'cartesian' }, { id: 'spherical' }, { id: 'cylindrical' }],
   compute,

@@ -128,8 +128,6 @@ export function statusSlot(m: FramesModel): string {
 
 export default defineLesson({
   slug: 'frames',
-  title: { fr: 'Changements de repère', en: 'Changes of frame' },
-  slides: ['Transformation de repères', 'Repères usuels : WCS, OCS, CCS', 'Repère orthonormé'],
   params,
   steps: [{ id: 'wcs' }, { id: 'ocs' }, { id: 'matrix' }, { id: 'coordinates' }, { id: 'ccs' }, { id: 'orthonormal' }],
   compute: (p) => compute(p),

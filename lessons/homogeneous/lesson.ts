@@ -210,8 +210,6 @@ export const isIdentity = (m: Mat4) => sameMatrix(m, identity());
 
 export default defineLesson({
   slug: 'homogeneous',
-  title: { fr: 'Matrices homogènes', en: 'Homogeneous matrices' },
-  slides: ['Matrices homogènes', 'Coordonnées homogènes', 'Transposés de vecteurs et produit matriciel', 'Matrice Homogène et transformations affines'],
   params,
   steps: [{ id: 'chain' }, { id: 'product' }, { id: 'order' }, { id: 'row' }, { id: 'blocks' }, { id: 'projective' }],
   compute,

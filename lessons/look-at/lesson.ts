@@ -138,8 +138,6 @@ function cameraNote(m: LookAtModel, lang: Lang): string {
 
 export default defineLesson({
   slug: 'look-at',
-  title: { fr: 'Choisir la direction de visée', en: 'Choosing where to look' },
-  slides: ['Choix de direction de visée', 'Matrice de Caméra'],
   params,
   steps: [{ id: 'N' }, { id: 'U' }, { id: 'V' }, { id: 'fix' }],
   compute,

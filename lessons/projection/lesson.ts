@@ -185,8 +185,6 @@ const near = (a: readonly number[] | null, b: readonly number[], eps = 1e-9) => 
 
 export default defineLesson({
   slug: 'projection',
-  title: { fr: 'Projections', en: 'Projections' },
-  slides: ['Projections', 'Calcul de projections sur un axe', 'Projection sur un axe', 'Matrice de projection', 'Projections sur trois axes'],
   params,
   steps: [{ id: 'types' }, { id: 'thales' }, { id: 'axis' }, { id: 'matrix' }, { id: 'three' }],
   compute,

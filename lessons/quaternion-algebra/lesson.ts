@@ -140,8 +140,6 @@ export function pairText(q: Quat, lang: Lang): string {
 
 export default defineLesson({
   slug: 'quaternion-algebra',
-  title: { fr: 'Algèbre des quaternions', en: 'Quaternion algebra' },
-  slides: ['Quaternions : Définition', 'Groupe algébrique', 'Lois de compositions', 'Quaternions : Classe', 'Quaternions : Tests', 'Quaternions : Affichage'],
   params,
   steps: [{ id: 'parts' }, { id: 'rules' }, { id: 'group' }, { id: 'pairs' }, { id: 'annex' }, { id: 'commute' }],
   compute,

@@ -259,8 +259,6 @@ export const pivotText = (p: MatrixPivot | null) => (p ? PIVOT_TEXT[p] : '—');
 
 export default defineLesson({
   slug: 'quaternion-matrix',
-  title: { fr: 'Quaternion et matrice', en: 'Quaternion and matrix' },
-  slides: ['Conversion Quaternion/Matrice de rotation', 'Conversion Matrice de rotation/Quaternion'],
   params,
   steps: [{ id: 'q' }, { id: 'M' }, { id: 'pivot' }, { id: 'back' }, { id: 'precision' }],
   compute,

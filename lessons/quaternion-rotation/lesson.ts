@@ -321,8 +321,6 @@ const DASH = '—';
 
 export default defineLesson({
   slug: 'quaternion-rotation',
-  title: { fr: 'Quaternions et rotations', en: 'Quaternions and rotations' },
-  slides: ['Quaternions et rotations', 'Rotation autour d’un vecteur', 'Enchaînement de rotations', 'Annexes : Quaternion : Application PyOpenGL', 'Annexes : Quaternions : Tests'],
   params,
   steps: SECTIONS.map((id) => ({ id })),
   compute,

@@ -1,14 +1,18 @@
 /**
- * The lessons in the order of the slides (DESIGN.md, "Lessons"). The home page lists them;
- * each lesson's own declaration carries the rest. Text in French and English.
+ * The lessons in the order of the slides (DESIGN.md, "Lessons"): the one place a lesson's slug,
+ * part, title, summary and slides are written. The home page lists them, each lesson's page
+ * (its generated HTML head, its heading) reads its own entry by slug, and a lesson's
+ * declaration (lesson.ts) carries the rest. Text in French and English; pure data.
  */
 import type { Lang } from './i18n';
 
 export interface CatalogueEntry {
   slug: string;
-  /** The slide titles the lesson covers, as the lecture writes them. */
+  /** The slide titles the lesson covers, as the lecture writes them (in French). */
   slides: readonly string[];
+  /** The lesson's heading, and its page's <title> before the site's name. */
   title: Record<Lang, string>;
+  /** One sentence: the home page's card and the page's <meta name="description">. */
   summary: Record<Lang, string>;
   /** The lecture's part: shown as a small heading above its lessons on the home page. */
   part: 'coordinates' | 'matrices' | 'camera' | 'projection' | 'quaternions' | 'deformations';
@@ -28,7 +32,7 @@ export const catalogue: readonly CatalogueEntry[] = [
   {
     slug: 'homogeneous',
     part: 'matrices',
-    slides: ['Matrices homogènes', 'Coordonnées homogènes', 'Transposés de vecteurs et produit matriciel'],
+    slides: ['Matrices homogènes', 'Coordonnées homogènes', 'Transposés de vecteurs et produit matriciel', 'Matrice Homogène et transformations affines'],
     title: { fr: 'Matrices homogènes', en: 'Homogeneous matrices' },
     summary: {
       fr: 'Enchaîner translations, rotations et changements d’échelle : l’ordre du produit compte.',
@@ -38,7 +42,7 @@ export const catalogue: readonly CatalogueEntry[] = [
   {
     slug: 'frames',
     part: 'matrices',
-    slides: ['Transformation de repères', 'Repères usuels : WCS, OCS, CCS'],
+    slides: ['Transformation de repères', 'Repères usuels : WCS, OCS, CCS', 'Repère orthonormé'],
     title: { fr: 'Changements de repère', en: 'Changes of frame' },
     summary: {
       fr: 'Les repères du monde, de l’objet et de la caméra, et la matrice qui passe de l’un à l’autre.',
@@ -48,7 +52,7 @@ export const catalogue: readonly CatalogueEntry[] = [
   {
     slug: 'camera',
     part: 'camera',
-    slides: ['Matrice de caméra : direction de visée par défaut', 'Matrice de Caméra'],
+    slides: ['Matrice de caméra : direction de visée par défaut', 'Translation au point d’observation', 'Rotation autour de l’axe k de WCS', 'Rotation autour de l’axe U de CCS', 'Inversion de l’axe U de CCS', 'Matrice de Caméra'],
     title: { fr: 'Matrice de caméra', en: 'The camera matrix' },
     summary: {
       fr: 'ρ, θ, φ : la caméra construite facteur par facteur, T, R_z, R_u puis M_u.',
@@ -58,7 +62,7 @@ export const catalogue: readonly CatalogueEntry[] = [
   {
     slug: 'look-at',
     part: 'camera',
-    slides: ['Choix de direction de visée'],
+    slides: ['Choix de direction de visée', 'Matrice de Caméra'],
     title: { fr: 'Choisir la direction de visée', en: 'Choosing where to look' },
     summary: {
       fr: 'N, U, V à partir d’une position et d’un point visé ; l’orientation du repère et le cas dégénéré.',
@@ -68,7 +72,7 @@ export const catalogue: readonly CatalogueEntry[] = [
   {
     slug: 'projection',
     part: 'projection',
-    slides: ['Projections', 'Calcul de projections sur un axe', 'Matrice de projection', 'Projections sur trois axes'],
+    slides: ['Projections', 'Calcul de projections sur un axe', 'Projection sur un axe', 'Matrice de projection', 'Projections sur trois axes'],
     title: { fr: 'Projections', en: 'Projections' },
     summary: {
       fr: 'Thalès, la matrice M_P, la division par w et un à trois points de fuite.',
@@ -78,7 +82,7 @@ export const catalogue: readonly CatalogueEntry[] = [
   {
     slug: 'quaternion-algebra',
     part: 'quaternions',
-    slides: ['Quaternions : définition', 'Groupe algébrique', 'Lois de compositions'],
+    slides: ['Quaternions : Définition', 'Groupe algébrique', 'Lois de compositions', 'Quaternions : Classe', 'Quaternions : Tests', 'Quaternions : Affichage'],
     title: { fr: 'Algèbre des quaternions', en: 'Quaternion algebra' },
     summary: {
       fr: 'Les règles de Hamilton, conjugué, module, inverse, et pq ≠ qp.',
@@ -88,8 +92,8 @@ export const catalogue: readonly CatalogueEntry[] = [
   {
     slug: 'quaternion-rotation',
     part: 'quaternions',
-    slides: ['Quaternions et rotations', 'Enchaînement de rotations'],
-    title: { fr: 'Rotations par quaternions', en: 'Rotations with quaternions' },
+    slides: ['Quaternions et rotations', 'Rotation autour d’un vecteur', 'Enchaînement de rotations', 'Annexes : Quaternion : Application PyOpenGL', 'Annexes : Quaternions : Tests'],
+    title: { fr: 'Quaternions et rotations', en: 'Quaternions and rotations' },
     summary: {
       fr: 'p′ = q p q⁻¹ autour d’un axe, l’enchaînement des rotations, le blocage de cardan et slerp.',
       en: 'p′ = q p q⁻¹ about an axis, composing rotations, gimbal lock and slerp.',
@@ -136,3 +140,15 @@ export const catalogue: readonly CatalogueEntry[] = [
     },
   },
 ];
+
+/**
+ * The catalogue's entry of a lesson.
+ * @param slug the lesson's folder name under lessons/
+ * @returns its entry
+ * @throws Error when the catalogue has no such lesson (a lesson folder must be listed here)
+ */
+export function catalogueEntry(slug: string): CatalogueEntry {
+  const entry = catalogue.find((e) => e.slug === slug);
+  if (!entry) throw new Error(`lesson ${slug}: no entry in src/kit/catalogue.ts (slug, part, title, summary, slides)`);
+  return entry;
+}

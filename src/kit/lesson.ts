@@ -6,6 +6,7 @@
  */
 import type { Mat3, Mat4 } from '../math/types';
 import type { Lang } from './i18n';
+import { catalogueEntry } from './catalogue';
 import type { Label, ParamSpec, ParamValues } from './params';
 import type { Viewport } from '../three/viewport';
 
@@ -133,10 +134,8 @@ export interface SceneModule<M> {
 }
 
 export interface LessonSpec<S extends readonly ParamSpec[], M> {
+  /** The lesson's folder under lessons/; its title, summary and slides are its entry in catalogue.ts. */
   readonly slug: string;
-  readonly title: Label;
-  /** The seed slides this lesson teaches, by their French titles. */
-  readonly slides: readonly string[];
   readonly params: S;
   readonly steps: readonly StepSpec[];
   readonly compute: (params: ParamValues<S>) => M;
@@ -204,11 +203,13 @@ export function textProblems(spec: LessonSpec<readonly ParamSpec[], unknown>, fr
 }
 
 /**
- * Declare a lesson. Throws at load time on a declaration the page could not show: a panel
+ * Declare a lesson. Throws at load time on a declaration the page could not show: a slug the
+ * catalogue does not list (the lesson's title and slides are its catalogue entry), a panel
  * formula that does not exist, duplicate names (the texts are checked when they load, and for
  * every lesson by tests/unit/kit/lesson-text.test.ts).
  */
 export function defineLesson<const S extends readonly ParamSpec[], M>(spec: LessonSpec<S, M>): LessonSpec<S, M> {
+  catalogueEntry(spec.slug); // throws for a lesson the catalogue does not list: its title and slides are there
   const problems: string[] = [];
   for (const p of spec.panels) {
     if (p.formula && !(p.formula in spec.formulas)) problems.push(`panel ${p.name}: no formula "${p.formula}"`);
