@@ -175,14 +175,32 @@ function langRule(query: string | null, stored: string | null, browser: readonly
   return 'fr';
 }
 
+/** A page's <title> and <meta name="description"> in one language. */
+export interface PageHead {
+  readonly title: string;
+  readonly description: string;
+}
+
 /**
  * An inline <head> script: sets <html lang> and data-lang from the same rule before the body is
- * painted. (The function's source is compiled JavaScript by the time this runs, at build time.)
+ * painted, and, given the page's head in each language, its title and description (the page is
+ * served with the French ones). It must come after the <title> and <meta name="description">.
+ * (The function's source is compiled JavaScript by the time this runs, at build time.)
+ * @param heads the page's title and description per language; none leaves them as served
  */
-export function langBootScript(): string {
+export function langBootScript(heads?: Readonly<Record<Lang, PageHead>>): string {
+  const setHead = heads
+    ? `var h=${scriptJson(heads)}[l];document.title=h.title;` +
+      `var d=document.querySelector('meta[name="description"]');if(d)d.setAttribute('content',h.description);`
+    : '';
   return `(function(){var rule=${langRule.toString()};var stored=null;try{stored=localStorage.getItem('lang')}catch(e){}` +
     `var l=rule(location.search,stored,navigator.languages||[navigator.language||'']);` +
-    `document.documentElement.lang=l;document.documentElement.setAttribute('data-lang',l)})()`;
+    `document.documentElement.lang=l;document.documentElement.setAttribute('data-lang',l);${setHead}})()`;
+}
+
+/** JSON that is safe inside an inline <script>: no `</script>` or `<!--` can appear in it. */
+function scriptJson(value: unknown): string {
+  return JSON.stringify(value).replace(/</g, '\\u003c');
 }
 
 /** A UI string with `{name}` placeholders filled in (values are inserted as text by the caller). */

@@ -1,14 +1,15 @@
 // Every lesson's French and English text files have the same slots (Mathigon's drift, caught),
 // and the build-time Markdown/KaTeX renderer does what lesson text relies on.
-import { readdirSync, readFileSync, existsSync } from 'node:fs';
+import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { parseLessonText, renderMarkdown, texMatrix, tex } from '../../../src/kit/build/markdown';
+import { discoverLessons } from '../../../src/kit/build/lesson-pages';
 import { slotDifferences, textProblems, type LessonSpec } from '../../../src/kit/lesson';
 import type { ParamSpec } from '../../../src/kit/params';
 
 const lessonsDir = resolve(import.meta.dirname, '../../../lessons');
-const slugs = readdirSync(lessonsDir).filter((d) => existsSync(resolve(lessonsDir, d, 'index.html')));
+const slugs = discoverLessons(lessonsDir, []);
 
 describe('lesson text files', () => {
   it('there is at least one lesson to check', () => expect(slugs.length).toBeGreaterThan(0));
