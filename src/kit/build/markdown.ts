@@ -1,12 +1,15 @@
 /**
  * Lesson text at build time: one Markdown file per language, cut into named slots by
- * `<!-- slot: id -->` lines, turned into HTML with the formulas typeset by KaTeX (no KaTeX
- * JavaScript reaches the page). The Markdown is the small subset lesson text needs:
- * paragraphs, `### headings`, `- lists`, **bold**, *emphasis*, `code`, [links](url),
- * $inline$ and $$display$$ formulas, and `{{name}}` for a live value the page fills in.
+ * `<!-- slot: id -->` lines, turned into HTML by markdown-it (CommonMark with tables; raw HTML
+ * is escaped, no typographic replacements) with two rules of ours:
+ * - formulas typeset by KaTeX (no KaTeX JavaScript reaches the page): `$inline$`, and
+ *   `$$display$$`, which is a `<div class="formula">` when it stands alone as a block (the
+ *   page makes a wide one a focusable scroller) and a `<span class="formula">` inside a line;
+ * - `{{name}}`, a live value the page fills in: `<span class="live" data-live="name"></span>`.
  * Runs in Node (Vite plugin and unit tests); the input is the project's own text.
  */
 import katex from 'katex';
+import markdownIt, { type MarkdownIt, type StateBlock, type StateInline } from 'markdown-it';
 
 export type Slots = Record<string, string>;
 
@@ -21,63 +24,87 @@ export function tex(source: string, displayMode = false, where = ''): string {
   }
 }
 
-function escapeHtml(s: string): string {
-  return s.replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;');
+/** What the rules know of where they are: the file and slot, for error messages. */
+interface RenderEnv {
+  where: string;
 }
 
-/** Inline Markdown of one block: formulas and live slots are set aside, the rest is marked up, then they go back. */
-function inline(text: string, where: string): string {
-  const held: string[] = [];
-  const hold = (html: string) => `\u0001${held.push(html) - 1}\u0001`;
-  const marked = markup(
-    text.replace(/\$([^$]+)\$|\{\{([A-Za-z0-9_-]+)\}\}/g, (_, formula: string | undefined, live: string | undefined) =>
-      hold(formula !== undefined ? tex(formula, false, where) : `<span class="live" data-live="${live}"></span>`),
-    ),
-  );
-  return marked.replace(/\u0001(\d+)\u0001/g, (_, k: string) => held[Number(k)]!);
-}
+const DOLLAR = 0x24;
+const LIVE = /^\{\{([A-Za-z0-9_-]+)\}\}/;
 
-function markup(s: string): string {
-  return escapeHtml(s)
-    .replace(/`([^`]+)`/g, '<code>$1</code>')
-    .replace(/\*\*([^*]+)\*\*/g, '<strong>$1</strong>')
-    .replace(/\*([^*]+)\*/g, '<em>$1</em>')
-    .replace(/\[([^\]]+)\]\(([^)\s]+)\)/g, '<a href="$2">$1</a>');
-}
-
-/** One slot's Markdown → HTML. */
-export function renderMarkdown(md: string, where = ''): string {
-  const out: string[] = [];
-  // Display formulas may span lines: replace them by placeholders first.
-  const displays: string[] = [];
-  const body = md.replace(/\$\$([\s\S]+?)\$\$/g, (_, f: string) => {
-    displays.push(tex(f.trim(), true, where));
-    return `\u0000${displays.length - 1}\u0000`;
-  });
-  for (const block of body.split(/\n\s*\n/)) {
-    const b = block.trim();
-    if (!b) continue;
-    const only = /^\u0000(\d+)\u0000$/.exec(b);
-    if (only) {
-      out.push(`<div class="formula">${displays[Number(only[1])]}</div>`);
-      continue;
-    }
-    const lines = b.split('\n');
-    const restore = (s: string) => s.replace(/\u0000(\d+)\u0000/g, (_, k) => `<span class="formula">${displays[Number(k)]}</span>`);
-    if (/^###\s/.test(b)) {
-      out.push(`<h3>${restore(inline(b.replace(/^###\s+/, ''), where))}</h3>`);
-    } else if (lines.every((l) => /^\s*- /.test(l) || /^\s{2,}\S/.test(l))) {
-      const items: string[] = [];
-      for (const l of lines) {
-        if (/^\s*- /.test(l)) items.push(l.replace(/^\s*- /, ''));
-        else items[items.length - 1] += ' ' + l.trim();
-      }
-      out.push(`<ul>${items.map((i) => `<li>${restore(inline(i, where))}</li>`).join('')}</ul>`);
-    } else {
-      out.push(`<p>${restore(inline(lines.join(' '), where))}</p>`);
-    }
+/** Inline: `$…$` (inline formula), `$$…$$` inside a line (a display formula in a span), `{{name}}` (a live value). */
+function mathAndLive(state: StateInline, silent: boolean): boolean {
+  const src = state.src;
+  const at = state.pos;
+  if (src.charCodeAt(at) === 0x7b) {
+    const live = LIVE.exec(src.slice(at));
+    if (!live) return false;
+    if (!silent) state.push('live', 'span', 0).meta = { name: live[1] };
+    state.pos += live[0].length;
+    return true;
   }
-  return out.join('\n');
+  if (src.charCodeAt(at) !== DOLLAR) return false;
+  const display = src.charCodeAt(at + 1) === DOLLAR;
+  const open = display ? 2 : 1;
+  const close = src.indexOf(display ? '$$' : '$', at + open);
+  if (close < 0 || close === at + open) return false;
+  if (!silent) {
+    const token = state.push(display ? 'math_display_inline' : 'math_inline', 'math', 0);
+    token.content = display ? src.slice(at + open, close).trim() : src.slice(at + open, close);
+  }
+  state.pos = close + open;
+  return true;
+}
+
+/** Block: a `$$` … `$$` that stands alone (one line or several, nothing after the closing `$$`). */
+function mathBlock(state: StateBlock, startLine: number, endLine: number, silent: boolean): boolean {
+  const lineText = (line: number) => state.src.slice(state.bMarks[line]! + state.tShift[line]!, state.eMarks[line]);
+  if (state.sCount[startLine]! - state.blkIndent >= 4) return false; // an indented code block
+  const first = lineText(startLine);
+  if (!first.startsWith('$$')) return false;
+  let body = first.slice(2);
+  let line = startLine;
+  let end = body.indexOf('$$');
+  while (end < 0) {
+    line++;
+    if (line >= endLine || state.isEmpty(line)) return false; // no closing $$ in this block: not ours
+    body += '\n' + lineText(line);
+    end = body.indexOf('$$');
+  }
+  if (body.slice(end + 2).trim() !== '') return false; // text follows on the closing line: an inline display
+  if (silent) return true;
+  const token = state.push('math_block', 'math', 0);
+  token.block = true;
+  token.content = body.slice(0, end).trim();
+  token.map = [startLine, line + 1];
+  state.line = line + 1;
+  return true;
+}
+
+/** The lesson text renderer: markdown-it with the math and live rules, raw HTML escaped. */
+function lessonMarkdown(): MarkdownIt {
+  const md = markdownIt({ html: false, linkify: false, typographer: false });
+  md.inline.ruler.after('escape', 'math_and_live', mathAndLive);
+  // not in 'paragraph''s alt: a $$ right under a line of text stays in that paragraph, as a span.formula
+  md.block.ruler.before('paragraph', 'math_block', mathBlock, { alt: ['reference', 'blockquote', 'list'] });
+  const where = (env: unknown) => (env as RenderEnv | undefined)?.where ?? '';
+  md.renderer.rules.math_inline = (tokens, i, _o, env) => tex(tokens[i]!.content, false, where(env));
+  md.renderer.rules.math_display_inline = (tokens, i, _o, env) =>
+    `<span class="formula">${tex(tokens[i]!.content, true, where(env))}</span>`;
+  md.renderer.rules.math_block = (tokens, i, _o, env) => `<div class="formula">${tex(tokens[i]!.content, true, where(env))}</div>\n`;
+  md.renderer.rules.live = (tokens, i) => `<span class="live" data-live="${md.utils.escapeHtml(String((tokens[i]!.meta as { name: string }).name))}"></span>`;
+  return md;
+}
+
+const markdown = lessonMarkdown();
+
+/**
+ * One slot's Markdown → HTML.
+ * @param md the slot's Markdown
+ * @param where the file and slot, named in a formula error
+ */
+export function renderMarkdown(md: string, where = ''): string {
+  return markdown.render(md, { where } satisfies RenderEnv).trim();
 }
 
 /** A whole text file → its slots, in file order. Text before the first slot marker is an error. */

@@ -32,7 +32,7 @@ describe('renderMarkdown', () => {
     expect(html).toContain('<em>em</em>');
     expect(html).toContain('<code>code</code>');
     expect(html).toContain('<a href="../x/">a link</a>');
-    expect(html).toContain('<ul><li>one</li><li>two</li></ul>');
+    expect(html.replace(/>\s+</g, '><')).toContain('<ul><li>one</li><li>two</li></ul>');
   });
   it('typesets inline and display formulas with KaTeX and leaves live slots for the page', () => {
     const html = renderMarkdown('Here $x^2$ and {{C}}.\n\n$$\na = b\n$$');
@@ -54,6 +54,79 @@ describe('renderMarkdown', () => {
   it('texMatrix tags every entry with its 1-based row and column', () => {
     const html = tex(texMatrix([['a', 'b'], ['c', 'd']]), true);
     for (const e of ['1-1', '1-2', '2-1', '2-2']) expect(html).toContain(`data-entry="${e}"`);
+  });
+});
+
+describe('renderMarkdown: markdown-it with the math and live rules', () => {
+  const flat = (html: string) => html.replace(/>\s+</g, '><');
+  const katexCount = (html: string) => (html.match(/class="katex"/g) ?? []).length;
+
+  it('typesets $…$ inline, leaving Markdown characters inside the formula alone', () => {
+    const html = renderMarkdown('Let $a*b*c_1 + [x](y)$ be *it*.');
+    expect(katexCount(html)).toBe(1);
+    expect(html).toContain('<annotation encoding="application/x-tex">a*b*c_1 + [x](y)</annotation>');
+    expect(html).toContain('<em>it</em>');
+    expect(html).not.toContain('<a ');
+    expect(html.startsWith('<p>')).toBe(true);
+  });
+
+  it('makes a $$…$$ that stands alone a div.formula, on one line or several', () => {
+    for (const md of ['$$x = 1$$', '$$\nx = 1\n$$', '$$ x\n= 1 $$']) {
+      const html = renderMarkdown(`Before.\n\n${md}\n\nAfter.`);
+      expect(flat(html)).toMatch(/^<p>Before\.<\/p><div class="formula"><span class="katex-display">.*<\/span><\/div><p>After\.<\/p>$/s);
+      expect(html).toContain('<annotation encoding="application/x-tex">x');
+    }
+  });
+
+  it('a display formula right after a line of text, or inside a line or a list item, is a span.formula', () => {
+    const after = renderMarkdown('The squares:\n$$a = b$$');
+    expect(flat(after)).toMatch(/^<p>The squares:\s*<span class="formula"><span class="katex-display">.*<\/span><\/span><\/p>$/s);
+    const inside = renderMarkdown('So $$a = b$$ holds.');
+    expect(inside).toMatch(/^<p>So <span class="formula"><span class="katex-display">.*<\/span><\/span> holds\.<\/p>$/s);
+    const item = renderMarkdown('- one $$a$$\n- two $b$');
+    expect(flat(item)).toMatch(/^<ul><li>one <span class="formula">.*<\/li><li>two <span class="katex">/s);
+    expect(renderMarkdown('$$a$$ and more')).toMatch(/^<p><span class="formula">/);
+  });
+
+  it('leaves a lone or escaped dollar, and dollars in code, as text', () => {
+    expect(renderMarkdown('It costs $5.')).toBe('<p>It costs $5.</p>');
+    expect(renderMarkdown('From \\$1 to \\$2')).toBe('<p>From $1 to $2</p>');
+    expect(renderMarkdown('Write `$x$` or `{{C}}`.')).toBe('<p>Write <code>$x$</code> or <code>{{C}}</code>.</p>');
+    expect(renderMarkdown('$$')).toBe('<p>$$</p>');
+  });
+
+  it('keeps {{name}} as an empty live span wherever text goes, and other braces as text', () => {
+    expect(renderMarkdown('Here {{C}}.')).toBe('<p>Here <span class="live" data-live="C"></span>.</p>');
+    expect(flat(renderMarkdown('### Title {{t-1}}\n\n- **{{a_b}}**'))).toBe(
+      '<h3>Title <span class="live" data-live="t-1"></span></h3><ul><li><strong><span class="live" data-live="a_b"></span></strong></li></ul>',
+    );
+    expect(renderMarkdown('{{not a name}} and {x} and {{}}')).toBe('<p>{{not a name}} and {x} and {{}}</p>');
+    expect(renderMarkdown('$x$={{x}}')).toMatch(/<\/span>=<span class="live" data-live="x"><\/span><\/p>$/);
+  });
+
+  it('escapes raw HTML, in text and around formulas, and keeps links and code as written', () => {
+    expect(renderMarkdown('<script>alert(1)</script> $x$ <b onclick="y">')).toMatch(/^<p>&lt;script&gt;alert\(1\)&lt;\/script&gt; <span class="katex">.*<\/span> &lt;b onclick=&quot;y&quot;&gt;<\/p>$/s);
+    expect(renderMarkdown('<!-- a comment -->')).toBe('<p>&lt;!-- a comment --&gt;</p>');
+    expect(renderMarkdown('[the camera](../camera/?rho=6&theta=30 "go")')).toBe('<p><a href="../camera/?rho=6&amp;theta=30" title="go">the camera</a></p>');
+    expect(renderMarkdown('[bad](javascript:alert(1))')).not.toContain('href="javascript');
+    expect(renderMarkdown('`(q1*p)*q1.inverse()`')).toBe('<p><code>(q1*p)*q1.inverse()</code></p>');
+  });
+
+  it('renders what lesson text may use beyond the old subset: ordered lists and tables', () => {
+    expect(flat(renderMarkdown('1. one\n2. two $x$'))).toMatch(/^<ol><li>one<\/li><li>two <span class="katex">/s);
+    const table = flat(renderMarkdown('| a | b |\n| --- | --- |\n| $x$ | {{v}} |'));
+    expect(table).toMatch(/^<table><thead><tr><th>a<\/th><th>b<\/th><\/tr><\/thead><tbody><tr><td><span class="katex">.*<\/td><td><span class="live" data-live="v"><\/span><\/td><\/tr><\/tbody><\/table>$/s);
+  });
+
+  it('fails on a formula error, inline or display, naming the slot', () => {
+    expect(() => renderMarkdown('ok\n\n$$\\frac{1$$', 'y.md#s')).toThrow(/KaTeX error in y\.md#s/);
+    expect(() => parseLessonText('<!-- slot: a -->\nfine\n<!-- slot: b -->\nbad $\\sqrt{$', 'z.md')).toThrow(/KaTeX error in z\.md#b/);
+  });
+
+  it('renders each slot on its own: a formula cannot run from one slot into the next', () => {
+    const slots = parseLessonText('<!-- slot: a -->\nopen $x\n<!-- slot: b -->\nclose $y$', 'f.md');
+    expect(slots.a).toBe('<p>open $x</p>');
+    expect(katexCount(slots.b!)).toBe(1);
   });
 });
 
