@@ -48,8 +48,9 @@ function escapeHtml(s: string): string {
 
 /**
  * A lesson's whole HTML page: the French head, the language boot script (which switches the
- * head to English when English is chosen), the noscript sentence and the module script of the
- * lesson's `main.ts`, the kit builds the rest.
+ * head to English when English is chosen, then removes itself: the page's DOM holds no inline
+ * script, so one that appears was injected), the noscript sentence and the module script of
+ * the lesson's `main.ts`; the kit builds the rest.
  * @param entry the lesson's catalogue entry
  * @returns the page, as Vite is given it (the script path relative to the page)
  */
@@ -64,7 +65,7 @@ export function lessonPageHtml(entry: CatalogueEntry): string {
     <meta name="theme-color" content="#14213d" />
     <link rel="icon" href="${ICON}" />
     <title>${escapeHtml(heads.fr.title)}</title>
-    <script>${langBootScript(heads)}</script>
+    <script>${langBootScript(heads)};document.currentScript.remove()</script>
   </head>
   <body>
     <noscript>Cette leçon a besoin de JavaScript. <span lang="en">This lesson needs JavaScript.</span></noscript>

@@ -18,6 +18,7 @@ function headAfterBoot(html: string, visitor: { query?: string; stored?: string 
   const head = {
     lang: /<html lang="([^"]*)"/.exec(html)![1]!,
     dataLang: null as string | null,
+    scriptRemoved: false,
     title: decode(/<title>([^<]*)<\/title>/.exec(html)![1]!),
     description: decode(/<meta name="description" content="([^"]*)"/.exec(html)![1]!),
   };
@@ -29,6 +30,7 @@ function headAfterBoot(html: string, visitor: { query?: string; stored?: string 
     },
     set title(t: string) { head.title = t; },
     querySelector: (selector: string) => (selector === 'meta[name="description"]' ? meta : null),
+    currentScript: { remove: () => { head.scriptRemoved = true; } },
   };
   const scripts = [...html.matchAll(/<script>([\s\S]*?)<\/script>/g)].map((m) => m[1]!);
   expect(scripts).toHaveLength(1);
@@ -105,7 +107,7 @@ describe('the catalogue is the one source of every lesson page', () => {
 
     for (const lang of languages) {
       it(`${slug}: in ${lang}, <html lang>, <title> and description are that language's`, () => {
-        const expected = { lang, dataLang: lang, title: `${entry.title[lang]} — ${ui[lang].siteTitle}`, description: entry.summary[lang] };
+        const expected = { lang, dataLang: lang, scriptRemoved: true, title: `${entry.title[lang]} — ${ui[lang].siteTitle}`, description: entry.summary[lang] };
         expect(lessonHead(entry, lang)).toEqual({ title: expected.title, description: expected.description });
         expect(headAfterBoot(html, { query: `?lang=${lang}` })).toEqual(expected);
         expect(headAfterBoot(html, { stored: lang, browser: ['de-DE'] })).toEqual(expected);
