@@ -37,7 +37,7 @@
  * Dragging a handle on a big mesh: `handleWeights` once at drag start, then ffd.ts's
  * `applyControlPointDelta` per frame (the sum is linear in the handles, as in FFD).
  */
-import { bernsteinVolume, contractInto, fillBernsteinWeights } from './ffd';
+import { bernsteinVolume, fillBernsteinWeights } from './ffd';
 import type { Vec3 } from './types';
 
 /** Which axis nodes are merged: all of them level by level (default), or only the two disc centres. */
@@ -279,8 +279,15 @@ export function deformPointCylindrical(lattice: CylindricalLattice, X: Vec3): Ve
   return bernsteinVolume(lattice.points, lattice.l, lattice.m, lattice.n, rst[0], s, t);
 }
 
-// Per-lattice Bernstein scratch on a WeakMap (no module-level mutable state shared across lattices).
-type Scratch = { wr: Float64Array; ws: Float64Array; wt: Float64Array };
+// Per-lattice scratch on a WeakMap (no module-level mutable state shared across lattices): the
+// Bernstein weights of one vertex (and their derivatives, for the normals) and the folded net.
+type Scratch = {
+  wr: Float64Array; ws: Float64Array; wt: Float64Array;
+  dr: Float64Array; ds: Float64Array; dt: Float64Array;
+  net: FoldedNet;
+  /** C(l, i) for i = 0..l. */
+  binomials: Float64Array;
+};
 const scratchOf = new WeakMap<CylindricalLattice, Scratch>();
 
 function scratch(lattice: CylindricalLattice): Scratch {
@@ -290,10 +297,68 @@ function scratch(lattice: CylindricalLattice): Scratch {
     if (lattice.points.length !== (l + 1) * (m + 1) * (n + 1) * 3) {
       throw new RangeError('lattice.points has the wrong length');
     }
-    sc = { wr: new Float64Array(l + 1), ws: new Float64Array(m + 1), wt: new Float64Array(n + 1) };
+    sc = {
+      wr: new Float64Array(l + 1), ws: new Float64Array(m + 1), wt: new Float64Array(n + 1),
+      dr: new Float64Array(l + 1), ds: new Float64Array(m + 1), dt: new Float64Array(n + 1),
+      binomials: binomialRow(l),
+      net: { table: new Float64Array(lattice.points.length), axis: new Float64Array((n + 1) * 3), rings: l + 1, axisMerged: false },
+    };
     scratchOf.set(lattice, sc);
   }
   return sc;
+}
+
+/**
+ * The control net with the merges folded in, which is what makes the mesh kernels cheap: the sum
+ * Σᵢ B_l,i(r) Pᵢ over the ring has only l distinct nodes when P_l = P_0 (the seam), so B_l,0 and
+ * B_l,l are added first; and on the axis (s = 0) Σᵢ B_l,i(r) P_i0k = P_00k when every P_i0k is the
+ * same point (partition of unity), so the axis costs n + 1 nodes instead of (l + 1)(n + 1).
+ * For l = 8, m = 2, n = 3 that is 68 nodes instead of 108. Both are checked on the actual numbers
+ * (exact equality), so a hand-built lattice whose merges do not hold still gets the plain sum.
+ * Layout: table[((j·rings + i)·(n+1) + k)·3 + c] for the j it holds (j ≥ 1 when axisMerged), and
+ * axis[k·3 + c] = P_00k.
+ */
+type FoldedNet = { table: Float64Array; axis: Float64Array; rings: number; axisMerged: boolean };
+
+function foldNet(lattice: CylindricalLattice, net: FoldedNet): void {
+  const { l, m, n, points: P } = lattice;
+  const stride = (m + 1) * (n + 1) * 3; // from node (i, j, k) to (i + 1, j, k)
+  let seam = true;
+  for (let q = 0; q < stride && seam; q++) seam = P[l * stride + q] === P[q];
+  let axis = true;
+  for (let i = 1; i <= l && axis; i++) {
+    for (let q = 0; q < (n + 1) * 3 && axis; q++) axis = P[i * stride + q] === P[q];
+  }
+  const rings = seam ? l : l + 1;
+  net.rings = rings;
+  net.axisMerged = axis;
+  for (let q = 0; q < (n + 1) * 3; q++) net.axis[q] = P[q]!;
+  let p = 0;
+  for (let j = axis ? 1 : 0; j <= m; j++) {
+    for (let i = 0; i < rings; i++) {
+      const o = (i * (m + 1) + j) * (n + 1) * 3;
+      for (let q = 0; q < (n + 1) * 3; q++) net.table[p++] = P[o + q]!;
+    }
+  }
+}
+
+// C(n, i) for i = 0..n, by Pascal's rule (exact in doubles for any degree a lattice uses).
+function binomialRow(n: number): Float64Array {
+  const c = new Float64Array(n + 1);
+  c[0] = 1;
+  for (let d = 1; d <= n; d++) for (let i = d; i >= 1; i--) c[i] = c[i]! + c[i - 1]!;
+  return c;
+}
+
+// w[i] = C(n, i)·uⁱ·(1 − u)ⁿ⁻ⁱ, the slide's formula with the powers built up incrementally: 3n
+// multiplications where the de Casteljau recurrence takes n(n + 1), which matters for l = 8 around
+// the axis. The two agree to a few ulps (both are tested against the factorial formula).
+function fillBernsteinByPowers(w: Float64Array, binomials: Float64Array, n: number, u: number): void {
+  const v = 1 - u;
+  let p = 1;
+  for (let i = 0; i <= n; i++, p *= u) w[i] = p;
+  let q = 1;
+  for (let i = n; i >= 0; i--, q *= v) w[i] = w[i]! * q * binomials[i]!;
 }
 
 function checkMesh(src: Float32Array, out: Float32Array, perVertex: number): void {
@@ -304,7 +369,8 @@ function checkMesh(src: Float32Array, out: Float32Array, perVertex: number): voi
 /**
  * Deforms a whole mesh by EFFD (`deformPointCylindrical` per vertex, in Float32), allocation-free in
  * steady state (per-lattice scratch on a WeakMap; nothing per vertex). Vertices outside the cylinder
- * are copied unchanged.
+ * are copied unchanged. The sum runs over the folded net (see FoldedNet: the seam's and the axis's
+ * merged nodes summed once), which equals the slide's sum over all nodes up to rounding.
  * @param lattice the cylindrical lattice.
  * @param src vertex positions x, y, z, … (length a multiple of 3); not modified unless out is src.
  * @param out receives the deformed positions (length ≥ src.length); may be src itself.
@@ -317,13 +383,25 @@ export function deformPositionsCylindrical(lattice: CylindricalLattice, src: Flo
     if (out !== src) out.set(src);
     return false;
   }
-  const { l, m, n, points: P, radius, height } = lattice;
-  const { wr, ws, wt } = scratch(lattice);
+  const sc = scratch(lattice);
+  foldNet(lattice, sc.net);
+  if (lattice.n === 3) deformCylindricalCubicT(lattice, sc, src, out);
+  else deformCylindrical(lattice, sc, src, out);
+  return true;
+}
+
+// The mesh kernel for any degree n: per vertex, the parameters as cylindricalLocalCoords computes
+// them (bit for bit), the three weight rows by the recurrence, then the folded sum over k, i, j.
+function deformCylindrical(lattice: CylindricalLattice, sc: Scratch, src: Float32Array, out: Float32Array): void {
+  const { l, m, n, radius, height } = lattice;
+  const { wr, ws, wt, net } = sc;
+  const { table: F, axis: A, rings, axisMerged } = net;
+  const fold = rings === l;
+  const j0 = axisMerged ? 1 : 0;
   const c = lattice.baseCenter, cx = c[0], cy = c[1], cz = c[2];
   for (let v = 0; v < src.length; v += 3) {
     const x = src[v]!, y = src[v + 1]!, z = src[v + 2]!;
     const dx = x - cx, dy = y - cy;
-    // the same parameters as cylindricalLocalCoords, written the same way (so both agree bit for bit)
     const s = insideRadial(Math.sqrt(dx * dx + dy * dy) / radius);
     const t = insideHeight((z - cz) / height);
     if (s !== s || t !== t) {
@@ -337,11 +415,103 @@ export function deformPositionsCylindrical(lattice: CylindricalLattice, src: Flo
     let r = angle / TWO_PI;
     if (!(r < 1)) r = 0;
     fillBernsteinWeights(wr, l, r);
+    if (fold) wr[0]! += wr[l]!;
     fillBernsteinWeights(ws, m, s);
     fillBernsteinWeights(wt, n, t);
-    contractInto(out, v, P, wr, ws, wt, l, m, n);
+    let X = 0, Y = 0, Z = 0;
+    if (axisMerged) {
+      let Xa = 0, Ya = 0, Za = 0;
+      for (let k = 0, q = 0; k <= n; k++, q += 3) {
+        const w = wt[k]!;
+        Xa += w * A[q]!;
+        Ya += w * A[q + 1]!;
+        Za += w * A[q + 2]!;
+      }
+      const w = ws[0]!;
+      X = w * Xa;
+      Y = w * Ya;
+      Z = w * Za;
+    }
+    let p = 0;
+    for (let j = j0; j <= m; j++) {
+      let Xj = 0, Yj = 0, Zj = 0;
+      for (let i = 0; i < rings; i++) {
+        let Xi = 0, Yi = 0, Zi = 0;
+        for (let k = 0; k <= n; k++, p += 3) {
+          const w = wt[k]!;
+          Xi += w * F[p]!;
+          Yi += w * F[p + 1]!;
+          Zi += w * F[p + 2]!;
+        }
+        const w = wr[i]!;
+        Xj += w * Xi;
+        Yj += w * Yi;
+        Zj += w * Zi;
+      }
+      const w = ws[j]!;
+      X += w * Xj;
+      Y += w * Yj;
+      Z += w * Zj;
+    }
+    out[v] = X;
+    out[v + 1] = Y;
+    out[v + 2] = Z;
   }
-  return true;
+}
+
+// The same kernel with the sum over k written out for n = 3 (cubic in t, as FFD's 4×4×4 kernel).
+function deformCylindricalCubicT(lattice: CylindricalLattice, sc: Scratch, src: Float32Array, out: Float32Array): void {
+  const { l, m, radius, height } = lattice;
+  const { wr, ws, net, binomials } = sc;
+  const { table: F, axis: A, rings, axisMerged } = net;
+  const fold = rings === l;
+  const j0 = axisMerged ? 1 : 0;
+  const c = lattice.baseCenter, cx = c[0], cy = c[1], cz = c[2];
+  for (let v = 0; v < src.length; v += 3) {
+    const x = src[v]!, y = src[v + 1]!, z = src[v + 2]!;
+    const dx = x - cx, dy = y - cy;
+    const s = insideRadial(Math.sqrt(dx * dx + dy * dy) / radius);
+    const t = insideHeight((z - cz) / height);
+    if (s !== s || t !== t) {
+      out[v] = x;
+      out[v + 1] = y;
+      out[v + 2] = z;
+      continue;
+    }
+    let angle = Math.atan2(dy, dx);
+    if (angle < 0) angle += TWO_PI;
+    let r = angle / TWO_PI;
+    if (!(r < 1)) r = 0;
+    fillBernsteinByPowers(wr, binomials, l, r);
+    if (fold) wr[0]! += wr[l]!;
+    fillBernsteinWeights(ws, m, s);
+    const u = 1 - t, t2 = t * t, u2 = u * u;
+    const w0 = u2 * u, w1 = 3 * t * u2, w2 = 3 * t2 * u, w3 = t2 * t;
+    let X = 0, Y = 0, Z = 0;
+    if (axisMerged) {
+      const w = ws[0]!;
+      X = w * (w0 * A[0]! + w1 * A[3]! + w2 * A[6]! + w3 * A[9]!);
+      Y = w * (w0 * A[1]! + w1 * A[4]! + w2 * A[7]! + w3 * A[10]!);
+      Z = w * (w0 * A[2]! + w1 * A[5]! + w2 * A[8]! + w3 * A[11]!);
+    }
+    let p = 0;
+    for (let j = j0; j <= m; j++) {
+      let Xj = 0, Yj = 0, Zj = 0;
+      for (let i = 0; i < rings; i++, p += 12) {
+        const w = wr[i]!;
+        Xj += w * (w0 * F[p]! + w1 * F[p + 3]! + w2 * F[p + 6]! + w3 * F[p + 9]!);
+        Yj += w * (w0 * F[p + 1]! + w1 * F[p + 4]! + w2 * F[p + 7]! + w3 * F[p + 10]!);
+        Zj += w * (w0 * F[p + 2]! + w1 * F[p + 5]! + w2 * F[p + 8]! + w3 * F[p + 11]!);
+      }
+      const w = ws[j]!;
+      X += w * Xj;
+      Y += w * Yj;
+      Z += w * Zj;
+    }
+    out[v] = X;
+    out[v + 1] = Y;
+    out[v + 2] = Z;
+  }
 }
 
 /**

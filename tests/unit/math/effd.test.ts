@@ -439,6 +439,45 @@ describe('deformPositionsCylindrical', () => {
     );
   });
 
+  it("the folded kernel equals the slide's sum over every node to within one Float32 ulp (any n, both merges)", () => {
+    fc.assert(
+      fc.property(deformedArb(), fc.integer(), (L, seed) => {
+        const src = meshIn(L, 40, seed);
+        const out = new Float32Array(src.length);
+        deformPositionsCylindrical(L, src, out);
+        for (let v = 0; v < 40; v++) {
+          const X: Vec3 = [src[3 * v]!, src[3 * v + 1]!, src[3 * v + 2]!];
+          const p = cylindricalLocalCoords(L, X)!;
+          const inside = p[1] <= 1 && p[2] >= 0 && p[2] <= 1;
+          if (!inside) continue;
+          const ref = tripleSum(L, p[0], p[1], p[2]);
+          for (let c = 0; c < 3; c++) {
+            // one ulp of a Float32 near ref (2⁻²³ relative), plus the cancellation of ~1e-15 absolute
+            expect(Math.abs(out[3 * v + c]! - ref[c]!)).toBeLessThanOrEqual(2 ** -23 * Math.abs(ref[c]!) + 1e-14);
+          }
+        }
+      }),
+      { numRuns: 150 },
+    );
+  });
+
+  it('a hand-built net whose seam and axis do not coincide still gets the plain sum over all nodes', () => {
+    fc.assert(
+      fc.property(deformedArb(), fc.integer(), (L, seed) => {
+        const rnd = prng(seed);
+        const points = L.points.map((x) => x + 0.05 * (2 * rnd() - 1)); // every node on its own
+        const M: CylindricalLattice = { ...L, points };
+        const src = meshIn(M, 40, seed);
+        const out = new Float32Array(src.length);
+        deformPositionsCylindrical(M, src, out);
+        const ref: number[] = [];
+        for (let v = 0; v < 40; v++) ref.push(...deformPointCylindrical(M, [src[3 * v]!, src[3 * v + 1]!, src[3 * v + 2]!])!);
+        expect(out).toBeCloseToArray(f32(ref), { abs: 1e-6, rel: 1e-6 });
+      }),
+      { numRuns: 100 },
+    );
+  });
+
   it('throws for mis-sized arrays (programming errors)', () => {
     const L = createCylindricalLattice([0, 0, 0], 1, 1, 4, 1, 1);
     expect(() => deformPositionsCylindrical(L, new Float32Array(5), new Float32Array(5))).toThrow(RangeError);
