@@ -37,8 +37,15 @@
  * Dragging a handle on a big mesh: `handleWeights` once at drag start, then ffd.ts's
  * `applyControlPointDelta` per frame (the sum is linear in the handles, as in FFD).
  */
-import { bernsteinVolume, fillBernsteinWeights } from './ffd';
-import type { Vec3 } from './types';
+import {
+  bernsteinVolume,
+  contractWithPartials,
+  fillBernsteinWeights,
+  fillBernsteinWeightsAndDerivatives,
+  writeCofactorNormal,
+  writeUnit,
+} from './ffd';
+import type { Mat3, Vec3 } from './types';
 
 /** Which axis nodes are merged: all of them level by level (default), or only the two disc centres. */
 export type AxisMerge = 'whole-axis' | 'caps';
@@ -285,6 +292,8 @@ type Scratch = {
   wr: Float64Array; ws: Float64Array; wt: Float64Array;
   dr: Float64Array; ds: Float64Array; dt: Float64Array;
   net: FoldedNet;
+  /** the sum and its partials, from contractWithPartials */
+  partials: Float64Array;
   /** C(l, i) for i = 0..l. */
   binomials: Float64Array;
 };
@@ -301,6 +310,7 @@ function scratch(lattice: CylindricalLattice): Scratch {
       wr: new Float64Array(l + 1), ws: new Float64Array(m + 1), wt: new Float64Array(n + 1),
       dr: new Float64Array(l + 1), ds: new Float64Array(m + 1), dt: new Float64Array(n + 1),
       binomials: binomialRow(l),
+      partials: new Float64Array(12),
       net: { table: new Float64Array(lattice.points.length), axis: new Float64Array((n + 1) * 3), rings: l + 1, axisMerged: false },
     };
     scratchOf.set(lattice, sc);
@@ -558,5 +568,218 @@ export function handleWeights(lattice: CylindricalLattice, src: Float32Array, h:
     for (let q = 0; q < nodes.length; q += 3) w += wr[nodes[q]!]! * ws[nodes[q + 1]!]! * wt[nodes[q + 2]!]!;
     out[v] = w;
   }
+  return true;
+}
+
+// Off the axis by this fraction of the radius, the mesh normals of axis vertices are evaluated
+// (see deformNormalsCylindrical): far below a Float32 mesh's spacing, far above rounding.
+const AXIS_NUDGE = 1e-6;
+
+/**
+ * The Jacobian of the EFFD map at X, J = ∂X_def/∂X = [∂X_def/∂r ∂X_def/∂s ∂X_def/∂t]·D by the
+ * chain rule, the partials of the slide's Bernstein sum (d/du B_{n,i} = n(B_{n−1,i−1} − B_{n−1,i}))
+ * times the gradients of the cylindrical parameters, the rows of D:
+ *   ∇r = (−dy, dx, 0)/(2πρ²),  ∇s = (dx, dy, 0)/(ρ·radius),  ∇t = (0, 0, 1/height),
+ * with (dx, dy) = X − baseCenter horizontally and ρ = √(dx² + dy²). Outside the cylinder J = I. On the
+ * seam (r = 0) the derivative is the one from r ≥ 0: the seam is only C⁰ (P_l = P_0 keeps the
+ * surface closed, not smooth), so normals may jump there.
+ * @param lattice the cylindrical lattice.
+ * @param X a point (length units).
+ * @returns J (Mat3, column-major), or null when the cylinder is degenerate or X is on the axis
+ *   inside it (ρ = 0: the angle, hence the map's derivative, is undefined there in general).
+ */
+export function deformJacobianCylindrical(lattice: CylindricalLattice, X: Vec3): Mat3 | null {
+  if (degenerate(lattice)) return null;
+  const sc = scratch(lattice);
+  const { l, m, n, radius, height } = lattice;
+  const c = lattice.baseCenter;
+  const dx = X[0] - c[0], dy = X[1] - c[1];
+  const rho = Math.sqrt(dx * dx + dy * dy);
+  const s = insideRadial(rho / radius), t = insideHeight((X[2] - c[2]) / height);
+  const J = new Float64Array(9);
+  if (s !== s || t !== t) {
+    J[0] = J[4] = J[8] = 1;
+    return J;
+  }
+  if (rho === 0) return null;
+  let angle = Math.atan2(dy, dx);
+  if (angle < 0) angle += TWO_PI;
+  let r = angle / TWO_PI;
+  if (!(r < 1)) r = 0;
+  const { wr, ws, wt, dr, ds, dt, partials: res } = sc;
+  fillBernsteinWeightsAndDerivatives(wr, dr, l, r);
+  fillBernsteinWeightsAndDerivatives(ws, ds, m, s);
+  fillBernsteinWeightsAndDerivatives(wt, dt, n, t);
+  // the plain net (i, j, k): res[3..5] = ∂/∂r, res[6..8] = ∂/∂s, res[9..11] = ∂/∂t
+  contractWithPartials(res, lattice.points, wr, dr, 0, l + 1, ws, ds, m + 1, wt, dt, n + 1);
+  const D = [-dy / (TWO_PI * rho * rho), dx / (TWO_PI * rho * rho), 0, dx / (rho * radius), dy / (rho * radius), 0, 0, 0, 1 / height];
+  for (let a = 0; a < 3; a++) {
+    for (let b = 0; b < 3; b++) J[b * 3 + a] = res[3 + a]! * D[b]! + res[6 + a]! * D[3 + b]! + res[9 + a]! * D[6 + b]!;
+  }
+  return J;
+}
+
+// The folded sum and its partials at (r, s, t) into sc.partials, in the order (s, r, t):
+// res[3..5] = ∂/∂s, res[6..8] = ∂/∂r, res[9..11] = ∂/∂t (the folded net has j slowest).
+function foldedPartials(lattice: CylindricalLattice, sc: Scratch, r: number, s: number, t: number): void {
+  const { l, m, n } = lattice;
+  const { wr, ws, wt, dr, ds, dt, partials: res, net } = sc;
+  const { table: F, axis: A, rings, axisMerged } = net;
+  fillBernsteinWeightsAndDerivatives(wr, dr, l, r);
+  if (rings === l) {
+    wr[0]! += wr[l]!;
+    dr[0]! += dr[l]!;
+  }
+  fillBernsteinWeightsAndDerivatives(ws, ds, m, s);
+  fillBernsteinWeightsAndDerivatives(wt, dt, n, t);
+  if (!axisMerged) {
+    contractWithPartials(res, F, ws, ds, 0, m + 1, wr, dr, rings, wt, dt, n + 1);
+    return;
+  }
+  contractWithPartials(res, F, ws, ds, 1, m + 1, wr, dr, rings, wt, dt, n + 1);
+  // the merged axis: Σᵢ B_l,i(r) = 1 and Σᵢ B′_l,i(r) = 0, so it adds to the point, ∂/∂s and ∂/∂t only
+  let Xa = 0, Ya = 0, Za = 0, Xt = 0, Yt = 0, Zt = 0;
+  for (let k = 0, q = 0; k <= n; k++, q += 3) {
+    const w = wt[k]!, dw = dt[k]!;
+    Xa += w * A[q]!;
+    Ya += w * A[q + 1]!;
+    Za += w * A[q + 2]!;
+    Xt += dw * A[q]!;
+    Yt += dw * A[q + 1]!;
+    Zt += dw * A[q + 2]!;
+  }
+  const w = ws[0]!, dw = ds[0]!;
+  res[0]! += w * Xa;
+  res[1]! += w * Ya;
+  res[2]! += w * Za;
+  res[3]! += dw * Xa;
+  res[4]! += dw * Ya;
+  res[5]! += dw * Za;
+  res[9]! += w * Xt;
+  res[10]! += w * Yt;
+  res[11]! += w * Zt;
+}
+
+// The mesh kernel for normals (and positions when outP is given). N = M̃·(D̃ n) (ffd.ts's
+// writeCofactorNormal) with M = [∂/∂s ∂/∂r ∂/∂t] and D̃ n, the rows of D being ∇s, ∇r, ∇t, equal to
+// ((∇r∧∇t)·n, (∇t∧∇s)·n, (∇s∧∇r)·n) = (σR(dx nx + dy ny), 2πσρ(dx ny − dy nx), ρ|h| nz)/(2πρ²R|h|),
+// σ the sign of the height; the positive factor is dropped, since N is normalised.
+function deformCylindricalNormals(
+  lattice: CylindricalLattice, sc: Scratch, srcP: Float32Array, srcN: Float32Array, outP: Float32Array | null, outN: Float32Array,
+): void {
+  const { l, radius, height } = lattice;
+  const res = sc.partials;
+  const c = lattice.baseCenter, cx = c[0], cy = c[1], cz = c[2];
+  const sigmaR = height > 0 ? radius : -radius, sigma2Pi = height > 0 ? TWO_PI : -TWO_PI, absH = Math.abs(height);
+  const nudge = AXIS_NUDGE * radius, nudgeX = nudge * Math.cos(Math.PI / l), nudgeY = nudge * Math.sin(Math.PI / l);
+  for (let v = 0; v < srcP.length; v += 3) {
+    const x = srcP[v]!, y = srcP[v + 1]!, z = srcP[v + 2]!;
+    const nx = srcN[v]!, ny = srcN[v + 1]!, nz = srcN[v + 2]!;
+    let dx = x - cx, dy = y - cy;
+    let rho = Math.sqrt(dx * dx + dy * dy);
+    const s = insideRadial(rho / radius);
+    const t = insideHeight((z - cz) / height);
+    if (s !== s || t !== t) {
+      if (outP !== null) {
+        outP[v] = x;
+        outP[v + 1] = y;
+        outP[v + 2] = z;
+      }
+      writeUnit(outN, v, nx, ny, nz);
+      continue;
+    }
+    let angle = Math.atan2(dy, dx);
+    if (angle < 0) angle += TWO_PI;
+    let r = angle / TWO_PI;
+    if (!(r < 1)) r = 0;
+    foldedPartials(lattice, sc, r, s, t);
+    if (outP !== null) {
+      outP[v] = res[0]!;
+      outP[v + 1] = res[1]!;
+      outP[v + 2] = res[2]!;
+    }
+    if (rho < nudge) {
+      // on (or next to) the axis the angle is undefined: take the normal just off it, at the angle
+      // π/l (inside the first sector, away from the seam)
+      dx = nudgeX;
+      dy = nudgeY;
+      rho = nudge;
+      foldedPartials(lattice, sc, 0.5 / l, AXIS_NUDGE, t);
+    }
+    writeCofactorNormal(
+      outN, v, res,
+      sigmaR * (dx * nx + dy * ny),
+      sigma2Pi * rho * (dx * ny - dy * nx),
+      rho * absH * nz,
+    );
+  }
+}
+
+function checkNormals(srcPositions: Float32Array, srcNormals: Float32Array, outNormals: Float32Array): void {
+  if (srcPositions.length % 3 !== 0) throw new RangeError('srcPositions must hold x, y, z per vertex (length a multiple of 3)');
+  if (srcNormals.length < srcPositions.length) throw new RangeError('srcNormals needs one normal per vertex');
+  if (outNormals.length < srcPositions.length) throw new RangeError('outNormals needs one normal per vertex');
+}
+
+function copyUnitNormals(srcP: Float32Array, srcN: Float32Array, outN: Float32Array): void {
+  for (let v = 0; v < srcP.length; v += 3) writeUnit(outN, v, srcN[v]!, srcN[v + 1]!, srcN[v + 2]!);
+}
+
+/**
+ * The EFFD mesh's normals from the Jacobian (slides "Calcul de la normale au point déformé",
+ * "Matrice des cofacteurs"): N = det(J)·ᵗ[J⁻¹]·n = J̃ n at each vertex, what barr.ts's
+ * `deformNormal(deformJacobianCylindrical(lattice, X), n)` gives, normalised for shading.
+ * Allocation-free; J̃ is formed as M̃·D̃ (the sum's partials, the parameters' gradients), never as a
+ * matrix. Outside the cylinder J = I. A vertex on the axis (within 1e-6·radius of it, where the
+ * angle is undefined) gets the normal at 1e-6·radius off the axis at the angle π/l; where N = 0
+ * (a fold) the normal is (0, 0, 0).
+ * @param lattice the cylindrical lattice.
+ * @param srcPositions the UNDEFORMED positions x, y, z, … (length a multiple of 3).
+ * @param srcNormals their normals (same length).
+ * @param outNormals receives the unit normals; may be srcNormals.
+ * @returns true, or false when the cylinder is degenerate (normals then srcNormals normalised).
+ * @throws RangeError for mis-sized arrays.
+ */
+export function deformNormalsCylindrical(
+  lattice: CylindricalLattice, srcPositions: Float32Array, srcNormals: Float32Array, outNormals: Float32Array,
+): boolean {
+  checkNormals(srcPositions, srcNormals, outNormals);
+  if (degenerate(lattice)) {
+    copyUnitNormals(srcPositions, srcNormals, outNormals);
+    return false;
+  }
+  const sc = scratch(lattice);
+  foldNet(lattice, sc.net);
+  deformCylindricalNormals(lattice, sc, srcPositions, srcNormals, null, outNormals);
+  return true;
+}
+
+/**
+ * `deformPositionsCylindrical` and `deformNormalsCylindrical` in one pass, sharing the weights and
+ * the contraction. Positions equal deformPositionsCylindrical's up to rounding (one Float32 ulp).
+ * @param lattice the cylindrical lattice.
+ * @param srcPositions the undeformed positions; srcNormals their normals.
+ * @param outPositions receives the positions (may be srcPositions); outNormals the unit normals
+ *   (may be srcNormals).
+ * @returns true, or false when the cylinder is degenerate (positions copied, normals normalised).
+ * @throws RangeError for mis-sized arrays.
+ */
+export function deformPositionsAndNormalsCylindrical(
+  lattice: CylindricalLattice,
+  srcPositions: Float32Array,
+  srcNormals: Float32Array,
+  outPositions: Float32Array,
+  outNormals: Float32Array,
+): boolean {
+  checkMesh(srcPositions, outPositions, 3);
+  checkNormals(srcPositions, srcNormals, outNormals);
+  if (degenerate(lattice)) {
+    if (outPositions !== srcPositions) outPositions.set(srcPositions);
+    copyUnitNormals(srcPositions, srcNormals, outNormals);
+    return false;
+  }
+  const sc = scratch(lattice);
+  foldNet(lattice, sc.net);
+  deformCylindricalNormals(lattice, sc, srcPositions, srcNormals, outPositions, outNormals);
   return true;
 }

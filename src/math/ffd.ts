@@ -12,7 +12,7 @@
  * (`deformPositions`, `controlPointWeights`, `applyControlPointDelta`), which write into
  * caller-given Float32Arrays (x, y, z per vertex) and allocate nothing per vertex.
  */
-import type { Vec3 } from './types';
+import type { Mat3, Vec3 } from './types';
 
 /** A Sederberg–Parry lattice: its frame (X0; R, S, T), its degrees l, m, n and its control points. */
 export type Lattice = {
@@ -100,6 +100,197 @@ export function fillBernsteinWeights(w: Float64Array, n: number, u: number): voi
 }
 
 /**
+ * The Bernstein weights and their derivatives at u, for the Jacobian (slide "Solution : Jacobien de
+ * la déformation" applied to the slide's sum): w[i] = B_{n,i}(u) and
+ * dw[i] = d/du B_{n,i}(u) = n·(B_{n−1,i−1}(u) − B_{n−1,i}(u)) (B_{n−1,−1} = B_{n−1,n} = 0), both
+ * from one run of the de Casteljau recurrence (stopped at degree n − 1 for the derivative).
+ * Allocation-free, for hot loops.
+ * @param w receives B_{n,0..n}(u) (length ≥ n + 1; not checked); dw receives the derivatives.
+ * @param n the degree, an integer ≥ 1 (not checked).
+ * @param u the parameter.
+ */
+export function fillBernsteinWeightsAndDerivatives(w: Float64Array, dw: Float64Array, n: number, u: number): void {
+  const v = 1 - u;
+  w[0] = 1;
+  for (let d = 1; d < n; d++) {
+    w[d] = u * w[d - 1]!;
+    for (let i = d - 1; i >= 1; i--) w[i] = v * w[i]! + u * w[i - 1]!;
+    w[0] = v * w[0]!;
+  }
+  dw[0] = -n * w[0]!;
+  for (let i = 1; i < n; i++) dw[i] = n * (w[i - 1]! - w[i]!);
+  dw[n] = n * w[n - 1]!;
+  w[n] = u * w[n - 1]!;
+  for (let i = n - 1; i >= 1; i--) w[i] = v * w[i]! + u * w[i - 1]!;
+  w[0] = v * w[0]!;
+}
+
+/**
+ * The slide's triple sum and its three partial derivatives in one pass, for a net laid out as
+ * F[((a·nb + b)·nk + k)·3 + c] (a slowest, k fastest) and the weights wa, wb, wk of its three
+ * indices (dwa, dwb, dwk their derivatives): writes into res
+ *   res[0..2] = Σ wa wb wk F,  res[3..5] = Σ dwa wb wk F,  res[6..8] = Σ wa dwb wk F,  res[9..11] = Σ wa wb dwk F,
+ * summing a from a0 to na − 1 over F from its start. FFD passes (i, j, k) = (a, b, k) on
+ * lattice.points; EFFD its folded net. The contraction goes k, then b, then a, so the partials
+ * cost (na·nb·nk)·2 + (na·nb)·3 + na·4 multiply-adds per coordinate. Allocation-free.
+ */
+export function contractWithPartials(
+  res: Float64Array, F: Float64Array,
+  wa: Float64Array, dwa: Float64Array, a0: number, na: number,
+  wb: Float64Array, dwb: Float64Array, nb: number,
+  wk: Float64Array, dwk: Float64Array, nk: number,
+): void {
+  if (nk === 4) {
+    contractWithPartialsCubicK(res, F, wa, dwa, a0, na, wb, dwb, nb, wk, dwk);
+    return;
+  }
+  let X = 0, Y = 0, Z = 0, Xa = 0, Ya = 0, Za = 0, Xb = 0, Yb = 0, Zb = 0, Xk = 0, Yk = 0, Zk = 0;
+  let p = 0;
+  for (let a = a0; a < na; a++) {
+    let X1 = 0, Y1 = 0, Z1 = 0, X1b = 0, Y1b = 0, Z1b = 0, X1k = 0, Y1k = 0, Z1k = 0;
+    for (let b = 0; b < nb; b++) {
+      let X2 = 0, Y2 = 0, Z2 = 0, X2k = 0, Y2k = 0, Z2k = 0;
+      for (let k = 0; k < nk; k++, p += 3) {
+        const w = wk[k]!, dw = dwk[k]!;
+        const Px = F[p]!, Py = F[p + 1]!, Pz = F[p + 2]!;
+        X2 += w * Px;
+        Y2 += w * Py;
+        Z2 += w * Pz;
+        X2k += dw * Px;
+        Y2k += dw * Py;
+        Z2k += dw * Pz;
+      }
+      const w = wb[b]!, dw = dwb[b]!;
+      X1 += w * X2;
+      Y1 += w * Y2;
+      Z1 += w * Z2;
+      X1b += dw * X2;
+      Y1b += dw * Y2;
+      Z1b += dw * Z2;
+      X1k += w * X2k;
+      Y1k += w * Y2k;
+      Z1k += w * Z2k;
+    }
+    const w = wa[a]!, dw = dwa[a]!;
+    X += w * X1;
+    Y += w * Y1;
+    Z += w * Z1;
+    Xa += dw * X1;
+    Ya += dw * Y1;
+    Za += dw * Z1;
+    Xb += w * X1b;
+    Yb += w * Y1b;
+    Zb += w * Z1b;
+    Xk += w * X1k;
+    Yk += w * Y1k;
+    Zk += w * Z1k;
+  }
+  res[0] = X;
+  res[1] = Y;
+  res[2] = Z;
+  res[3] = Xa;
+  res[4] = Ya;
+  res[5] = Za;
+  res[6] = Xb;
+  res[7] = Yb;
+  res[8] = Zb;
+  res[9] = Xk;
+  res[10] = Yk;
+  res[11] = Zk;
+}
+
+// contractWithPartials with the sum over k written out for 4 nodes (cubic in the fastest index,
+// the usual 4×4×4 lattice and the lesson's EFFD lattice): the weights stay in registers.
+function contractWithPartialsCubicK(
+  res: Float64Array, F: Float64Array,
+  wa: Float64Array, dwa: Float64Array, a0: number, na: number,
+  wb: Float64Array, dwb: Float64Array, nb: number,
+  wk: Float64Array, dwk: Float64Array,
+): void {
+  const w0 = wk[0]!, w1 = wk[1]!, w2 = wk[2]!, w3 = wk[3]!;
+  const e0 = dwk[0]!, e1 = dwk[1]!, e2 = dwk[2]!, e3 = dwk[3]!;
+  let X = 0, Y = 0, Z = 0, Xa = 0, Ya = 0, Za = 0, Xb = 0, Yb = 0, Zb = 0, Xk = 0, Yk = 0, Zk = 0;
+  let p = 0;
+  for (let a = a0; a < na; a++) {
+    let X1 = 0, Y1 = 0, Z1 = 0, X1b = 0, Y1b = 0, Z1b = 0, X1k = 0, Y1k = 0, Z1k = 0;
+    for (let b = 0; b < nb; b++, p += 12) {
+      const Ax = F[p]!, Ay = F[p + 1]!, Az = F[p + 2]!, Bx = F[p + 3]!, By = F[p + 4]!, Bz = F[p + 5]!;
+      const Cx = F[p + 6]!, Cy = F[p + 7]!, Cz = F[p + 8]!, Dx = F[p + 9]!, Dy = F[p + 10]!, Dz = F[p + 11]!;
+      const X2 = w0 * Ax + w1 * Bx + w2 * Cx + w3 * Dx;
+      const Y2 = w0 * Ay + w1 * By + w2 * Cy + w3 * Dy;
+      const Z2 = w0 * Az + w1 * Bz + w2 * Cz + w3 * Dz;
+      const w = wb[b]!, dw = dwb[b]!;
+      X1 += w * X2;
+      Y1 += w * Y2;
+      Z1 += w * Z2;
+      X1b += dw * X2;
+      Y1b += dw * Y2;
+      Z1b += dw * Z2;
+      X1k += w * (e0 * Ax + e1 * Bx + e2 * Cx + e3 * Dx);
+      Y1k += w * (e0 * Ay + e1 * By + e2 * Cy + e3 * Dy);
+      Z1k += w * (e0 * Az + e1 * Bz + e2 * Cz + e3 * Dz);
+    }
+    const w = wa[a]!, dw = dwa[a]!;
+    X += w * X1;
+    Y += w * Y1;
+    Z += w * Z1;
+    Xa += dw * X1;
+    Ya += dw * Y1;
+    Za += dw * Z1;
+    Xb += w * X1b;
+    Yb += w * Y1b;
+    Zb += w * Z1b;
+    Xk += w * X1k;
+    Yk += w * Y1k;
+    Zk += w * Z1k;
+  }
+  res[0] = X;
+  res[1] = Y;
+  res[2] = Z;
+  res[3] = Xa;
+  res[4] = Ya;
+  res[5] = Za;
+  res[6] = Xb;
+  res[7] = Yb;
+  res[8] = Zb;
+  res[9] = Xk;
+  res[10] = Yk;
+  res[11] = Zk;
+}
+
+/**
+ * The normal N = J̃ n for a Jacobian J = M·D, M = [Xa Xb Xk] the partials of the sum in its three
+ * parameters (columns, res[3..11] of contractWithPartials) and D the parameters' gradients (rows):
+ * since the cofactor matrix is multiplicative, J̃ = M̃·D̃, and M̃'s columns are Xb∧Xk, Xk∧Xa, Xa∧Xb,
+ * so N = m₀ (Xb∧Xk) + m₁ (Xk∧Xa) + m₂ (Xa∧Xb) with (m₀, m₁, m₂) = D̃ n, which the caller computes
+ * (one form per lattice kind). Writes N/‖N‖ at out[v..v+2] (0, 0, 0 where N = 0: a fold of the
+ * lattice, where the deformed surface has no normal).
+ */
+export function writeCofactorNormal(out: Float32Array, v: number, res: Float64Array, m0: number, m1: number, m2: number): void {
+  const ax = res[3]!, ay = res[4]!, az = res[5]!;
+  const bx = res[6]!, by = res[7]!, bz = res[8]!;
+  const kx = res[9]!, ky = res[10]!, kz = res[11]!;
+  const Nx = m0 * (by * kz - bz * ky) + m1 * (ky * az - kz * ay) + m2 * (ay * bz - az * by);
+  const Ny = m0 * (bz * kx - bx * kz) + m1 * (kz * ax - kx * az) + m2 * (az * bx - ax * bz);
+  const Nz = m0 * (bx * ky - by * kx) + m1 * (kx * ay - ky * ax) + m2 * (ax * by - ay * bx);
+  writeUnit(out, v, Nx, Ny, Nz);
+}
+
+/** Writes (x, y, z)/‖(x, y, z)‖ at out[v..v+2], or 0, 0, 0 for the zero (or non-finite) vector. */
+export function writeUnit(out: Float32Array, v: number, x: number, y: number, z: number): void {
+  const len = Math.sqrt(x * x + y * y + z * z);
+  if (len > 0 && len < Infinity) {
+    out[v] = x / len;
+    out[v + 1] = y / len;
+    out[v + 2] = z / len;
+  } else {
+    out[v] = 0;
+    out[v + 1] = 0;
+    out[v + 2] = 0;
+  }
+}
+
+/**
  * A lattice in its rest state (slide "Grille de points de contrôles"):
  * P_ijk = X0 + (i/l)R + (j/m)S + (k/n)T, 0 ≤ i ≤ l, 0 ≤ j ≤ m, 0 ≤ k ≤ n.
  * @param origin X0 (length units).
@@ -160,7 +351,11 @@ export function setControlPoint(lattice: Lattice, i: number, j: number, k: numbe
 
 // Per-lattice scratch: the Bernstein weights of one vertex, the dual frame and the affine grid. Kept on a WeakMap
 // keyed by the lattice (so it dies with it) rather than in module-level variables.
-type Scratch = { wr: Float64Array; ws: Float64Array; wt: Float64Array; dual: Float64Array; affine: Float64Array };
+type Scratch = {
+  wr: Float64Array; ws: Float64Array; wt: Float64Array; dual: Float64Array; affine: Float64Array;
+  /** the derivatives of wr, ws, wt, and the sum with its partials (contractWithPartials) */
+  dwr: Float64Array; dws: Float64Array; dwt: Float64Array; partials: Float64Array;
+};
 const scratchOf = new WeakMap<Lattice, Scratch>();
 
 function scratch(lattice: Lattice): Scratch {
@@ -179,6 +374,10 @@ function scratch(lattice: Lattice): Scratch {
       wt: new Float64Array(n + 1),
       dual: new Float64Array(9),
       affine: new Float64Array(12),
+      dwr: new Float64Array(l + 1),
+      dws: new Float64Array(m + 1),
+      dwt: new Float64Array(n + 1),
+      partials: new Float64Array(12),
     };
     scratchOf.set(lattice, s);
   }
@@ -600,4 +799,157 @@ export function applyControlPointDelta(
     out[p + 1] = base[p + 1]! + w * ddy;
     out[p + 2] = base[p + 2]! + w * ddz;
   }
+}
+
+/**
+ * The Jacobian of the deformation at X, J = ∂X_def/∂X (slide "Solution : Jacobien de la
+ * déformation", for the slide's sum): by the chain rule J = [∂X_def/∂r ∂X_def/∂s ∂X_def/∂t]·D, the
+ * partials of the Bernstein sum (with d/du B_{n,i} = n(B_{n−1,i−1} − B_{n−1,i})) times the rows of D,
+ * the gradients of r, s, t (the dual frame (S∧T)/R·(S∧T), …). Outside the box the map is the
+ * identity, and so is J. On a face the derivative is the one from inside (clamped parameters).
+ * @param lattice the lattice.
+ * @param X a point (length units).
+ * @returns J as a Mat3 (column-major), or null when the axes are coplanar.
+ */
+export function deformJacobian(lattice: Lattice, X: Vec3): Mat3 | null {
+  const sc = scratch(lattice);
+  const d = new Float64Array(9);
+  if (!fillDual(lattice, d)) return null;
+  const J = new Float64Array(9);
+  const o = lattice.origin;
+  const dx = X[0] - o[0], dy = X[1] - o[1], dz = X[2] - o[2];
+  const r = insideParameter(d[0]! * dx + d[1]! * dy + d[2]! * dz);
+  const s = insideParameter(d[3]! * dx + d[4]! * dy + d[5]! * dz);
+  const t = insideParameter(d[6]! * dx + d[7]! * dy + d[8]! * dz);
+  if (r !== r || s !== s || t !== t) {
+    J[0] = J[4] = J[8] = 1;
+    return J;
+  }
+  const { l, m, n } = lattice;
+  const { wr, ws, wt, dwr, dws, dwt, partials: res } = sc;
+  fillBernsteinWeightsAndDerivatives(wr, dwr, l, r);
+  fillBernsteinWeightsAndDerivatives(ws, dws, m, s);
+  fillBernsteinWeightsAndDerivatives(wt, dwt, n, t);
+  contractWithPartials(res, lattice.points, wr, dwr, 0, l + 1, ws, dws, m + 1, wt, dwt, n + 1);
+  // J_ab = Σ_c ∂X_a/∂u_c · ∂u_c/∂x_b, stored at J[b·3 + a]
+  for (let a = 0; a < 3; a++) {
+    for (let b = 0; b < 3; b++) J[b * 3 + a] = res[3 + a]! * d[b]! + res[6 + a]! * d[3 + b]! + res[9 + a]! * d[6 + b]!;
+  }
+  return J;
+}
+
+function checkNormals(srcPositions: Float32Array, srcNormals: Float32Array, outNormals: Float32Array): void {
+  if (srcPositions.length % 3 !== 0) throw new RangeError('srcPositions must hold x, y, z per vertex (length a multiple of 3)');
+  if (srcNormals.length < srcPositions.length) throw new RangeError('srcNormals needs one normal per vertex');
+  if (outNormals.length < srcPositions.length) throw new RangeError('outNormals needs one normal per vertex');
+}
+
+// The mesh kernel for normals (and, when outP is given, positions): per vertex the sum and its
+// partials in one contraction (contractWithPartials), then N = M̃·(D̃ n) (writeCofactorNormal), with
+// D̃ n = det(D)·(R·n, S·n, T·n), D⁻¹ being [R S T].
+function deformMeshNormals(
+  lattice: Lattice, sc: Scratch, srcP: Float32Array, srcN: Float32Array, outP: Float32Array | null, outN: Float32Array,
+): void {
+  const { l, m, n, points: P, R, S, T } = lattice;
+  const o = lattice.origin, ox = o[0], oy = o[1], oz = o[2];
+  const { wr, ws, wt, dwr, dws, dwt, partials: res, dual: d } = sc;
+  const d0 = d[0]!, d1 = d[1]!, d2 = d[2]!, d3 = d[3]!, d4 = d[4]!, d5 = d[5]!, d6 = d[6]!, d7 = d[7]!, d8 = d[8]!;
+  const detD = 1 / (R[0] * (S[1] * T[2] - S[2] * T[1]) + R[1] * (S[2] * T[0] - S[0] * T[2]) + R[2] * (S[0] * T[1] - S[1] * T[0]));
+  const Rx = R[0] * detD, Ry = R[1] * detD, Rz = R[2] * detD;
+  const Sx = S[0] * detD, Sy = S[1] * detD, Sz = S[2] * detD;
+  const Tx = T[0] * detD, Ty = T[1] * detD, Tz = T[2] * detD;
+  for (let v = 0; v < srcP.length; v += 3) {
+    const x = srcP[v]!, y = srcP[v + 1]!, z = srcP[v + 2]!;
+    const nx = srcN[v]!, ny = srcN[v + 1]!, nz = srcN[v + 2]!;
+    const dx = x - ox, dy = y - oy, dz = z - oz;
+    const r = insideParameter(d0 * dx + d1 * dy + d2 * dz);
+    const s = insideParameter(d3 * dx + d4 * dy + d5 * dz);
+    const t = insideParameter(d6 * dx + d7 * dy + d8 * dz);
+    if (r !== r || s !== s || t !== t) {
+      // outside: the identity, J = I
+      if (outP !== null) {
+        outP[v] = x;
+        outP[v + 1] = y;
+        outP[v + 2] = z;
+      }
+      writeUnit(outN, v, nx, ny, nz);
+      continue;
+    }
+    fillBernsteinWeightsAndDerivatives(wr, dwr, l, r);
+    fillBernsteinWeightsAndDerivatives(ws, dws, m, s);
+    fillBernsteinWeightsAndDerivatives(wt, dwt, n, t);
+    contractWithPartials(res, P, wr, dwr, 0, l + 1, ws, dws, m + 1, wt, dwt, n + 1);
+    if (outP !== null) {
+      outP[v] = res[0]!;
+      outP[v + 1] = res[1]!;
+      outP[v + 2] = res[2]!;
+    }
+    writeCofactorNormal(outN, v, res, Rx * nx + Ry * ny + Rz * nz, Sx * nx + Sy * ny + Sz * nz, Tx * nx + Ty * ny + Tz * nz);
+  }
+}
+
+// Normals unchanged but normalised (the rest lattice, or coplanar axes), as the kernel writes them.
+function copyUnitNormals(srcP: Float32Array, srcN: Float32Array, outN: Float32Array): void {
+  for (let v = 0; v < srcP.length; v += 3) writeUnit(outN, v, srcN[v]!, srcN[v + 1]!, srcN[v + 2]!);
+}
+
+/**
+ * The deformed mesh's normals from the deformation's Jacobian (slides "Calcul de la normale au
+ * point déformé", "Matrice des cofacteurs"): N = det(J)·ᵗ[J⁻¹]·n = J̃ n at each vertex (what
+ * barr.ts's `deformNormal(deformJacobian(lattice, X), n)` gives), normalised for shading. Never
+ * the naive J n, which carries normals as if they were points. Allocation-free (per-lattice
+ * scratch), computed as J̃ = M̃·D̃ (M the partials of the Bernstein sum, D the gradients of r, s, t)
+ * so that no 3×3 matrix is formed per vertex. Outside the box, J = I (the normal is normalised).
+ * Where N = 0 (the lattice folds the surface onto a line) the normal is written as (0, 0, 0).
+ * @param lattice the lattice.
+ * @param srcPositions the UNDEFORMED positions x, y, z, … (length a multiple of 3).
+ * @param srcNormals their normals (same length; any non-zero length).
+ * @param outNormals receives the unit normals (length ≥ srcPositions.length); may be srcNormals.
+ * @returns true, or false when the axes are coplanar (outNormals are then srcNormals normalised).
+ * @throws RangeError for mis-sized arrays.
+ */
+export function deformNormals(lattice: Lattice, srcPositions: Float32Array, srcNormals: Float32Array, outNormals: Float32Array): boolean {
+  checkNormals(srcPositions, srcNormals, outNormals);
+  const sc = scratch(lattice);
+  if (!fillDual(lattice, sc.dual)) {
+    copyUnitNormals(srcPositions, srcNormals, outNormals);
+    return false;
+  }
+  if (affineGrid(lattice, sc.affine) && isRestState(lattice, sc.affine)) {
+    copyUnitNormals(srcPositions, srcNormals, outNormals);
+    return true;
+  }
+  deformMeshNormals(lattice, sc, srcPositions, srcNormals, null, outNormals);
+  return true;
+}
+
+/**
+ * `deformPositions` and `deformNormals` in one pass over the mesh, sharing the Bernstein weights and
+ * the contraction (the partials come out of the same sums as the point). The positions equal
+ * deformPositions' up to rounding (one Float32 ulp; exactly for the rest lattice and outside the box).
+ * @param lattice the lattice.
+ * @param srcPositions the undeformed positions (length a multiple of 3).
+ * @param srcNormals their normals (same length).
+ * @param outPositions receives the deformed positions; may be srcPositions.
+ * @param outNormals receives the unit normals; may be srcNormals.
+ * @returns true, or false when the axes are coplanar (positions copied, normals normalised).
+ * @throws RangeError for mis-sized arrays.
+ */
+export function deformPositionsAndNormals(
+  lattice: Lattice,
+  srcPositions: Float32Array,
+  srcNormals: Float32Array,
+  outPositions: Float32Array,
+  outNormals: Float32Array,
+): boolean {
+  checkMesh(srcPositions, outPositions);
+  checkNormals(srcPositions, srcNormals, outNormals);
+  const sc = scratch(lattice);
+  if (!fillDual(lattice, sc.dual) || (affineGrid(lattice, sc.affine) && isRestState(lattice, sc.affine))) {
+    if (outPositions !== srcPositions) outPositions.set(srcPositions);
+    copyUnitNormals(srcPositions, srcNormals, outNormals);
+    return fillDual(lattice, sc.dual);
+  }
+  deformMeshNormals(lattice, sc, srcPositions, srcNormals, outPositions, outNormals);
+  return true;
 }

@@ -10,14 +10,20 @@ import {
   controlPointOffset,
   controlPointWeights,
   createLattice,
+  deformJacobian,
+  deformNormals,
   deformPoint,
   deformPositions,
+  deformPositionsAndNormals,
   fillBernsteinWeights,
+  fillBernsteinWeightsAndDerivatives,
   localCoords,
   setControlPoint,
   type Lattice,
 } from '../../../src/math/ffd';
 import { cross, dot, length } from '../../../src/math/vec3';
+import { deformNormal } from '../../../src/math/barr';
+import { transformVec3 } from '../../../src/math/mat3';
 import type { Vec3 } from '../../../src/math/types';
 
 // ---------------------------------------------------------------------------------------------
@@ -607,5 +613,187 @@ describe('controlPointWeights / applyControlPointDelta (the drag fast path)', ()
     expect(() => controlPointWeights(L, src, 3, 0, 0, new Float32Array(2))).toThrow(RangeError);
     expect(() => controlPointWeights(L, src, 0, 0, 1.5, new Float32Array(2))).toThrow(RangeError);
     expect(() => controlPointWeights(L, src, 0, 0, 0, new Float32Array(1))).toThrow(RangeError);
+  });
+});
+
+// ---------------------------------------------------------------------------------------------
+// Normals from the Jacobian.
+
+/** J by central differences of deformPoint (column b = (X_def(X + h e_b) − X_def(X − h e_b))/2h). */
+function jacobianByDifferences(L: Lattice, X: Vec3, h = 1e-6): Float64Array {
+  const J = new Float64Array(9);
+  for (let b = 0; b < 3; b++) {
+    const plus = [...X] as [number, number, number], minus = [...X] as [number, number, number];
+    plus[b] += h;
+    minus[b] -= h;
+    const p = deformPoint(L, plus)!, q = deformPoint(L, minus)!;
+    for (let a = 0; a < 3; a++) J[b * 3 + a] = (p[a]! - q[a]!) / (2 * h);
+  }
+  return J;
+}
+const unitVec = (v: ArrayLike<number>): Vec3 => {
+  const n = Math.hypot(v[0]!, v[1]!, v[2]!);
+  return [v[0]! / n, v[1]! / n, v[2]! / n];
+};
+/** Vertices well inside the box (parameters in [0.05, 0.95]) and their random normals. */
+function innerMesh(L: Lattice, count: number, seed: number): { src: Float32Array; normals: Float32Array } {
+  const rnd = prng(seed);
+  const src = new Float32Array(count * 3), normals = new Float32Array(count * 3);
+  for (let v = 0; v < count; v++) {
+    src.set(at(L, 0.05 + 0.9 * rnd(), 0.05 + 0.9 * rnd(), 0.05 + 0.9 * rnd()), 3 * v);
+    normals.set([2 * rnd() - 1, 2 * rnd() - 1, 2 * rnd() - 1], 3 * v);
+  }
+  return { src, normals };
+}
+const vertex = (a: Float32Array, v: number): Vec3 => [a[3 * v]!, a[3 * v + 1]!, a[3 * v + 2]!];
+
+describe('fillBernsteinWeightsAndDerivatives', () => {
+  it('gives the weights of fillBernsteinWeights and the derivative n(B_{n−1,i−1} − B_{n−1,i}) by the factorial formula', () => {
+    fc.assert(
+      fc.property(fc.integer({ min: 1, max: 12 }), unit, (n, u) => {
+        const w = new Float64Array(n + 1), dw = new Float64Array(n + 1), ref = new Float64Array(n + 1);
+        fillBernsteinWeightsAndDerivatives(w, dw, n, u);
+        fillBernsteinWeights(ref, n, u);
+        expect(w).toBeCloseToArray(ref, 1e-15);
+        for (let i = 0; i <= n; i++) {
+          const d = n * ((i > 0 ? bernsteinByFactorials(n - 1, i - 1, u) : 0) - (i < n ? bernsteinByFactorials(n - 1, i, u) : 0));
+          expect(Math.abs(dw[i]! - d)).toBeLessThanOrEqual(1e-12 * Math.max(1, Math.abs(d)));
+        }
+      }),
+    );
+  });
+});
+
+describe('deformJacobian', () => {
+  it('equals the finite differences of deformPoint inside the box, and I outside', () => {
+    fc.assert(
+      fc.property(deformedLatticeArb(), fc.integer(), (L, seed) => {
+        const { src } = innerMesh(L, 5, seed);
+        for (let v = 0; v < 5; v++) {
+          const X: Vec3 = [src[3 * v]!, src[3 * v + 1]!, src[3 * v + 2]!];
+          const J = deformJacobian(L, X)!;
+          const scale = Math.max(1, ...Array.from(J, Math.abs));
+          expect(J).toBeCloseToArray(jacobianByDifferences(L, X), 1e-5 * scale);
+        }
+        const outside = at(L, 1.5, 0.5, 0.5);
+        expect(deformJacobian(L, outside)).toBeCloseToArray([1, 0, 0, 0, 1, 0, 0, 0, 1], 0);
+      }),
+      { numRuns: 100 },
+    );
+  });
+
+  it('is I for the rest lattice and null for coplanar axes', () => {
+    fc.assert(
+      fc.property(restLatticeArb, unit, unit, unit, (L, r, s, t) => {
+        expect(deformJacobian(L, at(L, r, s, t))).toBeCloseToArray([1, 0, 0, 0, 1, 0, 0, 0, 1], 1e-9);
+      }),
+    );
+    expect(deformJacobian(createLattice([0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0], 2, 2, 2), [0.1, 0.1, 0])).toBeNull();
+  });
+});
+
+describe('deformNormals and deformPositionsAndNormals', () => {
+  it("equal barr's deformNormal(J, n) = J̃ n on the Jacobian, normalised (Float32)", () => {
+    fc.assert(
+      fc.property(deformedLatticeArb(), fc.integer(), (L, seed) => {
+        const { src } = meshIn(L, 30, seed); // inside and outside the box
+        const rnd = prng(seed ^ 0x5bd1e995);
+        const normals = Float32Array.from({ length: src.length }, () => 2 * rnd() - 1);
+        const out = new Float32Array(src.length);
+        expect(deformNormals(L, src, normals, out)).toBe(true);
+        for (let v = 0; v < 30; v++) {
+          const ref = unitVec(deformNormal(deformJacobian(L, vertex(src, v))!, vertex(normals, v)));
+          expect(vertex(out, v)).toBeCloseToArray(ref, 2e-6);
+        }
+      }),
+      { numRuns: 150 },
+    );
+  });
+
+  it('are perpendicular to the deformed tangents (finite differences of deformPoint along t ⟂ n), not J n', () => {
+    fc.assert(
+      fc.property(deformedLatticeArb(), fc.integer(), (L, seed) => {
+        const { src, normals } = innerMesh(L, 10, seed);
+        const out = new Float32Array(src.length);
+        deformNormals(L, src, normals, out);
+        let naiveOff = 0;
+        for (let v = 0; v < 10; v++) {
+          const X = vertex(src, v), n = vertex(normals, v), N = vertex(out, v);
+          const t1 = unitVec(cross(n, Math.abs(n[0]) < 0.9 ? [1, 0, 0] : [0, 1, 0]));
+          const t2 = unitVec(cross(n, t1));
+          const Jfd = jacobianByDifferences(L, X);
+          for (const tangent of [t1, t2]) {
+            const image = unitVec(transformVec3(Jfd, tangent));
+            expect(Math.abs(dot(image, N))).toBeLessThanOrEqual(2e-5);
+            naiveOff = Math.max(naiveOff, Math.abs(dot(image, unitVec(transformVec3(Jfd, n)))));
+          }
+          expect(length(N)).toBeCloseTo(1, 6);
+        }
+        expect(naiveOff).toBeGreaterThan(1e-3); // J n is off the tangent plane's normal: the wrong way
+      }),
+      { numRuns: 100 },
+    );
+  });
+
+  it('work in place (out === src normals) with the same result, and leave the sources alone otherwise', () => {
+    fc.assert(
+      fc.property(deformedLatticeArb(), fc.integer(), (L, seed) => {
+        const { src, normals } = innerMesh(L, 20, seed);
+        const srcCopy = Float32Array.from(src), normalsCopy = Float32Array.from(normals);
+        const outN = new Float32Array(src.length), outP = new Float32Array(src.length);
+        deformNormals(L, src, normals, outN);
+        expect(normals).toBeCloseToArray(normalsCopy, 0);
+        expect(src).toBeCloseToArray(srcCopy, 0);
+        // the combined pass: the same normals, and the positions of deformPositions (to a Float32 ulp)
+        const outN2 = new Float32Array(src.length);
+        expect(deformPositionsAndNormals(L, src, normals, outP, outN2)).toBe(true);
+        expect(outN2).toBeCloseToArray(outN, 0);
+        const ref = new Float32Array(src.length);
+        deformPositions(L, src, ref);
+        for (let q = 0; q < ref.length; q++) expect(Math.abs(outP[q]! - ref[q]!)).toBeLessThanOrEqual(2 ** -22 * Math.max(Math.abs(ref[q]!), 1e-3));
+        // aliased
+        const inPlace = Float32Array.from(normals);
+        deformNormals(L, src, inPlace, inPlace);
+        expect(inPlace).toBeCloseToArray(outN, 0);
+        const P = Float32Array.from(src), N = Float32Array.from(normals);
+        deformPositionsAndNormals(L, P, N, P, N);
+        expect(P).toBeCloseToArray(outP, 0);
+        expect(N).toBeCloseToArray(outN, 0);
+      }),
+      { numRuns: 100 },
+    );
+  });
+
+  it('the rest lattice, the outside and coplanar axes keep the normals (normalised); a fold gives (0, 0, 0)', () => {
+    fc.assert(
+      fc.property(restLatticeArb, fc.integer(), (L, seed) => {
+        const { src } = meshIn(L, 20, seed);
+        const rnd = prng(seed);
+        const normals = Float32Array.from({ length: src.length }, () => 2 * rnd() - 1);
+        const out = new Float32Array(src.length);
+        expect(deformNormals(L, src, normals, out)).toBe(true);
+        for (let v = 0; v < 20; v++) expect(vertex(out, v)).toBeCloseToArray(unitVec(vertex(normals, v)), 1e-6);
+      }),
+      { numRuns: 50 },
+    );
+    const flat = createLattice([0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0], 1, 1, 1);
+    const out = new Float32Array(3);
+    expect(deformNormals(flat, new Float32Array([0.5, 0.5, 0]), new Float32Array([0, 0, 2]), out)).toBe(false);
+    expect(out).toBeCloseToArray([0, 0, 1], 0);
+    // squash the box onto the plane z = 0: J = diag(1, 1, 0), J̃ = diag(0, 0, 1), so N ∥ z when
+    // n_z ≠ 0 and N = 0 (written as 0, 0, 0) for n ⟂ z, whose tangent plane collapses to a line
+    const box = createLattice([0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1], 1, 1, 1);
+    const squashed = { ...box, points: box.points.map((x, q) => (q % 3 === 2 ? 0 : x)) };
+    const n2 = new Float32Array(6);
+    deformNormals(squashed, new Float32Array([0.3, 0.4, 0.5, 0.6, 0.2, 0.1]), new Float32Array([1, 0, 0, 0.3, 0.4, 0.5]), n2);
+    expect(n2).toBeCloseToArray([0, 0, 0, 0, 0, 1], 1e-7);
+  });
+
+  it('throw for mis-sized arrays (programming errors)', () => {
+    const L = createLattice([0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1], 1, 1, 1);
+    expect(() => deformNormals(L, new Float32Array(4), new Float32Array(4), new Float32Array(4))).toThrow(RangeError);
+    expect(() => deformNormals(L, new Float32Array(6), new Float32Array(3), new Float32Array(6))).toThrow(RangeError);
+    expect(() => deformNormals(L, new Float32Array(6), new Float32Array(6), new Float32Array(3))).toThrow(RangeError);
+    expect(() => deformPositionsAndNormals(L, new Float32Array(6), new Float32Array(6), new Float32Array(3), new Float32Array(6))).toThrow(RangeError);
   });
 });
