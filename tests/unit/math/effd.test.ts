@@ -5,7 +5,10 @@ import {
   createCylindricalLattice,
   cylindricalControlPoint,
   cylindricalLocalCoords,
+  deformJacobianCylindrical,
+  deformNormalsCylindrical,
   deformPointCylindrical,
+  deformPositionsAndNormalsCylindrical,
   deformPositionsCylindrical,
   handleCount,
   handleWeights,
@@ -19,6 +22,8 @@ import {
 } from '../../../src/math/effd';
 import { applyControlPointDelta } from '../../../src/math/ffd';
 import type { Vec3 } from '../../../src/math/types';
+import { deformNormal } from '../../../src/math/barr';
+import { transformVec3 } from '../../../src/math/mat3';
 
 // ---------------------------------------------------------------------------------------------
 // Independent references, written plainly.
@@ -539,5 +544,155 @@ describe('handleWeights (the drag fast path, with ffd applyControlPointDelta)', 
     const L = createCylindricalLattice([0, 0, 0], 1, 1, 4, 1, 1);
     expect(() => handleWeights(L, new Float32Array(3), handleCount(L), w)).toThrow(RangeError);
     expect(() => handleWeights(L, new Float32Array(6), 0, w)).toThrow(RangeError);
+  });
+});
+
+// ---------------------------------------------------------------------------------------------
+// Normals from the Jacobian.
+
+function jacobianByDifferences(L: CylindricalLattice, X: Vec3, h = 1e-6): Float64Array {
+  const J = new Float64Array(9);
+  for (let b = 0; b < 3; b++) {
+    const plus = [...X] as [number, number, number], minus = [...X] as [number, number, number];
+    plus[b] += h;
+    minus[b] -= h;
+    const p = deformPointCylindrical(L, plus)!, q = deformPointCylindrical(L, minus)!;
+    for (let a = 0; a < 3; a++) J[b * 3 + a] = (p[a]! - q[a]!) / (2 * h);
+  }
+  return J;
+}
+const unitVec = (v: ArrayLike<number>): Vec3 => {
+  const n = Math.hypot(v[0]!, v[1]!, v[2]!);
+  return [v[0]! / n, v[1]! / n, v[2]! / n];
+};
+const vertex = (a: Float32Array, v: number): Vec3 => [a[3 * v]!, a[3 * v + 1]!, a[3 * v + 2]!];
+const crossV = (a: Vec3, b: Vec3): Vec3 => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+const dotV = (a: Vec3, b: Vec3) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+/** Vertices strictly inside (r away from the seam, s in [0.1, 0.95], t in [0.05, 0.95]) with random normals. */
+function innerMesh(L: CylindricalLattice, count: number, seed: number): { src: Float32Array; normals: Float32Array } {
+  const rnd = prng(seed);
+  const src = new Float32Array(count * 3), normals = new Float32Array(count * 3);
+  for (let v = 0; v < count; v++) {
+    src.set(at(L, 0.02 + 0.96 * rnd(), 0.1 + 0.85 * rnd(), 0.05 + 0.9 * rnd()), 3 * v);
+    normals.set([2 * rnd() - 1, 2 * rnd() - 1, 2 * rnd() - 1], 3 * v);
+  }
+  return { src, normals };
+}
+
+describe('deformJacobianCylindrical', () => {
+  it('equals the finite differences of deformPointCylindrical inside, I outside, null on the axis', () => {
+    fc.assert(
+      fc.property(deformedArb(), fc.integer(), (L, seed) => {
+        const { src } = innerMesh(L, 5, seed);
+        for (let v = 0; v < 5; v++) {
+          const X = vertex(src, v);
+          const J = deformJacobianCylindrical(L, X)!;
+          const scale = Math.max(1, ...Array.from(J, Math.abs));
+          expect(J).toBeCloseToArray(jacobianByDifferences(L, X), 2e-5 * scale);
+        }
+        expect(deformJacobianCylindrical(L, at(L, 0.3, 1.5, 0.5))).toBeCloseToArray([1, 0, 0, 0, 1, 0, 0, 0, 1], 0);
+        expect(deformJacobianCylindrical(L, at(L, 0, 0, 0.5))).toBeNull();
+      }),
+      { numRuns: 100 },
+    );
+  });
+});
+
+describe('deformNormalsCylindrical and deformPositionsAndNormalsCylindrical', () => {
+  it("equal barr's deformNormal(J, n) = J̃ n on the Jacobian, normalised (Float32), inside and outside", () => {
+    fc.assert(
+      fc.property(deformedArb(), fc.integer(), (L, seed) => {
+        const src = meshIn(L, 30, seed);
+        const rnd = prng(seed ^ 0x5bd1e995);
+        const normals = Float32Array.from({ length: src.length }, () => 2 * rnd() - 1);
+        const out = new Float32Array(src.length);
+        expect(deformNormalsCylindrical(L, src, normals, out)).toBe(true);
+        for (let v = 0; v < 30; v++) {
+          const J = deformJacobianCylindrical(L, vertex(src, v));
+          if (J === null) continue; // on the axis
+          const N = deformNormal(J, vertex(normals, v));
+          // skip near-folds, where the direction of a tiny N is ill-conditioned
+          const scale = Math.hypot(...Array.from(J)) ** 2 * Math.hypot(...vertex(normals, v));
+          if (Math.hypot(...N) < 1e-3 * scale) continue;
+          expect(vertex(out, v)).toBeCloseToArray(unitVec(N), 1e-5);
+        }
+      }),
+      { numRuns: 150 },
+    );
+  });
+
+  it('are perpendicular to the deformed tangents (finite differences), at rest too (the rest lattice is not the identity)', () => {
+    fc.assert(
+      fc.property(fc.oneof(restArb(), deformedArb()), fc.integer(), (L, seed) => {
+        const { src, normals } = innerMesh(L, 10, seed);
+        const out = new Float32Array(src.length);
+        deformNormalsCylindrical(L, src, normals, out);
+        for (let v = 0; v < 10; v++) {
+          const X = vertex(src, v), n = vertex(normals, v), N = vertex(out, v);
+          const t1 = unitVec(crossV(n, Math.abs(n[0]) < 0.9 ? [1, 0, 0] : [0, 1, 0]));
+          const t2 = unitVec(crossV(n, t1));
+          const Jfd = jacobianByDifferences(L, X);
+          const images = [t1, t2].map((tangent) => transformVec3(Jfd, tangent));
+          fc.pre(Math.hypot(...crossV(images[0]!, images[1]!)) > 1e-3); // not a fold
+          for (const image of images) expect(Math.abs(dotV(unitVec(image), N))).toBeLessThanOrEqual(5e-5);
+        }
+      }),
+      { numRuns: 100 },
+    );
+  });
+
+  it('work in place, share the positions of deformPositionsCylindrical (to a Float32 ulp), leave the sources alone', () => {
+    fc.assert(
+      fc.property(deformedArb(), fc.integer(), (L, seed) => {
+        const src = meshIn(L, 30, seed);
+        const rnd = prng(seed);
+        const normals = Float32Array.from({ length: src.length }, () => 2 * rnd() - 1);
+        const srcCopy = Float32Array.from(src), normalsCopy = Float32Array.from(normals);
+        const outN = new Float32Array(src.length), outP = new Float32Array(src.length), outN2 = new Float32Array(src.length);
+        deformNormalsCylindrical(L, src, normals, outN);
+        expect(deformPositionsAndNormalsCylindrical(L, src, normals, outP, outN2)).toBe(true);
+        expect(src).toBeCloseToArray(srcCopy, 0);
+        expect(normals).toBeCloseToArray(normalsCopy, 0);
+        expect(outN2).toBeCloseToArray(outN, 0);
+        const ref = new Float32Array(src.length);
+        deformPositionsCylindrical(L, src, ref);
+        for (let q = 0; q < ref.length; q++) expect(Math.abs(outP[q]! - ref[q]!)).toBeLessThanOrEqual(2 ** -22 * Math.max(Math.abs(ref[q]!), 1e-3));
+        const inPlace = Float32Array.from(normals);
+        deformNormalsCylindrical(L, src, inPlace, inPlace);
+        expect(inPlace).toBeCloseToArray(outN, 0);
+        const P = Float32Array.from(src), N = Float32Array.from(normals);
+        deformPositionsAndNormalsCylindrical(L, P, N, P, N);
+        expect(P).toBeCloseToArray(outP, 0);
+        expect(N).toBeCloseToArray(outN, 0);
+      }),
+      { numRuns: 100 },
+    );
+  });
+
+  it('a vertex on the axis (a cap centre) gets the normal just off the axis, at the angle π/l', () => {
+    fc.assert(
+      fc.property(deformedArb(fc.constant('whole-axis')), real(0.05, 0.95), (L, t) => {
+        const onAxis = at(L, 0, 0, t);
+        const near = at(L, 0.5 / L.l, 1e-4, t);
+        const src = new Float32Array([...onAxis, ...near]);
+        const normals = new Float32Array([0, 0, 1, 0, 0, 1]);
+        const out = new Float32Array(6);
+        deformNormalsCylindrical(L, src, normals, out);
+        expect(Array.from(out).every(Number.isFinite)).toBe(true);
+        fc.pre(Math.hypot(out[3]!, out[4]!, out[5]!) > 0.5);
+        expect(out.subarray(0, 3)).toBeCloseToArray(out.subarray(3, 6), 1e-2);
+      }),
+      { numRuns: 100 },
+    );
+  });
+
+  it('degenerate cylinder: false and the normals normalised; mis-sized arrays throw', () => {
+    const D = createCylindricalLattice([0, 0, 0], 0, 1, 4, 1, 1);
+    const out = new Float32Array(3);
+    expect(deformNormalsCylindrical(D, new Float32Array([0, 0, 0.5]), new Float32Array([0, 3, 4]), out)).toBe(false);
+    expect(out).toBeCloseToArray([0, 0.6, 0.8], 1e-7);
+    const L = createCylindricalLattice([0, 0, 0], 1, 1, 4, 1, 1);
+    expect(() => deformNormalsCylindrical(L, new Float32Array(6), new Float32Array(3), new Float32Array(6))).toThrow(RangeError);
+    expect(() => deformPositionsAndNormalsCylindrical(L, new Float32Array(6), new Float32Array(6), new Float32Array(3), new Float32Array(6))).toThrow(RangeError);
   });
 });
