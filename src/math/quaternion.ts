@@ -8,8 +8,9 @@
  * Trap: gl-matrix and three.js store x, y, z, w (scalar LAST); convert with `toXYZW`/`fromXYZW`.
  * Product: Hamilton's, ij = k; rotations act as p' = q p q⁻¹ (column vectors, M P), so
  * mul(q2, q1) rotates by q1 first. Matrices are Mat4, column-major (M_ij is m[(j-1)*4 + (i-1)]).
- * Every function returns a new value; `mulInto` is the allocation-free twin of `mul` and
- * `rotatePointUnit` the fast twin of `rotatePoint` for unit quaternions (benchmarks, hot loops).
+ * Every function returns a new value; `mulInto` and `rotatePointUnitInto` are the allocation-free
+ * twins of `mul` and `rotatePointUnit` (which is the fast twin of `rotatePoint` for unit
+ * quaternions), for animation loops; the tests check each fast form against its readable one.
  */
 import type { Mat4, Quat, Vec3 } from './types';
 
@@ -92,8 +93,12 @@ export function mul(p: Quat, q: Quat): Quat {
 }
 
 /**
- * The Hamilton product pq written into `out` (no allocation), same formula as `mul`;
- * `out` may alias p or q. For hot loops and the benchmark against gl-matrix.
+ * The Hamilton product pq written into `out` (no allocation), the same formula as `mul` (slide
+ * "Lois de compositions": pq = [p0q0 − p⃗·q⃗, q0p⃗ + p0q⃗ + p⃗∧q⃗]) and tested against it; `out` may
+ * alias p or q (every input is read before the first write). For animation loops: with `out` an
+ * array or Float64Array kept across frames it allocates nothing, like three.js's
+ * `multiplyQuaternions`, which writes into an existing Quaternion.
+ * @param out receives pq as [q0, q1, q2, q3] (scalar first)
  * @returns out
  */
 export function mulInto<T extends { [k: number]: number }>(out: T, p: ArrayLike<number>, q: ArrayLike<number>): T {
@@ -209,6 +214,28 @@ export function rotatePointUnit(q: Quat, p: Vec3): Vec3 {
   const tz = 2 * (vx * py - vy * px);
   // p' = p + w t + v⃗ ∧ t
   return [px + w * tx + (vy * tz - vz * ty), py + w * ty + (vz * tx - vx * tz), pz + w * tz + (vx * ty - vy * tx)];
+}
+
+/**
+ * `rotatePointUnit` written into `out` (no allocation): p' = p + 2w (v⃗ ∧ p) + 2 v⃗ ∧ (v⃗ ∧ p) for a
+ * UNIT quaternion q = [w, v⃗], the expansion of the slide's q [0, p⃗] q̄ ("Quaternions et rotations",
+ * "Résultat de la rotation"), as three.js's `applyQuaternion` and gl-matrix's `transformQuat`
+ * compute it; tested against `rotatePointUnit` and `rotatePoint`. `out` may alias p.
+ * @param out receives the rotated point (x, y, z)
+ * @param q a unit quaternion, scalar first
+ * @param p the point (world units)
+ * @returns out
+ */
+export function rotatePointUnitInto<T extends { [k: number]: number }>(out: T, q: ArrayLike<number>, p: ArrayLike<number>): T {
+  const w = q[0]!, vx = q[1]!, vy = q[2]!, vz = q[3]!;
+  const px = p[0]!, py = p[1]!, pz = p[2]!;
+  const tx = 2 * (vy * pz - vz * py);
+  const ty = 2 * (vz * px - vx * pz);
+  const tz = 2 * (vx * py - vy * px);
+  out[0] = px + w * tx + (vy * tz - vz * ty);
+  out[1] = py + w * ty + (vz * tx - vx * tz);
+  out[2] = pz + w * tz + (vx * ty - vy * tx);
+  return out;
 }
 
 /**

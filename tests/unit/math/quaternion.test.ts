@@ -23,6 +23,7 @@ import {
   normalize,
   rotatePoint,
   rotatePointUnit,
+  rotatePointUnitInto,
   scale,
   slerp,
   sub,
@@ -310,6 +311,21 @@ describe('rotatePoint and rotatePointUnit (p\' = q p q⁻¹)', () => {
     fc.assert(
       fc.property(unitQuatArb, pointArb, (u, p) => {
         expect(rotatePointUnit(u, p)).toBeCloseToArray(rotatePoint(u, p)!, 1e-12);
+      }),
+    );
+  });
+
+  it('rotatePointUnitInto equals rotatePointUnit (and rotatePoint) bit for bit, into out, aliasing p allowed', () => {
+    fc.assert(
+      fc.property(unitQuatArb, pointArb, (u, p) => {
+        const expected = rotatePointUnit(u, p);
+        const out = [9, 9, 9];
+        expect(rotatePointUnitInto(out, u, p)).toBe(out);
+        expect(out).toBeCloseToArray(expected, 0);
+        expect(out).toBeCloseToArray(rotatePoint(u, p)!, 1e-12);
+        const alias = Float64Array.from(p);
+        rotatePointUnitInto(alias, Float64Array.from(u), alias);
+        expect(alias).toBeCloseToArray(expected, 0);
       }),
     );
   });
