@@ -11,8 +11,13 @@
  * - deformPositions, rest lattice: the identity short cut (a copy);
  * - controlPointWeights: once per drag start;
  * - applyControlPointDelta: once per drag frame (THE budgeted path);
- * - deformPositionsCylindrical: EFFD, an 8×3×4 cylindrical lattice with perturbed handles;
+ * - deformNormals / deformPositionsAndNormals: the normals from the Jacobian, N = J̃ n normalised
+ *   (alone, and in one pass with the positions);
+ * - deformPositionsCylindrical: EFFD, an 8×3×4 cylindrical lattice with perturbed handles, and its
+ *   normals (deformNormalsCylindrical, deformPositionsAndNormalsCylindrical);
  * - handleWeights: once per EFFD drag start (the EFFD drag frame is applyControlPointDelta again).
+ *
+ * On a shared machine, the means are inflated by preemption; compare tasks of the same run.
  */
 import { bench, describe } from 'vitest';
 import {
@@ -20,11 +25,21 @@ import {
   controlPoint,
   controlPointWeights,
   createLattice,
+  deformNormals,
   deformPositions,
+  deformPositionsAndNormals,
   setControlPoint,
   type Lattice,
 } from '../src/math/ffd';
-import { createCylindricalLattice, deformPositionsCylindrical, handleOf, handleWeights, withHandles } from '../src/math/effd';
+import {
+  createCylindricalLattice,
+  deformNormalsCylindrical,
+  deformPositionsAndNormalsCylindrical,
+  deformPositionsCylindrical,
+  handleOf,
+  handleWeights,
+  withHandles,
+} from '../src/math/effd';
 import { prng } from './prng';
 
 const VERTICES = 100_000;
@@ -43,7 +58,17 @@ for (let i = 0; i <= 3; i++)
       perturbed = setControlPoint(perturbed, i, j, k, [p[0] + 0.15 * (rnd() - 0.5), p[1] + 0.15 * (rnd() - 0.5), p[2] + 0.15 * (rnd() - 0.5)]);
     }
 
+// unit normals in random directions (every vertex pays the same work whatever its normal)
+const normals = new Float32Array(mesh.length);
+for (let q = 0; q < normals.length; q += 3) {
+  const x = rnd() - 0.5, y = rnd() - 0.5, z = rnd() - 0.5, len = Math.hypot(x, y, z) || 1;
+  normals[q] = x / len;
+  normals[q + 1] = y / len;
+  normals[q + 2] = z / len;
+}
+
 const out = new Float32Array(mesh.length);
+const outNormals = new Float32Array(mesh.length);
 const base = new Float32Array(mesh.length);
 deformPositions(perturbed, mesh, base);
 const weights = new Float32Array(VERTICES);
@@ -52,10 +77,20 @@ let frame = 0;
 
 const cylinderRest = createCylindricalLattice([0.5, 0.5, 0], 0.75, 1, 8, 2, 3);
 const cylinder = withHandles(cylinderRest, cylinderRest.handles.map((x) => x + 0.1 * (rnd() - 0.5)));
+const cylinderBase = new Float32Array(mesh.length);
+deformPositionsCylindrical(cylinder, mesh, cylinderBase);
+const rimWeights = new Float32Array(VERTICES);
+handleWeights(cylinder, mesh, handleOf(cylinder, 3, 2, 1), rimWeights);
 
 describe('FFD on 100k vertices, 4×4×4 lattice (l = m = n = 3)', () => {
   bench('deformPositions, perturbed lattice (full sum)', () => {
     deformPositions(perturbed, mesh, out);
+  });
+  bench('deformNormals, perturbed lattice', () => {
+    deformNormals(perturbed, mesh, normals, outNormals);
+  });
+  bench('deformPositionsAndNormals, perturbed lattice (one pass)', () => {
+    deformPositionsAndNormals(perturbed, mesh, normals, out, outNormals);
   });
   bench('deformPositions, rest lattice (identity short cut)', () => {
     deformPositions(rest, mesh, out);
@@ -73,7 +108,17 @@ describe('EFFD on 100k vertices, cylindrical lattice l = 8, m = 2, n = 3', () =>
   bench('deformPositionsCylindrical, perturbed handles', () => {
     deformPositionsCylindrical(cylinder, mesh, out);
   });
+  bench('deformNormalsCylindrical, perturbed handles', () => {
+    deformNormalsCylindrical(cylinder, mesh, normals, outNormals);
+  });
+  bench('deformPositionsAndNormalsCylindrical, perturbed handles (one pass)', () => {
+    deformPositionsAndNormalsCylindrical(cylinder, mesh, normals, out, outNormals);
+  });
   bench('handleWeights of a rim handle (drag start)', () => {
     handleWeights(cylinder, mesh, handleOf(cylinder, 3, 2, 1), weights);
+  });
+  bench('applyControlPointDelta with the rim handle weights (one EFFD drag frame)', () => {
+    frame++;
+    applyControlPointDelta(cylinderBase, rimWeights, [0.01 * Math.sin(frame), 0.02, -0.01], out);
   });
 });

@@ -37,15 +37,14 @@
  * Dragging a handle on a big mesh: `handleWeights` once at drag start, then ffd.ts's
  * `applyControlPointDelta` per frame (the sum is linear in the handles, as in FFD).
  */
-import {
-  bernsteinVolume,
-  contractWithPartials,
-  fillBernsteinWeights,
-  fillBernsteinWeightsAndDerivatives,
-  writeCofactorNormal,
-  writeUnit,
-} from './ffd';
+import * as ffd from './ffd';
 import type { Mat3, Vec3 } from './types';
+
+// ffd.ts's kernels, bound once to module constants. The per-vertex loops call them 100k times a pass;
+// a bundle calls them directly anyway, but an unbundled module loader (Vitest's, where the
+// benchmarks run) may turn every call through an import into a property read on a namespace
+// object, which costs as much as the kernel's arithmetic.
+const { bernsteinVolume, contractWithPartials, fillBernsteinWeights, fillBernsteinWeightsAndDerivatives, writeCofactorNormal, writeUnit } = ffd;
 
 /** Which axis nodes are merged: all of them level by level (default), or only the two disc centres. */
 export type AxisMerge = 'whole-axis' | 'caps';
