@@ -44,7 +44,8 @@ import type { Mat3, Vec3 } from './types';
 // a bundle calls them directly anyway, but an unbundled module loader (Vitest's, where the
 // benchmarks run) may turn every call through an import into a property read on a namespace
 // object, which costs as much as the kernel's arithmetic.
-const { bernsteinVolume, contractWithPartials, fillBernsteinWeights, fillBernsteinWeightsAndDerivatives, writeCofactorNormal, writeUnit } = ffd;
+const { bernsteinVolume, contractWithPartials, contractWithPartialsCubicPower, cubicPowerBasis } = ffd;
+const { fillBernsteinWeights, fillBernsteinWeightsAndDerivatives, writeCofactorNormal, writeUnit } = ffd;
 
 /** Which axis nodes are merged: all of them level by level (default), or only the two disc centres. */
 export type AxisMerge = 'whole-axis' | 'caps';
@@ -293,6 +294,8 @@ type Scratch = {
   net: FoldedNet;
   /** the sum and its partials, from contractWithPartials */
   partials: Float64Array;
+  /** the folded table in the power basis along k (n = 3), rebuilt per normals pass */
+  power: Float64Array;
   /** C(l, i) for i = 0..l. */
   binomials: Float64Array;
 };
@@ -310,6 +313,7 @@ function scratch(lattice: CylindricalLattice): Scratch {
       dr: new Float64Array(l + 1), ds: new Float64Array(m + 1), dt: new Float64Array(n + 1),
       binomials: binomialRow(l),
       partials: new Float64Array(12),
+      power: new Float64Array(lattice.points.length),
       net: { table: new Float64Array(lattice.points.length), axis: new Float64Array((n + 1) * 3), rings: l + 1, axisMerged: false },
     };
     scratchOf.set(lattice, sc);
@@ -630,12 +634,16 @@ function foldedPartials(lattice: CylindricalLattice, sc: Scratch, r: number, s: 
     dr[0]! += dr[l]!;
   }
   fillBernsteinWeightsAndDerivatives(ws, ds, m, s);
-  fillBernsteinWeightsAndDerivatives(wt, dt, n, t);
-  if (!axisMerged) {
-    contractWithPartials(res, F, ws, ds, 0, m + 1, wr, dr, rings, wt, dt, n + 1);
-    return;
+  const j0 = axisMerged ? 1 : 0;
+  if (n === 3) {
+    contractWithPartialsCubicPower(res, sc.power, ws, ds, j0, m + 1, wr, dr, rings, t);
+    if (!axisMerged) return;
+    fillBernsteinWeightsAndDerivatives(wt, dt, n, t);
+  } else {
+    fillBernsteinWeightsAndDerivatives(wt, dt, n, t);
+    contractWithPartials(res, F, ws, ds, j0, m + 1, wr, dr, rings, wt, dt, n + 1);
+    if (!axisMerged) return;
   }
-  contractWithPartials(res, F, ws, ds, 1, m + 1, wr, dr, rings, wt, dt, n + 1);
   // the merged axis: Σᵢ B_l,i(r) = 1 and Σᵢ B′_l,i(r) = 0, so it adds to the point, ∂/∂s and ∂/∂t only
   let Xa = 0, Ya = 0, Za = 0, Xt = 0, Yt = 0, Zt = 0;
   for (let k = 0, q = 0; k <= n; k++, q += 3) {
@@ -714,6 +722,14 @@ function deformCylindricalNormals(
   }
 }
 
+// Once per normals pass: the folded net, and for n = 3 its power-basis form (ffd.ts's cubicPowerBasis).
+function prepareNormals(lattice: CylindricalLattice, sc: Scratch): void {
+  foldNet(lattice, sc.net);
+  if (lattice.n !== 3) return;
+  const { rings, axisMerged, table } = sc.net;
+  cubicPowerBasis(sc.power, table, (lattice.m + (axisMerged ? 0 : 1)) * rings * 4);
+}
+
 function checkNormals(srcPositions: Float32Array, srcNormals: Float32Array, outNormals: Float32Array): void {
   if (srcPositions.length % 3 !== 0) throw new RangeError('srcPositions must hold x, y, z per vertex (length a multiple of 3)');
   if (srcNormals.length < srcPositions.length) throw new RangeError('srcNormals needs one normal per vertex');
@@ -748,7 +764,7 @@ export function deformNormalsCylindrical(
     return false;
   }
   const sc = scratch(lattice);
-  foldNet(lattice, sc.net);
+  prepareNormals(lattice, sc);
   deformCylindricalNormals(lattice, sc, srcPositions, srcNormals, null, outNormals);
   return true;
 }
@@ -778,7 +794,7 @@ export function deformPositionsAndNormalsCylindrical(
     return false;
   }
   const sc = scratch(lattice);
-  foldNet(lattice, sc.net);
+  prepareNormals(lattice, sc);
   deformCylindricalNormals(lattice, sc, srcPositions, srcNormals, outPositions, outNormals);
   return true;
 }

@@ -259,6 +259,88 @@ function contractWithPartialsCubicK(
 }
 
 /**
+ * For a net cubic in its fastest index (nk = 4), the power-basis form of every column: the cubic
+ * Σₖ B_{3,k}(t) Pₖ = c₀ + c₁t + c₂t² + c₃t³ with c₀ = P₀, c₁ = 3(P₁ − P₀), c₂ = 3(P₂ − 2P₁ + P₀),
+ * c₃ = P₃ − 3P₂ + 3P₁ − P₀, so that `contractWithPartialsCubicPower` evaluates the value and the
+ * t-derivative by Horner's rule (5 multiply-adds per coordinate instead of 8). The differences are
+ * of neighbouring control points, so the rounding stays at a few ulps of the net's size.
+ * Writes `count` nodes (a multiple of 4) of F into C, same layout.
+ */
+export function cubicPowerBasis(C: Float64Array, F: Float64Array, count: number): void {
+  for (let p = 0; p < count * 3; p += 12) {
+    for (let c = 0; c < 3; c++) {
+      const P0 = F[p + c]!, P1 = F[p + 3 + c]!, P2 = F[p + 6 + c]!, P3 = F[p + 9 + c]!;
+      C[p + c] = P0;
+      C[p + 3 + c] = 3 * (P1 - P0);
+      C[p + 6 + c] = 3 * (P2 - 2 * P1 + P0);
+      C[p + 9 + c] = P3 - 3 * P2 + 3 * P1 - P0;
+    }
+  }
+}
+
+/**
+ * contractWithPartials for a net in the power basis of `cubicPowerBasis` (cubic in k): each
+ * column's value c₀ + t(c₁ + t(c₂ + t c₃)) and t-derivative c₁ + t(2c₂ + 3t c₃) by Horner's rule,
+ * then the same sums over b and a. Same outputs (res[0..11]) up to rounding. Allocation-free.
+ */
+export function contractWithPartialsCubicPower(
+  res: Float64Array, C: Float64Array,
+  wa: Float64Array, dwa: Float64Array, a0: number, na: number,
+  wb: Float64Array, dwb: Float64Array, nb: number,
+  t: number,
+): void {
+  const t3 = 3 * t;
+  let X = 0, Y = 0, Z = 0, Xa = 0, Ya = 0, Za = 0, Xb = 0, Yb = 0, Zb = 0, Xk = 0, Yk = 0, Zk = 0;
+  let p = 0;
+  for (let a = a0; a < na; a++) {
+    let X1 = 0, Y1 = 0, Z1 = 0, X1b = 0, Y1b = 0, Z1b = 0, X1k = 0, Y1k = 0, Z1k = 0;
+    for (let b = 0; b < nb; b++, p += 12) {
+      const c1x = C[p + 3]!, c1y = C[p + 4]!, c1z = C[p + 5]!;
+      const c2x = C[p + 6]!, c2y = C[p + 7]!, c2z = C[p + 8]!;
+      const c3x = C[p + 9]!, c3y = C[p + 10]!, c3z = C[p + 11]!;
+      const X2 = C[p]! + t * (c1x + t * (c2x + t * c3x));
+      const Y2 = C[p + 1]! + t * (c1y + t * (c2y + t * c3y));
+      const Z2 = C[p + 2]! + t * (c1z + t * (c2z + t * c3z));
+      const w = wb[b]!, dw = dwb[b]!;
+      X1 += w * X2;
+      Y1 += w * Y2;
+      Z1 += w * Z2;
+      X1b += dw * X2;
+      Y1b += dw * Y2;
+      Z1b += dw * Z2;
+      X1k += w * (c1x + t * (2 * c2x + t3 * c3x));
+      Y1k += w * (c1y + t * (2 * c2y + t3 * c3y));
+      Z1k += w * (c1z + t * (2 * c2z + t3 * c3z));
+    }
+    const w = wa[a]!, dw = dwa[a]!;
+    X += w * X1;
+    Y += w * Y1;
+    Z += w * Z1;
+    Xa += dw * X1;
+    Ya += dw * Y1;
+    Za += dw * Z1;
+    Xb += w * X1b;
+    Yb += w * Y1b;
+    Zb += w * Z1b;
+    Xk += w * X1k;
+    Yk += w * Y1k;
+    Zk += w * Z1k;
+  }
+  res[0] = X;
+  res[1] = Y;
+  res[2] = Z;
+  res[3] = Xa;
+  res[4] = Ya;
+  res[5] = Za;
+  res[6] = Xb;
+  res[7] = Yb;
+  res[8] = Zb;
+  res[9] = Xk;
+  res[10] = Yk;
+  res[11] = Zk;
+}
+
+/**
  * The normal N = J̃ n for a Jacobian J = M·D, M = [Xa Xb Xk] the partials of the sum in its three
  * parameters (columns, res[3..11] of contractWithPartials) and D the parameters' gradients (rows):
  * since the cofactor matrix is multiplicative, J̃ = M̃·D̃, and M̃'s columns are Xb∧Xk, Xk∧Xa, Xa∧Xb,
@@ -355,6 +437,8 @@ type Scratch = {
   wr: Float64Array; ws: Float64Array; wt: Float64Array; dual: Float64Array; affine: Float64Array;
   /** the derivatives of wr, ws, wt, and the sum with its partials (contractWithPartials) */
   dwr: Float64Array; dws: Float64Array; dwt: Float64Array; partials: Float64Array;
+  /** the net in the power basis along k (n = 3), rebuilt per normals pass */
+  power: Float64Array;
 };
 const scratchOf = new WeakMap<Lattice, Scratch>();
 
@@ -378,6 +462,7 @@ function scratch(lattice: Lattice): Scratch {
       dws: new Float64Array(m + 1),
       dwt: new Float64Array(n + 1),
       partials: new Float64Array(12),
+      power: new Float64Array(lattice.points.length),
     };
     scratchOf.set(lattice, s);
   }
@@ -858,6 +943,8 @@ function deformMeshNormals(
   const Rx = R[0] * detD, Ry = R[1] * detD, Rz = R[2] * detD;
   const Sx = S[0] * detD, Sy = S[1] * detD, Sz = S[2] * detD;
   const Tx = T[0] * detD, Ty = T[1] * detD, Tz = T[2] * detD;
+  const cubic = n === 3, C = sc.power;
+  if (cubic) cubicPowerBasis(C, P, P.length / 3);
   for (let v = 0; v < srcP.length; v += 3) {
     const x = srcP[v]!, y = srcP[v + 1]!, z = srcP[v + 2]!;
     const nx = srcN[v]!, ny = srcN[v + 1]!, nz = srcN[v + 2]!;
@@ -877,8 +964,12 @@ function deformMeshNormals(
     }
     fillBernsteinWeightsAndDerivatives(wr, dwr, l, r);
     fillBernsteinWeightsAndDerivatives(ws, dws, m, s);
-    fillBernsteinWeightsAndDerivatives(wt, dwt, n, t);
-    contractWithPartials(res, P, wr, dwr, 0, l + 1, ws, dws, m + 1, wt, dwt, n + 1);
+    if (cubic) {
+      contractWithPartialsCubicPower(res, C, wr, dwr, 0, l + 1, ws, dws, m + 1, t);
+    } else {
+      fillBernsteinWeightsAndDerivatives(wt, dwt, n, t);
+      contractWithPartials(res, P, wr, dwr, 0, l + 1, ws, dws, m + 1, wt, dwt, n + 1);
+    }
     if (outP !== null) {
       outP[v] = res[0]!;
       outP[v + 1] = res[1]!;
