@@ -17,7 +17,10 @@
  *   normals (deformNormalsCylindrical, deformPositionsAndNormalsCylindrical);
  * - handleWeights: once per EFFD drag start (the EFFD drag frame is applyControlPointDelta again).
  *
- * On a shared machine, the means are inflated by preemption; compare tasks of the same run.
+ * Times are the CPU time of the process (process.cpuUsage, user + system, 1 µs resolution), not
+ * wall time: on the shared 2-core machine the other agents' load preempts the benchmark and
+ * inflates wall time 2–5×, but not this process's CPU time. (On an idle machine the two agree,
+ * since the loops are single-threaded; GC and JIT threads, counted here, are idle in steady state.)
  */
 import { bench, describe } from 'vitest';
 import {
@@ -43,6 +46,13 @@ import {
 import { prng } from './prng';
 
 const VERTICES = 100_000;
+
+/** tinybench's clock, in ms: this process's CPU time (see the header). */
+function cpuNow(): number {
+  const u = process.cpuUsage();
+  return (u.user + u.system) / 1000;
+}
+const cpuTime = { now: cpuNow };
 
 
 const rnd = prng(20261213);
@@ -85,40 +95,40 @@ handleWeights(cylinder, mesh, handleOf(cylinder, 3, 2, 1), rimWeights);
 describe('FFD on 100k vertices, 4×4×4 lattice (l = m = n = 3)', () => {
   bench('deformPositions, perturbed lattice (full sum)', () => {
     deformPositions(perturbed, mesh, out);
-  });
+  }, cpuTime);
   bench('deformNormals, perturbed lattice', () => {
     deformNormals(perturbed, mesh, normals, outNormals);
-  });
+  }, cpuTime);
   bench('deformPositionsAndNormals, perturbed lattice (one pass)', () => {
     deformPositionsAndNormals(perturbed, mesh, normals, out, outNormals);
-  });
+  }, cpuTime);
   bench('deformPositions, rest lattice (identity short cut)', () => {
     deformPositions(rest, mesh, out);
-  });
+  }, cpuTime);
   bench('controlPointWeights (drag start)', () => {
     controlPointWeights(perturbed, mesh, 1, 2, 1, weights);
-  });
+  }, cpuTime);
   bench('applyControlPointDelta (one drag frame)', () => {
     frame++;
     applyControlPointDelta(base, weights, [0.01 * Math.sin(frame), 0.02, -0.01], out);
-  });
+  }, cpuTime);
 });
 
 describe('EFFD on 100k vertices, cylindrical lattice l = 8, m = 2, n = 3', () => {
   bench('deformPositionsCylindrical, perturbed handles', () => {
     deformPositionsCylindrical(cylinder, mesh, out);
-  });
+  }, cpuTime);
   bench('deformNormalsCylindrical, perturbed handles', () => {
     deformNormalsCylindrical(cylinder, mesh, normals, outNormals);
-  });
+  }, cpuTime);
   bench('deformPositionsAndNormalsCylindrical, perturbed handles (one pass)', () => {
     deformPositionsAndNormalsCylindrical(cylinder, mesh, normals, out, outNormals);
-  });
+  }, cpuTime);
   bench('handleWeights of a rim handle (drag start)', () => {
     handleWeights(cylinder, mesh, handleOf(cylinder, 3, 2, 1), weights);
-  });
+  }, cpuTime);
   bench('applyControlPointDelta with the rim handle weights (one EFFD drag frame)', () => {
     frame++;
     applyControlPointDelta(cylinderBase, rimWeights, [0.01 * Math.sin(frame), 0.02, -0.01], out);
-  });
+  }, cpuTime);
 });
