@@ -1044,3 +1044,113 @@ export function deformPositionsAndNormals(
   deformMeshNormals(lattice, sc, srcPositions, srcNormals, outPositions, outNormals);
   return true;
 }
+
+/** Floats per vertex in a normal basis (controlPointNormalBasis, handleNormalBasis of effd.ts). */
+export const NORMAL_BASIS_STRIDE = 15;
+
+/**
+ * Writes one vertex's normal basis at out[o..o+14]: the partials a, b, c of the sum (res[3..11]),
+ * m = D̃ n, and the gradient g of the dragged point's weight in the same three parameters.
+ */
+export function writeNormalBasis(
+  out: Float32Array, o: number, res: Float64Array, m0: number, m1: number, m2: number, g0: number, g1: number, g2: number,
+): void {
+  for (let q = 0; q < 9; q++) out[o + q] = res[3 + q]!;
+  out[o + 9] = m0;
+  out[o + 10] = m1;
+  out[o + 11] = m2;
+  out[o + 12] = g0;
+  out[o + 13] = g1;
+  out[o + 14] = g2;
+}
+
+// The basis of a vertex where the map is the identity (outside the box): a, b, c = e₁, e₂, e₃,
+// m = n, g = 0, so that N = n whatever the drag.
+export function writeIdentityNormalBasis(out: Float32Array, o: number, nx: number, ny: number, nz: number): void {
+  out.fill(0, o, o + NORMAL_BASIS_STRIDE);
+  out[o] = out[o + 4] = out[o + 8] = 1;
+  out[o + 9] = nx;
+  out[o + 10] = ny;
+  out[o + 11] = nz;
+}
+
+/**
+ * What the normals need to follow the drag of one control point without a full pass. Moving P_ijk
+ * by Δ adds Δ·B_l,i(r)B_m,j(s)B_n,k(t) to the sum, so its partials in r, s, t become
+ * a + g_r Δ, b + g_s Δ, c + g_t Δ with g the gradient of that weight, and N = M̃·(D̃ n) stays three
+ * cross products (see deformNormals). Per vertex this stores a, b, c (the partials on the lattice
+ * as given), D̃ n and g: NORMAL_BASIS_STRIDE = 15 floats. Compute it once when the drag starts;
+ * `applyControlPointDeltaNormals` then gives the normals per frame.
+ * @param lattice the lattice at drag start.
+ * @param srcPositions the UNDEFORMED positions; srcNormals their normals.
+ * @param i the control point's index along R (0..l); j along S (0..m); k along T (0..n).
+ * @param out receives 15 floats per vertex (length ≥ 5·srcPositions.length).
+ * @returns true, or false when the axes are coplanar (then a basis that keeps the normals).
+ * @throws RangeError for indices outside the lattice or mis-sized arrays.
+ */
+export function controlPointNormalBasis(
+  lattice: Lattice, srcPositions: Float32Array, srcNormals: Float32Array, i: number, j: number, k: number, out: Float32Array,
+): boolean {
+  controlPointOffset(lattice, i, j, k);
+  checkNormals(srcPositions, srcNormals, srcNormals);
+  if (out.length < (srcPositions.length / 3) * NORMAL_BASIS_STRIDE) throw new RangeError('out needs 15 floats per vertex');
+  const sc = scratch(lattice);
+  const coplanar = !fillDual(lattice, sc.dual);
+  const { l, m, n, points: P, R, S, T } = lattice;
+  const o = lattice.origin;
+  const { wr, ws, wt, dwr, dws, dwt, partials: res, dual: d } = sc;
+  const detD = coplanar ? 0 : 1 / (R[0] * (S[1] * T[2] - S[2] * T[1]) + R[1] * (S[2] * T[0] - S[0] * T[2]) + R[2] * (S[0] * T[1] - S[1] * T[0]));
+  for (let v = 0, b = 0; v < srcPositions.length; v += 3, b += NORMAL_BASIS_STRIDE) {
+    const nx = srcNormals[v]!, ny = srcNormals[v + 1]!, nz = srcNormals[v + 2]!;
+    const dx = srcPositions[v]! - o[0], dy = srcPositions[v + 1]! - o[1], dz = srcPositions[v + 2]! - o[2];
+    const r = insideParameter(d[0]! * dx + d[1]! * dy + d[2]! * dz);
+    const s = insideParameter(d[3]! * dx + d[4]! * dy + d[5]! * dz);
+    const t = insideParameter(d[6]! * dx + d[7]! * dy + d[8]! * dz);
+    if (coplanar || r !== r || s !== s || t !== t) {
+      writeIdentityNormalBasis(out, b, nx, ny, nz);
+      continue;
+    }
+    fillBernsteinWeightsAndDerivatives(wr, dwr, l, r);
+    fillBernsteinWeightsAndDerivatives(ws, dws, m, s);
+    fillBernsteinWeightsAndDerivatives(wt, dwt, n, t);
+    contractWithPartials(res, P, wr, dwr, 0, l + 1, ws, dws, m + 1, wt, dwt, n + 1);
+    writeNormalBasis(
+      out, b, res,
+      (R[0] * nx + R[1] * ny + R[2] * nz) * detD,
+      (S[0] * nx + S[1] * ny + S[2] * nz) * detD,
+      (T[0] * nx + T[1] * ny + T[2] * nz) * detD,
+      dwr[i]! * ws[j]! * wt[k]!,
+      wr[i]! * dws[j]! * wt[k]!,
+      wr[i]! * ws[j]! * dwt[k]!,
+    );
+  }
+  return !coplanar;
+}
+
+/**
+ * The drag update of the normals: with a basis from `controlPointNormalBasis` (or effd.ts's
+ * `handleNormalBasis`), the unit normals after the point has moved by Δ since the drag started:
+ * per vertex a′ = a + g₀Δ, b′ = b + g₁Δ, c′ = c + g₂Δ and N = m₀ (b′∧c′) + m₁ (c′∧a′) + m₂ (a′∧b′),
+ * normalised ((0, 0, 0) where N = 0). Equals deformNormals on the moved lattice (tested).
+ * @param basis 15 floats per vertex.
+ * @param delta Δ, the displacement since the drag started (length units).
+ * @param outNormals receives the unit normals (length ≥ basis.length / 5).
+ * @throws RangeError for mis-sized arrays.
+ */
+export function applyControlPointDeltaNormals(basis: Float32Array, delta: Vec3, outNormals: Float32Array): void {
+  if (basis.length % NORMAL_BASIS_STRIDE !== 0) throw new RangeError('basis must hold 15 floats per vertex');
+  const count = basis.length / NORMAL_BASIS_STRIDE;
+  if (outNormals.length < count * 3) throw new RangeError('outNormals needs one normal per vertex');
+  const Dx = delta[0], Dy = delta[1], Dz = delta[2];
+  for (let v = 0, b = 0; v < count * 3; v += 3, b += NORMAL_BASIS_STRIDE) {
+    const g0 = basis[b + 12]!, g1 = basis[b + 13]!, g2 = basis[b + 14]!;
+    const ax = basis[b]! + g0 * Dx, ay = basis[b + 1]! + g0 * Dy, az = basis[b + 2]! + g0 * Dz;
+    const bx = basis[b + 3]! + g1 * Dx, by = basis[b + 4]! + g1 * Dy, bz = basis[b + 5]! + g1 * Dz;
+    const cx = basis[b + 6]! + g2 * Dx, cy = basis[b + 7]! + g2 * Dy, cz = basis[b + 8]! + g2 * Dz;
+    const m0 = basis[b + 9]!, m1 = basis[b + 10]!, m2 = basis[b + 11]!;
+    const Nx = m0 * (by * cz - bz * cy) + m1 * (cy * az - cz * ay) + m2 * (ay * bz - az * by);
+    const Ny = m0 * (bz * cx - bx * cz) + m1 * (cz * ax - cx * az) + m2 * (az * bx - ax * bz);
+    const Nz = m0 * (bx * cy - by * cx) + m1 * (cx * ay - cy * ax) + m2 * (ax * by - ay * bx);
+    writeUnit(outNormals, v, Nx, Ny, Nz);
+  }
+}

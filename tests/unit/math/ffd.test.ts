@@ -15,6 +15,8 @@ import {
   deformPoint,
   deformPositions,
   deformPositionsAndNormals,
+  applyControlPointDeltaNormals,
+  controlPointNormalBasis,
   fillBernsteinWeights,
   fillBernsteinWeightsAndDerivatives,
   localCoords,
@@ -795,5 +797,47 @@ describe('deformNormals and deformPositionsAndNormals', () => {
     expect(() => deformNormals(L, new Float32Array(6), new Float32Array(3), new Float32Array(6))).toThrow(RangeError);
     expect(() => deformNormals(L, new Float32Array(6), new Float32Array(6), new Float32Array(3))).toThrow(RangeError);
     expect(() => deformPositionsAndNormals(L, new Float32Array(6), new Float32Array(6), new Float32Array(3), new Float32Array(6))).toThrow(RangeError);
+  });
+});
+
+describe('controlPointNormalBasis and applyControlPointDeltaNormals (the normals of a drag)', () => {
+  it('equal deformNormals on the lattice with P_ijk moved by Δ, inside and outside the box', () => {
+    fc.assert(
+      fc.property(deformedLatticeArb(), fc.nat(), fc.nat(), fc.nat(), fc.integer(), vec(0.3), (L, i0, j0, k0, seed, delta) => {
+        const i = i0 % (L.l + 1), j = j0 % (L.m + 1), k = k0 % (L.n + 1);
+        const { src } = meshIn(L, 30, seed);
+        const rnd = prng(seed);
+        const normals = Float32Array.from({ length: src.length }, () => 2 * rnd() - 1);
+        const basis = new Float32Array(30 * 15);
+        expect(controlPointNormalBasis(L, src, normals, i, j, k, basis)).toBe(true);
+        const p = controlPoint(L, i, j, k);
+        const moved = setControlPoint(L, i, j, k, [p[0] + delta[0], p[1] + delta[1], p[2] + delta[2]]);
+        const full = new Float32Array(src.length), fast = new Float32Array(src.length);
+        deformNormals(moved, src, normals, full);
+        applyControlPointDeltaNormals(basis, delta, fast);
+        for (let v = 0; v < 30; v++) {
+          const J = deformJacobian(moved, vertex(src, v))!;
+          const N = deformNormal(J, vertex(normals, v));
+          const scale = Math.hypot(...Array.from(J)) ** 2 * Math.hypot(...vertex(normals, v));
+          if (Math.hypot(...N) < 1e-3 * scale) continue; // a near-fold: the direction is ill-conditioned
+          expect(vertex(fast, v)).toBeCloseToArray(vertex(full, v), 1e-4);
+        }
+        // Δ = 0: the normals at drag start
+        const start = new Float32Array(src.length), ref = new Float32Array(src.length);
+        applyControlPointDeltaNormals(basis, [0, 0, 0], start);
+        deformNormals(L, src, normals, ref);
+        expect(start).toBeCloseToArray(ref, 1e-4);
+      }),
+      { numRuns: 150 },
+    );
+  });
+
+  it('throw for mis-sized arrays and indices outside the lattice', () => {
+    const L = createLattice([0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1], 1, 1, 1);
+    const src = new Float32Array(6), normals = new Float32Array(6);
+    expect(() => controlPointNormalBasis(L, src, normals, 2, 0, 0, new Float32Array(30))).toThrow(RangeError);
+    expect(() => controlPointNormalBasis(L, src, normals, 0, 0, 0, new Float32Array(29))).toThrow(RangeError);
+    expect(() => applyControlPointDeltaNormals(new Float32Array(14), [0, 0, 0], new Float32Array(3))).toThrow(RangeError);
+    expect(() => applyControlPointDeltaNormals(new Float32Array(30), [0, 0, 0], new Float32Array(3))).toThrow(RangeError);
   });
 });
