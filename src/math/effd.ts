@@ -46,6 +46,7 @@ import type { Mat3, Vec3 } from './types';
 // object, which costs as much as the kernel's arithmetic.
 const { bernsteinVolume, contractWithPartials, contractWithPartialsCubicPower, cubicPowerBasis } = ffd;
 const { fillBernsteinWeights, fillBernsteinWeightsAndDerivatives, writeCofactorNormal, writeUnit } = ffd;
+const { NORMAL_BASIS_STRIDE, writeNormalBasis, writeIdentityNormalBasis } = ffd;
 
 /** Which axis nodes are merged: all of them level by level (default), or only the two disc centres. */
 export type AxisMerge = 'whole-axis' | 'caps';
@@ -797,4 +798,79 @@ export function deformPositionsAndNormalsCylindrical(
   prepareNormals(lattice, sc);
   deformCylindricalNormals(lattice, sc, srcPositions, srcNormals, outPositions, outNormals);
   return true;
+}
+
+/**
+ * What the normals need to follow the drag of handle h without a full pass (the EFFD twin of
+ * ffd.ts's `controlPointNormalBasis`, with the same 15-float layout, so that ffd.ts's
+ * `applyControlPointDeltaNormals(basis, Δ, out)` gives the normals per frame): per vertex the
+ * partials of the sum in (s, r, t), D̃ n as deformNormalsCylindrical forms it, and the gradient of
+ * the handle's weight Σ_{(i,j,k) bound to h} B_l,i(r)B_m,j(s)B_n,k(t) in (s, r, t). Axis vertices
+ * use the point just off the axis, as deformNormalsCylindrical does.
+ * @param lattice the cylindrical lattice at drag start.
+ * @param srcPositions the UNDEFORMED positions; srcNormals their normals.
+ * @param h the handle (0 ≤ h < handleCount).
+ * @param out receives 15 floats per vertex.
+ * @returns true, or false when the cylinder is degenerate (then a basis that keeps the normals).
+ * @throws RangeError for an unknown handle or mis-sized arrays.
+ */
+export function handleNormalBasis(
+  lattice: CylindricalLattice, srcPositions: Float32Array, srcNormals: Float32Array, h: number, out: Float32Array,
+): boolean {
+  checkHandle(lattice, h);
+  checkNormals(srcPositions, srcNormals, srcNormals);
+  if (out.length < (srcPositions.length / 3) * NORMAL_BASIS_STRIDE) throw new RangeError('out needs 15 floats per vertex');
+  const bad = degenerate(lattice);
+  const { l, m, n, radius, height } = lattice;
+  const sc = scratch(lattice);
+  if (!bad) prepareNormals(lattice, sc);
+  const nodes = Int32Array.from(handleNodes(lattice, h).flat());
+  // unfolded weights for the handle's own sum (the folded ones add B_l,l into B_l,0)
+  const wr = new Float64Array(l + 1), dr = new Float64Array(l + 1), ws = new Float64Array(m + 1);
+  const ds = new Float64Array(m + 1), wt = new Float64Array(n + 1), dt = new Float64Array(n + 1);
+  const res = sc.partials;
+  const c = lattice.baseCenter;
+  const sigmaR = height > 0 ? radius : -radius, sigma2Pi = height > 0 ? TWO_PI : -TWO_PI, absH = Math.abs(height);
+  const nudge = AXIS_NUDGE * radius;
+  for (let v = 0, b = 0; v < srcPositions.length; v += 3, b += NORMAL_BASIS_STRIDE) {
+    const nx = srcNormals[v]!, ny = srcNormals[v + 1]!, nz = srcNormals[v + 2]!;
+    let dx = srcPositions[v]! - c[0], dy = srcPositions[v + 1]! - c[1];
+    let rho = Math.sqrt(dx * dx + dy * dy);
+    let s = insideRadial(rho / radius);
+    const t = insideHeight((srcPositions[v + 2]! - c[2]) / height);
+    if (bad || s !== s || t !== t) {
+      writeIdentityNormalBasis(out, b, nx, ny, nz);
+      continue;
+    }
+    let r: number;
+    if (rho < nudge) {
+      dx = nudge * Math.cos(Math.PI / l);
+      dy = nudge * Math.sin(Math.PI / l);
+      rho = nudge;
+      r = 0.5 / l;
+      s = AXIS_NUDGE;
+    } else {
+      let angle = Math.atan2(dy, dx);
+      if (angle < 0) angle += TWO_PI;
+      r = angle / TWO_PI;
+      if (!(r < 1)) r = 0;
+    }
+    foldedPartials(lattice, sc, r, s, t);
+    fillBernsteinWeightsAndDerivatives(wr, dr, l, r);
+    fillBernsteinWeightsAndDerivatives(ws, ds, m, s);
+    fillBernsteinWeightsAndDerivatives(wt, dt, n, t);
+    let gs = 0, gr = 0, gt = 0;
+    for (let q = 0; q < nodes.length; q += 3) {
+      const i = nodes[q]!, j = nodes[q + 1]!, k = nodes[q + 2]!;
+      gs += wr[i]! * ds[j]! * wt[k]!;
+      gr += dr[i]! * ws[j]! * wt[k]!;
+      gt += wr[i]! * ws[j]! * dt[k]!;
+    }
+    writeNormalBasis(
+      out, b, res,
+      sigmaR * (dx * nx + dy * ny), sigma2Pi * rho * (dx * ny - dy * nx), rho * absH * nz,
+      gs, gr, gt,
+    );
+  }
+  return !bad;
 }

@@ -11,6 +11,7 @@ import {
   deformPositionsAndNormalsCylindrical,
   deformPositionsCylindrical,
   handleCount,
+  handleNormalBasis,
   handleWeights,
   handleNodes,
   handleOf,
@@ -20,7 +21,7 @@ import {
   type CylindricalLattice,
   withHandles,
 } from '../../../src/math/effd';
-import { applyControlPointDelta } from '../../../src/math/ffd';
+import { applyControlPointDelta, applyControlPointDeltaNormals } from '../../../src/math/ffd';
 import type { Vec3 } from '../../../src/math/types';
 import { deformNormal } from '../../../src/math/barr';
 import { transformVec3 } from '../../../src/math/mat3';
@@ -694,5 +695,45 @@ describe('deformNormalsCylindrical and deformPositionsAndNormalsCylindrical', ()
     const L = createCylindricalLattice([0, 0, 0], 1, 1, 4, 1, 1);
     expect(() => deformNormalsCylindrical(L, new Float32Array(6), new Float32Array(3), new Float32Array(6))).toThrow(RangeError);
     expect(() => deformPositionsAndNormalsCylindrical(L, new Float32Array(6), new Float32Array(6), new Float32Array(3), new Float32Array(6))).toThrow(RangeError);
+  });
+});
+
+describe('handleNormalBasis (the normals of a drag, with ffd applyControlPointDeltaNormals)', () => {
+  it('equals deformNormalsCylindrical after moving the handle by Δ (merged handles included)', () => {
+    fc.assert(
+      fc.property(deformedArb(), fc.nat(), fc.integer(), vec(0.3), (L, h0, seed, delta) => {
+        const h = h0 % handleCount(L);
+        const src = meshIn(L, 30, seed);
+        const rnd = prng(seed);
+        const normals = Float32Array.from({ length: src.length }, () => 2 * rnd() - 1);
+        const basis = new Float32Array(30 * 15);
+        expect(handleNormalBasis(L, src, normals, h, basis)).toBe(true);
+        const p = handlePosition(L, h);
+        const moved = moveHandle(L, h, [p[0] + delta[0], p[1] + delta[1], p[2] + delta[2]]);
+        const full = new Float32Array(src.length), fast = new Float32Array(src.length);
+        deformNormalsCylindrical(moved, src, normals, full);
+        applyControlPointDeltaNormals(basis, delta, fast);
+        for (let v = 0; v < 30; v++) {
+          const J = deformJacobianCylindrical(moved, vertex(src, v));
+          if (J === null) continue;
+          const N = deformNormal(J, vertex(normals, v));
+          const scale = Math.hypot(...Array.from(J)) ** 2 * Math.hypot(...vertex(normals, v));
+          if (Math.hypot(...N) < 1e-3 * scale) continue; // a near-fold
+          expect(vertex(fast, v)).toBeCloseToArray(vertex(full, v), 1e-4);
+        }
+      }),
+      { numRuns: 150 },
+    );
+  });
+
+  it('a degenerate cylinder keeps the normals; an unknown handle or a short output throws', () => {
+    const D = createCylindricalLattice([0, 0, 0], 0, 1, 4, 1, 1);
+    const basis = new Float32Array(15), out = new Float32Array(3);
+    expect(handleNormalBasis(D, new Float32Array([0, 0, 0.5]), new Float32Array([0, 3, 4]), 0, basis)).toBe(false);
+    applyControlPointDeltaNormals(basis, [1, 2, 3], out);
+    expect(out).toBeCloseToArray([0, 0.6, 0.8], 1e-7);
+    const L = createCylindricalLattice([0, 0, 0], 1, 1, 4, 1, 1);
+    expect(() => handleNormalBasis(L, new Float32Array(3), new Float32Array(3), handleCount(L), basis)).toThrow(RangeError);
+    expect(() => handleNormalBasis(L, new Float32Array(6), new Float32Array(6), 0, basis)).toThrow(RangeError);
   });
 });
