@@ -15,7 +15,9 @@
  *   (alone, and in one pass with the positions);
  * - deformPositionsCylindrical: EFFD, an 8×3×4 cylindrical lattice with perturbed handles, and its
  *   normals (deformNormalsCylindrical, deformPositionsAndNormalsCylindrical);
- * - handleWeights: once per EFFD drag start (the EFFD drag frame is applyControlPointDelta again).
+ * - handleWeights: once per EFFD drag start (the EFFD drag frame is applyControlPointDelta again);
+ * - controlPointNormalBasis / handleNormalBasis: once per drag start, for the normals; then
+ *   applyControlPointDeltaNormals per drag frame.
  *
  * Times are the CPU time of the process (process.cpuUsage, user + system, 1 µs resolution), not
  * wall time: on the shared 2-core machine the other agents' load preempts the benchmark and
@@ -25,7 +27,9 @@
 import { bench, describe } from 'vitest';
 import {
   applyControlPointDelta,
+  applyControlPointDeltaNormals,
   controlPoint,
+  controlPointNormalBasis,
   controlPointWeights,
   createLattice,
   deformNormals,
@@ -39,6 +43,7 @@ import {
   deformNormalsCylindrical,
   deformPositionsAndNormalsCylindrical,
   deformPositionsCylindrical,
+  handleNormalBasis,
   handleOf,
   handleWeights,
   withHandles,
@@ -91,6 +96,7 @@ const cylinderBase = new Float32Array(mesh.length);
 deformPositionsCylindrical(cylinder, mesh, cylinderBase);
 const rimWeights = new Float32Array(VERTICES);
 handleWeights(cylinder, mesh, handleOf(cylinder, 3, 2, 1), rimWeights);
+const normalBasis = new Float32Array(VERTICES * 6);
 
 describe('FFD on 100k vertices, 4×4×4 lattice (l = m = n = 3)', () => {
   bench('deformPositions, perturbed lattice (full sum)', () => {
@@ -112,6 +118,13 @@ describe('FFD on 100k vertices, 4×4×4 lattice (l = m = n = 3)', () => {
     frame++;
     applyControlPointDelta(base, weights, [0.01 * Math.sin(frame), 0.02, -0.01], out);
   }, cpuTime);
+  bench('controlPointNormalBasis (drag start, normals)', () => {
+    controlPointNormalBasis(perturbed, mesh, normals, 1, 2, 1, normalBasis);
+  }, cpuTime);
+  bench('applyControlPointDeltaNormals (one drag frame, normals)', () => {
+    frame++;
+    applyControlPointDeltaNormals(normalBasis, [0.01 * Math.sin(frame), 0.02, -0.01], outNormals);
+  }, cpuTime);
 });
 
 describe('EFFD on 100k vertices, cylindrical lattice l = 8, m = 2, n = 3', () => {
@@ -126,6 +139,9 @@ describe('EFFD on 100k vertices, cylindrical lattice l = 8, m = 2, n = 3', () =>
   }, cpuTime);
   bench('handleWeights of a rim handle (drag start)', () => {
     handleWeights(cylinder, mesh, handleOf(cylinder, 3, 2, 1), weights);
+  }, cpuTime);
+  bench('handleNormalBasis of a rim handle (drag start, normals)', () => {
+    handleNormalBasis(cylinder, mesh, normals, handleOf(cylinder, 3, 2, 1), normalBasis);
   }, cpuTime);
   bench('applyControlPointDelta with the rim handle weights (one EFFD drag frame)', () => {
     frame++;

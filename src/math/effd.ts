@@ -802,15 +802,16 @@ export function deformPositionsAndNormalsCylindrical(
 
 /**
  * What the normals need to follow the drag of handle h without a full pass (the EFFD twin of
- * ffd.ts's `controlPointNormalBasis`, with the same 15-float layout, so that ffd.ts's
- * `applyControlPointDeltaNormals(basis, Δ, out)` gives the normals per frame): per vertex the
- * partials of the sum in (s, r, t), D̃ n as deformNormalsCylindrical forms it, and the gradient of
- * the handle's weight Σ_{(i,j,k) bound to h} B_l,i(r)B_m,j(s)B_n,k(t) in (s, r, t). Axis vertices
- * use the point just off the axis, as deformNormalsCylindrical does.
+ * ffd.ts's `controlPointNormalBasis`, with the same 6-float layout, so that ffd.ts's
+ * `applyControlPointDeltaNormals(basis, Δ, out)` gives the normals per frame): per vertex N₀ and U
+ * of N = N₀ + U∧Δ, formed from the partials of the sum in (s, r, t), D̃ n as
+ * deformNormalsCylindrical forms it, and the gradient in (s, r, t) of the handle's weight
+ * Σ_{(i,j,k) bound to h} B_l,i(r)B_m,j(s)B_n,k(t). Axis vertices use the point just off the axis,
+ * as deformNormalsCylindrical does.
  * @param lattice the cylindrical lattice at drag start.
  * @param srcPositions the UNDEFORMED positions; srcNormals their normals.
  * @param h the handle (0 ≤ h < handleCount).
- * @param out receives 15 floats per vertex.
+ * @param out receives NORMAL_BASIS_STRIDE = 6 floats per vertex.
  * @returns true, or false when the cylinder is degenerate (then a basis that keeps the normals).
  * @throws RangeError for an unknown handle or mis-sized arrays.
  */
@@ -819,7 +820,7 @@ export function handleNormalBasis(
 ): boolean {
   checkHandle(lattice, h);
   checkNormals(srcPositions, srcNormals, srcNormals);
-  if (out.length < (srcPositions.length / 3) * NORMAL_BASIS_STRIDE) throw new RangeError('out needs 15 floats per vertex');
+  if (out.length < (srcPositions.length / 3) * NORMAL_BASIS_STRIDE) throw new RangeError('out needs 6 floats per vertex');
   const bad = degenerate(lattice);
   const { l, m, n, radius, height } = lattice;
   const sc = scratch(lattice);

@@ -362,9 +362,10 @@ export function writeCofactorNormal(out: Float32Array, v: number, res: Float64Ar
 export function writeUnit(out: Float32Array, v: number, x: number, y: number, z: number): void {
   const len = Math.sqrt(x * x + y * y + z * z);
   if (len > 0 && len < Infinity) {
-    out[v] = x / len;
-    out[v + 1] = y / len;
-    out[v + 2] = z / len;
+    const inv = 1 / len; // one division, not three (the result is stored in Float32 anyway)
+    out[v] = x * inv;
+    out[v + 1] = y * inv;
+    out[v + 2] = z * inv;
   } else {
     out[v] = 0;
     out[v + 1] = 0;
@@ -1046,45 +1047,48 @@ export function deformPositionsAndNormals(
 }
 
 /** Floats per vertex in a normal basis (controlPointNormalBasis, handleNormalBasis of effd.ts). */
-export const NORMAL_BASIS_STRIDE = 15;
+export const NORMAL_BASIS_STRIDE = 6;
 
 /**
- * Writes one vertex's normal basis at out[o..o+14]: the partials a, b, c of the sum (res[3..11]),
- * m = D̃ n, and the gradient g of the dragged point's weight in the same three parameters.
+ * Writes one vertex's normal basis at out[o..o+5]: N₀ and U such that the normal after a move Δ
+ * of the dragged point is N₀ + U∧Δ (see controlPointNormalBasis), from the partials a, b, c of the
+ * sum (res[3..11]), m = D̃ n and the gradient g of the dragged point's weight in the same parameters:
+ * N₀ = m₀ b∧c + m₁ c∧a + m₂ a∧b,  U = m₀ (g₂b − g₁c) + m₁ (g₀c − g₂a) + m₂ (g₁a − g₀b).
  */
 export function writeNormalBasis(
   out: Float32Array, o: number, res: Float64Array, m0: number, m1: number, m2: number, g0: number, g1: number, g2: number,
 ): void {
-  for (let q = 0; q < 9; q++) out[o + q] = res[3 + q]!;
-  out[o + 9] = m0;
-  out[o + 10] = m1;
-  out[o + 11] = m2;
-  out[o + 12] = g0;
-  out[o + 13] = g1;
-  out[o + 14] = g2;
+  const ax = res[3]!, ay = res[4]!, az = res[5]!;
+  const bx = res[6]!, by = res[7]!, bz = res[8]!;
+  const cx = res[9]!, cy = res[10]!, cz = res[11]!;
+  out[o] = m0 * (by * cz - bz * cy) + m1 * (cy * az - cz * ay) + m2 * (ay * bz - az * by);
+  out[o + 1] = m0 * (bz * cx - bx * cz) + m1 * (cz * ax - cx * az) + m2 * (az * bx - ax * bz);
+  out[o + 2] = m0 * (bx * cy - by * cx) + m1 * (cx * ay - cy * ax) + m2 * (ax * by - ay * bx);
+  out[o + 3] = m0 * (g2 * bx - g1 * cx) + m1 * (g0 * cx - g2 * ax) + m2 * (g1 * ax - g0 * bx);
+  out[o + 4] = m0 * (g2 * by - g1 * cy) + m1 * (g0 * cy - g2 * ay) + m2 * (g1 * ay - g0 * by);
+  out[o + 5] = m0 * (g2 * bz - g1 * cz) + m1 * (g0 * cz - g2 * az) + m2 * (g1 * az - g0 * bz);
 }
 
-// The basis of a vertex where the map is the identity (outside the box): a, b, c = e₁, e₂, e₃,
-// m = n, g = 0, so that N = n whatever the drag.
+// The basis of a vertex where the map is the identity (outside the box): N₀ = n, U = 0.
 export function writeIdentityNormalBasis(out: Float32Array, o: number, nx: number, ny: number, nz: number): void {
-  out.fill(0, o, o + NORMAL_BASIS_STRIDE);
-  out[o] = out[o + 4] = out[o + 8] = 1;
-  out[o + 9] = nx;
-  out[o + 10] = ny;
-  out[o + 11] = nz;
+  out[o] = nx;
+  out[o + 1] = ny;
+  out[o + 2] = nz;
+  out[o + 3] = out[o + 4] = out[o + 5] = 0;
 }
 
 /**
  * What the normals need to follow the drag of one control point without a full pass. Moving P_ijk
- * by Δ adds Δ·B_l,i(r)B_m,j(s)B_n,k(t) to the sum, so its partials in r, s, t become
- * a + g_r Δ, b + g_s Δ, c + g_t Δ with g the gradient of that weight, and N = M̃·(D̃ n) stays three
- * cross products (see deformNormals). Per vertex this stores a, b, c (the partials on the lattice
- * as given), D̃ n and g: NORMAL_BASIS_STRIDE = 15 floats. Compute it once when the drag starts;
- * `applyControlPointDeltaNormals` then gives the normals per frame.
+ * by Δ adds Δ·B_l,i(r)B_m,j(s)B_n,k(t) to the sum, so its partials in r, s, t become a + g₀Δ,
+ * b + g₁Δ, c + g₂Δ (g the gradient of that weight), and in N = m₀ b′∧c′ + m₁ c′∧a′ + m₂ a′∧b′
+ * (deformNormals, m = D̃ n) the terms in Δ∧Δ vanish: a′∧b′ = a∧b + (g₁a − g₀b)∧Δ, and so on.
+ * So N is affine in Δ, N = N₀ + U∧Δ, and the basis stores N₀ and U: NORMAL_BASIS_STRIDE = 6 floats
+ * per vertex. Compute it once when the drag starts; `applyControlPointDeltaNormals` then gives the
+ * normals per frame (one cross product and a normalisation per vertex).
  * @param lattice the lattice at drag start.
  * @param srcPositions the UNDEFORMED positions; srcNormals their normals.
  * @param i the control point's index along R (0..l); j along S (0..m); k along T (0..n).
- * @param out receives 15 floats per vertex (length ≥ 5·srcPositions.length).
+ * @param out receives 6 floats per vertex (length ≥ 2·srcPositions.length).
  * @returns true, or false when the axes are coplanar (then a basis that keeps the normals).
  * @throws RangeError for indices outside the lattice or mis-sized arrays.
  */
@@ -1093,7 +1097,7 @@ export function controlPointNormalBasis(
 ): boolean {
   controlPointOffset(lattice, i, j, k);
   checkNormals(srcPositions, srcNormals, srcNormals);
-  if (out.length < (srcPositions.length / 3) * NORMAL_BASIS_STRIDE) throw new RangeError('out needs 15 floats per vertex');
+  if (out.length < (srcPositions.length / 3) * NORMAL_BASIS_STRIDE) throw new RangeError('out needs 6 floats per vertex');
   const sc = scratch(lattice);
   const coplanar = !fillDual(lattice, sc.dual);
   const { l, m, n, points: P, R, S, T } = lattice;
@@ -1130,27 +1134,20 @@ export function controlPointNormalBasis(
 /**
  * The drag update of the normals: with a basis from `controlPointNormalBasis` (or effd.ts's
  * `handleNormalBasis`), the unit normals after the point has moved by Δ since the drag started:
- * per vertex a′ = a + g₀Δ, b′ = b + g₁Δ, c′ = c + g₂Δ and N = m₀ (b′∧c′) + m₁ (c′∧a′) + m₂ (a′∧b′),
- * normalised ((0, 0, 0) where N = 0). Equals deformNormals on the moved lattice (tested).
- * @param basis 15 floats per vertex.
+ * N = N₀ + U∧Δ per vertex, normalised ((0, 0, 0) where N = 0). Equals deformNormals on the moved
+ * lattice (tested).
+ * @param basis 6 floats per vertex.
  * @param delta Δ, the displacement since the drag started (length units).
- * @param outNormals receives the unit normals (length ≥ basis.length / 5).
+ * @param outNormals receives the unit normals (length ≥ basis.length / 2).
  * @throws RangeError for mis-sized arrays.
  */
 export function applyControlPointDeltaNormals(basis: Float32Array, delta: Vec3, outNormals: Float32Array): void {
-  if (basis.length % NORMAL_BASIS_STRIDE !== 0) throw new RangeError('basis must hold 15 floats per vertex');
+  if (basis.length % NORMAL_BASIS_STRIDE !== 0) throw new RangeError('basis must hold 6 floats per vertex');
   const count = basis.length / NORMAL_BASIS_STRIDE;
   if (outNormals.length < count * 3) throw new RangeError('outNormals needs one normal per vertex');
   const Dx = delta[0], Dy = delta[1], Dz = delta[2];
   for (let v = 0, b = 0; v < count * 3; v += 3, b += NORMAL_BASIS_STRIDE) {
-    const g0 = basis[b + 12]!, g1 = basis[b + 13]!, g2 = basis[b + 14]!;
-    const ax = basis[b]! + g0 * Dx, ay = basis[b + 1]! + g0 * Dy, az = basis[b + 2]! + g0 * Dz;
-    const bx = basis[b + 3]! + g1 * Dx, by = basis[b + 4]! + g1 * Dy, bz = basis[b + 5]! + g1 * Dz;
-    const cx = basis[b + 6]! + g2 * Dx, cy = basis[b + 7]! + g2 * Dy, cz = basis[b + 8]! + g2 * Dz;
-    const m0 = basis[b + 9]!, m1 = basis[b + 10]!, m2 = basis[b + 11]!;
-    const Nx = m0 * (by * cz - bz * cy) + m1 * (cy * az - cz * ay) + m2 * (ay * bz - az * by);
-    const Ny = m0 * (bz * cx - bx * cz) + m1 * (cz * ax - cx * az) + m2 * (az * bx - ax * bz);
-    const Nz = m0 * (bx * cy - by * cx) + m1 * (cx * ay - cy * ax) + m2 * (ax * by - ay * bx);
-    writeUnit(outNormals, v, Nx, Ny, Nz);
+    const Ux = basis[b + 3]!, Uy = basis[b + 4]!, Uz = basis[b + 5]!;
+    writeUnit(outNormals, v, basis[b]! + (Uy * Dz - Uz * Dy), basis[b + 1]! + (Uz * Dx - Ux * Dz), basis[b + 2]! + (Ux * Dy - Uy * Dx));
   }
 }

@@ -706,7 +706,7 @@ describe('handleNormalBasis (the normals of a drag, with ffd applyControlPointDe
         const src = meshIn(L, 30, seed);
         const rnd = prng(seed);
         const normals = Float32Array.from({ length: src.length }, () => 2 * rnd() - 1);
-        const basis = new Float32Array(30 * 15);
+        const basis = new Float32Array(30 * 6);
         expect(handleNormalBasis(L, src, normals, h, basis)).toBe(true);
         const p = handlePosition(L, h);
         const moved = moveHandle(L, h, [p[0] + delta[0], p[1] + delta[1], p[2] + delta[2]]);
@@ -728,7 +728,7 @@ describe('handleNormalBasis (the normals of a drag, with ffd applyControlPointDe
 
   it('a degenerate cylinder keeps the normals; an unknown handle or a short output throws', () => {
     const D = createCylindricalLattice([0, 0, 0], 0, 1, 4, 1, 1);
-    const basis = new Float32Array(15), out = new Float32Array(3);
+    const basis = new Float32Array(6), out = new Float32Array(3);
     expect(handleNormalBasis(D, new Float32Array([0, 0, 0.5]), new Float32Array([0, 3, 4]), 0, basis)).toBe(false);
     applyControlPointDeltaNormals(basis, [1, 2, 3], out);
     expect(out).toBeCloseToArray([0, 0.6, 0.8], 1e-7);

@@ -808,7 +808,7 @@ describe('controlPointNormalBasis and applyControlPointDeltaNormals (the normals
         const { src } = meshIn(L, 30, seed);
         const rnd = prng(seed);
         const normals = Float32Array.from({ length: src.length }, () => 2 * rnd() - 1);
-        const basis = new Float32Array(30 * 15);
+        const basis = new Float32Array(30 * 6);
         expect(controlPointNormalBasis(L, src, normals, i, j, k, basis)).toBe(true);
         const p = controlPoint(L, i, j, k);
         const moved = setControlPoint(L, i, j, k, [p[0] + delta[0], p[1] + delta[1], p[2] + delta[2]]);
@@ -835,9 +835,9 @@ describe('controlPointNormalBasis and applyControlPointDeltaNormals (the normals
   it('throw for mis-sized arrays and indices outside the lattice', () => {
     const L = createLattice([0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1], 1, 1, 1);
     const src = new Float32Array(6), normals = new Float32Array(6);
-    expect(() => controlPointNormalBasis(L, src, normals, 2, 0, 0, new Float32Array(30))).toThrow(RangeError);
-    expect(() => controlPointNormalBasis(L, src, normals, 0, 0, 0, new Float32Array(29))).toThrow(RangeError);
-    expect(() => applyControlPointDeltaNormals(new Float32Array(14), [0, 0, 0], new Float32Array(3))).toThrow(RangeError);
-    expect(() => applyControlPointDeltaNormals(new Float32Array(30), [0, 0, 0], new Float32Array(3))).toThrow(RangeError);
+    expect(() => controlPointNormalBasis(L, src, normals, 2, 0, 0, new Float32Array(12))).toThrow(RangeError);
+    expect(() => controlPointNormalBasis(L, src, normals, 0, 0, 0, new Float32Array(11))).toThrow(RangeError);
+    expect(() => applyControlPointDeltaNormals(new Float32Array(5), [0, 0, 0], new Float32Array(3))).toThrow(RangeError);
+    expect(() => applyControlPointDeltaNormals(new Float32Array(12), [0, 0, 0], new Float32Array(3))).toThrow(RangeError);
   });
 });
