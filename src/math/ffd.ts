@@ -9,8 +9,11 @@
  *   lattice.points[((i·(m+1) + j)·(n+1) + k)·3 + c],  c = 0, 1, 2 for x, y, z.
  * A point inside the box moves to the triple Bernstein sum of the control points; a point outside
  * stays where it is. Every function returns new values, except the mesh hot paths
- * (`deformPositions`, `controlPointWeights`, `applyControlPointDelta`), which write into
- * caller-given Float32Arrays (x, y, z per vertex) and allocate nothing per vertex.
+ * (`deformPositions`, `deformNormals`, `deformPositionsAndNormals`, `controlPointWeights`,
+ * `applyControlPointDelta`, `controlPointNormalBasis`, `applyControlPointDeltaNormals`), which
+ * write into caller-given Float32Arrays (x, y, z per vertex) and allocate nothing per vertex.
+ * Normals follow the slides on Barr's Jacobian ("Calcul de la normale au point déformé"):
+ * N = det(J)·ᵗ[J⁻¹]·n, the cofactor matrix of J = ∂X_def/∂X times n, normalised for shading.
  */
 import type { Mat3, Vec3 } from './types';
 
