@@ -1,0 +1,207 @@
+/**
+ * The Barr lesson (slides "Déformations" and "Modèles de Barr"): a bar (an octagonal prism) is
+ * deformed by the slide's scale, taper r = f(z) and twist θ = f(z), or by Barr's bend (going
+ * further); at the probe P the page shows the Jacobian J, its cofactor matrix J̃ = det(J)·ᵗ[J⁻¹],
+ * det J, the normal n before, the naive J n and the right N = J̃ n after. The view shows the same
+ * deformed bar twice: shaded with normals carried like tangents (J n, wrong) and with N (right).
+ *
+ * The deformations and what `amount` means for each are in deformation.ts (shared with the scene).
+ */
+import { determinant3, transformVec3 } from '../../src/math/mat3';
+import { cross, dot, length } from '../../src/math/vec3';
+import type { Mat3, Vec3 } from '../../src/math/types';
+import { defineLesson } from '../../src/kit/lesson';
+import { choice, length as lengthParam, vec3 } from '../../src/kit/params';
+import { formatNumber } from '../../src/kit/format';
+import type { Lang } from '../../src/kit/i18n';
+import {
+  deformer, HEIGHT, largestReach, nearestFace, singularPlace, taperProfile, twistProfile,
+  type DeformationKind, type DeformationSpec, type FaceId, type ProfileKind,
+} from './deformation';
+import formulas from './formulas.ts?tex';
+
+export { HEIGHT, APOTHEM, SIDES, type DeformationKind, type DeformationSpec, type ProfileKind } from './deformation';
+
+/** Above this girth (distance from the axis) the deformed bar no longer fits the view: said in role="status". */
+export const LARGE_REACH = 3;
+
+export interface BarrModel {
+  /** The deformation as plain data: the scene rebuilds the same map from it. */
+  readonly deformation: DeformationSpec;
+  /** The probe P (x, y, z), before the deformation. */
+  readonly P: Vec3;
+  /** The face whose plane passes nearest to P; n is its outward normal. */
+  readonly face: FaceId;
+  /** Signed distance from P to that face's plane (0: P is on the bar's surface). */
+  readonly faceDistance: number;
+  readonly onSurface: boolean;
+  /** P_def = (X, Y, Z), the deformed probe. */
+  readonly Pdef: Vec3;
+  readonly J: Mat3;
+  /** J̃ = det(J)·ᵗ[J⁻¹] (for the twist, the slide's printed form). */
+  readonly Jcof: Mat3;
+  readonly detJ: number;
+  readonly n: Vec3;
+  /** J n: the normal carried like a tangent arrow (wrong). */
+  readonly Jn: Vec3;
+  /** N = J̃ n (right). */
+  readonly N: Vec3;
+  /** Angle between J n and N, degrees (null when one of them is zero). */
+  readonly naiveError: number | null;
+  /** The profile's value at the probe's height: r(z) for the taper, θ(z) in degrees for the twist; null otherwise. */
+  readonly profileAtP: number | null;
+  /** Its derivative there: r′(z), or θ′(z) in degrees per unit; null otherwise. */
+  readonly slopeAtP: number | null;
+  /** The profile at the top z = H: r(H), or θ(H) in degrees; for the bend, the angle the top turns by. */
+  readonly top: number | null;
+  /** Where det J = 0 on the bar (det J ≤ 0 somewhere: the picture keeps its last valid state), or null. */
+  readonly singular: { readonly axis: 'x' | 'z'; readonly at: number } | null;
+  /** The largest distance from the axis of the deformed bar. */
+  readonly reach: number;
+}
+
+export const params = [
+  choice('deformation', { fr: 'Déformation', en: 'Deformation' }, {
+    options: [
+      { value: 'scale', label: { fr: 'échelle', en: 'scale' } },
+      { value: 'taper', label: { fr: 'effilement', en: 'taper' } },
+      { value: 'twist', label: { fr: 'torsion', en: 'twist' } },
+      { value: 'bend', label: { fr: 'flexion', en: 'bend' } },
+    ],
+    default: 'twist',
+  }),
+  choice('profile', { fr: 'Profil f(z)', en: 'Profile f(z)' }, {
+    options: [
+      { value: 'linear', label: { fr: 'linéaire', en: 'linear' } },
+      { value: 'quadratic', label: { fr: 'quadratique', en: 'quadratic' } },
+      { value: 'sine', label: { fr: 'sinus', en: 'sine' } },
+    ],
+    default: 'linear',
+  }),
+  lengthParam('amount', { fr: 'Intensité a', en: 'Amount a' }, { min: -180, max: 180, step: 0.01, default: 45 }),
+  vec3('probe', { fr: 'Point sondé P', en: 'Probe P' }, { min: [-1, -1, 0], max: [1, 1, HEIGHT], step: 0.01, default: [0.5, 0.15, 1.2] }),
+] as const;
+
+export type BarrParams = { deformation: DeformationKind; profile: ProfileKind; amount: number; probe: Vec3 };
+
+const DEG = 180 / Math.PI;
+
+/** The angle between u and v in degrees, or null when one is zero. */
+function angleBetween(u: Vec3, v: Vec3): number | null {
+  const lu = length(u), lv = length(v);
+  if (!(lu > 0) || !(lv > 0)) return null;
+  return Math.atan2(length(cross(u, v)), dot(u, v)) * DEG;
+}
+
+export function compute(p: BarrParams): BarrModel {
+  const deformation: DeformationSpec = { kind: p.deformation, profile: p.profile, amount: p.amount };
+  const d = deformer(deformation);
+  const P: Vec3 = [p.probe[0], p.probe[1], p.probe[2]];
+  const { face, n, distance } = nearestFace(P);
+  const J = d.jacobian(P);
+  const Jcof = d.cofactor(P);
+  const Jn = transformVec3(J, n);
+  const N = transformVec3(Jcof, n);
+  const z = P[2];
+  let profileAtP: number | null = null, slopeAtP: number | null = null, top: number | null = null;
+  if (p.deformation === 'taper') {
+    const r = taperProfile(deformation);
+    [profileAtP, slopeAtP, top] = [r.f(z), r.df(z), r.f(HEIGHT)];
+  } else if (p.deformation === 'twist') {
+    const theta = twistProfile(deformation);
+    [profileAtP, slopeAtP, top] = [theta.f(z) * DEG, theta.df(z) * DEG, theta.f(HEIGHT) * DEG];
+  } else if (p.deformation === 'bend') top = p.amount * HEIGHT;
+  const detJ = determinant3(J);
+  return {
+    deformation, P, face, faceDistance: distance, onSurface: Math.abs(distance) < 1e-9,
+    Pdef: d.point(P), J, Jcof, detJ, n, Jn, N,
+    naiveError: angleBetween(Jn, N),
+    profileAtP, slopeAtP, top,
+    singular: singularPlace(deformation),
+    reach: largestReach(deformation),
+  };
+}
+
+/** The page's status: det J = 0 somewhere (degenerate: the last valid picture stays), or what else to know. */
+function status(m: BarrModel): { kind: 'degenerate' | 'info'; slot: string } | null {
+  if (m.singular) return { kind: 'degenerate', slot: `singular-${m.deformation.kind}` };
+  if (m.reach > LARGE_REACH) return { kind: 'info', slot: 'large' };
+  if ((m.deformation.kind === 'scale' || m.deformation.kind === 'bend') && m.deformation.profile !== 'linear') return { kind: 'info', slot: 'profile-unused' };
+  return null;
+}
+
+const num = (x: number, lang: Lang, decimals: 2 | 4 = 2): string => {
+  const s = formatNumber(x, decimals);
+  return lang === 'fr' ? s.replace('.', ',') : s;
+};
+
+const FACE_NAMES: Record<Lang, (face: FaceId) => string> = {
+  fr: (f) => (f === 'top' ? 'le dessus (z = 2)' : f === 'bottom' ? 'le dessous (z = 0)' : `la face latérale ${f.slice(5)}`),
+  en: (f) => (f === 'top' ? 'the top (z = 2)' : f === 'bottom' ? 'the bottom (z = 0)' : `side face ${f.slice(5)}`),
+};
+
+const near = (a: number, b: number, eps = 1e-9) => Math.abs(a - b) <= eps;
+
+export default defineLesson({
+  slug: 'barr',
+  title: { fr: 'Déformations de Barr', en: 'Barr deformations' },
+  slides: [
+    'Déformations', 'Modèles de Barr', 'Transformation d’échelle', 'Déformation d’échelle (tapering) sur un axe',
+    'Déformation, torsion autour d’un axe', 'Problème : calcul de normales après déformation', 'Solution : Jacobien de la déformation',
+    'Calcul de la normale au point déformé', 'Calcul de normales après torsion autour de l’axe O_z', 'Matrice des cofacteurs',
+  ],
+  params,
+  steps: [{ id: 'deform' }, { id: 'jacobian' }, { id: 'naive' }, { id: 'cofactor' }, { id: 'volume' }, { id: 'twist' }],
+  compute,
+  status,
+  statusSlots: ['singular-scale', 'singular-taper', 'singular-bend', 'large', 'profile-unused'],
+  panels: [
+    { name: 'Pdef', kind: 'vector', value: (m) => m.Pdef, formula: 'Pdef', steps: [0] },
+    { name: 'J', kind: 'matrix', value: (m) => m.J, formula: 'J', steps: [1, 5], code: true },
+    { name: 'n', kind: 'vector', value: (m) => m.n, formula: 'n', steps: [2] },
+    { name: 'Jn', kind: 'vector', value: (m) => m.Jn, formula: 'Jn', steps: [2] },
+    { name: 'Jcof', kind: 'matrix', value: (m) => m.Jcof, formula: 'Jcof', steps: [3, 5], code: true },
+    { name: 'N', kind: 'vector', value: (m) => m.N, formula: 'N', steps: [3] },
+    { name: 'detJ', kind: 'scalar', value: (m) => m.detJ, formula: 'detJ', steps: [4] },
+  ],
+  formulas,
+  prose: ['barr', 'profiles', 'jacobians', 'normals', 'slip', 'bend', 'probe'],
+  exercises: [
+    {
+      id: 'half-top',
+      kind: 'state',
+      // r(H) = 1 + a·g(H) = 0.5: a = −0.25 with the linear or the quadratic profile (the sine one keeps r(H) = 1)
+      check: (p, m) => p.deformation === 'taper' && m.top !== null && near(m.top, 0.5),
+    },
+    {
+      id: 'naive-right',
+      kind: 'state',
+      // the twist with θ′ ≠ 0, P on a face where J n ∥ N: the middle line of a side face (or the axis on a cap)
+      check: (p, m) => p.deformation === 'twist' && m.slopeAtP !== null && Math.abs(m.slopeAtP) >= 1 && m.onSurface && m.naiveError !== null && m.naiveError < 0.01,
+    },
+    {
+      id: 'neutral',
+      kind: 'state',
+      // det J = 1 − k·x for the bend: 1 on the plane x = 0 (the neutral fibre), P on the surface, a real bend
+      check: (p, m) => p.deformation === 'bend' && Math.abs(p.amount) >= 5 && m.onSurface && m.singular === null && near(m.detJ, 1, 1e-12),
+    },
+    { id: 'volume', kind: 'choice', options: ['volume', 'normals', 'shape'], answer: 'volume' },
+  ],
+  live: (m, p, lang) => ({
+    face: FACE_NAMES[lang](m.face),
+    profileAtP: m.profileAtP === null ? '—' : num(m.profileAtP, lang),
+    slopeAtP: m.slopeAtP === null ? '—' : num(m.slopeAtP, lang),
+    top: m.top === null ? '—' : num(m.top, lang),
+    error: m.naiveError === null ? '—' : `${num(m.naiveError, lang, 2)}°`,
+    det: num(m.detJ, lang, 4),
+    at: m.singular ? `${m.singular.axis} = ${num(m.singular.at, lang)}` : '—',
+    amount: num(p.amount, lang),
+    reach: num(m.reach, lang),
+  }),
+  scene: () => import('./scene'),
+  text: { fr: () => import('./text.fr.md'), en: () => import('./text.en.md') },
+  viewLabel: {
+    fr: 'Vue 3D en deux moitiés montrant la même barre déformée : à gauche, ombrée avec les normales transportées comme des vecteurs tangents, J n (faux) ; à droite, avec N = det(J)·ᵗ[J⁻¹]·n (juste). Des flèches montrent ces normales en quelques sommets, et le point sondé est marqué.',
+    en: '3D view in two halves showing the same deformed bar: on the left, shaded with the normals carried like tangent vectors, J n (wrong); on the right, with N = det(J)·J⁻ᵀ·n (right). Arrows show these normals at a few vertices, and the probe is marked.',
+  },
+});
