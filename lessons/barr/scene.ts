@@ -10,7 +10,7 @@
  * deformation.ts turns it into the same point map and Jacobian that compute used.
  */
 import {
-  BufferAttribute, BufferGeometry, Color, FrontSide, LineBasicMaterial, LineSegments, Mesh, MeshStandardMaterial, type Object3D,
+  BufferAttribute, BufferGeometry, Color, DirectionalLight, FrontSide, LineBasicMaterial, LineSegments, Mesh, MeshStandardMaterial, type Object3D,
 } from 'three';
 import type { SceneContext, SceneHandle } from '../../src/kit/lesson';
 import type { Lang } from '../../src/kit/i18n';
@@ -125,7 +125,7 @@ function restBar() {
 export function createScene(ctx: SceneContext): SceneHandle<BarrModel> {
   const { viewport } = ctx;
   const { scene } = viewport;
-  viewport.setHome([4.4, -4.6, 3.4], [0.25, 0, 0.95]);
+  viewport.setHome([3.55, -3.75, 2.85], [0.2, 0, 0.95]);
 
   const rest = restBar();
   const count = rest.positions.length / 3;
@@ -160,7 +160,11 @@ export function createScene(ctx: SceneContext): SceneHandle<BarrModel> {
 
   const grid = createGroundGrid({ size: 6, divisions: 12 });
   const lights = createLights();
-  const probe = createPointMarker({ color: '#14213d', radius: 0.05 });
+  // a low light from the camera's left: the side faces' shading then follows their normals closely
+  const side = new DirectionalLight('#ffffff', 1.1);
+  side.position.set(-2, -6, 1.5);
+  lights.object.add(side);
+  const probe = createPointMarker({ color: '#14213d', radius: 0.065 });
   const naiveArrows: Arrow[] = rest.arrowAt.map(() => createArrow([0, 0, 0], [0, 0, 1], NAIVE_COLOR, { radius: 0.012 }));
   const rightArrows: Arrow[] = rest.arrowAt.map(() => createArrow([0, 0, 0], [0, 0, 1], RIGHT_COLOR, { radius: 0.012 }));
   const probeNaive = createArrow([0, 0, 0], [0, 0, 1], NAIVE_COLOR, { radius: 0.022 });

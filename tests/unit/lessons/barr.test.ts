@@ -271,7 +271,7 @@ describe('barr lesson: exercises and URL', () => {
         expect(back.notices).toEqual([]);
       }),
     );
-    expect(start).toEqual({ deformation: 'twist', profile: 'linear', amount: 45, probe: [0.5, 0.15, 1.2] });
+    expect(start).toEqual({ deformation: 'twist', profile: 'linear', amount: 90, probe: [0.15, -0.5, 0.5] });
   });
 
   it('the default model is finite everywhere', () => {
