@@ -79,7 +79,7 @@ export const params = [
     default: 'linear',
   }),
   lengthParam('amount', { fr: 'Intensité a', en: 'Amount a' }, { min: -180, max: 180, step: 0.01, default: 90 }),
-  vec3('probe', { fr: 'Point sondé P', en: 'Probe P' }, { min: [-1, -1, 0], max: [1, 1, HEIGHT], step: 0.01, default: [0.15, -0.5, 0.5] }),
+  vec3('probe', { fr: 'Point sondé P', en: 'Probe P' }, { min: [-1, -1, 0], max: [1, 1, HEIGHT], step: 0.01, default: [0.15, -0.5, 1] }),
 ] as const;
 
 export type BarrParams = { deformation: DeformationKind; profile: ProfileKind; amount: number; probe: Vec3 };

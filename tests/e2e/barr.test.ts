@@ -13,9 +13,11 @@ import { dataValues, lessonContract, mainCanvas as canvas, sceneReady, settled }
 afterAll(closeBrowser);
 
 const values = async (page: Page, name: string) => (await dataValues(page, name)) as number[][];
+/** A scalar panel's one number (its data-values is a one-element array). */
+const scalar = async (page: Page, name: string) => ((await dataValues(page, name)) as number[])[0]!;
 const J = (kind: 'scale' | 'taper' | 'twist' | 'bend', profile: 'linear' | 'quadratic' | 'sine', amount: number, P: Vec3) =>
   toRows3(deformer({ kind, profile, amount }).jacobian(P));
-const PROBE: Vec3 = [0.15, -0.5, 0.5];
+const PROBE: Vec3 = [0.15, -0.5, 1];
 
 lessonContract({
   slug: 'barr',
@@ -41,7 +43,7 @@ describe('barr lesson: what is its own', () => {
   it('changing the deformation changes J’s data-values to that deformation’s Jacobian', async () => {
     const { page, problems, close } = await open('/lessons/barr/?lang=en');
     expect(await values(page, 'J')).toBeCloseToArray(J('twist', 'linear', 90, PROBE), 1e-12);
-    expect(await values(page, 'detJ')).toBeCloseTo(1, 12);
+    expect(await scalar(page, 'detJ')).toBeCloseTo(1, 12);
     await page.locator('label[for="param-deformation-taper"]').click();
     await expect.poll(async () => (await values(page, 'J'))[0]![2]).not.toBe(J('twist', 'linear', 90, PROBE)[0]![2]);
     expect(await values(page, 'J')).toBeCloseToArray(J('taper', 'linear', 90, PROBE), 1e-12);
@@ -59,7 +61,7 @@ describe('barr lesson: what is its own', () => {
     expect(await page.isChecked('#param-profile-quadratic')).toBe(true);
     expect(await values(page, 'J')).toBeCloseToArray(J('taper', 'quadratic', -0.25, [0.5, 0, 2]), 1e-12);
     // r(2) = 1 − 0.25·2 = 0.5: det J = r² on the top
-    expect(await values(page, 'detJ')).toBeCloseTo(0.25, 12);
+    expect(await scalar(page, 'detJ')).toBeCloseTo(0.25, 12);
     // and exercise 1 is met by this state: its feedback says why
     await expect.poll(() => page.locator('[data-exercise="half-top"] .exercise__feedback').textContent()).toMatch(/^Yes/);
     expect(await page.locator('[data-exercise="naive-right"] .exercise__feedback').textContent()).not.toMatch(/^Right/);
@@ -75,8 +77,8 @@ describe('barr lesson: what is its own', () => {
     const status = page.locator('[role="status"] [data-status="degenerate"]');
     await expect.poll(() => status.textContent()).toMatch(/zero at z = 1\.67/);
     expect(await status.textContent()).toMatch(/squeezed to a point/);
-    // the panels follow the current state (det J = r² at the probe's height, r(1.2) = 0.28)
-    expect(await values(page, 'detJ')).toBeCloseTo((1 - 0.6 * 1.2) ** 2, 12);
+    // the panels follow the current state (det J = r² at the probe's height, r(1) = 0.4)
+    expect(await scalar(page, 'detJ')).toBeCloseTo((1 - 0.6 * 1) ** 2, 12);
     await page.waitForTimeout(600);
     const during = await canvas(page).screenshot();
     expect(await pixelDifference(page, before, during), 'the picture did not move').toBeLessThan(0.002);
@@ -132,11 +134,21 @@ describe('barr lesson: what is its own', () => {
     }
   });
 
+  it('writes review screenshots of each deformation and profile', async () => {
+    for (const q of ['deformation=scale&amount=1', 'deformation=taper&amount=0.4', 'deformation=taper&profile=sine&amount=-1.2', 'deformation=bend&amount=45', 'deformation=twist&profile=sine&amount=150']) {
+      const { page, close } = await open(`/lessons/barr/?${q}&lang=en`, { width: 1920, height: 1080 });
+      await sceneReady(page);
+      await screenshot(page, `barr-${q.replace(/deformation=|profile=|amount=/g, '').replace(/&/g, '-')}`);
+      await close();
+    }
+  });
+
   it('without WebGL the formulas, the controls and a clear message still show', async () => {
     const { page, problems, close } = await open('/lessons/barr/?lang=en', { noWebGL: true });
     await expect.poll(() => page.locator('.viewport__message').textContent()).toMatch(/WebGL is not available/);
     await page.locator('label[for="param-deformation-bend"]').click();
-    await expect.poll(async () => (await values(page, 'detJ')) as unknown as number).toBeCloseTo(1 - ((90 * Math.PI) / 180) * 0.5, 12);
+    // det J = 1 − kx at the probe (x = 0.15), k = 90° per unit
+    await expect.poll(() => scalar(page, 'detJ')).toBeCloseTo(1 - ((90 * Math.PI) / 180) * 0.15, 12);
     expect(problems).toEqual([]);
     await close();
   });

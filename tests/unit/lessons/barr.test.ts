@@ -271,7 +271,7 @@ describe('barr lesson: exercises and URL', () => {
         expect(back.notices).toEqual([]);
       }),
     );
-    expect(start).toEqual({ deformation: 'twist', profile: 'linear', amount: 90, probe: [0.15, -0.5, 0.5] });
+    expect(start).toEqual({ deformation: 'twist', profile: 'linear', amount: 90, probe: [0.15, -0.5, 1] });
   });
 
   it('the default model is finite everywhere', () => {
