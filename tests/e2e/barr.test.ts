@@ -95,6 +95,10 @@ describe('barr lesson: what is its own', () => {
   it('draws both halves of the view, the wrong shading (J n) and the right one (N), and they differ', async () => {
     const { page, problems, close } = await open('/lessons/barr/?lang=en');
     await sceneReady(page);
+    expect(await page.locator('.barr-caption--naive').textContent()).toMatch(/Wrong: J n/);
+    expect(await page.locator('.barr-caption--right').textContent()).toMatch(/Right: N = J̃ n/);
+    // the captions (HTML over the canvas) would differ anyway: out of the comparison
+    await page.addStyleTag({ content: '.barr-caption { visibility: hidden; }' });
     const [left, right] = await halves(page);
     for (const [name, png] of [['left', left], ['right', right]] as const) {
       const stats = await pixelStats(page, png);
@@ -102,8 +106,6 @@ describe('barr lesson: what is its own', () => {
       expect(stats.nonBackground, `${name}: share that is not background`).toBeGreaterThan(0.05);
     }
     expect(await pixelDifference(page, left, right), 'left (J n) against right (N)').toBeGreaterThan(0.005);
-    expect(await page.locator('.barr-caption--naive').textContent()).toMatch(/Wrong: J n/);
-    expect(await page.locator('.barr-caption--right').textContent()).toMatch(/Right: N = J̃ n/);
     expect(problems).toEqual([]);
     await close();
   });
@@ -141,7 +143,7 @@ describe('barr lesson: what is its own', () => {
       await screenshot(page, `barr-${q.replace(/deformation=|profile=|amount=/g, '').replace(/&/g, '-')}`);
       await close();
     }
-  });
+  }, 300_000); // five pages, each with its 3D view: longer than one page's test
 
   it('without WebGL the formulas, the controls and a clear message still show', async () => {
     const { page, problems, close } = await open('/lessons/barr/?lang=en', { noWebGL: true });
