@@ -144,12 +144,6 @@ const near = (a: number, b: number, eps = 1e-9) => Math.abs(a - b) <= eps;
 
 export default defineLesson({
   slug: 'barr',
-  title: { fr: 'Déformations de Barr', en: 'Barr deformations' },
-  slides: [
-    'Déformations', 'Modèles de Barr', 'Transformation d’échelle', 'Déformation d’échelle (tapering) sur un axe',
-    'Déformation, torsion autour d’un axe', 'Problème : calcul de normales après déformation', 'Solution : Jacobien de la déformation',
-    'Calcul de la normale au point déformé', 'Calcul de normales après torsion autour de l’axe O_z', 'Matrice des cofacteurs',
-  ],
   params,
   steps: [{ id: 'deform' }, { id: 'jacobian' }, { id: 'naive' }, { id: 'cofactor' }, { id: 'volume' }, { id: 'twist' }],
   compute,

@@ -12,7 +12,7 @@
 import {
   BufferAttribute, BufferGeometry, Color, DirectionalLight, FrontSide, LineBasicMaterial, LineSegments, Mesh, MeshStandardMaterial, type Object3D,
 } from 'three';
-import type { SceneContext, SceneHandle } from '../../src/kit/lesson';
+import { defineScene } from '../../src/runtime/scene';
 import type { Lang } from '../../src/kit/i18n';
 import { AXIS_COLORS, createArrow, createGroundGrid, createLights, createPointMarker, type Arrow } from '../../src/three/helpers';
 import { splitRect, type View } from '../../src/three/viewport';
@@ -122,7 +122,7 @@ function restBar() {
   };
 }
 
-export function createScene(ctx: SceneContext): SceneHandle<BarrModel> {
+export const createScene = defineScene<BarrModel>((ctx) => {
   const { viewport } = ctx;
   const { scene } = viewport;
   viewport.setHome([3.55, -3.75, 2.85], [0.2, 0, 0.95]);
@@ -240,4 +240,4 @@ export function createScene(ctx: SceneContext): SceneHandle<BarrModel> {
       ctx.caption('right', null);
     },
   };
-}
+});

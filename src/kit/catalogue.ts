@@ -112,7 +112,11 @@ export const catalogue: readonly CatalogueEntry[] = [
   {
     slug: 'barr',
     part: 'deformations',
-    slides: ['Déformations', 'Modèles de Barr'],
+    slides: [
+      'Déformations', 'Modèles de Barr', 'Transformation d’échelle', 'Déformation d’échelle (tapering) sur un axe',
+      'Déformation, torsion autour d’un axe', 'Problème : calcul de normales après déformation', 'Solution : Jacobien de la déformation',
+      'Calcul de la normale au point déformé', 'Calcul de normales après torsion autour de l’axe O_z', 'Matrice des cofacteurs',
+    ],
     title: { fr: 'Déformations de Barr', en: 'Barr deformations' },
     summary: {
       fr: 'Effilement et torsion, leur jacobien, et des normales justes grâce à J⁻ᵀ.',

@@ -8,7 +8,7 @@ import { toRows3 } from '../../src/math/mat3';
 import type { Vec3 } from '../../src/math/types';
 import { closeBrowser, open, screenshot } from './support';
 import { pixelDifference, pixelStats } from './pixels';
-import { dataValues, lessonContract, mainCanvas as canvas, sceneReady, settled } from './lesson-contract';
+import { dataValues, drawn, lessonContract, mainCanvas as canvas, sceneReady, settled } from './lesson-contract';
 
 afterAll(closeBrowser);
 
@@ -79,14 +79,14 @@ describe('barr lesson: what is its own', () => {
     expect(await status.textContent()).toMatch(/squeezed to a point/);
     // the panels follow the current state (det J = r² at the probe's height, r(1) = 0.4)
     expect(await scalar(page, 'detJ')).toBeCloseTo((1 - 0.6 * 1) ** 2, 12);
-    await page.waitForTimeout(600);
+    await drawn(page);
     const during = await canvas(page).screenshot();
     expect(await pixelDifference(page, before, during), 'the picture did not move').toBeLessThan(0.002);
     // back to a valid taper: the picture follows again and the message goes
     await page.locator('[data-param="amount"] input[type="number"]').fill('-0.3');
     await page.locator('[data-param="amount"] input[type="number"]').press('Enter');
     await expect.poll(() => status.count()).toBe(0);
-    const after = await settled(() => canvas(page).screenshot().then((b) => b.toString('base64')));
+    const after = await settled(page, () => canvas(page).screenshot().then((b) => b.toString('base64')));
     expect(await pixelDifference(page, before, Buffer.from(after, 'base64'))).toBeGreaterThan(0.005);
     expect(problems).toEqual([]);
     await close();
