@@ -95,7 +95,7 @@ export const createScene = defineScene<FramesModel>((ctx) => {
       setObjectMatrix(teapot.object, m.F);
       objectFrame.setFrame(m.U, m.V, m.N, m.origin);
       ocsLabel.setPosition(add(m.origin, [-0.1, -0.1, -0.05]));
-      const [u, v, n] = m.pObject;
+      const [u, v] = m.pObject;
       const A = add(m.origin, scale(m.U, u));
       const B = add(A, scale(m.V, v));
       objectPath[0]!.update(m.origin, A);

@@ -233,8 +233,14 @@ export const createScene = defineScene<ProjectionModel>((ctx) => {
       // the picture, normalised: centre of the bounding box at 0, its larger half-extent 1
       const us: number[] = [];
       const vs: number[] = [];
-      for (const s of picture.segments) us.push(s.uv[0], s.uv[2]), vs.push(s.uv[1], s.uv[3]);
-      for (const f of picture.vanishing) us.push(f.uv[0]), vs.push(f.uv[1]);
+      for (const s of picture.segments) {
+        us.push(s.uv[0], s.uv[2]);
+        vs.push(s.uv[1], s.uv[3]);
+      }
+      for (const f of picture.vanishing) {
+        us.push(f.uv[0]);
+        vs.push(f.uv[1]);
+      }
       const [u0, u1, v0, v1] = [Math.min(...us), Math.max(...us), Math.min(...vs), Math.max(...vs)];
       const scale = 1 / Math.max((u1 - u0) / 2, (v1 - v0) / 2, 1e-9);
       const cu = (u0 + u1) / 2, cv = (v0 + v1) / 2;

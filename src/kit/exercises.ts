@@ -3,7 +3,22 @@
  * draws them. A 'state' exercise is met by the current parameters and model; a 'choice'
  * exercise by the option the learner picked.
  */
-import type { ExerciseSpec } from './lesson';
+/** An exercise of a lesson (`LessonSpec.exercises`). */
+export type ExerciseSpec<P, M> =
+  | {
+      /** Slots: `exercise-<id>` (the question), `exercise-<id>-done` (shown once it is met). */
+      readonly id: string;
+      readonly kind: 'state';
+      /** Met by the current state of the controls. */
+      readonly check: (params: P, model: M) => boolean;
+    }
+  | {
+      /** Slots: `exercise-<id>`, `exercise-<id>-<option>` per option, `exercise-<id>-right`, `exercise-<id>-wrong`. */
+      readonly id: string;
+      readonly kind: 'choice';
+      readonly options: readonly string[];
+      readonly answer: string;
+    };
 
 /** How an exercise stands: met, wrong (a wrong option picked), and the feedback slot (null: none, or the kit's "waiting" line). */
 export interface ExerciseFeedback {

@@ -162,14 +162,14 @@ export function chooseLang(query: string | null, stored: string | null, browser:
  * at once, and nothing moves when the rest of the scripts arrive.
  */
 function langRule(query: string | null, stored: string | null, browser: readonly string[]): string {
-  var ok = function (x: unknown) {
+  const ok = function (x: unknown) {
     return x === 'fr' || x === 'en';
   };
-  var fromQuery = query === null ? null : new URLSearchParams(query).get('lang');
+  const fromQuery = query === null ? null : new URLSearchParams(query).get('lang');
   if (ok(fromQuery)) return fromQuery as string;
   if (ok(stored)) return stored as string;
-  for (var k = 0; k < browser.length; k++) {
-    var base = String(browser[k]).toLowerCase().slice(0, 2);
+  for (let k = 0; k < browser.length; k++) {
+    const base = String(browser[k]).toLowerCase().slice(0, 2);
     if (ok(base)) return base;
   }
   return 'fr';

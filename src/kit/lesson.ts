@@ -9,7 +9,7 @@ import type { Lang } from './i18n';
 import { catalogueEntry } from './catalogue';
 import type { Label, ParamSpec, ParamValues } from './params';
 import type { Derive, LessonStore } from './store';
-import { exerciseSlots } from './exercises';
+import { exerciseSlots, type ExerciseSpec } from './exercises';
 
 /** The lesson's text in one language: named slots of HTML, typeset at build time. */
 export interface LessonText {
@@ -47,21 +47,7 @@ export interface StepSpec {
   readonly id: string;
 }
 
-export type ExerciseSpec<P, M> =
-  | {
-      /** Slots: `exercise-<id>` (the question), `exercise-<id>-done` (shown once it is met). */
-      readonly id: string;
-      readonly kind: 'state';
-      /** Met by the current state of the controls. */
-      readonly check: (params: P, model: M) => boolean;
-    }
-  | {
-      /** Slots: `exercise-<id>`, `exercise-<id>-<option>` per option, `exercise-<id>-right`, `exercise-<id>-wrong`. */
-      readonly id: string;
-      readonly kind: 'choice';
-      readonly options: readonly string[];
-      readonly answer: string;
-    };
+export type { ExerciseSpec } from './exercises';
 
 /** What the page says about the current model, in role="status": a text slot id. */
 export interface LessonStatus {

@@ -21,13 +21,13 @@ import {
   BufferAttribute, BufferGeometry, ConeGeometry, CylinderGeometry, GridHelper, Group,
   HemisphereLight, DirectionalLight, LineBasicMaterial, LineSegments, Matrix4, Mesh,
   MeshBasicMaterial, MeshStandardMaterial, SphereGeometry, BoxGeometry, Vector3,
-  type ColorRepresentation, type Object3D,
+  type ColorRepresentation,
 } from 'three';
 import { TeapotGeometry } from 'three/addons/geometries/TeapotGeometry.js';
 import type { Vec3 } from '../math/types';
 import { add, cross, length as norm, normalize, scale, sub } from '../math/vec3';
 import { arcPoints, arrowLayout, flatten, frustumCorners, frustumSegments, type ArcOptions } from './geometry';
-import { createLabel, LABEL_INK, type Label, type LabelOptions } from './label';
+import { createLabel, LABEL_INK, type Label } from './label';
 import { createPolyline } from './segments';
 
 export { createLabel, type Label, type LabelOptions } from './label';
@@ -41,13 +41,8 @@ export const AXIS_COLORS: readonly [string, string, string] = Object.freeze(['#c
 export const FRAME_COLORS: readonly [string, string, string] = Object.freeze(['#e65100', '#00838f', '#6a1b9a'] as const);
 
 /** What every helper returns. */
-export interface Helper<T extends Object3D = Object3D> {
-  /** Add this to the scene. */
-  readonly object: T;
-  setVisible(visible: boolean): void;
-  /** Free the GPU resources (geometries, materials, textures) of this helper. */
-  dispose(): void;
-}
+import type { Helper } from './helper';
+export type { Helper };
 
 // ---------------------------------------------------------------- arrows
 

@@ -10,7 +10,7 @@
  */
 import { BufferAttribute, BufferGeometry, Line, LineSegments, Sphere, Vector3, type LineBasicMaterial, type LineDashedMaterial } from 'three';
 import type { Vec3 } from '../math/types';
-import type { Helper } from './helpers';
+import type { Helper } from './helper';
 
 /** One segment: its two ends. */
 export type Segment = readonly [Vec3, Vec3];

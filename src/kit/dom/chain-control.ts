@@ -6,7 +6,7 @@
 import type { Lang } from '../i18n';
 import { formatForInput } from '../format';
 import { fill } from '../i18n';
-import { chainKind, chainOp, type ChainSpec, type ChainStep } from '../params/chain';
+import { chainOp, type ChainSpec, type ChainStep } from '../params/chain-spec';
 import type { ControlContext, ParamControl } from '../params/kind';
 import { h } from './html';
 
@@ -30,7 +30,12 @@ const chainWords = {
  * list and puts the focus back on the same control of the step it concerns; typing a number
  * updates the value in place.
  */
-export function buildChainControl(spec: ChainSpec, ctx: ControlContext<readonly ChainStep[]>): ParamControl<readonly ChainStep[]> {
+/** `fit` brings a list of steps onto the chain's ranges (the kind's own fit, handed in by chain.ts). */
+export function buildChainControl(
+  spec: ChainSpec,
+  ctx: ControlContext<readonly ChainStep[]>,
+  fit: (steps: readonly ChainStep[]) => readonly ChainStep[],
+): ParamControl<readonly ChainStep[]> {
   const { onChange, invalidText } = ctx;
   let value = ctx.initial;
   let currentLang = ctx.lang;
@@ -49,7 +54,7 @@ export function buildChainControl(spec: ChainSpec, ctx: ControlContext<readonly 
   let fields: { input: HTMLInputElement; error: HTMLElement; k: number; f: number }[] = [];
 
   const commit = (next: readonly ChainStep[]) => {
-    value = chainKind.fit(spec, next).value;
+    value = fit(next);
     onChange(value);
   };
 
@@ -85,7 +90,7 @@ export function buildChainControl(spec: ChainSpec, ctx: ControlContext<readonly 
           if (!Number.isFinite(x)) return;
           const next = setArg(x);
           // wait until the learner finishes typing a value out of range
-          if (JSON.stringify(chainKind.fit(spec, next).value) !== JSON.stringify(next)) return;
+          if (JSON.stringify(fit(next)) !== JSON.stringify(next)) return;
           error.textContent = '';
           input.removeAttribute('aria-invalid');
           commit(next);
