@@ -339,5 +339,6 @@ function encodeValue(text: string): string {
 function safeGiven(text: string): string {
   const chars = Array.from(text.slice(0, 2 * GIVEN_LENGTH + 2));
   const cut = chars.length > GIVEN_LENGTH ? chars.slice(0, GIVEN_LENGTH).join('') + '…' : chars.join('');
+  // eslint-disable-next-line no-control-regex -- replacing control characters is the point
   return cut.replace(/[\u0000-\u001f\u007f-\u009f\u200e\u200f\u202a-\u202e\u2066-\u2069]/g, '\ufffd');
 }
