@@ -20,7 +20,7 @@ import { defaults, type Notice, type ParamSpec, type ParamValue, type ParamValue
 import { missingSlots, type LessonSpec, type PagePart, type PagePartHandle, type PartPlace } from './lesson';
 import { createStore, type LessonStore, type StoreChange, type StoreState } from './store';
 import { createUrlWriter, readUrl, urlQuery } from './url-sync';
-import { keyAction, stepAfter } from './steps';
+import { keyAction } from './steps';
 import { buildControls } from './dom/controls';
 import { buildPanels, type MatrixView } from './dom/panels';
 import { buildLayout } from './dom/layout';
@@ -131,7 +131,7 @@ export async function mountLesson<const S extends readonly ParamSpec[], M>(spec:
     }
   });
   L.panelsSection.append(panels.element);
-  const stepBar = buildStepBar(L.steps, spec.steps.length, (k) => store.setStep(k));
+  const stepBar = buildStepBar(L.steps, spec.steps.length, (k) => store.setStep(k), (delta) => store.moveStep(delta));
   const exercises = buildExercises(spec.exercises, now());
   const exercisesHeading = h('h2', { id: 'exercises-heading' });
   L.exercisesSection.append(exercisesHeading, ...exercises.boxes);
@@ -320,7 +320,7 @@ export async function mountLesson<const S extends readonly ParamSpec[], M>(spec:
     }, spec.steps.length);
     if (action === null) return;
     if (action === 'present') setPresent(!present);
-    else if (action === 'next' || action === 'previous') store.setStep(stepAfter(now().step, action, spec.steps.length));
+    else if (action === 'next' || action === 'previous') store.moveStep(action === 'next' ? 1 : -1);
     else if (action === 'fullscreen') {
       if (document.fullscreenElement) void document.exitFullscreen();
       else void document.documentElement.requestFullscreen?.().catch(() => undefined);

@@ -39,8 +39,3 @@ export function keyAction(press: KeyPress, steps: number): KeyAction | null {
       return null;
   }
 }
-
-/** The step an action leads to from `step` (clamped; the same step when there is none further). */
-export function stepAfter(step: number, action: 'next' | 'previous', steps: number): number {
-  return Math.max(0, Math.min(steps - 1, step + (action === 'next' ? 1 : -1)));
-}

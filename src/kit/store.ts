@@ -40,6 +40,8 @@ export interface LessonStore<P, M> {
   setParams(patch: Readonly<Record<string, unknown>>): void;
   /** Go to step i (clamped into the lesson's steps). */
   setStep(i: number): void;
+  /** Move by `delta` steps from the last step asked for (two key presses before a frame move two steps). */
+  moveStep(delta: number): void;
   setLang(lang: Lang): void;
   /** Run the pending update now (the first paint does not wait for a frame). */
   flush(): void;
@@ -175,6 +177,11 @@ export function createStore<P, M>(o: StoreOptions<P, M>): LessonStore<P, M> {
     setStep(i) {
       if (!Number.isFinite(i)) return;
       pendingStep = clampStep(i);
+      schedule();
+    },
+    moveStep(delta) {
+      if (!Number.isFinite(delta)) return;
+      pendingStep = clampStep((pendingStep ?? state.step) + delta);
       schedule();
     },
     setLang(lang) {

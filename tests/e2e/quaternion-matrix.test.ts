@@ -8,7 +8,7 @@ import { fromAxisAngle, toMatrix } from '../../src/math/quaternion';
 import { toRows } from '../../src/math/mat4';
 import { closeBrowser, open } from './support';
 import { pixelDifference } from './pixels';
-import { dataValues, lessonContract, mainCanvas, sceneReady, drawn } from './lesson-contract';
+import { dataValues, lessonContract, mainCanvas, sceneReady, drawn, updated } from './lesson-contract';
 
 afterAll(closeBrowser);
 
@@ -99,6 +99,7 @@ describe('quaternion-matrix lesson: what is its own', () => {
     await page.locator('h1').click();
     await page.keyboard.press('ArrowLeft');
     await page.keyboard.press('ArrowLeft');
+    await updated(page);
     expect(await page.locator('.steps__label').textContent()).toBe('Étape 3 sur 5');
     expect(await page.locator('#panel-pivot').getAttribute('class')).toMatch(/is-current/);
     // Tab to the mode radios, then an arrow key picks the next mode
@@ -108,6 +109,7 @@ describe('quaternion-matrix lesson: what is its own', () => {
       if (await page.evaluate(() => (document.activeElement as HTMLInputElement | null)?.name === 'mode')) break;
     }
     await page.keyboard.press('ArrowRight');
+    await updated(page);
     expect(await page.locator('input[name="mode"]:checked').getAttribute('value')).toBe('axis');
     expect(await page.locator('[data-param="theta"]').isVisible()).toBe(true);
     await close();

@@ -11,8 +11,8 @@ export interface StepBar {
   setLang(strings: UiStrings): void;
 }
 
-/** Fill the `section` element with the bar for `count` steps; `go(k)` is called on a click. */
-export function buildStepBar(section: HTMLElement, count: number, go: (k: number) => void): StepBar {
+/** Fill the `section` element with the bar for `count` steps; a dot calls `go(k)`, ← and → `move(∓1)`. */
+export function buildStepBar(section: HTMLElement, count: number, go: (k: number) => void, move: (delta: number) => void): StepBar {
   let current = 0;
   let strings: UiStrings | null = null;
   const prev = h('button', { type: 'button', class: 'button button--step', id: 'step-prev' }, '←');
@@ -22,8 +22,8 @@ export function buildStepBar(section: HTMLElement, count: number, go: (k: number
   const dots = h('ol', { class: 'steps__dots' });
   const heading = h('h2', { class: 'visually-hidden', id: 'steps-heading' });
   section.append(heading, h('div', { class: 'steps__bar' }, prev, dots, next), label, text);
-  prev.addEventListener('click', () => go(current - 1));
-  next.addEventListener('click', () => go(current + 1));
+  prev.addEventListener('click', () => move(-1));
+  next.addEventListener('click', () => move(1));
 
   return {
     render(step, html) {

@@ -1,6 +1,6 @@
 // Steps and keys: which key does what, and when the page leaves a key alone.
 import { describe, expect, it } from 'vitest';
-import { keyAction, stepAfter, type KeyPress } from '../../../src/kit/steps';
+import { keyAction, type KeyPress } from '../../../src/kit/steps';
 
 const press = (key: string, o: Partial<KeyPress> = {}): KeyPress => ({ key, modified: false, handled: false, typing: false, dialogOpen: false, ...o });
 
@@ -18,11 +18,5 @@ describe('keyAction', () => {
   it('arrows do nothing on a lesson of one step', () => {
     expect(keyAction(press('ArrowRight'), 1)).toBeNull();
     expect(keyAction(press('ArrowLeft'), 1)).toBeNull();
-  });
-});
-
-describe('stepAfter', () => {
-  it('moves by one and stays inside the steps', () => {
-    expect([stepAfter(0, 'previous', 3), stepAfter(0, 'next', 3), stepAfter(2, 'next', 3), stepAfter(2, 'previous', 3)]).toEqual([0, 1, 2, 1]);
   });
 });

@@ -166,3 +166,16 @@ describe('createStore', () => {
     expect(store.get().model).toBe(model);
   });
 });
+
+describe('moveStep', () => {
+  it('moves from the last step asked for: two moves before a frame are two steps', () => {
+    const { store, frames } = make();
+    store.moveStep(-1);
+    store.moveStep(-1);
+    frames.tick();
+    expect(store.get()).toMatchObject({ step: 0, rev: 1 });
+    store.moveStep(5);
+    frames.tick();
+    expect(store.get().step).toBe(2);
+  });
+});
