@@ -6,7 +6,7 @@ import { cameraMatrix } from '../../src/math/camera';
 import { toRows } from '../../src/math/mat4';
 import { closeBrowser, open } from './support';
 import { pixelStats } from './pixels';
-import { dataValues, lessonContract, mainCanvas as canvas, sceneReady } from './lesson-contract';
+import { dataValues, lessonContract, mainCanvas as canvas, sceneReady, updated } from './lesson-contract';
 
 afterAll(closeBrowser);
 
@@ -74,6 +74,7 @@ describe('camera lesson: what is its own', () => {
     expect(await page.locator('[data-matrix="C"]').isVisible()).toBe(true);
     await page.locator('h1').click();
     await page.keyboard.press('ArrowLeft');
+    await updated(page);
     expect(await page.locator('.steps__label').textContent()).toBe('Step 4 of 5');
     expect(await page.locator('#panel-Ru').getAttribute('class')).toMatch(/is-current/);
     await page.keyboard.press('p');

@@ -7,7 +7,7 @@ import { perspective, perspective3 } from '../../src/math/projection';
 import { toRows } from '../../src/math/mat4';
 import { closeBrowser, open } from './support';
 import { pixelDifference } from './pixels';
-import { dataValues, lessonContract, mainCanvas, sceneReady, drawn } from './lesson-contract';
+import { dataValues, lessonContract, mainCanvas, sceneReady, drawn, updated } from './lesson-contract';
 
 afterAll(closeBrowser);
 // The contract opens three pages in one test (axe, screenshots); on the shared 2-core machine with
@@ -122,6 +122,7 @@ describe('projection lesson: what is its own', () => {
     for (const name of ['MP', 'Ph', 'w']) expect(await page.locator(`#panel-${name}`).getAttribute('class'), name).toMatch(/is-current/);
     await page.locator('h1').click();
     await page.keyboard.press('ArrowRight');
+    await updated(page);
     expect(await page.locator('.steps__label').textContent()).toBe('Step 5 of 5');
     expect(await page.locator('#panel-MP3').getAttribute('class')).toMatch(/is-current/);
     await close();

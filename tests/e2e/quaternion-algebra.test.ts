@@ -7,7 +7,7 @@ import type { Page } from 'playwright';
 import { mul } from '../../src/math/quaternion';
 import type { Quat } from '../../src/math/types';
 import { closeBrowser, open } from './support';
-import { dataValues, lessonContract, mainCanvas, sceneReady, settled, drawn } from './lesson-contract';
+import { dataValues, lessonContract, mainCanvas, sceneReady, settled, drawn, updated } from './lesson-contract';
 import { densestColour, pixelDifference } from './pixels';
 
 afterAll(closeBrowser);
@@ -138,6 +138,7 @@ describe('quaternion-algebra: what is its own', () => {
     expect(await page.locator('#panel-pqMinusQp').getAttribute('class')).toMatch(/is-current/);
     await page.locator('h1').click();
     await page.keyboard.press('ArrowLeft');
+    await updated(page);
     expect(await page.locator('.steps__label').textContent()).toBe('Étape 5 sur 6');
     expect(await page.locator('#panel-annexQP').getAttribute('class')).toMatch(/is-current/);
     expect(await page.locator('[data-param="p"] label.control__component').allTextContents()).toEqual(['p₀', 'p₁', 'p₂', 'p₃']);
