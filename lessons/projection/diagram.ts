@@ -5,7 +5,7 @@
  * triangles OQP_d and OPPₒ. Under it, x_d = d·x₀/z with the current numbers. Drawn to scale
  * (one unit is the same length along both axes), from the model only.
  */
-import type { Lang } from '../../src/kit/i18n';
+import { fill, type Lang } from '../../src/kit/i18n';
 import { formatNumber } from '../../src/kit/format';
 import type { ProjectionModel } from './lesson';
 
@@ -29,7 +29,12 @@ export interface Diagram {
   setLang(lang: Lang): void;
 }
 
-export function createDiagram(lang: Lang): Diagram {
+/**
+ * Build the figure; `words(slot)` reads a slot of the lesson's text in the language shown (the
+ * page part's context: `diagram-…`, listed in lesson.ts's `partSlots`), `lang` is the page's
+ * language at first, for the numbers of the caption.
+ */
+export function createDiagram(words: (slot: string) => string, lang: Lang): Diagram {
   const figure = document.createElement('figure');
   figure.className = 'projection-diagram';
   const svg = el('svg', { viewBox: `0 0 ${W} ${H}`, role: 'img', width: '100%' });
@@ -120,14 +125,10 @@ export function createDiagram(lang: Lang): Diagram {
     axisName.setAttribute('y', (O[1] - 6).toFixed(1));
 
     const n = (x: number) => formatNumber(x, 2, current);
-    const fr = current === 'fr';
     caption.textContent = persp
-      ? `${fr ? 'Dans le plan xOz' : 'In the plane xOz'} : x_d = d · x₀ / z = ${n(d)} × ${n(x0)} / ${n(z)} = ${n(xd)}`
-      : `${fr ? 'Dans le plan xOz, projection parallèle' : 'In the plane xOz, parallel projection'} : x_d = x₀ = ${n(xd)}`;
-    if (!fr) caption.textContent = caption.textContent.replace(' : ', ': ');
-    title.textContent = fr
-      ? `Les triangles semblables OQP_d et OPPₒ dans le plan xOz. ${caption.textContent}`
-      : `The similar triangles OQP_d and OPPₒ in the plane xOz. ${caption.textContent}`;
+      ? fill(words('diagram-perspective'), { d: n(d), x0: n(x0), z: n(z), xd: n(xd) })
+      : fill(words('diagram-parallel'), { xd: n(xd) });
+    title.textContent = fill(words('diagram-title'), { caption: caption.textContent });
   };
 
   return {

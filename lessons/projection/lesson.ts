@@ -191,6 +191,8 @@ export default defineLesson({
   status: (m) =>
     m.degenerate ? { kind: 'degenerate', slot: m.degenerate } : m.behind ? { kind: 'info', slot: 'behind' } : null,
   statusSlots: ['w-zero', 'all-infinite', 'behind'],
+  // the words of the xOz figure under the view (diagram.ts)
+  partSlots: ['diagram-perspective', 'diagram-parallel', 'diagram-title'],
   panels: [
     { name: 'Mpar', kind: 'matrix', value: (m) => m.Mpar, formula: 'Mpar', steps: [0] },
     { name: 'MP', kind: 'matrix', value: (m) => m.MP, formula: 'MP', steps: [3], code: true },

@@ -28,7 +28,7 @@ export const projectionFigure: PagePart<ProjectionModel, Params> = (ctx) => {
   const style = document.createElement('style');
   style.textContent = CSS;
   document.head.append(style);
-  const diagram = createDiagram(ctx.lang);
+  const diagram = createDiagram(ctx.words, ctx.lang);
   ctx.place(diagram.element, 'below-viewport');
   return {
     update(model, params) {

@@ -143,10 +143,12 @@ export default defineLesson({
   params,
   steps: [{ id: 'parts' }, { id: 'rules' }, { id: 'group' }, { id: 'pairs' }, { id: 'annex' }, { id: 'commute' }],
   compute,
-  // the words of the examples and of the annex's console (page.ts)
+  // the words of the examples and of the annex's console (page.ts), and of Hamilton's table (table.ts)
   partSlots: [
     'examples-heading', 'examples-note', 'examples-loaded', 'console-title', 'console-printed', 'console-ours', 'console-gap',
     'example-ij', 'example-parallel', 'example-annex', 'example-unit', 'example-zero',
+    'table-title', 'table-hint', 'table-caption', 'table-corner', 'table-neutral', 'table-square', 'table-pair-cycle',
+    'table-pair-against', 'table-in-pq', 'table-sum-pq', 'table-sum-qp', 'table-same', 'table-differ',
   ],
   status: (m) => (m.qInv === null ? { kind: 'degenerate', slot: 'status-q-zero' } : m.commute ? { kind: 'info', slot: 'status-commute' } : null),
   statusSlots: ['status-q-zero', 'status-commute'],

@@ -6,6 +6,7 @@
  * - the annex's console: the lines the slide shows the Python program printing, and the same
  *   lines printed from this page's port of the class (annex.ts), with the largest gap.
  */
+import { formatExponent } from '../../src/kit/format';
 import type { Lang } from '../../src/kit/i18n';
 import type { PageContext } from '../../src/kit/lesson';
 import { h } from '../../src/kit/dom/html';
@@ -39,7 +40,6 @@ export function mountExtras(ctx: PageContext<AlgebraModel>): Extras {
   const presetsHeading = h('h2', { class: 'section-title', id: 'qa-presets-heading' });
   const presetsNote = h('p', { class: 'qa-note' });
   const said = h('p', { class: 'visually-hidden', 'aria-live': 'polite' });
-  let lang: Lang = ctx.lang;
   const buttons = PRESETS.map((preset) => {
     const b = h('button', { type: 'button', class: 'chip', 'data-preset': preset.id });
     b.addEventListener('click', () => {
@@ -58,7 +58,7 @@ export function mountExtras(ctx: PageContext<AlgebraModel>): Extras {
   );
 
   // ---- the table
-  const table = createHamiltonTable(lang, (entries) => {
+  const table = createHamiltonTable(ctx.words, (entries) => {
     for (const name of ['pq', 'qp']) ctx.markEntries(name, entries, 'qa-from-table');
   });
   ctx.place(presets, 'after-controls');
@@ -86,7 +86,6 @@ export function mountExtras(ctx: PageContext<AlgebraModel>): Extras {
   let shownLang: Lang | null = null;
   return {
     update(model, l) {
-      lang = l;
       if (shownLang !== l) {
         shownLang = l;
         const w = ctx.words;
@@ -100,7 +99,7 @@ export function mountExtras(ctx: PageContext<AlgebraModel>): Extras {
       }
       const lines = model.annex.lines.join('\n');
       if (ours.textContent !== lines) ours.textContent = lines;
-      gapValue.textContent = model.annex.gap === 0 ? '0' : model.annex.gap.toExponential(1);
+      gapValue.textContent = formatExponent(model.annex.gap, l);
       table.update(model.p, model.q, model.pq, model.qp, l);
     },
   };

@@ -18,48 +18,17 @@ export interface HamiltonTable {
   update(p: Quat, q: Quat, pq: Quat, qp: Quat, lang: Lang): void;
 }
 
-const WORDS = {
-  fr: {
-    title: 'La table de Hamilton',
-    hint: 'Ligne × colonne : le facteur de gauche, puis celui de droite. Choisissez une case (flèches, Origine, Fin) ; sous chaque produit, le terme qu’il ajoute à pq avec les p et q du moment.',
-    caption: 'Produits des unités 1, i, j, k (ligne fois colonne)',
-    corner: '× (ligne · colonne)',
-    neutral: '1 est l’élément neutre : {a} · {b} = {r}.',
-    square: 'Le carré d’une unité imaginaire : {a}² = −1.',
-    pairCycle: 'Dans le sens du cycle i → j → k → i : {a}{b} = {r}, et à rebours {b}{a} = {m}.',
-    pairAgainst: 'À rebours du cycle i → j → k → i : {a}{b} = {r}, alors que {b}{a} = {m}.',
-    inPq: 'Dans pq, cette case donne p{ri} q{ci} · {a}{b} = ({pv}) × ({qv}) · {a}{b} = {t} sur {u}.',
-    sumPq: '(pq) sur {u} : {terms} = {total}',
-    sumQp: '(qp) sur {u} : {terms} = {total}',
-    same: 'Les cases de la diagonale et de la ligne ou colonne 1 sont symétriques : pq et qp y sont d’accord.',
-    differ: 'Les deux cases hors diagonale changent de signe de pq à qp : l’écart {d} = 2 (p⃗ ∧ q⃗) sur {u}.',
-  },
-  en: {
-    title: 'Hamilton’s table',
-    hint: 'Row × column: the left factor, then the right one. Pick a cell (arrow keys, Home, End); under each product, the term it adds to pq with the current p and q.',
-    caption: 'Products of the units 1, i, j, k (row times column)',
-    corner: '× (row · column)',
-    neutral: '1 is the neutral element: {a} · {b} = {r}.',
-    square: 'The square of an imaginary unit: {a}² = −1.',
-    pairCycle: 'In the order of the cycle i → j → k → i: {a}{b} = {r}, and against it {b}{a} = {m}.',
-    pairAgainst: 'Against the cycle i → j → k → i: {a}{b} = {r}, while {b}{a} = {m}.',
-    inPq: 'In pq this cell gives p{ri} q{ci} · {a}{b} = ({pv}) × ({qv}) · {a}{b} = {t} on {u}.',
-    sumPq: '(pq) on {u}: {terms} = {total}',
-    sumQp: '(qp) on {u}: {terms} = {total}',
-    same: 'The diagonal cells and those of row or column 1 are symmetric: pq and qp agree there.',
-    differ: 'The two off-diagonal cells change sign from pq to qp: the gap {d} = 2 (p⃗ ∧ q⃗) on {u}.',
-  },
-} as const satisfies Record<Lang, Record<string, string>>;
+// The table's words are slots of the lesson's text (`table-…`, listed in lesson.ts's `partSlots`).
 
 const SUB = ['₀', '₁', '₂', '₃'];
-const num = (x: number) => formatNumber(x, 2);
-const signed = (x: number) => (x < 0 ? num(x) : `+${num(x)}`);
+/** A term in a cell of the grid, with its sign: written as the live panels write numbers. */
+const signed = (x: number) => (x < 0 ? formatNumber(x, 2) : `+${formatNumber(x, 2)}`);
 
 /** In the order of the cycle i → j → k: ij, jk, ki. */
 const inCycle = (r: Unit, c: Unit) => (c - r + 3) % 3 === 1;
 
 /** The terms of one component as a sum: `+p₀q₃ + p₃q₀ + p₁q₂ − p₂q₁` with their values. */
-function sumText(a: Quat, b: Quat, unit: Unit, la: string, lb: string): { terms: string; values: string; total: number } {
+function sumText(a: Quat, b: Quat, unit: Unit, la: string, lb: string, num: (x: number) => string): { terms: string; values: string; total: number } {
   const cells = cellsOf(unit);
   let total = 0;
   const names: string[] = [];
@@ -76,11 +45,12 @@ function sumText(a: Quat, b: Quat, unit: Unit, la: string, lb: string): { terms:
 }
 
 /**
- * Build the table; `markComponent(entries)` marks the component a cell lands on (data-entry,
+ * Build the table; `words(slot)` reads a slot of the lesson's text in the language shown (the
+ * page part's context), `markComponent(entries)` marks the component a cell lands on (data-entry,
  * 1-based) in the live pq and qp panels, through the kit.
  */
-export function createHamiltonTable(lang: Lang, markComponent: (entries: readonly number[]) => void): HamiltonTable {
-  let words: (typeof WORDS)[Lang] = WORDS[lang];
+export function createHamiltonTable(words: (slot: string) => string, markComponent: (entries: readonly number[]) => void): HamiltonTable {
+  let lang: Lang | null = null;
   let selected: [Unit, Unit] = [1, 2];
   let latest: { p: Quat; q: Quat; pq: Quat; qp: Quat } | null = null;
 
@@ -162,10 +132,10 @@ export function createHamiltonTable(lang: Lang, markComponent: (entries: readonl
     const kind = ruleOf(r, c);
     rule.textContent =
       kind === 'neutral'
-        ? fill(words.neutral, { a, b, r: unitText(product) })
+        ? fill(words('table-neutral'), { a, b, r: unitText(product) })
         : kind === 'square'
-          ? fill(words.square, { a })
-          : fill(inCycle(r, c) ? words.pairCycle : words.pairAgainst, { a, b, r: unitText(product), m: unitText(mirror) });
+          ? fill(words('table-square'), { a })
+          : fill(words(inCycle(r, c) ? 'table-pair-cycle' : 'table-pair-against'), { a, b, r: unitText(product), m: unitText(mirror) });
     // the component this cell lands on, marked in the live pq and qp panels (page contract:
     // data-matrix, and data-entry = the 1-based index in [q0, q1, q2, q3])
     markComponent([product.unit + 1]);
@@ -173,13 +143,16 @@ export function createHamiltonTable(lang: Lang, markComponent: (entries: readonl
     const { p, q } = latest;
     const u = UNIT_NAMES[product.unit]!;
     const t = term(p, q, r, c);
-    contribution.textContent = fill(words.inPq, { ri: SUB[r]!, ci: SUB[c]!, a, b, pv: num(p[r]), qv: num(q[c]), t: signed(t.value), u });
-    const s1 = sumText(p, q, product.unit, 'p', 'q');
+    // numbers in the sentences under the grid are written in the page's language
+    const num = (x: number) => formatNumber(x, 2, lang ?? undefined);
+    const signedInText = (x: number) => (x < 0 ? num(x) : `+${num(x)}`);
+    contribution.textContent = fill(words('table-in-pq'), { ri: SUB[r]!, ci: SUB[c]!, a, b, pv: num(p[r]), qv: num(q[c]), t: signedInText(t.value), u });
+    const s1 = sumText(p, q, product.unit, 'p', 'q', num);
     // qp = Σ q_r p_c e_r e_c: written with p first, its terms are the mirror cells
-    const s2 = sumText(q, p, product.unit, 'q', 'p');
-    sumPq.textContent = fill(words.sumPq, { u, terms: `${s1.terms} = ${s1.values}`, total: num(s1.total) });
-    sumQp.textContent = fill(words.sumQp, { u, terms: `${s2.terms} = ${s2.values}`, total: num(s2.total) });
-    note.textContent = product.unit === 0 ? words.same : fill(words.differ, { d: num(s1.total - s2.total), u });
+    const s2 = sumText(q, p, product.unit, 'q', 'p', num);
+    sumPq.textContent = fill(words('table-sum-pq'), { u, terms: `${s1.terms} = ${s1.values}`, total: num(s1.total) });
+    sumQp.textContent = fill(words('table-sum-qp'), { u, terms: `${s2.terms} = ${s2.values}`, total: num(s2.total) });
+    note.textContent = product.unit === 0 ? words('table-same') : fill(words('table-differ'), { d: num(s1.total - s2.total), u });
   }
 
   function setTerms(p: Quat, q: Quat): void {
@@ -193,18 +166,16 @@ export function createHamiltonTable(lang: Lang, markComponent: (entries: readonl
     );
   }
 
-  let shownLang: Lang | null = null;
   return {
     element,
     update(p, q, pq, qp, l) {
-      if (l !== shownLang) {
-        shownLang = l;
-        words = WORDS[l];
-        heading.textContent = words.title;
-        hint.textContent = words.hint;
-        caption.textContent = words.caption;
+      if (l !== lang) {
+        lang = l;
+        heading.textContent = words('table-title');
+        hint.textContent = words('table-hint');
+        caption.textContent = words('table-caption');
         corner.textContent = '×';
-        corner.setAttribute('aria-label', words.corner);
+        corner.setAttribute('aria-label', words('table-corner'));
       }
       latest = { p, q, pq, qp };
       setTerms(p, q);

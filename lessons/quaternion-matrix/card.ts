@@ -7,48 +7,21 @@
  * - the largest candidate marked in the `pivot` panel (through the kit: `markPivot`).
  * Everything shown is read from the model (lesson.ts, cases.ts): no state, no maths of its own.
  */
-import { formatNumber, MINUS } from '../../src/kit/format';
-import type { Lang } from '../../src/kit/i18n';
+import { formatList, formatNumber } from '../../src/kit/format';
+import { fill, type Lang } from '../../src/kit/i18n';
 import { h } from '../../src/kit/dom/html';
 import { caseLines, CASES } from './cases';
 import { formatError, pivotText, type QuaternionMatrixModel } from './lesson';
 
 const SUB = ['₀', '₁', '₂', '₃'];
 
-const TEXT = {
-  fr: {
-    title: 'M → q : le cas pris, avec les nombres',
-    max: 'max(Trace, M₁₁, M₂₂, M₃₃)',
-    taken: 'cas pris',
-    none: 'Pas de rotation pour l’entrée actuelle (voir le message plus haut) : voici la dernière rotation valide.',
-    noAnswer: 'sans réponse (division par 0)',
-    back: (s: string, gap: string) => `Aller-retour q → M → q : ${s} (écart ${gap}).`,
-    backMatrix: (gap: string) => `Aller-retour M → q → M : écart ${gap} sur les coefficients.`,
-    plus: '+q, le même quaternion',
-    minus: `${MINUS}q, l’opposé (même rotation)`,
-    study: 'Près d’un demi-tour autour de cet axe',
-    caption: 'Erreur (au signe près) du seul cas de la trace et du pivot, pour θ = 180° − δ',
-    cols: ['δ', 'vrai q₀', 'cas de la trace', 'pivot', 'cas'],
-    divides: '÷ 0',
-  },
-  en: {
-    title: 'M → q: the case taken, with the numbers',
-    max: 'max(Trace, M₁₁, M₂₂, M₃₃)',
-    taken: 'case taken',
-    none: 'No rotation for the current input (see the message above): this is the last valid rotation.',
-    noAnswer: 'no answer (division by 0)',
-    back: (s: string, gap: string) => `Round trip q → M → q: ${s} (gap ${gap}).`,
-    backMatrix: (gap: string) => `Round trip M → q → M: gap ${gap} on the entries.`,
-    plus: '+q, the same quaternion',
-    minus: `${MINUS}q, its opposite (the same rotation)`,
-    study: 'Near a half-turn about this axis',
-    caption: 'Error (up to sign) of the Trace case alone and of the pivot, for θ = 180° − δ',
-    cols: ['δ', 'true q₀', 'Trace case', 'pivot', 'case'],
-    divides: '÷ 0',
-  },
-} as const;
+// The card's words are slots of the lesson's text (`card-…`, listed in lesson.ts's `partSlots`).
 
-const fmt = (x: number) => formatNumber(x, 4);
+/** The slots of the study table's column heads, in order. */
+const COLUMN_SLOTS = ['card-col-delta', 'card-col-q0', 'card-col-trace', 'card-col-pivot', 'card-col-case'] as const;
+
+/** What a cell says where the formula divides by zero (a symbol, the same in every language). */
+const DIVIDES = '÷ 0';
 
 /** δ written short: 10°, 1°, 0.1°, 0.01°, then powers of ten (10⁻³°), and 0. */
 function deltaText(delta: number): string {
@@ -72,10 +45,11 @@ export interface Card {
 }
 
 /**
- * Build the card; `markPivot(entries)` marks the `pivot` panel's cells (data-entry, 1-based) of
- * the largest candidate ([] for none).
+ * Build the card; `words(slot)` reads a slot of the lesson's text in the language shown (the
+ * page part's context), `markPivot(entries)` marks the `pivot` panel's cells (data-entry, 1-based)
+ * of the largest candidate ([] for none).
  */
-export function createCard(markPivot: (entries: readonly number[]) => void): Card {
+export function createCard(words: (slot: string) => string, markPivot: (entries: readonly number[]) => void): Card {
   const title = h('h2', { class: 'section-title', id: 'qm-card-title' });
   const note = h('p', { class: 'qm-card__note' });
   const maxLine = h('p', { class: 'qm-card__max' });
@@ -111,44 +85,43 @@ export function createCard(markPivot: (entries: readonly number[]) => void): Car
   let lastValid: QuaternionMatrixModel | null = null;
   let shownLang: Lang | null = null;
 
-  const errorCell = (e: number | null, t: (typeof TEXT)[Lang]) => {
+  const errorCell = (e: number | null, lang: Lang) => {
     const bar = h('span', { class: 'qm-bar', 'aria-hidden': 'true' });
     bar.style.setProperty('--w', String(barWidth(e)));
     if (e === null || e > 1e-6) bar.classList.add('qm-bar--bad');
-    return h('td', {}, h('span', { class: 'qm-study__num' }, e === null ? t.divides : formatError(e)), bar);
+    return h('td', {}, h('span', { class: 'qm-study__num' }, e === null ? DIVIDES : formatError(e, lang)), bar);
   };
 
   function render(m: QuaternionMatrixModel, lang: Lang): void {
-    const t = TEXT[lang];
     const R = m.R!;
     const c = m.candidates!;
     const pivot = m.pivot!;
-    const sep = lang === 'fr' ? ' ; ' : ', ';
-    const colon = lang === 'fr' ? ' : ' : ': ';
-    setText(maxLine, `${t.max} = max(${c.map(fmt).join(sep)}) → ${t.taken}${colon}${pivotText(pivot)}`);
+    const fmt = (x: number) => formatNumber(x, 4, lang);
+    setText(maxLine, fill(words('card-max'), { values: formatList(c, 4, lang), pivot: pivotText(pivot) }));
     const rows = caseLines(R, pivot, fmt).map((line) => {
-      const value = line.value === null ? t.noAnswer : fmt(line.value);
+      const value = line.value === null ? words('card-no-answer') : fmt(line.value);
       return h('li', { class: 'qm-card__line' },
         h('span', { class: 'qm-card__lhs' }, `q${SUB[line.component]} = ${line.formula}`),
         h('span', { class: 'qm-card__rhs' }, `= ${line.numbers} = ${value}`));
     });
     lines.replaceChildren(...rows);
-    if (m.mode === 'matrix') setText(roundTrip, t.backMatrix(formatError(m.roundTrip)));
-    else setText(roundTrip, t.back(m.sign === -1 ? t.minus : t.plus, formatError(m.roundTrip)));
-    setText(studyTitle, t.study);
-    setText(caption, t.caption);
-    setText(legend, t.caption);
+    const gap = formatError(m.roundTrip, lang);
+    if (m.mode === 'matrix') setText(roundTrip, fill(words('card-back-matrix'), { gap }));
+    else setText(roundTrip, fill(words('card-back'), { sign: words(m.sign === -1 ? 'card-minus' : 'card-plus'), gap }));
+    setText(studyTitle, words('card-study'));
+    setText(caption, words('card-caption'));
+    setText(legend, words('card-caption'));
     if (shownLang !== lang) {
-      headRow.replaceChildren(...t.cols.map((col) => h('th', { scope: 'col' }, col)));
+      headRow.replaceChildren(...COLUMN_SLOTS.map((slot) => h('th', { scope: 'col' }, words(slot))));
       shownLang = lang;
     }
     body.replaceChildren(
       ...m.sweep.map((row) =>
         h('tr', {},
           h('th', { scope: 'row' }, deltaText(row.delta)),
-          h('td', {}, row.q0 === null ? '—' : formatError(Math.abs(row.q0))),
-          errorCell(row.errTrace, t),
-          errorCell(row.errPivot, t),
+          h('td', {}, row.q0 === null ? '—' : formatError(Math.abs(row.q0), lang)),
+          errorCell(row.errTrace, lang),
+          errorCell(row.errPivot, lang),
           h('td', {}, pivotText(row.pivot))),
       ),
     );
@@ -157,11 +130,10 @@ export function createCard(markPivot: (entries: readonly number[]) => void): Car
   return {
     element,
     show(model, lang) {
-      const t = TEXT[lang];
-      setText(title, t.title);
+      setText(title, words('card-title'));
       if (model.problem === null && model.R && model.candidates && model.pivot) lastValid = model;
       note.hidden = model.problem === null;
-      setText(note, t.none);
+      setText(note, words('card-none'));
       if (lastValid) render(lastValid, lang);
       element.hidden = lastValid === null;
       const index = model.pivot ? CASES.indexOf(model.pivot) : -1;

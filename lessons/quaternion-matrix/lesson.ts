@@ -266,6 +266,11 @@ export default defineLesson({
   groups: { param: 'mode', params: Object.fromEntries(Object.entries(MODE_PARAMS).flatMap(([mode, names]) => names.map((n) => [n, [mode]]))) },
   status,
   statusSlots: STATUS_SLOTS,
+  // the words of the "case taken" card (card.ts)
+  partSlots: [
+    'card-title', 'card-max', 'card-none', 'card-no-answer', 'card-back', 'card-back-matrix', 'card-plus', 'card-minus',
+    'card-study', 'card-caption', 'card-col-delta', 'card-col-q0', 'card-col-trace', 'card-col-pivot', 'card-col-case',
+  ],
   panels: [
     { name: 'q', kind: 'vector', value: (m) => m.q, formula: 'q', steps: [0] },
     { name: 'qBack', kind: 'vector', value: (m) => m.qBack, formula: 'qBack', steps: [3] },

@@ -11,7 +11,7 @@ import { createCard } from './card';
 import './quaternion-matrix.css';
 
 const caseCard: PagePart<QuaternionMatrixModel> = (ctx) => {
-  const card = createCard((entries) => ctx.markEntries('pivot', entries, 'qm-is-pivot'));
+  const card = createCard(ctx.words, (entries) => ctx.markEntries('pivot', entries, 'qm-is-pivot'));
   ctx.place(card.element, 'after-panels');
   let lang = ctx.lang;
   return {

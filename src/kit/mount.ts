@@ -42,10 +42,11 @@ function storedLang(): string | null {
 }
 
 // A slot's HTML as the text it shows (a template parses without running or loading anything).
+// Only the source's line breaks and spaces collapse: French's no-break spaces (U+202F, U+00A0) stay.
 function plainText(html: string): string {
   const t = document.createElement('template');
   t.innerHTML = html;
-  return (t.content.textContent ?? '').replace(/\s+/g, ' ').trim();
+  return (t.content.textContent ?? '').replace(/[ \t\n\r\f]+/g, ' ').trim();
 }
 
 /** Run one update (compute and draw; `ran` says whether there was one) as the `lesson-update` performance measure scripts/budgets.mjs reads. */
