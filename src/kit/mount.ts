@@ -213,7 +213,7 @@ export async function mountLesson<const S extends readonly ParamSpec[], M>(spec:
   const renderStatus = () => {
     status.replaceChildren();
     for (const n of notices) {
-      const name = spec.params.find((p) => p.name === n.param)?.label[state.lang] ?? n.param;
+      const name = spec.params.find((p) => p.name === n.param)?.label[state.lang] ?? (n.param === 'present' ? strings.presentParam : n.param);
       const template = n.param === 'lang' ? strings.noticeLang : n.kind === 'clamped' ? strings.noticeClamped : strings.noticeInvalid;
       // given is the raw URL text: inserted as text, never as HTML
       status.append(h('p', { class: 'status__notice' }, fill(template, { param: name, given: n.given, used: n.used ?? '' })));
@@ -327,7 +327,7 @@ export async function mountLesson<const S extends readonly ParamSpec[], M>(spec:
   function renderProse(): void {
     if (!proseShown) return;
     prose.innerHTML = ['intro', ...spec.prose].map((slot) => `<section class="prose__section" data-slot="${slot}">${text[slot]}</section>`).join('');
-    focusableWhileOverflowing(prose.querySelectorAll<HTMLElement>('div.formula'), () => strings.formulaScrolls);
+    focusableWhileOverflowing(prose.querySelectorAll<HTMLElement>('div.formula'), () => strings.formulaScrolls, { minFont: () => 14 / 1.21 }); // KaTeX's text ≥ 14 px, then it scrolls
   }
 
   const renderViewportMessage = () => {

@@ -165,7 +165,30 @@ export function buildPanels<M>(panels: readonly PanelSpec<M>[], formulas: Formul
   });
   views.forEach((v) => element.append(v.figure));
 
-  focusableWhileOverflowing(element.querySelectorAll<HTMLElement>('.panel__formula, .panel__live'), (el) => el.closest('figure')?.querySelector('figcaption')?.textContent ?? '');
+  // Fit: a live matrix stays readable (18 px presenting, 14 px elsewhere), a formula's main text too;
+  // a panel whose content does not fit its column takes the whole row; presenting, nothing is cut.
+  const presenting = () => document.body.classList.contains('present');
+  const isLive = (el: HTMLElement) => el.classList.contains('panel__live');
+  let listWidth = 0;
+  if (typeof ResizeObserver !== 'undefined') {
+    // the columns changed (window, presentation mode): every panel gets a new chance to fit its column
+    new ResizeObserver(() => {
+      if (Math.abs(element.clientWidth - listWidth) < 1) return;
+      listWidth = element.clientWidth;
+      element.querySelectorAll('.panel--fit-wide').forEach((p) => p.classList.remove('panel--fit-wide'));
+    }).observe(element);
+  }
+  focusableWhileOverflowing(element.querySelectorAll<HTMLElement>('.panel__formula, .panel__live'), (el) => el.closest('figure')?.querySelector('figcaption')?.textContent ?? '', {
+    // KaTeX sets its text at 1.21 times the box's font
+    minFont: (el) => (presenting() ? 18 : 14) / (isLive(el) ? 1 : 1.21),
+    widen: (el) => {
+      const figure = el.closest<HTMLElement>('.panel');
+      if (!figure || figure.classList.contains('panel--fit-wide') || figure.offsetWidth >= element.clientWidth - 2) return false;
+      figure.classList.add('panel--fit-wide');
+      return true;
+    },
+    mustFit: presenting,
+  });
 
   return {
     element,

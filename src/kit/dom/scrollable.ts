@@ -1,13 +1,50 @@
 /**
- * A formula wider than its box scrolls sideways; a scrolling region must be reachable from the
- * keyboard, so it is focusable (a named group) exactly while it overflows, and only then: no
- * extra tab stops. A ResizeObserver checks each element after the browser lays it out, so this
- * never forces a layout (and content skipped by content-visibility is checked when it is shown).
+ * Boxes whose content may be wider than they are (a formula, a live matrix). Each box first fits:
+ * its font shrinks until the content fits its width, but never under `minFont` (a matrix must stay
+ * readable); if it still overflows, `widen` may give it more room (a panel takes the whole row), and
+ * where the layout allows no more, `mustFit` boxes shrink further rather than be cut. A box that
+ * still overflows scrolls sideways: it gets the class `is-overflowing` (the CSS shows a cue that
+ * more is there) and, as a scrolling region must be reachable from the keyboard, it is focusable
+ * (a named group) exactly while it overflows, and only then: no extra tab stops. A ResizeObserver
+ * checks each box after the browser lays it out (content skipped by content-visibility is checked
+ * when it is shown), so nothing is measured before the page has its layout.
  */
-export function focusableWhileOverflowing(elements: Iterable<HTMLElement>, label: (el: HTMLElement) => string): void {
+export interface FitOptions {
+  /** The smallest font size, in CSS px, the box may be shrunk to (read at each check: it depends on presentation mode). */
+  minFont?: (el: HTMLElement) => number;
+  /** Give a box that overflows at its smallest font more room; true when it did (the box is checked again once resized). */
+  widen?: (el: HTMLElement) => boolean;
+  /** True where the box must never be cut nor scroll (a projector): it then shrinks below minFont as a last resort. */
+  mustFit?: (el: HTMLElement) => boolean;
+}
+
+const overflows = (el: HTMLElement) => el.scrollWidth > el.clientWidth + 1;
+
+/** Shrink the box's font towards `floor` until its content fits (a few proportional steps: width goes with the font). */
+function shrink(el: HTMLElement, floor: number): void {
+  let size = parseFloat(getComputedStyle(el).fontSize);
+  for (let i = 0; i < 4 && overflows(el) && size > floor + 0.05; i++) {
+    size = Math.max(floor, (size * el.clientWidth) / el.scrollWidth - 0.1);
+    el.style.fontSize = `${size.toFixed(2)}px`;
+  }
+}
+
+/** Fit each box to its width (see above); a box still too wide scrolls, focusable and named by `label`. */
+export function focusableWhileOverflowing(elements: Iterable<HTMLElement>, label: (el: HTMLElement) => string, options: FitOptions = {}): void {
   if (typeof ResizeObserver === 'undefined') return;
   const check = (el: HTMLElement) => {
-    if (el.scrollWidth > el.clientWidth + 1) {
+    el.style.fontSize = '';
+    if (overflows(el) && options.minFont) {
+      shrink(el, options.minFont(el));
+      if (overflows(el) && options.widen?.(el)) {
+        el.style.fontSize = '';
+        return; // its new width triggers another check
+      }
+      if (overflows(el) && options.mustFit?.(el)) shrink(el, 1);
+    }
+    const over = overflows(el);
+    el.classList.toggle('is-overflowing', over);
+    if (over) {
       el.tabIndex = 0;
       el.setAttribute('role', 'group');
       el.setAttribute('aria-label', label(el));
@@ -17,6 +54,19 @@ export function focusableWhileOverflowing(elements: Iterable<HTMLElement>, label
       el.removeAttribute('aria-label');
     }
   };
-  const observer = new ResizeObserver((entries) => entries.forEach((e) => check(e.target as HTMLElement)));
-  for (const el of elements) observer.observe(el);
+  // the box and its content are both watched: live numbers can widen a matrix inside a box of fixed size
+  const boxOf = new WeakMap<Element, HTMLElement>();
+  const observer = new ResizeObserver((entries) => {
+    const boxes = new Set(entries.map((e) => boxOf.get(e.target)!));
+    boxes.forEach(check);
+  });
+  for (const el of elements) {
+    boxOf.set(el, el);
+    observer.observe(el);
+    const content = el.firstElementChild;
+    if (content) {
+      boxOf.set(content, el);
+      observer.observe(content);
+    }
+  }
 }

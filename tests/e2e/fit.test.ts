@@ -1,0 +1,80 @@
+// Every lesson fits its screen (issue 10, DESIGN.md "Budgets"): on a projector (1920×1080 and
+// 1280×720, presentation mode) no matrix, formula or panel scrolls sideways or is cut, the current
+// step's panels are in sight, and no visible text is under 18 CSS px; on a phone (390×844) no live
+// matrix is cut. In both languages, over every lesson in the lessons folder, so new ones are covered.
+import { readdirSync, existsSync } from 'node:fs';
+import { resolve } from 'node:path';
+import { afterAll, describe, expect, it } from 'vitest';
+import type { Page } from 'playwright';
+import { closeBrowser, open, screenshot } from './support';
+
+afterAll(closeBrowser);
+
+const lessonsDir = resolve(process.cwd(), 'lessons');
+const slugs = readdirSync(lessonsDir).filter((d) => existsSync(resolve(lessonsDir, d, 'lesson.ts'))).sort();
+
+const sizes = [
+  { name: '1920', width: 1920, height: 1080, present: true },
+  { name: '1280', width: 1280, height: 720, present: true },
+  { name: 'phone', width: 390, height: 844, present: false },
+] as const;
+
+/** What breaks the fit rules on the page, one line each (empty when it fits). */
+async function fitProblems(page: Page, present: boolean): Promise<string[]> {
+  return page.evaluate((present) => {
+    const out: string[] = [];
+    const shown = (e: Element) => {
+      const st = getComputedStyle(e);
+      if (st.display === 'none' || st.visibility === 'hidden') return false;
+      const b = e.getBoundingClientRect();
+      return b.width > 0 && b.height > 0;
+    };
+    const name = (e: Element) => `${e.tagName.toLowerCase()}.${[...e.classList].join('.')}${e.closest('[data-panel]') ? ` in ${(e.closest('[data-panel]') as HTMLElement).dataset.panel}` : ''}`;
+    // a live matrix scrolls in its .panel__live box: the box is what must not overflow
+    const boxes = present ? '[data-matrix], .panel__live, .panel__formula, .formula, .katex-display, .panel, .panels, .controls' : '[data-matrix], .panel__live';
+    for (const e of document.querySelectorAll(boxes)) {
+      if (shown(e) && e.scrollWidth > e.clientWidth + 1) out.push(`overflows: ${name(e)} ${e.scrollWidth} > ${e.clientWidth}`);
+    }
+    if (document.documentElement.scrollWidth > innerWidth) out.push(`page scrolls sideways: ${document.documentElement.scrollWidth} > ${innerWidth}`);
+    if (present) {
+      const small = new Map<string, number>();
+      const walker = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT);
+      for (let n = walker.nextNode(); n; n = walker.nextNode()) {
+        const e = n.parentElement;
+        if (!n.textContent?.trim() || !e || !shown(e) || e.closest('[aria-hidden="true"], .visually-hidden, .katex-mathml')) continue;
+        // an SVG's text is drawn at its font size times the SVG's scale
+        const svgScale = e instanceof SVGElement ? Math.abs((e as SVGGraphicsElement).getScreenCTM?.()?.a ?? 1) : 1;
+        const size = parseFloat(getComputedStyle(e).fontSize) * svgScale;
+        if (size < 17.9) {
+          const key = `${name(e)} ${size.toFixed(1)}px`;
+          small.set(key, (small.get(key) ?? 0) + 1);
+        }
+      }
+      for (const [k, c] of small) out.push(`text under 18 px: ${k} ×${c}`);
+      // the current step's panels are in sight without scrolling
+      for (const p of document.querySelectorAll('.panel.is-current')) {
+        const b = p.getBoundingClientRect();
+        if (shown(p) && (b.bottom > innerHeight + 1 || b.right > innerWidth + 1)) out.push(`current panel below the fold: ${(p as HTMLElement).dataset.panel} bottom ${Math.round(b.bottom)} > ${innerHeight}`);
+      }
+    }
+    return out;
+  }, present);
+}
+
+describe('every lesson fits its screen (built site in headless Chromium)', () => {
+  for (const slug of slugs) {
+    for (const lang of ['fr', 'en'] as const) {
+      for (const size of sizes) {
+        it(`${slug} ${lang} ${size.name}`, async () => {
+          const { page, close } = await open(`/lessons/${slug}/?lang=${lang}${size.present ? '&present=1' : ''}`, { width: size.width, height: size.height });
+          // fonts and the formula boxes settle in the frame after the layout
+          await page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))));
+          const problems = await fitProblems(page, size.present);
+          await screenshot(page, `fit-${slug}-${lang}-${size.name}`);
+          await close();
+          expect(problems).toEqual([]);
+        });
+      }
+    }
+  }
+});
