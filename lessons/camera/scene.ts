@@ -14,6 +14,7 @@ import type { CameraModel, Frame } from './lesson';
 const FOV_Y = 50; // degrees, the inset camera's vertical field of view
 const ASPECT = 4 / 3; // the inset keeps this shape, so the frustum drawn outside is exactly what it shows
 const STEP_SECONDS = 0.7;
+const PHONE_INSET = 0.3; // the inset's share of a narrow canvas's height (src/styles/lesson.css places its caption)
 
 const lerp = (a: Vec3, b: Vec3, t: number): Vec3 => [a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t, a[2] + (b[2] - a[2]) * t];
 const lerpFrame = (a: Frame, b: Frame, t: number): Frame => ({ U: lerp(a.U, b.U, t), V: lerp(a.V, b.V, t), N: lerp(a.N, b.N, t), origin: lerp(a.origin, b.origin, t) });
@@ -23,23 +24,41 @@ export function createScene(ctx: SceneContext): SceneHandle<CameraModel> {
   const { viewport } = ctx;
   const { scene } = viewport;
   // Seen from the side of the default camera (θ = 30°): from azimuth −60°, a little above.
-  viewport.setHome([8, -14, 8], [2, 1, 1.5]);
+  // That pose frames the lesson camera up to ρ = 8 (the default); farther, the whole pose is
+  // scaled about O with ρ (plus the camera frame's size), so the camera and its frustum stay in
+  // the same place of the picture for every ρ the slider or the URL allows.
+  const HOME: Vec3 = [8, -14, 8], HOME_TARGET: Vec3 = [2, 1, 1.5], FRAMED_RHO = 8, GIZMO = 1.6;
+  let framing = 0;
+  const frameFor = (rho: number) => {
+    const k = Math.max(1, (rho + GIZMO) / (FRAMED_RHO + GIZMO));
+    if (k === framing) return;
+    framing = k;
+    viewport.setHome([HOME[0] * k, HOME[1] * k, HOME[2] * k], [HOME_TARGET[0] * k, HOME_TARGET[1] * k, HOME_TARGET[2] * k]);
+  };
+  frameFor(FRAMED_RHO);
 
   const axes = createAxes({ length: 3 });
   const grid = createGroundGrid({ size: 16, divisions: 16 });
   const teapot = createTeapot(1.6, { onGround: true });
   const lights = createLights();
   const frustum = createFrustum();
-  const gizmo = createFrameGizmo({ length: 1.6 });
+  const gizmo = createFrameGizmo({ length: GIZMO });
   const sight = createArrow([0, 0, 0], [0, 0, 1], '#6a1b9a', { radius: 0.012 });
   for (const o of [axes, grid, teapot, lights, frustum, gizmo, sight]) scene.add(o.object);
 
+  const wideInset = insetRect(0.36, 'bottom-right', 12, ASPECT);
+  const phoneInset = (width: number, height: number) => {
+    const h = Math.round(height * PHONE_INSET), w = Math.round(h * ASPECT);
+    return { x: width - w - 8, y: 8, w, h };
+  };
   const lensCamera = new PerspectiveCamera(FOV_Y, 4 / 3, 0.1, 200);
   lensCamera.up.set(0, 0, 1);
   scene.add(lensCamera);
   const inset = {
     camera: lensCamera,
-    rect: insetRect(0.36, 'bottom-right', 12, ASPECT),
+    // on a phone a smaller inset (30% of the canvas's height, not insetRect's 45%), so the main view stays readable;
+    // the kit's .viewport__caption CSS sits on its top edge at either size
+    rect: (width: number, height: number) => (width < 480 ? phoneInset(width, height) : wideInset(width, height)),
     background: '#ffffff',
     border: '#14213d',
     hide: [frustum.object, gizmo.object, sight.object],
@@ -59,6 +78,7 @@ export function createScene(ctx: SceneContext): SceneHandle<CameraModel> {
     update(model, step, { animate }) {
       const [U, V, N] = [0, 1, 2].map((i) => [model.C[i]!, model.C[4 + i]!, model.C[8 + i]!] as Vec3) as [Vec3, Vec3, Vec3];
       const rho = Math.hypot(...model.position);
+      frameFor(rho);
       frustum.setFromCamera(model.position, U, V, N, (FOV_Y * Math.PI) / 180, ASPECT, 0.4, Math.min(3, Math.max(rho * 0.45, 0.6)));
       sight.update(model.position, [0, 0, 0]);
       setCameraFromViewMatrix(lensCamera, model.C);

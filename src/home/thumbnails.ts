@@ -36,7 +36,7 @@ const drawings: Record<string, string> = {
     `<ellipse cx="60" cy="44" rx="40" ry="14" class="ghost"/><path d="M60 70V12" class="ax-k arrow"/>` +
     `<path d="M24 50a40 14 0 0 0 60 6" class="arc"/><circle cx="84" cy="56" r="4" class="dot"/><circle cx="22" cy="46" r="3" class="dot-hollow"/>`,
   'quaternion-matrix':
-    `<text x="10" y="30" class="label">[q₀, q⃗]</text><path d="M50 26h20" class="ink arrow"/>` +
+    `<text x="3" y="30" class="label">[q₀, q⃗]</text><path d="M58 26h13" class="ink arrow"/>` +
     `<g class="grid"><rect x="76" y="14" width="34" height="34"/><path d="M76 25h34M76 36h34M87 14v34M98 14v34"/></g>` +
     `<rect x="76" y="14" width="11" height="11" class="fill"/><path d="M70 62H50" class="ink arrow"/>`,
   barr:

@@ -51,8 +51,8 @@ export const catalogue: readonly CatalogueEntry[] = [
     slides: ['Matrice de caméra : direction de visée par défaut', 'Matrice de Caméra'],
     title: { fr: 'Matrice de caméra', en: 'The camera matrix' },
     summary: {
-      fr: 'ρ, θ, φ : la caméra construite facteur par facteur, T, R_z, R_u puis M_u.',
-      en: 'ρ, θ, φ: the camera built one factor at a time, T, R_z, R_u then M_u.',
+      fr: 'ρ, θ, φ : la caméra construite facteur par facteur, T, R<sub>z</sub>, R<sub>u</sub> puis M<sub>u</sub>.',
+      en: 'ρ, θ, φ: the camera built one factor at a time, T, R<sub>z</sub>, R<sub>u</sub> then M<sub>u</sub>.',
     },
   },
   {
@@ -71,8 +71,8 @@ export const catalogue: readonly CatalogueEntry[] = [
     slides: ['Projections', 'Calcul de projections sur un axe', 'Matrice de projection', 'Projections sur trois axes'],
     title: { fr: 'Projections', en: 'Projections' },
     summary: {
-      fr: 'Thalès, la matrice M_P, la division par w et un à trois points de fuite.',
-      en: 'Thales, the matrix M_P, the divide by w and one to three vanishing points.',
+      fr: 'Thalès, la matrice M<sub>P</sub>, la division par w et un à trois points de fuite.',
+      en: 'Thales, the matrix M<sub>P</sub>, the divide by w and one to three vanishing points.',
     },
   },
   {

@@ -9,11 +9,16 @@
  * height (0.35 world units; an axis of length 2 gets 0.44) is about 30 CSS px at the viewport's
  * default camera distance on a laptop screen, readable from the back of a lecture hall.
  *
+ * A floor in CSS px: on a small canvas (a phone) or far away, world units alone make a label a
+ * few pixels tall. Just before it is drawn, a label that would be smaller on screen than
+ * `minPixels` (default 26 CSS px tall, capitals about 13 px; at most 12% of the view's height,
+ * so an inset is not swamped) is scaled up to that size, in every view it is drawn in.
+ *
  * Crispness: the text is drawn at 96 CSS px on the canvas (sharp down to large on-screen
  * sizes), mipmapped for small sizes, with a light halo so it stays readable over lines and
  * the teapot, and premultiplied alpha so the edges have no dark fringe.
  */
-import { CanvasTexture, Sprite, SpriteMaterial, SRGBColorSpace } from 'three';
+import { CanvasTexture, Sprite, SpriteMaterial, SRGBColorSpace, Vector3, Vector4, type Camera, type WebGLRenderer } from 'three';
 import type { Vec3 } from '../math/types';
 
 /** The site's text colour (`--ink` in src/styles/base.css). */
@@ -47,6 +52,8 @@ export interface LabelOptions {
   readonly anchor?: readonly [number, number];
   /** Draw over everything (no depth test); default false: the teapot may hide a label. */
   readonly onTop?: boolean;
+  /** Smallest on-screen height in CSS px (see the header); default 26. */
+  readonly minPixels?: number;
 }
 
 /** A text sprite. */
@@ -60,6 +67,10 @@ export interface Label {
   setVisible(visible: boolean): void;
   dispose(): void;
 }
+
+/** Default smallest on-screen height of a label, CSS px, and its largest share of the view's height. */
+const MIN_PIXELS = 26;
+const MAX_VIEW_SHARE = 0.12;
 
 /** Pixel size the glyphs are drawn at on the texture's canvas. */
 const FONT_PX = 96;
@@ -149,10 +160,33 @@ export function createLabel(text: string, options: LabelOptions = {}): Label {
     material.map?.dispose();
     material.map = texture;
     material.needsUpdate = true;
-    const aspect = canvas.height > 0 ? canvas.width / canvas.height : 1;
+    aspect = canvas.height > 0 ? canvas.width / canvas.height : 1;
     sprite.scale.set(height * aspect, height, 1);
   };
+  let aspect = 1;
   setText(text);
+
+  // the floor in CSS px, checked in each view just before the sprite is drawn there
+  const minPixels = options.minPixels ?? MIN_PIXELS;
+  const viewport = new Vector4();
+  const inView = new Vector3();
+  sprite.onBeforeRender = (renderer: WebGLRenderer, _scene, camera: Camera) => {
+    const viewHeight = renderer.getCurrentViewport(viewport).w / renderer.getPixelRatio();
+    // CSS px per world unit at the sprite: the projection's vertical scale over the depth (1 for an orthographic camera)
+    let depth = 1;
+    if ((camera as { isPerspectiveCamera?: boolean }).isPerspectiveCamera) {
+      inView.setFromMatrixPosition(sprite.matrixWorld).applyMatrix4(camera.matrixWorldInverse);
+      depth = Math.max(1e-6, -inView.z);
+    }
+    const pxPerUnit = (camera.projectionMatrix.elements[5]! * viewHeight) / 2 / depth;
+    if (!(pxPerUnit > 0)) return;
+    const floor = Math.min(minPixels, viewHeight * MAX_VIEW_SHARE) / pxPerUnit;
+    const wanted = Math.max(height, floor);
+    if (Math.abs(sprite.scale.y - wanted) > 1e-9) {
+      sprite.scale.set(wanted * aspect, wanted, 1);
+      sprite.updateMatrixWorld(); // the sprite shader reads its size from the world matrix
+    }
+  };
 
   return {
     object: sprite,

@@ -43,7 +43,7 @@ async function fitProblems(page: Page, present: boolean): Promise<string[]> {
         const e = n.parentElement;
         if (!n.textContent?.trim() || !e || !shown(e) || e.closest('[aria-hidden="true"], .visually-hidden, .katex-mathml')) continue;
         // an SVG's text is drawn at its font size times the SVG's scale
-        const svgScale = e instanceof SVGElement ? Math.abs((e as SVGGraphicsElement).getScreenCTM?.()?.a ?? 1) : 1;
+        const svgScale = e instanceof SVGGraphicsElement ? Math.abs(e.getScreenCTM()?.a ?? 1) : 1;
         const size = parseFloat(getComputedStyle(e).fontSize) * svgScale;
         if (size < 17.9) {
           const key = `${name(e)} ${size.toFixed(1)}px`;
@@ -61,20 +61,31 @@ async function fitProblems(page: Page, present: boolean): Promise<string[]> {
   }, present);
 }
 
+const settled = (page: Page) => page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))));
+
 describe('every lesson fits its screen (built site in headless Chromium)', () => {
   for (const slug of slugs) {
-    for (const lang of ['fr', 'en'] as const) {
-      for (const size of sizes) {
-        it(`${slug} ${lang} ${size.name}`, async () => {
-          const { page, close } = await open(`/lessons/${slug}/?lang=${lang}${size.present ? '&present=1' : ''}`, { width: size.width, height: size.height });
-          // fonts and the formula boxes settle in the frame after the layout
-          await page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))));
-          const problems = await fitProblems(page, size.present);
+    for (const size of sizes) {
+      // one page per lesson and size: French first, then English through the page's own button
+      it(`${slug} ${size.name}, French and English`, async () => {
+        const { page, close } = await open(`/lessons/${slug}/?lang=fr${size.present ? '&present=1' : ''}`, { width: size.width, height: size.height });
+        const problems: string[] = [];
+        for (const lang of ['fr', 'en'] as const) {
+          if (lang === 'en') {
+            await page.locator('#lang-switch').click();
+            await page.waitForFunction(() => document.documentElement.lang === 'en');
+          }
+          // fonts and the fitted boxes settle in the frames after the layout
+          await settled(page);
+          problems.push(...(await fitProblems(page, size.present)).map((p) => `${lang}: ${p}`));
+          // on a phone the matrices are below the view: show the first one in the screenshot
+          if (!size.present) await page.locator('.panel--matrix').first().scrollIntoViewIfNeeded().catch(() => undefined);
           await screenshot(page, `fit-${slug}-${lang}-${size.name}`);
-          await close();
-          expect(problems).toEqual([]);
-        });
-      }
+          if (!size.present) await page.evaluate(() => window.scrollTo(0, 0));
+        }
+        await close();
+        expect(problems).toEqual([]);
+      });
     }
   }
 });

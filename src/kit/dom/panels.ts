@@ -166,7 +166,7 @@ export function buildPanels<M>(panels: readonly PanelSpec<M>[], formulas: Formul
   views.forEach((v) => element.append(v.figure));
 
   // Fit: a live matrix stays readable (18 px presenting, 14 px elsewhere), a formula's main text too;
-  // a panel whose content does not fit its column takes the whole row; presenting, nothing is cut.
+  // a panel whose content does not fit its column takes two, then the whole row; presenting, nothing is cut.
   const presenting = () => document.body.classList.contains('present');
   const isLive = (el: HTMLElement) => el.classList.contains('panel__live');
   let listWidth = 0;
@@ -175,7 +175,7 @@ export function buildPanels<M>(panels: readonly PanelSpec<M>[], formulas: Formul
     new ResizeObserver(() => {
       if (Math.abs(element.clientWidth - listWidth) < 1) return;
       listWidth = element.clientWidth;
-      element.querySelectorAll('.panel--fit-wide').forEach((p) => p.classList.remove('panel--fit-wide'));
+      element.querySelectorAll('.panel--fit-span').forEach((p) => p.classList.remove('panel--fit-span', 'panel--fit-wide'));
     }).observe(element);
   }
   focusableWhileOverflowing(element.querySelectorAll<HTMLElement>('.panel__formula, .panel__live'), (el) => el.closest('figure')?.querySelector('figcaption')?.textContent ?? '', {
@@ -183,8 +183,9 @@ export function buildPanels<M>(panels: readonly PanelSpec<M>[], formulas: Formul
     minFont: (el) => (presenting() ? 18 : 14) / (isLive(el) ? 1 : 1.21),
     widen: (el) => {
       const figure = el.closest<HTMLElement>('.panel');
-      if (!figure || figure.classList.contains('panel--fit-wide') || figure.offsetWidth >= element.clientWidth - 2) return false;
-      figure.classList.add('panel--fit-wide');
+      if (!figure || figure.offsetWidth >= element.clientWidth - 2) return false;
+      // first two columns, then the whole row
+      figure.classList.add(figure.classList.contains('panel--fit-span') ? 'panel--fit-wide' : 'panel--fit-span');
       return true;
     },
     mustFit: presenting,

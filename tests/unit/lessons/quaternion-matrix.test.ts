@@ -239,6 +239,15 @@ describe('the other inputs', () => {
     expect(orthonormality(m).orthoError).toBeLessThan(1e-15);
   });
 
+  it('an axis from the URL keeps its direction: axis=1,2,2 is the unit axis (1, 2, 2)/3, not clamped to (1, 1, 1)', () => {
+    const read = parseParams(params, 'mode=axis&axis=1,2,2&theta=90');
+    expect(read.notices).toEqual([]);
+    const m = compute(read.values as unknown as Params);
+    const s = Math.sin(Math.PI / 4);
+    expect(m.q![0]).toBeCloseTo(Math.cos(Math.PI / 4), 12);
+    [1 / 3, 2 / 3, 2 / 3].forEach((a, k) => expect(m.q![k + 1]).toBeCloseTo(s * a, 12));
+  });
+
   it('the zero quaternion and the zero axis are degenerate: M is the zero matrix, no quaternion, no NaN', () => {
     const zero = compute(withParams({ mode: 'quaternion', q: [0, 0, 0, 0] }));
     expect(zero.problem).toBe('zero-q');
