@@ -20,8 +20,8 @@ const sizes = [
 ] as const;
 
 /** What breaks the fit rules on the page, one line each (empty when it fits). */
-async function fitProblems(page: Page, present: boolean): Promise<string[]> {
-  return page.evaluate((present) => {
+async function fitProblems(page: Page, present: boolean, allCurrentInSight: boolean): Promise<string[]> {
+  return page.evaluate(([present, allCurrentInSight]) => {
     const out: string[] = [];
     const shown = (e: Element) => {
       const st = getComputedStyle(e);
@@ -51,14 +51,18 @@ async function fitProblems(page: Page, present: boolean): Promise<string[]> {
         }
       }
       for (const [k, c] of small) out.push(`text under 18 px: ${k} ×${c}`);
-      // the current step's panels are in sight without scrolling
-      for (const p of document.querySelectorAll('.panel.is-current')) {
+      // the current step's panels come first, in sight without scrolling (at 1280×720 the first of
+      // them: a step with four panels and a status cannot show them all at 18 px)
+      const panels = [...document.querySelectorAll<HTMLElement>('.panels .panel')].filter(shown).sort((a, b) => a.getBoundingClientRect().top - b.getBoundingClientRect().top || a.getBoundingClientRect().left - b.getBoundingClientRect().left);
+      const current = panels.filter((p) => p.classList.contains('is-current'));
+      if (current.length && !panels[0]!.classList.contains('is-current')) out.push(`the first panel is not the current step's: ${panels[0]!.dataset.panel}`);
+      for (const p of allCurrentInSight ? current : current.slice(0, 1)) {
         const b = p.getBoundingClientRect();
-        if (shown(p) && (b.bottom > innerHeight + 1 || b.right > innerWidth + 1)) out.push(`current panel below the fold: ${(p as HTMLElement).dataset.panel} bottom ${Math.round(b.bottom)} > ${innerHeight}`);
+        if (b.bottom > innerHeight + 1 || b.right > innerWidth + 1) out.push(`current panel below the fold: ${p.dataset.panel} bottom ${Math.round(b.bottom)} > ${innerHeight}`);
       }
     }
     return out;
-  }, present);
+  }, [present, allCurrentInSight] as const);
 }
 
 const settled = (page: Page) => page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))));
@@ -77,7 +81,7 @@ describe('every lesson fits its screen (built site in headless Chromium)', () =>
           }
           // fonts and the fitted boxes settle in the frames after the layout
           await settled(page);
-          problems.push(...(await fitProblems(page, size.present)).map((p) => `${lang}: ${p}`));
+          problems.push(...(await fitProblems(page, size.present, size.width >= 1920)).map((p) => `${lang}: ${p}`));
           // on a phone the matrices are below the view: show the first one in the screenshot
           if (!size.present) await page.locator('.panel--matrix').first().scrollIntoViewIfNeeded().catch(() => undefined);
           await screenshot(page, `fit-${slug}-${lang}-${size.name}`);

@@ -169,14 +169,17 @@ export function buildPanels<M>(panels: readonly PanelSpec<M>[], formulas: Formul
   // a panel whose content does not fit its column takes two, then the whole row; presenting, nothing is cut.
   const presenting = () => document.body.classList.contains('present');
   const isLive = (el: HTMLElement) => el.classList.contains('panel__live');
-  let listWidth = 0;
-  if (typeof ResizeObserver !== 'undefined') {
-    // the columns changed (window, presentation mode): every panel gets a new chance to fit its column
-    new ResizeObserver(() => {
-      if (Math.abs(element.clientWidth - listWidth) < 1) return;
-      listWidth = element.clientWidth;
-      element.querySelectorAll('.panel--fit-span').forEach((p) => p.classList.remove('panel--fit-span', 'panel--fit-wide'));
-    }).observe(element);
+  // the columns change with the window and with presentation mode: every panel then gets a new
+  // chance to fit its column (the boxes, resized, are checked again)
+  const unwiden = () => element.querySelectorAll('.panel--fit-span').forEach((p) => p.classList.remove('panel--fit-span', 'panel--fit-wide'));
+  if (typeof window !== 'undefined') window.addEventListener('resize', unwiden);
+  if (typeof MutationObserver !== 'undefined') {
+    let wasPresenting = presenting();
+    new MutationObserver(() => {
+      if (presenting() === wasPresenting) return;
+      wasPresenting = presenting();
+      unwiden();
+    }).observe(document.body, { attributes: true, attributeFilter: ['class'] });
   }
   focusableWhileOverflowing(element.querySelectorAll<HTMLElement>('.panel__formula, .panel__live'), (el) => el.closest('figure')?.querySelector('figcaption')?.textContent ?? '', {
     // KaTeX sets its text at 1.21 times the box's font
