@@ -259,7 +259,7 @@ export async function mountLesson<const S extends readonly ParamSpec[], M>(spec:
   function renderProse(): void {
     if (!proseShown) return;
     L.prose.innerHTML = ['intro', ...spec.prose].map((slot) => `<section class="prose__section" data-slot="${slot}">${text[slot]}</section>`).join('');
-    focusableWhileOverflowing(L.prose.querySelectorAll<HTMLElement>('div.formula'), () => strings.formulaScrolls);
+    focusableWhileOverflowing(L.prose.querySelectorAll<HTMLElement>('div.formula'), () => strings.formulaScrolls, { minFont: () => 14 / 1.21 }); // KaTeX's text ≥ 14 px, then it scrolls
     groups();
   }
 

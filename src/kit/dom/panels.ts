@@ -165,7 +165,34 @@ export function buildPanels<M>(panels: readonly PanelSpec<M>[], formulas: Formul
   });
   views.forEach((v) => element.append(v.figure));
 
-  focusableWhileOverflowing(element.querySelectorAll<HTMLElement>('.panel__formula, .panel__live'), (el) => el.closest('figure')?.querySelector('figcaption')?.textContent ?? '');
+  // Fit: a live matrix stays readable (18 px presenting, 14 px elsewhere), a formula's main text too;
+  // a panel whose content does not fit its column takes two, then the whole row; presenting, nothing is cut.
+  const presenting = () => document.body.classList.contains('present');
+  const isLive = (el: HTMLElement) => el.classList.contains('panel__live');
+  // the columns change with the window and with presentation mode: every panel then gets a new
+  // chance to fit its column (the boxes, resized, are checked again)
+  const unwiden = () => element.querySelectorAll('.panel--fit-span').forEach((p) => p.classList.remove('panel--fit-span', 'panel--fit-wide'));
+  if (typeof window !== 'undefined') window.addEventListener('resize', unwiden);
+  if (typeof MutationObserver !== 'undefined') {
+    let wasPresenting = presenting();
+    new MutationObserver(() => {
+      if (presenting() === wasPresenting) return;
+      wasPresenting = presenting();
+      unwiden();
+    }).observe(document.body, { attributes: true, attributeFilter: ['class'] });
+  }
+  focusableWhileOverflowing(element.querySelectorAll<HTMLElement>('.panel__formula, .panel__live'), (el) => el.closest('figure')?.querySelector('figcaption')?.textContent ?? '', {
+    // KaTeX sets its text at 1.21 times the box's font
+    minFont: (el) => (presenting() ? 18 : 14) / (isLive(el) ? 1 : 1.21),
+    widen: (el) => {
+      const figure = el.closest<HTMLElement>('.panel');
+      if (!figure || figure.offsetWidth >= element.clientWidth - 2) return false;
+      // first two columns, then the whole row
+      figure.classList.add(figure.classList.contains('panel--fit-span') ? 'panel--fit-wide' : 'panel--fit-span');
+      return true;
+    },
+    mustFit: presenting,
+  });
 
   return {
     element,

@@ -1,0 +1,22 @@
+// The notices role="status" shows (src/kit/status.ts): the parameter named by its label in the
+// page's language, the kit's own keys (present) named in words, never the raw key alone.
+import { describe, expect, it } from 'vitest';
+import { noticeText } from '../../../src/kit/status';
+import { ui } from '../../../src/kit/i18n';
+import { angle } from '../../../src/kit/params';
+
+const theta = angle('theta', { fr: 'Angle θ', en: 'Angle θ' }, { min: 0, max: 360, step: 1, default: 30 });
+
+describe('noticeText', () => {
+  it('names a clamped parameter by its label and says the value used', () => {
+    const text = noticeText({ param: 'theta', kind: 'clamped', given: '999', used: '360' }, [theta], 'en', ui.en);
+    expect(text).toBe('Angle θ = 999 is outside the allowed range: 360 is used instead.');
+  });
+
+  it('names the presentation mode in words in each language', () => {
+    const n = { param: 'present', kind: 'invalid', given: 'yes', used: '0' } as const;
+    expect(noticeText(n, [theta], 'fr', ui.fr)).toContain('le mode présentation (present)');
+    expect(noticeText(n, [theta], 'en', ui.en)).toContain('presentation mode (present)');
+    expect(noticeText(n, [theta], 'fr', ui.fr)).toContain('« yes »');
+  });
+});
