@@ -13,7 +13,6 @@ export interface StepBar {
 
 /** Fill the `section` element with the bar for `count` steps; a dot calls `go(k)`, ← and → `move(∓1)`. */
 export function buildStepBar(section: HTMLElement, count: number, go: (k: number) => void, move: (delta: number) => void): StepBar {
-  let current = 0;
   let strings: UiStrings | null = null;
   const prev = h('button', { type: 'button', class: 'button button--step', id: 'step-prev' }, '←');
   const next = h('button', { type: 'button', class: 'button button--step', id: 'step-next' }, '→');
@@ -27,7 +26,6 @@ export function buildStepBar(section: HTMLElement, count: number, go: (k: number
 
   return {
     render(step, html) {
-      current = step;
       prev.disabled = step <= 0;
       next.disabled = step >= count - 1;
       if (strings) label.textContent = fill(strings.stepOf, { n: step + 1, total: count });
