@@ -5,6 +5,7 @@ import { existsSync, readdirSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { afterAll, describe, expect, it } from 'vitest';
 import type { Page } from 'playwright';
+import { plainText } from '../../src/kit/build/lesson-pages';
 import { catalogueEntry } from '../../src/kit/catalogue';
 import { ui, type Lang } from '../../src/kit/i18n';
 import { closeBrowser, getBrowser, open, url } from './support';
@@ -14,7 +15,7 @@ const built = readdirSync(resolve(dist, 'lessons')).filter((d) => existsSync(res
 
 const expected = (slug: string, lang: Lang) => {
   const entry = catalogueEntry(slug);
-  return { lang, title: `${entry.title[lang]} — ${ui[lang].siteTitle}`, description: entry.summary[lang] };
+  return { lang, title: `${entry.title[lang]} — ${ui[lang].siteTitle}`, description: plainText(entry.summary[lang]) };
 };
 
 /** Pages whose module scripts and stylesheets are blocked, one per browser language: only a page's inline script runs. */

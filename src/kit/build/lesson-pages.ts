@@ -29,14 +29,19 @@ export function discoverLessons(dir: string, only = process.env.LESSONS?.split('
     .sort();
 }
 
+/** A catalogue summary as plain text (its <sub> marks dropped): a description is no HTML. */
+export function plainText(html: string): string {
+  return html.replace(/<[^>]*>/g, '');
+}
+
 /**
  * A lesson page's title and description in one language: `<lesson> — <site>` and the
- * lesson's summary, both from the catalogue.
+ * lesson's summary as plain text, both from the catalogue.
  * @param entry the lesson's catalogue entry
  * @param lang the language
  */
 export function lessonHead(entry: CatalogueEntry, lang: Lang): PageHead {
-  return { title: `${entry.title[lang]} — ${ui[lang].siteTitle}`, description: entry.summary[lang] };
+  return { title: `${entry.title[lang]} — ${ui[lang].siteTitle}`, description: plainText(entry.summary[lang]) };
 }
 
 const ICON =

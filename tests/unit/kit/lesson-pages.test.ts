@@ -7,7 +7,7 @@ import { join, resolve } from 'node:path';
 import { runInNewContext } from 'node:vm';
 import { afterAll, describe, expect, it } from 'vitest';
 import { catalogue, catalogueEntry, type CatalogueEntry } from '../../../src/kit/catalogue';
-import { discoverLessons, lessonHead, lessonInputs, lessonPageHtml } from '../../../src/kit/build/lesson-pages';
+import { discoverLessons, lessonHead, lessonInputs, lessonPageHtml, plainText } from '../../../src/kit/build/lesson-pages';
 import { languages, ui, type Lang } from '../../../src/kit/i18n';
 
 const lessonsDir = resolve(import.meta.dirname, '../../../lessons');
@@ -97,7 +97,8 @@ describe('the catalogue is the one source of every lesson page', () => {
     it(`${slug}: is served with the French head, the noscript sentence and its main.ts`, () => {
       expect(html).toMatch(/^<!doctype html>\n<html lang="fr">/);
       expect(html).toContain(`<title>${entry.title.fr} — ${ui.fr.siteTitle}</title>`);
-      expect(html).toContain(`<meta name="description" content="${entry.summary.fr}" />`);
+      expect(html).toContain(`<meta name="description" content="${plainText(entry.summary.fr)}" />`);
+      expect(html).not.toMatch(/content="[^"]*<sub>/);
       expect(html).toContain('<noscript>Cette leçon a besoin de JavaScript.');
       expect(html).toContain('<script type="module" src="./main.ts"></script>');
       // the boot script comes after the elements it changes
@@ -107,7 +108,7 @@ describe('the catalogue is the one source of every lesson page', () => {
 
     for (const lang of languages) {
       it(`${slug}: in ${lang}, <html lang>, <title> and description are that language's`, () => {
-        const expected = { lang, dataLang: lang, scriptRemoved: true, title: `${entry.title[lang]} — ${ui[lang].siteTitle}`, description: entry.summary[lang] };
+        const expected = { lang, dataLang: lang, scriptRemoved: true, title: `${entry.title[lang]} — ${ui[lang].siteTitle}`, description: plainText(entry.summary[lang]) };
         expect(lessonHead(entry, lang)).toEqual({ title: expected.title, description: expected.description });
         expect(headAfterBoot(html, { query: `?lang=${lang}` })).toEqual(expected);
         expect(headAfterBoot(html, { stored: lang, browser: ['de-DE'] })).toEqual(expected);
