@@ -83,6 +83,9 @@ describe('quaternion-rotation: what is its own', () => {
     const first = await values(page, 'pAnnex');
     await expect.poll(async () => JSON.stringify(await values(page, 'pAnnex'))).not.toBe(JSON.stringify(first));
     await page.locator('label[for="param-play-pause"]').click();
+    // the view may have sent a phase before it got the paused model: wait until it has drawn that
+    await expect.poll(() => page.locator('input[name="play"][value="pause"]').isChecked()).toBe(true);
+    await drawn(page);
     const phase = await page.inputValue('[data-param="phase"] input[type="number"]');
     const paused = await values(page, 'pAnnex');
     // paused means nothing moves over time: this one wait is for time itself
