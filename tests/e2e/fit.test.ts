@@ -65,7 +65,12 @@ async function fitProblems(page: Page, present: boolean, allCurrentInSight: bool
   }, [present, allCurrentInSight] as const);
 }
 
-const settled = (page: Page) => page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))));
+// the page's web fonts have loaded (a late KaTeX font widens formulas, and the kit fits them again), then two frames
+const settled = (page: Page) =>
+  page.evaluate(async () => {
+    await document.fonts.ready;
+    await new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done)));
+  });
 
 describe('every lesson fits its screen (built site in headless Chromium)', () => {
   for (const slug of slugs) {

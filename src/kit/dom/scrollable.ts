@@ -60,7 +60,12 @@ export function focusableWhileOverflowing(elements: Iterable<HTMLElement>, label
     const boxes = new Set(entries.map((e) => boxOf.get(e.target)!));
     boxes.forEach(check);
   });
+  const boxes: HTMLElement[] = [];
+  // a web font that arrives later (KaTeX's, font-display: swap) widens the content but resizes no
+  // box the observer watches: check again once fonts have loaded
+  document.fonts?.addEventListener?.('loadingdone', () => boxes.filter((el) => el.isConnected).forEach(check));
   for (const el of elements) {
+    boxes.push(el);
     boxOf.set(el, el);
     observer.observe(el);
     const content = el.firstElementChild;
