@@ -10,8 +10,9 @@ import {
 import { deformNormal, linearProfile, taperJacobian, twistCofactor, twistJacobian } from '../../../src/math/barr';
 import { cofactor3, determinant3, identity3, multiply3, toRows3, transformVec3, transpose3 } from '../../../src/math/mat3';
 import { cross, dot, length } from '../../../src/math/vec3';
-import type { Mat3, Vec3 } from '../../../src/math/types';
+import type { Vec3 } from '../../../src/math/types';
 import { defaults, parseParams, serializeParams } from '../../../src/kit/params';
+import { jacobianFD } from '../../support/finite-differences';
 
 const rad = Math.PI / 180;
 const KINDS: readonly DeformationKind[] = ['scale', 'taper', 'twist', 'bend'];
@@ -27,20 +28,6 @@ const paramsArb: fc.Arbitrary<BarrParams> = fc
   .record({ deformation: fc.constantFrom(...KINDS), profile: fc.constantFrom(...PROFILES), probe: probeArb })
   .chain((p) => amountArb(p.deformation).map((amount) => ({ ...p, amount })));
 
-/** Central finite differences, column j = (F(p + h eⱼ) − F(p − h eⱼ)) / 2h. */
-function jacobianFD(F: (p: Vec3) => Vec3, p: Vec3, h = 1e-5): Mat3 {
-  const J = new Float64Array(9);
-  for (let j = 0; j < 3; j++) {
-    const plus = [...p] as [number, number, number];
-    const minus = [...p] as [number, number, number];
-    plus[j] += h;
-    minus[j] -= h;
-    const fp = F(plus), fm = F(minus);
-    for (let i = 0; i < 3; i++) J[j * 3 + i] = (fp[i]! - fm[i]!) / (2 * h);
-  }
-  return J;
-}
-
 const spec = (p: BarrParams): DeformationSpec => ({ kind: p.deformation, profile: p.profile, amount: p.amount });
 // The bend's derivative in z jumps at the ends of the bent region (z = 0, z = H) unless x = 0: keep FD away from them.
 const awayFromKinks = (p: BarrParams) => p.deformation !== 'bend' || (p.probe[2] > 0.01 && p.probe[2] < HEIGHT - 0.01);
@@ -50,7 +37,7 @@ describe('barr lesson compute', () => {
     fc.assert(
       fc.property(paramsArb.filter(awayFromKinks), (p) => {
         const m = compute(p);
-        const fd = jacobianFD(deformer(spec(p)).point, m.P);
+        const fd = jacobianFD(deformer(spec(p)).point, m.P, 1e-5);
         const size = Math.max(1, ...Array.from(m.J, Math.abs));
         expect(m.J).toBeCloseToArray(fd, 1e-7 * size);
       }),

@@ -22,6 +22,7 @@ import { cofactor3, determinant3, fromRows3, invert3, toRows3, transformVec3, tr
 import { rotationZ, scaling, transformPoint } from '../../../src/math/mat4';
 import { cross, dot } from '../../../src/math/vec3';
 import type { Mat3, Vec3 } from '../../../src/math/types';
+import { jacobianFD } from '../../support/finite-differences';
 
 // Numbers on a 1e-9 grid: random, but free of subnormal corner cases.
 const real = (min: number, max: number) =>
@@ -44,20 +45,6 @@ const profileArb: fc.Arbitrary<{ name: string; p: Profile }> = fc.oneof(
     p: smoothstepProfile(z0, z1, f0, f1),
   })),
 );
-
-/** Central finite differences, column j = (F(p + h eⱼ) − F(p − h eⱼ)) / 2h; the independent reference for every Jacobian. */
-function jacobianFD(F: (p: Vec3) => Vec3, p: Vec3, h = 1e-6): Mat3 {
-  const J = new Float64Array(9);
-  for (let j = 0; j < 3; j++) {
-    const plus = [...p] as [number, number, number];
-    const minus = [...p] as [number, number, number];
-    plus[j] += h;
-    minus[j] -= h;
-    const fp = F(plus), fm = F(minus);
-    for (let i = 0; i < 3; i++) J[j * 3 + i] = (fp[i]! - fm[i]!) / (2 * h);
-  }
-  return J;
-}
 
 /** Tolerance ~1e-7 relative to the size of the Jacobian, as the brief asks. */
 function fdTol(J: Mat3): { abs: number; rel: number } {
