@@ -36,6 +36,7 @@ import { choiceSpec, type ChoiceOption, type ChoiceSpec } from './params/choice'
 import { vec3Spec, type Vec3Spec } from './params/vec3';
 import { quaternionSpec, type QuaternionSpec } from './params/quaternion';
 import { chainSpec, type ChainOp, type ChainSpec, type ChainStep } from './params/chain';
+import { latticeSpec, type LatticeMoves, type LatticeSpec } from './params/lattice';
 import { kindOf, type ParamSpec } from './params/registry';
 import type { Label } from './params/kind';
 
@@ -48,6 +49,8 @@ export type { Vec3Spec } from './params/vec3';
 export type { QuaternionSpec } from './params/quaternion';
 export type { ChainField, ChainOp, ChainSpec, ChainStep } from './params/chain';
 export { chainOp } from './params/chain';
+export type { LatticeMove, LatticeMoves, LatticeSpec } from './params/lattice';
+export { latticeMoveAt, withLatticeMove } from './params/lattice';
 export type { ParamSpec } from './params/registry';
 
 /** The value type of one declaration: number, the choice's union of values, Vec3, Quat or a list of chain steps. */
@@ -193,6 +196,21 @@ export function chain<N extends string>(
   o: { ops: readonly ChainOp[]; maxLength: number; minLength?: number; default: readonly ChainStep[]; prefix?: string },
 ): ChainSpec<N> {
   return checked(chainSpec(name, label, o));
+}
+
+/**
+ * The moved control points of a lattice, `P=i,j,k,dx,dy,dz;…` in the URL (indices from 0, each
+ * point's displacement from its rest position); only moved points are listed, sorted, none zero.
+ * `maxIndex` bounds i, j, k; each component lies in [−range, range] on the step grid.
+ * @example lattice('P', { fr: 'Points de contrôle', en: 'Control points' }, { maxIndex: [5, 5, 5], range: 10, step: 0.001 })
+ * @throws RangeError on an invalid declaration (maxIndex not integers ≥ 1, a bad range or step, a default that is not a valid lattice)
+ */
+export function lattice<N extends string>(
+  name: N,
+  label: Label,
+  o: { maxIndex: readonly [number, number, number]; range: number; step: number; maxMoves?: number; default?: LatticeMoves },
+): LatticeSpec<N> {
+  return checked(latticeSpec(name, label, o));
 }
 
 // ---------------------------------------------------------------------------------------

@@ -10,9 +10,10 @@ import { choiceKind, type ChoiceSpec } from './choice';
 import { vec3Kind, type Vec3Spec } from './vec3';
 import { quaternionKind, type QuaternionSpec } from './quaternion';
 import { chainKind, type ChainSpec } from './chain';
+import { latticeKind, type LatticeSpec } from './lattice';
 
 /** Any parameter declaration, discriminated by `kind`. */
-export type ParamSpec = AngleSpec | LengthSpec | IntegerSpec | ChoiceSpec | Vec3Spec | QuaternionSpec | ChainSpec;
+export type ParamSpec = AngleSpec | LengthSpec | IntegerSpec | ChoiceSpec | Vec3Spec | QuaternionSpec | ChainSpec | LatticeSpec;
 
 const KINDS: { readonly [K in ParamSpec['kind']]: ParamKind<Extract<ParamSpec, { kind: K }>> } = {
   angle: angleKind,
@@ -22,6 +23,7 @@ const KINDS: { readonly [K in ParamSpec['kind']]: ParamKind<Extract<ParamSpec, {
   vec3: vec3Kind,
   quaternion: quaternionKind,
   chain: chainKind,
+  lattice: latticeKind,
 };
 
 /** The module of a declaration's kind. */

@@ -326,7 +326,7 @@ describe('clampValue, isDefault', () => {
       for (const spec of [byName.rho, byName.theta, byName.phi, byName.l]) {
         const once = clampValue(spec, x as never) as number;
         expect(clampValue(spec, once as never)).toBe(once);
-        if (spec.kind !== 'choice' && typeof spec.min === 'number' && typeof spec.max === 'number') {
+        if (spec.kind !== 'choice' && spec.kind !== 'lattice' && typeof spec.min === 'number' && typeof spec.max === 'number') {
           expect(once).toBeGreaterThanOrEqual(spec.min);
           expect(once).toBeLessThanOrEqual(spec.max);
         }

@@ -1,0 +1,113 @@
+/**
+ * The lattice control: the moved points as the URL writes them (`i,j,k,dx,dy,dz;…`) in a text
+ * field the learner may edit or paste into, how many points are moved, and a button that puts
+ * every point back at rest. A text that cannot be read is shown as an error beside the field
+ * while the last valid lattice stays in use; a text read with some entries dropped or clamped is
+ * used, and the field then shows what was kept. Dragging in the 3D view updates the field.
+ */
+import type { Lang } from '../i18n';
+import { fill } from '../i18n';
+import type { LatticeMoves, LatticeSpec } from '../params/lattice-spec';
+import type { ControlContext, ParamControl, ParamKind } from '../params/kind';
+import { h } from './html';
+
+/** The lattice control's own words (the kit's dictionary, i18n.ts, holds the page's). */
+const latticeWords = {
+  fr: {
+    hint: 'Points déplacés, un par « ; » : i,j,k,dx,dy,dz (déplacement depuis la position de repos).',
+    none: 'Aucun point déplacé : la grille est au repos.',
+    one: '1 point déplacé.',
+    many: '{count} points déplacés.',
+    reset: 'Remettre la grille au repos',
+    partly: 'Entrées illisibles ou hors de la grille ignorées.',
+  },
+  en: {
+    hint: 'Moved points, one per “;”: i,j,k,dx,dy,dz (displacement from the rest position).',
+    none: 'No point moved: the lattice is at rest.',
+    one: '1 point moved.',
+    many: '{count} points moved.',
+    reset: 'Put the lattice back at rest',
+    partly: 'Entries that could not be read or lie outside the lattice were left out.',
+  },
+} as const satisfies Record<Lang, Record<string, string>>;
+
+/** Build the control of a lattice parameter; `kind` reads, fits and writes its text. */
+export function buildLatticeControl(
+  spec: LatticeSpec,
+  ctx: ControlContext<LatticeMoves>,
+  kind: ParamKind<LatticeSpec>,
+): ParamControl<LatticeMoves> {
+  const id = `param-${spec.name}`;
+  let value = ctx.initial;
+  let currentLang = ctx.lang;
+  const label = h('label', { class: 'control__label', for: id });
+  const hint = h('p', { class: 'control__hint', id: `${id}-hint` });
+  const input = h('input', {
+    type: 'text', id, name: spec.name, class: 'control__text lattice__text', spellcheck: 'false', autocomplete: 'off',
+    'aria-describedby': `${id}-hint ${id}-count`,
+  });
+  const error = h('span', { class: 'control__error', 'aria-live': 'polite' });
+  const count = h('p', { class: 'lattice__count', id: `${id}-count`, 'aria-live': 'polite' });
+  const reset = h('button', { type: 'button', class: 'button button--quiet lattice__reset', 'data-lattice-action': 'reset' });
+  const row = h('div', { class: 'control__inputs' }, input, error);
+  const element = h('div', { class: 'control control--lattice', 'data-param': spec.name }, label, hint, row, count, reset);
+
+  const showCount = () => {
+    const words = latticeWords[currentLang];
+    count.textContent = value.length === 0 ? words.none : value.length === 1 ? words.one : fill(words.many, { count: String(value.length) });
+    reset.disabled = value.length === 0;
+  };
+  const show = () => {
+    if (document.activeElement !== input || input.getAttribute('aria-invalid') !== 'true') input.value = kind.write(spec, value);
+    showCount();
+  };
+  const clearError = () => {
+    error.textContent = '';
+    input.removeAttribute('aria-invalid');
+  };
+
+  input.addEventListener('change', () => {
+    const candidate = kind.read(spec, input.value.trim());
+    const fitted = candidate === undefined ? null : kind.fit(spec, candidate);
+    // unreadable as a whole: keep the last valid lattice and leave the text for the learner to fix
+    if (fitted === null || (fitted.status === 'invalid' && fitted.value === spec.default && input.value.trim() !== '')) {
+      error.textContent = ctx.invalidText(currentLang);
+      input.setAttribute('aria-invalid', 'true');
+      return;
+    }
+    clearError();
+    if (fitted.status !== 'ok') error.textContent = latticeWords[currentLang].partly;
+    value = fitted.value;
+    ctx.onChange(value);
+    input.value = kind.write(spec, value);
+    showCount();
+  });
+  input.addEventListener('blur', () => {
+    if (input.getAttribute('aria-invalid') !== 'true') show();
+  });
+  reset.addEventListener('click', () => {
+    clearError();
+    value = kind.fit(spec, []).value;
+    ctx.onChange(value);
+    show();
+  });
+
+  const control: ParamControl<LatticeMoves> = {
+    element,
+    set(v) {
+      value = v;
+      show();
+    },
+    setLang(l) {
+      currentLang = l;
+      const words = latticeWords[l];
+      label.textContent = spec.label[l];
+      hint.textContent = words.hint;
+      reset.textContent = words.reset;
+      showCount();
+    },
+  };
+  control.setLang(ctx.lang);
+  control.set(ctx.initial);
+  return control;
+}
