@@ -128,6 +128,12 @@ export function statusSlot(m: FramesModel): string {
 
 const VECTORS = ['U', 'V', 'N', 'origin'] as const;
 
+/** How many of U, V, N are still those of the "orthonormal object" preset. */
+function keptFromObject(p: { U: Vec3; V: Vec3; N: Vec3 }): number {
+  const o = PRESETS.object;
+  return (['U', 'V', 'N'] as const).filter((k) => p[k].every((x, i) => x === o[k][i])).length;
+}
+
 /**
  * The "Start from" choice and the four vectors kept in step: picking a preset writes its U, V,
  * N and origin; editing a vector selects the preset it now equals, or "your own". At load the
@@ -177,7 +183,8 @@ export default defineLesson({
     {
       id: 'left-handed',
       kind: 'state',
-      check: (_p, m) => m.shape === 'orthonormal' && m.ortho.handedness === 'indirect',
+      // as asked: the object frame with ONE of U, V, N changed (the camera preset is indirect too, but that is not the exercise)
+      check: (p, m) => m.shape === 'orthonormal' && m.ortho.handedness === 'indirect' && keptFromObject(p) === 2,
     },
     { id: 'inverse', kind: 'choice', options: ['same', 'transpose', 'negated', 'none'], answer: 'transpose' },
   ],

@@ -34,7 +34,9 @@ export const params = [
       { id: 'S', label: { fr: 'changement d’échelle', en: 'scaling' }, fields: [coord('x', -3, 3, 1), coord('y', -3, 3, 1), coord('z', -3, 3, 1)] },
     ],
     maxLength: MAX_FACTORS,
-    default: [{ op: 'S', args: [1, 1, 1.5] }, { op: 'Rz', args: [90] }, { op: 'T', args: [2, 0, 0] }],
+    // s_x ≠ s_y and s_x ≠ 1: no two neighbours commute (S with Rz would for s_x = s_y, S with T(2, 0, 0) for s_x = 1),
+    // so exercise 2 is not answered by choosing a pair for the ghost
+    default: [{ op: 'S', args: [1.5, 1, 1.5] }, { op: 'Rz', args: [90] }, { op: 'T', args: [2, 0, 0] }],
   }),
   choice('swap', { fr: 'Fantôme : l’autre ordre de deux facteurs', en: 'Ghost: the other order of two factors' }, {
     options: [
@@ -188,7 +190,7 @@ export function compute(p: HomogeneousParams): HomogeneousModel {
 // ---- what the page says ------------------------------------------------------------------------
 
 
-/** A step as the page writes it: T(2, 0, 0), Rz(90°), S(1, 1, 1.5). */
+/** A step as the page writes it: T(2, 0, 0), Rz(90°), S(1.5, 1, 1.5). */
 export function stepText(step: ChainStep, lang: Lang): string {
   return step.op === 'T' || step.op === 'S' ? `${step.op}${formatVector(step.args, 2, lang)}` : `${step.op}(${formatNumber(step.args[0]!, 2, lang)}°)`;
 }

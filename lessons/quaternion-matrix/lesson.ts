@@ -95,9 +95,12 @@ export const params = [
     default: 'quaternion',
   }),
   quaternion('q', { fr: 'Quaternion q', en: 'Quaternion q' }, { min: -2, max: 2, step: 0.001, default: [0.9, -0.3, 0.1, 0.3], allowZero: true }),
-  // an axis is a direction: any non-zero vector, normalised by fromAxisAngle (±2 as in quaternion-rotation, so axis=1,2,2 keeps its direction)
-  vec3('axis', { fr: 'Axe de rotation', en: 'Rotation axis' }, { min: -2, max: 2, step: 0.01, default: [0, -1, 1] }),
-  angle('theta', degreeLabel('θ (angle autour de l’axe)', 'θ (angle about the axis)'), { min: -360, max: 360, step: 0.01, default: 180 }),
+  // an axis is a direction: any non-zero vector, normalised by fromAxisAngle (±2 as in quaternion-rotation, so axis=1,2,2 keeps its direction).
+  // The default, 170° about (0, 1, 2), is near a half-turn (the Trace case already loses digits) with
+  // |q₃| > |q₂| > 0: no tie between M22 and M33, and a positive pivot, so switching to this mode
+  // answers neither exercise 1 (−q) nor 3 (the M22 case); the annex's half-turn is ?axis=0,-1,1&theta=180
+  vec3('axis', { fr: 'Axe de rotation', en: 'Rotation axis' }, { min: -2, max: 2, step: 0.01, default: [0, 1, 2] }),
+  angle('theta', degreeLabel('θ (angle autour de l’axe)', 'θ (angle about the axis)'), { min: -360, max: 360, step: 0.01, default: 170 }),
   angle('pitch', degreeLabel('Tangage (autour de j)', 'Pitch (about j)'), { min: -180, max: 180, step: 0.1, default: 30, wrap: true }),
   angle('yaw', degreeLabel('Lacet (autour de k)', 'Yaw (about k)'), { min: -180, max: 180, step: 0.1, default: 45, wrap: true }),
   angle('roll', degreeLabel('Roulis (autour de i)', 'Roll (about i)'), { min: -180, max: 180, step: 0.1, default: 20, wrap: true }),

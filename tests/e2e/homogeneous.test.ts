@@ -15,7 +15,7 @@ afterAll(closeBrowser);
 // SwiftShader on a shared 2-core machine: a page with its 3D view can take a while to load.
 const SLOW = 120_000;
 
-const S = scaling(1, 1, 1.5);
+const S = scaling(1.5, 1, 1.5);
 const Rz90 = rotationZ(radians(90));
 const rows = (m: Mat4) => toRows(m);
 /** M with its last row replaced, as the page builds [R T; P E]. */
@@ -57,7 +57,7 @@ describe('homogeneous lesson: what is its own', () => {
     expect(await page.evaluate(() => document.activeElement?.getAttribute('aria-label'))).toBe('Move M3 up');
     expect(await page.inputValue('input[name="chain-3-a"]')).toBe('90');
     expect(await values(page, 'M')).toBeCloseToArray(rows(product(translation(2, 0, 0), Rx90, Rz90, S)), 1e-12);
-    await expect.poll(() => page.evaluate(() => decodeURIComponent(location.search))).toContain('chain=S(1,1,1.5);Rz(90);Rx(90);T(2,0,0)');
+    await expect.poll(() => page.evaluate(() => decodeURIComponent(location.search))).toContain('chain=S(1.5,1,1.5);Rz(90);Rx(90);T(2,0,0)');
     // type a new angle
     await page.locator('input[name="chain-3-a"]').fill('-45');
     expect(await values(page, 'M')).toBeCloseToArray(rows(product(translation(2, 0, 0), rotationX(radians(-45)), Rz90, S)), 1e-12);
@@ -75,13 +75,13 @@ describe('homogeneous lesson: what is its own', () => {
     const { page, problems, close } = await open('/lessons/homogeneous/?lang=en');
     await sceneReady(page);
     const ghostText = page.locator('.prose [data-live="ghost"]');
-    // the ghost of M2 ↔ M3: S, then T, then Rz: P = (0.5, 0, 1.5) → (0.5, 0, 2.25) → (2.5, 0, 2.25) → (0, 2.5, 2.25)
-    expect(await ghostText.textContent()).toBe('with M₂ and M₃ swapped, P′ would be at (0, 2.50, 2.25)');
-    expect(await values(page, 'Pprime')).toBeCloseToArray([2, 0.5, 2.25, 1], 1e-12);
+    // the ghost of M2 ↔ M3: S, then T, then Rz: P = (0.5, 0, 1.5) → (0.75, 0, 2.25) → (2.75, 0, 2.25) → (0, 2.75, 2.25)
+    expect(await ghostText.textContent()).toBe('with M₂ and M₃ swapped, P′ would be at (0, 2.75, 2.25)');
+    expect(await values(page, 'Pprime')).toBeCloseToArray([2, 0.75, 2.25, 1], 1e-12);
     await page.locator('[aria-label="Move M3 up"]').click();
     // now the chain is S, T, Rz: P′ is where the ghost was, and the ghost shows the old order
-    expect(await values(page, 'Pprime')).toBeCloseToArray([0, 2.5, 2.25, 1], 1e-12);
-    expect(await ghostText.textContent()).toBe('with M₂ and M₃ swapped, P′ would be at (2, 0.50, 2.25)');
+    expect(await values(page, 'Pprime')).toBeCloseToArray([0, 2.75, 2.25, 1], 1e-12);
+    expect(await ghostText.textContent()).toBe('with M₂ and M₃ swapped, P′ would be at (2, 0.75, 2.25)');
     await drawn(page);
     const withGhost = await mainCanvas(page).screenshot();
     await page.locator('label[for="param-swap-none"]').click();
@@ -101,7 +101,7 @@ describe('homogeneous lesson: what is its own', () => {
     const { page, close } = await open('/lessons/homogeneous/?P=1,-0.5,0.3&lang=en');
     const column = await values(page, 'Pprime');
     expect(await values(page, 'PprimeT')).toBeCloseToArray(column, 1e-12);
-    expect(column).toBeCloseToArray([2.5, 1, 0.45, 1], 1e-12);
+    expect(column).toBeCloseToArray([2.5, 1.5, 0.45, 1], 1e-12);
     const boxes = await page.locator('[data-matrix="PprimeT"] td').evaluateAll((tds) => tds.map((td) => td.getBoundingClientRect().top));
     expect(new Set(boxes.map(Math.round)).size, 'one row').toBe(1);
     const bg = (entry: string) => page.locator(`[data-matrix="M"] td[data-entry="${entry}"]`).evaluate((td) => getComputedStyle(td).backgroundColor);

@@ -33,7 +33,7 @@ const cellClasses = (page: Page, name: string) =>
 
 describe('quaternion-matrix lesson: what is its own', () => {
   it('the annex’s half-turn: M22 is marked, its case is spelled out, the Trace case fails, modes show their own controls', async () => {
-    const { page, problems, close } = await open(`${path}?mode=axis&lang=en`);
+    const { page, problems, close } = await open(`${path}?mode=axis&axis=0,-1,1&theta=180&lang=en`);
     await sceneReady(page);
     // only the axis-angle controls are shown
     expect(await page.locator('[data-param="axis"]').isVisible()).toBe(true);

@@ -164,6 +164,7 @@ describe('frames lesson compute', () => {
     expect(left.check(...at({ ...o, N: [-0.36, 0.48, -0.8], p: [1, 1, 2] }))).toBe(true);
     expect(left.check(...at({ ...o, U: [-0.8, -0.6, 0], p: [1, 1, 2] }))).toBe(true);
     expect(left.check(...at({ ...o, p: [1, 1, 2] }))).toBe(false);
+    expect(left.check(...at({ ...PRESETS.camera, p: [1, 1, 2] }))).toBe(false); // indirect, but not the object frame with one vector changed
     expect(left.check(...at({ ...o, N: [-0.36, 0.48, -0.7], p: [1, 1, 2] }))).toBe(false); // indirect but not unit
     expect(inverse.answer).toBe('transpose');
     expect(inverse.options).toContain('same');

@@ -185,7 +185,7 @@ describe('homogeneous lesson compute', () => {
         expect(back.values).toEqual(p);
       }),
     );
-    expect(serializeParams(lesson.params, base)).toBe('chain=S(1,1,1.5);Rz(90);T(2,0,0)&swap=2&P=0.5,0,1.5&proj=0,0,0&E=1');
+    expect(serializeParams(lesson.params, base)).toBe('chain=S(1.5,1,1.5);Rz(90);T(2,0,0)&swap=2&P=0.5,0,1.5&proj=0,0,0&E=1');
     expect(base.P).toEqual(RIDGE_END);
   });
 

@@ -1,0 +1,121 @@
+// No exercise is solved in the state a lesson opens in, nor one click away from it. For every
+// lesson folder (lessons/*/lesson.ts, found by the glob, so a new lesson is covered when it
+// lands), each 'state' exercise's check must be false on:
+// - the defaults, made whole by the lesson's store (its derive, its steps that follow a choice);
+// - each option of each choice parameter picked alone (a preset, a mode, a section);
+// - each number control moved by one step either way (one arrow key), each vector component too;
+// - for a chain: two neighbouring factors swapped, or one factor removed (one button);
+// - each example a page's button applies (a lesson's `examples` export: the patches it sets).
+// A 'choice' exercise is answered only by picking its option, so it has nothing to check here.
+import { describe, expect, it } from 'vitest';
+import type { LessonSpec } from '../../../src/kit/lesson';
+import { defaults, type ParamSpec } from '../../../src/kit/params';
+import { createStore } from '../../../src/kit/store';
+
+interface LessonModule {
+  readonly default: LessonSpec<readonly ParamSpec[], unknown>;
+  /** Parameter patches a page part's buttons apply in one click (quaternion-algebra's examples). */
+  readonly examples?: readonly { readonly id: string; readonly patch: Readonly<Record<string, unknown>> }[];
+}
+
+const lessons = import.meta.glob<LessonModule>('../../../lessons/*/lesson.ts', { eager: true });
+
+type Params = Readonly<Record<string, unknown>>;
+
+/** The one-click changes from the defaults: a name for the report and the patch a control sends. */
+export function oneClickPatches(specs: readonly ParamSpec[], start: Params): { what: string; patch: Params }[] {
+  const out: { what: string; patch: Params }[] = [];
+  for (const s of specs) {
+    const value = start[s.name];
+    switch (s.kind) {
+      case 'choice':
+        for (const o of s.options) if (o.value !== value) out.push({ what: `${s.name}=${o.value}`, patch: { [s.name]: o.value } });
+        break;
+      case 'angle':
+      case 'length':
+      case 'integer': {
+        const step = s.kind === 'integer' ? 1 : s.step;
+        for (const d of [-step, step]) out.push({ what: `${s.name}${d > 0 ? '+' : ''}${d}`, patch: { [s.name]: (value as number) + d } });
+        break;
+      }
+      case 'vec3':
+      case 'quaternion': {
+        const v = value as readonly number[];
+        v.forEach((_, k) => {
+          for (const d of [-s.step, s.step]) {
+            const moved = v.map((x, j) => (j === k ? x + d : x));
+            out.push({ what: `${s.name}[${k}]${d > 0 ? '+' : ''}${d}`, patch: { [s.name]: moved } });
+          }
+        });
+        break;
+      }
+      case 'chain': {
+        const c = value as readonly unknown[];
+        for (let k = 0; k + 1 < c.length; k++) {
+          const swapped = [...c];
+          [swapped[k], swapped[k + 1]] = [swapped[k + 1], swapped[k]];
+          out.push({ what: `${s.name}: M${k + 1}↔M${k + 2}`, patch: { [s.name]: swapped } });
+        }
+        for (let k = 0; c.length > s.min && k < c.length; k++) {
+          out.push({ what: `${s.name}: without M${k + 1}`, patch: { [s.name]: c.filter((_, j) => j !== k) } });
+        }
+        break;
+      }
+    }
+  }
+  return out;
+}
+
+/** The lesson's state after `patch` from the defaults, as its store settles it (derive, stepsFollow). */
+function stateAfter(spec: LessonSpec<readonly ParamSpec[], unknown>, patch: Params | null): { params: Params; model: unknown } {
+  const frames: (() => void)[] = [];
+  const store = createStore({
+    specs: spec.params, compute: spec.compute, params: defaults(spec.params), step: null, steps: spec.steps.length,
+    lang: 'en', derive: spec.derive, stepsFollow: spec.stepsFollow, schedule: (fn) => frames.push(fn),
+  });
+  if (patch) {
+    store.setParams(patch);
+    frames.splice(0).forEach((fn) => fn());
+  }
+  const { params, model } = store.get();
+  return { params: params as Params, model };
+}
+
+describe('no exercise is solved by default, or by one click', () => {
+  it('finds the lessons', () => expect(Object.keys(lessons).length).toBeGreaterThanOrEqual(9));
+
+  for (const [path, mod] of Object.entries(lessons)) {
+    const spec = mod.default;
+    const stateExercises = spec.exercises.filter((e) => e.kind === 'state');
+    if (!stateExercises.length) continue;
+    const start = stateAfter(spec, null);
+    const trials = [
+      { what: 'the defaults', patch: null as Params | null },
+      ...oneClickPatches(spec.params, start.params),
+      ...(mod.examples ?? []).map((e) => ({ what: `example ${e.id}`, patch: e.patch })),
+    ];
+    it(`${spec.slug}: ${stateExercises.length} exercise(s) unsolved in ${trials.length} states`, () => {
+      const solved: string[] = [];
+      for (const t of trials) {
+        const { params, model } = stateAfter(spec, t.patch);
+        for (const e of stateExercises) if (e.check(params as never, model)) solved.push(`${e.id} by ${t.what}`);
+      }
+      expect(solved, path).toEqual([]);
+    });
+  }
+
+  it('the one-click changes include every option, one step of every number and the chain buttons', () => {
+    const specs = [
+      { kind: 'choice', name: 'mode', options: [{ value: 'a' }, { value: 'b' }, { value: 'c' }] },
+      { kind: 'angle', name: 'theta', step: 5 },
+      { kind: 'vec3', name: 'axis', step: 0.5 },
+      { kind: 'chain', name: 'chain', min: 0 },
+    ] as unknown as ParamSpec[];
+    const whats = oneClickPatches(specs, { mode: 'a', theta: 30, axis: [0, 0, 1], chain: ['A', 'B'] }).map((p) => p.what);
+    expect(whats).toEqual([
+      'mode=b', 'mode=c', 'theta-5', 'theta+5',
+      'axis[0]-0.5', 'axis[0]+0.5', 'axis[1]-0.5', 'axis[1]+0.5', 'axis[2]-0.5', 'axis[2]+0.5',
+      'chain: M1↔M2', 'chain: without M1', 'chain: without M2',
+    ]);
+  });
+});
