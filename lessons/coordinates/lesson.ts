@@ -118,6 +118,8 @@ export default defineLesson({
   formulas,
   prose: ['triads', 'right-hand', 'cartesian', 'spherical', 'cylindrical', 'undefined-angles', 'three-trap'],
   exercises: [
+    // the prediction is committed here, before P is moved and the panels show θ and φ
+    { id: 'predict', kind: 'choice', options: ['minus90-90', 'plus90-90', 'minus90-0'], answer: 'minus90-90' },
     {
       id: 'minus-y',
       kind: 'state',

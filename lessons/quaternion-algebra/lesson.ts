@@ -68,6 +68,18 @@ export interface AlgebraModel {
   annex: AnnexRun;
 }
 
+/** Examples: each one p and q, on the controls' 0.01 grid; its label is the text slot `example-<id>`. */
+export const PRESETS: readonly { id: string; p: Quat; q: Quat }[] = [
+  { id: 'ij', p: [0, 1, 0, 0], q: [0, 0, 1, 0] },
+  { id: 'parallel', p: [1, 0.5, 1, 0], q: [0.5, 1, 2, 0] },
+  { id: 'annex', p: [0, 1, 1, 1], q: [0, 0, -0.71, 0.71] },
+  { id: 'unit', p: [1, 0.5, 0.5, 1.5], q: [0.6, 0, 0.8, 0] },
+  { id: 'zero', p: [1, 0.5, 0.5, 1.5], q: [0, 0, 0, 0] },
+];
+
+/** What each example button sets, in one click (tests/unit/lessons/exercises-unsolved.test.ts checks none answers an exercise). */
+export const examples = PRESETS.map((x) => ({ id: x.id, patch: { p: x.p, q: x.q } }));
+
 export const params = [
   quaternion('p', { fr: 'p = [p₀, p⃗]', en: 'p = [p₀, p⃗]' }, { min: -2, max: 2, step: 0.01, default: [1, 0.5, 0.5, 1.5], allowZero: true }),
   quaternion('q', { fr: 'q = [q₀, q⃗]', en: 'q = [q₀, q⃗]' }, { min: -2, max: 2, step: 0.01, default: [0.5, -0.5, 1, 0.5], allowZero: true }),

@@ -10,19 +10,12 @@ import { formatExponent } from '../../src/kit/format';
 import type { Lang } from '../../src/kit/i18n';
 import type { PageContext } from '../../src/kit/lesson';
 import { h } from '../../src/kit/dom/html';
-import type { Quat } from '../../src/math/types';
 import { PRINTED_LINES } from './annex';
 import { createHamiltonTable } from './table';
-import type { AlgebraModel } from './lesson';
+import { PRESETS, type AlgebraModel } from './lesson';
 
-/** Examples: each one p and q, on the controls' 0.01 grid; its label is the text slot `example-<id>`. */
-export const PRESETS: readonly { id: string; p: Quat; q: Quat }[] = [
-  { id: 'ij', p: [0, 1, 0, 0], q: [0, 0, 1, 0] },
-  { id: 'parallel', p: [1, 0.5, 1, 0], q: [0.5, 1, 2, 0] },
-  { id: 'annex', p: [0, 1, 1, 1], q: [0, 0, -0.71, 0.71] },
-  { id: 'unit', p: [1, 0.5, 0.5, 1.5], q: [0.6, 0, 0.8, 0] },
-  { id: 'zero', p: [1, 0.5, 0.5, 1.5], q: [0, 0, 0, 0] },
-];
+// The examples (their p and q) are the lesson's, beside its exercises: lesson.ts's PRESETS.
+export { PRESETS };
 
 // The words are slots of the lesson's text (`examples-…`, `example-<id>`, `console-…`: lesson.ts's `partSlots`).
 
