@@ -5,6 +5,7 @@
  * declaration (lesson.ts) carries the rest. Text in French and English; pure data.
  */
 import type { Lang } from './i18n';
+import { frenchTypography } from './typography.ts';
 
 export interface CatalogueEntry {
   slug: string;
@@ -18,7 +19,7 @@ export interface CatalogueEntry {
   part: 'coordinates' | 'matrices' | 'camera' | 'projection' | 'quaternions' | 'deformations';
 }
 
-export const catalogue: readonly CatalogueEntry[] = [
+const entries: readonly CatalogueEntry[] = [
   {
     slug: 'coordinates',
     part: 'coordinates',
@@ -144,6 +145,17 @@ export const catalogue: readonly CatalogueEntry[] = [
     },
   },
 ];
+
+/** A French string of the catalogue as printed (typography.ts); its <sub> marks hold none of ; : ! ? ' « ». */
+const printed = (fr: string) => frenchTypography(fr);
+
+/** The entries as pages print them: French titles, summaries and slide titles with their typography. */
+export const catalogue: readonly CatalogueEntry[] = entries.map((e) => ({
+  ...e,
+  slides: e.slides.map(printed),
+  title: { ...e.title, fr: printed(e.title.fr) },
+  summary: { ...e.summary, fr: printed(e.summary.fr) },
+}));
 
 /**
  * The catalogue's entry of a lesson.

@@ -2,6 +2,8 @@
  * Languages of the interface. The French dictionary defines the keys; the English one is typed
  * against it, so a key missing in either language fails the type check.
  */
+import { frenchTypography } from './typography.ts';
+
 export type Lang = 'fr' | 'en';
 export const languages: readonly Lang[] = ['fr', 'en'];
 
@@ -12,7 +14,7 @@ const fr = {
     'Chaque leçon reprend une partie du cours : changez un angle, un axe ou un point de contrôle et regardez les matrices se mettre à jour à côté de la vue 3D.',
   conventionsTitle: 'Conventions',
   conventionsText:
-    'Monde z vers le haut comme sur les diapositives, vecteurs colonnes (P′ = M P), matrices stockées par colonnes comme WebGL, quaternions [q₀, q₁, q₂, q₃] partie réelle en tête.',
+    'Monde z vers le haut comme sur les diapositives, vecteurs colonnes (P′ = M P), matrices stockées par colonnes comme WebGL, quaternions [q₀, q₁, q₂, q₃] partie scalaire en tête.',
   lessonsHeading: 'Les leçons',
   lessonSoon: 'en préparation',
   lessonOpen: 'Ouvrir la leçon',
@@ -31,7 +33,7 @@ const fr = {
   reset: 'Valeurs par défaut',
   precision: 'Décimales',
   viewMode: 'Lecture des matrices',
-  viewWritten: 'Comme écrite (P′ = M P)',
+  viewWritten: 'Telle qu’écrite (P′ = M P)',
   viewTransposed: 'Transposée (P′ᵀ = Pᵀ Mᵀ)',
   viewMemory: 'Mémoire (16 flottants WebGL)',
   viewWrittenHelp: 'Vecteurs colonnes, la matrice telle que la diapositive l’écrit.',
@@ -146,7 +148,10 @@ const en: UiStrings = {
   footer: 'After “Univers Virtuels — Transformations”, A. Nédélec, ENIB (CERV).',
 };
 
-export const ui: Record<Lang, UiStrings> = { fr, en };
+/** The French strings as printed: typed with plain spaces and ', given their French typography here (typography.ts). */
+const frPrinted = Object.fromEntries(Object.entries(fr).map(([k, v]) => [k, frenchTypography(v)])) as UiStrings;
+
+export const ui: Record<Lang, UiStrings> = { fr: frPrinted, en };
 
 export function isLang(x: unknown): x is Lang {
   return x === 'fr' || x === 'en';

@@ -5,11 +5,14 @@
  * - formulas typeset by KaTeX (no KaTeX JavaScript reaches the page): `$inline$`, and
  *   `$$display$$`, which is a `<div class="formula">` when it stands alone as a block (the
  *   page makes a wide one a focusable scroller) and a `<span class="formula">` inside a line;
- * - `{{name}}`, a live value the page fills in: `<span class="live" data-live="name"></span>`.
+ * - `{{name}}`, a live value the page fills in: `<span class="live" data-live="name"></span>`;
+ * - in French text, the printed typography (typography.ts: a narrow no-break space before ; : ! ?
+ *   and inside « », the curly ’), on prose only: never in formulas, code or links' addresses.
  * Runs in Node (Vite plugin and unit tests); the input is the project's own text.
  */
 import katex from 'katex';
-import markdownIt, { type MarkdownIt, type StateBlock, type StateInline } from 'markdown-it';
+import markdownIt, { type MarkdownIt, type StateBlock, type StateCore, type StateInline } from 'markdown-it';
+import { frenchTypography } from '../typography.ts';
 
 export type Slots = Record<string, string>;
 
@@ -27,6 +30,22 @@ export function tex(source: string, displayMode = false, where = ''): string {
 /** What the rules know of where they are: the file and slot, for error messages. */
 interface RenderEnv {
   where: string;
+  /** The text's language: French prose gets its typography. */
+  lang?: 'fr' | 'en';
+}
+
+/** French prose: each text token of the inline content, whatever follows math, code or a live value. */
+function frenchProse(state: StateCore): void {
+  if ((state.env as unknown as RenderEnv | undefined)?.lang !== 'fr') return;
+  for (const block of state.tokens) {
+    if (block.type !== 'inline' || !block.children) continue;
+    block.children.forEach((t, k) => {
+      if (t.type !== 'text') return;
+      const before = block.children![k - 1];
+      const afterWord = before !== undefined && before.type !== 'softbreak' && before.type !== 'hardbreak';
+      t.content = frenchTypography(t.content, afterWord);
+    });
+  }
 }
 
 const DOLLAR = 0x24;
@@ -88,6 +107,7 @@ function lessonMarkdown(): MarkdownIt {
   // not in 'paragraph''s alt: a $$ right under a line of text stays in that paragraph, as a span.formula
   md.block.ruler.before('paragraph', 'math_block', mathBlock, { alt: ['reference', 'blockquote', 'list'] });
   const where = (env: unknown) => (env as RenderEnv | undefined)?.where ?? '';
+  md.core.ruler.push('french_prose', frenchProse);
   md.renderer.rules.math_inline = (tokens, i, _o, env) => tex(tokens[i]!.content, false, where(env));
   md.renderer.rules.math_display_inline = (tokens, i, _o, env) =>
     `<span class="formula">${tex(tokens[i]!.content, true, where(env))}</span>`;
@@ -102,13 +122,22 @@ const markdown = lessonMarkdown();
  * One slot's Markdown → HTML.
  * @param md the slot's Markdown
  * @param where the file and slot, named in a formula error
+ * @param lang the text's language ('fr': French typography on its prose)
  */
-export function renderMarkdown(md: string, where = ''): string {
-  return markdown.render(md, { where } satisfies RenderEnv).trim();
+export function renderMarkdown(md: string, where = '', lang: 'fr' | 'en' = 'en'): string {
+  return markdown.render(md, { where, lang } satisfies RenderEnv).trim();
 }
 
-/** A whole text file → its slots, in file order. Text before the first slot marker is an error. */
-export function parseLessonText(md: string, file = ''): Slots {
+/** The language of a lesson text file by its name: `text.fr.md` is French. */
+export function textLang(file: string): 'fr' | 'en' {
+  return /\.fr\.md$/.test(file) ? 'fr' : 'en';
+}
+
+/**
+ * A whole text file → its slots, in file order. Text before the first slot marker is an error.
+ * @param lang the file's language; by default read from its name (`text.fr.md`)
+ */
+export function parseLessonText(md: string, file = '', lang: 'fr' | 'en' = textLang(file)): Slots {
   const slots: Slots = {};
   const re = /^<!--\s*slot:\s*([A-Za-z0-9-]+)\s*-->\s*$/gm;
   const marks = [...md.matchAll(re)];
@@ -119,7 +148,7 @@ export function parseLessonText(md: string, file = ''): Slots {
     const id = m[1]!;
     if (id in slots) throw new Error(`${file}: slot "${id}" appears twice`);
     const end = k + 1 < marks.length ? marks[k + 1]!.index : md.length;
-    slots[id] = renderMarkdown(md.slice(m.index! + m[0].length, end), `${file}#${id}`);
+    slots[id] = renderMarkdown(md.slice(m.index! + m[0].length, end), `${file}#${id}`, lang);
   });
   return slots;
 }

@@ -17,6 +17,7 @@ describe('noticeText', () => {
     const n = { param: 'present', kind: 'invalid', given: 'yes', used: '0' } as const;
     expect(noticeText(n, [theta], 'fr', ui.fr)).toContain('le mode présentation (present)');
     expect(noticeText(n, [theta], 'en', ui.en)).toContain('presentation mode (present)');
-    expect(noticeText(n, [theta], 'fr', ui.fr)).toContain('« yes »');
+    // French quotes with their narrow no-break spaces (typography.ts)
+    expect(noticeText(n, [theta], 'fr', ui.fr)).toContain('«\u202Fyes\u202F»');
   });
 });
