@@ -238,6 +238,6 @@ export default defineLesson({
   text: { fr: () => import('./text.fr.md'), en: () => import('./text.en.md') },
   viewLabel: {
     fr: 'Vue 3D : à gauche (ou en haut), le centre O, le plan z = d, le point Pₒ, son image Pd et les triangles semblables de Thalès, avec la grille de cubes et son image ; à droite (ou en bas), l’image de la grille sur le plan de projection, avec ses points de fuite.',
-    en: '3D view: on the left (or at the top), the centre O, the plane z = d, the point Pₒ, its image Pd and the similar triangles of Thalès, with the grid of cubes and its image; on the right (or at the bottom), the picture of the grid on the projection plane, with its vanishing points.',
+    en: '3D view: on the left (or at the top), the centre O, the plane z = d, the point Pₒ, its image Pd and the similar triangles of Thales, with the grid of cubes and its image; on the right (or at the bottom), the picture of the grid on the projection plane, with its vanishing points.',
   },
 });
