@@ -64,6 +64,15 @@ export const createScene = defineScene<QuaternionMatrixModel>((ctx) => {
   const axisLabel = createLabel('q⃗', { color: AXIS_INK, height: 0.34, italic: true });
   const backLabel = createLabel('+q', { color: BACK_COLOR, height: 0.3 });
   const angleLabel = createLabel('θ', { color: AXIS_INK, height: 0.24, anchor: [0, 0.5] });
+  // the angle's label in the page's language: a decimal comma in French
+  let lang = ctx.lang;
+  let shownAngle: number | null = null;
+  const writeAngle = () => {
+    if (shownAngle === null) return;
+    const deg = (shownAngle * 180) / Math.PI;
+    const digits = deg.toFixed(deg >= 100 ? 1 : 2);
+    angleLabel.setText(`θ = ${lang === 'fr' ? digits.replace('.', ',') : digits}°`);
+  };
 
   // the whole axis line, through O in both directions (thin, so the arrow stays the one to read)
   const axisLine = createSegments(1, new LineBasicMaterial({ color: AXIS_INK, transparent: true, opacity: 0.45 }));
@@ -109,7 +118,8 @@ export const createScene = defineScene<QuaternionMatrixModel>((ctx) => {
         const centre = scaleV(u, 1.95);
         const start = addV(centre, scaleV(perpendicular(u), 0.68));
         arc.update(centre, start, start, u, angle);
-        angleLabel.setText(`θ = ${((angle * 180) / Math.PI).toFixed(angle * 180 / Math.PI >= 100 ? 1 : 2)}°`);
+        shownAngle = angle;
+        writeAngle();
         angleLabel.setPosition(addV(start, scaleV(perpendicular(u), 0.12)));
       }
 
@@ -150,6 +160,10 @@ export const createScene = defineScene<QuaternionMatrixModel>((ctx) => {
         else place(IDENTITY);
       }
       lastStep = step;
+    },
+    setLang(l) {
+      lang = l;
+      writeAngle();
     },
     dispose() {
       stopAnimation?.();
