@@ -13,6 +13,9 @@ export default {
   norm: { tex: '\\|\\mathbf q\\| = \\sqrt{\\mathbf q\\bar{\\mathbf q}} = \\sqrt{q_0^2 + q_1^2 + q_2^2 + q_3^2}' },
   inv: { tex: '\\mathbf q^{-1} = \\dfrac{\\bar{\\mathbf q}}{\\|\\mathbf q\\|^2}' },
   qqInv: { tex: '\\mathbf q\\,\\mathbf q^{-1} = [1, (0, 0, 0)]' },
+  // the annex's __div__: self*(1./abs(other)**2*other.conjugate()), the divisor on the right
+  divide: { tex: '\\mathbf p / \\mathbf q = \\mathbf p\\,\\dfrac{\\bar{\\mathbf q}}{\\|\\mathbf q\\|^2} = \\mathbf p\\,\\mathbf q^{-1}' },
+  qInvP: { tex: '\\mathbf q^{-1}\\,\\mathbf p' },
   pairs: {
     tex: "\\begin{gathered}\\mathbf p = a + b\\,\\mathbf j,\\quad a = p_0 + p_1\\mathbf i,\\ b = p_2 + p_3\\mathbf i\\\\ \\mathbf{pq} = c + d\\,\\mathbf j,\\quad c = a a' - b\\,\\overline{b'},\\ d = a b' + b\\,\\overline{a'}\\end{gathered}",
   },

@@ -15,20 +15,22 @@
  * - `qNorm`            ‖q‖ (one number)
  * - `qInv`             q⁻¹ = q̄/‖q‖²  (null, shown —, when q = 0)
  * - `qqInv`            q q⁻¹, the check [1, (0, 0, 0)] (null when q = 0)
+ * - `pOverQ`           p / q = p q⁻¹, the annex's __div__ (null when q = 0)
+ * - `qInvP`            q⁻¹ p, the other order, which p / q is not (null when q = 0)
  * - `complexPair`      pq computed by the annex's pairs: c = a a' − b conj(b'), d = a b' + b conj(a')
  * - `pairGap`          max |complexPair − pq| over the four components
  * - `qpqInv`           q p q⁻¹ from the controls (the annex's rotation; null when q = 0)
  * - `annexQP`, `annexResult`, `annexPoint`, `annexGap`: the annex's test with its own numbers
  *   (Q*P, Q*P*Q⁻¹, its vector part, and the largest gap to the printed digits)
  */
-import { add, complexPairMul, conjugate, inverse, mul, norm, sub, toComplexPair, vectorPart } from '../../src/math/quaternion';
+import { add, complexPairMul, conjugate, divide, inverse, mul, norm, sub, toComplexPair, vectorPart } from '../../src/math/quaternion';
 import { cross, dot, length, scale } from '../../src/math/vec3';
 import type { Quat, Vec3 } from '../../src/math/types';
 import { defineLesson } from '../../src/kit/lesson';
 import { quaternion } from '../../src/kit/params';
 import { formatExponent, formatNumber, formatQuaternion, listSeparator, MINUS } from '../../src/kit/format';
 import type { Lang } from '../../src/kit/i18n';
-import { runAnnex, type AnnexRun } from './annex';
+import { classLines, runAnnex, type AnnexRun } from './annex';
 import formulas from './formulas.ts?tex';
 
 export interface AlgebraModel {
@@ -57,6 +59,12 @@ export interface AlgebraModel {
   qqInv: Quat | null;
   /** max |q q⁻¹ − [1, (0, 0, 0)]|, null for q = 0. */
   qqInvGap: number | null;
+  /** p / q = p q⁻¹ (the annex's __div__), null for q = 0. */
+  pOverQ: Quat | null;
+  /** q⁻¹ p, null for q = 0: equal to p / q only when p⃗ ∧ q⃗ = 0. */
+  qInvP: Quat | null;
+  /** The rest of the annex's class on p and q, as a Python session prints it (annex.ts, `classLines`). */
+  classLines: string[];
   /** q p q⁻¹ (p as a whole quaternion, as the annex computes it), null for q = 0. */
   qpqInv: Quat | null;
   /** The rotation q p q⁻¹ applies to p⃗: angle 2 atan2(‖q⃗‖, q0) about q⃗/‖q⃗‖ (null when q⃗ = 0 or q = 0). */
@@ -108,6 +116,9 @@ export function compute(v: { p: Quat; q: Quat }): AlgebraModel {
     qInv, qqInv,
     qqInvGap: qqInv === null ? null : maxAbs(sub(qqInv, [1, 0, 0, 0])),
     qpqInv,
+    pOverQ: divide(p, q),
+    qInvP: qInv === null ? null : mul(qInv, p),
+    classLines: classLines(p, q),
     rotation: qInv !== null && qL > 0 ? { axis: scale(qVec, 1 / qL), theta: 2 * Math.atan2(qL, q[0]) } : null,
     complexPair,
     pairGap: maxAbs(sub(complexPair, pq)),
@@ -145,7 +156,7 @@ export default defineLesson({
   compute,
   // the words of the examples and of the annex's console (page.ts), and of Hamilton's table (table.ts)
   partSlots: [
-    'examples-heading', 'examples-note', 'examples-loaded', 'console-title', 'console-printed', 'console-ours', 'console-gap',
+    'examples-heading', 'examples-note', 'examples-loaded', 'console-title', 'console-printed', 'console-ours', 'console-gap', 'console-class',
     'example-ij', 'example-parallel', 'example-annex', 'example-unit', 'example-zero',
     'table-title', 'table-hint', 'table-caption', 'table-corner', 'table-neutral', 'table-square', 'table-pair-cycle',
     'table-pair-against', 'table-in-pq', 'table-sum-pq', 'table-sum-qp', 'table-same', 'table-differ',
@@ -164,6 +175,8 @@ export default defineLesson({
     { name: 'qNorm', kind: 'scalar', value: (m) => m.qNorm, formula: 'norm', steps: [2] },
     { name: 'qInv', kind: 'vector', value: (m) => m.qInv, formula: 'inv', steps: [2] },
     { name: 'qqInv', kind: 'vector', value: (m) => m.qqInv, formula: 'qqInv', steps: [2] },
+    { name: 'pOverQ', kind: 'vector', value: (m) => m.pOverQ, formula: 'divide', steps: [2] },
+    { name: 'qInvP', kind: 'vector', value: (m) => m.qInvP, formula: 'qInvP', steps: [2] },
     { name: 'complexPair', kind: 'vector', value: (m) => m.complexPair, formula: 'pairs', steps: [3] },
     { name: 'pairGap', kind: 'scalar', value: (m) => m.pairGap, formula: 'pairGap', steps: [3] },
     { name: 'qpqInv', kind: 'vector', value: (m) => m.qpqInv, formula: 'qpqInv', steps: [4] },
@@ -173,7 +186,7 @@ export default defineLesson({
     { name: 'annexGap', kind: 'scalar', value: (m) => m.annex.gap, formula: 'annexGap', steps: [4] },
   ],
   formulas,
-  prose: ['rules', 'group', 'product', 'commute', 'pairs', 'annex'],
+  prose: ['rules', 'group', 'product', 'commute', 'pairs', 'annex', 'class'],
   exercises: [
     { id: 'ji', kind: 'choice', options: ['k', 'minus-k', 'i', 'minus-one'], answer: 'minus-k' },
     {
@@ -205,6 +218,7 @@ export default defineLesson({
     qqInvGap: formatExponent(m.qqInvGap, lang),
     qNorm2: m.qNorm === 0 ? '0' : formatNumber(m.qNorm * m.qNorm, 4, lang),
     annexGap: formatExponent(m.annex.gap, lang),
+    pOverQ: formatQuaternion(m.pOverQ, 2, lang),
     normProduct: `${formatNumber(norm(m.pq), 4, lang)} = ${formatNumber(m.pNorm, 4, lang)} × ${formatNumber(m.qNorm, 4, lang)}`,
   }),
   scene: () => import('./scene'),

@@ -4,7 +4,8 @@
  *   follows, and nothing here holds lesson state;
  * - Hamilton's table (table.ts);
  * - the annex's console: the lines the slide shows the Python program printing, and the same
- *   lines printed from this page's port of the class (annex.ts), with the largest gap.
+ *   lines printed from this page's port of the class (annex.ts), with the largest gap; then the
+ *   rest of the class (abs, inverse, /, **) on the controls' p and q, as a Python session prints it.
  */
 import { formatExponent } from '../../src/kit/format';
 import type { Lang } from '../../src/kit/i18n';
@@ -71,6 +72,8 @@ export function mountExtras(ctx: PageContext<AlgebraModel>): Extras {
   const ours = h('pre', { class: 'qa-console', 'data-console': 'ours' });
   const gapLabel = h('span');
   const gapValue = h('span', { class: 'live', 'data-console': 'gap' });
+  const classTitle = h('p', { class: 'qa-console__title' });
+  const session = h('pre', { class: 'qa-console', 'data-console': 'class' });
   const consoleFigure = h(
     'figure',
     { class: 'panel panel--wide qa-console-panel', id: 'qa-console' },
@@ -80,6 +83,8 @@ export function mountExtras(ctx: PageContext<AlgebraModel>): Extras {
     oursTitle,
     h('div', { class: 'qa-console__scroll', tabindex: 0, role: 'group', 'aria-label': 'JavaScript' }, ours),
     h('p', { class: 'qa-console__gap' }, gapLabel, gapValue),
+    classTitle,
+    h('div', { class: 'qa-console__scroll', tabindex: 0, role: 'group', 'aria-label': 'python' }, session),
   );
   ctx.place(consoleFigure, { afterPanel: 'annexGap' });
 
@@ -96,9 +101,12 @@ export function mountExtras(ctx: PageContext<AlgebraModel>): Extras {
         printedTitle.textContent = w('console-printed');
         oursTitle.textContent = w('console-ours');
         gapLabel.textContent = `${w('console-gap')} `;
+        classTitle.textContent = w('console-class');
       }
       const lines = model.annex.lines.join('\n');
       if (ours.textContent !== lines) ours.textContent = lines;
+      const sessionText = model.classLines.join('\n');
+      if (session.textContent !== sessionText) session.textContent = sessionText;
       gapValue.textContent = formatExponent(model.annex.gap, l);
       table.update(model.p, model.q, model.pq, model.qp, l);
     },

@@ -138,6 +138,39 @@ export function inverse(q: Quat): Quat | null {
 }
 
 /**
+ * Right division p / q = p q⁻¹ = p q̄ / ‖q‖², as the annex's class defines it ("Quaternions :
+ * Classe", __div__: `self*(1./abs(other)**2*other.conjugate())`, i.e. self times q̄/‖q‖²).
+ * Trap: the product does not commute, so p q⁻¹ and q⁻¹ p differ in general (they agree when
+ * p⃗ ∧ q⃗ = 0); "p / q" on the slide is the first one. (p / q) q = p.
+ * @param p the dividend
+ * @param q the divisor
+ * @returns p q⁻¹, or null when q has no inverse (q = 0; see `inverse`)
+ */
+export function divide(p: Quat, q: Quat): Quat | null {
+  const qInv = inverse(q);
+  return qInv === null ? null : mul(p, qInv);
+}
+
+/**
+ * Integer power qⁿ = q q … q (n factors), the annex's __pow__ (`r=1; for i in range(n): r=r*self`),
+ * with q⁰ = [1, (0, 0, 0)]. Powers of one quaternion commute with each other, so the order of the
+ * factors does not matter; for a unit q = [cos(θ/2), sin(θ/2) u⃗], qⁿ rotates by nθ about u⃗.
+ * A negative n gives (q⁻¹)^|n|, where the annex's loop, run zero times, returns 1 (its trap).
+ * @param q the quaternion
+ * @param n the exponent, an integer (any sign)
+ * @returns qⁿ, or null when n < 0 and q has no inverse (q = 0)
+ * @throws RangeError when n is not an integer
+ */
+export function power(q: Quat, n: number): Quat | null {
+  if (!Number.isInteger(n)) throw new RangeError(`power: the exponent must be an integer, got ${n}`);
+  const base = n < 0 ? inverse(q) : q;
+  if (base === null) return null;
+  let r = identity();
+  for (let k = 0; k < Math.abs(n); k++) r = mul(r, base);
+  return r;
+}
+
+/**
  * Unit quaternion q / ‖q‖.
  * @returns null for the zero quaternion or a non-finite q
  */

@@ -7,6 +7,7 @@ import {
   add,
   complexPairMul,
   conjugate,
+  divide,
   dot,
   fromAxisAngle,
   fromComplexPair,
@@ -21,6 +22,7 @@ import {
   mulInto,
   norm,
   normalize,
+  power,
   rotatePoint,
   rotatePointUnit,
   rotatePointUnitInto,
@@ -704,5 +706,63 @@ describe('fromVector, vectorPart, identity', () => {
     );
     expect(identity()).toEqual([1, 0, 0, 0]);
     expect(toThree(identity()).equals(new Quaternion())).toBe(true); // three's identity is (0,0,0,1)
+  });
+});
+
+describe('divide and power (the annex\'s class: __div__, __pow__)', () => {
+  it('p / q is p q⁻¹: gl-matrix quat.multiply(p, quat.invert(q)), and (p / q) q = p', () => {
+    fc.assert(
+      fc.property(quatArb, quatArb, (p, q) => {
+        const d = divide(p, q)!;
+        const ref = fromGlm(glQuat.multiply(glOut(), glm(p), glQuat.invert(glOut(), glm(q))));
+        const size = Math.max(1, norm(p) / norm(q));
+        expect(d).toBeCloseToArray(ref, 1e-12 * size);
+        expect(mul(d, q)).toBeCloseToArray(p, 1e-12 * Math.max(1, norm(p)));
+        expect(divide(q, q)!).toBeCloseToArray(identity(), 1e-14);
+      }),
+    );
+  });
+
+  it('the divisor is on the right: p / q = q⁻¹ p only when the vector parts are parallel', () => {
+    const p: Quat = [1, 0.5, 0.5, 1.5];
+    const q: Quat = [0.5, -0.5, 1, 0.5];
+    expect(divide(p, q)!).not.toBeCloseToArray(mul(inverse(q)!, p), 1e-3);
+    const parallel: Quat = [2, 1, 1, 3]; // vector part 2 × p⃗'s
+    expect(divide(p, parallel)!).toBeCloseToArray(mul(inverse(parallel)!, p), 1e-15);
+  });
+
+  it('q = 0 has no inverse: divide and negative powers return null, q⁰ is still 1', () => {
+    expect(divide([1, 2, 3, 4], [0, 0, 0, 0])).toBeNull();
+    expect(power([0, 0, 0, 0], -1)).toBeNull();
+    expect(power([0, 0, 0, 0], 0)).toEqual([1, 0, 0, 0]);
+    expect(power([0, 0, 0, 0], 3)).toEqual([0, 0, 0, 0]);
+  });
+
+  it('a non-integer exponent is an argument of the wrong kind', () => {
+    expect(() => power([1, 0, 0, 0], 0.5)).toThrow(RangeError);
+    expect(() => power([1, 0, 0, 0], Number.NaN)).toThrow(RangeError);
+  });
+
+  it('qⁿ of a rotation quaternion turns n times as far: three.js setFromAxisAngle(u, nθ)', () => {
+    fc.assert(
+      fc.property(axisArb, angleArb, fc.integer({ min: -6, max: 6 }), (axis, theta, n) => {
+        const u = new Vector3(...axis).normalize();
+        const ref = fromThree(new Quaternion().setFromAxisAngle(u, n * theta));
+        expect(power(fromAxisAngle(axis, theta)!, n)!).toBeCloseToArray(ref, 1e-12);
+      }),
+    );
+  });
+
+  it('qᵐ⁺ⁿ = qᵐ qⁿ, ‖qⁿ‖ = ‖q‖ⁿ, q¹ = q, q⁻¹ = inverse(q)', () => {
+    const small = fc.tuple(coord(1.5), coord(1.5), coord(1.5), coord(1.5)).filter((q) => Math.hypot(...q) > 0.3) as fc.Arbitrary<Quat>;
+    fc.assert(
+      fc.property(small, fc.integer({ min: -4, max: 4 }), fc.integer({ min: -4, max: 4 }), (q, m, n) => {
+        const size = Math.max(1, norm(q), 1 / norm(q)) ** (Math.abs(m) + Math.abs(n));
+        expect(power(q, m + n)!).toBeCloseToArray(mul(power(q, m)!, power(q, n)!), 1e-12 * size);
+        expect(norm(power(q, n)!)).toBeCloseTo(norm(q) ** n, 10);
+        expect(power(q, 1)).toEqual(mul(identity(), q));
+        expect(power(q, -1)!).toBeCloseToArray(inverse(q)!, 1e-15 * size);
+      }),
+    );
   });
 });
