@@ -23,4 +23,8 @@ export default {
   },
   maxDiff: { tex: '\\max_{i,j}\\,\\bigl|\\,([M_u][R_u][R_z][T])_{ij} - C_{ij}\\bigr|' },
   frame: { tex: '\\vec U = (-\\sin\\theta,\\ \\cos\\theta,\\ 0)' },
+  // slide "Calcul du plan de caméra (U, V)", case 1: default viewing direction CO
+  planeN: { tex: '\\vec N = \\dfrac{\\overrightarrow{CO}}{\\|\\overrightarrow{CO}\\|}' },
+  planeU: { tex: '\\vec U = \\dfrac{\\vec N\\wedge\\vec k}{\\|\\vec N\\wedge\\vec k\\|}' },
+  planeV: { tex: '\\vec V = \\vec U\\wedge\\vec N' },
 };

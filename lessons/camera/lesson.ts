@@ -3,7 +3,7 @@
  * Caméra"): ρ, θ, φ place the camera on a sphere around O, looking at O; C = Mu·Ru·Rz·T, stepped
  * one factor at a time, against the closed form.
  */
-import { cameraFactors, cameraMatrix, cameraPosition } from '../../src/math/camera';
+import { cameraFactors, cameraMatrix, cameraPlane, cameraPosition, type CameraFrame } from '../../src/math/camera';
 import { product } from '../../src/math/mat4';
 import { cross, dot } from '../../src/math/vec3';
 import type { Mat4, Vec3 } from '../../src/math/types';
@@ -37,6 +37,10 @@ export interface CameraModel {
   handedness: number;
   /** φ = 0 or φ = 180°: the camera looks straight down or up, N ∥ k. */
   pole: 'north' | 'south' | null;
+  /** The slide "Calcul du plan de caméra (U, V)", case 1 (N = CO/‖CO‖): null at the poles, where N ∧ k = 0. */
+  plane: CameraFrame | null;
+  /** The largest gap between the plane's U, V, N and the rows of C (null at the poles): rounding only. */
+  planeGap: number | null;
 }
 
 export const params = [
@@ -65,10 +69,13 @@ export function compute(p: { rho: number; theta: number; phi: number }): CameraM
   const world: Frame = { U: [1, 0, 0], V: [0, 1, 0], N: [0, 0, 1], origin: [0, 0, 0] };
   const stepFrames = [world, frameOf(T, position), frameOf(product(Rz, T), position), frameOf(product(Ru, Rz, T), position), frameOf(prod, position)];
   const [U, V, N] = rowsOf(C) as [Vec3, Vec3, Vec3];
+  const plane = cameraPlane(position);
+  const planeGap = plane && Math.max(...[...plane.U, ...plane.V, ...plane.N].map((x, k) => Math.abs(x - [...U, ...V, ...N][k]!)));
   return {
     position, T, Rz, Ru, Mu, product: prod, C, maxDiff, stepFrames,
     handedness: dot(cross(U, V), N),
     pole: p.phi === 0 ? 'north' : p.phi === 180 ? 'south' : null,
+    plane, planeGap,
   };
 }
 
@@ -87,9 +94,13 @@ export default defineLesson({
     { name: 'MuRuRzT', kind: 'matrix', value: (m) => m.product, formula: 'product', code: true },
     { name: 'C', kind: 'matrix', value: (m) => m.C, formula: 'C', steps: [4], code: true },
     { name: 'maxDiff', kind: 'scalar', value: (m) => m.maxDiff, formula: 'maxDiff' },
+    // the slide "Calcul du plan de caméra (U, V)", case 1, before the factors
+    { name: 'N', kind: 'vector', value: (m) => m.plane?.N ?? null, formula: 'planeN', steps: [0] },
+    { name: 'U', kind: 'vector', value: (m) => m.plane?.U ?? null, formula: 'planeU', steps: [0] },
+    { name: 'V', kind: 'vector', value: (m) => m.plane?.V ?? null, formula: 'planeV', steps: [0] },
   ],
   formulas,
-  prose: ['factors', 'handedness', 'three-mapping', 'poles'],
+  prose: ['plane', 'factors', 'handedness', 'three-mapping', 'poles'],
   exercises: [
     {
       id: 'look-minus-x',
@@ -110,6 +121,8 @@ export default defineLesson({
     U: formatVector(rowsOf(m.C)[0]!, 2, lang),
     handedness: formatNumber(m.handedness, 2, lang),
     maxDiff: formatExponent(m.maxDiff, lang),
+    planeN: formatVector(m.plane?.N ?? null, 2, lang),
+    planeGap: formatExponent(m.planeGap, lang),
   }),
   scene: () => import('./scene'),
   text: { fr: () => import('./text.fr.md'), en: () => import('./text.en.md') },

@@ -12,11 +12,11 @@ import { lookAtFrame, lookAtFrameFixed, lookAtMatrix } from '../../src/math/came
 import { cartesianToSpherical, handedness, tripleProduct } from '../../src/math/coordinates';
 import { frameMatrix } from '../../src/math/frames';
 import { invert, multiply } from '../../src/math/mat4';
-import { normalize, sub } from '../../src/math/vec3';
+import { dot, normalize, sub } from '../../src/math/vec3';
 import type { Mat4, Vec3 } from '../../src/math/types';
 import { defineLesson } from '../../src/kit/lesson';
 import { degrees, vec3 } from '../../src/kit/params';
-import { formatNumber, formatVector } from '../../src/kit/format';
+import { formatDegrees, formatNumber, formatVector } from '../../src/kit/format';
 import type { Lang } from '../../src/kit/i18n';
 import formulas from './formulas.ts?tex';
 
@@ -65,6 +65,13 @@ export interface LookAtModel {
   degenerate: 'same-point' | 'down' | 'up' | null;
   /** The camera lesson's ρ, θ, φ for the same position of the eye relative to the target. */
   camera: CameraLink;
+  /**
+   * The slide "Calcul du plan de caméra (U, V)": this page is its case 2 (N chosen, towards O′);
+   * case 1 from the same eye looks at O instead, N = CO/‖CO‖ (null when C = O).
+   */
+  defaultN: Vec3 | null;
+  /** The angle between the chosen N and the default one, in degrees (null when either is undefined). */
+  angleToDefault: number | null;
 }
 
 // The eye box and the target box keep ‖eye − target‖ ≤ 11√3 ≈ 19.05, inside the camera lesson's ρ ≤ 20.
@@ -105,6 +112,8 @@ export function compute(p: { eye: Vec3; target: Vec3 }): LookAtModel {
   let degenerate: LookAtModel['degenerate'] = null;
   if (N === null) degenerate = 'same-point';
   else if (slide === null) degenerate = N[2] < 0 ? 'down' : 'up';
+  const defaultN = normalize(sub([0, 0, 0], eye));
+  const angleToDefault = N && defaultN ? (Math.acos(Math.min(1, Math.max(-1, dot(N, defaultN)))) * 180) / Math.PI : null;
   return {
     eye, target, sight, N,
     U: slide?.U ?? null,
@@ -116,6 +125,7 @@ export function compute(p: { eye: Vec3; target: Vec3 }): LookAtModel {
     mirror: Cinv && Cslide ? multiply(Cinv, Cslide) : null,
     degenerate,
     camera: cameraLink(eye, target),
+    defaultN, angleToDefault,
   };
 }
 
@@ -154,7 +164,7 @@ export default defineLesson({
     { name: 'C', kind: 'matrix', value: (m) => m.C, formula: 'C', steps: [3], code: true },
   ],
   formulas,
-  prose: ['slide', 'notation', 'handedness', 'picture', 'fix', 'degenerate', 'camera-link'],
+  prose: ['slide', 'notation', 'handedness', 'picture', 'fix', 'degenerate', 'camera-link', 'plane-cases'],
   exercises: [
     {
       id: 'right-is-j',
@@ -175,6 +185,8 @@ export default defineLesson({
     eye: formatVector(m.eye, 2, lang),
     target: formatVector(m.target, 2, lang),
     N: formatVector(m.N, 2, lang),
+    defaultN: formatVector(m.defaultN, 2, lang),
+    angleToDefault: m.angleToDefault === null ? DASH : formatDegrees(m.angleToDefault, 2, lang),
     U: formatVector(m.U, 2, lang),
     V: formatVector(m.V, 2, lang),
     Vfix: formatVector(m.Vfix, 2, lang),

@@ -52,7 +52,7 @@ export const catalogue: readonly CatalogueEntry[] = [
   {
     slug: 'camera',
     part: 'camera',
-    slides: ['Matrice de caméra : direction de visée par défaut', 'Translation au point d’observation', 'Rotation autour de l’axe k de WCS', 'Rotation autour de l’axe U de CCS', 'Inversion de l’axe U de CCS', 'Matrice de Caméra'],
+    slides: ['Calcul du plan de caméra (U, V)', 'Matrice de caméra : direction de visée par défaut', 'Translation au point d’observation', 'Rotation autour de l’axe k de WCS', 'Rotation autour de l’axe U de CCS', 'Inversion de l’axe U de CCS', 'Matrice de Caméra'],
     title: { fr: 'Matrice de caméra', en: 'The camera matrix' },
     summary: {
       fr: 'ρ, θ, φ : la caméra construite facteur par facteur, T, R<sub>z</sub>, R<sub>u</sub> puis M<sub>u</sub>.',
@@ -62,7 +62,7 @@ export const catalogue: readonly CatalogueEntry[] = [
   {
     slug: 'look-at',
     part: 'camera',
-    slides: ['Choix de direction de visée', 'Matrice de Caméra'],
+    slides: ['Calcul du plan de caméra (U, V)', 'Choix de direction de visée', 'Matrice de Caméra'],
     title: { fr: 'Choisir la direction de visée', en: 'Choosing where to look' },
     summary: {
       fr: 'N, U, V à partir d’une position et d’un point visé ; l’orientation du repère et le cas dégénéré.',

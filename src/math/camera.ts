@@ -2,7 +2,7 @@
  * The camera matrix C: world (WCS) -> camera (CCS). Slides "Matrice de caméra : direction de
  * visée par défaut", "Translation au point d'observation", "Rotation autour de l'axe k de WCS",
  * "Rotation autour de l'axe U de CCS", "Inversion de l'axe U de CCS", "Matrice de Caméra",
- * "Choix de direction de visée".
+ * "Choix de direction de visée", and the overview "Calcul du plan de caméra (U, V)" (`cameraPlane`).
  *
  * Conventions: Mat4 is column-major, column vectors, P_c = C P_w. The world is z-up; the camera
  * sits at C = ρ(sin φ cos θ, sin φ sin θ, cos φ) (θ azimuth from x, φ polar angle from z).
@@ -235,6 +235,29 @@ export function lookAtFrameFixed(N: Vec3, up: Vec3 = K): CameraFrame | null {
   if (U === null) return null;
   const V = normalize(cross(U, n)); // unit already (U ⊥ N, both unit); normalising removes rounding
   return V === null ? null : { U, V, N: n };
+}
+
+/** Which case of the slide "Calcul du plan de caméra (U, V)" a camera plane was computed in. */
+export type CameraPlaneCase = 'default' | 'chosen';
+
+/**
+ * The camera plane (U, V) and the viewing direction N, in the two cases of the slide "Calcul du
+ * plan de caméra (U, V)":
+ * 1. camera position OC, default viewing direction CO: N = CO/‖CO‖ = −OC/‖OC‖ (the camera looks
+ *    at the world origin; slide "Matrice de caméra : direction de visée par défaut");
+ * 2. camera position OC, chosen viewing direction N (slide "Choix de direction de visée").
+ * In both, U = N ∧ k/‖N ∧ k‖ (horizontal: the picture does not tilt) and V = U ∧ N (the fix of
+ * `lookAtFrameFixed`, so V points up and the frame is the closed form's, left-handed: U ∧ V = −N).
+ * For C = cameraPosition(ρ, θ, φ) with 0 < φ < π, case 1 gives the rows of cameraMatrix(ρ, θ, φ).
+ * @param position the camera position OC (world units)
+ * @param direction the chosen viewing direction N, any length (case 2); omitted: case 1
+ * @returns {U, V, N} and the case, or null when there is no direction (C = O in case 1, N = 0 in
+ *   case 2) or N ∥ k (‖N ∧ k‖ ≤ 1e-12·‖N‖: looking straight down or up, U undefined)
+ */
+export function cameraPlane(position: Vec3, direction?: Vec3): (CameraFrame & { readonly case: CameraPlaneCase }) | null {
+  const N = direction ?? sub([0, 0, 0], position);
+  const frame = lookAtFrameFixed(N);
+  return frame === null ? null : { ...frame, case: direction === undefined ? 'default' : 'chosen' };
 }
 
 /**
