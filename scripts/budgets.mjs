@@ -4,7 +4,7 @@
 //    the site is served from dist/ with gzip, like any production host;
 //  - script time of one parameter change (the kit's `lesson-update` measure: model, panels, scene update);
 //  - Lighthouse 12 scores, mobile and desktop presets, in headless Chromium.
-// Usage: node scripts/budgets.mjs [path ...]   (default: / and every lesson). Prints a Markdown table.
+// Usage: node scripts/budgets.mjs [path ...]   (default: /, /course/ and every lesson). Prints a Markdown table.
 import { readFileSync, readdirSync, existsSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
 import { resolve } from 'node:path';
@@ -18,7 +18,7 @@ import { startStaticServer } from './static-server.mjs';
 const root = resolve(import.meta.dirname, '..');
 const lessonDir = (d) => resolve(process.env.DIST_DIR ? resolve(process.env.DIST_DIR) : resolve(root, 'dist'), 'lessons', d);
 const lessons = existsSync(lessonDir('')) ? readdirSync(lessonDir('')).filter((d) => existsSync(resolve(lessonDir(d), 'index.html'))) : [];
-const paths = process.argv.slice(2).length ? process.argv.slice(2) : ['/', ...lessons.map((s) => `/lessons/${s}/`)];
+const paths = process.argv.slice(2).length ? process.argv.slice(2) : ['/', '/course/', ...lessons.map((s) => `/lessons/${s}/`)];
 const skipLighthouse = process.env.SKIP_LIGHTHOUSE === '1';
 
 // dist/ served with gzip, as a real host would (vite preview does not compress)

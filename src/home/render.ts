@@ -6,6 +6,7 @@
 import { catalogue, type CatalogueEntry } from '../kit/catalogue.ts';
 import { ui, type Lang, type UiKey } from '../kit/i18n.ts';
 import { thumbnail } from './thumbnails.ts';
+import { words as courseWords } from '../course/content.ts';
 
 const partKey: Record<CatalogueEntry['part'], UiKey> = {
   coordinates: 'partCoordinates',
@@ -55,6 +56,7 @@ export function renderHome(lang: Lang, built: readonly string[]): string {
 <header class="site-header"><div class="site-header__inner"><div><h1 class="site-title">${s.siteTitle}</h1><p class="site-subtitle">${s.siteSubtitle}</p></div>
 <button type="button" class="lang-switch" data-switch-to="${other}" lang="${other}">${s.switchTo}</button></div></header>
 <main class="home"><p class="home__intro">${s.homeIntro}</p>
+<p class="home__course"><a href="course/?lang=${lang}">${courseWords[lang].homeLink}</a></p>
 <aside class="home__conventions" aria-label="${s.conventionsTitle}"><h2>${s.conventionsTitle}</h2><p>${s.conventionsText}</p></aside>
 <h2 class="home__heading">${s.lessonsHeading}</h2><div class="lesson-parts">${lessonParts(lang, built)}</div></main>
 <footer class="site-footer"><p>${s.footer}</p></footer></div>`;

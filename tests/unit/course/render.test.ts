@@ -1,0 +1,44 @@
+// The course page's HTML (src/course/render.ts): lessons come from the catalogue by part and by
+// slug, a lesson the build lacks is named without a link, and the French text keeps its spaces.
+import { describe, expect, it } from 'vitest';
+import { catalogue } from '../../../src/kit/catalogue';
+import { conclusion, words } from '../../../src/course/content';
+import { renderCourse } from '../../../src/course/render';
+
+const slugsIn = (html: string, cls: string) => [...html.matchAll(new RegExp(`class="${cls}[^"]*"[^>]*data-slug="([a-z-]+)"`, 'g'))].map((m) => m[1]);
+
+describe('renderCourse', () => {
+  it('lists every catalogue lesson once under the parts, in the catalogue’s order, linked only when built', () => {
+    const built = ['camera', 'barr'];
+    const html = renderCourse('fr', built);
+    const lists = [...html.matchAll(/<ol class="course-lessons">(.*?)<\/ol>/g)].map((m) => m[1]!);
+    expect(lists).toHaveLength(conclusion.length);
+    expect(lists.flatMap((l) => [...l.matchAll(/data-slug="([a-z-]+)"/g)].map((m) => m[1]))).toEqual(catalogue.map((e) => e.slug));
+    const links = [...html.matchAll(/<a class="course-lesson" href="([^"]+)"/g)].map((m) => m[1]);
+    expect(new Set(links)).toEqual(new Set(['../lessons/camera/?lang=fr', '../lessons/barr/?lang=fr']));
+    expect(slugsIn(html, 'course-lesson course-lesson--soon')).toContain('ffd');
+  });
+
+  it('a point’s slug the catalogue does not have is left out, not a broken link', () => {
+    const part = conclusion[2]!;
+    const saved = part.points[0]!.slugs;
+    (part.points[0] as { slugs: readonly string[] }).slugs = [...saved, 'not-a-lesson'];
+    try {
+      const html = renderCourse('en', catalogue.map((e) => e.slug));
+      expect(html).not.toContain('not-a-lesson');
+    } finally {
+      (part.points[0] as { slugs: readonly string[] }).slugs = saved;
+    }
+  });
+
+  it('French: the page’s text has a narrow no-break space before : ; ! ? and inside « », never an ordinary one', () => {
+    const html = renderCourse('fr', []);
+    // the page's own text (the header and footer are the site's, from i18n.ts)
+    const main = /<main[^>]*>(.*)<\/main>/s.exec(html)![1]!;
+    const text = main.replace(/<[^>]*>/g, '');
+    expect(text).not.toMatch(/ [:;!?]/);
+    expect(text).not.toMatch(/« | »/);
+    expect(html).toContain(`${words.fr.addressesHeading}`);
+    expect(words.fr.addressesHeading).toBe('Adresses «\u202fau Net\u202f»');
+  });
+});
