@@ -16,6 +16,9 @@ export default defineConfig({
           environment: 'node',
           include: ['tests/unit/**/*.test.ts'],
           setupFiles: ['tests/support/setup.ts'],
+          // a unit test asserts, it is not timed (speed lives in bench/): the timeout only catches a
+          // hang, so a property test on a loaded 2-core machine does not fail for being slow
+          testTimeout: 60_000,
           benchmark: { include: ['bench/**/*.bench.ts'] },
         },
       },
