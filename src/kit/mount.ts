@@ -252,6 +252,7 @@ export async function mountLesson<const S extends readonly ParamSpec[], M>(spec:
     for (const part of partHandles) part.setLang?.(lang);
     renderStatusBox();
     renderViewportMessage();
+    renderTiming();
   }
 
   // The prose is the page's largest HTML: it is parsed when its column is first shown (below).
@@ -267,6 +268,17 @@ export async function mountLesson<const S extends readonly ParamSpec[], M>(spec:
     L.viewportMessage.hidden = viewportProblem === null;
     L.viewportMessage.textContent = viewportProblem ? strings[viewportProblem] : '';
     L.viewportBox.classList.toggle('viewport--problem', viewportProblem !== null && viewportProblem !== 'sceneLoading');
+  }
+  // The scene's last mesh update time, when it reports one (a deformed mesh updated in the worker).
+  let updateMs: number | null = null;
+  const timing = h('p', { class: 'viewport__timing', hidden: true });
+  L.viewportBox.append(timing);
+  function renderTiming(): void {
+    timing.hidden = updateMs === null;
+    if (updateMs === null) return;
+    timing.dataset.updateMs = String(updateMs);
+    const shown = updateMs.toFixed(1);
+    timing.textContent = strings.meshUpdateTime.replace('{ms}', now().lang === 'fr' ? shown.replace('.', ',') : shown);
   }
   function renderViewHelp(): void {
     L.viewHelp.textContent = { written: strings.viewWrittenHelp, transposed: strings.viewTransposedHelp, memory: strings.viewMemoryHelp }[view];
@@ -346,6 +358,10 @@ export async function mountLesson<const S extends readonly ParamSpec[], M>(spec:
       onSetParams: (values) => store.setParams(values),
       onDrawn: (rev) => {
         L.viewportBox.dataset.rev = String(rev);
+      },
+      onUpdateTime: (ms) => {
+        updateMs = ms;
+        renderTiming();
       },
       onStatus: (status) => {
         performance.mark(`scene:${status}`);

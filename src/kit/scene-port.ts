@@ -31,6 +31,8 @@ export interface SceneClientOptions {
    * on the viewport as `data-rev`, so tests wait for state, not for time.
    */
   readonly onDrawn?: (rev: number) => void;
+  /** The scene's last mesh update took `ms` milliseconds (a deformed mesh updated in the worker). */
+  readonly onUpdateTime?: (ms: number) => void;
 }
 
 export interface SceneClient<M = unknown> {

@@ -33,6 +33,8 @@ export type FromHost =
   | { readonly type: 'caption'; readonly id: string; readonly caption: Caption | null }
   /** A frame showing the update of revision `rev` (or a later one) has been drawn and handed to the page. */
   | { readonly type: 'drawn'; readonly rev: number }
+  /** The scene's last mesh update took `ms` milliseconds (SceneContext.reportUpdateTime). */
+  | { readonly type: 'updateTime'; readonly ms: number }
   | { readonly type: 'log'; readonly level: 'error' | 'warn'; readonly text: string };
 
 export interface HostOptions<M> {
@@ -104,6 +106,9 @@ export function startHost<M>(options: HostOptions<M>): (message: ToHost<M>) => v
     lang,
     requestRender: () => vp.requestRender(),
     setParams: (values) => send({ type: 'setParams', values }),
+    reportUpdateTime: (ms) => {
+      if (Number.isFinite(ms) && ms >= 0) send({ type: 'updateTime', ms });
+    },
     caption: (id, caption) => {
       const key = JSON.stringify(caption);
       if (captions.get(id) === key) return;

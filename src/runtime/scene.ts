@@ -36,6 +36,12 @@ export interface SceneContext {
    * view are drawn by src/three/label.ts).
    */
   readonly caption: (id: string, caption: Caption | null) => void;
+  /**
+   * Say how long the scene's last mesh update took (ms, performance.now), for a deformed mesh
+   * updated in the worker: the page shows it under the view (« mise à jour du maillage : 3,2 ms »)
+   * and as the view's `data-update-ms`.
+   */
+  readonly reportUpdateTime: (ms: number) => void;
 }
 
 export interface SceneHandle<M> {

@@ -100,6 +100,9 @@ export const startViewportClient: StartSceneClient = <M>(o: ViewportClientOption
       case 'drawn':
         o.onDrawn?.(m.rev);
         break;
+      case 'updateTime':
+        o.onUpdateTime?.(m.ms);
+        break;
       case 'log':
         console[m.level](m.text);
         break;

@@ -36,13 +36,13 @@ export interface Dragging {
 }
 
 /** Pointer position in normalised device coordinates of the main view (the whole canvas). */
-function toNdc(element: HTMLElement, e: PointerEvent, out: Vector2): Vector2 {
+export function toNdc(element: HTMLElement, e: PointerEvent, out: Vector2): Vector2 {
   const r = element.getBoundingClientRect();
   return out.set(((e.clientX - r.left) / r.width) * 2 - 1, -((e.clientY - r.top) / r.height) * 2 + 1);
 }
 
 /** Whether the pointer is over a view drawn after (on top of) the main view, such as an inset. */
-function overOtherView(viewport: Viewport, e: PointerEvent): boolean {
+export function overOtherView(viewport: Viewport, e: PointerEvent): boolean {
   const r = viewport.element.getBoundingClientRect();
   const { width, height } = viewport.size();
   // view rectangles are in CSS px from the canvas's BOTTOM-left corner

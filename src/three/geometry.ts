@@ -191,3 +191,187 @@ export function flatten(points: readonly Vec3[], out: Float32Array = new Float32
   }
   return out;
 }
+
+// ---------------------------------------------------------------- dragging under a constraint
+
+/**
+ * How a dragged point may move, as in three.js's TransformControls or Blender: along one world
+ * axis (`x`, `y`, `z`), in one world plane (`xy`, `yz`, `zx`), or in the plane facing the camera
+ * (`view`, free in the picture).
+ */
+export type DragConstraint = 'x' | 'y' | 'z' | 'xy' | 'yz' | 'zx' | 'view';
+export const DRAG_CONSTRAINTS: readonly DragConstraint[] = ['x', 'y', 'z', 'xy', 'yz', 'zx', 'view'];
+
+const WORLD_AXES: Readonly<Record<'x' | 'y' | 'z', Vec3>> = { x: [1, 0, 0], y: [0, 1, 0], z: [0, 0, 1] };
+const PLANE_NORMALS: Readonly<Record<'xy' | 'yz' | 'zx', Vec3>> = { xy: [0, 0, 1], yz: [1, 0, 0], zx: [0, 1, 0] };
+
+/** The world axis a constraint allows (unit), or null for a plane constraint. */
+export function constraintAxis(c: DragConstraint): Vec3 | null {
+  return c === 'x' || c === 'y' || c === 'z' ? WORLD_AXES[c] : null;
+}
+
+/**
+ * The normal of the plane a constraint allows: the world plane's, or the view direction for
+ * `view` (a zero view direction gives null); null for an axis constraint.
+ */
+export function constraintNormal(c: DragConstraint, viewDirection: Vec3): Vec3 | null {
+  if (c === 'xy' || c === 'yz' || c === 'zx') return PLANE_NORMALS[c];
+  if (c === 'view') return normalize(viewDirection);
+  return null;
+}
+
+// A ray this close to parallel to the drag's line (sin of the angle) or plane (cos) gives no
+// usable point: the point would fly off to infinity.
+const GRAZING = 1e-3;
+
+/**
+ * Where the ray origin + u·direction meets the plane through `point` with normal `normal`, or
+ * null when the ray is (nearly) parallel to the plane or the plane is behind the ray.
+ */
+export function rayPlaneHit(origin: Vec3, direction: Vec3, point: Vec3, normal: Vec3): Vec3 | null {
+  const d = normalize(direction), n = normalize(normal);
+  if (d === null || n === null) return null;
+  const denom = dot(d, n);
+  if (Math.abs(denom) < GRAZING) return null;
+  const u = dot(sub(point, origin), n) / denom;
+  if (!(u >= 0)) return null;
+  return add(origin, scale(d, u));
+}
+
+/**
+ * The point of the line point + v·axis nearest to the ray origin + u·direction (the closest pair
+ * of two lines), or null when the ray is (nearly) parallel to the line.
+ */
+export function lineNearestToRay(point: Vec3, axis: Vec3, origin: Vec3, direction: Vec3): Vec3 | null {
+  const a = normalize(axis), d = normalize(direction);
+  if (a === null || d === null) return null;
+  const b = dot(a, d);
+  const denom = 1 - b * b; // sin² of the angle between them
+  if (denom < GRAZING * GRAZING) return null;
+  const w = sub(point, origin);
+  const v = (b * dot(w, d) - dot(w, a)) / denom;
+  return add(point, scale(a, v));
+}
+
+/**
+ * Where the pointer's ray meets what the constraint allows through `through` (the dragged point
+ * when the drag started): a point of that axis line or of that plane. A drag moves the point by
+ * the difference of two such hits (at the pointer now and when the drag started), so it stays on
+ * the line or plane. null where the ray grazes it (the caller keeps the last position).
+ */
+export function constrainedHit(c: DragConstraint, through: Vec3, origin: Vec3, direction: Vec3, viewDirection: Vec3): Vec3 | null {
+  const axis = constraintAxis(c);
+  if (axis) return lineNearestToRay(through, axis, origin, direction);
+  const normal = constraintNormal(c, viewDirection);
+  return normal ? rayPlaneHit(origin, direction, through, normal) : null;
+}
+
+// ---------------------------------------------------------------- meshes for deformations
+
+/** A triangle mesh as flat arrays: x, y, z per vertex, a unit normal per vertex, triangles counterclockwise seen from outside. */
+export interface TriangleMesh {
+  readonly positions: Float32Array;
+  readonly normals: Float32Array;
+  readonly indices: Uint32Array;
+}
+
+/**
+ * A box subdivided into a grid on each face (faces do not share vertices: each keeps its flat
+ * normal), from corner `min` to corner `max`: 6·(divisions + 1)² vertices; divisions = 129 gives
+ * 101,400, the dense mesh of the lattice lessons; a dozen, a light one.
+ * @throws RangeError when divisions is not an integer ≥ 1.
+ */
+export function subdividedBox(min: Vec3, max: Vec3, divisions: number): TriangleMesh {
+  if (!Number.isInteger(divisions) || divisions < 1) throw new RangeError(`subdividedBox: divisions must be an integer ≥ 1, got ${divisions}`);
+  const side = divisions + 1;
+  const count = 6 * side * side;
+  const positions = new Float32Array(count * 3);
+  const normals = new Float32Array(count * 3);
+  const indices = new Uint32Array(6 * divisions * divisions * 6);
+  let v = 0, t = 0;
+  // each face: the axis of its normal, its sign, and two in-face axes (u, w) with u × w = normal
+  const faces: [number, 1 | -1, number, number][] = [
+    [0, 1, 1, 2], [0, -1, 2, 1], [1, 1, 2, 0], [1, -1, 0, 2], [2, 1, 0, 1], [2, -1, 1, 0],
+  ];
+  for (const [axis, sign, ua, wa] of faces) {
+    const start = v;
+    for (let b = 0; b < side; b++) {
+      for (let a = 0; a < side; a++) {
+        const p = [0, 0, 0];
+        p[axis] = sign > 0 ? max[axis]! : min[axis]!;
+        p[ua] = min[ua]! + ((max[ua]! - min[ua]!) * a) / divisions;
+        p[wa] = min[wa]! + ((max[wa]! - min[wa]!) * b) / divisions;
+        positions.set(p, v * 3);
+        normals[v * 3 + axis] = sign;
+        v++;
+      }
+    }
+    for (let b = 0; b < divisions; b++) {
+      for (let a = 0; a < divisions; a++) {
+        const q = start + b * side + a;
+        indices.set([q, q + 1, q + side + 1, q, q + side + 1, q + side], t);
+        t += 6;
+      }
+    }
+  }
+  return { positions, normals, indices };
+}
+
+/**
+ * A closed cylinder about the z axis, from z = z0 to z0 + height: `around` × `up` quads on the
+ * side (the seam's vertices doubled, so each has one normal) and `rings` concentric rings on each
+ * cap. Vertices: (around + 1)(up + 1) + 2(1 + rings·around); around = 360, up = 270, rings = 8
+ * gives about 103k.
+ * @throws RangeError when a count is not an integer ≥ 1 (around ≥ 3).
+ */
+export function subdividedCylinder(radius: number, z0: number, height: number, around: number, up: number, rings: number): TriangleMesh {
+  for (const [name, x, lo] of [['around', around, 3], ['up', up, 1], ['rings', rings, 1]] as const) {
+    if (!Number.isInteger(x) || x < lo) throw new RangeError(`subdividedCylinder: ${name} must be an integer ≥ ${lo}, got ${x}`);
+  }
+  const sideCount = (around + 1) * (up + 1);
+  const capCount = 1 + rings * around;
+  const count = sideCount + 2 * capCount;
+  const positions = new Float32Array(count * 3);
+  const normals = new Float32Array(count * 3);
+  const indices: number[] = [];
+  let v = 0;
+  const put = (x: number, y: number, z: number, nx: number, ny: number, nz: number) => {
+    positions[v * 3] = x; positions[v * 3 + 1] = y; positions[v * 3 + 2] = z;
+    normals[v * 3] = nx; normals[v * 3 + 1] = ny; normals[v * 3 + 2] = nz;
+    return v++;
+  };
+  for (let b = 0; b <= up; b++) {
+    for (let a = 0; a <= around; a++) {
+      const angle = (2 * Math.PI * a) / around, c = Math.cos(angle), s = Math.sin(angle);
+      put(radius * c, radius * s, z0 + (height * b) / up, c, s, 0);
+    }
+  }
+  for (let b = 0; b < up; b++) {
+    for (let a = 0; a < around; a++) {
+      const q = b * (around + 1) + a;
+      indices.push(q, q + 1, q + around + 2, q, q + around + 2, q + around + 1);
+    }
+  }
+  for (const top of [true, false]) {
+    const z = top ? z0 + height : z0, nz = top ? 1 : -1;
+    const centre = put(0, 0, z, 0, 0, nz);
+    const ringStart = (j: number) => centre + 1 + j * around;
+    for (let j = 0; j < rings; j++) {
+      const r = (radius * (j + 1)) / rings;
+      for (let a = 0; a < around; a++) {
+        const angle = (2 * Math.PI * a) / around;
+        put(r * Math.cos(angle), r * Math.sin(angle), z, 0, 0, nz);
+      }
+    }
+    const tri = (p: number, q: number, w: number) => (top ? indices.push(p, q, w) : indices.push(p, w, q));
+    for (let a = 0; a < around; a++) {
+      const a1 = (a + 1) % around;
+      tri(centre, ringStart(0) + a, ringStart(0) + a1);
+      for (let j = 0; j + 1 < rings; j++) {
+        tri(ringStart(j) + a, ringStart(j + 1) + a, ringStart(j + 1) + a1);
+        tri(ringStart(j) + a, ringStart(j + 1) + a1, ringStart(j) + a1);
+      }
+    }
+  }
+  return { positions, normals, indices: new Uint32Array(indices) };
+}

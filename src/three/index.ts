@@ -6,10 +6,14 @@
  * - viewport.ts: the page's one renderer, scene, orbiting camera and split views;
  * - helpers.ts / label.ts: axes, frames, frustum, grid, teapot, lights, arrows, points, arcs, labels;
  * - segments.ts: lines whose points change (point pairs, polylines);
- * - geometry.ts: the pure point lists behind the helpers.
+ * - geometry.ts: the pure point lists behind the helpers, drag constraints, dense meshes;
+ * - lattice.ts / deformed-mesh.ts: a lattice's handles dragged under a constraint, a mesh it deforms.
  */
 export * from './convert';
 export * from './viewport';
 export * from './helpers';
 export * from './segments';
 export * from './geometry';
+export * from './lattice';
+export * from './deformed-mesh';
+export * from './lattice-editor';

@@ -281,4 +281,15 @@ describe('startHost with a scene', () => {
     expect(h.sent.at(-1)).toEqual({ type: 'status', status: 'failed' });
     expect(h.sent.some((m) => m.type === 'status' && m.status === 'ready')).toBe(false);
   });
+
+  it('passes a scene\'s reported mesh update time to the page, and drops one that is not a time', async () => {
+    const h = hostWithScene();
+    h.handle(h.update(1));
+    await settle();
+    const ctx = h.scene.createScene.mock.calls[0]![0];
+    ctx.reportUpdateTime(3.25);
+    ctx.reportUpdateTime(Number.NaN);
+    ctx.reportUpdateTime(-1);
+    expect(h.sent.filter((m) => m.type === 'updateTime')).toEqual([{ type: 'updateTime', ms: 3.25 }]);
+  });
 });
