@@ -126,7 +126,10 @@ export const catalogue: readonly CatalogueEntry[] = [
   {
     slug: 'ffd',
     part: 'deformations',
-    slides: ['Modèles de Sederberg/Parry : FFD'],
+    slides: [
+      'Modèles de Sedberg/Parry', 'FFD : Free Form Deformation', 'Calcul des paramètres 0 ≤ (r, s, t) ≤ 1', 'Grille de points de contrôles',
+      'Calcul de déformation',
+    ],
     title: { fr: 'Déformations libres (FFD)', en: 'Free-form deformation (FFD)' },
     summary: {
       fr: 'Une grille de points de contrôle, les coordonnées r, s, t et les polynômes de Bernstein.',

@@ -72,7 +72,8 @@ export function createLatticeHandles(options: LatticeHandlesOptions = {}): Latti
     twin: new Color(options.twinColor ?? '#db2777'),
   };
   const sphere = new SphereGeometry(radius, 16, 12);
-  const dotMaterial = new MeshBasicMaterial();
+  // drawn over the mesh (a handle inside the object can still be seen and grabbed)
+  const dotMaterial = new MeshBasicMaterial({ depthTest: false, transparent: true });
   let dots: InstancedMesh | null = null;
   let capacity = 0;
   let points = new Float64Array(0);
@@ -82,13 +83,15 @@ export function createLatticeHandles(options: LatticeHandlesOptions = {}): Latti
   let constraint: DragConstraint | null = null;
 
   const edgeGeometry = new BufferGeometry();
-  const edgeLines = new LineSegments(edgeGeometry, new LineBasicMaterial({ color: options.edgeColor ?? '#5b6b82', transparent: true, opacity: 0.8 }));
+  const edgeLines = new LineSegments(edgeGeometry, new LineBasicMaterial({ color: options.edgeColor ?? '#5b6b82', transparent: true, opacity: 0.55, depthTest: false }));
+  edgeLines.renderOrder = 1;
   edgeLines.frustumCulled = false;
   const guideGeometry = new BufferGeometry();
   guideGeometry.setAttribute('position', new BufferAttribute(new Float32Array(8 * 3), 3));
-  const guideMaterial = new LineBasicMaterial({ color: AXIS_COLORS[0] });
+  const guideMaterial = new LineBasicMaterial({ color: AXIS_COLORS[0], depthTest: false, transparent: true });
   const guide = new LineSegments(guideGeometry, guideMaterial);
   guide.frustumCulled = false;
+  guide.renderOrder = 1;
   guide.visible = false;
   group.add(edgeLines, guide);
 
@@ -184,6 +187,7 @@ export function createLatticeHandles(options: LatticeHandlesOptions = {}): Latti
         capacity = Math.max(count, 8);
         dots = new InstancedMesh(sphere, dotMaterial, capacity);
         dots.name = 'lattice-handles';
+        dots.renderOrder = 2;
         group.add(dots);
       }
       if (count !== points.length / 3) {

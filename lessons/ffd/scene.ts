@@ -1,0 +1,138 @@
+/**
+ * The FFD lesson's 3D view: the object (a teapot, a subdivided box, or a dense teapot of 104k
+ * vertices) deformed by the lattice, with normals from the FFD's Jacobian; the lattice's control
+ * points and edges (the selected point in orange, with a guide for how a drag moves it); the
+ * outline of the box at rest; the probe X and its image X_def.
+ *
+ * The mesh lives here, in the worker: the model carries the frame, the degrees and the moves
+ * (lattice.ts builds the same lattice as compute). Dragging a point (src/three/lattice-editor.ts)
+ * updates the mesh incrementally (the point's weights and normal basis computed once when the
+ * drag starts) and reports P to the page; the models that come back are the lattice already
+ * drawn, or older ones, and are skipped.
+ */
+import { LineDashedMaterial, Vector3 } from 'three';
+import { defineScene } from '../../src/runtime/scene';
+import { createGroundGrid, createLights, createPointMarker } from '../../src/three/helpers';
+import { createSegments, type Segment } from '../../src/three/segments';
+import { createDeformedMesh, teapotMesh, type DeformedMesh } from '../../src/three/deformed-mesh';
+import { subdividedBox, type TriangleMesh } from '../../src/three/geometry';
+import { createLatticeHandles } from '../../src/three/lattice';
+import { createLatticeEditor, type LatticeEditor } from '../../src/three/lattice-editor';
+import { controlPointNormalBasis, controlPointWeights, deformPositionsAndNormals } from '../../src/math/ffd';
+import { add } from '../../src/math/vec3';
+import type { Vec3 } from '../../src/math/types';
+import {
+  buildLattice, latticeEdges, latticeKey, moveAt, onGrid, pointIndex, pointIndices, TEAPOT_SIZE, withMove, type Frame, type Move,
+} from './lattice';
+import type { FfdModel, MeshKind } from './lesson';
+
+const MESHES: Record<MeshKind, () => TriangleMesh> = {
+  teapot: () => teapotMesh(TEAPOT_SIZE, 8),
+  box: () => subdividedBox([-1.2, -0.75, 0.1], [1.2, 0.75, 1.5], 16),
+  dense: () => teapotMesh(TEAPOT_SIZE, 56),
+};
+
+/** The 12 edges of the box X0 + rR + sS + tT, 0 ≤ r, s, t ≤ 1. */
+function boxEdges(f: Frame): Segment[] {
+  const corner = (r: number, s: number, t: number): Vec3 => {
+    const p = [0, 1, 2].map((c) => f.X0[c]! + r * f.R[c]! + s * f.S[c]! + t * f.T[c]!);
+    return [p[0]!, p[1]!, p[2]!];
+  };
+  const out: Segment[] = [];
+  for (const a of [0, 1]) {
+    for (const b of [0, 1]) {
+      out.push([corner(0, a, b), corner(1, a, b)], [corner(a, 0, b), corner(a, 1, b)], [corner(a, b, 0), corner(a, b, 1)]);
+    }
+  }
+  return out;
+}
+
+export const createScene = defineScene<FfdModel>((ctx) => {
+  const { viewport } = ctx;
+  const { scene } = viewport;
+  viewport.setHome([4.3, -5.4, 3.7], [0, 0, 0.75]);
+
+  const grid = createGroundGrid({ size: 8, divisions: 16 });
+  const lights = createLights();
+  const outline = createSegments(12, new LineDashedMaterial({ color: '#7b8aa3', dashSize: 0.12, gapSize: 0.08 }));
+  const handles = createLatticeHandles({ radius: 0.065, guideSize: 1.2 });
+  const probe = createPointMarker({ color: '#14213d', radius: 0.055 });
+  const probeDef = createPointMarker({ color: '#1d4ed8', radius: 0.07 });
+  const probeLink = createSegments(1, new LineDashedMaterial({ color: '#1d4ed8', dashSize: 0.06, gapSize: 0.05 }));
+  for (const o of [grid, lights, outline, handles, probe, probeDef, probeLink]) scene.add(o.object);
+
+  /** What the mesh and the handles show now: the model's lattice, or the one a drag has reached. */
+  let shown: { frame: Frame; moves: readonly Move[]; ignored: readonly Move[]; mesh: MeshKind } | null = null;
+  let latest: FfdModel | null = null;
+  let meshKind: MeshKind | null = null;
+  let mesh: DeformedMesh | null = null;
+  let editor: LatticeEditor | null = null;
+  /** The moves when the drag started (the displacement reported is the grabbed point's at start plus the drag's). */
+  let dragStart: readonly Move[] = [];
+
+  const useMesh = (kind: MeshKind) => {
+    if (kind === meshKind) return;
+    editor?.dispose();
+    if (mesh) {
+      scene.remove(mesh.object);
+      mesh.dispose();
+    }
+    meshKind = kind;
+    const made = createDeformedMesh(MESHES[kind]());
+    mesh = made;
+    scene.add(made.object);
+    editor = createLatticeEditor({
+      viewport,
+      handles,
+      mesh: made,
+      constraint: () => latest?.constraint ?? 'view',
+      prepare: (h) => {
+        const s = shown!;
+        const lattice = buildLattice(s.frame, s.moves);
+        const [i, j, k] = pointIndices(s.frame, h);
+        dragStart = s.moves;
+        return (sp, sn, w, b) => {
+          controlPointWeights(lattice, sp, i, j, k, w);
+          controlPointNormalBasis(lattice, sp, sn, i, j, k, b);
+        };
+      },
+      onGrab: (h) => ctx.setParams({ select: pointIndices(shown!.frame, h) }),
+      onDrag: (h, _position, delta) => {
+        const s = shown!;
+        const [i, j, k] = pointIndices(s.frame, h);
+        const moves = withMove(dragStart, i, j, k, onGrid(add(moveAt(dragStart, i, j, k), delta)));
+        shown = { ...s, moves };
+        ctx.setParams({ P: [...moves, ...s.ignored] });
+        return latticeKey(s.frame, moves, s.mesh);
+      },
+      reportTime: (ms) => ctx.reportUpdateTime(ms),
+    });
+  };
+
+  const v = new Vector3();
+  return {
+    update(model) {
+      latest = model;
+      useMesh(model.mesh);
+      const f = model.frame;
+      const lattice = buildLattice(f, model.moves);
+      const redrawn = editor!.show(model.key, lattice.points, latticeEdges(f), (sp, sn, op, on) => {
+        deformPositionsAndNormals(lattice, sp, sn, op, on);
+      });
+      if (redrawn) shown = { frame: f, moves: model.moves, ignored: model.ignored, mesh: model.mesh };
+      else if (shown && !editor!.dragging && model.key === latticeKey(shown.frame, shown.moves, shown.mesh)) shown = { ...shown, ignored: model.ignored };
+      handles.select(pointIndex(f, ...model.selected));
+      handles.showConstraint(model.constraint);
+      outline.set(boxEdges(f));
+      probe.setPosition(model.X);
+      const def = model.Xdef ?? model.X;
+      probeDef.setPosition(def);
+      probeDef.setVisible(model.inside);
+      probeLink.set(model.inside && v.set(def[0] - model.X[0], def[1] - model.X[1], def[2] - model.X[2]).length() > 1e-6 ? [[model.X, def]] : []);
+      viewport.requestRender();
+    },
+    dispose() {
+      editor?.dispose();
+    },
+  };
+});

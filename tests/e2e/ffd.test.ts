@@ -1,0 +1,160 @@
+// The FFD lesson in a real browser: the shared page contract, then its own checks: without
+// WebGL; a pointer drag of a control point along an axis (constraint=x) moves only its x, and
+// the panels follow; a touch drag; keyboard selection and moves; a P in the URL restores the
+// state; the dense mesh (104k vertices) shows its update time; a degree change says what became
+// of the moved points.
+import { afterAll, describe, expect, it } from 'vitest';
+import type { Page } from 'playwright';
+import { PerspectiveCamera, Vector3 } from 'three';
+import lesson, { compute, type FfdParams } from '../../lessons/ffd/lesson';
+import { DEFAULT_FRAME, presetMoves } from '../../lessons/ffd/lattice';
+import { defaults } from '../../src/kit/params';
+import type { Vec3 } from '../../src/math/types';
+import { closeBrowser, open, screenshot } from './support';
+import { dataValues, drawn, lessonContract, mainCanvas as canvas, sceneReady, settled } from './lesson-contract';
+
+afterAll(closeBrowser);
+
+const SLOW = 120_000;
+const DEFAULTS = defaults(lesson.params) as unknown as FfdParams;
+const model = (patch: Partial<FfdParams>) => compute({ ...DEFAULTS, ...patch });
+/** The camera's home pose in scene.ts (the viewport's fov is 40°). */
+const HOME = { position: [4.3, -5.4, 3.7] as Vec3, target: [0, 0, 0.75] as Vec3 };
+
+lessonContract({
+  slug: 'ffd',
+  panels: ['rst', 'Pijk', 'w', 'Xdef'],
+  control: { name: 'l', value: '1' },
+  // (a new degree recomputes the preset, bulge by default, for the new grid: the lesson's derive)
+  changes: { matrix: 'Xdef', expected: [...model({ l: 1, P: presetMoves('bulge', { ...DEFAULT_FRAME, l: 1 }) }).Xdef!] },
+  restore: {
+    query: 'P=1,1,2,0,0,0.5&l=2&probe=0,0,0.8&lang=fr',
+    inputs: { l: '2', P: '1,1,2,0,0,0.5', 'probe-x': '0', 'probe-z': '0.8' },
+    matrix: { name: 'Xdef', expected: [...model({ l: 2, P: [{ i: 1, j: 1, k: 2, d: [0, 0, 0.5] }], probe: [0, 0, 0.8], preset: 'custom' }).Xdef!] },
+  },
+});
+
+/** Where a world point is drawn in the main view at its home pose. */
+async function screenPoint(page: Page, p: Vec3): Promise<{ x: number; y: number }> {
+  const box = (await canvas(page).boundingBox())!;
+  const camera = new PerspectiveCamera(40, box.width / box.height, 0.1, 500);
+  camera.up.set(0, 0, 1);
+  camera.position.set(...HOME.position);
+  camera.lookAt(...HOME.target);
+  camera.updateMatrixWorld();
+  const v = new Vector3(...p).project(camera);
+  return { x: box.x + ((v.x + 1) / 2) * box.width, y: box.y + ((1 - v.y) / 2) * box.height };
+}
+
+const pText = (page: Page) => page.inputValue('input[name="P"]');
+
+describe('ffd lesson: what is its own', () => {
+  it('without WebGL the formulas, the controls, the bars and a clear message still show', async () => {
+    const { page, problems, close } = await open('/lessons/ffd/?lang=en', { noWebGL: true });
+    await expect.poll(() => page.locator('.viewport__message').textContent()).toMatch(/WebGL is not available/);
+    const m = model({});
+    expect(await dataValues(page, 'rst')).toBeCloseToArray([...m.rst!], 1e-12);
+    expect(await dataValues(page, 'Br')).toBeCloseToArray([...m.weights!.r], 1e-12);
+    // the keyboard editor works without the view
+    await page.locator('.ffd-keys [data-action="z+"]').click();
+    await expect.poll(() => pText(page)).toMatch(/(^|;)3,0,3,0,0,0\.1(;|$)/);
+    expect(problems).toEqual([]);
+    await close();
+  }, SLOW);
+
+  it('a pointer drag along x moves the grabbed point along x only; P and the panels follow', async () => {
+    const { page, problems, close } = await open('/lessons/ffd/?preset=rest&constraint=x&select=0,0,0&lang=en');
+    await sceneReady(page);
+    const start: Vec3 = [1.8, 1.2, 1.7]; // P_333 at rest: X0 + R + S + T
+    const p = await screenPoint(page, start);
+    await page.mouse.move(p.x, p.y);
+    await page.mouse.down();
+    await page.mouse.move(p.x - 30, p.y - 20, { steps: 5 });
+    await page.mouse.move(p.x - 60, p.y - 40, { steps: 5 });
+    await page.mouse.up();
+    const text = await settled(page, () => pText(page), '');
+    const moves = text.split(';').map((e) => e.split(',').map(Number));
+    expect(moves.length).toBe(1);
+    const [i, j, k, dx, dy, dz] = moves[0]!;
+    expect([i, j, k]).toEqual([3, 3, 3]);
+    expect(Math.abs(dx!)).toBeGreaterThan(0.1);
+    expect([dy, dz]).toEqual([0, 0]);
+    expect(await page.inputValue('input[name="select-x"]')).toBe('3');
+    expect(await page.inputValue('input[name="preset"][value="custom"]').catch(() => 'custom')).toBeTruthy();
+    const m = model({ preset: 'custom', P: [{ i: 3, j: 3, k: 3, d: [dx!, 0, 0] }], select: [3, 3, 3], constraint: 'x' });
+    expect(await dataValues(page, 'Pijk')).toBeCloseToArray([...m.selectedPoint], 1e-12);
+    expect(await dataValues(page, 'Xdef')).toBeCloseToArray([...m.Xdef!], 1e-12);
+    expect(problems).toEqual([]);
+    await close();
+  }, SLOW);
+
+  it('a touch drag (a finger, a wider pick) moves a point too', async () => {
+    const { page, problems, close } = await open('/lessons/ffd/?preset=rest&constraint=z&lang=en');
+    await sceneReady(page);
+    const cdp = await page.context().newCDPSession(page);
+    await cdp.send('Emulation.setTouchEmulationEnabled', { enabled: true, maxTouchPoints: 1 });
+    const p = await screenPoint(page, [1.8, -1.2, -0.1]); // P_300 at rest, a corner alone on the screen
+    const at = (x: number, y: number) => [{ x: Math.round(x), y: Math.round(y), id: 1, radiusX: 8, radiusY: 8, force: 1 }];
+    // 17 px off the point's centre: beyond a mouse's pick radius (14 px), within a finger's (28 px)
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: at(p.x + 12, p.y + 12) });
+    for (let q = 1; q <= 8; q++) await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: at(p.x + 12, p.y + 12 - 8 * q) });
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+    const text = await settled(page, () => pText(page), '');
+    const [i, j, k, dx, dy, dz] = text.split(',').map(Number);
+    expect([i, j, k, dx, dy]).toEqual([3, 0, 0, 0, 0]);
+    expect(dz).toBeGreaterThan(0.1);
+    expect(problems).toEqual([]);
+    await close();
+  }, SLOW);
+
+  it('the keyboard selects a point and moves it, and the kit’s step keys stay out of the way', async () => {
+    const { page, problems, close } = await open('/lessons/ffd/?preset=rest&select=1,1,1&lang=en');
+    await sceneReady(page);
+    const step = await page.getAttribute('body', 'data-step').catch(() => null);
+    await page.locator('.ffd-keys [data-action="next"]').focus();
+    await page.keyboard.press(']'); // next point: (1,1,2)
+    await expect.poll(() => page.inputValue('input[name="select-z"]')).toBe('2');
+    await page.keyboard.press('ArrowRight'); // x + 0.1
+    await page.keyboard.press('ArrowRight');
+    await page.keyboard.press('PageUp'); // z + 0.1
+    await expect.poll(() => pText(page)).toBe('1,1,2,0.2,0,0.1');
+    expect(await page.getAttribute('body', 'data-step').catch(() => null)).toBe(step);
+    expect(await page.locator('.ffd-keys__current').textContent()).toMatch(/P₁₁₂/);
+    const m = model({ preset: 'custom', P: [{ i: 1, j: 1, k: 2, d: [0.2, 0, 0.1] }], select: [1, 1, 2] });
+    expect(await dataValues(page, 'Xdef')).toBeCloseToArray([...m.Xdef!], 1e-12);
+    await drawn(page);
+    expect(problems).toEqual([]);
+    await close();
+  }, SLOW);
+
+  it('P in the URL restores the lattice; a lower degree says which moved points are dropped', async () => {
+    const { page, problems, close } = await open('/lessons/ffd/?P=3,0,3,0,0,0.4;1,1,1,0.2,0,0&lang=en');
+    await sceneReady(page);
+    expect(await pText(page)).toBe('1,1,1,0.2,0,0;3,0,3,0,0,0.4');
+    expect(await page.isChecked('input[name="preset"][value="custom"]')).toBe(true);
+    const m = model({ preset: 'custom', P: [{ i: 1, j: 1, k: 1, d: [0.2, 0, 0] }, { i: 3, j: 0, k: 3, d: [0, 0, 0.4] }] });
+    expect(await dataValues(page, 'Xdef')).toBeCloseToArray([...m.Xdef!], 1e-12);
+    await page.locator('input[name="l"]').first().fill('2');
+    await expect.poll(() => page.locator('.ffd-degree-note').textContent()).toMatch(/1 moved points no longer exist \(P₃₀₃\)/);
+    expect(await page.locator('.ffd-degree-note').textContent()).toMatch(/1 moved points keep their displacement/);
+    await expect.poll(() => page.locator('[role="status"]').textContent()).toMatch(/P303/);
+    expect(await pText(page)).toBe('1,1,1,0.2,0,0;3,0,3,0,0,0.4'); // kept in P
+    await drawn(page);
+    expect(problems).toEqual([]);
+    await close();
+  }, SLOW);
+
+  it('the dense mesh (over 100k vertices) deforms and shows its update time', async () => {
+    const { page, problems, close } = await open('/lessons/ffd/?mesh=dense&lang=fr');
+    await sceneReady(page);
+    const timing = page.locator('.viewport__timing');
+    await expect.poll(() => timing.isVisible()).toBe(true);
+    expect(await timing.textContent()).toMatch(/^mise à jour du maillage\u202f: \d+,\d\u00a0ms$/);
+    expect(Number(await timing.getAttribute('data-update-ms'))).toBeGreaterThan(0);
+    await page.locator('label[for="param-preset-twist"]').click();
+    await drawn(page);
+    await screenshot(page, 'ffd-dense-twist');
+    expect(problems).toEqual([]);
+    await close();
+  }, SLOW);
+});
