@@ -17,7 +17,11 @@
  *   normals (deformNormalsCylindrical, deformPositionsAndNormalsCylindrical);
  * - handleWeights: once per EFFD drag start (the EFFD drag frame is applyControlPointDelta again);
  * - controlPointNormalBasis / handleNormalBasis: once per drag start, for the normals; then
- *   applyControlPointDeltaNormals per drag frame.
+ *   applyControlPointDeltaNormals per drag frame;
+ * - the FFD lesson's path, as its scene runs it (src/three/deformed-mesh.ts): the dense teapot
+ *   (103,968 vertices) in the lesson's 4×4×4 lattice with the twist preset: a full update
+ *   (positions and normals), a drag start (weights and normal basis of one point), and one drag
+ *   frame (positions and normals by Δ).
  *
  * Times are the CPU time of the process (process.cpuUsage, user + system, 1 µs resolution), not
  * wall time: on the shared 2-core machine the other agents' load preempts the benchmark and
@@ -48,6 +52,8 @@ import {
   handleWeights,
   withHandles,
 } from '../src/math/effd';
+import { createDeformedMesh, teapotMesh } from '../src/three/deformed-mesh';
+import { buildLattice, DEFAULT_FRAME, presetMoves, TEAPOT_SIZE } from '../lessons/ffd/lattice';
 import { prng } from './prng';
 
 const VERTICES = 100_000;
@@ -146,5 +152,31 @@ describe('EFFD on 100k vertices, cylindrical lattice l = 8, m = 2, n = 3', () =>
   bench('applyControlPointDelta with the rim handle weights (one EFFD drag frame)', () => {
     frame++;
     applyControlPointDelta(cylinderBase, rimWeights, [0.01 * Math.sin(frame), 0.02, -0.01], out);
+  }, cpuTime);
+});
+
+// The FFD lesson's own path: its dense teapot, its lattice, its DeformedMesh (what the worker runs).
+const teapot = teapotMesh(TEAPOT_SIZE, 56);
+const lessonLattice = buildLattice(DEFAULT_FRAME, presetMoves('twist', DEFAULT_FRAME));
+const lessonMesh = createDeformedMesh(teapot);
+const fullUpdate = (sp: Float32Array, sn: Float32Array, op: Float32Array, on: Float32Array) => void deformPositionsAndNormals(lessonLattice, sp, sn, op, on);
+const prepareDrag = (sp: Float32Array, sn: Float32Array, w: Float32Array, b: Float32Array) => {
+  controlPointWeights(lessonLattice, sp, 2, 1, 2, w);
+  controlPointNormalBasis(lessonLattice, sp, sn, 2, 1, 2, b);
+};
+lessonMesh.full(fullUpdate);
+lessonMesh.beginDrag(prepareDrag);
+
+describe(`FFD lesson: dense teapot (${teapot.positions.length / 3} vertices), 4×4×4 lattice, twist preset`, () => {
+  bench('full update: positions and normals (a preset, a degree, a typed P)', () => {
+    lessonMesh.full(fullUpdate);
+  }, cpuTime);
+  bench('drag start: the point\'s weights and normal basis', () => {
+    lessonMesh.beginDrag(prepareDrag);
+  }, cpuTime);
+  // (tinybench runs the cases in order: the drag started by the case above is still going)
+  bench('one drag frame: positions and normals by Δ', () => {
+    frame++;
+    lessonMesh.drag([0.01 * Math.sin(frame), 0.02, -0.01]);
   }, cpuTime);
 });

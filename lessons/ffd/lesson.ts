@@ -19,7 +19,7 @@ import { formatNumber, formatVector } from '../../src/kit/format';
 import type { Lang } from '../../src/kit/i18n';
 import { DRAG_CONSTRAINTS, type DragConstraint } from '../../src/three/geometry';
 import {
-  buildLattice, DEFAULT_FRAME, latticeKey, matchingPreset, MAX_DEGREE, presetMoves, restPoint, splitMoves,
+  buildLattice, DEFAULT_FRAME, matchingPreset, MAX_DEGREE, presetMoves, restPoint, splitMoves,
   type Frame, type Move, type PresetName,
 } from './lattice';
 import formulas from './formulas.ts?tex';
@@ -113,8 +113,6 @@ export interface FfdModel {
   readonly heaviest: readonly [number, number, number] | null;
   readonly constraint: DragConstraint;
   readonly mesh: MeshKind;
-  /** What the mesh shows (frame, degrees, moves, mesh), shared with the scene's drag. */
-  readonly key: string;
 }
 
 const frameOf = (p: FfdParams): Frame => ({ X0: p.X0, R: p.R, S: p.S, T: p.T, l: p.l, m: p.m, n: p.n });
@@ -149,7 +147,6 @@ export function compute(p: FfdParams): FfdModel {
     heaviest: weights ? [argmax(weights.r), argmax(weights.s), argmax(weights.t)] : null,
     constraint: p.constraint,
     mesh: p.mesh,
-    key: latticeKey(frame, applied, p.mesh),
   };
 }
 

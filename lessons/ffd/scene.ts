@@ -116,11 +116,12 @@ export const createScene = defineScene<FfdModel>((ctx) => {
       useMesh(model.mesh);
       const f = model.frame;
       const lattice = buildLattice(f, model.moves);
-      const redrawn = editor!.show(model.key, lattice.points, latticeEdges(f), (sp, sn, op, on) => {
+      const key = latticeKey(f, model.moves, model.mesh);
+      const redrawn = editor!.show(key, lattice.points, latticeEdges(f), (sp, sn, op, on) => {
         deformPositionsAndNormals(lattice, sp, sn, op, on);
       });
       if (redrawn) shown = { frame: f, moves: model.moves, ignored: model.ignored, mesh: model.mesh };
-      else if (shown && !editor!.dragging && model.key === latticeKey(shown.frame, shown.moves, shown.mesh)) shown = { ...shown, ignored: model.ignored };
+      else if (shown && !editor!.dragging && key === latticeKey(shown.frame, shown.moves, shown.mesh)) shown = { ...shown, ignored: model.ignored };
       handles.select(pointIndex(f, ...model.selected));
       handles.showConstraint(model.constraint);
       outline.set(boxEdges(f));

@@ -1,0 +1,366 @@
+// The FFD lesson's compute against independent references: the slide's r, s, t by its cross
+// products (written here), X_def by a direct triple Bernstein sum with factorials (written here),
+// the mesh normals against central finite differences of the deformation (the Jacobian) and the
+// cofactor rule; property tests with fast-check; the URL's P round trip; derive (presets,
+// degree changes); the presets; the keyboard's actions; the exercises.
+import fc from 'fast-check';
+import { describe, expect, it } from 'vitest';
+import lesson, { compute, derive, type FfdModel, type FfdParams } from '../../../lessons/ffd/lesson';
+import {
+  buildLattice, DEFAULT_FRAME, latticeEdges, latticeKey, matchingPreset, moveAt, pointIndex, pointIndices, presetMoves, PRESETS, restPoint,
+  withMove, type Frame, type Move,
+} from '../../../lessons/ffd/lattice';
+import { applyKeyAction, degreeChange, KEY_STEP, keyToAction } from '../../../lessons/ffd/parts';
+import { controlPoint, deformJacobian, deformPoint, deformPositionsAndNormals } from '../../../src/math/ffd';
+import { cofactor3, transformVec3 } from '../../../src/math/mat3';
+import { add, cross, dot, normalize, scale, sub } from '../../../src/math/vec3';
+import type { Vec3 } from '../../../src/math/types';
+import { defaults, parseParams, serializeParams, withLatticeMove } from '../../../src/kit/params';
+import { createStore } from '../../../src/kit/store';
+import { readUrl } from '../../../src/kit/url-sync';
+import { jacobianFD } from '../../support/finite-differences';
+
+const DEFAULTS = defaults(lesson.params) as unknown as FfdParams;
+const params = (patch: Partial<FfdParams>): FfdParams => ({ ...DEFAULTS, ...patch });
+
+// ---- independent references, written out as the slides write them -----------------------------
+
+const factorial = (n: number): number => (n <= 1 ? 1 : n * factorial(n - 1));
+/** B_{n,i}(u) = n!/(i!(n−i)!) uⁱ (1−u)ⁿ⁻ⁱ, literally. */
+const B = (n: number, i: number, u: number) => (factorial(n) / (factorial(i) * factorial(n - i))) * u ** i * (1 - u) ** (n - i);
+/** The slide's r, s, t: r = (S∧T)·(X−X0) / R·(S∧T), and so on. */
+function slideRst(f: Frame, X: Vec3): Vec3 {
+  const d = sub(X, f.X0);
+  return [dot(cross(f.S, f.T), d) / dot(f.R, cross(f.S, f.T)), dot(cross(f.R, f.T), d) / dot(f.S, cross(f.R, f.T)), dot(cross(f.R, f.S), d) / dot(f.T, cross(f.R, f.S))];
+}
+/** The slide's nested sum Σ_i B_l,i(r) [Σ_j B_m,j(s) (Σ_k B_n,k(t) P_ijk)], with P_ijk = rest + d. */
+function slideXdef(f: Frame, moves: readonly Move[], X: Vec3): Vec3 {
+  const [r, s, t] = slideRst(f, X);
+  let out: Vec3 = [0, 0, 0];
+  for (let i = 0; i <= f.l; i++) {
+    let inner: Vec3 = [0, 0, 0];
+    for (let j = 0; j <= f.m; j++) {
+      let innermost: Vec3 = [0, 0, 0];
+      for (let k = 0; k <= f.n; k++) innermost = add(innermost, scale(add(restPoint(f, i, j, k), moveAt(moves, i, j, k)), B(f.n, k, t)));
+      inner = add(inner, scale(innermost, B(f.m, j, s)));
+    }
+    out = add(out, scale(inner, B(f.l, i, r)));
+  }
+  return out;
+}
+
+// ---- arbitraries on the controls' grids --------------------------------------------------------
+
+const hundredths = (min: number, max: number) => fc.integer({ min: min * 100, max: max * 100 }).map((k) => k / 100);
+const thousandths = (min: number, max: number) => fc.integer({ min: min * 1000, max: max * 1000 }).map((k) => k / 1000);
+const vecArb = (min: number, max: number): fc.Arbitrary<Vec3> => fc.tuple(hundredths(min, max), hundredths(min, max), hundredths(min, max));
+const degreeArb = fc.integer({ min: 1, max: 5 });
+/** A box: the default edges sheared by small amounts (never coplanar). */
+const frameArb: fc.Arbitrary<Frame> = fc.record({
+  X0: vecArb(-2, 0), R: fc.tuple(hundredths(2, 4), hundredths(-0.5, 0.5), hundredths(-0.5, 0.5)),
+  S: fc.tuple(hundredths(-0.5, 0.5), hundredths(2, 3), hundredths(-0.5, 0.5)), T: fc.tuple(hundredths(-0.8, 0.8), hundredths(-0.5, 0.5), hundredths(1.5, 2.5)),
+  l: degreeArb, m: degreeArb, n: degreeArb,
+}) as fc.Arbitrary<Frame>;
+const moveArb = fc.record({
+  i: fc.integer({ min: 0, max: 5 }), j: fc.integer({ min: 0, max: 5 }), k: fc.integer({ min: 0, max: 5 }),
+  d: fc.tuple(thousandths(-0.4, 0.4), thousandths(-0.4, 0.4), thousandths(-0.4, 0.4)),
+});
+const movesArb = fc.array(moveArb, { maxLength: 8 }).map((ms) => ms.reduce<Move[]>((acc, mv) => withMove(acc, mv.i, mv.j, mv.k, mv.d), []));
+/** A point inside the box (by its r, s, t). */
+const insideArb = (f: Frame) => fc.tuple(fc.double({ min: 0.02, max: 0.98, noNaN: true }), fc.double({ min: 0.02, max: 0.98, noNaN: true }), fc.double({ min: 0.02, max: 0.98, noNaN: true }))
+  .map(([r, s, t]) => add(add(add(f.X0, scale(f.R, r)), scale(f.S, s)), scale(f.T, t)));
+const caseArb = frameArb.chain((f) => fc.record({ f: fc.constant(f), moves: movesArb, X: insideArb(f) }));
+const withFrame = (f: Frame, moves: readonly Move[], probe: Vec3): FfdParams =>
+  params({ X0: f.X0, R: f.R, S: f.S, T: f.T, l: f.l, m: f.m, n: f.n, P: moves, probe, preset: 'custom' });
+
+describe('ffd lesson compute', () => {
+  it('rst is the slide’s cross-product formula; X_def the slide’s nested Bernstein sum', () => {
+    fc.assert(
+      fc.property(caseArb, ({ f, moves, X }) => {
+        const m = compute(withFrame(f, moves, X));
+        expect(m.rst).toBeCloseToArray(slideRst(f, X), 1e-12);
+        const applied = moves.filter((mv) => mv.i <= f.l && mv.j <= f.m && mv.k <= f.n);
+        expect(m.Xdef).toBeCloseToArray(slideXdef(f, applied, X), 1e-12);
+        expect(m.inside).toBe(true);
+      }),
+      { numRuns: 150 },
+    );
+  });
+
+  it('the Bernstein weights are the literal B_n,i, sum to 1, and the selected point’s weight is their product', () => {
+    fc.assert(
+      fc.property(caseArb, fc.tuple(fc.integer({ min: 0, max: 5 }), fc.integer({ min: 0, max: 5 }), fc.integer({ min: 0, max: 5 })), ({ f, moves, X }, sel) => {
+        const m = compute({ ...withFrame(f, moves, X), select: sel });
+        const [r, s, t] = slideRst(f, X);
+        const w = m.weights!;
+        expect(w.r).toBeCloseToArray(Array.from({ length: f.l + 1 }, (_, i) => B(f.l, i, r)), 1e-12);
+        expect(w.s).toBeCloseToArray(Array.from({ length: f.m + 1 }, (_, j) => B(f.m, j, s)), 1e-12);
+        expect(w.t).toBeCloseToArray(Array.from({ length: f.n + 1 }, (_, k) => B(f.n, k, t)), 1e-12);
+        for (const row of [w.r, w.s, w.t]) expect(row.reduce((a, b) => a + b, 0)).toBeCloseTo(1, 12);
+        const [i, j, k] = m.selected;
+        expect(m.selected).toEqual([Math.min(sel[0], f.l), Math.min(sel[1], f.m), Math.min(sel[2], f.n)]);
+        expect(m.selectedWeight!).toBeCloseTo(B(f.l, i, r) * B(f.m, j, s) * B(f.n, k, t), 12);
+        expect(m.selectedPoint).toBeCloseToArray(add(restPoint(f, i, j, k), moveAt(moves, i, j, k)), 1e-12);
+        // the heaviest point: the largest product, found by brute force
+        let best = -1, arg: number[] = [];
+        for (let a = 0; a <= f.l; a++) for (let b = 0; b <= f.m; b++) for (let c = 0; c <= f.n; c++) {
+          const x = B(f.l, a, r) * B(f.m, b, s) * B(f.n, c, t);
+          if (x > best + 1e-15) [best, arg] = [x, [a, b, c]];
+        }
+        expect(B(f.l, m.heaviest![0], r) * B(f.m, m.heaviest![1], s) * B(f.n, m.heaviest![2], t)).toBeCloseTo(best, 12);
+        expect(arg.length).toBe(3);
+      }),
+      { numRuns: 100 },
+    );
+  });
+
+  it('the rest lattice deforms nothing; outside the box the probe stays and has no weights', () => {
+    const rest = compute(params({ preset: 'rest', P: [] }));
+    expect(rest.Xdef).toBeCloseToArray(rest.X, 1e-12);
+    const out = compute(params({ probe: [3, 0, 1] }));
+    expect(out.inside).toBe(false);
+    expect(out.Xdef).toEqual([3, 0, 1]);
+    expect([out.weights, out.selectedWeight, out.heaviest]).toEqual([null, null, null]);
+    expect(lesson.status!(out, params({ probe: [3, 0, 1] }))).toEqual({ kind: 'info', slot: 'outside' });
+  });
+
+  it('coplanar edges: no r, s, t, no X_def, a degenerate status, never NaN', () => {
+    const p = params({ T: [1.8, 1.2, 0] }); // T = R/2 + S/2: in the plane of R and S
+    const m = compute(p);
+    expect([m.coplanar, m.rst, m.Xdef, m.weights]).toEqual([true, null, null, null]);
+    expect(lesson.status!(m, p)).toEqual({ kind: 'degenerate', slot: 'coplanar' });
+    expect(JSON.stringify(m)).not.toMatch(/NaN|null,null,null\]/);
+  });
+
+  it('moves beyond the degrees are ignored (kept in P, listed), the others apply', () => {
+    const P = [{ i: 1, j: 1, k: 1, d: [0.2, 0, 0] as Vec3 }, { i: 3, j: 0, k: 3, d: [0, 0, 0.4] as Vec3 }];
+    const p = params({ preset: 'custom', P, l: 2 });
+    const m = compute(p);
+    expect(m.moves).toEqual([P[0]]);
+    expect(m.ignored).toEqual([P[1]]);
+    expect(lesson.status!(m, p)).toEqual({ kind: 'info', slot: 'ignored' });
+    expect(m.Xdef).toBeCloseToArray(slideXdef({ ...DEFAULT_FRAME, l: 2 }, [P[0]!], m.X), 1e-12);
+    expect(lesson.live!(m, p, 'en').ignoredList).toBe('P303');
+  });
+
+  it('the model is small plain data (the mesh stays in the worker): under 16 KB with every point moved', () => {
+    const all: Move[] = [];
+    for (let i = 0; i <= 5; i++) for (let j = 0; j <= 5; j++) for (let k = 0; k <= 5; k++) all.push({ i, j, k, d: [-1.234, 2.345, -3.456] });
+    const m = compute(params({ l: 5, m: 5, n: 5, P: all, preset: 'custom' }));
+    expect(JSON.stringify(structuredClone(m)).length).toBeLessThan(16 * 1024);
+  });
+});
+
+describe('the mesh normals: the FFD Jacobian by finite differences, and N = J̃ n', () => {
+  it('deformJacobian (what the mesh kernel uses) is the central difference of X_def, on the lesson’s lattices', () => {
+    fc.assert(
+      fc.property(caseArb, ({ f, moves, X }) => {
+        const lattice = buildLattice(f, moves);
+        const fd = jacobianFD((x) => deformPoint(lattice, x)!, X, 1e-5);
+        expect(deformJacobian(lattice, X)).toBeCloseToArray(fd, { abs: 1e-6, rel: 1e-6 });
+      }),
+      { numRuns: 60 },
+    );
+  });
+
+  it('the scene’s normals are the cofactor matrix of the finite-difference Jacobian times n, normalised', () => {
+    fc.assert(
+      fc.property(caseArb, fc.tuple(fc.double({ min: -1, max: 1, noNaN: true }), fc.double({ min: -1, max: 1, noNaN: true }), fc.double({ min: 0.2, max: 1, noNaN: true })), ({ f, moves, X }, n0) => {
+        const lattice = buildLattice(f, moves);
+        const n = normalize(n0)!;
+        const outP = new Float32Array(3), outN = new Float32Array(3);
+        deformPositionsAndNormals(lattice, new Float32Array(X), new Float32Array(n), outP, outN);
+        const J = jacobianFD((x) => deformPoint(lattice, x)!, X, 1e-5);
+        const N = normalize(transformVec3(cofactor3(J), n))!;
+        expect(Array.from(outN)).toBeCloseToArray(N, 1e-4);
+        expect(Array.from(outP)).toBeCloseToArray(slideXdef(f, moves.filter((mv) => mv.i <= f.l && mv.j <= f.m && mv.k <= f.n), X), 1e-4);
+      }),
+      { numRuns: 60 },
+    );
+  });
+});
+
+describe('the URL: P and the rest round-trip', () => {
+  it('P=i,j,k,dx,dy,dz;… restores the moves exactly, and any state serialises back to itself', () => {
+    const back = parseParams(lesson.params, 'P=3,0,3,0,0,0.4;1,1,1,0.2,0,0&l=2');
+    expect(back.values.P).toEqual([{ i: 1, j: 1, k: 1, d: [0.2, 0, 0] }, { i: 3, j: 0, k: 3, d: [0, 0, 0.4] }]);
+    fc.assert(
+      fc.property(movesArb, degreeArb, vecArb(-2, 2), (P, l, probe) => {
+        const p = params({ P, l, probe, preset: 'custom' });
+        const again = parseParams(lesson.params, serializeParams(lesson.params, p as never));
+        expect(again.values).toEqual(p);
+        expect(again.notices).toEqual([]);
+      }),
+      { numRuns: 100 },
+    );
+  });
+
+  it('withMove keeps the order of the kit’s withLatticeMove (the scene and the page agree on the key)', () => {
+    fc.assert(
+      fc.property(movesArb, moveArb, (moves, mv) => {
+        const ours = withMove(moves, mv.i, mv.j, mv.k, mv.d);
+        expect(ours).toEqual(withLatticeMove(moves, mv.i, mv.j, mv.k, mv.d).map((x) => ({ i: x.i, j: x.j, k: x.k, d: [...x.d] })));
+        expect(latticeKey(DEFAULT_FRAME, ours, 'teapot')).toBe(latticeKey(DEFAULT_FRAME, withLatticeMove(moves, mv.i, mv.j, mv.k, mv.d), 'teapot'));
+      }),
+    );
+  });
+});
+
+describe('derive: presets and degrees', () => {
+  const start = (query: string) => {
+    const opened = readUrl(lesson.params, query, lesson.steps.length);
+    const frames: (() => void)[] = [];
+    const store = createStore<FfdParams, FfdModel>({
+      specs: lesson.params, compute, params: opened.params as unknown as FfdParams, given: opened.given, step: null,
+      steps: lesson.steps.length, lang: 'en', derive, schedule: (fn) => frames.push(fn),
+    });
+    return { store, tick: () => frames.splice(0).forEach((fn) => fn()) };
+  };
+
+  it('the default state is the bulge preset, its moves in P', () => {
+    const { store } = start('');
+    expect(store.get().params.preset).toBe('bulge');
+    expect(store.get().params.P).toEqual(presetMoves('bulge', DEFAULT_FRAME));
+  });
+
+  it('choosing a preset writes its moves; moving a point makes it "your own points"; the moves of a preset select it', () => {
+    const { store, tick } = start('');
+    store.setParams({ preset: 'twist' });
+    tick();
+    expect(store.get().params.P).toEqual(presetMoves('twist', DEFAULT_FRAME));
+    store.setParams({ P: withMove(store.get().params.P, 0, 0, 0, [0.1, 0, 0]) });
+    tick();
+    expect(store.get().params.preset).toBe('custom');
+    store.setParams({ P: presetMoves('bend', DEFAULT_FRAME) });
+    tick();
+    expect(store.get().params.preset).toBe('bend');
+    store.setParams({ P: [] });
+    tick();
+    expect(store.get().params.preset).toBe('rest');
+  });
+
+  it('a new degree recomputes a chosen preset, and keeps your own points (those beyond it ignored)', () => {
+    const { store, tick } = start('');
+    store.setParams({ n: 2 });
+    tick();
+    expect(store.get().params.P).toEqual(presetMoves('bulge', { ...DEFAULT_FRAME, n: 2 }));
+    const own = [{ i: 1, j: 1, k: 1, d: [0.2, 0, 0] as Vec3 }, { i: 3, j: 0, k: 3, d: [0, 0, 0.4] as Vec3 }];
+    const b = start('?P=1,1,1,0.2,0,0;3,0,3,0,0,0.4');
+    expect(b.store.get().params.preset).toBe('custom');
+    b.store.setParams({ l: 2 });
+    b.tick();
+    const s = b.store.get();
+    expect(s.params.P).toEqual(own);
+    expect(s.model.ignored).toEqual([own[1]]);
+    expect(degreeChange({ l: 3, m: 3, n: 3 }, s.params, s.model)!.map((x) => x.slot)).toEqual(['degree-ignored', 'degree-kept']);
+    expect(degreeChange({ l: 2, m: 3, n: 3 }, s.params, s.model)).toBeNull();
+  });
+
+  it('P in the URL wins over a preset given with it', () => {
+    expect(start('?preset=twist&P=0,0,0,0,0,1').store.get().params).toMatchObject({ preset: 'custom', P: [{ i: 0, j: 0, k: 0, d: [0, 0, 1] }] });
+    expect(start('?preset=twist').store.get().params.P).toEqual(presetMoves('twist', DEFAULT_FRAME));
+  });
+});
+
+describe('presets', () => {
+  it('each preset, on any box and degrees, is on the grid, moves only what it says, and is recognised', () => {
+    fc.assert(
+      fc.property(frameArb, (f) => {
+        for (const name of PRESETS) {
+          const moves = presetMoves(name, f);
+          // (a bulge needs a middle layer: with n = 1 it moves nothing, and is the rest lattice)
+          expect(matchingPreset(f, moves)).toBe(moves.length || name === 'rest' ? name : 'rest');
+          if (name !== 'rest' && !(name === 'bulge' && f.n === 1)) expect(moves.length).toBeGreaterThan(0);
+          for (const mv of moves) {
+            expect(mv.d.every((x) => Math.abs(Math.round(x * 1000) - x * 1000) < 1e-6)).toBe(true);
+            if (name === 'bulge' || name === 'twist') expect(Math.abs(dot(mv.d, normalize(f.T)!))).toBeLessThan(2e-3); // across the axis only
+            if (name === 'bulge') expect(mv.k > 0 && mv.k < f.n).toBe(true);
+            if (name === 'twist' || name === 'bend') expect(mv.k).toBeGreaterThan(0); // the bottom layer stays
+          }
+        }
+        expect(presetMoves('rest', f)).toEqual([]);
+      }),
+      { numRuns: 60 },
+    );
+  });
+
+  it('the twist turns the top layer by 60° about the box’s axis', () => {
+    const f = DEFAULT_FRAME, centre: Vec3 = [0, 0, 0];
+    for (const mv of presetMoves('twist', f).filter((x) => x.k === f.n)) {
+      const rest = restPoint(f, mv.i, mv.j, mv.k), moved = add(rest, mv.d);
+      const a = Math.atan2(rest[1] - centre[1], rest[0] - centre[0]), b = Math.atan2(moved[1] - centre[1], moved[0] - centre[0]);
+      expect((((b - a) * 180) / Math.PI + 360) % 360).toBeCloseTo(60, 1);
+    }
+  });
+});
+
+describe('the lattice helpers and the keyboard', () => {
+  it('pointIndex is the order of lattice.points; latticeEdges join neighbours only', () => {
+    fc.assert(
+      fc.property(frameArb, (f) => {
+        const lattice = buildLattice(f, []);
+        const count = (f.l + 1) * (f.m + 1) * (f.n + 1);
+        for (let h = 0; h < count; h++) {
+          const [i, j, k] = pointIndices(f, h);
+          expect(pointIndex(f, i, j, k)).toBe(h);
+          expect(controlPoint(lattice, i, j, k)).toBeCloseToArray(restPoint(f, i, j, k), 1e-12);
+        }
+        const edges = latticeEdges(f);
+        expect(edges.length / 2).toBe(f.l * (f.m + 1) * (f.n + 1) + (f.l + 1) * f.m * (f.n + 1) + (f.l + 1) * (f.m + 1) * f.n);
+        for (let e = 0; e < edges.length; e += 2) {
+          const a = pointIndices(f, edges[e]!), b = pointIndices(f, edges[e + 1]!);
+          expect(Math.abs(a[0] - b[0]) + Math.abs(a[1] - b[1]) + Math.abs(a[2] - b[2])).toBe(1);
+        }
+      }),
+      { numRuns: 30 },
+    );
+  });
+
+  it('keys move the selected point by one step, and walk the points in order (wrapping)', () => {
+    expect(['ArrowLeft', 'ArrowRight', 'ArrowDown', 'ArrowUp', 'PageDown', 'PageUp', '[', ']', 'a'].map(keyToAction)).toEqual(['x-', 'x+', 'y-', 'y+', 'z-', 'z+', 'previous', 'next', null]);
+    const p = params({ preset: 'rest', P: [], select: [1, 2, 3] });
+    const m = compute(p);
+    expect(applyKeyAction('z+', p, m)).toEqual({ P: [{ i: 1, j: 2, k: 3, d: [0, 0, KEY_STEP] }], select: [1, 2, 3] });
+    const p2 = params({ preset: 'custom', P: [{ i: 1, j: 2, k: 3, d: [0, 0, KEY_STEP] }], select: [1, 2, 3] });
+    expect(applyKeyAction('z-', p2, compute(p2))).toEqual({ P: [], select: [1, 2, 3] });
+    expect(applyKeyAction('next', p, m)).toEqual({ select: [1, 3, 0] });
+    const last = params({ select: [3, 3, 3] });
+    expect(applyKeyAction('next', last, compute(last))).toEqual({ select: [0, 0, 0] });
+    const first = params({ select: [0, 0, 0] });
+    expect(applyKeyAction('previous', first, compute(first))).toEqual({ select: [3, 3, 3] });
+  });
+});
+
+describe('exercises: none is met by the defaults or by a preset; each is met where it should be', () => {
+  const check = (id: string, p: FfdParams) => {
+    const ex = lesson.exercises.find((e) => e.id === id)!;
+    return ex.kind === 'state' && ex.check(p, compute(p));
+  };
+  const presetStates = PRESETS.map((name) => params({ preset: name, P: presetMoves(name, DEFAULT_FRAME) }));
+
+  it('not met at the defaults nor with any preset', () => {
+    for (const id of ['centre', 'heaviest', 'lift']) {
+      expect(check(id, DEFAULTS), `${id} at the defaults`).toBe(false);
+      for (const p of presetStates) expect(check(id, p), `${id} with ${p.preset}`).toBe(false);
+    }
+  });
+
+  it('centre: the probe at X0 + (R + S + T)/2, on a leaning box too', () => {
+    expect(check('centre', params({ probe: [0, 0, 0.8] }))).toBe(true);
+    expect(check('centre', params({ T: [0.8, 0, 1.8], probe: [0.4, 0, 0.8] }))).toBe(true);
+    expect(check('centre', params({ T: [0.8, 0, 1.8], probe: [0, 0, 0.8] }))).toBe(false);
+  });
+
+  it('heaviest: selecting the argmax of the weights', () => {
+    const m = compute(DEFAULTS);
+    expect(check('heaviest', params({ select: [...m.heaviest!] as unknown as Vec3 }))).toBe(true);
+    expect(check('heaviest', params({ select: [0, 0, 0] }))).toBe(false);
+  });
+
+  it('lift: one point moved by (0, 0, 0.1/w) lifts the probe by 0.1', () => {
+    const m = compute(params({ preset: 'rest', P: [], select: [2, 1, 2] }));
+    const dz = Math.round((0.1 / m.selectedWeight!) * 1000) / 1000;
+    expect(check('lift', params({ preset: 'custom', P: [{ i: 2, j: 1, k: 2, d: [0, 0, dz] }] }))).toBe(true);
+    expect(check('lift', params({ preset: 'custom', P: [{ i: 2, j: 1, k: 2, d: [0, 0, dz * 2] }] }))).toBe(false);
+  });
+});
