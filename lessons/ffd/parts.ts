@@ -20,6 +20,14 @@ import { moveAt, onGrid, withMove } from './lattice';
 type Ctx = PageContext<FfdModel, FfdParams>;
 
 const SUB = '₀₁₂₃₄₅₆₇₈₉';
+
+/** Write only what changed: an update rewrites nothing that already reads right (no needless style or layout work). */
+const setText = (el: Element, text: string) => {
+  if (el.textContent !== text) el.textContent = text;
+};
+const setAttr = (el: Element, name: string, value: string) => {
+  if (el.getAttribute(name) !== value) el.setAttribute(name, value);
+};
 const sub = (s: string) => s.replace(/\d/g, (d) => SUB[Number(d)]!);
 
 // ---------------------------------------------------------------- Bernstein bars
@@ -36,7 +44,7 @@ export const bernsteinBars: PagePart<FfdModel, FfdParams> = (ctx: Ctx) => {
   let lang = ctx.lang;
 
   const show = (m: FfdModel) => {
-    title.textContent = ctx.words('bars-title');
+    setText(title, ctx.words('bars-title'));
     const degree = { r: m.frame.l, s: m.frame.m, t: m.frame.n };
     const index = { r: 'i', s: 'j', t: 'k' } as const;
     const selected = { r: m.selected[0], s: m.selected[1], t: m.selected[2] };
@@ -45,9 +53,9 @@ export const bernsteinBars: PagePart<FfdModel, FfdParams> = (ctx: Ctx) => {
       const d = degree[row.axis];
       const w = m.weights ? m.weights[row.axis] : null;
       const at = u ? formatNumber(u[row.axis], 2, lang) : '—';
-      row.label.textContent = `${ctx.words(`bars-${row.axis}`)} B${sub(`${d}`)},${index[row.axis]}(${row.axis} = ${at})`;
-      row.bars.dataset.values = JSON.stringify(w ?? null);
-      row.bars.setAttribute('aria-label', w ? w.map((x, q) => `B${sub(`${d},${q}`)} = ${formatNumber(x, 2, lang)}`).join(', ') : '—');
+      setText(row.label, `${ctx.words(`bars-${row.axis}`)} B${sub(`${d}`)},${index[row.axis]}(${row.axis} = ${at})`);
+      setAttr(row.bars, 'data-values', JSON.stringify(w ?? null));
+      setAttr(row.bars, 'aria-label', w ? w.map((x, q) => `B${sub(`${d},${q}`)} = ${formatNumber(x, 2, lang)}`).join(', ') : '—');
       const count = d + 1;
       while (row.bars.children.length > count) row.bars.lastElementChild!.remove();
       while (row.bars.children.length < count) {
@@ -56,10 +64,11 @@ export const bernsteinBars: PagePart<FfdModel, FfdParams> = (ctx: Ctx) => {
       [...row.bars.children].forEach((bar, q) => {
         const x = w ? w[q]! : 0;
         const [fill, value, idx] = [...bar.children] as HTMLElement[];
-        fill!.style.height = `${Math.round(x * 100)}%`;
-        value!.textContent = w ? formatNumber(x, 2, lang) : '—';
-        idx!.textContent = `${index[row.axis]} = ${q}`;
-        bar.classList.toggle('is-selected', q === selected[row.axis]);
+        const height = `${Math.round(x * 100)}%`;
+        if (fill!.style.height !== height) fill!.style.height = height;
+        setText(value!, w ? formatNumber(x, 2, lang) : '—');
+        setText(idx!, `${index[row.axis]} = ${q}`);
+        if (bar.classList.contains('is-selected') !== (q === selected[row.axis])) bar.classList.toggle('is-selected');
       });
     }
   };
@@ -150,7 +159,7 @@ export const pointKeys: PagePart<FfdModel, FfdParams> = (ctx: Ctx) => {
     const d = moveAt(m.moves, i, j, k);
     const lang = ctx.store.get().lang;
     const colon = lang === 'fr' ? '\u202f: ' : ': ';
-    current.textContent = `${ctx.words('keys-selected')}${colon}P${sub(`${i}${j}${k}`)}, d = (${d.map((x) => formatNumber(x, 2, lang)).join(listSeparator(lang))})`;
+    setText(current, `${ctx.words('keys-selected')}${colon}P${sub(`${i}${j}${k}`)}, d = (${d.map((x) => formatNumber(x, 2, lang)).join(listSeparator(lang))})`);
   };
   words();
   show(ctx.model);
