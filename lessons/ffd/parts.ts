@@ -101,10 +101,11 @@ export function keyToAction(key: string): KeyAction | null {
  * What an action changes: a move of the selected point by ±KEY_STEP along an axis (P), or the
  * previous / next point in the lattice's order, k fastest (select). Pure, for the tests.
  */
-export function applyKeyAction(action: KeyAction, p: FfdParams, m: FfdModel): Partial<Record<'P' | 'select', unknown>> {
-  const [i, j, k] = m.selected;
+export function applyKeyAction(action: KeyAction, p: FfdParams): { P?: FfdParams['P']; select: [number, number, number] } {
+  // the selected point, brought inside the degrees (as compute does)
+  const [i, j, k] = [Math.min(p.select[0], p.l), Math.min(p.select[1], p.m), Math.min(p.select[2], p.n)];
   if (action === 'previous' || action === 'next') {
-    const { l, n } = m.frame, mm = m.frame.m;
+    const { l, n } = p, mm = p.m;
     const count = (l + 1) * (mm + 1) * (n + 1);
     const h0 = (i * (mm + 1) + j) * (n + 1) + k;
     const h1 = (h0 + (action === 'next' ? 1 : count - 1)) % count;
@@ -127,9 +128,13 @@ export const pointKeys: PagePart<FfdModel, FfdParams> = (ctx: Ctx) => {
   const element = h('section', { class: 'ffd-keys', 'aria-labelledby': 'ffd-keys-title' }, title, current, toolbar, help);
   ctx.place(element, 'below-viewport');
 
+  // What this part has set and the page has not drawn yet: keys pressed faster than the frames
+  // build on it, not on the last drawn state (or a press would undo the one before it).
+  let pending: Partial<FfdParams> | null = null;
   const act = (action: KeyAction) => {
-    const s = ctx.store.get();
-    ctx.store.setParams(applyKeyAction(action, s.params, s.model));
+    const patch = applyKeyAction(action, { ...ctx.store.get().params, ...pending });
+    pending = { ...pending, ...patch } as Partial<FfdParams>;
+    ctx.store.setParams(patch);
   };
   for (const b of buttons) b.addEventListener('click', () => act(b.dataset.action as KeyAction));
   toolbar.addEventListener('keydown', (e) => {
@@ -163,7 +168,13 @@ export const pointKeys: PagePart<FfdModel, FfdParams> = (ctx: Ctx) => {
   };
   words();
   show(ctx.model);
-  return { update: (m) => show(m), setLang: () => (words(), show(ctx.store.get().model)) };
+  return {
+    update: (m) => {
+      pending = null; // drawn: the store's params now include it
+      show(m);
+    },
+    setLang: () => (words(), show(ctx.store.get().model)),
+  };
 };
 
 // ---------------------------------------------------------------- what a degree change did

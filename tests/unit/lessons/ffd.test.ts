@@ -319,15 +319,14 @@ describe('the lattice helpers and the keyboard', () => {
   it('keys move the selected point by one step, and walk the points in order (wrapping)', () => {
     expect(['ArrowLeft', 'ArrowRight', 'ArrowDown', 'ArrowUp', 'PageDown', 'PageUp', '[', ']', 'a'].map(keyToAction)).toEqual(['x-', 'x+', 'y-', 'y+', 'z-', 'z+', 'previous', 'next', null]);
     const p = params({ preset: 'rest', P: [], select: [1, 2, 3] });
-    const m = compute(p);
-    expect(applyKeyAction('z+', p, m)).toEqual({ P: [{ i: 1, j: 2, k: 3, d: [0, 0, KEY_STEP] }], select: [1, 2, 3] });
+    expect(applyKeyAction('z+', p)).toEqual({ P: [{ i: 1, j: 2, k: 3, d: [0, 0, KEY_STEP] }], select: [1, 2, 3] });
     const p2 = params({ preset: 'custom', P: [{ i: 1, j: 2, k: 3, d: [0, 0, KEY_STEP] }], select: [1, 2, 3] });
-    expect(applyKeyAction('z-', p2, compute(p2))).toEqual({ P: [], select: [1, 2, 3] });
-    expect(applyKeyAction('next', p, m)).toEqual({ select: [1, 3, 0] });
-    const last = params({ select: [3, 3, 3] });
-    expect(applyKeyAction('next', last, compute(last))).toEqual({ select: [0, 0, 0] });
-    const first = params({ select: [0, 0, 0] });
-    expect(applyKeyAction('previous', first, compute(first))).toEqual({ select: [3, 3, 3] });
+    expect(applyKeyAction('z-', p2)).toEqual({ P: [], select: [1, 2, 3] });
+    expect(applyKeyAction('next', p)).toEqual({ select: [1, 3, 0] });
+    expect(applyKeyAction('next', params({ select: [3, 3, 3] }))).toEqual({ select: [0, 0, 0] });
+    expect(applyKeyAction('previous', params({ select: [0, 0, 0] }))).toEqual({ select: [3, 3, 3] });
+    // a selection beyond the degrees is the point compute shows (clamped), here P_222 of a 3×3×3 grid
+    expect(applyKeyAction('x+', params({ select: [5, 5, 5], l: 2, m: 2, n: 2, preset: 'rest', P: [] }))).toEqual({ P: [{ i: 2, j: 2, k: 2, d: [KEY_STEP, 0, 0] }], select: [2, 2, 2] });
   });
 });
 
