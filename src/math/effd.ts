@@ -34,6 +34,10 @@
  * handles: continuity across the seam and (whole-axis) across the axis, and partition of unity
  * (moving every handle by Δ moves every inside point by Δ).
  *
+ * So the module also applies the slide's sum to the MOVES of the handles, X_def = X + Σ B ΔP with
+ * ΔP = P − P⁰ (`displacementLattice`, `deformPointCylindricalMoves` and the other `…Moves`
+ * functions at the end): the identity at rest, the same merges, still linear in the handles.
+ *
  * Dragging a handle on a big mesh: `handleWeights` once at drag start, then ffd.ts's
  * `applyControlPointDelta` per frame (the sum is linear in the handles, as in FFD).
  */
@@ -399,14 +403,14 @@ export function deformPositionsCylindrical(lattice: CylindricalLattice, src: Flo
   }
   const sc = scratch(lattice);
   foldNet(lattice, sc.net);
-  if (lattice.n === 3) deformCylindricalCubicT(lattice, sc, src, out);
-  else deformCylindrical(lattice, sc, src, out);
+  if (lattice.n === 3) deformCylindricalCubicT(lattice, sc, src, out, false);
+  else deformCylindrical(lattice, sc, src, out, false);
   return true;
 }
 
 // The mesh kernel for any degree n: per vertex, the parameters as cylindricalLocalCoords computes
 // them (bit for bit), the three weight rows by the recurrence, then the folded sum over k, i, j.
-function deformCylindrical(lattice: CylindricalLattice, sc: Scratch, src: Float32Array, out: Float32Array): void {
+function deformCylindrical(lattice: CylindricalLattice, sc: Scratch, src: Float32Array, out: Float32Array, addX: boolean): void {
   const { l, m, n, radius, height } = lattice;
   const { wr, ws, wt, net } = sc;
   const { table: F, axis: A, rings, axisMerged } = net;
@@ -467,6 +471,11 @@ function deformCylindrical(lattice: CylindricalLattice, sc: Scratch, src: Float3
       Y += w * Yj;
       Z += w * Zj;
     }
+    if (addX) {
+      X += x;
+      Y += y;
+      Z += z;
+    }
     out[v] = X;
     out[v + 1] = Y;
     out[v + 2] = Z;
@@ -474,7 +483,7 @@ function deformCylindrical(lattice: CylindricalLattice, sc: Scratch, src: Float3
 }
 
 // The same kernel with the sum over k written out for n = 3 (cubic in t, as FFD's 4×4×4 kernel).
-function deformCylindricalCubicT(lattice: CylindricalLattice, sc: Scratch, src: Float32Array, out: Float32Array): void {
+function deformCylindricalCubicT(lattice: CylindricalLattice, sc: Scratch, src: Float32Array, out: Float32Array, addX: boolean): void {
   const { l, m, radius, height } = lattice;
   const { wr, ws, net, binomials } = sc;
   const { table: F, axis: A, rings, axisMerged } = net;
@@ -521,6 +530,11 @@ function deformCylindricalCubicT(lattice: CylindricalLattice, sc: Scratch, src: 
       X += w * Xj;
       Y += w * Yj;
       Z += w * Zj;
+    }
+    if (addX) {
+      X += x;
+      Y += y;
+      Z += z;
     }
     out[v] = X;
     out[v + 1] = Y;
@@ -674,6 +688,7 @@ function foldedPartials(lattice: CylindricalLattice, sc: Scratch, r: number, s: 
 // σ the sign of the height; the positive factor is dropped, since N is normalised.
 function deformCylindricalNormals(
   lattice: CylindricalLattice, sc: Scratch, srcP: Float32Array, srcN: Float32Array, outP: Float32Array | null, outN: Float32Array,
+  addIdentity: boolean,
 ): void {
   const { l, radius, height } = lattice;
   const res = sc.partials;
@@ -702,9 +717,9 @@ function deformCylindricalNormals(
     if (!(r < 1)) r = 0;
     foldedPartials(lattice, sc, r, s, t);
     if (outP !== null) {
-      outP[v] = res[0]!;
-      outP[v + 1] = res[1]!;
-      outP[v + 2] = res[2]!;
+      outP[v] = addIdentity ? res[0]! + x : res[0]!;
+      outP[v + 1] = addIdentity ? res[1]! + y : res[1]!;
+      outP[v + 2] = addIdentity ? res[2]! + z : res[2]!;
     }
     if (rho < nudge) {
       // on (or next to) the axis the angle is undefined: take the normal just off it, at the angle
@@ -714,6 +729,7 @@ function deformCylindricalNormals(
       rho = nudge;
       foldedPartials(lattice, sc, 0.5 / l, AXIS_NUDGE, t);
     }
+    if (addIdentity) addIdentityPartials(res, dx, dy, rho, radius, height);
     writeCofactorNormal(
       outN, v, res,
       sigmaR * (dx * nx + dy * ny),
@@ -766,7 +782,7 @@ export function deformNormalsCylindrical(
   }
   const sc = scratch(lattice);
   prepareNormals(lattice, sc);
-  deformCylindricalNormals(lattice, sc, srcPositions, srcNormals, null, outNormals);
+  deformCylindricalNormals(lattice, sc, srcPositions, srcNormals, null, outNormals, false);
   return true;
 }
 
@@ -796,7 +812,7 @@ export function deformPositionsAndNormalsCylindrical(
   }
   const sc = scratch(lattice);
   prepareNormals(lattice, sc);
-  deformCylindricalNormals(lattice, sc, srcPositions, srcNormals, outPositions, outNormals);
+  deformCylindricalNormals(lattice, sc, srcPositions, srcNormals, outPositions, outNormals, false);
   return true;
 }
 
@@ -817,6 +833,12 @@ export function deformPositionsAndNormalsCylindrical(
  */
 export function handleNormalBasis(
   lattice: CylindricalLattice, srcPositions: Float32Array, srcNormals: Float32Array, h: number, out: Float32Array,
+): boolean {
+  return normalBasis(lattice, srcPositions, srcNormals, h, out, false);
+}
+
+function normalBasis(
+  lattice: CylindricalLattice, srcPositions: Float32Array, srcNormals: Float32Array, h: number, out: Float32Array, addIdentity: boolean,
 ): boolean {
   checkHandle(lattice, h);
   checkNormals(srcPositions, srcNormals, srcNormals);
@@ -857,6 +879,7 @@ export function handleNormalBasis(
       if (!(r < 1)) r = 0;
     }
     foldedPartials(lattice, sc, r, s, t);
+    if (addIdentity) addIdentityPartials(res, dx, dy, rho, radius, height);
     fillBernsteinWeightsAndDerivatives(wr, dr, l, r);
     fillBernsteinWeightsAndDerivatives(ws, ds, m, s);
     fillBernsteinWeightsAndDerivatives(wt, dt, n, t);
@@ -874,4 +897,139 @@ export function handleNormalBasis(
     );
   }
   return !bad;
+}
+
+// ---------------------------------------------------------------------------------------------
+// The sum applied to the moves: X_def = X + Σ B_l,i(r) B_m,j(s) B_n,k(t) ΔP_ijk.
+
+/*
+ * The slide's sum on the rest lattice does not give the cylinder back (the trap in the module
+ * header: along the angle, a Bézier curve cuts inside its polygon). The same sum applied to the
+ * MOVES of the control points, ΔP_ijk = P_ijk − P⁰_ijk, added to X, is the identity at rest and
+ * still linear in the handles, with the same merges (twins share their rest position, so they
+ * share their move): X_def = X + Σ B ΔP = X + (Σ B P − Σ B P⁰). For FFD's box the two readings
+ * agree (the box's Bernstein sum reproduces X at rest); for the cylinder only the second one
+ * leaves an unmoved lattice's object in place. The functions below take the lattice of moves
+ * (`displacementLattice`): a CylindricalLattice whose handles hold ΔP.
+ */
+
+// The identity's partials in (s, r, t) at (dx, dy) = X − baseCenter, added to the sum's: X =
+// c + (sR cos 2πr, sR sin 2πr, t·h), so ∂X/∂s = R(dx, dy, 0)/ρ, ∂X/∂r = 2π(−dy, dx, 0),
+// ∂X/∂t = (0, 0, h). With them J = (M_id + M)·D = I + M·D.
+function addIdentityPartials(res: Float64Array, dx: number, dy: number, rho: number, radius: number, height: number): void {
+  res[3]! += (radius * dx) / rho;
+  res[4]! += (radius * dy) / rho;
+  res[6]! += -TWO_PI * dy;
+  res[7]! += TWO_PI * dx;
+  res[11]! += height;
+}
+
+/**
+ * The lattice of the moves: the same cylinder, degrees and merges, each handle holding its
+ * displacement from its rest position, ΔP = P − P⁰ (what the lesson's URL stores).
+ * @param lattice a cylindrical lattice (moved or not).
+ * @returns a new CylindricalLattice whose handles are the displacements.
+ */
+export function displacementLattice(lattice: CylindricalLattice): CylindricalLattice {
+  const { baseCenter, radius, height, l, m, n, axisMerge } = lattice;
+  const rest = createCylindricalLattice(baseCenter, radius, height, l, m, n, axisMerge);
+  const d = new Float64Array(lattice.handles.length);
+  for (let q = 0; q < d.length; q++) d[q] = lattice.handles[q]! - rest.handles[q]!;
+  return withHandles(rest, d);
+}
+
+/**
+ * X moved by the sum of the moves: X_def = X + Σ_{i,j,k} B_l,i(r) B_m,j(s) B_n,k(t) ΔP_ijk (the
+ * slide's sum "Extended Free Form Deformation" applied to the displacements); X itself outside
+ * the cylinder. Equals X + deformPointCylindrical(moved) − deformPointCylindrical(rest) inside.
+ * @param moves the lattice of moves (`displacementLattice`).
+ * @param X a point (length units).
+ * @returns X_def, or null when the cylinder is degenerate.
+ */
+export function deformPointCylindricalMoves(moves: CylindricalLattice, X: Vec3): Vec3 | null {
+  const rst = cylindricalLocalCoords(moves, X);
+  if (rst === null) return null;
+  const s = insideRadial(rst[1]), t = insideHeight(rst[2]);
+  if (Number.isNaN(s) || Number.isNaN(t)) return [X[0], X[1], X[2]];
+  const d = bernsteinVolume(moves.points, moves.l, moves.m, moves.n, rst[0], s, t);
+  return [X[0] + d[0], X[1] + d[1], X[2] + d[2]];
+}
+
+/**
+ * The Jacobian of X ↦ X + Σ B ΔP: I + J_Δ, J_Δ as deformJacobianCylindrical forms it on the moves.
+ * @param moves the lattice of moves.
+ * @param X a point (length units).
+ * @returns the Mat3 (column-major), I outside the cylinder, or null when the cylinder is
+ *   degenerate or X is on the axis inside it.
+ */
+export function deformJacobianCylindricalMoves(moves: CylindricalLattice, X: Vec3): Mat3 | null {
+  const J = deformJacobianCylindrical(moves, X);
+  if (J === null) return null;
+  const c = moves.baseCenter;
+  const dx = X[0] - c[0], dy = X[1] - c[1];
+  const s = insideRadial(Math.sqrt(dx * dx + dy * dy) / moves.radius), t = insideHeight((X[2] - c[2]) / moves.height);
+  if (s !== s || t !== t) return J; // outside: deformJacobianCylindrical gave I already
+  J[0]! += 1;
+  J[4]! += 1;
+  J[8]! += 1;
+  return J;
+}
+
+/**
+ * A whole mesh moved by the sum of the moves (deformPointCylindricalMoves per vertex, in
+ * Float32), with the folded kernels of deformPositionsCylindrical; allocation-free.
+ * @param moves the lattice of moves; src the positions; out receives them (may be src).
+ * @returns true, or false when the cylinder is degenerate (out is then a copy of src).
+ * @throws RangeError for mis-sized arrays.
+ */
+export function deformPositionsCylindricalMoves(moves: CylindricalLattice, src: Float32Array, out: Float32Array): boolean {
+  checkMesh(src, out, 3);
+  if (degenerate(moves)) {
+    if (out !== src) out.set(src);
+    return false;
+  }
+  const sc = scratch(moves);
+  foldNet(moves, sc.net);
+  if (moves.n === 3) deformCylindricalCubicT(moves, sc, src, out, true);
+  else deformCylindrical(moves, sc, src, out, true);
+  return true;
+}
+
+/**
+ * Positions and unit normals of a mesh moved by the sum of the moves, in one pass: N = J̃ n with
+ * J = I + J_Δ (the identity's partials added to the sum's before the cofactor product), normalised;
+ * axis vertices as in deformNormalsCylindrical.
+ * @param moves the lattice of moves; srcPositions, srcNormals the undeformed mesh.
+ * @param outPositions receives the positions (may be srcPositions); outNormals the normals (may be srcNormals).
+ * @returns true, or false when the cylinder is degenerate (positions copied, normals normalised).
+ * @throws RangeError for mis-sized arrays.
+ */
+export function deformPositionsAndNormalsCylindricalMoves(
+  moves: CylindricalLattice, srcPositions: Float32Array, srcNormals: Float32Array, outPositions: Float32Array, outNormals: Float32Array,
+): boolean {
+  checkMesh(srcPositions, outPositions, 3);
+  checkNormals(srcPositions, srcNormals, outNormals);
+  if (degenerate(moves)) {
+    if (outPositions !== srcPositions) outPositions.set(srcPositions);
+    copyUnitNormals(srcPositions, srcNormals, outNormals);
+    return false;
+  }
+  const sc = scratch(moves);
+  prepareNormals(moves, sc);
+  deformCylindricalNormals(moves, sc, srcPositions, srcNormals, outPositions, outNormals, true);
+  return true;
+}
+
+/**
+ * handleNormalBasis for the sum of the moves (N = N₀ + U∧Δ while handle h moves by Δ, with J =
+ * I + J_Δ), for ffd.ts's applyControlPointDeltaNormals; the positions follow with handleWeights
+ * (the same weights: the sum is linear in the handles either way) and applyControlPointDelta.
+ * @param moves the lattice of moves at drag start; the rest as in handleNormalBasis.
+ * @returns true, or false when the cylinder is degenerate.
+ * @throws RangeError for an unknown handle or mis-sized arrays.
+ */
+export function handleNormalBasisMoves(
+  moves: CylindricalLattice, srcPositions: Float32Array, srcNormals: Float32Array, h: number, out: Float32Array,
+): boolean {
+  return normalBasis(moves, srcPositions, srcNormals, h, out, true);
 }

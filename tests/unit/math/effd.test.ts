@@ -10,6 +10,12 @@ import {
   deformPointCylindrical,
   deformPositionsAndNormalsCylindrical,
   deformPositionsCylindrical,
+  deformJacobianCylindricalMoves,
+  deformPointCylindricalMoves,
+  deformPositionsAndNormalsCylindricalMoves,
+  deformPositionsCylindricalMoves,
+  displacementLattice,
+  handleNormalBasisMoves,
   handleCount,
   handleNormalBasis,
   handleWeights,
@@ -25,6 +31,7 @@ import { applyControlPointDelta, applyControlPointDeltaNormals } from '../../../
 import type { Vec3 } from '../../../src/math/types';
 import { deformNormal } from '../../../src/math/barr';
 import { transformVec3 } from '../../../src/math/mat3';
+import { jacobianFD } from '../../support/finite-differences';
 
 // ---------------------------------------------------------------------------------------------
 // Independent references, written plainly.
@@ -735,5 +742,134 @@ describe('handleNormalBasis (the normals of a drag, with ffd applyControlPointDe
     const L = createCylindricalLattice([0, 0, 0], 1, 1, 4, 1, 1);
     expect(() => handleNormalBasis(L, new Float32Array(3), new Float32Array(3), handleCount(L), basis)).toThrow(RangeError);
     expect(() => handleNormalBasis(L, new Float32Array(6), new Float32Array(6), 0, basis)).toThrow(RangeError);
+  });
+});
+
+describe('the sum applied to the moves: X + Σ B ΔP (displacementLattice and the …Moves functions)', () => {
+  it('displacementLattice holds P − P⁰ per handle; its twins share their move', () => {
+    fc.assert(
+      fc.property(deformedArb(), (L) => {
+        const D = displacementLattice(L);
+        const rest = createCylindricalLattice(L.baseCenter, L.radius, L.height, L.l, L.m, L.n, L.axisMerge);
+        for (let h = 0; h < handleCount(L); h++) {
+          const p = handlePosition(L, h), q = handlePosition(rest, h);
+          expect(handlePosition(D, h)).toBeCloseToArray([p[0] - q[0], p[1] - q[1], p[2] - q[2]], 1e-12);
+        }
+      }),
+      { numRuns: 50 },
+    );
+  });
+
+  it('is the identity on an unmoved lattice (where the slide sum on P⁰ is not), X outside', () => {
+    fc.assert(
+      fc.property(restArb(), unit, unit, unit, (L, r, s, t) => {
+        const D = displacementLattice(L);
+        const X = at(L, r, s, t);
+        expect(deformPointCylindricalMoves(D, X)).toBeCloseToArray(X, 1e-12);
+        const far = at(L, r, 1.5, t);
+        expect(deformPointCylindricalMoves(D, far)).toEqual(far);
+      }),
+      { numRuns: 100 },
+    );
+  });
+
+  it('equals X + (the triple sum on P) − (the triple sum on P⁰), term by term', () => {
+    fc.assert(
+      fc.property(deformedArb(), angleParam, unit, unit, (L, r, s, t) => {
+        const rest = createCylindricalLattice(L.baseCenter, L.radius, L.height, L.l, L.m, L.n, L.axisMerge);
+        const X = at(L, r, s, t);
+        const rst = threeParams(L, X);
+        const a = tripleSum(L, rst[0], rst[1], rst[2]), b = tripleSum(rest, rst[0], rst[1], rst[2]);
+        expect(deformPointCylindricalMoves(displacementLattice(L), X)).toBeCloseToArray([X[0] + a[0] - b[0], X[1] + a[1] - b[1], X[2] + a[2] - b[2]], 1e-9);
+      }),
+      { numRuns: 150 },
+    );
+  });
+
+  it('the mesh kernel equals the point function per vertex (Float32), in place too', () => {
+    fc.assert(
+      fc.property(deformedArb(), fc.integer(), (L, seed) => {
+        const D = displacementLattice(L);
+        const src = meshIn(L, 40, seed);
+        const out = new Float32Array(src.length);
+        expect(deformPositionsCylindricalMoves(D, src, out)).toBe(true);
+        const expected: number[] = [];
+        for (let v = 0; v < 40; v++) expected.push(...deformPointCylindricalMoves(D, vertex(src, v))!);
+        expect(out).toBeCloseToArray(f32(expected), 2e-6 * Math.max(1, ...expected.map(Math.abs)));
+        const inPlace = Float32Array.from(src);
+        deformPositionsCylindricalMoves(D, inPlace, inPlace);
+        expect(inPlace).toBeCloseToArray(out, 0);
+      }),
+      { numRuns: 100 },
+    );
+  });
+
+  it('its Jacobian is I + J_Δ: the finite differences of the point function', () => {
+    fc.assert(
+      fc.property(deformedArb(), fc.integer(), (L, seed) => {
+        const D = displacementLattice(L);
+        const { src } = innerMesh(L, 5, seed);
+        for (let v = 0; v < 5; v++) {
+          const X = vertex(src, v);
+          const J = deformJacobianCylindricalMoves(D, X)!;
+          const Jfd = jacobianFD((p) => deformPointCylindricalMoves(D, p)!, X);
+          expect(J).toBeCloseToArray(Jfd, 2e-5 * Math.max(1, ...Array.from(J, Math.abs)));
+        }
+        expect(deformJacobianCylindricalMoves(D, at(L, 0.3, 1.5, 0.5))).toBeCloseToArray([1, 0, 0, 0, 1, 0, 0, 0, 1], 0);
+      }),
+      { numRuns: 100 },
+    );
+  });
+
+  it('normals: J̃ n with J = I + J_Δ, normalised; at rest the normals are kept', () => {
+    fc.assert(
+      fc.property(fc.oneof(restArb(), deformedArb()), fc.integer(), (L, seed) => {
+        const D = displacementLattice(L);
+        const { src, normals } = innerMesh(L, 20, seed);
+        const outP = new Float32Array(src.length), outN = new Float32Array(src.length);
+        expect(deformPositionsAndNormalsCylindricalMoves(D, src, normals, outP, outN)).toBe(true);
+        const ref = new Float32Array(src.length);
+        deformPositionsCylindricalMoves(D, src, ref);
+        expect(outP).toBeCloseToArray(ref, 4e-6 * Math.max(1, ...Array.from(ref, Math.abs)));
+        for (let v = 0; v < 20; v++) {
+          const J = deformJacobianCylindricalMoves(D, vertex(src, v))!;
+          const N = deformNormal(J, vertex(normals, v));
+          const scale = Math.hypot(...Array.from(J)) ** 2 * Math.hypot(...vertex(normals, v));
+          if (Math.hypot(...N) < 1e-3 * scale) continue;
+          expect(vertex(outN, v)).toBeCloseToArray(unitVec(N), 1e-5);
+        }
+      }),
+      { numRuns: 100 },
+    );
+    const rest = displacementLattice(createCylindricalLattice([0, 0, 0], 1, 2, 8, 2, 3));
+    const { src, normals } = innerMesh(rest, 20, 7);
+    const outP = new Float32Array(src.length), outN = new Float32Array(src.length);
+    deformPositionsAndNormalsCylindricalMoves(rest, src, normals, outP, outN);
+    for (let v = 0; v < 20; v++) expect(vertex(outN, v)).toBeCloseToArray(unitVec(vertex(normals, v)), 1e-6);
+  });
+
+  it('handleNormalBasisMoves with applyControlPointDeltaNormals equals a full pass after the move', () => {
+    fc.assert(
+      fc.property(deformedArb(), fc.nat(), fc.integer(), vec(0.3), (L, h0, seed, delta) => {
+        const D = displacementLattice(L);
+        const h = h0 % handleCount(D);
+        const { src, normals } = innerMesh(L, 20, seed);
+        const basis = new Float32Array(20 * 6);
+        expect(handleNormalBasisMoves(D, src, normals, h, basis)).toBe(true);
+        const p = handlePosition(D, h);
+        const moved = moveHandle(D, h, [p[0] + delta[0], p[1] + delta[1], p[2] + delta[2]]);
+        const fullP = new Float32Array(src.length), full = new Float32Array(src.length), fast = new Float32Array(src.length);
+        deformPositionsAndNormalsCylindricalMoves(moved, src, normals, fullP, full);
+        applyControlPointDeltaNormals(basis, delta, fast);
+        for (let v = 0; v < 20; v++) {
+          const J = deformJacobianCylindricalMoves(moved, vertex(src, v))!;
+          const N = deformNormal(J, vertex(normals, v));
+          const scale = Math.hypot(...Array.from(J)) ** 2 * Math.hypot(...vertex(normals, v));
+          if (Math.hypot(...N) < 1e-3 * scale) continue;
+          expect(vertex(fast, v)).toBeCloseToArray(vertex(full, v), 1e-4);
+        }
+      }),
+      { numRuns: 100 },
+    );
   });
 });
