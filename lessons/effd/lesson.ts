@@ -13,8 +13,7 @@ import { handleNodes, handleOf, handlePosition } from '../../src/math/effd';
 import type { Vec3 } from '../../src/math/types';
 import { defineLesson } from '../../src/kit/lesson';
 import { choice, lattice, length, vec3, type LatticeMoves } from '../../src/kit/params';
-import { formatNumber } from '../../src/kit/format';
-import type { Lang } from '../../src/kit/i18n';
+import { formatNumber, formatVector } from '../../src/kit/format';
 import {
   boxImage, boxMoves, canonicalMoves, cylindricalParams, effdImage, handleMoves, HEIGHT, L, lattices, M, movedBox, N, PRESETS, presetMoves,
   RADIUS, REST, restHandle, sameMoves, type Move, type Preset, type Sum,
@@ -112,26 +111,23 @@ export function compute(p: EffdParams): EffdModel {
 /**
  * The preset sets P; a P that is no preset's (a drag, the editor, a URL) makes the preset
  * `custom`; every P is written canonically (a move named under another twin goes to its
- * canonical node).
+ * canonical node). When both change at once (a URL holding both), P wins.
  */
 function derive(changed: ReadonlySet<string>, p: EffdParams): Readonly<Record<string, unknown>> | null {
-  if ((changed.has('preset') || changed.has('amount')) && p.preset !== 'custom') {
-    const P = presetMoves(p.preset, p.amount);
-    return sameMoves(P, p.P) && P.length === p.P.length ? null : { P };
-  }
   if (changed.has('P')) {
     const P = canonicalMoves(p.P);
     const patch: Record<string, unknown> = {};
     if (!sameMoves(P, p.P)) patch.P = P;
-    if (p.preset === 'custom' || !sameMoves(P, presetMoves(p.preset, p.amount))) {
-      if (p.preset !== 'custom') patch.preset = 'custom';
-    }
+    if (p.preset !== 'custom' && !sameMoves(P, presetMoves(p.preset, p.amount))) patch.preset = 'custom';
     return Object.keys(patch).length ? patch : null;
+  }
+  if ((changed.has('preset') || changed.has('amount')) && p.preset !== 'custom') {
+    const P = presetMoves(p.preset, p.amount);
+    return sameMoves(P, p.P) ? null : { P };
   }
   return null;
 }
 
-const num = (x: number, lang: Lang, decimals: 2 | 3 = 2): string => formatNumber(x, decimals, lang);
 const nodeName = (n: readonly number[]) => `P${n[0]},${n[1]},${n[2]}`;
 
 /** The move of handle (canonical node) i, j, k in the model, or [0, 0, 0]. */
@@ -145,7 +141,7 @@ export default defineLesson({
   params,
   steps: [{ id: 'lattice' }, { id: 'seam' }, { id: 'axis' }, { id: 'sum' }, { id: 'box' }],
   compute,
-  derive: derive as never,
+  derive,
   groups: { param: 'preset', params: { amount: PRESETS.filter((x) => x !== 'none') } },
   status: (m) => (m.inside ? null : { kind: 'info', slot: 'probe-outside' }),
   statusSlots: ['probe-outside'],
@@ -181,9 +177,10 @@ export default defineLesson({
     twinCount: String(m.twins.length),
     twins: m.twins.map(nodeName).join(', '),
     moved: String(m.moves.length),
-    gap: num(Math.hypot(m.Xdef[0] - m.Xbox[0], m.Xdef[1] - m.Xbox[1], m.Xdef[2] - m.Xbox[2]), lang, 3),
+    gap: formatNumber(Math.hypot(m.Xdef[0] - m.Xbox[0], m.Xdef[1] - m.Xbox[1], m.Xdef[2] - m.Xbox[2]), 2, lang),
+    rst: formatVector(m.rst, 2, lang),
   }),
-  partSlots: ['editor-title', 'editor-select', 'editor-move', 'editor-reset', 'editor-keys', 'twins-title', 'timing', 'timing-vertices', 'timing-none'],
+  partSlots: ['editor-title', 'editor-select', 'editor-move', 'editor-reset', 'editor-keys', 'twins-title'],
   scene: () => import('./scene'),
   text: { fr: () => import('./text.fr.md'), en: () => import('./text.en.md') },
   viewLabel: {

@@ -1,0 +1,293 @@
+// The EFFD lesson's compute against src/math and against sums written out here term by term
+// (the slide's triple Bernstein sum over the 108 nodes, with the merges as the test states them),
+// the box lattice's FFD sum, finite differences of the map, the twins, the P round trip and its
+// canonicalisation through the store, and the exercises (met by built states, by no preset).
+import fc from 'fast-check';
+import { describe, expect, it } from 'vitest';
+import lesson, { compute, moveOf, type EffdParams } from '../../../lessons/effd/lesson';
+import { BOX_DEGREE, canonicalMoves, HANDLES, HEIGHT, L, lattices, M, N, PRESETS, presetMoves, RADIUS, type Move } from '../../../lessons/effd/model';
+import { movedBy, stepSelection } from '../../../lessons/effd/editor';
+import { cylindricalControlPoint, deformJacobianCylindricalMoves, deformPointCylindrical } from '../../../src/math/effd';
+import type { Vec3 } from '../../../src/math/types';
+import { createStore } from '../../../src/kit/store';
+import { readUrl } from '../../../src/kit/url-sync';
+import { defaults, parseParams, serializeParams } from '../../../src/kit/params';
+import { jacobianFD } from '../../support/finite-differences';
+
+// ---------------------------------------------------------------------------------------------
+// References written plainly.
+
+const factorial = (n: number): number => (n <= 1 ? 1 : n * factorial(n - 1));
+/** The slide's B_{n,i}(u) = n!/(i!(n−i)!) uⁱ(1−u)ⁿ⁻ⁱ. */
+const B = (n: number, i: number, u: number) => (factorial(n) / (factorial(i) * factorial(n - i))) * u ** i * (1 - u) ** (n - i);
+
+/** The slides' merges, as the test reads them: the seam P_ljk = P_0jk, the axis P_i0k = P_00k. */
+const canonical = (i: number, j: number, k: number): [number, number, number] => (j === 0 ? [0, 0, k] : i === L ? [0, j, k] : [i, j, k]);
+const key = (n: readonly number[]) => n.join(',');
+
+/** The rest node P⁰_ijk: angle 2πi/l, distance (j/m)R, height (k/n)H. */
+const rest = (i: number, j: number, k: number): Vec3 => {
+  const a = (2 * Math.PI * i) / L, rho = (j / M) * RADIUS;
+  return [rho * Math.cos(a), rho * Math.sin(a), (k / N) * HEIGHT];
+};
+
+/** The cylindrical parameters of X: r = angle/2π in [0, 1), s = ρ/R, t = z/H. */
+function rst(X: Vec3): Vec3 {
+  let a = Math.atan2(X[1], X[0]);
+  if (a < 0) a += 2 * Math.PI;
+  const r = a / (2 * Math.PI);
+  return [r < 1 ? r : 0, Math.hypot(X[0], X[1]) / RADIUS, X[2] / HEIGHT];
+}
+
+/** Σ_i B_l,i(r) [Σ_j B_m,j(s) (Σ_k B_n,k(t) Q_ijk)] over the 9 × 3 × 4 nodes, term by term. */
+function tripleSum(Q: (i: number, j: number, k: number) => Vec3, [r, s, t]: Vec3): Vec3 {
+  const X = [0, 0, 0];
+  for (let i = 0; i <= L; i++)
+    for (let j = 0; j <= M; j++)
+      for (let k = 0; k <= N; k++) {
+        const w = B(L, i, r) * B(M, j, s) * B(N, k, t), q = Q(i, j, k);
+        for (let c = 0; c < 3; c++) X[c]! += w * q[c]!;
+      }
+  return X as unknown as Vec3;
+}
+
+/** ΔP_ijk from canonical moves: a node takes the move of its canonical twin. */
+const moveAt = (moves: readonly Move[]) => (i: number, j: number, k: number): Vec3 => {
+  const c = key(canonical(i, j, k));
+  return moves.find((m) => key([m.i, m.j, m.k]) === c)?.d ?? [0, 0, 0];
+};
+const add = (a: Vec3, b: Vec3): Vec3 => [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
+
+// ---------------------------------------------------------------------------------------------
+// Arbitraries: moves on the 0.001 grid of the P kind, on any node (twins included).
+
+// k / (1/step), not k·step: 7/100 is the kit's 0.07, 7·0.01 is not
+const grid = (min: number, max: number, step: number) => fc.integer({ min: Math.round(min / step), max: Math.round(max / step) }).map((k) => k / Math.round(1 / step) + 0);
+const moveArb: fc.Arbitrary<Move> = fc.record({
+  i: fc.integer({ min: 0, max: L }), j: fc.integer({ min: 0, max: M }), k: fc.integer({ min: 0, max: N }),
+  d: fc.tuple(grid(-0.4, 0.4, 0.001), grid(-0.4, 0.4, 0.001), grid(-0.4, 0.4, 0.001)),
+});
+const nodeArb: fc.Arbitrary<Vec3> = fc.tuple(fc.integer({ min: 0, max: L }), fc.integer({ min: 0, max: M }), fc.integer({ min: 0, max: N }));
+/** A probe inside the cylinder (r, s, t in range), on the probe's 0.01 grid. */
+const probeArb: fc.Arbitrary<Vec3> = fc
+  .tuple(grid(-RADIUS, RADIUS, 0.01), grid(-RADIUS, RADIUS, 0.01), grid(0, HEIGHT, 0.01))
+  .filter(([x, y]) => Math.hypot(x, y) <= RADIUS);
+
+const base = defaults(lesson.params) as EffdParams;
+const paramsArb: fc.Arbitrary<EffdParams> = fc
+  .record({ P: fc.array(moveArb, { maxLength: 8 }), select: nodeArb, probe: probeArb, sum: fc.constantFrom('moves' as const, 'slide' as const) })
+  .map((p) => ({ ...base, ...p, preset: 'custom', P: canonicalMoves(p.P) }));
+
+// ---------------------------------------------------------------------------------------------
+
+describe('effd compute: the numbers on the page are the slides’ sums', () => {
+  it('rst is the cylindrical parameters (θ/2π, ρ/R, z/H)', () => {
+    fc.assert(fc.property(paramsArb, (p) => {
+      expect(compute(p).rst).toBeCloseToArray(rst(p.probe), 1e-14);
+    }));
+  });
+
+  it('Xdef = X + Σ B ΔP (the sum of the moves) or Σ B P (the slide as written), over the 108 nodes term by term', () => {
+    fc.assert(
+      fc.property(paramsArb, (p) => {
+        const m = compute(p);
+        const d = moveAt(m.moves);
+        const expected = p.sum === 'moves' ? add(p.probe, tripleSum(d, rst(p.probe))) : tripleSum((i, j, k) => add(rest(i, j, k), d(i, j, k)), rst(p.probe));
+        expect(m.Xdef).toBeCloseToArray(expected, 1e-12);
+      }),
+    );
+  });
+
+  it('at rest the sum of the moves leaves the vase in place, the slide’s sum does not (its rim cuts inside)', () => {
+    const X: Vec3 = [-0.8, 0, 1]; // half a turn from the seam
+    expect(compute({ ...base, P: [], probe: X }).Xdef).toBeCloseToArray(X, 1e-15);
+    const slide = compute({ ...base, P: [], probe: X, sum: 'slide' }).Xdef;
+    expect(Math.hypot(slide[0], slide[1])).toBeLessThan(0.5);
+    expect(slide).toBeCloseToArray(deformPointCylindrical(lattices(new Array(HANDLES * 3).fill(0)).moved, X)!, 1e-15);
+  });
+
+  it('its Jacobian (central differences of Xdef in the probe) is src/math’s I + J_Δ', () => {
+    fc.assert(
+      fc.property(paramsArb.filter((p) => Math.hypot(p.probe[0], p.probe[1]) > 0.05 && Math.hypot(p.probe[0], p.probe[1]) < RADIUS - 0.01
+        && p.probe[2] > 0.01 && p.probe[2] < HEIGHT - 0.01 && Math.abs(p.probe[1]) > 1e-3), (p) => {
+        const moves = { ...p, sum: 'moves' as const };
+        const J = deformJacobianCylindricalMoves(lattices(compute(moves).handleMoves).moves, p.probe)!;
+        const fd = jacobianFD((X) => compute({ ...moves, probe: X }).Xdef, p.probe, 1e-6);
+        expect(J).toBeCloseToArray(fd, 1e-5 * Math.max(1, ...Array.from(J, Math.abs)));
+      }),
+      { numRuns: 60 },
+    );
+  });
+
+  it('the box lattice: each node takes the EFFD move at its place (corners brought onto the wall), and Xbox is the FFD sum', () => {
+    fc.assert(
+      fc.property(paramsArb, (p) => {
+        const m = compute(p);
+        const d = moveAt(m.moves), D = BOX_DEGREE;
+        const node = (a: number, b: number, c: number): Vec3 => [-RADIUS + (2 * RADIUS * a) / D, -RADIUS + (2 * RADIUS * b) / D, (HEIGHT * c) / D];
+        const boxNode = (a: number, b: number, c: number): Vec3 => {
+          const Q = node(a, b, c), rho = Math.hypot(Q[0], Q[1]), f = rho > RADIUS ? RADIUS / rho : 1;
+          const onWall: Vec3 = [Q[0] * f, Q[1] * f, Q[2]];
+          return add(Q, tripleSum(d, rst(onWall)));
+        };
+        let q = 0;
+        for (let a = 0; a <= D; a++) for (let b = 0; b <= D; b++) for (let c = 0; c <= D; c++, q += 3) {
+          expect(add(node(a, b, c), [m.boxMoves[q]!, m.boxMoves[q + 1]!, m.boxMoves[q + 2]!])).toBeCloseToArray(boxNode(a, b, c), 1e-12);
+        }
+        // Xbox: Σ B_3,a(u) B_3,b(v) B_3,c(w) Q_abc with (u, v, w) the box's parameters of X
+        const X = p.probe, u = (X[0] + RADIUS) / (2 * RADIUS), v = (X[1] + RADIUS) / (2 * RADIUS), w = X[2] / HEIGHT;
+        const expected = [0, 0, 0];
+        for (let a = 0; a <= D; a++) for (let b = 0; b <= D; b++) for (let c = 0; c <= D; c++) {
+          const wt = B(D, a, u) * B(D, b, v) * B(D, c, w), Q = boxNode(a, b, c);
+          for (let e = 0; e < 3; e++) expected[e]! += wt * Q[e]!;
+        }
+        expect(m.Xbox).toBeCloseToArray(expected, 1e-12);
+      }),
+      { numRuns: 60 },
+    );
+  });
+
+  it('at rest the box lattice leaves the probe in place too', () => {
+    const m = compute({ ...base, P: [] });
+    expect(m.boxMoves.every((x) => Math.abs(x) < 1e-15)).toBe(true);
+    expect(m.Xbox).toBeCloseToArray(m.probe, 1e-12);
+  });
+});
+
+describe('effd: twins and merges', () => {
+  it('twins always coincide: every node of a handle is at the same point, whatever the moves; the twins are the test’s merges', () => {
+    fc.assert(
+      fc.property(paramsArb, (p) => {
+        const m = compute(p);
+        const moved = lattices(m.handleMoves).moved;
+        const c = key(canonical(...(m.select as [number, number, number])));
+        const expectedTwins: number[][] = [];
+        for (let i = 0; i <= L; i++) for (let j = 0; j <= M; j++) for (let k = 0; k <= N; k++) if (key(canonical(i, j, k)) === c) expectedTwins.push([i, j, k]);
+        expect(m.twins).toEqual(expectedTwins);
+        for (const t of m.twins) {
+          expect(cylindricalControlPoint(moved, t[0], t[1], t[2])).toEqual(m.Psel);
+          expect(compute({ ...p, select: [t[0], t[1], t[2]] }).Psel).toEqual(m.Psel);
+        }
+        const [i, j, k] = canonical(...(m.select as [number, number, number]));
+        expect(m.Psel).toBeCloseToArray(add(rest(i, j, k), moveAt(m.moves)(i, j, k)), 1e-12);
+      }),
+    );
+  });
+
+  it('the seam twin of (8, j, k) is (0, j, k); an axis node has the 9 nodes of its level; 68 handles', () => {
+    expect(compute({ ...base, select: [8, 2, 1] }).twins).toEqual([[0, 2, 1], [8, 2, 1]]);
+    expect(compute({ ...base, select: [5, 0, 3] }).twins).toEqual(Array.from({ length: 9 }, (_, i) => [i, 0, 3]));
+    expect(compute({ ...base, select: [3, 1, 2] }).twins).toEqual([[3, 1, 2]]);
+    const distinct = new Set<string>();
+    for (let i = 0; i <= L; i++) for (let j = 0; j <= M; j++) for (let k = 0; k <= N; k++) distinct.add(key(canonical(i, j, k)));
+    expect(distinct.size).toBe(68);
+    expect(HANDLES).toBe(distinct.size);
+  });
+});
+
+describe('effd: P in the URL, canonical', () => {
+  const start = (query: string) => {
+    const opened = readUrl(lesson.params, query, lesson.steps.length);
+    const frames: (() => void)[] = [];
+    const store = createStore({
+      specs: lesson.params, compute: lesson.compute, params: opened.params, given: opened.given, step: null,
+      steps: lesson.steps.length, lang: 'en', derive: lesson.derive, schedule: (fn) => frames.push(fn),
+    });
+    return { store, tick: () => frames.splice(0).forEach((fn) => fn()) };
+  };
+
+  it('canonicalMoves maps every twin onto its smallest (i, j, k), drops zero moves, sorts, and is idempotent', () => {
+    fc.assert(
+      fc.property(fc.array(moveArb, { maxLength: 12 }), (moves) => {
+        const c = canonicalMoves(moves);
+        for (const m of c) expect(canonical(m.i, m.j, m.k)).toEqual([m.i, m.j, m.k]);
+        expect(c.every((m) => m.d.some((x) => x !== 0))).toBe(true);
+        expect(canonicalMoves(c)).toEqual(c);
+        for (let q = 1; q < c.length; q++) expect(key([c[q - 1]!.i, c[q - 1]!.j, c[q - 1]!.k]) < key([c[q]!.i, c[q]!.j, c[q]!.k]) || c[q - 1]!.i < c[q]!.i).toBe(true);
+      }),
+    );
+  });
+
+  it('round trip: the URL the page writes opens the same state (fast-check)', () => {
+    fc.assert(
+      fc.property(paramsArb, (p) => {
+        const back = parseParams(lesson.params, serializeParams(lesson.params, p));
+        expect(back.notices).toEqual([]);
+        expect(back.values.P).toEqual(p.P);
+        expect(compute(back.values as EffdParams)).toEqual(compute(p));
+      }),
+      { numRuns: 60 },
+    );
+  });
+
+  it('a P naming a twin is written under the canonical node, and the preset becomes custom', () => {
+    const { store } = start('?P=8,2,1,0.3,0,0;4,0,3,0,0,0.25');
+    expect(store.get().params.P).toEqual([{ i: 0, j: 0, k: 3, d: [0, 0, 0.25] }, { i: 0, j: 2, k: 1, d: [0.3, 0, 0] }]);
+    expect(store.get().params.preset).toBe('custom');
+    expect(moveOf(store.get().model, 8, 2, 1)).toEqual([0.3, 0, 0]);
+    // the page writes back only canonical nodes
+    expect(serializeParams(lesson.params, store.get().params)).toContain('P=0,0,3,0,0,0.25;0,2,1,0.3,0,0');
+  });
+
+  it('a preset writes its moves; moving a point makes it custom; the default is the bulge', () => {
+    const { store, tick } = start('');
+    expect(store.get().params.P).toEqual(presetMoves('bulge', 0.3));
+    store.setParams({ preset: 'twist' });
+    tick();
+    expect(store.get().params.P).toEqual(presetMoves('twist', 0.3));
+    store.setParams({ amount: -0.5 });
+    tick();
+    expect(store.get().params.P).toEqual(presetMoves('twist', -0.5));
+    const s = store.get();
+    store.setParams({ P: movedBy(s.model, s.params, 2, 1) });
+    tick();
+    expect(store.get().params.preset).toBe('custom');
+    store.setParams({ preset: 'none' });
+    tick();
+    expect(store.get().params.P).toEqual([]);
+  });
+
+  it('the editor: moving a seam twin writes the canonical node; stepping the selection wraps', () => {
+    const { store, tick } = start('?preset=none&select=8,2,1');
+    const s = store.get();
+    store.setParams({ P: movedBy(s.model, s.params, 0, 1) });
+    tick();
+    expect(store.get().params.P).toEqual([{ i: 0, j: 2, k: 1, d: [0.05, 0, 0] }]);
+    expect(stepSelection([8, 2, 3], 0, 1)).toEqual([0, 2, 3]);
+    expect(stepSelection([0, 0, 0], 2, -1)).toEqual([0, 0, 3]);
+  });
+});
+
+describe('effd exercises', () => {
+  const state = (p: Partial<EffdParams>) => {
+    const params = { ...base, ...p } as EffdParams;
+    return { params, model: compute(params) };
+  };
+  const met = (id: string, s: { params: EffdParams; model: ReturnType<typeof compute> }) => {
+    const ex = lesson.exercises.find((e) => e.id === id)!;
+    return ex.kind === 'state' && ex.check(s.params, s.model);
+  };
+
+  it('are not met by the defaults nor by any preset, at any amount', () => {
+    const states = [state({})];
+    for (const preset of PRESETS) for (const amount of [-1, -0.5, 0.3, 0.5, 1]) states.push(state({ preset, amount, P: presetMoves(preset, amount) }));
+    for (const s of states) for (const ex of lesson.exercises) if (ex.kind === 'state') expect(ex.check(s.params, s.model), `${ex.id} ${s.params.preset}`).toBe(false);
+  });
+
+  it('lift-top: the top axis point lifted alone by 0.3, an axis node at the top selected', () => {
+    expect(met('lift-top', state({ preset: 'custom', select: [3, 0, 3], P: [{ i: 0, j: 0, k: 3, d: [0, 0, 0.3] }] }))).toBe(true);
+    expect(met('lift-top', state({ preset: 'custom', select: [3, 0, 3], P: [{ i: 0, j: 0, k: 3, d: [0, 0, 0.2] }] }))).toBe(false);
+    expect(met('lift-top', state({ preset: 'custom', select: [3, 1, 3], P: [{ i: 0, j: 0, k: 3, d: [0, 0, 0.3] }] }))).toBe(false);
+  });
+
+  it('seam-twin: P_8,2,1 selected and pushed along +x by 0.25, alone', () => {
+    expect(met('seam-twin', state({ preset: 'custom', select: [8, 2, 1], P: [{ i: 0, j: 2, k: 1, d: [0.25, 0, 0] }] }))).toBe(true);
+    expect(met('seam-twin', state({ preset: 'custom', select: [0, 2, 1], P: [{ i: 0, j: 2, k: 1, d: [0.25, 0, 0] }] }))).toBe(false);
+    expect(met('seam-twin', state({ preset: 'custom', select: [8, 2, 1], P: [{ i: 0, j: 2, k: 1, d: [0, 0.25, 0] }] }))).toBe(false);
+  });
+
+  it('the choice exercises have their answers among their options (68 handles: the count above)', () => {
+    const handles = lesson.exercises.find((e) => e.id === 'handles')!;
+    expect(handles.kind === 'choice' && handles.answer).toBe(String(HANDLES));
+  });
+});
