@@ -5,10 +5,10 @@
  * [i, j, k], itself included). They act only through the store: `select` and `P`.
  */
 import type { PageContext, PagePartHandle } from '../../src/kit/lesson';
-import { withLatticeMove } from '../../src/kit/params';
+import { latticeMoveAt, withLatticeMove } from '../../src/kit/params';
 import type { Vec3 } from '../../src/math/types';
 import { L, M, N } from './model';
-import { moveOf, type EffdModel, type EffdParams } from './lesson';
+import type { EffdModel, EffdParams } from './compute';
 
 /** The size of one move from the editor (world units). */
 export const EDITOR_STEP = 0.05;
@@ -33,16 +33,16 @@ export function stepSelection(select: Vec3, axis: 0 | 1 | 2, by: 1 | -1): Vec3 {
 }
 
 /** P after moving the selected point's handle by ±EDITOR_STEP along coordinate c (under its canonical node). */
-export function movedBy(model: EffdModel, p: EffdParams, c: 0 | 1 | 2, by: 1 | -1): EffdParams['P'] {
+export function movedBy(model: EffdModel, P: EffdParams['P'], c: 0 | 1 | 2, by: 1 | -1): EffdParams['P'] {
   const [i, j, k] = model.twins[0]!;
-  const d = [...moveOf(model, i, j, k)] as [number, number, number];
+  const d = [...(latticeMoveAt(P, i, j, k) ?? [0, 0, 0])] as [number, number, number];
   d[c] = round(d[c] + by * EDITOR_STEP);
-  return withLatticeMove(p.P, i, j, k, d);
+  return withLatticeMove(P, i, j, k, d);
 }
 
 export function editorPart(ctx: PageContext<EffdModel, EffdParams>): PagePartHandle<EffdModel, EffdParams> {
   const root = el('section', { class: 'effd-editor', tabindex: '0', 'aria-labelledby': 'effd-editor-title', 'aria-describedby': 'effd-editor-keys' });
-  const title = el('h3', { id: 'effd-editor-title', class: 'effd-editor__title' });
+  const title = el('h2', { id: 'effd-editor-title', class: 'effd-editor__title' });
   const name = el('span', { class: 'effd-editor__name', 'data-selected': '' });
   const selectGroup = el('div', { role: 'group', class: 'effd-editor__row' });
   const selectLabel = el('span', { class: 'effd-editor__label' });
@@ -54,10 +54,15 @@ export function editorPart(ctx: PageContext<EffdModel, EffdParams>): PagePartHan
   moveGroup.append(moveLabel);
 
   const state = () => ctx.store.get();
-  const select = (axis: 0 | 1 | 2, by: 1 | -1) => ctx.store.setParams({ select: stepSelection(state().params.select, axis, by) });
+  // what this part asked for and the store has not drawn yet: two key presses within a frame add up
+  let pending: { select?: Vec3; P?: EffdParams['P'] } = {};
+  const select = (axis: 0 | 1 | 2, by: 1 | -1) => {
+    pending.select = stepSelection(pending.select ?? state().params.select, axis, by);
+    ctx.store.setParams({ select: pending.select });
+  };
   const move = (c: 0 | 1 | 2, by: 1 | -1) => {
-    const s = state();
-    ctx.store.setParams({ P: movedBy(s.model, s.params, c, by) });
+    pending.P = movedBy(state().model, pending.P ?? state().params.P, c, by);
+    ctx.store.setParams({ P: pending.P });
   };
   const button = (text: string, action: string, label: string, run: () => void) => {
     const b = el('button', { type: 'button', 'data-action': action, 'aria-label': label }, text);
@@ -82,9 +87,9 @@ export function editorPart(ctx: PageContext<EffdModel, EffdParams>): PagePartHan
     }
   });
   reset.addEventListener('click', () => {
-    const s = state();
-    const [i, j, k] = s.model.twins[0]!;
-    ctx.store.setParams({ P: withLatticeMove(s.params.P, i, j, k, [0, 0, 0]) });
+    const [i, j, k] = state().model.twins[0]!;
+    pending.P = withLatticeMove(pending.P ?? state().params.P, i, j, k, [0, 0, 0]);
+    ctx.store.setParams({ P: pending.P });
   });
   root.addEventListener('keydown', (e) => {
     if (e.ctrlKey || e.metaKey || e.altKey || e.target !== root) return;
@@ -101,7 +106,7 @@ export function editorPart(ctx: PageContext<EffdModel, EffdParams>): PagePartHan
 
   // the twins panel
   const twins = el('section', { class: 'effd-twins', 'aria-labelledby': 'effd-twins-title' });
-  const twinsTitle = el('h3', { id: 'effd-twins-title', class: 'effd-twins__title' });
+  const twinsTitle = el('h2', { id: 'effd-twins-title', class: 'effd-twins__title' });
   const list = el('ul', { class: 'effd-twins__list', 'data-matrix': 'twins' });
   twins.append(twinsTitle, list);
 
@@ -128,5 +133,11 @@ export function editorPart(ctx: PageContext<EffdModel, EffdParams>): PagePartHan
   show(ctx.model);
   ctx.place(root, 'below-viewport');
   ctx.place(twins, 'after-panels');
-  return { update: (model) => show(model), setLang: () => setWords() };
+  return {
+    update: (model) => {
+      pending = {};
+      show(model);
+    },
+    setLang: () => setWords(),
+  };
 }

@@ -9,46 +9,15 @@
  *
  * Geometry, merges, presets and the box mapping are in model.ts (shared with the scene).
  */
-import { handleNodes, handleOf, handlePosition } from '../../src/math/effd';
-import type { Vec3 } from '../../src/math/types';
 import { defineLesson } from '../../src/kit/lesson';
-import { choice, lattice, length, vec3, type LatticeMoves } from '../../src/kit/params';
+import { choice, lattice, length, vec3 } from '../../src/kit/params';
 import { formatNumber, formatVector } from '../../src/kit/format';
-import {
-  boxImage, boxMoves, canonicalMoves, cylindricalParams, effdImage, handleMoves, HEIGHT, L, lattices, M, movedBox, N, PRESETS, presetMoves,
-  RADIUS, REST, restHandle, sameMoves, type Move, type Preset, type Sum,
-} from './model';
+import { canonicalMoves, HEIGHT, L, M, N, PRESETS, presetMoves, RADIUS, sameMoves } from './model';
+import { compute, DEFAULTS, type EffdParams } from './compute';
 import formulas from './formulas.ts?tex';
 
 export { L, M, N, RADIUS, HEIGHT } from './model';
-
-export type ObjectKind = 'vase' | 'cylinder';
-export type MeshDensity = 'default' | 'dense';
-
-export interface EffdModel {
-  readonly object: ObjectKind;
-  readonly mesh: MeshDensity;
-  readonly sum: Sum;
-  /** The moves, canonical (each handle once, under its smallest (i, j, k)), sorted. */
-  readonly moves: readonly Move[];
-  /** Every handle's displacement, x, y, z per handle (src/math/effd.ts's handle order). */
-  readonly handleMoves: readonly number[];
-  /** The box lattice's node displacements, x, y, z per node (src/math/ffd.ts's order). */
-  readonly boxMoves: readonly number[];
-  /** The selected node (i, j, k), its handle, and every node bound to that handle (itself included). */
-  readonly select: Vec3;
-  readonly selectedHandle: number;
-  readonly twins: readonly (readonly [number, number, number])[];
-  /** The selected control point P_ijk (its handle's position) and its move ΔP. */
-  readonly Psel: Vec3;
-  readonly dPsel: Vec3;
-  /** The probe X, its cylindrical parameters (r, s, t), and its images by EFFD and by the box lattice. */
-  readonly probe: Vec3;
-  readonly rst: Vec3;
-  readonly inside: boolean;
-  readonly Xdef: Vec3;
-  readonly Xbox: Vec3;
-}
+export { compute, DEFAULTS, moveOf, type EffdModel, type EffdParams } from './compute';
 
 const OPTIONS_PRESET = [
   { value: 'none', label: { fr: 'aucun', en: 'none' } },
@@ -59,22 +28,18 @@ const OPTIONS_PRESET = [
   { value: 'custom', label: { fr: 'à la main', en: 'by hand' } },
 ] as const;
 
-/** The default amount and preset: the page opens on a bulge. */
-export const DEFAULT_PRESET: Preset = 'bulge';
-export const DEFAULT_AMOUNT = 0.3;
-
 export const params = [
   choice('object', { fr: 'Objet', en: 'Object' }, {
     options: [{ value: 'vase', label: { fr: 'vase', en: 'vase' } }, { value: 'cylinder', label: { fr: 'cylindre', en: 'cylinder' } }],
     default: 'vase',
   }),
-  choice('preset', { fr: 'Déformation type', en: 'Preset' }, { options: OPTIONS_PRESET, default: DEFAULT_PRESET }),
-  length('amount', { fr: 'Intensité a', en: 'Amount a' }, { min: -1, max: 1, step: 0.01, default: DEFAULT_AMOUNT }),
+  choice('preset', { fr: 'Déformation type', en: 'Preset' }, { options: OPTIONS_PRESET, default: DEFAULTS.preset }),
+  length('amount', { fr: 'Intensité a', en: 'Amount a' }, { min: -1, max: 1, step: 0.01, default: DEFAULTS.amount }),
   lattice('P', { fr: 'Points de contrôle déplacés P', en: 'Moved control points P' }, {
-    maxIndex: [L, M, N], range: 2, step: 0.001, default: presetMoves(DEFAULT_PRESET, DEFAULT_AMOUNT),
+    maxIndex: [L, M, N], range: 2, step: 0.001, default: DEFAULTS.P,
   }),
-  vec3('select', { fr: 'Point choisi (i, j, k)', en: 'Selected point (i, j, k)' }, { min: [0, 0, 0], max: [L, M, N], step: 1, default: [0, M, 2] }),
-  vec3('probe', { fr: 'Point sondé X', en: 'Probe X' }, { min: [-RADIUS, -RADIUS, 0], max: [RADIUS, RADIUS, HEIGHT], step: 0.01, default: [0.75, 0, 1] }),
+  vec3('select', { fr: 'Point choisi (i, j, k)', en: 'Selected point (i, j, k)' }, { min: [0, 0, 0], max: [L, M, N], step: 1, default: DEFAULTS.select }),
+  vec3('probe', { fr: 'Point sondé X', en: 'Probe X' }, { min: [-RADIUS, -RADIUS, 0], max: [RADIUS, RADIUS, HEIGHT], step: 0.01, default: DEFAULTS.probe }),
   choice('sum', { fr: 'Somme', en: 'Sum' }, {
     options: [{ value: 'moves', label: { fr: 'X + Σ B ΔP', en: 'X + Σ B ΔP' } }, { value: 'slide', label: { fr: 'Σ B P (telle quelle)', en: 'Σ B P (as written)' } }],
     default: 'moves',
@@ -84,29 +49,6 @@ export const params = [
     default: 'default',
   }),
 ] as const;
-
-export type EffdParams = {
-  object: ObjectKind; preset: Preset | 'custom'; amount: number; P: LatticeMoves; select: Vec3; probe: Vec3; sum: Sum; mesh: MeshDensity;
-};
-
-export function compute(p: EffdParams): EffdModel {
-  const moves = canonicalMoves(p.P);
-  const d = handleMoves(moves);
-  const l = lattices(d);
-  const select: Vec3 = [p.select[0], p.select[1], p.select[2]];
-  const h = handleOf(REST, select[0], select[1], select[2]);
-  const box = boxMoves(l.moves);
-  const X: Vec3 = [p.probe[0], p.probe[1], p.probe[2]];
-  const rst = cylindricalParams(X);
-  const r0 = restHandle(h), Psel = handlePosition(l.moved, h);
-  return {
-    object: p.object, mesh: p.mesh, sum: p.sum, moves, handleMoves: d, boxMoves: box,
-    select, selectedHandle: h, twins: handleNodes(REST, h),
-    Psel, dPsel: [Psel[0] - r0[0], Psel[1] - r0[1], Psel[2] - r0[2]],
-    probe: X, rst, inside: rst[1] <= 1 && rst[2] >= 0 && rst[2] <= 1,
-    Xdef: effdImage(p.sum, l, X), Xbox: boxImage(movedBox(box), X),
-  };
-}
 
 /**
  * The preset sets P; a P that is no preset's (a drag, the editor, a URL) makes the preset
@@ -129,12 +71,6 @@ function derive(changed: ReadonlySet<string>, p: EffdParams): Readonly<Record<st
 }
 
 const nodeName = (n: readonly number[]) => `P${n[0]},${n[1]},${n[2]}`;
-
-/** The move of handle (canonical node) i, j, k in the model, or [0, 0, 0]. */
-export function moveOf(m: EffdModel, i: number, j: number, k: number): Vec3 {
-  const h = handleOf(REST, i, j, k);
-  return [m.handleMoves[3 * h]!, m.handleMoves[3 * h + 1]!, m.handleMoves[3 * h + 2]!];
-}
 
 export default defineLesson({
   slug: 'effd',

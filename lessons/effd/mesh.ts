@@ -6,10 +6,7 @@
  * ∝ (cos a, sin a, −ρ′(z)).
  */
 import { subdividedCylinder, type TriangleMesh } from '../../src/three/geometry';
-import { HEIGHT } from './model';
-
-export type ObjectKind = 'vase' | 'cylinder';
-export type MeshDensity = 'default' | 'dense';
+import { HEIGHT, type MeshDensity, type ObjectKind } from './model';
 
 const CYLINDER_RADIUS = 0.8;
 /** Divisions (around, up, cap rings): light, and dense (≥ 100,000 vertices). */

@@ -36,6 +36,8 @@ export interface Move {
 }
 
 export type Sum = 'moves' | 'slide';
+export type ObjectKind = 'vase' | 'cylinder';
+export type MeshDensity = 'default' | 'dense';
 
 /** The rest lattice (one for the module: it is never changed, every moved lattice is a copy). */
 export const REST: CylindricalLattice = createCylindricalLattice(BASE, RADIUS, HEIGHT, L, M, N);

@@ -1,68 +1,55 @@
 /**
- * The EFFD lesson's 3D view: one canvas, two views side by side seen by the same orbiting camera
- * (src/three/viewport.ts splitRect), as in the barr lesson:
- * - left, the object deformed by EFFD inside its cylindrical lattice (rings, spokes and uprights
- *   through the moved control points; the selected point and its twins highlighted);
- * - right, the same object deformed by the 4 × 4 × 4 box lattice given the same moves
- *   (model.ts `boxMoves`), with that lattice.
- * The meshes live here (in the worker): the model carries only the handles' moves. One handle
- * moved since the last update (a drag) takes the fast path: its weights once, then a
- * multiply-add per vertex (src/math/effd.ts handleWeights, ffd.ts applyControlPointDelta); any
- * other change evaluates the whole sum again.
+ * The EFFD lesson's 3D view: one canvas, the same object twice, side by side (as in the barr
+ * lesson), seen from the same orbiting camera:
+ * - left, the main view: the object deformed by EFFD inside its cylindrical lattice, whose
+ *   control points can be dragged (src/three/lattice-editor.ts). Every NODE (i, j, k) is a dot, so
+ *   that merged nodes (twins) are dots of their own that sit together, are highlighted together,
+ *   and move together while one of them is dragged. The main camera's picture is shifted (a view
+ *   offset) so that its target sits in the middle of the left half;
+ * - right, drawn over the main view's right half with its own scene and a camera that copies the
+ *   main one: the same object deformed by the 4 × 4 × 4 box lattice given the same moves
+ *   (model.ts `boxMoves`), always on the light mesh.
+ * The meshes live here (in the worker): the model carries only the moves. A drag updates the mesh
+ * incrementally (the handle's weights once, then a multiply-add per vertex); anything else
+ * evaluates the whole sum again; the time of the last update goes to the page.
  */
-import {
-  BufferAttribute, BufferGeometry, DirectionalLight, FrontSide, LineBasicMaterial, LineSegments, Mesh, MeshStandardMaterial, type Object3D,
-} from 'three';
+import { DirectionalLight, MeshStandardMaterial, PerspectiveCamera, Scene, DoubleSide, Color } from 'three';
 import { defineScene } from '../../src/runtime/scene';
 import type { Lang } from '../../src/kit/i18n';
 import { createGroundGrid, createLights, createPointMarker } from '../../src/three/helpers';
-import { splitRect, type View } from '../../src/three/viewport';
+import { splitRect, VIEWPORT_BACKGROUND, type View } from '../../src/three/viewport';
+import { createLatticeHandles } from '../../src/three/lattice';
+import { createDeformedMesh, type DeformedMesh } from '../../src/three/deformed-mesh';
+import { createLatticeEditor, type LatticeEditor } from '../../src/three/lattice-editor';
 import {
-  deformPositionsAndNormalsCylindrical, deformPositionsAndNormalsCylindricalMoves, handleNormalBasis, handleNormalBasisMoves, handleOf,
-  handleWeights, type CylindricalLattice,
+  deformPositionsAndNormalsCylindrical, deformPositionsAndNormalsCylindricalMoves, handleNodes, handleNormalBasis, handleNormalBasisMoves,
+  handleOf, handleWeights,
 } from '../../src/math/effd';
-import { applyControlPointDelta, applyControlPointDeltaNormals, deformPositionsAndNormals, NORMAL_BASIS_STRIDE } from '../../src/math/ffd';
+import { deformPositionsAndNormals } from '../../src/math/ffd';
 import type { Vec3 } from '../../src/math/types';
-import { BOX_DEGREE, BOX_REST, L, lattices, M, movedBox, N, REST } from './model';
-import { restObject, type MeshDensity, type ObjectKind } from './mesh';
+import { BOX_DEGREE, L, lattices, M, movedBox, N, REST, type MeshDensity, type Move, type ObjectKind } from './model';
+import { restObject } from './mesh';
 import type { EffdModel } from './lesson';
 
-const EFFD_COLOR = '#1d4ed8';
-const BOX_COLOR = '#9a3412';
-const OBJECT_COLOR = '#e9dcc0';
-const STEP = { seam: 1, axis: 2 } as const;
+const OBJECT_COLOR = '#e3cfa4';
+/** The P kind's step and range: a drag reports moves on its grid, so the model comes back equal. */
+const P_STEP = 0.001, P_RANGE = 2;
 
 const CAPTIONS: Record<Lang, { effd: string; box: string }> = {
   fr: { effd: 'EFFD : grille cylindrique', box: 'FFD : grille en boîte 4 × 4 × 4' },
   en: { effd: 'EFFD: cylindrical lattice', box: 'FFD: 4 × 4 × 4 box lattice' },
 };
 
-/** A deformable copy of a rest object: its buffers, its geometry, and what it was last deformed by. */
-interface Deformable {
-  readonly rest: { positions: Float32Array; normals: Float32Array };
-  readonly position: BufferAttribute;
-  readonly normal: BufferAttribute;
-  readonly geometry: BufferGeometry;
-}
+const nodeIndex = (i: number, j: number, k: number) => (i * (M + 1) + j) * (N + 1) + k;
+const nodeOf = (q: number): [number, number, number] => [Math.floor(q / ((M + 1) * (N + 1))), Math.floor(q / (N + 1)) % (M + 1), q % (N + 1)];
 
-function deformable(rest: { positions: Float32Array; normals: Float32Array; indices: Uint32Array }): Deformable {
-  const position = new BufferAttribute(Float32Array.from(rest.positions), 3);
-  const normal = new BufferAttribute(Float32Array.from(rest.normals), 3);
-  const geometry = new BufferGeometry();
-  geometry.setAttribute('position', position);
-  geometry.setAttribute('normal', normal);
-  geometry.setIndex(new BufferAttribute(rest.indices, 1));
-  return { rest, position, normal, geometry };
-}
-
-// The cylindrical lattice's lines: rings (j ≥ 1, each level), spokes (each angle and level) and
-// uprights (each angle and distance), as pairs of node indices (i, j, k) → flat (i(m+1)+j)(n+1)+k.
+/** The cylindrical lattice's lines as pairs of node indices: rings (j ≥ 1), spokes, uprights (j ≥ 1, and the axis once). */
 function cylindricalEdges(): number[] {
-  const node = (i: number, j: number, k: number) => (i * (M + 1) + j) * (N + 1) + k;
   const e: number[] = [];
-  for (let k = 0; k <= N; k++) for (let j = 1; j <= M; j++) for (let i = 0; i < L; i++) e.push(node(i, j, k), node(i + 1, j, k));
-  for (let k = 0; k <= N; k++) for (let i = 0; i < L; i++) for (let j = 0; j < M; j++) e.push(node(i, j, k), node(i, j + 1, k));
-  for (let i = 0; i < L; i++) for (let j = 0; j <= M; j++) for (let k = 0; k < N; k++) e.push(node(i, j, k), node(i, j, k + 1));
+  for (let k = 0; k <= N; k++) for (let j = 1; j <= M; j++) for (let i = 0; i < L; i++) e.push(nodeIndex(i, j, k), nodeIndex(i + 1, j, k));
+  for (let k = 0; k <= N; k++) for (let i = 0; i < L; i++) for (let j = 0; j < M; j++) e.push(nodeIndex(i, j, k), nodeIndex(i, j + 1, k));
+  for (let i = 0; i < L; i++) for (let j = 1; j <= M; j++) for (let k = 0; k < N; k++) e.push(nodeIndex(i, j, k), nodeIndex(i, j, k + 1));
+  for (let k = 0; k < N; k++) e.push(nodeIndex(0, 0, k), nodeIndex(0, 0, k + 1));
   return e;
 }
 
@@ -78,52 +65,52 @@ function boxEdges(): number[] {
   return e;
 }
 
-/** Lines between the points of a flat x, y, z array, rewritten when the points move. */
-function latticeLines(pointCount: number, edges: number[], color: string) {
-  const position = new BufferAttribute(new Float32Array(pointCount * 3), 3);
-  const geometry = new BufferGeometry();
-  geometry.setAttribute('position', position);
-  geometry.setIndex(edges);
-  const lines = new LineSegments(geometry, new LineBasicMaterial({ color, transparent: true, opacity: 0.7 }));
-  return {
-    object: lines,
-    set(points: ArrayLike<number>) {
-      (position.array as Float32Array).set(points);
-      position.needsUpdate = true;
-      geometry.computeBoundingSphere();
-    },
-  };
-}
+/** The key of a lattice as the page will show it: what the mesh depends on, the moves as the URL writes them. */
+const keyOf = (object: ObjectKind, mesh: MeshDensity, sum: string, moves: readonly Move[]) =>
+  `${object}|${mesh}|${sum}|${moves.map((m) => [m.i, m.j, m.k, ...m.d].join(',')).join(';')}`;
+
+const snap = (x: number) => Math.min(P_RANGE, Math.max(-P_RANGE, Math.round(x / P_STEP) * P_STEP)) + 0;
+const roundMove = (x: number) => Math.round(snap(x) * 1000) / 1000 + 0;
+
+const material = () => new MeshStandardMaterial({ color: OBJECT_COLOR, roughness: 0.5, metalness: 0.05, side: DoubleSide, polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1 });
 
 export const createScene = defineScene<EffdModel>((ctx) => {
   const { viewport } = ctx;
-  const { scene } = viewport;
-  viewport.setHome([3.9, -4.6, 3.6], [0, 0, 0.9]);
+  const { scene, camera } = viewport;
+  // the main picture's target in the middle of the left half: shift the frustum by a quarter of its width
+  camera.setViewOffset(1, 1, 0.25, 0, 1, 1);
+  viewport.setHome([4.4, -5.2, 3.9], [0, 0, 0.95]);
 
-  const material = new MeshStandardMaterial({
-    color: OBJECT_COLOR, side: FrontSide, roughness: 0.5, metalness: 0.05, polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1,
-  });
-  const effdMesh = new Mesh(new BufferGeometry(), material);
-  const boxMesh = new Mesh(new BufferGeometry(), material);
-  const grid = createGroundGrid({ size: 6, divisions: 12 });
-  const lights = createLights();
-  const side = new DirectionalLight('#ffffff', 0.9);
-  side.position.set(-3, -5, 2);
-  lights.object.add(side);
-  const cylLines = latticeLines(REST.points.length / 3, cylindricalEdges(), EFFD_COLOR);
-  const boxLines = latticeLines(BOX_REST.points.length / 3, boxEdges(), BOX_COLOR);
-  const probeEffd = createPointMarker({ color: '#14213d', radius: 0.05 });
-  const probeBox = createPointMarker({ color: '#14213d', radius: 0.05 });
-  scene.add(effdMesh, boxMesh, cylLines.object, boxLines.object);
-  for (const o of [grid, lights, probeEffd, probeBox]) scene.add(o.object);
+  // ---- the box view: its own scene and a camera that follows the main one
+  const boxScene = new Scene();
+  boxScene.background = new Color(VIEWPORT_BACKGROUND);
+  const boxCamera = new PerspectiveCamera(camera.fov, 1, camera.near, camera.far);
+  boxCamera.up.copy(camera.up);
+  const followMain = () => {
+    boxCamera.position.copy(camera.position);
+    boxCamera.quaternion.copy(camera.quaternion);
+    boxCamera.fov = camera.fov;
+    boxCamera.zoom = camera.zoom;
+    boxCamera.updateProjectionMatrix();
+  };
+  viewport.controls?.addEventListener('change', followMain);
+  followMain();
+  const boxView: View = { camera: boxCamera, rect: splitRect(1), scene: boxScene };
+  viewport.setViews([viewport.mainView, boxView]);
 
-  const effdOnly: Object3D[] = [effdMesh, cylLines.object, probeEffd.object];
-  const boxOnly: Object3D[] = [boxMesh, boxLines.object, probeBox.object];
-  const views: View[] = [
-    { camera: viewport.camera, rect: splitRect(0), hide: boxOnly },
-    { camera: viewport.camera, rect: splitRect(1), hide: effdOnly },
-  ];
-  viewport.setViews(views);
+  for (const [s, lights, grid] of [[scene, createLights(), createGroundGrid({ size: 6, divisions: 12 })], [boxScene, createLights(), createGroundGrid({ size: 6, divisions: 12 })]] as const) {
+    const side = new DirectionalLight('#ffffff', 0.8);
+    side.position.set(-3, -5, 2);
+    lights.object.add(side);
+    s.add(lights.object, grid.object);
+  }
+
+  const handles = createLatticeHandles({ radius: 0.045, color: '#1e40af', edgeColor: '#3b5fc0', guideSize: 1.2 });
+  const boxHandles = createLatticeHandles({ radius: 0.04, color: '#9a3412', edgeColor: '#b45309' });
+  const probeEffd = createPointMarker({ color: '#14213d', radius: 0.045 });
+  const probeBox = createPointMarker({ color: '#14213d', radius: 0.045 });
+  scene.add(handles.object, probeEffd.object);
+  boxScene.add(boxHandles.object, probeBox.object);
 
   const setLang = (lang: Lang) => {
     ctx.caption('effd', { text: CAPTIONS[lang].effd, className: 'effd-caption effd-caption--effd' });
@@ -131,110 +118,131 @@ export const createScene = defineScene<EffdModel>((ctx) => {
   };
   setLang(ctx.lang);
 
-  // ---- the meshes and what they were last deformed by
-  let shape: { object: ObjectKind; mesh: MeshDensity; sum: EffdModel['sum'] } | null = null;
-  let effd: Deformable | null = null;
-  let box: Deformable | null = null;
-  let shown: Float64Array | null = null; // the handle moves the EFFD mesh shows
-  let drag: { h: number; from: Float64Array; weights: Float32Array; base: Float32Array; basis: Float32Array } | null = null;
+  // ---- the meshes (rebuilt when the object or the density changes)
+  let effdMesh: DeformedMesh | null = null;
+  let boxMesh: DeformedMesh | null = null;
+  let meshOf: { object: ObjectKind; mesh: MeshDensity } | null = null;
+  let boxOf: ObjectKind | null = null;
+  let boxKey: string | null = null;
+  let latest: EffdModel | null = null;
+  let editor: LatticeEditor | null = null;
+  /** The handle moves the EFFD mesh shows now (a drag changes them before the model comes back). */
+  let shown = new Float64Array(REST.handles.length);
+  /** At the grab: the moves and the dragged handle's move. */
+  let grab: { moves: Move[]; handle: number; from: Vec3 } | null = null;
 
-  const full = (model: EffdModel, l: { moves: CylindricalLattice; moved: CylindricalLattice }) => {
-    const d = effd!;
-    const pos = d.position.array as Float32Array, nrm = d.normal.array as Float32Array;
-    if (model.sum === 'moves') deformPositionsAndNormalsCylindricalMoves(l.moves, d.rest.positions, d.rest.normals, pos, nrm);
-    else deformPositionsAndNormalsCylindrical(l.moved, d.rest.positions, d.rest.normals, pos, nrm);
-    drag = null;
+  const edges = cylindricalEdges();
+  const boxEdgeList = boxEdges();
+  const nodePoints = (handleDisplacements: ArrayLike<number>) => {
+    const { moved } = lattices(handleDisplacements);
+    return moved.points;
   };
 
-  // One handle moved since the last update: the drag path (weights and normal basis once per handle).
-  const incremental = (model: EffdModel, l: { moves: CylindricalLattice; moved: CylindricalLattice }, h: number, now: Float64Array) => {
-    const d = effd!;
-    const pos = d.position.array as Float32Array, nrm = d.normal.array as Float32Array;
-    if (drag === null || drag.h !== h) {
-      const count = d.rest.positions.length / 3;
-      const weights = drag?.weights.length === count ? drag.weights : new Float32Array(count);
-      const basis = drag?.basis.length === count * NORMAL_BASIS_STRIDE ? drag.basis : new Float32Array(count * NORMAL_BASIS_STRIDE);
-      // the lattice the mesh shows now (before this update's move of h) is where the drag starts
-      const before = lattices(shown!);
-      handleWeights(REST, d.rest.positions, h, weights);
-      if (model.sum === 'moves') handleNormalBasisMoves(before.moves, d.rest.positions, d.rest.normals, h, basis);
-      else handleNormalBasis(before.moved, d.rest.positions, d.rest.normals, h, basis);
-      drag = { h, from: Float64Array.from(shown!.subarray(3 * h, 3 * h + 3)), weights, base: Float32Array.from(pos), basis };
+  /** The node indices of handle h (its twins, itself included). */
+  function twinNodes(h: number): number[] {
+    return handleNodes(REST, h).map(([i, j, k]) => nodeIndex(i, j, k));
+  }
+
+  const makeEditor = (mesh: DeformedMesh) => createLatticeEditor({
+    viewport,
+    handles,
+    mesh,
+    constraint: () => 'view',
+    prepare: (q) => {
+      const [i, j, k] = nodeOf(q);
+      const h = handleOf(REST, i, j, k);
+      const sum = latest!.sum;
+      const l = lattices(shown);
+      return (sp, sn, w, b) => {
+        handleWeights(REST, sp, h, w);
+        if (sum === 'moves') handleNormalBasisMoves(l.moves, sp, sn, h, b);
+        else handleNormalBasis(l.moved, sp, sn, h, b);
+      };
+    },
+    onGrab: (q) => {
+      const [i, j, k] = nodeOf(q);
+      const h = handleOf(REST, i, j, k);
+      grab = { moves: [...latest!.moves], handle: h, from: [shown[3 * h]!, shown[3 * h + 1]!, shown[3 * h + 2]!] };
+      handles.select(q, twinNodes(h));
+      ctx.setParams({ select: [i, j, k] });
+    },
+    onDrag: (q, position, delta) => {
+      const g = grab!;
+      // the twins sit with the dragged node
+      for (const t of twinNodes(g.handle)) if (t !== q) handles.move(t, position);
+      const d: Vec3 = [roundMove(g.from[0] + delta[0]), roundMove(g.from[1] + delta[1]), roundMove(g.from[2] + delta[2])];
+      shown[3 * g.handle] = g.from[0] + delta[0];
+      shown[3 * g.handle + 1] = g.from[1] + delta[1];
+      shown[3 * g.handle + 2] = g.from[2] + delta[2];
+      const [ci, cj, ck] = handleNodes(REST, g.handle)[0]!;
+      const moves = g.moves.filter((m) => !(m.i === ci && m.j === cj && m.k === ck));
+      if (d.some((x) => x !== 0)) moves.push({ i: ci, j: cj, k: ck, d });
+      moves.sort((a, b) => a.i - b.i || a.j - b.j || a.k - b.k);
+      ctx.setParams({ P: moves });
+      const m = latest!;
+      return keyOf(m.object, m.mesh, m.sum, moves);
+    },
+    reportTime: (ms) => ctx.reportUpdateTime(ms),
+  });
+
+  const rebuild = (model: EffdModel) => {
+    if (meshOf === null || meshOf.object !== model.object || meshOf.mesh !== model.mesh) {
+      if (effdMesh) {
+        scene.remove(effdMesh.object);
+        effdMesh.dispose();
+      }
+      effdMesh = createDeformedMesh(restObject(model.object, model.mesh), material());
+      scene.add(effdMesh.object);
+      editor?.dispose();
+      editor = makeEditor(effdMesh);
+      meshOf = { object: model.object, mesh: model.mesh };
     }
-    const delta: Vec3 = [now[3 * h]! - drag.from[0]!, now[3 * h + 1]! - drag.from[1]!, now[3 * h + 2]! - drag.from[2]!];
-    applyControlPointDelta(drag.base, drag.weights, delta, pos);
-    applyControlPointDeltaNormals(drag.basis, delta, nrm);
-    void l;
-  };
-
-  const updateEffdMesh = (model: EffdModel): number => {
-    const now = Float64Array.from(model.handleMoves);
-    const l = lattices(now);
-    if (shape === null || shape.object !== model.object || shape.mesh !== model.mesh || shape.sum !== model.sum) {
-      const rebuilt = shape === null || shape.object !== model.object || shape.mesh !== model.mesh;
-      if (rebuilt) {
-        effd?.geometry.dispose();
-        effd = deformable(restObject(model.object, model.mesh));
-        effdMesh.geometry = effd.geometry;
+    if (boxOf !== model.object) {
+      if (boxMesh) {
+        boxScene.remove(boxMesh.object);
+        boxMesh.dispose();
       }
-      if (shape === null || shape.object !== model.object) {
-        box?.geometry.dispose();
-        box = deformable(restObject(model.object, 'default'));
-        boxMesh.geometry = box.geometry;
-      }
-      shape = { object: model.object, mesh: model.mesh, sum: model.sum };
-      full(model, l);
-    } else {
-      const changed: number[] = [];
-      for (let h = 0; h < now.length / 3; h++) {
-        if (now[3 * h] !== shown![3 * h] || now[3 * h + 1] !== shown![3 * h + 1] || now[3 * h + 2] !== shown![3 * h + 2]) changed.push(h);
-      }
-      if (changed.length === 0) return -1;
-      if (changed.length === 1) incremental(model, l, changed[0]!, now);
-      else full(model, l);
+      boxMesh = createDeformedMesh(restObject(model.object, 'default'), material());
+      boxScene.add(boxMesh.object);
+      boxOf = model.object;
+      boxKey = null;
     }
-    shown = now;
-    effd!.position.needsUpdate = true;
-    effd!.normal.needsUpdate = true;
-    effd!.geometry.computeBoundingSphere();
-    cylLines.set(l.moved.points);
-    return effd!.rest.positions.length / 3;
   };
-
-  const updateBoxMesh = (model: EffdModel) => {
-    const lattice = movedBox(model.boxMoves);
-    const b = box!;
-    deformPositionsAndNormals(lattice, b.rest.positions, b.rest.normals, b.position.array as Float32Array, b.normal.array as Float32Array);
-    b.position.needsUpdate = true;
-    b.normal.needsUpdate = true;
-    b.geometry.computeBoundingSphere();
-    boxLines.set(lattice.points);
-  };
-
-  let lastBox: readonly number[] | null = null;
-  let lastObject: ObjectKind | null = null;
 
   return {
-    update(model, step) {
-      const t0 = performance.now();
-      const vertices = updateEffdMesh(model);
-      const ms = performance.now() - t0;
-      if (vertices > 0) ctx.caption('timing', { text: `${ms.toFixed(1)} ms · ${vertices}`, className: 'effd-caption effd-caption--timing' });
-      if (lastBox === null || lastObject !== model.object || lastBox.some((x, q) => x !== model.boxMoves[q])) {
-        updateBoxMesh(model);
-        lastBox = model.boxMoves;
-        lastObject = model.object;
+    update(model) {
+      latest = model;
+      rebuild(model);
+      const key = keyOf(model.object, model.mesh, model.sum, model.moves);
+      const redrew = editor!.show(key, nodePoints(model.handleMoves), edges, (sp, sn, op, on) => {
+        const l = lattices(model.handleMoves);
+        if (model.sum === 'moves') deformPositionsAndNormalsCylindricalMoves(l.moves, sp, sn, op, on);
+        else deformPositionsAndNormalsCylindrical(l.moved, sp, sn, op, on);
+      });
+      if (redrew) shown = Float64Array.from(model.handleMoves);
+      if (!editor!.dragging) {
+        const [i, j, k] = model.select;
+        const h = handleOf(REST, i, j, k);
+        handles.select(nodeIndex(i, j, k), twinNodes(h));
+      }
+      const bKey = model.boxMoves.join(',');
+      if (bKey !== boxKey) {
+        const box = movedBox(model.boxMoves);
+        boxMesh!.full((sp, sn, op, on) => void deformPositionsAndNormals(box, sp, sn, op, on));
+        boxHandles.set(box.points, boxEdgeList);
+        boxKey = bKey;
       }
       probeEffd.setPosition(model.Xdef);
       probeBox.setPosition(model.Xbox);
-      void step;
-      void STEP;
-      void handleOf;
+      followMain();
       viewport.requestRender();
     },
     setLang,
     dispose() {
-      for (const id of ['effd', 'box', 'timing']) ctx.caption(id, null);
+      editor?.dispose();
+      viewport.controls?.removeEventListener('change', followMain);
+      for (const id of ['effd', 'box']) ctx.caption(id, null);
     },
   };
 });
+

@@ -4,7 +4,7 @@
 // canonicalisation through the store, and the exercises (met by built states, by no preset).
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import lesson, { compute, moveOf, type EffdParams } from '../../../lessons/effd/lesson';
+import lesson, { compute, DEFAULTS, moveOf, type EffdParams } from '../../../lessons/effd/lesson';
 import { BOX_DEGREE, canonicalMoves, HANDLES, HEIGHT, L, lattices, M, N, PRESETS, presetMoves, RADIUS, type Move } from '../../../lessons/effd/model';
 import { movedBy, stepSelection } from '../../../lessons/effd/editor';
 import { cylindricalControlPoint, deformJacobianCylindricalMoves, deformPointCylindrical } from '../../../src/math/effd';
@@ -147,6 +147,10 @@ describe('effd compute: the numbers on the page are the slides’ sums', () => {
     );
   });
 
+  it('the declared defaults are compute.ts’s DEFAULTS (the browser tests build their expectations on them)', () => {
+    expect(base).toEqual(DEFAULTS);
+  });
+
   it('at rest the box lattice leaves the probe in place too', () => {
     const m = compute({ ...base, P: [] });
     expect(m.boxMoves.every((x) => Math.abs(x) < 1e-15)).toBe(true);
@@ -239,7 +243,7 @@ describe('effd: P in the URL, canonical', () => {
     tick();
     expect(store.get().params.P).toEqual(presetMoves('twist', -0.5));
     const s = store.get();
-    store.setParams({ P: movedBy(s.model, s.params, 2, 1) });
+    store.setParams({ P: movedBy(s.model, s.params.P, 2, 1) });
     tick();
     expect(store.get().params.preset).toBe('custom');
     store.setParams({ preset: 'none' });
@@ -250,7 +254,7 @@ describe('effd: P in the URL, canonical', () => {
   it('the editor: moving a seam twin writes the canonical node; stepping the selection wraps', () => {
     const { store, tick } = start('?preset=none&select=8,2,1');
     const s = store.get();
-    store.setParams({ P: movedBy(s.model, s.params, 0, 1) });
+    store.setParams({ P: movedBy(s.model, s.params.P, 0, 1) });
     tick();
     expect(store.get().params.P).toEqual([{ i: 0, j: 2, k: 1, d: [0.05, 0, 0] }]);
     expect(stepSelection([8, 2, 3], 0, 1)).toEqual([0, 2, 3]);

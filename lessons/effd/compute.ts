@@ -1,0 +1,76 @@
+/**
+ * The EFFD lesson's compute: pure, runs in Node (and in the browser tests without the build's
+ * text plugin), from src/math and model.ts only. lesson.ts declares the page around it.
+ */
+import { handleNodes, handleOf, handlePosition } from '../../src/math/effd';
+import type { Vec3 } from '../../src/math/types';
+import {
+  boxImage, boxMoves, canonicalMoves, cylindricalParams, effdImage, handleMoves, lattices, M, movedBox, presetMoves, REST,
+  type MeshDensity, type Move, type ObjectKind, type Preset, type Sum,
+} from './model';
+
+/** The default amount and preset: the page opens on a bulge. */
+export const DEFAULT_PRESET: Preset = 'bulge';
+export const DEFAULT_AMOUNT = 0.3;
+
+export interface EffdModel {
+  readonly object: ObjectKind;
+  readonly mesh: MeshDensity;
+  readonly sum: Sum;
+  /** The moves, canonical (each handle once, under its smallest (i, j, k)), sorted. */
+  readonly moves: readonly Move[];
+  /** Every handle's displacement, x, y, z per handle (src/math/effd.ts's handle order). */
+  readonly handleMoves: readonly number[];
+  /** The box lattice's node displacements, x, y, z per node (src/math/ffd.ts's order). */
+  readonly boxMoves: readonly number[];
+  /** The selected node (i, j, k), its handle, and every node bound to that handle (itself included). */
+  readonly select: Vec3;
+  readonly selectedHandle: number;
+  readonly twins: readonly (readonly [number, number, number])[];
+  /** The selected control point P_ijk (its handle's position) and its move ΔP. */
+  readonly Psel: Vec3;
+  readonly dPsel: Vec3;
+  /** The probe X, its cylindrical parameters (r, s, t), and its images by EFFD and by the box lattice. */
+  readonly probe: Vec3;
+  readonly rst: Vec3;
+  readonly inside: boolean;
+  readonly Xdef: Vec3;
+  readonly Xbox: Vec3;
+}
+
+export type EffdParams = {
+  object: ObjectKind; preset: Preset | 'custom'; amount: number; P: readonly Move[]; select: Vec3; probe: Vec3; sum: Sum; mesh: MeshDensity;
+};
+
+export function compute(p: EffdParams): EffdModel {
+  const moves = canonicalMoves(p.P);
+  const d = handleMoves(moves);
+  const l = lattices(d);
+  const select: Vec3 = [p.select[0], p.select[1], p.select[2]];
+  const h = handleOf(REST, select[0], select[1], select[2]);
+  const box = boxMoves(l.moves);
+  const X: Vec3 = [p.probe[0], p.probe[1], p.probe[2]];
+  const rst = cylindricalParams(X);
+  const Psel = handlePosition(l.moved, h);
+  return {
+    object: p.object, mesh: p.mesh, sum: p.sum, moves, handleMoves: d, boxMoves: box,
+    select, selectedHandle: h, twins: handleNodes(REST, h),
+    Psel, dPsel: [d[3 * h]!, d[3 * h + 1]!, d[3 * h + 2]!],
+    probe: X, rst, inside: rst[1] <= 1 && rst[2] >= 0 && rst[2] <= 1,
+    Xdef: effdImage(p.sum, l, X), Xbox: boxImage(movedBox(box), X),
+  };
+}
+
+
+/** The parameters the page opens with (lesson.ts declares them with these defaults). */
+export const DEFAULTS: EffdParams = {
+  object: 'vase', preset: DEFAULT_PRESET, amount: DEFAULT_AMOUNT, P: presetMoves(DEFAULT_PRESET, DEFAULT_AMOUNT),
+  select: [0, M, 2], probe: [0.75, 0, 1], sum: 'moves', mesh: 'default',
+};
+
+/** The move of handle (canonical node) i, j, k in the model, or [0, 0, 0]. */
+export function moveOf(m: EffdModel, i: number, j: number, k: number): Vec3 {
+  const h = handleOf(REST, i, j, k);
+  return [m.handleMoves[3 * h]!, m.handleMoves[3 * h + 1]!, m.handleMoves[3 * h + 2]!];
+}
+

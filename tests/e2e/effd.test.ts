@@ -1,0 +1,186 @@
+// The EFFD lesson in a real browser: the shared page contract, then its own checks: the twins
+// panel, a drag of a merged point in the 3D view moving all its twins (one P entry, under the
+// canonical node), the keyboard editor, a URL naming a twin restored canonically, the dense
+// mesh's update time, presenting, and the page without WebGL.
+import { afterAll, describe, expect, it } from 'vitest';
+import type { Page } from 'playwright';
+import { PerspectiveCamera, Vector3 } from 'three';
+import { compute, DEFAULTS, type EffdParams } from '../../lessons/effd/compute';
+import { presetMoves } from '../../lessons/effd/model';
+import type { Vec3 } from '../../src/math/types';
+import { closeBrowser, open, screenshot } from './support';
+import { pixelStats } from './pixels';
+import { dataValues, drawn, lessonContract, mainCanvas as canvas, sceneReady, updated } from './lesson-contract';
+
+afterAll(closeBrowser);
+
+const model = (p: Partial<EffdParams>) => compute({ ...DEFAULTS, ...p } as EffdParams);
+const vector = async (page: Page, name: string) => (await dataValues(page, name)) as number[];
+
+lessonContract({
+  slug: 'effd',
+  panels: ['rst', 'Psel', 'dPsel', 'Xdef', 'Xbox', 'twins'],
+  control: { name: 'amount', value: '0.6' },
+  changes: { matrix: 'Xdef', expected: model({ amount: 0.6, P: presetMoves('bulge', 0.6) }).Xdef },
+  restore: {
+    query: 'preset=custom&P=0,2,1,0.3,0,0&select=8,2,1&probe=0.5,0.2,0.8&lang=fr',
+    inputs: { 'select-x': '8', 'select-y': '2', 'select-z': '1', 'probe-x': '0.5', P: '0,2,1,0.3,0,0' },
+    matrix: { name: 'Xdef', expected: model({ preset: 'custom', P: [{ i: 0, j: 2, k: 1, d: [0.3, 0, 0] }], select: [8, 2, 1], probe: [0.5, 0.2, 0.8] }).Xdef },
+  },
+});
+
+/**
+ * Where a world point is drawn on the canvas (CSS px from its top-left): the scene's camera at its
+ * home pose (scene.ts: setHome, fov 40, z up) with its view offset of a quarter width.
+ */
+async function screenPoint(page: Page, p: Vec3): Promise<{ x: number; y: number }> {
+  const box = (await canvas(page).boundingBox())!;
+  const camera = new PerspectiveCamera(40, box.width / box.height, 0.1, 500);
+  camera.up.set(0, 0, 1);
+  camera.position.set(4.4, -5.2, 3.9);
+  camera.lookAt(0, 0, 0.95);
+  camera.setViewOffset(1, 1, 0.25, 0, 1, 1);
+  camera.updateMatrixWorld();
+  const v = new Vector3(...p).project(camera);
+  return { x: box.x + ((v.x + 1) / 2) * box.width, y: box.y + ((1 - v.y) / 2) * box.height };
+}
+
+const twins = async (page: Page) => JSON.parse((await page.getAttribute('[data-matrix="twins"]', 'data-values'))!) as number[][];
+
+describe('effd lesson: what is its own', () => {
+  it('the twins panel lists the selected point’s merged nodes: the seam pair, the nine nodes of an axis level', async () => {
+    const { page, problems, close } = await open('/lessons/effd/?lang=en');
+    await updated(page);
+    expect(await twins(page)).toEqual([[0, 2, 2], [8, 2, 2]]);
+    await page.locator('input[name="select-y"]').fill('0');
+    await page.locator('input[name="select-y"]').press('Enter');
+    await expect.poll(() => twins(page)).toEqual(Array.from({ length: 9 }, (_, i) => [i, 0, 2]));
+    expect(await page.locator('[data-matrix="twins"] li').count()).toBe(9);
+    expect(problems).toEqual([]);
+    await close();
+  });
+
+  it('dragging the merged top centre in the view moves all its twins: one P entry under (0, 0, 3)', async () => {
+    const { page, problems, close } = await open('/lessons/effd/?preset=none&lang=en', { width: 1280, height: 900 });
+    await sceneReady(page);
+    const from = await screenPoint(page, [0, 0, 2]);
+    await page.mouse.move(from.x, from.y);
+    await page.mouse.down();
+    for (let s = 1; s <= 8; s++) await page.mouse.move(from.x, from.y - 6 * s);
+    await page.mouse.up();
+    await drawn(page);
+    // the grab selected one of the nine coincident nodes (i, 0, 3)
+    const sel = await twins(page);
+    expect(sel).toEqual(Array.from({ length: 9 }, (_, i) => [i, 0, 3]));
+    await page.waitForFunction(() => /P=0,0,3,/.test(decodeURIComponent(location.search)));
+    const P = decodeURIComponent(new URL(page.url()).searchParams.get('P')!);
+    expect(P.split(';')).toHaveLength(1);
+    const moved = (await vector(page, 'dPsel'));
+    expect(Math.hypot(...moved)).toBeGreaterThan(0.05);
+    // every twin is at the same place: select another twin, same P and same move
+    await page.locator('input[name="select-x"]').fill('6');
+    await page.locator('input[name="select-x"]').press('Enter');
+    await expect.poll(async () => (await page.locator('input[name="select-x"]').inputValue())).toBe('6');
+    await updated(page);
+    expect(await vector(page, 'dPsel')).toEqual(moved);
+    expect(await page.locator('.viewport__timing').getAttribute('data-update-ms')).toMatch(/^\d/);
+    expect(problems).toEqual([]);
+    await close();
+  });
+
+  it('the editor: keys choose a node and move it; moving a seam twin writes the canonical node', async () => {
+    const { page, problems, close } = await open('/lessons/effd/?preset=none&select=7,2,1&lang=en');
+    await updated(page);
+    const editor = page.locator('.effd-editor');
+    await editor.focus();
+    await page.keyboard.press('i'); // i + 1: P8,2,1, the seam twin of P0,2,1
+    await expect.poll(() => page.locator('input[name="select-x"]').inputValue()).toBe('8');
+    expect(await twins(page)).toEqual([[0, 2, 1], [8, 2, 1]]);
+    for (let n = 0; n < 3; n++) await page.keyboard.press('x');
+    await expect.poll(() => vector(page, 'dPsel')).toEqual([0.15, 0, 0]);
+    await page.waitForFunction(() => decodeURIComponent(location.search).includes('P=0,2,1,0.15,0,0'));
+    await page.keyboard.press('Shift+X');
+    await expect.poll(() => vector(page, 'dPsel')).toEqual([0.1, 0, 0]);
+    // the buttons do the same, and "put it back" resets the point
+    await page.locator('.effd-editor [data-action="reset"]').click();
+    await expect.poll(() => vector(page, 'dPsel')).toEqual([0, 0, 0]);
+    await page.locator('.effd-editor [data-action="move-z+"]').click();
+    await expect.poll(() => vector(page, 'dPsel')).toEqual([0, 0, 0.05]);
+    expect(problems).toEqual([]);
+    await close();
+  });
+
+  it('a URL naming a twin restores the state and is written back under the canonical node', async () => {
+    const { page, close } = await open('/lessons/effd/?P=8,2,1,0.3,0,0;5,0,3,0,0,0.2&select=8,2,1&lang=en');
+    await updated(page);
+    expect(await vector(page, 'dPsel')).toEqual([0.3, 0, 0]);
+    await page.waitForFunction(() => decodeURIComponent(location.search).includes('P=0,0,3,0,0,0.2;0,2,1,0.3,0,0'));
+    expect(await page.isChecked('#param-preset-custom')).toBe(true);
+    const expected = model({ preset: 'custom', P: [{ i: 0, j: 0, k: 3, d: [0, 0, 0.2] }, { i: 0, j: 2, k: 1, d: [0.3, 0, 0] }], select: [8, 2, 1] });
+    expect(await vector(page, 'Xdef')).toBeCloseToArray(expected.Xdef, 1e-12);
+    expect(await vector(page, 'Xbox')).toBeCloseToArray(expected.Xbox, 1e-12);
+    await close();
+  });
+
+  it('the dense mesh (over 100,000 vertices) shows the time of its last update', async () => {
+    const { page, problems, close } = await open('/lessons/effd/?mesh=dense&lang=en');
+    await sceneReady(page);
+    const timing = page.locator('.viewport__timing');
+    await expect.poll(() => timing.getAttribute('data-update-ms')).toMatch(/^\d/);
+    const first = Number(await timing.getAttribute('data-update-ms'));
+    expect(first).toBeGreaterThan(0);
+    await page.locator('.effd-editor [data-action="move-x+"]').click();
+    await drawn(page);
+    await expect.poll(async () => Number(await timing.getAttribute('data-update-ms'))).not.toBe(first);
+    console.log(`effd dense mesh: full update ${first.toFixed(1)} ms, after a move ${(await timing.getAttribute('data-update-ms'))} ms`);
+    expect(await timing.textContent()).toMatch(/ms/);
+    expect(problems).toEqual([]);
+    await close();
+  });
+
+  it('draws both halves: the EFFD view and the box view, each with its object', async () => {
+    const { page, close } = await open('/lessons/effd/?lang=en');
+    await sceneReady(page);
+    await page.addStyleTag({ content: '.effd-caption, .viewport__timing { visibility: hidden; }' });
+    const box = (await canvas(page).boundingBox())!;
+    const w = Math.floor(box.width / 2) - 4;
+    for (const x of [box.x + 2, box.x + box.width - w - 2]) {
+      const stats = await pixelStats(page, await page.screenshot({ clip: { x, y: box.y + 2, width: w, height: Math.floor(box.height) - 4 } }));
+      expect(stats.colours).toBeGreaterThan(20);
+      expect(stats.nonBackground).toBeGreaterThan(0.05);
+    }
+    expect(await page.locator('.effd-caption--effd').textContent()).toMatch(/EFFD/);
+    expect(await page.locator('.effd-caption--box').textContent()).toMatch(/box/);
+    await close();
+  });
+
+  it('presents at 1920×1080 and 1280×720 with the panels on screen; review screenshots of the presets', async () => {
+    for (const size of [{ width: 1920, height: 1080 }, { width: 1280, height: 720 }]) {
+      const { page, close } = await open('/lessons/effd/?present=1&lang=fr', size);
+      await sceneReady(page);
+      expect(await page.locator('.lesson__prose').isVisible()).toBe(false);
+      for (const name of ['rst', 'Xdef', 'Xbox']) {
+        const b = (await page.locator(`[data-matrix="${name}"]`).boundingBox())!;
+        expect(b.x + b.width, `${name} inside the window`).toBeLessThanOrEqual(size.width);
+      }
+      await screenshot(page, `effd-fr-present-${size.width}x${size.height}`);
+      await close();
+    }
+    for (const q of ['preset=pinch&amount=0.4', 'preset=twist&amount=0.8', 'preset=lean&amount=0.6&object=cylinder', 'preset=bulge&sum=slide', 'preset=bulge&amount=0.5&step=4']) {
+      const { page, close } = await open(`/lessons/effd/?${q}&lang=en`, { width: 1920, height: 1080 });
+      await sceneReady(page);
+      await screenshot(page, `effd-${q.replace(/preset=|amount=|object=|sum=|step=/g, '').replace(/&/g, '-')}`);
+      await close();
+    }
+  }, 300_000);
+
+  it('without WebGL the formulas, the editor, the twins and a clear message still show', async () => {
+    const { page, problems, close } = await open('/lessons/effd/?preset=none&lang=en', { noWebGL: true });
+    await expect.poll(() => page.locator('.viewport__message').textContent()).toMatch(/WebGL is not available/);
+    expect(await twins(page)).toEqual([[0, 2, 2], [8, 2, 2]]);
+    await page.locator('.effd-editor [data-action="move-y+"]').click();
+    await expect.poll(() => vector(page, 'dPsel')).toEqual([0, 0.05, 0]);
+    expect(problems).toEqual([]);
+    await close();
+  });
+});
