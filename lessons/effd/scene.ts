@@ -79,7 +79,7 @@ export const createScene = defineScene<EffdModel>((ctx) => {
   const { scene, camera } = viewport;
   // the main picture's target in the middle of the left half: shift the frustum by a quarter of its width
   camera.setViewOffset(1, 1, 0.25, 0, 1, 1);
-  viewport.setHome([4.4, -5.2, 3.9], [0, 0, 0.95]);
+  viewport.setHome([5.3, -6.2, 4.5], [0, 0, 0.9]);
 
   // ---- the box view: its own scene and a camera that follows the main one
   const boxScene = new Scene();

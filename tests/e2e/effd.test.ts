@@ -37,8 +37,8 @@ async function screenPoint(page: Page, p: Vec3): Promise<{ x: number; y: number 
   const box = (await canvas(page).boundingBox())!;
   const camera = new PerspectiveCamera(40, box.width / box.height, 0.1, 500);
   camera.up.set(0, 0, 1);
-  camera.position.set(4.4, -5.2, 3.9);
-  camera.lookAt(0, 0, 0.95);
+  camera.position.set(5.3, -6.2, 4.5);
+  camera.lookAt(0, 0, 0.9);
   camera.setViewOffset(1, 1, 0.25, 0, 1, 1);
   camera.updateMatrixWorld();
   const v = new Vector3(...p).project(camera);
