@@ -136,11 +136,11 @@ export const catalogue: readonly CatalogueEntry[] = [
   {
     slug: 'effd',
     part: 'deformations',
-    slides: ['EFFD : Extended Free Form Deformation'],
+    slides: ['Extended Free Form Deformation', 'EFFD : Extended Free Form Deformation', 'On fait coïncider les points de contrôle'],
     title: { fr: 'FFD étendues (EFFD)', en: 'Extended FFD (EFFD)' },
     summary: {
-      fr: 'Une grille cylindrique de Coquillart et ses points de contrôle confondus.',
-      en: 'Coquillart’s cylindrical lattice and its merged control points.',
+      fr: 'La grille cylindrique de Coquillart, ses points de contrôle confondus, et la même déformation essayée avec une boîte.',
+      en: 'Coquillart’s cylindrical lattice, its merged control points, and the same deformation tried with a box.',
     },
   },
 ];
