@@ -132,7 +132,7 @@ export function editorPart(ctx: PageContext<EffdModel, EffdParams>): PagePartHan
   setWords();
   show(ctx.model);
   ctx.place(root, 'below-viewport');
-  ctx.place(twins, 'after-panels');
+  ctx.place(twins, { afterPanel: 'dPsel' });
   return {
     update: (model) => {
       pending = {};
