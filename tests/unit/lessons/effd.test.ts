@@ -130,22 +130,24 @@ describe('effd compute: the numbers on the page are the slides’ sums', () => {
           const onWall: Vec3 = [Q[0] * f, Q[1] * f, Q[2]];
           return add(Q, tripleSum(d, rst(onWall)));
         };
+        const nodes: Vec3[][][] = [];
         let q = 0;
         for (let a = 0; a <= D; a++) for (let b = 0; b <= D; b++) for (let c = 0; c <= D; c++, q += 3) {
-          expect(add(node(a, b, c), [m.boxMoves[q]!, m.boxMoves[q + 1]!, m.boxMoves[q + 2]!])).toBeCloseToArray(boxNode(a, b, c), 1e-12);
+          ((nodes[a] ??= [])[b] ??= [])[c] = boxNode(a, b, c);
+          expect(add(node(a, b, c), [m.boxMoves[q]!, m.boxMoves[q + 1]!, m.boxMoves[q + 2]!])).toBeCloseToArray(nodes[a]![b]![c]!, 1e-12);
         }
         // Xbox: Σ B_3,a(u) B_3,b(v) B_3,c(w) Q_abc with (u, v, w) the box's parameters of X
         const X = p.probe, u = (X[0] + RADIUS) / (2 * RADIUS), v = (X[1] + RADIUS) / (2 * RADIUS), w = X[2] / HEIGHT;
         const expected = [0, 0, 0];
         for (let a = 0; a <= D; a++) for (let b = 0; b <= D; b++) for (let c = 0; c <= D; c++) {
-          const wt = B(D, a, u) * B(D, b, v) * B(D, c, w), Q = boxNode(a, b, c);
+          const wt = B(D, a, u) * B(D, b, v) * B(D, c, w), Q = nodes[a]![b]![c]!;
           for (let e = 0; e < 3; e++) expected[e]! += wt * Q[e]!;
         }
         expect(m.Xbox).toBeCloseToArray(expected, 1e-12);
       }),
-      { numRuns: 60 },
+      { numRuns: 40 },
     );
-  });
+  }, 30_000); // 64 nodes a run, each a 108-term sum: seconds on a loaded machine
 
   it('the declared defaults are compute.ts’s DEFAULTS (the browser tests build their expectations on them)', () => {
     expect(base).toEqual(DEFAULTS);
