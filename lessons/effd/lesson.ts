@@ -106,7 +106,7 @@ export default defineLesson({
         && Math.hypot(m.dPsel[1], m.dPsel[2]) <= 0.05,
     },
     { id: 'handles', kind: 'choice', options: ['108', '96', '68'], answer: '68' },
-    { id: 'round', kind: 'choice', options: ['effd', 'box', 'both'], answer: 'effd' },
+    { id: 'round', kind: 'choice', options: ['seam', 'even', 'opposite'], answer: 'seam' },
   ],
   live: (m, _p, lang) => ({
     selected: nodeName(m.select),

@@ -292,6 +292,18 @@ describe('effd exercises', () => {
     expect(met('seam-twin', state({ preset: 'custom', select: [8, 2, 1], P: [{ i: 0, j: 2, k: 1, d: [0, 0.25, 0] }] }))).toBe(false);
   });
 
+  it('round: with the bulge, the vase swells most at the seam (one Bézier piece around the ring is not the same at every angle)', () => {
+    const m = compute({ ...base, preset: 'bulge', amount: 0.3, P: presetMoves('bulge', 0.3), sum: 'moves' });
+    const push = (deg: number) => {
+      const a = (deg * Math.PI) / 180, X: Vec3 = [0.8 * Math.cos(a), 0.8 * Math.sin(a), 0.75];
+      const Y = add(X, tripleSum(moveAt(m.moves), rst(X)));
+      return Math.hypot(Y[0], Y[1]) - 0.8;
+    };
+    for (const deg of [45, 90, 180, 270]) expect(push(0)).toBeGreaterThan(push(deg) + 0.02);
+    const round = lesson.exercises.find((e) => e.id === 'round')!;
+    expect(round.kind === 'choice' && round.answer).toBe('seam');
+  });
+
   it('the choice exercises have their answers among their options (68 handles: the count above)', () => {
     const handles = lesson.exercises.find((e) => e.id === 'handles')!;
     expect(handles.kind === 'choice' && handles.answer).toBe(String(HANDLES));
