@@ -4,6 +4,7 @@
  */
 import { handleNodes, handleOf, handlePosition } from '../../src/math/effd';
 import type { Vec3 } from '../../src/math/types';
+import type { DragConstraint } from '../../src/three/geometry';
 import {
   boxImage, boxMoves, canonicalMoves, cylindricalParams, effdImage, handleMoves, lattices, M, movedBox, presetMoves, REST,
   type MeshDensity, type Move, type ObjectKind, type Preset, type Sum,
@@ -16,6 +17,8 @@ export const DEFAULT_AMOUNT = 0.3;
 export interface EffdModel {
   readonly object: ObjectKind;
   readonly mesh: MeshDensity;
+  /** How a drag in the view moves a point (an axis, a plane, or facing the view). */
+  readonly constraint: DragConstraint;
   readonly sum: Sum;
   /** The moves, canonical (each handle once, under its smallest (i, j, k)), sorted. */
   readonly moves: readonly Move[];
@@ -39,7 +42,7 @@ export interface EffdModel {
 }
 
 export type EffdParams = {
-  object: ObjectKind; preset: Preset | 'custom'; amount: number; P: readonly Move[]; select: Vec3; probe: Vec3; sum: Sum; mesh: MeshDensity;
+  object: ObjectKind; preset: Preset | 'custom'; amount: number; P: readonly Move[]; select: Vec3; constraint: DragConstraint; probe: Vec3; sum: Sum; mesh: MeshDensity;
 };
 
 export function compute(p: EffdParams): EffdModel {
@@ -53,7 +56,7 @@ export function compute(p: EffdParams): EffdModel {
   const rst = cylindricalParams(X);
   const Psel = handlePosition(l.moved, h);
   return {
-    object: p.object, mesh: p.mesh, sum: p.sum, moves, handleMoves: d, boxMoves: box,
+    object: p.object, mesh: p.mesh, constraint: p.constraint, sum: p.sum, moves, handleMoves: d, boxMoves: box,
     select, selectedHandle: h, twins: handleNodes(REST, h),
     Psel, dPsel: [d[3 * h]!, d[3 * h + 1]!, d[3 * h + 2]!],
     probe: X, rst, inside: rst[1] <= 1 && rst[2] >= 0 && rst[2] <= 1,
@@ -65,7 +68,7 @@ export function compute(p: EffdParams): EffdModel {
 /** The parameters the page opens with (lesson.ts declares them with these defaults). */
 export const DEFAULTS: EffdParams = {
   object: 'vase', preset: DEFAULT_PRESET, amount: DEFAULT_AMOUNT, P: presetMoves(DEFAULT_PRESET, DEFAULT_AMOUNT),
-  select: [0, M, 2], probe: [0.75, 0, 1], sum: 'moves', mesh: 'default',
+  select: [0, M, 2], constraint: 'view', probe: [0.75, 0, 1], sum: 'moves', mesh: 'default',
 };
 
 /** The move of handle (canonical node) i, j, k in the model, or [0, 0, 0]. */

@@ -14,6 +14,7 @@ import { choice, lattice, length, vec3 } from '../../src/kit/params';
 import { formatNumber, formatVector } from '../../src/kit/format';
 import { canonicalMoves, HEIGHT, L, M, N, PRESETS, presetMoves, RADIUS, sameMoves } from './model';
 import { compute, DEFAULTS, type EffdParams } from './compute';
+import { DRAG_CONSTRAINTS, type DragConstraint } from '../../src/three/geometry';
 import formulas from './formulas.ts?tex';
 
 export { L, M, N, RADIUS, HEIGHT } from './model';
@@ -39,6 +40,15 @@ export const params = [
     maxIndex: [L, M, N], range: 2, step: 0.001, default: DEFAULTS.P,
   }),
   vec3('select', { fr: 'Point choisi (i, j, k)', en: 'Selected point (i, j, k)' }, { min: [0, 0, 0], max: [L, M, N], step: 1, default: DEFAULTS.select }),
+  choice('constraint', { fr: 'Glisser', en: 'Drag' }, {
+    options: DRAG_CONSTRAINTS.map((c) => ({
+      value: c,
+      label: c === 'view' ? { fr: 'face à la vue', en: 'facing the view' } : c.length === 1
+        ? { fr: `le long de ${c}`, en: `along ${c}` }
+        : { fr: `dans le plan ${c}`, en: `in the ${c} plane` },
+    })) as { value: DragConstraint; label: { fr: string; en: string } }[],
+    default: DEFAULTS.constraint,
+  }),
   vec3('probe', { fr: 'Point sondé X', en: 'Probe X' }, { min: [-RADIUS, -RADIUS, 0], max: [RADIUS, RADIUS, HEIGHT], step: 0.01, default: DEFAULTS.probe }),
   choice('sum', { fr: 'Somme', en: 'Sum' }, {
     options: [{ value: 'moves', label: { fr: 'X + Σ B ΔP', en: 'X + Σ B ΔP' } }, { value: 'slide', label: { fr: 'Σ B P (telle quelle)', en: 'Σ B P (as written)' } }],

@@ -147,7 +147,7 @@ export const createScene = defineScene<EffdModel>((ctx) => {
     viewport,
     handles,
     mesh,
-    constraint: () => 'view',
+    constraint: () => latest!.constraint,
     prepare: (q) => {
       const [i, j, k] = nodeOf(q);
       const h = handleOf(REST, i, j, k);
@@ -224,6 +224,7 @@ export const createScene = defineScene<EffdModel>((ctx) => {
         const [i, j, k] = model.select;
         const h = handleOf(REST, i, j, k);
         handles.select(nodeIndex(i, j, k), twinNodes(h));
+        handles.showConstraint(model.constraint === 'view' ? null : model.constraint);
       }
       const bKey = model.boxMoves.join(',');
       if (bKey !== boxKey) {

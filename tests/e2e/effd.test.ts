@@ -60,8 +60,8 @@ describe('effd lesson: what is its own', () => {
     await close();
   });
 
-  it('dragging the merged top centre in the view moves all its twins: one P entry under (0, 0, 3)', async () => {
-    const { page, problems, close } = await open('/lessons/effd/?preset=none&lang=en', { width: 1280, height: 900 });
+  it('dragging the merged top centre along z moves all its twins: one P entry under (0, 0, 3), only dz', async () => {
+    const { page, problems, close } = await open('/lessons/effd/?preset=none&constraint=z&lang=en', { width: 1280, height: 900 });
     await sceneReady(page);
     const from = await screenPoint(page, [0, 0, 2]);
     await page.mouse.move(from.x, from.y);
@@ -76,7 +76,9 @@ describe('effd lesson: what is its own', () => {
     const P = decodeURIComponent(new URL(page.url()).searchParams.get('P')!);
     expect(P.split(';')).toHaveLength(1);
     const moved = (await vector(page, 'dPsel'));
-    expect(Math.hypot(...moved)).toBeGreaterThan(0.05);
+    expect(moved[0]).toBe(0);
+    expect(moved[1]).toBe(0);
+    expect(moved[2]).toBeGreaterThan(0.05);
     // every twin is at the same place: select another twin, same P and same move
     await page.locator('input[name="select-x"]').fill('6');
     await page.locator('input[name="select-x"]').press('Enter');
