@@ -1,0 +1,136 @@
+/**
+ * The EFFD lesson (slides "EFFD : Extended Free Form Deformation", "On fait coïncider les points
+ * de contrôle"): Coquillart's cylindrical lattice around a vase or a cylinder, l = 8 angles,
+ * m = 2 steps out, n = 3 levels up. The slides merge control points: the faces r = 0 and r = 1
+ * (P_ljk = P_0jk, closing the ring) and the nodes on the axis (P_i00 = P_i'00, P_i0n = P_i'0n;
+ * here every level of the axis, Coquillart's choice, see src/math/effd.ts). The learner moves
+ * handles (a drag in the view, the editor's buttons, presets, the URL `P`), sees the selected
+ * point's twins move with it, and the same moves tried on a box lattice beside it.
+ *
+ * Geometry, merges, presets and the box mapping are in model.ts (shared with the scene).
+ */
+import { defineLesson } from '../../src/kit/lesson';
+import { choice, lattice, length, vec3 } from '../../src/kit/params';
+import { formatNumber, formatVector } from '../../src/kit/format';
+import { canonicalMoves, HEIGHT, L, M, N, PRESETS, presetMoves, RADIUS, sameMoves } from './model';
+import { compute, DEFAULTS, type EffdParams } from './compute';
+import { DRAG_CONSTRAINTS, type DragConstraint } from '../../src/three/geometry';
+import formulas from './formulas.ts?tex';
+
+export { L, M, N, RADIUS, HEIGHT } from './model';
+export { compute, DEFAULTS, moveOf, type EffdModel, type EffdParams } from './compute';
+
+const OPTIONS_PRESET = [
+  { value: 'none', label: { fr: 'aucun', en: 'none' } },
+  { value: 'bulge', label: { fr: 'renflement', en: 'bulge' } },
+  { value: 'pinch', label: { fr: 'pincement', en: 'pinch' } },
+  { value: 'twist', label: { fr: 'torsion', en: 'twist' } },
+  { value: 'lean', label: { fr: 'inclinaison', en: 'lean' } },
+  { value: 'custom', label: { fr: 'à la main', en: 'by hand' } },
+] as const;
+
+export const params = [
+  choice('object', { fr: 'Objet', en: 'Object' }, {
+    options: [{ value: 'vase', label: { fr: 'vase', en: 'vase' } }, { value: 'cylinder', label: { fr: 'cylindre', en: 'cylinder' } }],
+    default: 'vase',
+  }),
+  choice('preset', { fr: 'Déformation type', en: 'Preset' }, { options: OPTIONS_PRESET, default: DEFAULTS.preset }),
+  length('amount', { fr: 'Intensité a', en: 'Amount a' }, { min: -1, max: 1, step: 0.01, default: DEFAULTS.amount }),
+  lattice('P', { fr: 'Points de contrôle déplacés P', en: 'Moved control points P' }, {
+    maxIndex: [L, M, N], range: 2, step: 0.001, default: DEFAULTS.P,
+  }),
+  vec3('select', { fr: 'Point choisi (i, j, k)', en: 'Selected point (i, j, k)' }, { min: [0, 0, 0], max: [L, M, N], step: 1, default: DEFAULTS.select }),
+  choice('constraint', { fr: 'Glisser', en: 'Drag' }, {
+    options: DRAG_CONSTRAINTS.map((c) => ({
+      value: c,
+      label: c === 'view' ? { fr: 'face à la vue', en: 'facing the view' } : c.length === 1
+        ? { fr: `le long de ${c}`, en: `along ${c}` }
+        : { fr: `dans le plan ${c}`, en: `in the ${c} plane` },
+    })) as { value: DragConstraint; label: { fr: string; en: string } }[],
+    default: DEFAULTS.constraint,
+  }),
+  vec3('probe', { fr: 'Point sondé X', en: 'Probe X' }, { min: [-RADIUS, -RADIUS, 0], max: [RADIUS, RADIUS, HEIGHT], step: 0.01, default: DEFAULTS.probe }),
+  choice('sum', { fr: 'Somme', en: 'Sum' }, {
+    options: [{ value: 'moves', label: { fr: 'X + Σ B ΔP', en: 'X + Σ B ΔP' } }, { value: 'slide', label: { fr: 'Σ B P (telle quelle)', en: 'Σ B P (as written)' } }],
+    default: 'moves',
+  }),
+  choice('mesh', { fr: 'Maillage', en: 'Mesh' }, {
+    options: [{ value: 'default', label: { fr: 'léger', en: 'light' } }, { value: 'dense', label: { fr: 'dense (100 000 sommets)', en: 'dense (100,000 vertices)' } }],
+    default: 'default',
+  }),
+] as const;
+
+/**
+ * The preset sets P; a P that is no preset's (a drag, the editor, a URL) makes the preset
+ * `custom`; every P is written canonically (a move named under another twin goes to its
+ * canonical node). When both change at once (a URL holding both), P wins.
+ */
+function derive(changed: ReadonlySet<string>, p: EffdParams): Readonly<Record<string, unknown>> | null {
+  if (changed.has('P')) {
+    const P = canonicalMoves(p.P);
+    const patch: Record<string, unknown> = {};
+    if (!sameMoves(P, p.P)) patch.P = P;
+    if (p.preset !== 'custom' && !sameMoves(P, presetMoves(p.preset, p.amount))) patch.preset = 'custom';
+    return Object.keys(patch).length ? patch : null;
+  }
+  if ((changed.has('preset') || changed.has('amount')) && p.preset !== 'custom') {
+    const P = presetMoves(p.preset, p.amount);
+    return sameMoves(P, p.P) ? null : { P };
+  }
+  return null;
+}
+
+const nodeName = (n: readonly number[]) => `P${n[0]},${n[1]},${n[2]}`;
+
+export default defineLesson({
+  slug: 'effd',
+  params,
+  steps: [{ id: 'lattice' }, { id: 'seam' }, { id: 'axis' }, { id: 'sum' }, { id: 'box' }],
+  compute,
+  derive,
+  groups: { param: 'preset', params: { amount: PRESETS.filter((x) => x !== 'none') } },
+  status: (m) => (m.inside ? null : { kind: 'info', slot: 'probe-outside' }),
+  statusSlots: ['probe-outside'],
+  panels: [
+    { name: 'rst', kind: 'vector', value: (m) => m.rst, formula: 'rst', steps: [0] },
+    { name: 'Psel', kind: 'vector', value: (m) => m.Psel, formula: 'Psel', steps: [1, 2] },
+    { name: 'dPsel', kind: 'vector', value: (m) => m.dPsel, formula: 'dPsel', steps: [1, 2] },
+    { name: 'Xdef', kind: 'vector', value: (m) => m.Xdef, formula: 'Xdef', steps: [3] },
+    { name: 'Xbox', kind: 'vector', value: (m) => m.Xbox, formula: 'Xbox', steps: [4] },
+  ],
+  formulas,
+  prose: ['lattice', 'seam', 'axis', 'sum', 'rest', 'box', 'drag', 'further'],
+  exercises: [
+    {
+      id: 'lift-top',
+      kind: 'state',
+      // the top centre, the handle of every (i, 0, 3), lifted by 0.3 or more and nothing else moved; one of its nodes selected
+      check: (p, m) => m.moves.length === 1 && m.moves[0]!.i === 0 && m.moves[0]!.j === 0 && m.moves[0]!.k === N
+        && m.moves[0]!.d[2] >= 0.3 - 1e-9 && Math.hypot(m.moves[0]!.d[0], m.moves[0]!.d[1]) <= 0.05 && p.select[1] === 0 && p.select[2] === N,
+    },
+    {
+      id: 'seam-twin',
+      kind: 'state',
+      // P_8,j,k (on the face r = 1) selected and moved outwards (+x at the angle 0) by 0.25 or more, alone
+      check: (p, m) => p.select[0] === L && p.select[1] > 0 && m.moves.length === 1 && m.dPsel[0] >= 0.25 - 1e-9
+        && Math.hypot(m.dPsel[1], m.dPsel[2]) <= 0.05,
+    },
+    { id: 'handles', kind: 'choice', options: ['108', '96', '68'], answer: '68' },
+    { id: 'round', kind: 'choice', options: ['seam', 'even', 'opposite'], answer: 'seam' },
+  ],
+  live: (m, _p, lang) => ({
+    selected: nodeName(m.select),
+    twinCount: String(m.twins.length),
+    twins: m.twins.map(nodeName).join(', '),
+    moved: String(m.moves.length),
+    gap: formatNumber(Math.hypot(m.Xdef[0] - m.Xbox[0], m.Xdef[1] - m.Xbox[1], m.Xdef[2] - m.Xbox[2]), 2, lang),
+    rst: formatVector(m.rst, 2, lang),
+  }),
+  partSlots: ['editor-title', 'editor-select', 'editor-move', 'editor-reset', 'editor-keys', 'twins-title'],
+  scene: () => import('./scene'),
+  text: { fr: () => import('./text.fr.md'), en: () => import('./text.en.md') },
+  viewLabel: {
+    fr: 'Vue 3D en deux moitiés : à gauche, le vase dans la grille cylindrique de l’EFFD, ses points de contrôle et le point choisi avec ses jumeaux ; à droite, le même vase déformé par une grille parallélépipédique 4 × 4 × 4 qui reçoit les mêmes déplacements.',
+    en: '3D view in two halves: on the left, the vase in the EFFD’s cylindrical lattice, its control points and the selected point with its twins; on the right, the same vase deformed by a 4 × 4 × 4 box lattice given the same moves.',
+  },
+});
