@@ -38,6 +38,7 @@ import { quaternionSpec, type QuaternionSpec } from './params/quaternion';
 import { chainSpec, type ChainOp, type ChainSpec, type ChainStep } from './params/chain';
 import { kindOf, type ParamSpec } from './params/registry';
 import type { Label } from './params/kind';
+import { frenchTypography } from './typography';
 
 export type { Label } from './params/kind';
 export type { AngleSpec } from './params/angle';
@@ -318,7 +319,18 @@ function checked<P extends ParamSpec>(spec: P): P {
   if (status !== 'ok' || !kind.same(value, spec.default)) {
     fail(spec, `default ${kind.write(spec, spec.default as never)} is not a valid value (out of range, off the step grid, or not allowed)`);
   }
-  return Object.freeze(spec);
+  return Object.freeze(printedLabels(spec));
+}
+
+/** A label as printed: its French with the French typography (typography.ts), so lessons type plain text. */
+const printed = (label: Label): Label => ({ ...label, fr: frenchTypography(label.fr) });
+
+/** The declaration with every label it shows (its own, its options', a chain's operations' and fields') as printed. */
+function printedLabels<P extends ParamSpec>(spec: P): P {
+  const out: Record<string, unknown> = { ...spec, label: printed(spec.label) };
+  if ('options' in spec) out.options = spec.options.map((o) => ({ ...o, label: printed(o.label) }));
+  if ('ops' in spec) out.ops = spec.ops.map((op) => ({ ...op, label: printed(op.label), fields: op.fields.map((f) => ({ ...f, label: printed(f.label) })) }));
+  return out as P;
 }
 
 function assertUniqueNames(specs: readonly ParamSpec[]): void {

@@ -8,6 +8,10 @@ import { parseLessonText, renderMarkdown } from '../../../src/kit/build/markdown
 import { catalogue } from '../../../src/kit/catalogue';
 import { ui } from '../../../src/kit/i18n';
 import { frenchTypography, frenchTypographyFaults, NNBSP } from '../../../src/kit/typography';
+import type { LessonSpec } from '../../../src/kit/lesson';
+import type { ParamSpec } from '../../../src/kit/params';
+
+const lessonModules = import.meta.glob<{ default: LessonSpec<readonly ParamSpec[], unknown> }>('../../../lessons/*/lesson.ts', { eager: true });
 
 const lessonsDir = resolve(__dirname, '../../../lessons');
 const N = NNBSP;
@@ -111,6 +115,19 @@ describe('French as printed, over everything French a page shows', () => {
 
   it('i18n.ts: every French interface string', () => {
     const faults = Object.entries(ui.fr).flatMap(([key, s]) => frenchTypographyFaults(s).map((f) => `${key}: ${f}`));
+    expect(faults).toEqual([]);
+  });
+
+  it('every lesson’s controls: each French label of its parameters, options, chain operations and fields', () => {
+    const faults: string[] = [];
+    for (const { default: spec } of Object.values(lessonModules)) {
+      for (const p of spec.params) {
+        const labels = [p.label.fr];
+        if ('options' in p) labels.push(...p.options.map((o) => o.label.fr));
+        if ('ops' in p) for (const op of p.ops) labels.push(op.label.fr, ...op.fields.map((f) => f.label.fr));
+        for (const l of labels) faults.push(...frenchTypographyFaults(l).map((f) => `${spec.slug} ${p.name}: ${f}`));
+      }
+    }
     expect(faults).toEqual([]);
   });
 
