@@ -114,7 +114,8 @@ export const createScene = defineScene<HomogeneousModel>((ctx) => {
   const { scene } = viewport;
   viewport.setHome([4.6, -6.4, 4.4], [0.9, 0.6, 0.9]);
 
-  const axes = createAxes({ length: 2 });
+  // the house often stands in front of i's tip: the axis names are drawn over it
+  const axes = createAxes({ length: 2, labelsOnTop: true });
   const grid = createGroundGrid({ size: 12, divisions: 12 });
   const lights = createLights();
   const original = createHouse({ faces: false, edgeColor: '#8d99ab' });

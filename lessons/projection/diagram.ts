@@ -56,6 +56,8 @@ export function createDiagram(words: (slot: string) => string, lang: Lang): Diag
     const text = el('text', { 'font-size': 14, 'font-weight': 700, fill: k === 3 ? '#c1121f' : k === 4 ? '#0b6e4f' : '#14213d' }, svg);
     text.textContent = t === 'P_d' ? '' : t;
     if (t === 'P_d') {
+      // left of its dot, ending a clear gap before it at any font size (presenting draws it larger)
+      text.setAttribute('text-anchor', 'end');
       text.append('P');
       const sub = el('tspan', { 'baseline-shift': 'sub', 'font-size': 10 }, text);
       sub.textContent = 'd';
@@ -112,8 +114,9 @@ export function createDiagram(words: (slot: string) => string, lang: Lang): Diag
     pts.forEach((p, k) => {
       dots[k]!.setAttribute('cx', p[0].toFixed(1));
       dots[k]!.setAttribute('cy', p[1].toFixed(1));
-      names[k]!.setAttribute('x', (p[0] + (k === 4 ? -24 : 5)).toFixed(1));
-      names[k]!.setAttribute('y', (p[1] + (below[k] ? 16 : -7)).toFixed(1));
+      names[k]!.setAttribute('x', (p[0] + (k === 4 ? -8 : 5)).toFixed(1));
+      // P_d's subscript hangs below its baseline: above its dot, it is raised by that much more
+      names[k]!.setAttribute('y', (p[1] + (below[k] ? 16 : k === 4 ? -10 : -7)).toFixed(1));
     });
     // Q and P, or O and Q, can coincide: hide the second name then
     names[1]!.style.display = Math.abs(Q[0] - O[0]) < 14 || Math.abs(Q[0] - P[0]) < 14 ? 'none' : '';

@@ -21,8 +21,8 @@ export interface HamiltonTable {
 // The table's words are slots of the lesson's text (`table-…`, listed in lesson.ts's `partSlots`).
 
 const SUB = ['₀', '₁', '₂', '₃'];
-/** A term in a cell of the grid, with its sign: written as the live panels write numbers. */
-const signed = (x: number) => (x < 0 ? formatNumber(x, 2) : `+${formatNumber(x, 2)}`);
+/** A term in a cell of the grid, with its sign: written as the live panels write numbers (a decimal comma in French). */
+const signed = (x: number, lang: Lang | null) => (x < 0 ? formatNumber(x, 2, lang ?? undefined) : `+${formatNumber(x, 2, lang ?? undefined)}`);
 
 /** In the order of the cycle i → j → k: ij, jk, ki. */
 const inCycle = (r: Unit, c: Unit) => (c - r + 3) % 3 === 1;
@@ -159,7 +159,7 @@ export function createHamiltonTable(words: (slot: string) => string, markCompone
     cells.forEach((row, r) =>
       row.forEach((td, c) => {
         const t = term(p, q, r as Unit, c as Unit);
-        const text = signed(t.value);
+        const text = signed(t.value, lang);
         const span = td.lastElementChild!;
         if (span.textContent !== text) span.textContent = text;
       }),

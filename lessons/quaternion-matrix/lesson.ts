@@ -95,8 +95,8 @@ export const params = [
     default: 'quaternion',
   }),
   quaternion('q', { fr: 'Quaternion q', en: 'Quaternion q' }, { min: -2, max: 2, step: 0.001, default: [0.9, -0.3, 0.1, 0.3], allowZero: true }),
-  // an axis is a direction: any non-zero vector, normalised by fromAxisAngle (±2 as in quaternion-rotation, so axis=1,2,2 keeps its direction)
-  vec3('axis', { fr: 'Axe de rotation', en: 'Rotation axis' }, { min: -2, max: 2, step: 0.01, default: [0, -1, 1] }),
+  // an axis is a direction: any non-zero vector, normalised by fromAxisAngle; one outside ±2 is scaled into it whole (axis=1,6,6 → 0.33,2,2), never clamped per component
+  vec3('axis', { fr: 'Axe de rotation', en: 'Rotation axis' }, { min: -2, max: 2, step: 0.01, default: [0, -1, 1], direction: true }),
   angle('theta', degreeLabel('θ (angle autour de l’axe)', 'θ (angle about the axis)'), { min: -360, max: 360, step: 0.01, default: 180 }),
   angle('pitch', degreeLabel('Tangage (autour de j)', 'Pitch (about j)'), { min: -180, max: 180, step: 0.1, default: 30, wrap: true }),
   angle('yaw', degreeLabel('Lacet (autour de k)', 'Yaw (about k)'), { min: -180, max: 180, step: 0.1, default: 45, wrap: true }),

@@ -16,6 +16,8 @@ import { createSegments } from '../../src/three/segments';
 import { slerp, toMatrix } from '../../src/math/quaternion';
 import type { Mat4, Quat, Vec3 } from '../../src/math/types';
 import type { QuaternionMatrixModel } from './lesson';
+import { formatDegrees } from '../../src/kit/format';
+import type { Lang } from '../../src/kit/i18n';
 
 const AXIS_INK = '#14213d';
 const BACK_COLOR = '#b8323f';
@@ -71,6 +73,11 @@ export const createScene = defineScene<QuaternionMatrixModel>((ctx) => {
   for (const o of [lights, axes, frame, teapot, axisArrow, backArrow, arc, axisLabel, backLabel, angleLabel]) scene.add(o.object);
   scene.add(axisLine.object);
 
+  // θ's label writes its number as the page does (a decimal comma in French)
+  let lang: Lang = ctx.lang;
+  let angleShown = 0;
+  const angleText = () => `θ = ${formatDegrees((angleShown * 180) / Math.PI, 2, lang)}`;
+
   let shown: Quat = IDENTITY;
   let stopAnimation: (() => void) | null = null;
   let lastStep = -1;
@@ -81,6 +88,11 @@ export const createScene = defineScene<QuaternionMatrixModel>((ctx) => {
   };
 
   return {
+    setLang(l) {
+      lang = l;
+      angleLabel.setText(angleText());
+      ctx.requestRender();
+    },
     update(model, step, { animate }) {
       const R = model.R ? rotationOnly(model.R) : rotationOnly(toMatrix(IDENTITY));
       const turned = step >= 1;
@@ -109,7 +121,8 @@ export const createScene = defineScene<QuaternionMatrixModel>((ctx) => {
         const centre = scaleV(u, 1.95);
         const start = addV(centre, scaleV(perpendicular(u), 0.68));
         arc.update(centre, start, start, u, angle);
-        angleLabel.setText(`θ = ${((angle * 180) / Math.PI).toFixed(angle * 180 / Math.PI >= 100 ? 1 : 2)}°`);
+        angleShown = angle;
+        angleLabel.setText(angleText());
         angleLabel.setPosition(addV(start, scaleV(perpendicular(u), 0.12)));
       }
 

@@ -1,15 +1,25 @@
 /**
- * Numbers as the kit shows them: in formula panels (`formatNumber`), in the lessons' text
- * (`formatNumber` and `formatVector` with a language), in input fields (`formatForInput`) and
+ * Numbers as the kit shows them: in formula panels (`formatEntries`), in the lessons' text
+ * (`formatNumber`, `formatVector`… with a language), in input fields (`formatForInput`) and
  * in the page contract's `data-values` (`fullPrecision`). Pure: no DOM.
  *
- * A panel distinguishes what is exact from what is rounded: an exact 0, ±1 or integer is
- * printed plainly (`1`), anything else with a fixed number of decimals (`0.50`, `1.00` for
- * 0.9999999). The display minus is U+2212 (−), never a hyphen, and never `-0`.
+ * One rule per language, for every number a reader reads (panels, captions, status, step text,
+ * page parts, labels in the 3D view): French writes a decimal comma and separates coordinates
+ * with « ; » (`(0,50 ; −1)`), English a decimal point and « , » (`(0.50, −1)`). Why: a French
+ * reader is taught and writes 0,5 (the comma is the French decimal mark, ISO 80000-1 allows
+ * both), and a page that showed 0.3333 in its matrices but 1,20 in its captions read as two
+ * conventions. What is code or data, not read as prose, keeps the point in every language:
+ * copy-as-code (src/kit/code-export.ts, valid gl-matrix, GLSL, three.js or NumPy), the
+ * `data-values` JSON of the page contract, the URL and the input fields (`formatForInput`,
+ * which the browser's number fields parse). Without a language a number is written with a point.
  *
- * Text in a language follows its typography: French writes a decimal comma and separates
- * coordinates with « ; » (`(0,50 ; −1)`), English a decimal point and « , » (`(0.50, −1)`).
- * Without a language a number is written with a point, as matrices and exported code are.
+ * A number distinguishes what is exact from what is rounded: an exact integer is printed plainly
+ * (`1`), anything else with a fixed number of decimals (`0.50`, `1.00` for 0.9999999). A matrix
+ * or vector uses one format for all its entries (`formatEntries`): plain integers when every
+ * entry is one, else every entry with the same decimals (`−6.0000` beside `−4.0000`, never `−6`
+ * beside `−4.0000`); a zero stays `0` there, as MATLAB's `format short` writes it, so the
+ * zeros that give a matrix its shape stand out. The display minus is U+2212 (−), never a hyphen,
+ * and never `-0`.
  */
 import type { Lang } from './i18n';
 
@@ -32,7 +42,7 @@ export const NOT_FINITE = '\u2014';
  * @param x the value
  * @param decimals 2, 4 or 6 (default 4)
  * @param lang the language of the text it goes in: `fr` writes a decimal comma (`0,50`);
- *   `en` or none a point (matrices and exported code are written without one)
+ *   `en` or none a point
  * @returns display text with a U+2212 minus sign
  */
 export function formatNumber(x: number, decimals: Decimals = 4, lang?: Lang): string {
@@ -40,6 +50,26 @@ export function formatNumber(x: number, decimals: Decimals = 4, lang?: Lang): st
   if (Number.isInteger(x)) return inLanguage(withMinus(shortest(x)), lang);
   const fixed = x.toFixed(decimals);
   return Number(fixed) === 0 ? '0' : inLanguage(withMinus(fixed), lang);
+}
+
+/**
+ * The entries of one matrix or vector as a panel shows them, in one format (see the header):
+ * when every finite entry is an exact integer, each as `formatNumber` writes it (`−6`, `0`, `1`);
+ * otherwise each finite entry fixed to `decimals` (`−6.0000`, `0.7071`), one that rounds to
+ * zero at that precision `0`, and a non-finite one `—`.
+ * @param values the entries, in any order (the strings come back in the same order)
+ * @param decimals 2, 4 or 6
+ * @param lang the page's language: `fr` writes a decimal comma
+ * @returns one display text per entry
+ */
+export function formatEntries(values: ArrayLike<number>, decimals: Decimals, lang?: Lang): string[] {
+  const xs = Array.from(values);
+  if (xs.every((x) => !Number.isFinite(x) || Number.isInteger(x))) return xs.map((x) => formatNumber(x, decimals, lang));
+  return xs.map((x) => {
+    if (!Number.isFinite(x)) return NOT_FINITE;
+    const fixed = x.toFixed(decimals);
+    return Number(fixed) === 0 ? '0' : inLanguage(withMinus(fixed), lang);
+  });
 }
 
 /**

@@ -202,7 +202,7 @@ export async function mountLesson<const S extends readonly ParamSpec[], M>(spec:
       exercises.refresh(s.params, s.model);
       renderStatusBox();
       groups();
-    }
+    } else if (change.lang) renderPanels(); // the numbers' decimal mark and the entries' titles follow the language
     if (change.step || change.lang) renderSteps();
     renderLive(); // after the status and the step text: they may hold {{live}} values too
     applyLinks();

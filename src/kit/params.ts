@@ -154,13 +154,14 @@ export function choice<N extends string, const V extends string>(
 
 /**
  * A 3D vector, `x,y,z` in the URL; min and max are one number for all components or one per component.
+ * With `direction: true` (a rotation axis) a vector outside the box is scaled as a whole into it, keeping its direction.
  * @example vec3('axis', { fr: 'axe', en: 'axis' }, { min: -1, max: 1, step: 0.01, default: [0, -1, 1] })
  * @throws RangeError on an invalid declaration
  */
 export function vec3<N extends string>(
   name: N,
   label: Label,
-  o: { min: number | Vec3; max: number | Vec3; step: number; default: Vec3 },
+  o: { min: number | Vec3; max: number | Vec3; step: number; default: Vec3; direction?: boolean },
 ): Vec3Spec<N> {
   return checked(vec3Spec(name, label, o));
 }

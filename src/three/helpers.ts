@@ -127,6 +127,8 @@ export interface AxesOptions {
   readonly labelHeight?: number;
   /** A small dark sphere at the origin; default true. */
   readonly originDot?: boolean;
+  /** Draw the names over everything (an object in front, a house or a teapot, never hides them); default false. */
+  readonly labelsOnTop?: boolean;
 }
 
 /** The world axes. */
@@ -166,7 +168,7 @@ export function createAxes(options: AxesOptions = {}): Axes {
   if (options.labels !== null) {
     const names = options.labels ?? ['i', 'j', 'k'];
     unit.forEach((e, k) => {
-      const label = createLabel(names[k]!, { color: cssColor(colors[k]!), height: labelHeight });
+      const label = createLabel(names[k]!, { color: cssColor(colors[k]!), height: labelHeight, onTop: options.labelsOnTop ?? false });
       label.setPosition(beyondTip([0, 0, 0], scale(e, length), labelHeight * 0.55));
       labels.push(label);
       group.add(label.object);

@@ -14,6 +14,10 @@
  * `minPixels` (default 26 CSS px tall, capitals about 13 px; at most 12% of the view's height,
  * so an inset is not swamped) is scaled up to that size, in every view it is drawn in.
  *
+ * Inside the view: a label whose rectangle would cross an edge of the view it is drawn in (an
+ * axis name beyond a tip near the border) is moved inside it, by as little as needed, just before
+ * it is drawn (`anchorInside`); its point stays where it is, the text slides along.
+ *
  * Crispness: the text is drawn at 96 CSS px on the canvas (sharp down to large on-screen
  * sizes), mipmapped for small sizes, with a light halo so it stays readable over lines and
  * the teapot, and premultiplied alpha so the edges have no dark fringe.
@@ -71,6 +75,37 @@ export interface Label {
 /** Default smallest on-screen height of a label, CSS px, and its largest share of the view's height. */
 const MIN_PIXELS = 26;
 const MAX_VIEW_SHARE = 0.12;
+
+/** Gap kept between a label and the edge of its view, CSS px. */
+const EDGE_MARGIN = 3;
+
+/**
+ * The anchor that keeps a label's rectangle inside its view, moving it as little as possible: the
+ * anchor it was given where the label fits, else shifted by the overflow (a label larger than the
+ * view keeps its left or bottom edge in), by at most the label's own size (and the margin).
+ * @param point the label's position on screen, CSS px from the view's bottom-left corner
+ * @param size the label's width and height on screen, CSS px
+ * @param anchor which point of the label sits at `point`, (0, 0) bottom-left … (1, 1) top-right
+ * @param view the view's width and height, CSS px
+ * @param margin the gap to keep from each edge, CSS px
+ * @returns the anchor to draw it with
+ */
+export function anchorInside(point: readonly [number, number], size: readonly [number, number], anchor: readonly [number, number], view: readonly [number, number], margin = EDGE_MARGIN): [number, number] {
+  const out: [number, number] = [anchor[0], anchor[1]];
+  for (const k of [0, 1] as const) {
+    if (!(size[k] > 0)) continue;
+    const low = point[k] - anchor[k] * size[k];
+    const high = low + size[k];
+    // past the far edge: slide back (a larger anchor moves the label towards the near edge); then the near edge wins
+    let shift = Math.max(0, high - (view[k] - margin));
+    shift = Math.min(shift, low - margin);
+    if (low < margin) shift = low - margin;
+    // at most its own size and the margin: a label whose point is far out of the view is not pulled into it
+    const most = size[k] + margin;
+    out[k] = anchor[k] + Math.max(-most, Math.min(most, shift)) / size[k];
+  }
+  return out;
+}
 
 /** Pixel size the glyphs are drawn at on the texture's canvas. */
 const FONT_PX = 96;
@@ -170,13 +205,17 @@ export function createLabel(text: string, options: LabelOptions = {}): Label {
   const minPixels = options.minPixels ?? MIN_PIXELS;
   const viewport = new Vector4();
   const inView = new Vector3();
+  const onScreen = new Vector3();
   sprite.onBeforeRender = (renderer: WebGLRenderer, _scene, camera: Camera) => {
-    const viewHeight = renderer.getCurrentViewport(viewport).w / renderer.getPixelRatio();
+    renderer.getCurrentViewport(viewport);
+    const viewWidth = viewport.z / renderer.getPixelRatio();
+    const viewHeight = viewport.w / renderer.getPixelRatio();
+    inView.setFromMatrixPosition(sprite.matrixWorld).applyMatrix4(camera.matrixWorldInverse);
     // CSS px per world unit at the sprite: the projection's vertical scale over the depth (1 for an orthographic camera)
     let depth = 1;
     if ((camera as { isPerspectiveCamera?: boolean }).isPerspectiveCamera) {
-      inView.setFromMatrixPosition(sprite.matrixWorld).applyMatrix4(camera.matrixWorldInverse);
-      depth = Math.max(1e-6, -inView.z);
+      if (inView.z >= 0) return; // behind the camera: not drawn
+      depth = -inView.z;
     }
     const pxPerUnit = (camera.projectionMatrix.elements[5]! * viewHeight) / 2 / depth;
     if (!(pxPerUnit > 0)) return;
@@ -186,6 +225,11 @@ export function createLabel(text: string, options: LabelOptions = {}): Label {
       sprite.scale.set(wanted * aspect, wanted, 1);
       sprite.updateMatrixWorld(); // the sprite shader reads its size from the world matrix
     }
+    // inside the view: the anchor slides the label off an edge it would cross
+    onScreen.copy(inView).applyMatrix4(camera.projectionMatrix);
+    const point: [number, number] = [((onScreen.x + 1) / 2) * viewWidth, ((onScreen.y + 1) / 2) * viewHeight];
+    const [cx, cy] = anchorInside(point, [wanted * aspect * pxPerUnit, wanted * pxPerUnit], [ax, ay], [viewWidth, viewHeight]);
+    sprite.center.set(cx, cy);
   };
 
   return {

@@ -1,12 +1,13 @@
 // Every lesson fits its screen (issue 10, DESIGN.md "Budgets"): on a projector (1920×1080 and
-// 1280×720, presentation mode) no matrix, formula or panel scrolls sideways or is cut, the current
-// step's panels are in sight, and no visible text is under 18 CSS px; on a phone (390×844) no live
-// matrix is cut. In both languages, over every lesson in the lessons folder, so new ones are covered.
+// 1280×720, presentation mode) no matrix, formula or panel scrolls sideways or is cut, at every
+// step the current step's panels come first and are all in sight, and no visible text is under
+// 18 CSS px; on a phone (390×844) no live matrix is cut. In both languages, over every lesson in the lessons folder, so new ones are covered.
 import { readdirSync, existsSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { afterAll, describe, expect, it } from 'vitest';
 import type { Page } from 'playwright';
 import { closeBrowser, open, screenshot } from './support';
+import { sceneReady, updated } from './lesson-contract';
 
 afterAll(closeBrowser);
 
@@ -20,8 +21,8 @@ const sizes = [
 ] as const;
 
 /** What breaks the fit rules on the page, one line each (empty when it fits). */
-async function fitProblems(page: Page, present: boolean, allCurrentInSight: boolean): Promise<string[]> {
-  return page.evaluate(([present, allCurrentInSight]) => {
+async function fitProblems(page: Page, present: boolean): Promise<string[]> {
+  return page.evaluate((present) => {
     const out: string[] = [];
     const shown = (e: Element) => {
       const st = getComputedStyle(e);
@@ -51,18 +52,17 @@ async function fitProblems(page: Page, present: boolean, allCurrentInSight: bool
         }
       }
       for (const [k, c] of small) out.push(`text under 18 px: ${k} ×${c}`);
-      // the current step's panels come first, in sight without scrolling (at 1280×720 the first of
-      // them: a step with four panels and a status cannot show them all at 18 px)
+      // the current step's panels come first, all of them in sight without scrolling
       const panels = [...document.querySelectorAll<HTMLElement>('.panels .panel')].filter(shown).sort((a, b) => a.getBoundingClientRect().top - b.getBoundingClientRect().top || a.getBoundingClientRect().left - b.getBoundingClientRect().left);
       const current = panels.filter((p) => p.classList.contains('is-current'));
       if (current.length && !panels[0]!.classList.contains('is-current')) out.push(`the first panel is not the current step's: ${panels[0]!.dataset.panel}`);
-      for (const p of allCurrentInSight ? current : current.slice(0, 1)) {
+      for (const p of current) {
         const b = p.getBoundingClientRect();
         if (b.bottom > innerHeight + 1 || b.right > innerWidth + 1) out.push(`current panel below the fold: ${p.dataset.panel} bottom ${Math.round(b.bottom)} > ${innerHeight}`);
       }
     }
     return out;
-  }, [present, allCurrentInSight] as const);
+  }, present);
 }
 
 // the page's web fonts have loaded (a late KaTeX font widens formulas, and the kit fits them again), then two frames
@@ -75,23 +75,45 @@ const settled = (page: Page) =>
 describe('every lesson fits its screen (built site in headless Chromium)', () => {
   for (const slug of slugs) {
     for (const size of sizes) {
-      // one page per lesson and size: French first, then English through the page's own button
-      it(`${slug} ${size.name}, French and English`, async () => {
+      // one page load per lesson and size: French, then English through the page's own button;
+      // presenting, every step in both languages (French walks back from the last step, English forward)
+      it(`${slug} ${size.name}, French and English${size.present ? ', every step' : ''}`, async () => {
         const { page, close } = await open(`/lessons/${slug}/?lang=fr${size.present ? '&present=1' : ''}`, { width: size.width, height: size.height });
         const problems: string[] = [];
-        for (const lang of ['fr', 'en'] as const) {
-          if (lang === 'en') {
-            await page.locator('#lang-switch').click();
-            await page.waitForFunction(() => document.documentElement.lang === 'en');
-          }
+        const steps = size.present ? await page.locator('.steps__dot').count() : 1;
+        const check = async (where: string) => {
           // fonts and the fitted boxes settle in the frames after the layout
           await settled(page);
-          problems.push(...(await fitProblems(page, size.present, size.width >= 1920)).map((p) => `${lang}: ${p}`));
+          problems.push(...(await fitProblems(page, size.present)).map((p) => `${where}: ${p}`));
+        };
+        // the screenshot shows the 3D view drawn (its scene is a lazily loaded chunk)
+        const shoot = async (lang: string) => {
+          await sceneReady(page);
           // on a phone the matrices are below the view: show the first one in the screenshot
-          if (!size.present) await page.locator('.panel--matrix').first().scrollIntoViewIfNeeded().catch(() => undefined);
+          if (!size.present) await page.evaluate(() => document.querySelector('.panel--matrix')?.scrollIntoView({ block: 'center' }));
           await screenshot(page, `fit-${slug}-${lang}-${size.name}`);
           if (!size.present) await page.evaluate(() => window.scrollTo(0, 0));
+        };
+        const moveStep = async (key: 'ArrowLeft' | 'ArrowRight') => {
+          await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
+          await page.keyboard.press(key);
+          await updated(page);
+        };
+        // French: the last step (the default) first, then each one before it
+        await check(`fr step ${steps}`);
+        await shoot('fr');
+        for (let k = steps - 1; k >= 1; k--) {
+          await moveStep('ArrowLeft');
+          await check(`fr step ${k}`);
         }
+        await page.locator('#lang-switch').click();
+        await page.waitForFunction(() => document.documentElement.lang === 'en');
+        // English: from the first step forward, back to the default
+        for (let k = 1; k <= steps; k++) {
+          if (k > 1) await moveStep('ArrowRight');
+          await check(`en step ${k}`);
+        }
+        await shoot('en');
         await close();
         expect(problems).toEqual([]);
       });

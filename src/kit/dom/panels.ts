@@ -4,11 +4,13 @@
  * full precision, kept current. The grid is shown in one of three readings — as written, transposed
  * (row-vector convention) or memory order — and focusing or hovering a number lights up the
  * symbolic entry it comes from. Cells are updated in place (textContent only when it changes).
+ * Numbers follow the page's language (a decimal comma in French) with one format per matrix or
+ * vector (src/kit/format.ts, `formatEntries`); data-values and copy-as-code keep the point.
  */
 import { focusableWhileOverflowing } from './scrollable';
 import type { Lang, UiStrings } from '../i18n';
 import { fill } from '../i18n';
-import { formatNumber, type Decimals } from '../format';
+import { formatEntries, type Decimals } from '../format';
 import { asWritten, dataValues, entryAt, vectorDataValues } from '../matrix-views';
 import { CODE_TARGETS, matrixCode, type CodeTarget } from '../code-export';
 import type { Formulas, PanelSpec, PanelValue } from '../lesson';
@@ -35,6 +37,7 @@ function isMatrix(v: PanelValue): v is Float64Array {
 export function buildPanels<M>(panels: readonly PanelSpec<M>[], formulas: Formulas, onCopy: (text: string) => Promise<boolean>): PanelSet<M> {
   const element = h('div', { class: 'panels__list' });
   let strings: UiStrings | null = null;
+  let lang: Lang | undefined;
   const views = panels.map((spec) => {
     const caption = h('figcaption', { class: 'panel__caption' });
     const figure = h('figure', { class: `panel panel--${spec.kind}`, 'data-panel': spec.name, id: `panel-${spec.name}` }, caption);
@@ -102,9 +105,8 @@ export function buildPanels<M>(panels: readonly PanelSpec<M>[], formulas: Formul
       }
     };
 
-    const write = (k: number, x: number, decimals: Decimals) => {
+    const write = (k: number, x: number, text: string) => {
       const cell = cells[k]!;
-      const text = formatNumber(x, decimals);
       if (cell.text !== text) {
         cell.text = text;
         cell.td.textContent = text;
@@ -120,16 +122,19 @@ export function buildPanels<M>(panels: readonly PanelSpec<M>[], formulas: Formul
         const n = value.length === 16 ? 4 : 3;
         const rows = asWritten(value);
         table.dataset.values = dataValues(value);
+        // one format for the whole matrix: the texts of its entries in memory order
+        const texts = formatEntries(value, decimals, lang);
+        const textAt = (i: number, j: number) => texts[(j - 1) * n + (i - 1)]!;
         if (view === 'memory') {
           ensureLayout(`memory${n}`, n, n, (r, c) => {
             const { i, j } = entryAt(r * n + c, n);
             return `${i}-${j}`;
           }, (r, c) => `m[${r * n + c}]`);
-          for (let k = 0; k < n * n; k++) write(k, value[k]!, decimals);
+          for (let k = 0; k < n * n; k++) write(k, value[k]!, texts[k]!);
         } else {
           const t = view === 'transposed';
           ensureLayout(`${view}${n}`, n, n, (r, c) => (t ? `${c + 1}-${r + 1}` : `${r + 1}-${c + 1}`));
-          for (let r = 0; r < n; r++) for (let c = 0; c < n; c++) write(r * n + c, t ? rows[c]![r]! : rows[r]![c]!, decimals);
+          for (let r = 0; r < n; r++) for (let c = 0; c < n; c++) write(r * n + c, t ? rows[c]![r]! : rows[r]![c]!, t ? textAt(c + 1, r + 1) : textAt(r + 1, c + 1));
         }
         table.classList.toggle('matrix--memory', view === 'memory');
         table.classList.toggle('matrix--transposed', view === 'transposed');
@@ -137,15 +142,16 @@ export function buildPanels<M>(panels: readonly PanelSpec<M>[], formulas: Formul
       } else if (value === null) {
         table.dataset.values = 'null';
         ensureLayout('undefined', 1, 1, () => '');
-        write(0, NaN, decimals);
+        write(0, NaN, formatEntries([NaN], decimals, lang)[0]!);
       } else if (typeof value === 'number') {
         table.dataset.values = vectorDataValues([value]);
         ensureLayout('scalar', 1, 1, () => '');
-        write(0, value, decimals);
+        write(0, value, formatEntries([value], decimals, lang)[0]!);
       } else {
         table.dataset.values = vectorDataValues(value);
         ensureLayout(`vector${value.length}`, value.length, 1, (r) => `${r + 1}`);
-        value.forEach((x, r) => write(r, x, decimals));
+        const texts = formatEntries(value, decimals, lang);
+        value.forEach((x, r) => write(r, x, texts[r]!));
       }
       figure.classList.toggle('is-undefined', value === null);
     };
@@ -202,7 +208,8 @@ export function buildPanels<M>(panels: readonly PanelSpec<M>[], formulas: Formul
     setStep(step) {
       for (const v of views) v.figure.classList.toggle('is-current', v.spec.steps?.includes(step) ?? false);
     },
-    setLang(_lang, s, captions) {
+    setLang(l, s, captions) {
+      lang = l;
       strings = s;
       for (const v of views) v.setLang(s, captions);
     },

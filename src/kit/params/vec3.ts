@@ -1,7 +1,13 @@
-/** The vec3 kind: a 3D vector written `x,y,z` in the URL (`axis=0,-1,1`), each component clamped into its range. */
+/**
+ * The vec3 kind: a 3D vector written `x,y,z` in the URL (`axis=0,-1,1`). By default each
+ * component is clamped into its own range. A `direction` (a rotation axis) is a direction, not a
+ * point: a vector whose components leave the box is scaled down as a whole until it fits, so it
+ * keeps its direction (`1,6,6` in ±2 becomes `0.33,2,2`, never `1,2,2`), and silently, as the
+ * same direction is the same value; only the step grid then rounds its components.
+ */
 import type { Vec3 } from '../../math/types';
 import { buildNumberControl } from '../dom/number-control';
-import { perComponent, vectorKind, type Label, type ParamKind, type SpecBase } from './kind';
+import { fitNumber, perComponent, rangeProblem, vectorKind, type Label, type ParamKind, type SpecBase } from './kind';
 
 /** A 3D vector written `x,y,z` in the URL, with a range per component and one step. */
 export interface Vec3Spec<N extends string = string> extends SpecBase<N> {
@@ -10,20 +16,45 @@ export interface Vec3Spec<N extends string = string> extends SpecBase<N> {
   readonly max: Vec3;
   readonly step: number;
   readonly default: Vec3;
+  /** A direction: scaled as a whole into the box instead of clamped per component (the range must hold 0 inside). */
+  readonly direction?: boolean;
 }
 
 /** Declare a vector (checked by the facade's `checked`). */
-export function vec3Spec<N extends string>(name: N, label: Label, o: { min: number | Vec3; max: number | Vec3; step: number; default: Vec3 }): Vec3Spec<N> {
+export function vec3Spec<N extends string>(name: N, label: Label, o: { min: number | Vec3; max: number | Vec3; step: number; default: Vec3; direction?: boolean }): Vec3Spec<N> {
   return {
     kind: 'vec3', name, label, step: o.step,
     min: perComponent(o.min, 3) as unknown as Vec3, max: perComponent(o.max, 3) as unknown as Vec3, default: Object.freeze([...o.default]) as unknown as Vec3,
+    ...(o.direction ? { direction: true } : {}),
   };
 }
 
+/** The largest s ≤ 1 with s·v inside [min, max] per component (min < 0 < max). */
+function fitScale(v: readonly number[], min: Vec3, max: Vec3): number {
+  let s = 1;
+  v.forEach((x, k) => {
+    if (x > max[k]!) s = Math.min(s, max[k]! / x);
+    else if (x < min[k]!) s = Math.min(s, min[k]! / x);
+  });
+  return s;
+}
+
 const COMPONENTS = ['x', 'y', 'z'] as const;
+const perComponentKind = vectorKind<Vec3Spec>(3);
 
 export const vec3Kind: ParamKind<Vec3Spec> = {
-  ...vectorKind<Vec3Spec>(3),
+  ...perComponentKind,
+  check(spec) {
+    const problem = rangeProblem(spec.min, spec.max, spec.step);
+    if (problem || !spec.direction) return problem;
+    return spec.min.every((m, k) => m < 0 && spec.max[k]! > 0) ? null : 'a direction needs 0 strictly inside every component range';
+  },
+  fit(spec, value) {
+    if (!spec.direction || !Array.isArray(value) || value.length !== 3 || !value.every((x) => typeof x === 'number' && Number.isFinite(x))) return perComponentKind.fit(spec, value);
+    const s = fitScale(value as number[], spec.min, spec.max);
+    const xs = (value as number[]).map((x, k) => fitNumber(x * s, spec.min[k]!, spec.max[k]!, spec.step, false)!.value);
+    return { value: xs as unknown as Vec3, status: 'ok' };
+  },
   control: (spec, ctx) => buildNumberControl({
     name: spec.name, label: spec.label, components: COMPONENTS, shown: (k) => COMPONENTS[k]!, unit: '',
     range: (k) => ({ min: spec.min[k]!, max: spec.max[k]!, step: spec.step }), fit: (v) => vec3Kind.fit(spec, v).value,

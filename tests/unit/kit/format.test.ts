@@ -1,7 +1,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import {
-  formatDegrees, formatExponent, formatForInput, formatList, formatNumber, formatQuaternion, formatVector, fullPrecision,
+  formatDegrees, formatEntries, formatExponent, formatForInput, formatList, formatNumber, formatQuaternion, formatVector, fullPrecision,
   listSeparator, MINUS, NOT_FINITE, shortest, type Decimals,
 } from '../../../src/kit/format';
 
@@ -107,6 +107,35 @@ describe('formatNumber in a language', () => {
       expect(en).toBe(formatNumber(x, d));
       for (const s of [en, fr]) expect(s).not.toMatch(/^−0([.,]0*)?$|-/);
       expect(fr).not.toMatch(/\./);
+    }));
+  });
+});
+
+describe('formatEntries: one format per matrix or vector', () => {
+  it('writes a matrix of integers plainly', () => {
+    expect(formatEntries([1, 0, -0, -6, 42, 1], 4)).toEqual(['1', '0', '0', '−6', '42', '1']);
+    expect(formatEntries([1, NaN, -2], 2, 'fr')).toEqual(['1', NOT_FINITE, '−2']);
+  });
+
+  it('writes every entry with the same decimals as soon as one is not an integer (−6.0000 beside −4.0000)', () => {
+    expect(formatEntries([-6, -3.99999999999, 0, 1e-17, Math.SQRT1_2], 4)).toEqual(['−6.0000', '−4.0000', '0', '0', '0.7071']);
+    expect(formatEntries([1, 0.5, -0.004], 2, 'fr')).toEqual(['1,00', '0,50', '0']);
+    expect(formatEntries([0.5, Infinity], 2, 'en')).toEqual(['0.50', NOT_FINITE]);
+    expect(formatEntries(new Float64Array([2, 0.25]), 6)).toEqual(['2.000000', '0.250000']);
+    expect(formatEntries([], 2)).toEqual([]);
+  });
+
+  it('gives every non-zero entry of a matrix the same number of decimals, in French a comma', () => {
+    const entries = fc.array(fc.oneof(fc.integer({ min: -1000, max: 1000 }), fc.double({ min: -1e6, max: 1e6, noNaN: true })), { minLength: 1, maxLength: 16 });
+    fc.assert(fc.property(entries, decimals, (xs, d) => {
+      const en = formatEntries(xs, d, 'en');
+      const fr = formatEntries(xs, d, 'fr');
+      expect(fr).toEqual(en.map((t) => t.replace('.', ',')));
+      const places = new Set(en.filter((t) => t !== '0').map((t) => t.split('.')[1]?.length ?? 0));
+      expect(places.size).toBeLessThanOrEqual(1);
+      if (xs.every(Number.isInteger)) expect(en).toEqual(xs.map((x) => formatNumber(x, d)));
+      else if (places.size) expect([...places][0]).toBe(d);
+      en.forEach((t, k) => expect(Math.abs(Number(t.replace(MINUS, '-')) - xs[k]!)).toBeLessThanOrEqual(0.5 * 10 ** -d + 1e-9));
     }));
   });
 });

@@ -3,7 +3,7 @@
 // labels a canvas (its 2D context measures text as 50 px a character and draws nothing).
 // References: geometry.ts (tested against three.js itself in geometry.test.ts) and the
 // positions each helper promises in its documentation.
-import { Box3, Group, Mesh, Vector3, type BufferGeometry, type MeshBasicMaterial, type Object3D } from 'three';
+import { Box3, Group, Mesh, PerspectiveCamera, Scene, Vector3, Vector4, type BufferGeometry, type MeshBasicMaterial, type Object3D } from 'three';
 import { afterAll, beforeAll, describe, expect, it, vi } from 'vitest';
 import type { Vec3 } from '../../../src/math/types';
 import { add, scale } from '../../../src/math/vec3';
@@ -12,6 +12,7 @@ import {
   AXIS_COLORS, createArc, createArrow, createAxes, createFrameGizmo, createFrustum, createGroundGrid, createLabel,
   createLights, createPointMarker, createTeapot,
 } from '../../../src/three/helpers';
+import { anchorInside } from '../../../src/three/label';
 
 function fakeCanvas() {
   const context = {
@@ -185,6 +186,49 @@ describe('createPointMarker / createLabel', () => {
     expect(l.text).toBe("P' = (1, 2, 3)");
     expect(l.object.scale.x).toBeGreaterThan(narrow * 3);
     expect(l.object.scale.y).toBe(0.5);
+  });
+});
+
+describe('a label stays inside its view', () => {
+  it('keeps the anchor where the label fits, and slides it off an edge it would cross', () => {
+    expect(anchorInside([100, 100], [40, 20], [0.5, 0.5], [400, 300], 3)).toEqual([0.5, 0.5]);
+    // 10 px past the right edge (its right side at 390 + 20 = 410, the limit 397): 13 px back
+    expect(anchorInside([390, 100], [40, 20], [0.5, 0.5], [400, 300], 3)[0]).toBeCloseTo(0.5 + 13 / 40, 12);
+    // past the top, and past the left edge
+    expect(anchorInside([100, 295], [40, 20], [0, 0], [400, 300], 3)[1]).toBeCloseTo(18 / 20, 12);
+    expect(anchorInside([5, 100], [40, 20], [0.5, 0.5], [400, 300], 3)[0]).toBeCloseTo(0.5 - 18 / 40, 12);
+    // wider than the view: its left edge stays in
+    expect(anchorInside([200, 100], [500, 20], [0.5, 0.5], [400, 300], 3)[0]).toBeCloseTo((200 - 3) / 500, 12);
+    // a point far out of the view is not pulled in by more than the label's size
+    expect(anchorInside([1000, 100], [40, 20], [0.5, 0.5], [400, 300], 3)[0]).toBeCloseTo(1.5 + 3 / 40, 12);
+  });
+
+  it('draws each label of a view inside it, from its position projected (as the renderer calls it)', () => {
+    const [w, h] = [390, 300];
+    const camera = new PerspectiveCamera(45, w / h, 0.1, 100);
+    camera.position.set(0, 0, 10);
+    camera.updateMatrixWorld();
+    const renderer = { getCurrentViewport: (v: Vector4) => v.set(0, 0, w * 2, h * 2), getPixelRatio: () => 2 };
+    const halfHeight = Math.tan((45 * Math.PI) / 360) * 10; // world units from the centre to the top edge at the labels' depth
+    const positions: Vec3[] = [[halfHeight * (w / h) - 0.1, 0, 0], [0, halfHeight - 0.05, 0], [-halfHeight * (w / h), -halfHeight, 0], [0.3, 0.2, 0]];
+    for (const [k, p] of positions.entries()) {
+      const l = createLabel(k === 3 ? 'P' : 'j', { height: 0.6, anchor: k === 1 ? [0, 0] : [0.5, 0.5] });
+      l.setPosition(p);
+      l.object.updateMatrixWorld();
+      l.object.onBeforeRender(renderer as never, new Scene(), camera, null as never, null as never, null as never);
+      // the label's rectangle on screen, CSS px from the bottom-left corner
+      const pxPerUnit = (camera.projectionMatrix.elements[5]! * h) / 2 / 10;
+      const ndc = new Vector3(...p).project(camera);
+      const [sx, sy] = [((ndc.x + 1) / 2) * w, ((ndc.y + 1) / 2) * h];
+      const [lw, lh] = [l.object.scale.x * pxPerUnit, l.object.scale.y * pxPerUnit];
+      const left = sx - l.object.center.x * lw, bottom = sy - l.object.center.y * lh;
+      expect(left, `label ${k} left`).toBeGreaterThanOrEqual(2.99);
+      expect(bottom, `label ${k} bottom`).toBeGreaterThanOrEqual(2.99);
+      expect(left + lw, `label ${k} right`).toBeLessThanOrEqual(w - 2.99);
+      expect(bottom + lh, `label ${k} top`).toBeLessThanOrEqual(h - 2.99);
+      // one well inside keeps the anchor it was given
+      if (k === 3) expect(l.object.center.toArray()).toEqual([0.5, 0.5]);
+    }
   });
 });
 

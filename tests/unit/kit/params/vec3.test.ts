@@ -24,3 +24,39 @@ describe('vec3Kind', () => {
     }));
   });
 });
+
+describe('vec3Kind, a direction', () => {
+  const direction = vec3Spec('axis', { fr: 'axe', en: 'axis' }, { min: -2, max: 2, step: 0.01, default: [0, -1, 1], direction: true });
+  const unit = (v: readonly number[]) => {
+    const l = Math.hypot(...v);
+    return v.map((x) => x / l);
+  };
+
+  it('scales a vector outside the box as a whole, keeping its direction, silently', () => {
+    expect(vec3Kind.fit(direction, [1, 6, 6])).toEqual({ value: [0.33, 2, 2], status: 'ok' });
+    expect(vec3Kind.fit(direction, [-8, 0, 4])).toEqual({ value: [-2, 0, 1], status: 'ok' });
+    expect(vec3Kind.fit(direction, [1, 2, 2])).toEqual({ value: [1, 2, 2], status: 'ok' });
+    expect(vec3Kind.fit(direction, [0, 0, 0])).toEqual({ value: [0, 0, 0], status: 'ok' });
+    expect(vec3Kind.fit(direction, [0, Infinity, 1]).status).toBe('invalid');
+    expect(vec3Kind.fit(direction, 'x').status).toBe('invalid');
+  });
+
+  it('keeps the direction of any vector to within the step grid’s rounding', () => {
+    const big = fc.double({ min: -1e6, max: 1e6, noNaN: true });
+    fc.assert(fc.property(big, big, big, (x, y, z) => {
+      const v = [x, y, z];
+      // a vector the grid rounds away (all components under half a step after scaling) has no direction left to keep
+      fc.pre(Math.max(...v.map(Math.abs)) > 0.5);
+      const { value } = vec3Kind.fit(direction, v);
+      value.forEach((c) => expect(Math.abs(c)).toBeLessThanOrEqual(2));
+      const a = unit(v), b = unit(value);
+      const cos = a.reduce((s, ak, k) => s + ak * b[k]!, 0);
+      expect(cos).toBeGreaterThan(Math.cos(0.01));
+    }));
+  });
+
+  it('refuses a direction whose range does not hold 0 inside', () => {
+    expect(vec3Kind.check(vec3Spec('a', { fr: 'a', en: 'a' }, { min: 0, max: 2, step: 0.1, default: [1, 1, 1], direction: true }))).toMatch(/0 strictly inside/);
+    expect(vec3Kind.check(direction)).toBeNull();
+  });
+});
