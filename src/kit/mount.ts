@@ -30,6 +30,7 @@ import { buildExercises } from './dom/exercises';
 import { renderStatus } from './dom/status';
 import { showGroups } from './dom/groups';
 import { focusableWhileOverflowing } from './dom/scrollable';
+import { fitCurrentPanels } from './dom/present-fit';
 import { h } from './dom/html';
 import type { SceneClient, StartSceneClient } from './scene-port';
 
@@ -133,6 +134,8 @@ export async function mountLesson<const S extends readonly ParamSpec[], M>(spec:
     }
   });
   L.panelsSection.append(panels.element);
+  // presenting, the current step's panels all in sight: the side column widens where they are not
+  const presentFit = fitCurrentPanels(L.main, L.side, L.stageSticky, () => document.body.classList.contains('present'));
   const stepBar = buildStepBar(L.steps, spec.steps.length, (k) => store.setStep(k), (delta) => store.moveStep(delta));
   const exercises = buildExercises(spec.exercises, now());
   const exercisesHeading = h('h2', { id: 'exercises-heading' });
@@ -207,6 +210,7 @@ export async function mountLesson<const S extends readonly ParamSpec[], M>(spec:
     renderLive(); // after the status and the step text: they may hold {{live}} values too
     applyLinks();
     for (const part of partHandles) part.update?.(s.model, s.params, s.step);
+    if (change.step || change.lang) presentFit.reset();
     updateScene();
     fromControls.clear();
     document.body.dataset.rev = String(s.rev);
@@ -278,6 +282,7 @@ export async function mountLesson<const S extends readonly ParamSpec[], M>(spec:
     document.body.classList.toggle('present', on);
     L.presentButton.setAttribute('aria-pressed', String(on));
     L.presentButton.textContent = on ? strings.presentOff : strings.presentOn;
+    presentFit.reset();
     writeUrl();
   };
   L.presentButton.addEventListener('click', () => setPresent(!present));

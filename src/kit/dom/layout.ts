@@ -53,17 +53,19 @@ export function buildLayout(root: HTMLElement, decimals: number, view: MatrixVie
   const dialog = h('dialog', { class: 'help', 'aria-labelledby': 'help-title' }, dialogTitle, dialogList, dialogClose);
 
   const proseColumn = h('div', { class: 'lesson__prose' }, prose, exercisesSection);
+  const side = h('div', { class: 'lesson__side' }, status, controlsSection, panelsSection);
+  const stageSticky = h('div', { class: 'lesson__stage-sticky' }, viewportBox, steps);
   const main = h(
     'main',
     { class: 'lesson', id: 'main' },
     // the stage sticks while the side column scrolls, and only then: its wrapper spans the first row
-    h('div', { class: 'lesson__stage' }, h('div', { class: 'lesson__stage-sticky' }, viewportBox, steps)),
-    h('div', { class: 'lesson__side' }, status, controlsSection, panelsSection),
+    h('div', { class: 'lesson__stage' }, stageSticky),
+    side,
     proseColumn,
   );
   root.replaceChildren(header, main, dialog);
   return {
-    main, homeLink, title, langButton, presentButton, helpButton, status, viewportBox, viewportMessage, steps,
+    main, side, stageSticky, homeLink, title, langButton, presentButton, helpButton, status, viewportBox, viewportMessage, steps,
     controlsHeading, controlsSection, controlsTools, resetButton, precisionLabel, precision, viewLegend, viewHelp, viewRadios, viewField,
     formulasHeading, panelsSection, prose, proseColumn, exercisesSection, dialog, dialogTitle, dialogList, dialogClose,
   };
