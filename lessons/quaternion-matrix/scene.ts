@@ -16,6 +16,8 @@ import { createSegments } from '../../src/three/segments';
 import { slerp, toMatrix } from '../../src/math/quaternion';
 import type { Mat4, Quat, Vec3 } from '../../src/math/types';
 import type { QuaternionMatrixModel } from './lesson';
+import { formatDegrees } from '../../src/kit/format';
+import type { Lang } from '../../src/kit/i18n';
 
 const AXIS_INK = '#14213d';
 const BACK_COLOR = '#b8323f';
@@ -64,21 +66,17 @@ export const createScene = defineScene<QuaternionMatrixModel>((ctx) => {
   const axisLabel = createLabel('q⃗', { color: AXIS_INK, height: 0.34, italic: true });
   const backLabel = createLabel('+q', { color: BACK_COLOR, height: 0.3 });
   const angleLabel = createLabel('θ', { color: AXIS_INK, height: 0.24, anchor: [0, 0.5] });
-  // the angle's label in the page's language: a decimal comma in French
-  let lang = ctx.lang;
-  let shownAngle: number | null = null;
-  const writeAngle = () => {
-    if (shownAngle === null) return;
-    const deg = (shownAngle * 180) / Math.PI;
-    const digits = deg.toFixed(deg >= 100 ? 1 : 2);
-    angleLabel.setText(`θ = ${lang === 'fr' ? digits.replace('.', ',') : digits}°`);
-  };
 
   // the whole axis line, through O in both directions (thin, so the arrow stays the one to read)
   const axisLine = createSegments(1, new LineBasicMaterial({ color: AXIS_INK, transparent: true, opacity: 0.45 }));
 
   for (const o of [lights, axes, frame, teapot, axisArrow, backArrow, arc, axisLabel, backLabel, angleLabel]) scene.add(o.object);
   scene.add(axisLine.object);
+
+  // θ's label writes its number as the page does (a decimal comma in French)
+  let lang: Lang = ctx.lang;
+  let angleShown = 0;
+  const angleText = () => `θ = ${formatDegrees((angleShown * 180) / Math.PI, 2, lang)}`;
 
   let shown: Quat = IDENTITY;
   let stopAnimation: (() => void) | null = null;
@@ -90,6 +88,11 @@ export const createScene = defineScene<QuaternionMatrixModel>((ctx) => {
   };
 
   return {
+    setLang(l) {
+      lang = l;
+      angleLabel.setText(angleText());
+      ctx.requestRender();
+    },
     update(model, step, { animate }) {
       const R = model.R ? rotationOnly(model.R) : rotationOnly(toMatrix(IDENTITY));
       const turned = step >= 1;
@@ -118,8 +121,8 @@ export const createScene = defineScene<QuaternionMatrixModel>((ctx) => {
         const centre = scaleV(u, 1.95);
         const start = addV(centre, scaleV(perpendicular(u), 0.68));
         arc.update(centre, start, start, u, angle);
-        shownAngle = angle;
-        writeAngle();
+        angleShown = angle;
+        angleLabel.setText(angleText());
         angleLabel.setPosition(addV(start, scaleV(perpendicular(u), 0.12)));
       }
 
@@ -160,10 +163,6 @@ export const createScene = defineScene<QuaternionMatrixModel>((ctx) => {
         else place(IDENTITY);
       }
       lastStep = step;
-    },
-    setLang(l) {
-      lang = l;
-      writeAngle();
     },
     dispose() {
       stopAnimation?.();
