@@ -128,10 +128,11 @@ export function createDiagram(words: (slot: string) => string, lang: Lang): Diag
     axisName.setAttribute('y', (O[1] - 6).toFixed(1));
 
     const n = (x: number) => formatNumber(x, 2, current);
-    caption.textContent = persp
+    const text = persp
       ? fill(words('diagram-perspective'), { d: n(d), x0: n(x0), z: n(z), xd: n(xd) })
       : fill(words('diagram-parallel'), { xd: n(xd) });
-    title.textContent = fill(words('diagram-title'), { caption: caption.textContent });
+    caption.replaceChildren(...withSubscripts(text));
+    title.textContent = fill(words('diagram-title'), { caption: text.replace(SUBSCRIPTED, '$1$2') });
   };
 
   return {
@@ -146,4 +147,22 @@ export function createDiagram(words: (slot: string) => string, lang: Lang): Diag
       render();
     },
   };
+}
+
+// The slot writes a subscript as the slides' TeX does, `x_d`: on the page it is a real one.
+const SUBSCRIPTED = /\b([A-Za-z])_([A-Za-z0-9])/g;
+
+/** The caption's text as nodes, each `x_d` a letter and its <sub>. */
+function withSubscripts(text: string): Node[] {
+  const nodes: Node[] = [];
+  let at = 0;
+  for (const m of text.matchAll(SUBSCRIPTED)) {
+    nodes.push(document.createTextNode(text.slice(at, m.index) + m[1]!));
+    const sub = document.createElement('sub');
+    sub.textContent = m[2]!;
+    nodes.push(sub);
+    at = m.index + m[0].length;
+  }
+  nodes.push(document.createTextNode(text.slice(at)));
+  return nodes;
 }

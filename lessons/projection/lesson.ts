@@ -196,9 +196,10 @@ export default defineLesson({
   panels: [
     { name: 'Mpar', kind: 'matrix', value: (m) => m.Mpar, formula: 'Mpar', steps: [0] },
     { name: 'MP', kind: 'matrix', value: (m) => m.MP, formula: 'MP', steps: [3], code: true },
-    { name: 'Po', kind: 'vector', value: (m) => m.Po, formula: 'Po', steps: [1, 3] },
+    { name: 'Po', kind: 'vector', value: (m) => m.Po, formula: 'Po', steps: [1] },
     { name: 'Ph', kind: 'vector', value: (m) => m.Ph, formula: 'Ph', steps: [3] },
-    { name: 'w', kind: 'scalar', value: (m) => m.w, formula: 'w', steps: [3] },
+    // w is P_h's last entry: shown, but not one of the matrix step's own panels (its three, M_P, P_h and P_d, fit a 1280×720 projector beside the view; P_o is step 2's)
+    { name: 'w', kind: 'scalar', value: (m) => m.w, formula: 'w', steps: [] },
     { name: 'Pd', kind: 'vector', value: (m) => m.Pd, formula: 'Pd', steps: [1, 2, 3] },
     { name: 'MP3', kind: 'matrix', value: (m) => m.MP3, formula: 'MP3', steps: [4], code: true },
     { name: 'Fx', kind: 'vector', value: (m) => m.F[0], formula: 'Fx', steps: [4] },

@@ -5,8 +5,11 @@
  * `lesson--side-wider` on the page's main element; the CSS is in src/styles/lesson.css): panels
  * then pair up, and a matrix sits beside its formula. It is checked whenever the side column is
  * laid out again (panels shown, fitted fonts, web fonts), on a new step, window size, language or
- * mode, each time from the even split. A level that would push the stage (the view, the step text)
- * further down than the even split does is not taken: the step's text must stay in sight. Where no level shows them all, the one that shows most of them stays.
+ * mode, each time from the even split. A level that would push the step box (its dots and text)
+ * further down than the even split does is not taken: the instructor's way through the steps must
+ * stay where it was. (The step box's top, not the stage's bottom: a narrower stage has a shorter
+ * view and longer lines of text, and only where the box starts says whether it is in sight.)
+ * Where no level shows them all, the one that shows most of them stays.
  */
 const LEVELS = ['lesson--side-wide', 'lesson--side-wider'] as const;
 
@@ -37,11 +40,12 @@ export function fitCurrentPanels(main: HTMLElement, side: HTMLElement, stage: HT
     const before = level;
     apply(0);
     if (fits()) return;
-    const stageLimit = Math.max(window.innerHeight, bottom(stage)) + 1;
+    const stepsTop = () => (stage.querySelector('.steps') ?? stage).getBoundingClientRect().top + window.scrollY;
+    const stepsLimit = Math.max(window.innerHeight, stepsTop()) + 1;
     let best = { level: 0, bottom: panelsBottom() };
     for (let k = 1; k <= LEVELS.length; k++) {
       apply(k);
-      if (bottom(stage) > stageLimit) continue;
+      if (stepsTop() > stepsLimit) continue;
       if (fits()) return;
       const b = panelsBottom();
       // a tie keeps what was shown
