@@ -39,7 +39,7 @@ export const params = [
   lattice('P', { fr: 'Points de contrôle déplacés P', en: 'Moved control points P' }, {
     maxIndex: [L, M, N], range: 2, step: 0.001, default: DEFAULTS.P,
   }),
-  vec3('select', { fr: 'Point choisi (i, j, k)', en: 'Selected point (i, j, k)' }, { min: [0, 0, 0], max: [L, M, N], step: 1, default: DEFAULTS.select }),
+  vec3('select', { fr: 'Point choisi (i, j, k)', en: 'Selected point (i, j, k)' }, { min: [0, 0, 0], max: [L, M, N], step: 1, default: DEFAULTS.select, shown: ['i', 'j', 'k'] }),
   choice('constraint', { fr: 'Glisser', en: 'Drag' }, {
     options: DRAG_CONSTRAINTS.map((c) => ({
       value: c,

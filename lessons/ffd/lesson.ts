@@ -44,7 +44,7 @@ export const params = [
     default: 'bulge',
   }),
   lattice('P', { fr: 'Points déplacés P', en: 'Moved points P' }, { maxIndex: [MAX_DEGREE, MAX_DEGREE, MAX_DEGREE], range: 10, step: 0.001, default: DEFAULT_MOVES }),
-  vec3('select', { fr: 'Point choisi (i, j, k)', en: 'Selected point (i, j, k)' }, { min: 0, max: MAX_DEGREE, step: 1, default: [3, 0, 3] }),
+  vec3('select', { fr: 'Point choisi (i, j, k)', en: 'Selected point (i, j, k)' }, { min: 0, max: MAX_DEGREE, step: 1, default: [3, 0, 3], shown: ['i', 'j', 'k'] }),
   choice('constraint', { fr: 'Glisser', en: 'Drag' }, {
     options: DRAG_CONSTRAINTS.map((c) => ({
       value: c,

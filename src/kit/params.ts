@@ -165,7 +165,7 @@ export function choice<N extends string, const V extends string>(
 export function vec3<N extends string>(
   name: N,
   label: Label,
-  o: { min: number | Vec3; max: number | Vec3; step: number; default: Vec3; direction?: boolean },
+  o: { min: number | Vec3; max: number | Vec3; step: number; default: Vec3; direction?: boolean; shown?: readonly [string, string, string] },
 ): Vec3Spec<N> {
   return checked(vec3Spec(name, label, o));
 }

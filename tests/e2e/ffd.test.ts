@@ -80,6 +80,8 @@ describe('ffd lesson: what is its own', () => {
     expect(Math.abs(dx!)).toBeGreaterThan(0.1);
     expect([dy, dz]).toEqual([0, 0]);
     expect(await page.inputValue('input[name="select-x"]')).toBe('3');
+    // the selection's fields are named as the URL writes them, but read i, j, k beside them
+    expect(await page.locator('[data-param="select"] .control__component').allTextContents()).toEqual(['i', 'j', 'k']);
     expect(await page.inputValue('input[name="preset"][value="custom"]').catch(() => 'custom')).toBeTruthy();
     const m = model({ preset: 'custom', P: [{ i: 3, j: 3, k: 3, d: [dx!, 0, 0] }], select: [3, 3, 3], constraint: 'x' });
     expect(await dataValues(page, 'Pijk')).toBeCloseToArray([...m.selectedPoint], 1e-12);

@@ -18,14 +18,17 @@ export interface Vec3Spec<N extends string = string> extends SpecBase<N> {
   readonly default: Vec3;
   /** A direction: scaled as a whole into the box instead of clamped per component (the range must hold 0 inside). */
   readonly direction?: boolean;
+  /** What the control writes beside each component (default x, y, z; a lattice index is i, j, k). The URL and the fields' names keep x, y, z. */
+  readonly shown?: readonly [string, string, string];
 }
 
 /** Declare a vector (checked by the facade's `checked`). */
-export function vec3Spec<N extends string>(name: N, label: Label, o: { min: number | Vec3; max: number | Vec3; step: number; default: Vec3; direction?: boolean }): Vec3Spec<N> {
+export function vec3Spec<N extends string>(name: N, label: Label, o: { min: number | Vec3; max: number | Vec3; step: number; default: Vec3; direction?: boolean; shown?: readonly [string, string, string] }): Vec3Spec<N> {
   return {
     kind: 'vec3', name, label, step: o.step,
     min: perComponent(o.min, 3) as unknown as Vec3, max: perComponent(o.max, 3) as unknown as Vec3, default: Object.freeze([...o.default]) as unknown as Vec3,
     ...(o.direction ? { direction: true } : {}),
+    ...(o.shown ? { shown: Object.freeze([...o.shown]) as unknown as readonly [string, string, string] } : {}),
   };
 }
 
@@ -56,7 +59,7 @@ export const vec3Kind: ParamKind<Vec3Spec> = {
     return { value: xs as unknown as Vec3, status: 'ok' };
   },
   control: (spec, ctx) => buildNumberControl({
-    name: spec.name, label: spec.label, components: COMPONENTS, shown: (k) => COMPONENTS[k]!, unit: '',
+    name: spec.name, label: spec.label, components: COMPONENTS, shown: (k) => (spec.shown ?? COMPONENTS)[k]!, unit: '',
     range: (k) => ({ min: spec.min[k]!, max: spec.max[k]!, step: spec.step }), fit: (v) => vec3Kind.fit(spec, v).value,
   }, ctx),
 };
