@@ -116,10 +116,11 @@ describe('projection lesson: what is its own', () => {
     await close();
   });
 
-  it('presentation mode highlights M_P, P_h and w at the matrix step', async () => {
+  it('presentation mode highlights M_P, P_h and P_d at the matrix step (w, P_h\'s last entry, is shown but not highlighted)', async () => {
     const { page, close } = await open('/lessons/projection/?present=1&lang=en&step=3');
     expect(await page.locator('.lesson__prose').isVisible()).toBe(false);
-    for (const name of ['MP', 'Ph', 'w']) expect(await page.locator(`#panel-${name}`).getAttribute('class'), name).toMatch(/is-current/);
+    for (const name of ['MP', 'Ph', 'Pd']) expect(await page.locator(`#panel-${name}`).getAttribute('class'), name).toMatch(/is-current/);
+    for (const name of ['w', 'Po']) expect(await page.locator(`#panel-${name}`).getAttribute('class'), name).not.toMatch(/is-current/);
     await page.locator('h1').click();
     await page.keyboard.press('ArrowRight');
     await updated(page);
