@@ -8,7 +8,7 @@ import { classLines } from '../../lessons/quaternion-algebra/annex';
 import { cameraPlane, cameraPosition } from '../../src/math/camera';
 import { divide, inverse, mul } from '../../src/math/quaternion';
 import type { Quat } from '../../src/math/types';
-import { dataValues, updated } from './lesson-contract';
+import { dataValues, drawn, updated } from './lesson-contract';
 import { axeViolations, closeBrowser, open, reviewSizes, screenshotDir } from './support';
 import { resolve } from 'node:path';
 
@@ -81,6 +81,8 @@ describe('quaternion-algebra: the rest of the annex’s class', () => {
     expect(await dataValues(page, 'pOverQ')).toBeCloseToArray(divide(p, q)!, 1e-15);
     expect(await dataValues(page, 'qInvP')).toBeCloseToArray(mul(inverse(q)!, p), 1e-15);
     expect(await page.locator('[data-console="class"]').textContent()).toBe(classLines(p, q).join('\n'));
+    // let the 3D view finish loading first: leaving mid-load aborts its chunks (a 'requestfailed')
+    await drawn(page);
     await page.goto(page.url().replace(`q=${q.join(',')}`, 'q=0,0,0,0'));
     await page.locator('body[data-laid-out="true"]').waitFor({ state: 'attached' });
     await updated(page);
