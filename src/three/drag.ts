@@ -131,21 +131,32 @@ export function enableDragging(viewport: Viewport, handles: readonly DragHandle[
     done.onEnd?.();
   };
 
-  // capture phase: the handle is tested before OrbitControls' own pointerdown listener
-  canvas.addEventListener('pointerdown', onDown, { capture: true });
-  canvas.addEventListener('pointermove', onMove);
-  canvas.addEventListener('pointerup', onUp);
-  canvas.addEventListener('pointercancel', onUp);
-  canvas.addEventListener('lostpointercapture', onUp);
-  canvas.addEventListener('pointerleave', onLeave);
-  return {
-    dispose() {
-      canvas.removeEventListener('pointerdown', onDown, { capture: true });
-      canvas.removeEventListener('pointermove', onMove);
-      canvas.removeEventListener('pointerup', onUp);
-      canvas.removeEventListener('pointercancel', onUp);
-      canvas.removeEventListener('lostpointercapture', onUp);
-      canvas.removeEventListener('pointerleave', onLeave);
-    },
+  return { dispose: listenToDrags(canvas, { down: onDown, move: onMove, up: onUp, leave: onLeave }) };
+}
+
+/** What a drag on a canvas listens to: a press, moves, the end (up, cancel or lost capture), the pointer leaving. */
+export interface DragListeners {
+  readonly down: (e: PointerEvent) => void;
+  readonly move: (e: PointerEvent) => void;
+  readonly up: (e: PointerEvent) => void;
+  readonly leave: (e: PointerEvent) => void;
+}
+
+/**
+ * Listen to a drag's pointer events on a canvas (or its event proxy in the worker); returns the
+ * function that stops listening. The press is heard in the capture phase, so a handle is tested
+ * before OrbitControls' own pointerdown listener.
+ */
+export function listenToDrags(canvas: HTMLElement, on: DragListeners): () => void {
+  const ends = ['pointerup', 'pointercancel', 'lostpointercapture'] as const;
+  canvas.addEventListener('pointerdown', on.down, { capture: true });
+  canvas.addEventListener('pointermove', on.move);
+  for (const type of ends) canvas.addEventListener(type, on.up);
+  canvas.addEventListener('pointerleave', on.leave);
+  return () => {
+    canvas.removeEventListener('pointerdown', on.down, { capture: true });
+    canvas.removeEventListener('pointermove', on.move);
+    for (const type of ends) canvas.removeEventListener(type, on.up);
+    canvas.removeEventListener('pointerleave', on.leave);
   };
 }

@@ -21,7 +21,7 @@ import {
 import type { Vec3 } from '../math/types';
 import type { Helper } from './helper';
 import { AXIS_COLORS } from './helpers';
-import { overOtherView, toNdc, type Dragging } from './drag';
+import { listenToDrags, overOtherView, toNdc, type Dragging } from './drag';
 import { constrainedHit, type DragConstraint } from './geometry';
 import type { Viewport } from './viewport';
 
@@ -364,20 +364,5 @@ export function enableLatticeDragging(viewport: Viewport, options: LatticeDragOp
     if (!active) canvas.style.cursor = '';
   };
 
-  canvas.addEventListener('pointerdown', onDown, { capture: true });
-  canvas.addEventListener('pointermove', onMove);
-  canvas.addEventListener('pointerup', onUp);
-  canvas.addEventListener('pointercancel', onUp);
-  canvas.addEventListener('lostpointercapture', onUp);
-  canvas.addEventListener('pointerleave', onLeave);
-  return {
-    dispose() {
-      canvas.removeEventListener('pointerdown', onDown, { capture: true });
-      canvas.removeEventListener('pointermove', onMove);
-      canvas.removeEventListener('pointerup', onUp);
-      canvas.removeEventListener('pointercancel', onUp);
-      canvas.removeEventListener('lostpointercapture', onUp);
-      canvas.removeEventListener('pointerleave', onLeave);
-    },
-  };
+  return { dispose: listenToDrags(canvas, { down: onDown, move: onMove, up: onUp, leave: onLeave }) };
 }
