@@ -2,7 +2,8 @@
 // Budgets of DESIGN.md, measured on the built site (run `npm run build` first):
 //  - gzipped JavaScript each page loads (every script response, gzipped here at level 9);
 //    the site is served from dist/ with gzip, like any production host;
-//  - script time of one parameter change (the kit's `lesson-update` measure: model, panels, scene update);
+//  - time of one parameter change (the kit's `lesson-update` measure: model, panels, scene update), as
+//    script time (the main thread's CPU time, from a trace; the budget's measure) and as wall time;
 //  - Lighthouse 12 scores, mobile and desktop presets, in headless Chromium.
 // Usage: node scripts/budgets.mjs [path ...]   (default: /, /course/ and every lesson). Prints a Markdown table.
 import { readFileSync, readdirSync, existsSync } from 'node:fs';
@@ -34,6 +35,12 @@ try {
       if (r.request().resourceType() === 'script') scripts.add(new URL(r.url()).pathname);
     });
     await page.goto(new URL(path.slice(1), preview.url).href, { waitUntil: 'networkidle' });
+    // a lesson's 3D view starts after its first update: count its scripts once it has drawn
+    const viewport = await page.$('[data-viewport]');
+    if (viewport) {
+      await page.waitForSelector('[data-viewport][data-scene="ready"]', { timeout: 60_000 }).catch(() => console.error(`${path}: the 3D view did not start`));
+      await page.waitForLoadState('networkidle');
+    }
     let raw = 0;
     let gz = 0;
     for (const s of scripts) {
@@ -41,22 +48,29 @@ try {
       raw += file.length;
       gz += gzipSync(file, { level: 9 }).length;
     }
-    // One parameter change, many times: drive the first range control through its values.
-    const update = await page.evaluate(async () => {
-      /* global document, Event, requestAnimationFrame -- this callback runs in the page */
-      const range = document.querySelector('input[type="range"]');
-      if (!range) return null;
-      const min = Number(range.min), max = Number(range.max), step = Number(range.step) || 1;
-      performance.clearMeasures('lesson-update');
-      for (let k = 0; k < 300; k++) {
-        range.value = String(min + ((k * step * 7) % (max - min)));
-        range.dispatchEvent(new Event('input', { bubbles: true }));
-        if (k % 20 === 0) await new Promise((r) => requestAnimationFrame(() => r(null)));
-      }
-      const d = performance.getEntriesByName('lesson-update').map((e) => e.duration).sort((a, b) => a - b);
-      const at = (q) => d[Math.min(d.length - 1, Math.floor(q * d.length))];
-      return { n: d.length, median: at(0.5), p95: at(0.95), max: d[d.length - 1] };
-    });
+    // One parameter change per frame, 200 times: the first range control driven through its values.
+    // Wall time (the `lesson-update` measure) counts whatever else the 2 shared cores run meanwhile
+    // (SwiftShader's raster threads, other processes); script time is the main thread's CPU time
+    // over the same update, read from a trace (the innermost traced task around each measure).
+    const hasRange = await page.evaluate(() => document.querySelector('input[type="range"]') !== null);
+    let update = null;
+    if (hasRange) {
+      await browser.startTracing(page, { categories: ['devtools.timeline', 'blink.user_timing'] });
+      const wall = await page.evaluate(async () => {
+        /* global document, Event, requestAnimationFrame -- this callback runs in the page */
+        const range = document.querySelector('input[type="range"]');
+        const min = Number(range.min), max = Number(range.max), step = Number(range.step) || 1;
+        performance.clearMeasures('lesson-update');
+        for (let k = 0; k < 200; k++) {
+          range.value = String(min + ((k * step * 7) % (max - min)));
+          range.dispatchEvent(new Event('input', { bubbles: true }));
+          await new Promise((r) => requestAnimationFrame(() => r(null)));
+        }
+        return performance.getEntriesByName('lesson-update').map((e) => e.duration);
+      });
+      const trace = JSON.parse((await browser.stopTracing()).toString('utf8'));
+      update = { wall: quantiles(wall), cpu: quantiles(updateThreadTimes(trace.traceEvents ?? trace)) };
+    }
     await page.close();
     let lh = { mobile: null, desktop: null };
     if (!skipLighthouse) lh = await runLighthouse(new URL(path.slice(1), preview.url).href);
@@ -66,6 +80,37 @@ try {
 } finally {
   await browser.close();
   preview.stop();
+}
+
+/** Median, p95 and max of some durations (ms). */
+function quantiles(d) {
+  const v = [...d].sort((a, b) => a - b);
+  const at = (q) => v[Math.min(v.length - 1, Math.floor(q * v.length))];
+  return { n: v.length, median: at(0.5), p95: at(0.95), max: v[v.length - 1] };
+}
+
+/**
+ * The main thread's CPU time (ms) of each `lesson-update` in a Chromium trace: the thread time
+ * (tdur) of the innermost complete event that holds the measure's span (the animation-frame
+ * callback that ran the update; at worst a little more than the update itself).
+ */
+function updateThreadTimes(events) {
+  const spans = [];
+  const open = new Map();
+  for (const e of events) {
+    if (e.name !== 'lesson-update' || (e.ph !== 'b' && e.ph !== 'e')) continue;
+    const id = e.id ?? e.id2?.local;
+    if (e.ph === 'b') open.set(id, e.ts);
+    else if (open.has(id)) spans.push([open.get(id), e.ts]);
+  }
+  const tasks = events.filter((e) => e.ph === 'X' && e.tdur !== undefined && e.dur !== undefined);
+  const out = [];
+  for (const [a, b] of spans) {
+    let best = null;
+    for (const t of tasks) if (t.ts <= a && t.ts + t.dur >= b && (!best || t.dur < best.dur)) best = t;
+    if (best) out.push(best.tdur / 1000);
+  }
+  return out;
 }
 
 async function runLighthouse(url) {
@@ -93,11 +138,11 @@ async function runLighthouse(url) {
 const kb = (b) => (b / 1024).toFixed(1);
 const ms = (x) => (x == null ? '—' : x.toFixed(3));
 console.log(`Measured ${new Date().toISOString().slice(0, 10)} on ${process.platform} ${process.arch}, Node ${process.version}, Chromium (SwiftShader, no GPU)\n`);
-console.log('| page | JS (KB) | JS gzip (KB) | update median / p95 / max (ms) | Lighthouse mobile perf / a11y | desktop perf / a11y |');
-console.log('| --- | ---: | ---: | --- | --- | --- |');
+console.log('| page | JS (KB) | JS gzip (KB) | update script time median / p95 / max (ms) | update wall time median / p95 / max (ms) | Lighthouse mobile perf / a11y | desktop perf / a11y |');
+console.log('| --- | ---: | ---: | --- | --- | --- | --- |');
 for (const r of rows) {
-  const u = r.update ? `${ms(r.update.median)} / ${ms(r.update.p95)} / ${ms(r.update.max)} (n=${r.update.n})` : '—';
+  const q = (x) => (x && x.n ? `${ms(x.median)} / ${ms(x.p95)} / ${ms(x.max)} (n=${x.n})` : '—');
   const m = r.lh.mobile ? `${r.lh.mobile.performance} / ${r.lh.mobile.accessibility}` : '—';
   const d = r.lh.desktop ? `${r.lh.desktop.performance} / ${r.lh.desktop.accessibility}` : '—';
-  console.log(`| \`${r.path}\` | ${kb(r.raw)} | ${kb(r.gz)} | ${u} | ${m} | ${d} |`);
+  console.log(`| \`${r.path}\` | ${kb(r.raw)} | ${kb(r.gz)} | ${q(r.update?.cpu)} | ${q(r.update?.wall)} | ${m} | ${d} |`);
 }

@@ -2,11 +2,11 @@
  * The EFFD lesson's compute: pure, runs in Node (and in the browser tests without the build's
  * text plugin), from src/math and model.ts only. lesson.ts declares the page around it.
  */
-import { handleNodes, handleOf, handlePosition } from '../../src/math/effd';
+import { handleOf, handlePosition } from '../../src/math/effd';
 import type { Vec3 } from '../../src/math/types';
 import type { DragConstraint } from '../../src/three/geometry';
 import {
-  boxImage, boxMoves, canonicalMoves, cylindricalParams, effdImage, handleMoves, lattices, M, movedBox, presetMoves, REST,
+  boxImage, boxMoves, canonicalMoves, cylindricalParams, effdImage, handleMoves, lattices, M, movedBox, nodesOf, presetMoves, REST,
   type MeshDensity, type Move, type ObjectKind, type Preset, type Sum,
 } from './model';
 
@@ -57,7 +57,7 @@ export function compute(p: EffdParams): EffdModel {
   const Psel = handlePosition(l.moved, h);
   return {
     object: p.object, mesh: p.mesh, constraint: p.constraint, sum: p.sum, moves, handleMoves: d, boxMoves: box,
-    select, selectedHandle: h, twins: handleNodes(REST, h),
+    select, selectedHandle: h, twins: nodesOf(h),
     Psel, dPsel: [d[3 * h]!, d[3 * h + 1]!, d[3 * h + 2]!],
     probe: X, rst, inside: rst[1] <= 1 && rst[2] >= 0 && rst[2] <= 1,
     Xdef: effdImage(p.sum, l, X), Xbox: boxImage(movedBox(box), X),

@@ -48,9 +48,20 @@ export const BOX_REST: Lattice = createLattice(
   [BASE[0] - RADIUS, BASE[1] - RADIUS, BASE[2]], [2 * RADIUS, 0, 0], [0, 2 * RADIUS, 0], [0, 0, HEIGHT], BOX_DEGREE, BOX_DEGREE, BOX_DEGREE,
 );
 
+// Every handle's nodes, found once: the rest lattice never changes, and a scan of all its nodes per
+// move (in canonicalMoves, on every update) was most of the page's update time.
+const NODES_OF: readonly (readonly [number, number, number])[][] = Array.from({ length: HANDLES }, (_, h) => handleNodes(REST, h));
+
+/** Every node (i, j, k) bound to handle h, in flat order (src/math/effd.ts's handleNodes on REST). */
+export function nodesOf(h: number): readonly (readonly [number, number, number])[] {
+  const nodes = NODES_OF[h];
+  if (!nodes) throw new RangeError(`effd: no handle ${h}`);
+  return nodes;
+}
+
 /** The canonical node of handle h (its smallest (i, j, k)). */
-export function canonicalNode(h: number): [number, number, number] {
-  return handleNodes(REST, h)[0]!;
+export function canonicalNode(h: number): readonly [number, number, number] {
+  return nodesOf(h)[0]!;
 }
 
 const compareNodes = (a: Move, b: Move) => a.i - b.i || a.j - b.j || a.k - b.k;
@@ -143,8 +154,8 @@ export type Preset = 'none' | 'bulge' | 'pinch' | 'twist' | 'lean';
 export const PRESETS: readonly Preset[] = ['none', 'bulge', 'pinch', 'twist', 'lean'];
 
 /** The canonical nodes of the handles whose rest position satisfies `where`, with their rest positions. */
-function handlesWhere(where: (j: number, k: number) => boolean): { node: [number, number, number]; p: Vec3 }[] {
-  const out: { node: [number, number, number]; p: Vec3 }[] = [];
+function handlesWhere(where: (j: number, k: number) => boolean): { node: readonly [number, number, number]; p: Vec3 }[] {
+  const out: { node: readonly [number, number, number]; p: Vec3 }[] = [];
   for (let h = 0; h < HANDLES; h++) {
     const node = canonicalNode(h);
     if (where(node[1], node[2])) out.push({ node, p: restHandle(h) });
@@ -163,7 +174,7 @@ const round = (x: number) => Math.round(x * 1000) / 1000 + 0; // the lattice kin
  */
 export function presetMoves(preset: Preset, a: number): Move[] {
   const moves: Move[] = [];
-  const push = (node: [number, number, number], d: Vec3) => moves.push({ i: node[0], j: node[1], k: node[2], d: [round(d[0]), round(d[1]), round(d[2])] });
+  const push = (node: readonly [number, number, number], d: Vec3) => moves.push({ i: node[0], j: node[1], k: node[2], d: [round(d[0]), round(d[1]), round(d[2])] });
   const radial = (p: Vec3): [number, number] => {
     const x = p[0] - BASE[0], y = p[1] - BASE[1], r = Math.hypot(x, y);
     return [x / r, y / r];

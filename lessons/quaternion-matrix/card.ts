@@ -85,12 +85,26 @@ export function createCard(words: (slot: string) => string, markPivot: (entries:
   let lastValid: QuaternionMatrixModel | null = null;
   let shownLang: Lang | null = null;
 
-  const errorCell = (e: number | null, lang: Lang) => {
-    const bar = h('span', { class: 'qm-bar', 'aria-hidden': 'true' });
-    bar.style.setProperty('--w', String(barWidth(e)));
-    if (e === null || e > 1e-6) bar.classList.add('qm-bar--bad');
-    return h('td', {}, h('span', { class: 'qm-study__num' }, e === null ? DIVIDES : formatError(e, lang)), bar);
+  // The card's rows are made once and rewritten in place: an update changes their words, not their shape.
+  const textCell = (tag: 'td' | 'th', attrs: Record<string, string> = {}) => {
+    const cell = h(tag, attrs);
+    return { cell, set: (text: string) => setText(cell, text) };
   };
+  const errorCell = () => {
+    const num = h('span', { class: 'qm-study__num' });
+    const bar = h('span', { class: 'qm-bar', 'aria-hidden': 'true' });
+    return {
+      cell: h('td', {}, num, bar),
+      set(e: number | null, lang: Lang) {
+        setText(num, e === null ? DIVIDES : formatError(e, lang));
+        const w = String(barWidth(e));
+        if (bar.style.getPropertyValue('--w') !== w) bar.style.setProperty('--w', w);
+        bar.classList.toggle('qm-bar--bad', e === null || e > 1e-6);
+      },
+    };
+  };
+  const caseRows: { lhs: HTMLElement; rhs: HTMLElement }[] = [];
+  const sweepRows: { delta: ReturnType<typeof textCell>; q0: ReturnType<typeof textCell>; trace: ReturnType<typeof errorCell>; pivot: ReturnType<typeof errorCell>; taken: ReturnType<typeof textCell> }[] = [];
 
   function render(m: QuaternionMatrixModel, lang: Lang): void {
     const R = m.R!;
@@ -98,13 +112,21 @@ export function createCard(words: (slot: string) => string, markPivot: (entries:
     const pivot = m.pivot!;
     const fmt = (x: number) => formatNumber(x, 4, lang);
     setText(maxLine, fill(words('card-max'), { values: formatList(c, 4, lang), pivot: pivotText(pivot) }));
-    const rows = caseLines(R, pivot, fmt).map((line) => {
+    const cases = caseLines(R, pivot, fmt);
+    while (caseRows.length < cases.length) {
+      const row = { lhs: h('span', { class: 'qm-card__lhs' }), rhs: h('span', { class: 'qm-card__rhs' }) };
+      caseRows.push(row);
+      lines.append(h('li', { class: 'qm-card__line' }, row.lhs, row.rhs));
+    }
+    while (lines.childElementCount > cases.length) {
+      caseRows.pop();
+      lines.lastElementChild!.remove();
+    }
+    cases.forEach((line, k) => {
       const value = line.value === null ? words('card-no-answer') : fmt(line.value);
-      return h('li', { class: 'qm-card__line' },
-        h('span', { class: 'qm-card__lhs' }, `q${SUB[line.component]} = ${line.formula}`),
-        h('span', { class: 'qm-card__rhs' }, `= ${line.numbers} = ${value}`));
+      setText(caseRows[k]!.lhs, `q${SUB[line.component]} = ${line.formula}`);
+      setText(caseRows[k]!.rhs, `= ${line.numbers} = ${value}`);
     });
-    lines.replaceChildren(...rows);
     const gap = formatError(m.roundTrip, lang);
     if (m.mode === 'matrix') setText(roundTrip, fill(words('card-back-matrix'), { gap }));
     else setText(roundTrip, fill(words('card-back'), { sign: words(m.sign === -1 ? 'card-minus' : 'card-plus'), gap }));
@@ -115,16 +137,23 @@ export function createCard(words: (slot: string) => string, markPivot: (entries:
       headRow.replaceChildren(...COLUMN_SLOTS.map((slot) => h('th', { scope: 'col' }, words(slot))));
       shownLang = lang;
     }
-    body.replaceChildren(
-      ...m.sweep.map((row) =>
-        h('tr', {},
-          h('th', { scope: 'row' }, deltaText(row.delta)),
-          h('td', {}, row.q0 === null ? '—' : formatError(Math.abs(row.q0), lang)),
-          errorCell(row.errTrace, lang),
-          errorCell(row.errPivot, lang),
-          h('td', {}, pivotText(row.pivot))),
-      ),
-    );
+    while (sweepRows.length < m.sweep.length) {
+      const row = { delta: textCell('th', { scope: 'row' }), q0: textCell('td'), trace: errorCell(), pivot: errorCell(), taken: textCell('td') };
+      sweepRows.push(row);
+      body.append(h('tr', {}, row.delta.cell, row.q0.cell, row.trace.cell, row.pivot.cell, row.taken.cell));
+    }
+    while (body.childElementCount > m.sweep.length) {
+      sweepRows.pop();
+      body.lastElementChild!.remove();
+    }
+    m.sweep.forEach((row, k) => {
+      const r = sweepRows[k]!;
+      r.delta.set(deltaText(row.delta));
+      r.q0.set(row.q0 === null ? '—' : formatError(Math.abs(row.q0), lang));
+      r.trace.set(row.errTrace, lang);
+      r.pivot.set(row.errPivot, lang);
+      r.taken.set(pivotText(row.pivot));
+    });
   }
 
   return {

@@ -50,6 +50,16 @@ function plainText(html: string): string {
   return (t.content.textContent ?? '').replace(/[ \t\n\r\f]+/g, ' ').trim();
 }
 
+// A slot's plain text, parsed once per language: page parts ask for their words on every update.
+const plainTexts = new WeakMap<Readonly<Record<string, string>>, Map<string, string>>();
+function wordsOf(text: Readonly<Record<string, string>>, slot: string): string {
+  let known = plainTexts.get(text);
+  if (!known) plainTexts.set(text, (known = new Map()));
+  let words = known.get(slot);
+  if (words === undefined) known.set(slot, (words = plainText(text[slot] ?? '')));
+  return words;
+}
+
 /** Run one update (compute and draw; `ran` says whether there was one) as the `lesson-update` performance measure scripts/budgets.mjs reads. */
 function measured(update: () => void, ran: () => boolean = () => true): void {
   const t0 = performance.now();
@@ -57,7 +67,9 @@ function measured(update: () => void, ran: () => boolean = () => true): void {
   if (ran()) performance.measure('lesson-update', { start: t0, end: performance.now() });
 }
 
-const reducedMotion = () => matchMedia('(prefers-reduced-motion: reduce)').matches;
+// one query list, read on each update (a new matchMedia per update cost more than the rest of it)
+let motionQuery: MediaQueryList | null = null;
+const reducedMotion = () => (motionQuery ??= matchMedia('(prefers-reduced-motion: reduce)')).matches;
 
 export interface MountOptions<M, P> {
   /** Where the page goes; default document.body. */
@@ -154,13 +166,25 @@ export async function mountLesson<const S extends readonly ParamSpec[], M>(spec:
     120,
     { set: (fn, ms) => window.setTimeout(fn, ms), clear: (id) => clearTimeout(id) },
   );
-  const writeUrl = () => urlWriter.write(urlQuery(spec.params, { ...now(), present }, spec.steps.length));
+  // the query is made when the debounced write fires, not on every update
+  const writeUrl = () => urlWriter.write(() => urlQuery(spec.params, { ...now(), present }, spec.steps.length));
 
+  // The {{live}} spans, looked up again only when elements were added since (a slot's text was
+  // written: prose, status, step, exercise): most updates only change text, and a query of the
+  // whole page per update was a good part of its time. takeRecords reads the mutations at once.
+  let liveSpans: HTMLElement[] = [];
+  let liveStale = true;
+  const added = typeof MutationObserver === 'undefined' ? null : new MutationObserver(() => undefined);
+  added?.observe(root, { childList: true, subtree: true });
   const renderLive = () => {
     if (!spec.live) return;
+    if (!added || added.takeRecords().some((r) => [...r.addedNodes].some((n) => n.nodeType === Node.ELEMENT_NODE)) || liveStale) {
+      liveSpans = [...root.querySelectorAll<HTMLElement>('[data-live]')];
+      liveStale = false;
+    }
     const s = now();
     const values = spec.live(s.model, s.params, s.lang);
-    for (const el of document.querySelectorAll<HTMLElement>('[data-live]')) {
+    for (const el of liveSpans) {
       const v = values[el.dataset.live!];
       if (v !== undefined && el.textContent !== v) el.textContent = v;
     }
@@ -204,7 +228,7 @@ export async function mountLesson<const S extends readonly ParamSpec[], M>(spec:
       renderPanels();
       exercises.refresh(s.params, s.model);
       renderStatusBox();
-      groups();
+      if (spec.groups && change.params.has(spec.groups.param)) groups(); // a query of the page: only when its choice moves
     } else if (change.lang) renderPanels(); // the numbers' decimal mark and the entries' titles follow the language
     if (change.step || change.lang) renderSteps();
     renderLive(); // after the status and the step text: they may hold {{live}} values too
@@ -414,7 +438,7 @@ export async function mountLesson<const S extends readonly ParamSpec[], M>(spec:
       model: now().model,
       lang: now().lang,
       text: (slot) => text[slot] ?? '',
-      words: (slot) => plainText(text[slot] ?? ''),
+      words: (slot) => wordsOf(text, slot),
       place,
       markEntries,
       setLinks: (prefix, href) => {

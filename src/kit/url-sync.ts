@@ -47,8 +47,11 @@ export function urlQuery<const S extends readonly ParamSpec[]>(
 }
 
 export interface UrlWriter {
-  /** Write this query after `delay` ms of quiet (a newer one replaces it). */
-  write(query: string): void;
+  /**
+   * Write this query after `delay` ms of quiet (a newer one replaces it). Given a function, the
+   * query is made only when the timer fires: a burst of updates serializes the state once.
+   */
+  write(query: string | (() => string)): void;
 }
 
 /**
@@ -65,7 +68,7 @@ export function createUrlWriter(replace: (query: string) => void, delay: number,
       if (timer !== undefined) timers.clear(timer);
       timer = timers.set(() => {
         timer = undefined;
-        replace(query);
+        replace(typeof query === 'function' ? query() : query);
       }, delay);
     },
   };

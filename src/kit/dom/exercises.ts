@@ -26,6 +26,7 @@ export function buildExercises<P, M>(exercises: readonly ExerciseSpec<P, M>[], i
     const feedback = h('div', { class: 'exercise__feedback', 'aria-live': 'polite' });
     const box = h('section', { class: 'exercise', 'data-exercise': ex.id }, question);
     let answered: string | null = null;
+    let shown: string | null = null;
     const options = ex.kind === 'choice'
       ? ex.options.map((o) => {
           const input = h('input', { type: 'radio', name: `exercise-${ex.id}`, value: o, id: `exercise-${ex.id}-${o}` });
@@ -43,7 +44,9 @@ export function buildExercises<P, M>(exercises: readonly ExerciseSpec<P, M>[], i
       const f = exerciseFeedback(ex, latest.params, latest.model, answered);
       box.classList.toggle('is-done', f.done);
       if (ex.kind === 'choice') box.classList.toggle('is-wrong', f.wrong);
-      feedback.innerHTML = f.slot ? text[f.slot]! : ex.kind === 'state' && strings ? `<p>${strings.exerciseWaiting}</p>` : '';
+      const html = f.slot ? text[f.slot]! : ex.kind === 'state' && strings ? `<p>${strings.exerciseWaiting}</p>` : '';
+      // only a new word is written: a polite live region announces each write, and parsing costs
+      if (html !== shown) feedback.innerHTML = shown = html;
     };
     const setText = () => {
       question.innerHTML = text[`exercise-${ex.id}`]!;

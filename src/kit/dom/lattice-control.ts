@@ -54,11 +54,14 @@ export function buildLatticeControl(
 
   const showCount = () => {
     const words = latticeWords[currentLang];
-    count.textContent = value.length === 0 ? words.none : value.length === 1 ? words.one : fill(words.many, { count: String(value.length) });
-    reset.disabled = value.length === 0;
+    const said = value.length === 0 ? words.none : value.length === 1 ? words.one : fill(words.many, { count: String(value.length) });
+    // a polite live region speaks each write: only a new count is written
+    if (count.textContent !== said) count.textContent = said;
+    if (reset.disabled !== (value.length === 0)) reset.disabled = value.length === 0;
   };
   const show = () => {
-    if (document.activeElement !== input || input.getAttribute('aria-invalid') !== 'true') input.value = kind.write(spec, value);
+    const text = kind.write(spec, value);
+    if (input.value !== text && (document.activeElement !== input || input.getAttribute('aria-invalid') !== 'true')) input.value = text;
     showCount();
   };
   const clearError = () => {

@@ -99,8 +99,11 @@ export function buildNumberControl<V extends number | readonly number[]>(shape: 
 
     const show = (v: V) => {
       const x = component ? (v as readonly number[])[k]! : (v as number);
-      range.value = String(x);
-      if (document.activeElement !== number || number.getAttribute('aria-invalid') !== 'true') number.value = formatForInput(x);
+      // a field is written only when its text changes: each write costs the page a style pass
+      const rangeText = String(x);
+      if (range.value !== rangeText) range.value = rangeText;
+      const numberText = formatForInput(x);
+      if (number.value !== numberText && (document.activeElement !== number || number.getAttribute('aria-invalid') !== 'true')) number.value = numberText;
     };
     return show;
   });

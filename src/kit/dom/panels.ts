@@ -28,6 +28,8 @@ export interface PanelSet<M> {
 interface Cell {
   td: HTMLTableCellElement;
   text: string;
+  undefined: boolean;
+  exact: boolean;
 }
 
 function isMatrix(v: PanelValue): v is Float64Array {
@@ -67,13 +69,18 @@ export function buildPanels<M>(panels: readonly PanelSpec<M>[], formulas: Formul
       });
       return b;
     });
+    let codeDetails: HTMLDetailsElement | null = null;
     const renderCode = () => {
       // matrixCode refuses non-finite entries (no language can spell them): show nothing then
       if (isMatrix(lastValue) && lastValue.every(Number.isFinite)) codeBlock.textContent = matrixCode(lastValue, codeTarget, spec.name);
       else codeBlock.textContent = '';
     };
     if (spec.code && spec.kind === 'matrix') {
-      figure.append(h('details', { class: 'panel__code' }, summary, h('div', { class: 'panel__targets' }, ...targetButtons), h('pre', {}, codeBlock), copyStatus));
+      codeDetails = h('details', { class: 'panel__code' }, summary, h('div', { class: 'panel__targets' }, ...targetButtons), h('pre', {}, codeBlock), copyStatus);
+      codeDetails.addEventListener('toggle', () => {
+        if (codeDetails!.open) renderCode();
+      });
+      figure.append(codeDetails);
     }
 
     // Light up the symbolic entry a live number comes from.
@@ -99,7 +106,7 @@ export function buildPanels<M>(panels: readonly PanelSpec<M>[], formulas: Formul
           const title = strings ? fill(strings.entryFrom, { entry: label ? label(r, c) : `M${entry.replace('-', '')}` }) : '';
           if (title) td.title = title;
           tr.append(td);
-          cells.push({ td, text: '' });
+          cells.push({ td, text: '', undefined: false, exact: false });
         }
         tbody.append(tr);
       }
@@ -109,9 +116,13 @@ export function buildPanels<M>(panels: readonly PanelSpec<M>[], formulas: Formul
       const cell = cells[k]!;
       if (cell.text !== text) {
         cell.text = text;
-        cell.td.textContent = text;
-        cell.td.classList.toggle('is-undefined', !Number.isFinite(x));
-        cell.td.classList.toggle('is-exact', Number.isInteger(x));
+        // the text node is rewritten in place (no node made per write); classes only when they change
+        const node = cell.td.firstChild;
+        if (node && node.nodeType === Node.TEXT_NODE && !node.nextSibling) (node as Text).data = text;
+        else cell.td.textContent = text;
+        const undef = !Number.isFinite(x), exact = Number.isInteger(x);
+        if (cell.undefined !== undef) cell.td.classList.toggle('is-undefined', (cell.undefined = undef));
+        if (cell.exact !== exact) cell.td.classList.toggle('is-exact', (cell.exact = exact));
       }
     };
 
@@ -138,7 +149,8 @@ export function buildPanels<M>(panels: readonly PanelSpec<M>[], formulas: Formul
         }
         table.classList.toggle('matrix--memory', view === 'memory');
         table.classList.toggle('matrix--transposed', view === 'transposed');
-        renderCode();
+        // the code is written while it is shown (and when it opens), not on every update
+        if (codeDetails?.open) renderCode();
       } else if (value === null) {
         table.dataset.values = 'null';
         ensureLayout('undefined', 1, 1, () => '');

@@ -8,6 +8,8 @@ import type { Notice, ParamSpec } from '../params';
 import { noticeText } from '../status';
 import { h, trustedHtml } from './html';
 
+const shownKey = new WeakMap<HTMLElement, readonly unknown[]>();
+
 /** Redraw `box` with these notices and this model status; hidden when it says nothing. */
 export function renderStatus(
   box: HTMLElement,
@@ -18,6 +20,11 @@ export function renderStatus(
   strings: UiStrings,
   text: Readonly<Record<string, string>>,
 ): void {
+  // the same words are not written again: role="status" would announce them, and the update pays for it
+  const key = [notices, status?.kind, status?.slot, lang, strings, text] as const;
+  const last = shownKey.get(box);
+  if (last && last.every((x, i) => x === key[i])) return;
+  shownKey.set(box, key);
   box.replaceChildren(...notices.map((n) => h('p', { class: 'status__notice' }, noticeText(n, specs, lang, strings))));
   if (status) box.append(trustedHtml('div', { class: `status__model status__model--${status.kind}`, 'data-status': status.kind }, text[status.slot] ?? status.slot));
   box.hidden = box.childElementCount === 0;

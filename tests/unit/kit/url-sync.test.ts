@@ -58,4 +58,23 @@ describe('createUrlWriter', () => {
     [...timers.values()].forEach((fn) => fn());
     expect(written).toEqual(['a=3']);
   });
+  it('makes a lazy query only when it writes, from the state at that time', () => {
+    let fire: (() => void) | undefined;
+    const written: string[] = [];
+    let made = 0;
+    let state = 1;
+    const w = createUrlWriter((q) => written.push(q), 120, {
+      set: (fn) => ((fire = fn), 1),
+      clear: () => (fire = undefined),
+    });
+    const query = () => (made++, `a=${state}`);
+    w.write(query);
+    state = 2;
+    w.write(query);
+    state = 3;
+    expect(made).toBe(0);
+    fire!();
+    expect(made).toBe(1);
+    expect(written).toEqual(['a=3']);
+  });
 });
