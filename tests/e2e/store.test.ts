@@ -33,4 +33,39 @@ describe('the lesson store', () => {
     expect(problems).toEqual([]);
     await close();
   });
+
+  it('an update does not rewrite a live region whose words stay the same (a screen reader would say them again)', async () => {
+    const { page, problems, close } = await open('/lessons/ffd/?lang=en');
+    await sceneReady(page);
+    await page.evaluate(() => {
+      const regions = [...document.querySelectorAll<HTMLElement>('[aria-live], [role="status"]')];
+      const w = window as unknown as { liveBefore: string[]; liveWritten: Set<number> };
+      w.liveBefore = regions.map((r) => r.textContent ?? '');
+      w.liveWritten = new Set();
+      new MutationObserver((records) => {
+        for (const r of records) {
+          const node = r.target instanceof Element ? r.target : r.target.parentElement;
+          const region = node?.closest<HTMLElement>('[aria-live], [role="status"]');
+          if (region) w.liveWritten.add(regions.indexOf(region));
+        }
+      }).observe(document.body, { subtree: true, childList: true, characterData: true });
+    });
+    const range = page.locator('input[type="range"]').first();
+    const [min, max] = [Number(await range.getAttribute('min')), Number(await range.getAttribute('max'))];
+    for (let k = 1; k <= 8; k++) {
+      await range.evaluate((el: HTMLInputElement, v) => {
+        el.value = String(v);
+        el.dispatchEvent(new Event('input', { bubbles: true }));
+      }, min + ((max - min) * k) / 17);
+      await drawn(page);
+    }
+    const rewritten = await page.evaluate(() => {
+      const w = window as unknown as { liveBefore: string[]; liveWritten: Set<number> };
+      const regions = [...document.querySelectorAll<HTMLElement>('[aria-live], [role="status"]')];
+      return [...w.liveWritten].filter((i) => i >= 0 && regions[i]!.textContent === w.liveBefore[i]).map((i) => regions[i]!.outerHTML.slice(0, 120));
+    });
+    expect(rewritten, 'live regions written with the same words').toEqual([]);
+    expect(problems).toEqual([]);
+    await close();
+  });
 });
