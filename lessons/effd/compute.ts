@@ -23,9 +23,9 @@ export interface EffdModel {
   /** The moves, canonical (each handle once, under its smallest (i, j, k)), sorted. */
   readonly moves: readonly Move[];
   /** Every handle's displacement, x, y, z per handle (src/math/effd.ts's handle order). */
-  readonly handleMoves: readonly number[];
+  readonly handleMoves: Float64Array;
   /** The box lattice's node displacements, x, y, z per node (src/math/ffd.ts's order). */
-  readonly boxMoves: readonly number[];
+  readonly boxMoves: Float64Array;
   /** The selected node (i, j, k), its handle, and every node bound to that handle (itself included). */
   readonly select: Vec3;
   readonly selectedHandle: number;
@@ -47,11 +47,12 @@ export type EffdParams = {
 
 export function compute(p: EffdParams): EffdModel {
   const moves = canonicalMoves(p.P);
-  const d = handleMoves(moves);
+  // typed arrays: the model is copied to the worker on every update, and a Float64Array copies at once
+  const d = Float64Array.from(handleMoves(moves));
   const l = lattices(d);
   const select: Vec3 = [p.select[0], p.select[1], p.select[2]];
   const h = handleOf(REST, select[0], select[1], select[2]);
-  const box = boxMoves(l.moves);
+  const box = Float64Array.from(boxMoves(l.moves));
   const X: Vec3 = [p.probe[0], p.probe[1], p.probe[2]];
   const rst = cylindricalParams(X);
   const Psel = handlePosition(l.moved, h);

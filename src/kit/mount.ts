@@ -149,7 +149,11 @@ export async function mountLesson<const S extends readonly ParamSpec[], M>(spec:
   // presenting, the current step's panels all in sight: the side column widens where they are not
   const presentFit = fitCurrentPanels(L.main, L.side, L.stageSticky, () => document.body.classList.contains('present'));
   const stepBar = buildStepBar(L.steps, spec.steps.length, (k) => store.setStep(k), (delta) => store.moveStep(delta));
-  const exercises = buildExercises(spec.exercises, now());
+  // counts the kit's writes of a slot's HTML, which may hold {{live}} spans and links (found again after one)
+  let slotVersion = 0;
+  const exercises = buildExercises(spec.exercises, now(), () => {
+    slotVersion++; // its feedback may hold {{live}} values
+  });
   const exercisesHeading = h('h2', { id: 'exercises-heading' });
   L.exercisesSection.append(exercisesHeading, ...exercises.boxes);
   if (!spec.exercises.length) L.exercisesSection.hidden = true;
@@ -169,18 +173,15 @@ export async function mountLesson<const S extends readonly ParamSpec[], M>(spec:
   // the query is made when the debounced write fires, not on every update
   const writeUrl = () => urlWriter.write(() => urlQuery(spec.params, { ...now(), present }, spec.steps.length));
 
-  // The {{live}} spans, looked up again only when elements were added since (a slot's text was
-  // written: prose, status, step, exercise): most updates only change text, and a query of the
-  // whole page per update was a good part of its time. takeRecords reads the mutations at once.
+  // The {{live}} spans and the links are found again only after the kit wrote a slot's HTML (prose,
+  // status, step, exercise, caption: `slotVersion`); a query of the whole page per update cost more than the rest.
   let liveSpans: HTMLElement[] = [];
-  let liveStale = true;
-  const added = typeof MutationObserver === 'undefined' ? null : new MutationObserver(() => undefined);
-  added?.observe(root, { childList: true, subtree: true });
+  let liveFound = -1;
   const renderLive = () => {
     if (!spec.live) return;
-    if (!added || added.takeRecords().some((r) => [...r.addedNodes].some((n) => n.nodeType === Node.ELEMENT_NODE)) || liveStale) {
+    if (liveFound !== slotVersion) {
       liveSpans = [...root.querySelectorAll<HTMLElement>('[data-live]')];
-      liveStale = false;
+      liveFound = slotVersion;
     }
     const s = now();
     const values = spec.live(s.model, s.params, s.lang);
@@ -189,9 +190,15 @@ export async function mountLesson<const S extends readonly ParamSpec[], M>(spec:
       if (v !== undefined && el.textContent !== v) el.textContent = v;
     }
   };
+  const anchors = new Map<string, { found: number; list: HTMLAnchorElement[] }>();
   const applyLinks = () => {
     for (const [prefix, href] of links) {
-      for (const a of L.main.querySelectorAll<HTMLAnchorElement>(`a[href^="${CSS.escape(prefix)}"]`)) {
+      let known = anchors.get(prefix);
+      if (!known || known.found !== slotVersion) {
+        known = { found: slotVersion, list: [...L.main.querySelectorAll<HTMLAnchorElement>(`a[href^="${CSS.escape(prefix)}"]`)] };
+        anchors.set(prefix, known);
+      }
+      for (const a of known.list) {
         if (a.getAttribute('href') !== href) a.setAttribute('href', href);
       }
     }
@@ -199,10 +206,13 @@ export async function mountLesson<const S extends readonly ParamSpec[], M>(spec:
   const groups = () => {
     if (spec.groups) showGroups(L.main, spec.groups, String((now().params as Record<string, ParamValue>)[spec.groups.param]));
   };
-  const renderStatusBox = () => renderStatus(L.status, notices, spec.status?.(now().model, now().params), spec.params, now().lang, strings, text);
+  const renderStatusBox = () => {
+    if (renderStatus(L.status, notices, spec.status?.(now().model, now().params), spec.params, now().lang, strings, text)) slotVersion++;
+  };
   const renderSteps = () => {
     const s = now();
     stepBar.render(s.step, text[`step-${spec.steps[s.step]!.id}`] ?? '');
+    slotVersion++;
     panels.setStep(s.step);
   };
   const renderPanels = () => panels.update(now().model, decimals, view);
@@ -281,12 +291,14 @@ export async function mountLesson<const S extends readonly ParamSpec[], M>(spec:
     renderStatusBox();
     renderViewportMessage();
     renderTiming();
+    slotVersion++; // captions, exercises, prose: every slot was written again
   }
 
   // The prose is the page's largest HTML: it is parsed when its column is first shown (below).
   let proseShown = false;
   function renderProse(): void {
     if (!proseShown) return;
+    slotVersion++;
     L.prose.innerHTML = ['intro', ...spec.prose].map((slot) => `<section class="prose__section" data-slot="${slot}">${text[slot]}</section>`).join('');
     focusableWhileOverflowing(L.prose.querySelectorAll<HTMLElement>('div.formula'), () => strings.formulaScrolls, { minFont: () => 14 / 1.21 }); // KaTeX's text ≥ 14 px, then it scrolls
     groups();
@@ -423,6 +435,7 @@ export async function mountLesson<const S extends readonly ParamSpec[], M>(spec:
         : where === 'after-controls' ? L.controlsSection
           : where === 'after-panels' ? L.panelsSection
             : panels.element.querySelector(`[data-panel="${CSS.escape(where.afterPanel)}"]`));
+    slotVersion++; // a part's element may hold a slot's HTML
     if (anchor) anchor.after(element);
     else panels.element.append(element);
     placed.set(key, element);

@@ -10,14 +10,14 @@ import { h } from './html';
 
 export interface ExerciseViews<P, M> {
   readonly boxes: readonly HTMLElement[];
-  /** Show how each exercise stands for this state. */
-  refresh(params: P, model: M): void;
+  /** Show how each exercise stands for this state; true when some feedback's text was rewritten. */
+  refresh(params: P, model: M): boolean;
   /** Redraw every text (a language switch). */
   setText(text: Readonly<Record<string, string>>, strings: UiStrings): void;
 }
 
-/** Build one box per exercise (data-exercise = its id). */
-export function buildExercises<P, M>(exercises: readonly ExerciseSpec<P, M>[], initial: { params: P; model: M }): ExerciseViews<P, M> {
+/** Build one box per exercise (data-exercise = its id); `onWrite` hears of every feedback rewritten (an answer chosen included). */
+export function buildExercises<P, M>(exercises: readonly ExerciseSpec<P, M>[], initial: { params: P; model: M }, onWrite: () => void = () => undefined): ExerciseViews<P, M> {
   let text: Readonly<Record<string, string>> = {};
   let strings: UiStrings | null = null;
   let latest = initial;
@@ -46,7 +46,10 @@ export function buildExercises<P, M>(exercises: readonly ExerciseSpec<P, M>[], i
       if (ex.kind === 'choice') box.classList.toggle('is-wrong', f.wrong);
       const html = f.slot ? text[f.slot]! : ex.kind === 'state' && strings ? `<p>${strings.exerciseWaiting}</p>` : '';
       // only a new word is written: a polite live region announces each write, and parsing costs
-      if (html !== shown) feedback.innerHTML = shown = html;
+      if (html === shown) return false;
+      feedback.innerHTML = shown = html;
+      onWrite();
+      return true;
     };
     const setText = () => {
       question.innerHTML = text[`exercise-${ex.id}`]!;
@@ -65,7 +68,9 @@ export function buildExercises<P, M>(exercises: readonly ExerciseSpec<P, M>[], i
     boxes: views.map((v) => v.box),
     refresh(params, model) {
       latest = { params, model };
-      views.forEach((v) => v.refresh());
+      let rewrote = false;
+      for (const v of views) rewrote = v.refresh() || rewrote;
+      return rewrote;
     },
     setText(t, s) {
       text = t;

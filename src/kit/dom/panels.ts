@@ -126,13 +126,18 @@ export function buildPanels<M>(panels: readonly PanelSpec<M>[], formulas: Formul
       }
     };
 
+    let shownValues = '[]';
+    // an attribute written only when it changes: each write invalidates the page's style
+    const setValues = (json: string) => {
+      if (json !== shownValues) table.dataset.values = shownValues = json;
+    };
     const update = (model: M, decimals: Decimals, view: MatrixView) => {
       const value = spec.value(model);
       lastValue = value;
       if (isMatrix(value)) {
         const n = value.length === 16 ? 4 : 3;
         const rows = asWritten(value);
-        table.dataset.values = dataValues(value);
+        setValues(dataValues(value));
         // one format for the whole matrix: the texts of its entries in memory order
         const texts = formatEntries(value, decimals, lang);
         const textAt = (i: number, j: number) => texts[(j - 1) * n + (i - 1)]!;
@@ -152,15 +157,15 @@ export function buildPanels<M>(panels: readonly PanelSpec<M>[], formulas: Formul
         // the code is written while it is shown (and when it opens), not on every update
         if (codeDetails?.open) renderCode();
       } else if (value === null) {
-        table.dataset.values = 'null';
+        setValues('null');
         ensureLayout('undefined', 1, 1, () => '');
         write(0, NaN, formatEntries([NaN], decimals, lang)[0]!);
       } else if (typeof value === 'number') {
-        table.dataset.values = vectorDataValues([value]);
+        setValues(vectorDataValues([value]));
         ensureLayout('scalar', 1, 1, () => '');
         write(0, value, formatEntries([value], decimals, lang)[0]!);
       } else {
-        table.dataset.values = vectorDataValues(value);
+        setValues(vectorDataValues(value));
         ensureLayout(`vector${value.length}`, value.length, 1, (r) => `${r + 1}`);
         const texts = formatEntries(value, decimals, lang);
         value.forEach((x, r) => write(r, x, texts[r]!));

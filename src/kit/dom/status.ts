@@ -10,7 +10,7 @@ import { h, trustedHtml } from './html';
 
 const shownKey = new WeakMap<HTMLElement, readonly unknown[]>();
 
-/** Redraw `box` with these notices and this model status; hidden when it says nothing. */
+/** Redraw `box` with these notices and this model status; hidden when it says nothing. Returns whether it was redrawn. */
 export function renderStatus(
   box: HTMLElement,
   notices: readonly Notice[],
@@ -19,13 +19,14 @@ export function renderStatus(
   lang: Lang,
   strings: UiStrings,
   text: Readonly<Record<string, string>>,
-): void {
+): boolean {
   // the same words are not written again: role="status" would announce them, and the update pays for it
   const key = [notices, status?.kind, status?.slot, lang, strings, text] as const;
   const last = shownKey.get(box);
-  if (last && last.every((x, i) => x === key[i])) return;
+  if (last && last.every((x, i) => x === key[i])) return false;
   shownKey.set(box, key);
   box.replaceChildren(...notices.map((n) => h('p', { class: 'status__notice' }, noticeText(n, specs, lang, strings))));
   if (status) box.append(trustedHtml('div', { class: `status__model status__model--${status.kind}`, 'data-status': status.kind }, text[status.slot] ?? status.slot));
   box.hidden = box.childElementCount === 0;
+  return true;
 }
