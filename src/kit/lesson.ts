@@ -10,6 +10,7 @@ import { catalogueEntry } from './catalogue';
 import type { Label, ParamSpec, ParamValues } from './params';
 import type { Derive, LessonStore } from './store';
 import { exerciseSlots, type ExerciseSpec } from './exercises';
+import { frenchTypography } from './typography';
 
 /** The lesson's text in one language: named slots of HTML, typeset at build time. */
 export interface LessonText {
@@ -206,5 +207,6 @@ export function defineLesson<const S extends readonly ParamSpec[], M>(spec: Less
   const names = spec.panels.map((p) => p.name);
   if (new Set(names).size !== names.length) problems.push('two panels share a name');
   if (problems.length) throw new Error(`lesson ${spec.slug}: ${problems.join('; ')}`);
-  return spec;
+  // the view's French description as printed, like the controls' labels (lessons type plain text)
+  return { ...spec, viewLabel: { ...spec.viewLabel, fr: frenchTypography(spec.viewLabel.fr) } };
 }

@@ -131,6 +131,11 @@ describe('French as printed, over everything French a page shows', () => {
     expect(faults).toEqual([]);
   });
 
+  it('every lesson’s 3D view description (viewLabel), as defineLesson prints it', () => {
+    const faults = Object.values(lessonModules).flatMap(({ default: spec }) => frenchTypographyFaults(spec.viewLabel.fr).map((f) => `${spec.slug}: ${f}`));
+    expect(faults).toEqual([]);
+  });
+
   it('catalogue.ts: every French title, summary and slide title', () => {
     const faults = catalogue.flatMap((e) =>
       [e.title.fr, proseOf(e.summary.fr), ...e.slides].flatMap((s) => frenchTypographyFaults(s).map((f) => `${e.slug}: ${f}`)));
