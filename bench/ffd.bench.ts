@@ -52,7 +52,8 @@ import {
   handleWeights,
   withHandles,
 } from '../src/math/effd';
-import { createDeformedMesh, teapotMesh } from '../src/three/deformed-mesh';
+import { createDeformedMesh } from '../src/three/deformed-mesh';
+import { teapotMesh } from '../src/three/teapot';
 import { buildLattice, DEFAULT_FRAME, presetMoves, TEAPOT_SIZE } from '../lessons/ffd/lattice';
 import { prng } from './prng';
 

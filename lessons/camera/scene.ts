@@ -5,7 +5,8 @@
  */
 import { PerspectiveCamera } from 'three';
 import { defineScene } from '../../src/runtime/scene';
-import { createArrow, createAxes, createFrameGizmo, createFrustum, createGroundGrid, createLights, createTeapot } from '../../src/three/helpers';
+import { createArrow, createAxes, createFrameGizmo, createFrustum, createGroundGrid, createLights } from '../../src/three/helpers';
+import { createTeapot } from '../../src/three/teapot';
 import { setCameraFromViewMatrix } from '../../src/three/convert';
 import { insetRect } from '../../src/three/viewport';
 import type { Vec3 } from '../../src/math/types';

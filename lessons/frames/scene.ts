@@ -11,8 +11,9 @@ import { DoubleSide, LineBasicMaterial, MeshBasicMaterial } from 'three';
 import { defineScene } from '../../src/runtime/scene';
 import {
   FRAME_COLORS, createArrow, createAxes, createFrameGizmo, createFrustum, createGroundGrid, createLabel, createLights,
-  createPointMarker, createTeapot,
+  createPointMarker,
 } from '../../src/three/helpers';
+import { createTeapot } from '../../src/three/teapot';
 import { setObjectMatrix } from '../../src/three/convert';
 import { createPolyline, createSegments } from '../../src/three/segments';
 import { enableDragging } from '../../src/three/drag';

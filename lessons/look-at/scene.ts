@@ -17,9 +17,10 @@ import { Group, PerspectiveCamera, Scene, type Object3D } from 'three';
 import { defineScene } from '../../src/runtime/scene';
 import type { Lang } from '../../src/kit/i18n';
 import {
-  createArc, createArrow, createAxes, createFrustum, createGroundGrid, createLabel, createLights, createPointMarker, createTeapot,
+  createArc, createArrow, createAxes, createFrustum, createGroundGrid, createLabel, createLights, createPointMarker,
   FRAME_COLORS,
 } from '../../src/three/helpers';
+import { createTeapot } from '../../src/three/teapot';
 import { setCameraFromViewMatrix, toMatrix4 } from '../../src/three/convert';
 import { enableDragging } from '../../src/three/drag';
 import type { View, ViewRect } from '../../src/three/viewport';

@@ -10,7 +10,8 @@
  */
 import { LineBasicMaterial } from 'three';
 import { defineScene } from '../../src/runtime/scene';
-import { createArc, createArrow, createAxes, createFrameGizmo, createLabel, createLights, createTeapot, FRAME_COLORS } from '../../src/three/helpers';
+import { createArc, createArrow, createAxes, createFrameGizmo, createLabel, createLights, FRAME_COLORS } from '../../src/three/helpers';
+import { createTeapot } from '../../src/three/teapot';
 import { setObjectMatrix } from '../../src/three/convert';
 import { createSegments } from '../../src/three/segments';
 import { slerp, toMatrix } from '../../src/math/quaternion';

@@ -12,7 +12,6 @@
  * (SceneContext.reportUpdateTime).
  */
 import { BufferAttribute, BufferGeometry, DoubleSide, Mesh, MeshStandardMaterial, type Material } from 'three';
-import { TeapotGeometry } from 'three/addons/geometries/TeapotGeometry.js';
 import { applyControlPointDelta, applyControlPointDeltaNormals, NORMAL_BASIS_STRIDE } from '../math/ffd';
 import type { Vec3 } from '../math/types';
 import type { TriangleMesh } from './geometry';
@@ -110,24 +109,4 @@ export function createDeformedMesh(rest: TriangleMesh, material: Material = new 
       material.dispose();
     },
   };
-}
-
-/**
- * The Utah teapot as a TriangleMesh, z-up (lid along +z, spout along +x), `size` tall, standing
- * on z = 0, its spout-to-handle span centred on x = 0. 32·(segments + 1)² vertices: 8 gives 2,592
- * (light), 56 gives 103,968 (the dense mesh of the lattice lessons).
- */
-export function teapotMesh(size: number, segments: number): TriangleMesh {
-  const g = new TeapotGeometry(size / 2, segments);
-  g.rotateX(Math.PI / 2);
-  g.computeBoundingBox();
-  const box = g.boundingBox!;
-  g.translate(-(box.min.x + box.max.x) / 2, 0, -box.min.z);
-  const mesh: TriangleMesh = {
-    positions: new Float32Array(g.getAttribute('position').array),
-    normals: new Float32Array(g.getAttribute('normal').array),
-    indices: new Uint32Array(g.getIndex()!.array),
-  };
-  g.dispose();
-  return mesh;
 }

@@ -1,7 +1,7 @@
 /**
  * Labelled scene objects every lesson reuses: axes, a frame gizmo, a camera frustum, the
- * ground grid, the teapot and its lights, arrows, points, arcs (and text labels, from
- * label.ts).
+ * ground grid, lights, arrows, points, arcs (and text labels, from label.ts). The teapot is in
+ * teapot.ts, its own chunk: TeapotGeometry is loaded only by the scenes that show it.
  *
  * Conventions: the world is z-up (the ground is the plane Oxy); positions and vectors are
  * src/math `Vec3` tuples; angles are radians. Each helper returns a small object
@@ -20,10 +20,9 @@
 import {
   BufferAttribute, BufferGeometry, ConeGeometry, CylinderGeometry, GridHelper, Group,
   HemisphereLight, DirectionalLight, LineBasicMaterial, LineSegments, Matrix4, Mesh,
-  MeshBasicMaterial, MeshStandardMaterial, SphereGeometry, BoxGeometry, Vector3,
+  MeshBasicMaterial, SphereGeometry, BoxGeometry, Vector3,
   type ColorRepresentation,
 } from 'three';
-import { TeapotGeometry } from 'three/addons/geometries/TeapotGeometry.js';
 import type { Vec3 } from '../math/types';
 import { add, cross, length as norm, normalize, scale, sub } from '../math/vec3';
 import { arcPoints, arrowLayout, flatten, frustumCorners, frustumSegments, type ArcOptions } from './geometry';
@@ -383,42 +382,6 @@ export function createGroundGrid(options: GroundGridOptions = {}): Helper<GridHe
     object: grid,
     setVisible: (v) => void (grid.visible = v),
     dispose: () => grid.dispose(),
-  };
-}
-
-/** Options of `createTeapot`. */
-export interface TeapotOptions {
-  /** Surface colour; default a warm clay. */
-  readonly color?: ColorRepresentation;
-  /** Subdivisions of each Bézier patch edge; default 6 (1.5k vertices: quick even in software WebGL). */
-  readonly segments?: number;
-  /** Put its base on the ground z = 0 instead of centring it on the origin; default false. */
-  readonly onGround?: boolean;
-}
-
-/**
- * The Utah teapot, z-up: lid along +z, spout along +x, handle along −x, `size` world units
- * tall (about 2·size from spout to handle), centred on the origin (or standing on z = 0 with
- * `onGround`). Lit (MeshStandardMaterial): add `createLights()` to the scene.
- * TeapotGeometry is y-up (lid along +y, height 2 × its size parameter), so the geometry is
- * turned by +90° about x.
- * @example scene.add(createTeapot(1.5).object, createLights().object)
- */
-export function createTeapot(size = 1, options: TeapotOptions = {}): Helper<Mesh<BufferGeometry, MeshStandardMaterial>> {
-  const geometry = new TeapotGeometry(size / 2, options.segments ?? 6);
-  geometry.rotateX(Math.PI / 2);
-  if (options.onGround) geometry.translate(0, 0, size / 2);
-  geometry.computeBoundingSphere();
-  const material = new MeshStandardMaterial({ color: options.color ?? '#cf8f52', roughness: 0.5, metalness: 0.05 });
-  const mesh = new Mesh(geometry, material);
-  mesh.name = 'teapot';
-  return {
-    object: mesh,
-    setVisible: (v) => void (mesh.visible = v),
-    dispose() {
-      geometry.dispose();
-      material.dispose();
-    },
   };
 }
 

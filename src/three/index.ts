@@ -4,7 +4,8 @@
  * (Re-exports only; bundlers keep just what a page uses.)
  * - convert.ts: src/math values <-> three.js math objects, cameras from the slides' frames;
  * - viewport.ts: the page's one renderer, scene, orbiting camera and split views;
- * - helpers.ts / label.ts: axes, frames, frustum, grid, teapot, lights, arrows, points, arcs, labels;
+ * - helpers.ts / label.ts: axes, frames, frustum, grid, lights, arrows, points, arcs, labels;
+ * - teapot.ts: the Utah teapot, lit or as a plain mesh (its own chunk: only the scenes that show it);
  * - segments.ts: lines whose points change (point pairs, polylines);
  * - geometry.ts: the pure point lists behind the helpers, drag constraints, dense meshes;
  * - lattice.ts / deformed-mesh.ts: a lattice's handles dragged under a constraint, a mesh it deforms.
@@ -12,6 +13,7 @@
 export * from './convert';
 export * from './viewport';
 export * from './helpers';
+export * from './teapot';
 export * from './segments';
 export * from './geometry';
 export * from './lattice';

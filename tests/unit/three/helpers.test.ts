@@ -10,8 +10,9 @@ import { add, scale } from '../../../src/math/vec3';
 import { arcPoints, flatten, frustumCorners, frustumSegments } from '../../../src/three/geometry';
 import {
   AXIS_COLORS, createArc, createArrow, createAxes, createFrameGizmo, createFrustum, createGroundGrid, createLabel,
-  createLights, createPointMarker, createTeapot,
+  createLights, createPointMarker,
 } from '../../../src/three/helpers';
+import { createTeapot } from '../../../src/three/teapot';
 import { anchorInside } from '../../../src/three/label';
 
 function fakeCanvas() {
