@@ -4,7 +4,7 @@
  */
 import { handleNodes, handleOf, handlePosition } from '../../src/math/effd';
 import type { Vec3 } from '../../src/math/types';
-import type { DragConstraint } from '../../src/three/geometry';
+import type { DragConstraint } from '../../src/three/drag-constraints';
 import {
   boxImage, boxMoves, canonicalMoves, cylindricalParams, effdImage, handleMoves, lattices, M, movedBox, presetMoves, REST,
   type MeshDensity, type Move, type ObjectKind, type Preset, type Sum,

@@ -14,7 +14,7 @@ import { choice, lattice, length, vec3 } from '../../src/kit/params';
 import { formatNumber, formatVector } from '../../src/kit/format';
 import { canonicalMoves, HEIGHT, L, M, N, PRESETS, presetMoves, RADIUS, sameMoves } from './model';
 import { compute, DEFAULTS, type EffdParams } from './compute';
-import { DRAG_CONSTRAINTS, type DragConstraint } from '../../src/three/geometry';
+import { DRAG_CONSTRAINTS, type DragConstraint } from '../../src/three/drag-constraints';
 import formulas from './formulas.ts?tex';
 
 export { L, M, N, RADIUS, HEIGHT } from './model';

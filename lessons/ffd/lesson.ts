@@ -17,7 +17,7 @@ import { defineLesson } from '../../src/kit/lesson';
 import { choice, integer, lattice, vec3 } from '../../src/kit/params';
 import { formatNumber, formatVector } from '../../src/kit/format';
 import type { Lang } from '../../src/kit/i18n';
-import { DRAG_CONSTRAINTS, type DragConstraint } from '../../src/three/geometry';
+import { DRAG_CONSTRAINTS, type DragConstraint } from '../../src/three/drag-constraints';
 import {
   buildLattice, DEFAULT_FRAME, matchingPreset, MAX_DEGREE, presetMoves, restPoint, splitMoves,
   type Frame, type Move, type PresetName,

@@ -9,6 +9,7 @@
  */
 import type { Vec3 } from '../math/types';
 import { add, cross, dot, length, normalize, scale, sub } from '../math/vec3';
+import type { DragConstraint } from './drag-constraints';
 
 /** Where the parts of an arrow go: a shaft then a conical head, from `from` along `direction`. */
 export interface ArrowLayout {
@@ -194,13 +195,8 @@ export function flatten(points: readonly Vec3[], out: Float32Array = new Float32
 
 // ---------------------------------------------------------------- dragging under a constraint
 
-/**
- * How a dragged point may move, as in three.js's TransformControls or Blender: along one world
- * axis (`x`, `y`, `z`), in one world plane (`xy`, `yz`, `zx`), or in the plane facing the camera
- * (`view`, free in the picture).
- */
-export type DragConstraint = 'x' | 'y' | 'z' | 'xy' | 'yz' | 'zx' | 'view';
-export const DRAG_CONSTRAINTS: readonly DragConstraint[] = ['x', 'y', 'z', 'xy', 'yz', 'zx', 'view'];
+// (the constraints' names are in drag-constraints.ts, which the lessons' pages import alone)
+export { DRAG_CONSTRAINTS, type DragConstraint } from './drag-constraints';
 
 const WORLD_AXES: Readonly<Record<'x' | 'y' | 'z', Vec3>> = { x: [1, 0, 0], y: [0, 1, 0], z: [0, 0, 1] };
 const PLANE_NORMALS: Readonly<Record<'xy' | 'yz' | 'zx', Vec3>> = { xy: [0, 0, 1], yz: [1, 0, 0], zx: [0, 1, 0] };
