@@ -27,6 +27,19 @@ export function tex(source: string, displayMode = false, where = ''): string {
   }
 }
 
+/**
+ * KaTeX's HTML as the page ships it: the MathML that screen readers read is kept, without what
+ * only a TeX copy tool would use (no KaTeX JavaScript reaches the page): the TeX source repeated
+ * in an `<annotation>`, the `<semantics>` wrapper left with one child, and the MathML namespace,
+ * which the HTML parser gives `<math>` anyway. Over a tenth of a lesson text's gzipped size.
+ */
+export function shippedKatex(html: string): string {
+  return html
+    .replace(/<annotation encoding="application\/x-tex">[^<]*<\/annotation>/g, '')
+    .replace(/<\/?semantics>/g, '')
+    .replace(/<math xmlns="http:\/\/www\.w3\.org\/1998\/Math\/MathML"/g, '<math');
+}
+
 /** What the rules know of where they are: the file and slot, for error messages. */
 interface RenderEnv {
   where: string;

@@ -3,11 +3,12 @@
  * - `import fr from './text.fr.md'` → `{ slots: Record<id, html> }` (see markdown.ts);
  * - `import formulas from './formulas.ts?tex'` → the module's default export (plain data, no
  *   imports) with every `{ tex }` → `{ html }` and every `{ matrix: string[][] }` → `{ html, rows, cols }`.
+ * Both ship KaTeX's HTML as `shippedKatex` trims it (the TeX annotation dropped, the MathML kept).
  */
 import { readFileSync } from 'node:fs';
 import ts from 'typescript';
 import type { Plugin } from 'vite';
-import { parseLessonText, tex, texMatrix } from './markdown.ts';
+import { parseLessonText, shippedKatex, tex, texMatrix } from './markdown.ts';
 
 export interface TexFormula {
   tex: string;
@@ -25,9 +26,9 @@ function typeset(value: unknown, where: string): unknown {
     const o = value as Record<string, unknown>;
     if (Array.isArray(o.matrix)) {
       const rows = o.matrix as string[][];
-      return { html: tex(texMatrix(rows, (o.prefix as string) ?? ''), true, where), rows: rows.length, cols: rows[0]?.length ?? 0 };
+      return { html: shippedKatex(tex(texMatrix(rows, (o.prefix as string) ?? ''), true, where)), rows: rows.length, cols: rows[0]?.length ?? 0 };
     }
-    if (typeof o.tex === 'string') return { html: tex(o.tex, o.display !== false, where) };
+    if (typeof o.tex === 'string') return { html: shippedKatex(tex(o.tex, o.display !== false, where)) };
     return Object.fromEntries(Object.entries(o).map(([k, v]) => [k, typeset(v, `${where}.${k}`)]));
   }
   return value;
@@ -42,7 +43,7 @@ export function lessonText(): Plugin {
       if (!file) return null;
       if (file.endsWith('.md') && query === undefined) {
         this.addWatchFile(file);
-        const slots = parseLessonText(readFileSync(file, 'utf8'), file);
+        const slots = Object.fromEntries(Object.entries(parseLessonText(readFileSync(file, 'utf8'), file)).map(([id, html]) => [id, shippedKatex(html)]));
         return { code: `export default ${JSON.stringify({ slots })};`, map: null };
       }
       if (query === 'tex') {

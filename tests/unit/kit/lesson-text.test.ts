@@ -3,7 +3,7 @@
 import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { parseLessonText, renderMarkdown, texMatrix, tex } from '../../../src/kit/build/markdown';
+import { parseLessonText, renderMarkdown, shippedKatex, texMatrix, tex } from '../../../src/kit/build/markdown';
 import { discoverLessons } from '../../../src/kit/build/lesson-pages';
 import { slotDifferences, textProblems, type LessonSpec } from '../../../src/kit/lesson';
 import type { ParamSpec } from '../../../src/kit/params';
@@ -127,6 +127,23 @@ describe('renderMarkdown: markdown-it with the math and live rules', () => {
     const slots = parseLessonText('<!-- slot: a -->\nopen $x\n<!-- slot: b -->\nclose $y$', 'f.md');
     expect(slots.a).toBe('<p>open $x</p>');
     expect(katexCount(slots.b!)).toBe(1);
+  });
+});
+
+describe('shippedKatex: the KaTeX HTML the page receives', () => {
+  it('drops the TeX annotation, the semantics wrapper and the namespace, and keeps the MathML and the HTML', () => {
+    const full = tex('\\frac{a}{b} < c_1', true);
+    const shipped = shippedKatex(full);
+    expect(shipped).not.toMatch(/annotation|semantics|xmlns/);
+    // the same MathML elements, in the same order, and the same visual HTML
+    const mathml = (html: string) => /<math[^>]*>([\s\S]*)<\/math>/.exec(html)![1]!.replace(/<\/?semantics>|<annotation[\s\S]*<\/annotation>/g, '');
+    expect(mathml(shipped)).toBe(mathml(full));
+    expect(shipped).toContain('<mfrac><mi>a</mi><mi>b</mi></mfrac><mo>&lt;</mo>');
+    expect(shipped.slice(shipped.indexOf('<span class="katex-html"'))).toBe(full.slice(full.indexOf('<span class="katex-html"')));
+    expect(shipped.length).toBeLessThan(full.length);
+  });
+  it('parsed as HTML, the <math> element is MathML', () => {
+    expect(shippedKatex(tex('x'))).toMatch(/^<span class="katex"><span class="katex-mathml"><math><mrow>/);
   });
 });
 
