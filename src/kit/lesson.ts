@@ -6,7 +6,6 @@
  */
 import type { Mat3, Mat4 } from '../math/types';
 import type { Lang } from './i18n';
-import { catalogueEntry } from './catalogue';
 import type { Label, ParamSpec, ParamValues } from './params';
 import type { Derive, LessonStore } from './store';
 import { exerciseSlots, type ExerciseSpec } from './exercises';
@@ -192,13 +191,13 @@ export function textProblems(spec: LessonSpec<readonly ParamSpec[], unknown>, fr
 }
 
 /**
- * Declare a lesson. Throws at load time on a declaration the page could not show: a slug the
- * catalogue does not list (the lesson's title and slides are its catalogue entry), a panel
+ * Declare a lesson. Throws at load time on a declaration the page could not show: a panel
  * formula that does not exist, duplicate names (the texts are checked when they load, and for
- * every lesson by tests/unit/kit/lesson-text.test.ts).
+ * every lesson by tests/unit/kit/lesson-text.test.ts). A slug the catalogue does not list (the
+ * lesson's title and slides are its catalogue entry) fails the build, which generates the page
+ * from that entry (build/lesson-pages.ts), and tests/unit/kit/lesson-pages.test.ts.
  */
 export function defineLesson<const S extends readonly ParamSpec[], M>(spec: LessonSpec<S, M>): LessonSpec<S, M> {
-  catalogueEntry(spec.slug); // throws for a lesson the catalogue does not list: its title and slides are there
   const problems: string[] = [];
   for (const p of spec.panels) {
     if (p.formula && !(p.formula in spec.formulas)) problems.push(`panel ${p.name}: no formula "${p.formula}"`);

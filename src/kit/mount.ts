@@ -21,7 +21,7 @@ import { missingSlots, type LessonSpec, type PagePart, type PagePartHandle, type
 import { createStore, type LessonStore, type StoreChange, type StoreState } from './store';
 import { createUrlWriter, readUrl, urlQuery } from './url-sync';
 import { keyAction } from './steps';
-import { catalogueEntry } from './catalogue';
+import { lessonTitle } from './dom/lesson-title';
 import { buildControls } from './dom/controls';
 import { buildPanels, type MatrixView } from './dom/panels';
 import { buildLayout } from './dom/layout';
@@ -224,10 +224,10 @@ export async function mountLesson<const S extends readonly ParamSpec[], M>(spec:
     strings = ui[lang];
     text = texts[lang]!;
     document.documentElement.lang = lang;
-    document.title = `${catalogueEntry(spec.slug).title[lang]} — ${strings.siteTitle}`;
+    document.title = `${lessonTitle(lang)} — ${strings.siteTitle}`;
     L.homeLink.textContent = strings.siteTitle;
     L.homeLink.setAttribute('href', `../../?lang=${lang}`);
-    L.title.textContent = catalogueEntry(spec.slug).title[lang];
+    L.title.textContent = lessonTitle(lang);
     L.langButton.textContent = strings.switchTo;
     L.langButton.setAttribute('lang', lang === 'fr' ? 'en' : 'fr');
     L.presentButton.textContent = present ? strings.presentOff : strings.presentOn;

@@ -11,6 +11,7 @@ import { resolve, sep } from 'node:path';
 import type { Plugin, ViteDevServer } from 'vite';
 import { catalogueEntry, type CatalogueEntry } from '../catalogue.ts';
 import { langBootScript, languages, ui, type Lang, type PageHead } from '../i18n.ts';
+import { LESSON_TITLE_META } from '../dom/lesson-title.ts';
 
 /**
  * Every lesson folder, found on disk, never listed by hand: a folder of `dir` with a
@@ -55,7 +56,9 @@ function escapeHtml(s: string): string {
  * A lesson's whole HTML page: the French head, the language boot script (which switches the
  * head to English when English is chosen, then removes itself: the page's DOM holds no inline
  * script, so one that appears was injected), the noscript sentence and the module script of
- * the lesson's `main.ts`; the kit builds the rest.
+ * the lesson's `main.ts`; the kit builds the rest. The lesson's title in each language is in a
+ * `<meta name="lesson-title" lang>` (read by dom/lesson-title.ts), so the page's JavaScript does
+ * not carry the whole catalogue.
  * @param entry the lesson's catalogue entry
  * @returns the page, as Vite is given it (the script path relative to the page)
  */
@@ -70,7 +73,8 @@ export function lessonPageHtml(entry: CatalogueEntry): string {
     <meta name="theme-color" content="#14213d" />
     <link rel="icon" href="${ICON}" />
     <title>${escapeHtml(heads.fr.title)}</title>
-    <script>${langBootScript(heads)};document.currentScript.remove()</script>
+${languages.map((l) => `    <meta name="${LESSON_TITLE_META}" lang="${l}" content="${escapeHtml(entry.title[l])}" />
+`).join('')}    <script>${langBootScript(heads)};document.currentScript.remove()</script>
   </head>
   <body>
     <noscript>Cette leçon a besoin de JavaScript. <span lang="en">This lesson needs JavaScript.</span></noscript>

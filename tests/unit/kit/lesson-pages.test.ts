@@ -9,6 +9,7 @@ import { afterAll, describe, expect, it } from 'vitest';
 import { catalogue, catalogueEntry, type CatalogueEntry } from '../../../src/kit/catalogue';
 import { discoverLessons, lessonHead, lessonInputs, lessonPageHtml, plainText } from '../../../src/kit/build/lesson-pages';
 import { languages, ui, type Lang } from '../../../src/kit/i18n';
+import { lessonTitle } from '../../../src/kit/dom/lesson-title';
 
 const lessonsDir = resolve(import.meta.dirname, '../../../lessons');
 const slugs = discoverLessons(lessonsDir, []);
@@ -115,6 +116,19 @@ describe('the catalogue is the one source of every lesson page', () => {
         expect(headAfterBoot(html, { browser: [lang === 'fr' ? 'fr-CA' : 'en-GB'] })).toEqual(expected);
       });
     }
+
+    it(`${slug}: states its title in each language for the page's script (dom/lesson-title.ts), as the catalogue writes it`, () => {
+      // a document that answers the meta selectors from the generated HTML, decoded as a parser would
+      const doc = {
+        querySelector(selector: string) {
+          const m = /^meta\[name="([^"]+)"\]\[lang="([^"]+)"\]$/.exec(selector);
+          const found = m && new RegExp(`<meta name="${m[1]}" lang="${m[2]}" content="([^"]*)" />`).exec(html);
+          return found ? { content: decode(found[1]!) } : null;
+        },
+      } as unknown as Document;
+      for (const lang of languages) expect(lessonTitle(lang, doc)).toBe(entry.title[lang]);
+      expect(() => lessonTitle('en', { querySelector: () => null } as unknown as Document)).toThrow(/lesson-title/);
+    });
 
     it(`${slug}: shows French to a visitor with no known language, and ?lang= wins over the rest`, () => {
       expect(headAfterBoot(html, { browser: ['de-DE'] }).lang).toBe('fr');
