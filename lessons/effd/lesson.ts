@@ -10,7 +10,8 @@
  * Geometry, merges, presets and the box mapping are in model.ts (shared with the scene).
  */
 import { defineLesson } from '../../src/kit/lesson';
-import { choice, lattice, length, vec3 } from '../../src/kit/params';
+import { choice, length, vec3 } from '../../src/kit/params';
+import { lattice } from '../../src/kit/params/lattice';
 import { formatNumber, formatVector } from '../../src/kit/format';
 import { canonicalMoves, HEIGHT, L, M, N, PRESETS, presetMoves, RADIUS, sameMoves } from './model';
 import { compute, DEFAULTS, type EffdParams } from './compute';

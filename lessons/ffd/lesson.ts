@@ -14,7 +14,8 @@ import { bernsteinWeights, controlPoint, deformPoint, localCoords } from '../../
 import { add, sub } from '../../src/math/vec3';
 import type { Vec3 } from '../../src/math/types';
 import { defineLesson } from '../../src/kit/lesson';
-import { choice, integer, lattice, vec3 } from '../../src/kit/params';
+import { choice, integer, vec3 } from '../../src/kit/params';
+import { lattice } from '../../src/kit/params/lattice';
 import { formatNumber, formatVector } from '../../src/kit/format';
 import type { Lang } from '../../src/kit/i18n';
 import { DRAG_CONSTRAINTS, type DragConstraint } from '../../src/three/drag-constraints';

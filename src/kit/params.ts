@@ -29,15 +29,13 @@
  * is the empty chain.
  */
 import type { Quat, Vec3 } from '../math/types';
-import { angleSpec, type AngleSpec } from './params/angle';
-import { lengthSpec, type LengthSpec } from './params/length';
-import { integerSpec, type IntegerSpec } from './params/integer';
-import { choiceSpec, type ChoiceOption, type ChoiceSpec } from './params/choice';
-import { vec3Spec, type Vec3Spec } from './params/vec3';
-import { quaternionSpec, type QuaternionSpec } from './params/quaternion';
-import { chainSpec, type ChainOp, type ChainSpec, type ChainStep } from './params/chain';
-import { latticeSpec, type LatticeMoves, type LatticeSpec } from './params/lattice';
-import { kindOf, type ParamSpec } from './params/registry';
+import { angleKind, angleSpec, type AngleSpec } from './params/angle';
+import { lengthKind, lengthSpec, type LengthSpec } from './params/length';
+import { integerKind, integerSpec, type IntegerSpec } from './params/integer';
+import { choiceKind, choiceSpec, type ChoiceOption, type ChoiceSpec } from './params/choice';
+import { vec3Kind, vec3Spec, type Vec3Spec } from './params/vec3';
+import { quaternionKind, quaternionSpec, type QuaternionSpec } from './params/quaternion';
+import { kindOf, registerKind, type KindModules, type ParamSpec } from './params/registry';
 import type { Label } from './params/kind';
 import { frenchTypography } from './typography';
 
@@ -48,10 +46,10 @@ export type { IntegerSpec } from './params/integer';
 export type { ChoiceOption, ChoiceSpec } from './params/choice';
 export type { Vec3Spec } from './params/vec3';
 export type { QuaternionSpec } from './params/quaternion';
-export type { ChainField, ChainOp, ChainSpec, ChainStep } from './params/chain';
-export { chainOp } from './params/chain';
-export type { LatticeMove, LatticeMoves, LatticeSpec } from './params/lattice';
-export { latticeMoveAt, withLatticeMove } from './params/lattice';
+export type { ChainField, ChainOp, ChainSpec, ChainStep } from './params/chain-spec';
+export { chainOp } from './params/chain-spec';
+export type { LatticeMove, LatticeMoves, LatticeSpec } from './params/lattice-spec';
+export { latticeMoveAt, withLatticeMove } from './params/lattice-spec';
 export type { ParamSpec } from './params/registry';
 
 /** The value type of one declaration: number, the choice's union of values, Vec3, Quat or a list of chain steps. */
@@ -118,7 +116,7 @@ export function angle<N extends string>(
   label: Label,
   o: { min: number; max: number; step: number; default: number; wrap?: boolean },
 ): AngleSpec<N> {
-  return checked(angleSpec(name, label, o));
+  return checked(angleKind, angleSpec(name, label, o));
 }
 
 /**
@@ -131,7 +129,7 @@ export function length<N extends string>(
   label: Label,
   o: { min: number; max: number; step: number; default: number; unit?: string },
 ): LengthSpec<N> {
-  return checked(lengthSpec(name, label, o));
+  return checked(lengthKind, lengthSpec(name, label, o));
 }
 
 /**
@@ -140,7 +138,7 @@ export function length<N extends string>(
  * @throws RangeError on an invalid declaration (bounds or default not integers)
  */
 export function integer<N extends string>(name: N, label: Label, o: { min: number; max: number; default: number }): IntegerSpec<N> {
-  return checked(integerSpec(name, label, o));
+  return checked(integerKind, integerSpec(name, label, o));
 }
 
 /**
@@ -153,7 +151,7 @@ export function choice<N extends string, const V extends string>(
   label: Label,
   o: { options: readonly ChoiceOption<V>[]; default: NoInfer<V> },
 ): ChoiceSpec<N, V> {
-  return checked(choiceSpec<N, V>(name, label, o));
+  return checked(choiceKind, choiceSpec<N, V>(name, label, o));
 }
 
 /**
@@ -167,7 +165,7 @@ export function vec3<N extends string>(
   label: Label,
   o: { min: number | Vec3; max: number | Vec3; step: number; default: Vec3; direction?: boolean; shown?: readonly [string, string, string] },
 ): Vec3Spec<N> {
-  return checked(vec3Spec(name, label, o));
+  return checked(vec3Kind, vec3Spec(name, label, o));
 }
 
 /**
@@ -181,39 +179,12 @@ export function quaternion<N extends string>(
   label: Label,
   o: { min: number | Quat; max: number | Quat; step: number; default: Quat; allowZero?: boolean },
 ): QuaternionSpec<N> {
-  return checked(quaternionSpec(name, label, o));
+  return checked(quaternionKind, quaternionSpec(name, label, o));
 }
 
-/**
- * A chain of steps: a list the learner edits (adds, removes, reorders), `T(1,0,0);Rz(30)` in the URL.
- * @example chain('chain', { fr: 'Transformations', en: 'Transformations' }, {
- *   ops: [{ id: 'T', label: …, fields: [{ name: 'x', label: …, min: -5, max: 5, step: 0.1, default: 0 }, …] }, …],
- *   maxLength: 5, default: [{ op: 'T', args: [1, 0, 0] }] })
- * @throws RangeError on an invalid declaration (no ops, duplicate or malformed ids, a bad field,
- *   lengths not integers with 0 ≤ minLength ≤ maxLength and maxLength ≥ 1, a default that is not a valid chain)
- */
-export function chain<N extends string>(
-  name: N,
-  label: Label,
-  o: { ops: readonly ChainOp[]; maxLength: number; minLength?: number; default: readonly ChainStep[]; prefix?: string },
-): ChainSpec<N> {
-  return checked(chainSpec(name, label, o));
-}
-
-/**
- * The moved control points of a lattice, `P=i,j,k,dx,dy,dz;…` in the URL (indices from 0, each
- * point's displacement from its rest position); only moved points are listed, sorted, none zero.
- * `maxIndex` bounds i, j, k; each component lies in [−range, range] on the step grid.
- * @example lattice('P', { fr: 'Points de contrôle', en: 'Control points' }, { maxIndex: [5, 5, 5], range: 10, step: 0.001 })
- * @throws RangeError on an invalid declaration (maxIndex not integers ≥ 1, a bad range or step, a default that is not a valid lattice)
- */
-export function lattice<N extends string>(
-  name: N,
-  label: Label,
-  o: { maxIndex: readonly [number, number, number]; range: number; step: number; maxMoves?: number; default?: LatticeMoves },
-): LatticeSpec<N> {
-  return checked(latticeSpec(name, label, o));
-}
+// The builders of the kinds only some lessons use, `chain()` and `lattice()`, are in their kind's
+// module (params/chain.ts, params/lattice.ts), which a lesson imports itself: so only its page
+// holds that kind's control.
 
 // ---------------------------------------------------------------------------------------
 // Values
@@ -327,8 +298,13 @@ function fail(spec: ParamSpec, why: string): never {
   throw new RangeError(`parameter '${spec.name}': ${why}`);
 }
 
-// Validates a declaration (its name here, the rest by its kind) and freezes it.
-function checked<P extends ParamSpec>(spec: P): P {
+/**
+ * A declaration as a builder returns it: its kind's module registered, the declaration validated
+ * (its name here, the rest by its kind) and frozen. For the builders outside this file.
+ * @throws RangeError on an invalid declaration
+ */
+export function checked<P extends ParamSpec>(module: KindModules[P['kind']], spec: P): P {
+  registerKind(spec.kind, module);
   if (!NAME.test(spec.name)) fail(spec, 'a name is a letter then letters, digits or _');
   if (RESERVED_NAMES.includes(spec.name)) fail(spec, 'the name is reserved by the kit');
   const kind = kindOf(spec);

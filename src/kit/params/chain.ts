@@ -4,12 +4,15 @@
  * wrapped, snapped). A step that cannot be read (unknown operation, wrong count, not a number)
  * or beyond the maximum length is dropped with an 'invalid' notice; a text none of whose steps
  * can be read, or one left with fewer steps than the minimum, takes the default. The empty text
- * is the empty chain. Its range is that of its LENGTH.
+ * is the empty chain. Its range is that of its LENGTH. Its builder `chain()` is here, not in the
+ * facade (../params.ts): the lesson that declares a chain imports it from this module, so only
+ * its page holds the chain's editor.
  */
 import { shortest } from '../format';
 import { buildChainControl } from '../dom/chain-control';
-import { fitNumber, MAX_NUMBER_TEXT, readNumber, type ParamKind, type Status } from './kind';
-import { chainOp, type ChainSpec, type ChainStep } from './chain-spec';
+import { fitNumber, MAX_NUMBER_TEXT, readNumber, type Label, type ParamKind, type Status } from './kind';
+import { chainOp, chainSpec, type ChainOp, type ChainSpec, type ChainStep } from './chain-spec';
+import { checked } from '../params';
 
 export { chainOp, chainSpec, type ChainField, type ChainOp, type ChainSpec, type ChainStep } from './chain-spec';
 
@@ -89,3 +92,19 @@ export const chainKind: ParamKind<ChainSpec> = {
   same: sameSteps,
   control: (spec, ctx) => buildChainControl(spec, ctx, (steps) => chainKind.fit(spec, steps).value),
 };
+
+/**
+ * A chain of steps: a list the learner edits (adds, removes, reorders), `T(1,0,0);Rz(30)` in the URL.
+ * @example chain('chain', { fr: 'Transformations', en: 'Transformations' }, {
+ *   ops: [{ id: 'T', label: …, fields: [{ name: 'x', label: …, min: -5, max: 5, step: 0.1, default: 0 }, …] }, …],
+ *   maxLength: 5, default: [{ op: 'T', args: [1, 0, 0] }] })
+ * @throws RangeError on an invalid declaration (no ops, duplicate or malformed ids, a bad field,
+ *   lengths not integers with 0 ≤ minLength ≤ maxLength and maxLength ≥ 1, a default that is not a valid chain)
+ */
+export function chain<N extends string>(
+  name: N,
+  label: Label,
+  o: { ops: readonly ChainOp[]; maxLength: number; minLength?: number; default: readonly ChainStep[]; prefix?: string },
+): ChainSpec<N> {
+  return checked(chainKind, chainSpec(name, label, o));
+}

@@ -15,13 +15,16 @@
  *
  * The kind knows neither the lattice's degrees (l, m, n are other parameters) nor which points
  * a lesson merges: dropping points beyond the current degrees and writing a merged point under
- * one name are the lesson's `derive`.
+ * one name are the lesson's `derive`. Its builder `lattice()` is here, not in the facade
+ * (../params.ts): the lessons that declare a lattice import it from this module, so only their
+ * pages hold the lattice's editor.
  */
 import type { Vec3 } from '../../math/types';
 import { shortest } from '../format';
 import { buildLatticeControl } from '../dom/lattice-control';
-import { fitNumber, MAX_NUMBER_TEXT, rangeProblem, readNumber, type ParamKind, type Status } from './kind';
-import { freezeMoves, type LatticeMove, type LatticeSpec } from './lattice-spec';
+import { fitNumber, MAX_NUMBER_TEXT, rangeProblem, readNumber, type Label, type ParamKind, type Status } from './kind';
+import { freezeMoves, latticeSpec, type LatticeMove, type LatticeMoves, type LatticeSpec } from './lattice-spec';
+import { checked } from '../params';
 
 export { latticeMoveAt, latticeSpec, withLatticeMove, type LatticeMove, type LatticeMoves, type LatticeSpec } from './lattice-spec';
 
@@ -92,3 +95,18 @@ export const latticeKind: ParamKind<LatticeSpec> = {
   same: sameMoves,
   control: (spec, ctx) => buildLatticeControl(spec, ctx, latticeKind),
 };
+
+/**
+ * The moved control points of a lattice, `P=i,j,k,dx,dy,dz;…` in the URL (indices from 0, each
+ * point's displacement from its rest position); only moved points are listed, sorted, none zero.
+ * `maxIndex` bounds i, j, k; each component lies in [−range, range] on the step grid.
+ * @example lattice('P', { fr: 'Points de contrôle', en: 'Control points' }, { maxIndex: [5, 5, 5], range: 10, step: 0.001 })
+ * @throws RangeError on an invalid declaration (maxIndex not integers ≥ 1, a bad range or step, a default that is not a valid lattice)
+ */
+export function lattice<N extends string>(
+  name: N,
+  label: Label,
+  o: { maxIndex: readonly [number, number, number]; range: number; step: number; maxMoves?: number; default?: LatticeMoves },
+): LatticeSpec<N> {
+  return checked(latticeKind, latticeSpec(name, label, o));
+}

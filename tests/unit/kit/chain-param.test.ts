@@ -2,8 +2,9 @@
 // validated step by step, with a maximum length; unreadable steps are dropped with a notice.
 import fc from 'fast-check';
 import { describe, expect, expectTypeOf, it } from 'vitest';
+import { chain } from '../../../src/kit/params/chain';
 import {
-  chain, chainOp, clampValue, defaults, isDefault, parseParam, parseParams, paramToString, serializeParams,
+  chainOp, clampValue, defaults, isDefault, parseParam, parseParams, paramToString, serializeParams,
   type ChainStep, type ParamValues,
 } from '../../../src/kit/params';
 

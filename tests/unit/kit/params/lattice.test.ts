@@ -3,8 +3,9 @@
 // dropped with a notice, points at rest are left out, and the list is kept sorted.
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
+import { lattice } from '../../../../src/kit/params/lattice';
 import {
-  clampValue, isDefault, lattice, latticeMoveAt, parseParam, parseParams, paramToString, serializeParams, withLatticeMove,
+  clampValue, isDefault, latticeMoveAt, parseParam, parseParams, paramToString, serializeParams, withLatticeMove,
   type LatticeMoves,
 } from '../../../../src/kit/params';
 
