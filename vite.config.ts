@@ -48,21 +48,61 @@ function coursePage(): Plugin {
   };
 }
 
+/**
+ * The 3D view's worker (src/runtime/worker.ts) built as one more entry of the site's own bundle,
+ * not as a bundle apart: its chunks are the pages' chunks, so what both run (a lesson's maths,
+ * its scene module, three.js for the main-thread fallback) is downloaded once, and a chunk the
+ * page has loaded is in the browser's cache when the worker imports it.
+ * The page gets the worker's address from `virtual:scene-worker` (src/env.d.ts).
+ */
+function sceneWorker(): Plugin {
+  const id = 'virtual:scene-worker';
+  const file = resolve(root, 'src/runtime/worker.ts');
+  let ref = '';
+  let build = false;
+  return {
+    name: 'scene-worker',
+    configResolved(config) {
+      build = config.command === 'build';
+    },
+    buildStart() {
+      if (build) ref = this.emitFile({ type: 'chunk', id: file, name: WORKER_CHUNK });
+    },
+    resolveId: (source) => (source === id ? '\0' + id : null),
+    load(loaded) {
+      if (loaded !== '\0' + id) return null;
+      // in dev the worker is served as a module like any other
+      return build ? `export default import.meta.ROLLUP_FILE_URL_${ref};` : `export default new URL('/src/runtime/worker.ts?worker_file&type=module', import.meta.url).href;`;
+    },
+  };
+}
+/** What always loads together with three.js: the view, the host and the orbit controls. */
+const VIEW_CHUNK = /\/node_modules\/three\/(build|examples\/jsm\/controls)\/|\/src\/three\/viewport\.ts$|\/src\/runtime\/host\.ts$/;
+/** The worker's chunk name: its dynamic imports (the scene modules) must not preload with <link>, a worker has no document. */
+const WORKER_CHUNK = 'scene-worker';
+
 // The lessons' pages are generated from the catalogue (lesson-pages.ts): these inputs exist only there.
 const input: Record<string, string> = { index: resolve(root, 'index.html'), course: resolve(root, 'course/index.html'), ...lessonInputs(root, lessons) };
 
 export default defineConfig({
   // Relative base: the built site works from any sub-folder (GitHub Pages, a course server, file shares).
   base: './',
-  plugins: [lessonText(), lessonPages(root), homePage(), coursePage()],
-  // The 3D view renders in a module worker (src/three/worker.ts) that loads one scene chunk of
-  // many: ES output is what allows code splitting in a worker.
-  worker: { format: 'es', plugins: () => [lessonText()] },
+  plugins: [lessonText(), lessonPages(root), homePage(), coursePage(), sceneWorker()],
   build: {
     target: 'es2022',
     // three.js is one ~570 kB chunk (141 kB gzipped), loaded after the formulas are on screen
     chunkSizeWarningLimit: 800,
-    rollupOptions: { input },
+    rollupOptions: {
+      input,
+      // three.js, its orbit controls and the view that runs them (src/three/viewport.ts, the host) in
+      // one chunk, for the worker and the main-thread fallback alike: split by what each scene
+      // imports, they would gzip larger and cost more requests. Its addons a few scenes use (the
+      // teapot) stay in their chunks.
+      output: { manualChunks: (id) => (VIEW_CHUNK.test(id) ? 'three' : undefined) },
+    },
+    modulePreload: {
+      resolveDependencies: (_url, deps, { hostId }) => (hostId.includes(`/${WORKER_CHUNK}-`) ? [] : deps),
+    },
   },
   preview: { port: 4173, strictPort: false },
 });

@@ -8,3 +8,8 @@ declare module '*?tex' {
   const formulas: Record<string, { html: string; rows?: number; cols?: number }>;
   export default formulas;
 }
+declare module 'virtual:scene-worker' {
+  /** The address of the 3D view's worker module (src/runtime/worker.ts), built in the site's bundle (vite.config.ts). */
+  const url: string;
+  export default url;
+}

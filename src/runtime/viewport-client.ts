@@ -17,6 +17,7 @@ import type { FromHost, ToHost } from './host';
 import { FORWARDED_EVENTS, type ForwardedEvent } from './event-proxy';
 import type { Caption, SceneModule } from './scene';
 import type { ToWorker } from './worker';
+import sceneWorkerUrl from 'virtual:scene-worker';
 
 export type HostStatus = Extract<FromHost, { type: 'status' }>['status'];
 
@@ -146,7 +147,7 @@ export const startViewportClient: StartSceneClient = <M>(o: ViewportClientOption
     }
 
     // ---- in a worker ----------------------------------------------------------------------
-    let worker: Worker | null = new Worker(new URL('./worker.ts', import.meta.url), { type: 'module', name: `scene-${o.slug}` });
+    let worker: Worker | null = new Worker(sceneWorkerUrl, { type: 'module', name: `scene-${o.slug}` });
     const post = (w: Worker, message: ToWorker<M>, transfer: Transferable[] = []) => w.postMessage(message, transfer);
     let answered = false;
     const offscreen = canvas.transferControlToOffscreen();
