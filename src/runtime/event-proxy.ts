@@ -1,9 +1,9 @@
 /**
  * In a worker there is no canvas element to listen to: the page forwards its canvas's pointer
  * and wheel events (src/runtime/viewport-client.ts) and this proxy replays them to the listeners that
- * OrbitControls and drag.ts registered, with the parts of HTMLElement they read: the size,
+ * the orbit control (src/three/orbit.ts) and drag.ts registered, with the parts of HTMLElement they read: the size,
  * `getBoundingClientRect`, pointer capture, `style.cursor` and an `ownerDocument` that receives
- * the moves and releases (OrbitControls listens to those on the document).
+ * the moves and releases.
  *
  * Coordinates: the page sends clientX/clientY relative to the canvas's top-left corner, so the
  * proxy's rectangle starts at (0, 0) and scrolling the page never needs a message.

@@ -119,7 +119,7 @@ export function setCameraFromFrame(camera: Camera, eye: Vec3, U: Vec3, V: Vec3, 
   const basis = new Matrix4().makeBasis(u, v, back);
   camera.quaternion.setFromRotationMatrix(basis);
   camera.position.set(eye[0], eye[1], eye[2]);
-  // Keep camera.up consistent with the z-up world (OrbitControls or lookAt may read it later).
+  // Keep camera.up consistent with the z-up world (the orbit control or lookAt may read it later).
   camera.up.set(0, 0, 1);
   camera.updateMatrixWorld(true);
   return true;

@@ -88,7 +88,7 @@ export function enableDragging(viewport: Viewport, handles: readonly DragHandle[
     const handle = pick(e);
     if (!handle) return;
     e.preventDefault();
-    e.stopImmediatePropagation(); // keep OrbitControls from starting an orbit
+    e.stopImmediatePropagation(); // keep the orbit control from starting an orbit
     active = handle;
     pointerId = e.pointerId;
     canvas.setPointerCapture(e.pointerId);
@@ -145,7 +145,7 @@ export interface DragListeners {
 /**
  * Listen to a drag's pointer events on a canvas (or its event proxy in the worker); returns the
  * function that stops listening. The press is heard in the capture phase, so a handle is tested
- * before OrbitControls' own pointerdown listener.
+ * before the orbit control's own pointerdown listener.
  */
 export function listenToDrags(canvas: HTMLElement, on: DragListeners): () => void {
   const ends = ['pointerup', 'pointercancel', 'lostpointercapture'] as const;

@@ -323,7 +323,7 @@ export function enableLatticeDragging(viewport: Viewport, options: LatticeDragOp
     const h = pickHandle(viewport, handles, ndc, e.pointerType === 'touch' ? PICK_RADIUS.touch : PICK_RADIUS.precise);
     if (h === null) return;
     e.preventDefault();
-    e.stopImmediatePropagation(); // keep OrbitControls from starting an orbit
+    e.stopImmediatePropagation(); // keep the orbit control from starting an orbit
     const start = handles.position(h);
     const constraint = options.constraint();
     // where the grabbing ray meets the line or plane: the handle moves by the pointer's displacement from there

@@ -10,7 +10,7 @@
  *
  * Traps:
  * - z-up: `Object3D.DEFAULT_UP` is y and global, so it is left alone; every camera made here
- *   (and by `createCamera`) sets `camera.up = (0, 0, 1)` instead. OrbitControls reads `up`
+ *   (and by `createCamera`) sets `camera.up = (0, 0, 1)` instead. The orbit control reads `up`
  *   when it is constructed, so the up vector is set first.
  * - View rectangles are in CSS pixels measured from the BOTTOM-left corner (WebGL's
  *   convention, that of `renderer.setViewport`), not from the top-left like the DOM.
@@ -22,7 +22,7 @@ import {
   Color, PerspectiveCamera, Scene, SRGBColorSpace, WebGLRenderer,
   type ColorRepresentation, type Material, type Mesh, type Object3D, type OrthographicCamera, type Texture,
 } from 'three';
-import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+import { OrbitControl } from './orbit';
 import type { Vec3 } from '../math/types';
 
 /** Clear colour of the 3D views: a cool light grey that frames the scene on the light page. */
@@ -95,7 +95,7 @@ export interface ViewportOptions {
  */
 export interface ViewportTarget {
   readonly canvas: HTMLCanvasElement | OffscreenCanvas;
-  /** Pointer/wheel events, `getBoundingClientRect`, pointer capture and `style.cursor` (OrbitControls and drag.ts use these). */
+  /** Pointer/wheel events, `getBoundingClientRect`, pointer capture and `style.cursor` (the orbit control, orbit.ts, and drag.ts use these). */
   readonly element: HTMLElement;
   size(): { width: number; height: number; pixelRatio: number };
   /** Call `listener` whenever the size or the pixel ratio changes; returns a function that stops. */
@@ -135,8 +135,8 @@ export interface Viewport {
   readonly scene: Scene;
   /** The main perspective camera, orbited by `controls`. */
   readonly camera: PerspectiveCamera;
-  /** OrbitControls on `camera`, or null with `controls: false`. */
-  readonly controls: OrbitControls | null;
+  /** The orbit control on `camera` (orbit.ts), or null with `controls: false`. */
+  readonly controls: OrbitControl | null;
   /** The main camera over the whole canvas: the default (and first) view. */
   readonly mainView: View;
   /** The views drawn each frame, in order (later ones over earlier ones). */
@@ -389,10 +389,9 @@ export function createViewport(target: ViewportTarget, options: ViewportOptions 
   let homePosition: Vec3 = options.position ?? DEFAULT_CAMERA_POSITION;
   let homeTarget: Vec3 = options.target ?? [0, 0, 0];
 
-  let controls: OrbitControls | null = null;
+  let controls: OrbitControl | null = null;
   if (options.controls !== false) {
-    controls = new OrbitControls(camera, element); // after camera.up = +z: it reads up now
-    controls.enableDamping = false; // damping needs a continuous loop; we render on demand
+    controls = new OrbitControl(camera, element); // after camera.up = +z: it reads up now
     controls.minDistance = options.minDistance ?? 1;
     controls.maxDistance = options.maxDistance ?? 200;
     controls.target.set(homeTarget[0], homeTarget[1], homeTarget[2]);
