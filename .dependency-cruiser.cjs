@@ -32,9 +32,9 @@ module.exports = {
     {
       name: 'not-to-unresolvable',
       severity: 'error',
-      comment: 'An import the checker cannot resolve escapes every other rule.',
+      comment: 'An import the checker cannot resolve escapes every other rule. (virtual:scene-worker is the worker\'s address, made by vite.config.ts.)',
       from: {},
-      to: { couldNotResolve: true },
+      to: { couldNotResolve: true, pathNot: '^virtual:scene-worker$' },
     },
     {
       name: 'math-imports-nothing',
@@ -74,7 +74,7 @@ module.exports = {
       severity: 'error',
       comment: 'src/runtime is the one place that knows the lessons\' scene modules; nothing else of a lesson.',
       from: { path: '^src/runtime/' },
-      to: { pathNot: ['^src/(runtime|kit|three|math)/', '^lessons/[^/]+/scene\\.ts$', pkg('three')] },
+      to: { pathNot: ['^src/(runtime|kit|three|math)/', '^lessons/[^/]+/scene\\.ts$', pkg('three'), '^virtual:scene-worker$'] },
     },
     {
       name: 'lesson-imports-kit-three-runtime-math',
