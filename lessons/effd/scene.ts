@@ -16,7 +16,7 @@
 import { DirectionalLight, MeshStandardMaterial, PerspectiveCamera, Scene, DoubleSide, Color } from 'three';
 import { defineScene } from '../../src/runtime/scene';
 import type { Lang } from '../../src/kit/i18n';
-import { createGroundGrid, createLights, createPointMarker } from '../../src/three/helpers';
+import { createGroundGrid, createLights, createPointMarker } from '../../src/three/markers';
 import { splitRect, VIEWPORT_BACKGROUND, type View } from '../../src/three/viewport';
 import { createLatticeHandles } from '../../src/three/lattice';
 import { createDeformedMesh, type DeformedMesh } from '../../src/three/deformed-mesh';

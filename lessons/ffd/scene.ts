@@ -12,7 +12,7 @@
  */
 import { LineDashedMaterial, Vector3 } from 'three';
 import { defineScene } from '../../src/runtime/scene';
-import { createGroundGrid, createLights, createPointMarker } from '../../src/three/helpers';
+import { createGroundGrid, createLights, createPointMarker } from '../../src/three/markers';
 import { createSegments, type Segment } from '../../src/three/segments';
 import { createDeformedMesh, type DeformedMesh } from '../../src/three/deformed-mesh';
 import { teapotMesh } from '../../src/three/teapot';

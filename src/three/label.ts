@@ -24,9 +24,10 @@
  */
 import { CanvasTexture, Sprite, SpriteMaterial, SRGBColorSpace, Vector3, Vector4, type Camera, type WebGLRenderer } from 'three';
 import type { Vec3 } from '../math/types';
+import { LABEL_INK } from './colors';
 
-/** The site's text colour (`--ink` in src/styles/base.css). */
-export const LABEL_INK = '#14213d';
+// the site's text colour (`--ink` in src/styles/base.css), in colors.ts
+export { LABEL_INK };
 /** The default font stack, that of the page (`--font`). */
 export const LABEL_FONT = "system-ui, -apple-system, 'Segoe UI', Roboto, 'Noto Sans', 'DejaVu Sans', sans-serif";
 

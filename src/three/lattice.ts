@@ -20,7 +20,7 @@ import {
 } from 'three';
 import type { Vec3 } from '../math/types';
 import type { Helper } from './helper';
-import { AXIS_COLORS } from './helpers';
+import { AXIS_COLORS } from './colors';
 import { listenToDrags, overOtherView, toNdc, type Dragging } from './drag';
 import { constrainedHit, type DragConstraint } from './geometry';
 import type { Viewport } from './viewport';
