@@ -3,7 +3,7 @@
  *   import { createViewport, createAxes, createTeapot, toMatrix4 } from '../../src/three';
  * (Re-exports only; bundlers keep just what a page uses.)
  * - convert.ts: src/math values <-> three.js math objects, cameras from the slides' frames;
- * - viewport.ts: the page's one renderer, scene, orbiting camera and split views;
+ * - viewport.ts: the page's one renderer, scene, orbiting camera (orbit.ts) and split views;
  * - helpers.ts / label.ts: axes, frames, frustum, grid, lights, arrows, points, arcs, labels;
  * - teapot.ts: the Utah teapot, lit or as a plain mesh (its own chunk: only the scenes that show it);
  * - segments.ts: lines whose points change (point pairs, polylines);
@@ -12,6 +12,7 @@
  */
 export * from './convert';
 export * from './viewport';
+export * from './orbit';
 export * from './helpers';
 export * from './teapot';
 export * from './segments';
