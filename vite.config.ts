@@ -76,8 +76,8 @@ function sceneWorker(): Plugin {
     },
   };
 }
-/** What always loads together with three.js: the view, the host and the orbit controls. */
-const VIEW_CHUNK = /\/node_modules\/three\/(build|examples\/jsm\/controls)\/|\/src\/three\/viewport\.ts$|\/src\/runtime\/host\.ts$/;
+/** What always loads together with three.js: the view, its orbit control and the host. */
+const VIEW_CHUNK = /\/node_modules\/three\/build\/|\/src\/three\/(viewport|orbit)\.ts$|\/src\/runtime\/host\.ts$/;
 /** The worker's chunk name: its dynamic imports (the scene modules) must not preload with <link>, a worker has no document. */
 const WORKER_CHUNK = 'scene-worker';
 
@@ -90,11 +90,11 @@ export default defineConfig({
   plugins: [lessonText(), lessonPages(root), homePage(), coursePage(), sceneWorker()],
   build: {
     target: 'es2022',
-    // three.js is one ~570 kB chunk (141 kB gzipped), loaded after the formulas are on screen
+    // three.js and the view are one ~560 kB chunk (135 kB gzipped at level 9), loaded after the formulas are on screen
     chunkSizeWarningLimit: 800,
     rollupOptions: {
       input,
-      // three.js, its orbit controls and the view that runs them (src/three/viewport.ts, the host) in
+      // three.js, the view that runs it (src/three/viewport.ts, orbit.ts, the host) in
       // one chunk, for the worker and the main-thread fallback alike: split by what each scene
       // imports, they would gzip larger and cost more requests. Its addons a few scenes use (the
       // teapot) stay in their chunks.
