@@ -4,7 +4,7 @@
  */
 import { handleOf, handlePosition } from '../../src/math/effd';
 import type { Vec3 } from '../../src/math/types';
-import type { DragConstraint } from '../../src/three/geometry';
+import type { DragConstraint } from '../../src/three/drag-constraints';
 import {
   boxImage, boxMoves, canonicalMoves, cylindricalParams, effdImage, handleMoves, lattices, M, movedBox, nodesOf, presetMoves, REST,
   type MeshDensity, type Move, type ObjectKind, type Preset, type Sum,

@@ -12,9 +12,10 @@
  */
 import { LineDashedMaterial, Vector3 } from 'three';
 import { defineScene } from '../../src/runtime/scene';
-import { createGroundGrid, createLights, createPointMarker } from '../../src/three/helpers';
+import { createGroundGrid, createLights, createPointMarker } from '../../src/three/markers';
 import { createSegments, type Segment } from '../../src/three/segments';
-import { createDeformedMesh, teapotMesh, type DeformedMesh } from '../../src/three/deformed-mesh';
+import { createDeformedMesh, type DeformedMesh } from '../../src/three/deformed-mesh';
+import { teapotMesh } from '../../src/three/teapot';
 import { subdividedBox, type TriangleMesh } from '../../src/three/geometry';
 import { createLatticeHandles } from '../../src/three/lattice';
 import { createLatticeEditor, type LatticeEditor } from '../../src/three/lattice-editor';
