@@ -1,7 +1,7 @@
 // What every lesson page must do, checked the same way for each (DESIGN.md "What every page
 // exposes"): it loads with no console error or warning, draws its 3D view, a control changes a
 // data-values matrix and the picture, a parameter URL restores the state, axe-core finds nothing
-// in either language or in presentation mode, and review screenshots are written.
+// in either language, in presentation mode or at a phone's size, and review screenshots are written.
 import { describe, expect, it } from 'vitest';
 import type { Page } from 'playwright';
 import { axeViolations, open, reviewSizes, screenshot } from './support';
@@ -25,6 +25,17 @@ const STATE_TIMEOUT = 60_000;
 /** Wait until no update is queued: the panels show the latest state (body[data-rev], no data-pending). */
 export async function updated(page: Page): Promise<void> {
   await page.waitForFunction(() => document.body.dataset.rev !== undefined && !('pending' in document.body.dataset), undefined, { timeout: STATE_TIMEOUT });
+}
+
+/**
+ * Wait until the boxes that fit their content (src/kit/dom/scrollable.ts) have been checked at
+ * the page's present size: two frames for the observer to report the laid-out ones, then none
+ * waits for the idle check that the ones in skipped content (content-visibility: auto) get
+ * (body[data-fitting]).
+ */
+export async function fitted(page: Page): Promise<void> {
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  await page.waitForFunction(() => !document.body.hasAttribute('data-fitting'), undefined, { timeout: STATE_TIMEOUT });
 }
 
 /**
@@ -118,11 +129,15 @@ export function lessonContract(c: LessonContract): void {
       await close();
     });
 
-    it('has no axe-core violation in French, in English, and in presentation mode', async () => {
-      for (const q of ['lang=fr', 'lang=en', 'lang=en&present=1']) {
-        const { page, close } = await open(`${path}?${q}`);
+    it('has no axe-core violation in French, in English, in presentation mode, and on a phone', async () => {
+      const phone = reviewSizes.find((size) => size.name === 'phone')!;
+      for (const [q, size] of [['lang=fr'], ['lang=en'], ['lang=en&present=1'], ['lang=en', phone]] as const) {
+        const { page, close } = await open(`${path}?${q}`, size);
         await sceneReady(page);
-        expect(await axeViolations(page), q).toEqual([]);
+        // on a phone a display formula wider than the column must be a focusable scroller, in
+        // the prose's sections off screen too (scrollable-region-focusable)
+        if (size) await fitted(page);
+        expect(await axeViolations(page), size ? `${q} at ${size.width}×${size.height}` : q).toEqual([]);
         await close();
       }
     });

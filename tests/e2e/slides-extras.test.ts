@@ -8,25 +8,11 @@ import { classLines } from '../../lessons/quaternion-algebra/annex';
 import { cameraPlane, cameraPosition } from '../../src/math/camera';
 import { divide, inverse, mul } from '../../src/math/quaternion';
 import type { Quat } from '../../src/math/types';
-import { dataValues, drawn, updated } from './lesson-contract';
+import { dataValues, drawn, fitted, updated } from './lesson-contract';
 import { axeViolations, closeBrowser, open, reviewSizes, screenshotDir } from './support';
 import { resolve } from 'node:path';
 
 afterAll(closeBrowser);
-
-/**
- * axe-core's violations inside these elements only: the new parts. (At 390 px the page as a whole
- * has one violation that is older than them and outside them, scrollable-region-focusable on two
- * display formulas of the "rules" and "pairs" sections, reported to the integrator.)
- */
-async function axeViolationsIn(page: Page, include: string[]): Promise<string[]> {
-  await axeViolations(page); // loads axe-core into the page
-  return page.evaluate(async (selectors) => {
-    // @ts-expect-error axe is the global axeViolations' script tag defined
-    const result = await window.axe.run({ include: selectors.map((s) => [s]) }, { resultTypes: ['violations'] });
-    return (result.violations as { id: string; nodes: { target: string[] }[] }[]).map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`);
-  }, include);
-}
 
 /** A screenshot of one element (scrolled into view), for review. */
 async function shoot(page: Page, selector: string, name: string): Promise<void> {
@@ -97,9 +83,11 @@ describe('quaternion-algebra: the rest of the annex’s class', () => {
       for (const lang of ['fr', 'en']) {
         const { page, close } = await open(`/lessons/quaternion-algebra/?lang=${lang}`, size);
         if (size.name === 'phone') {
-          // the kit makes a wide formula a focusable scroller once the fonts are in (src/kit fit)
-          await page.evaluate(() => document.fonts.ready.then(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)))));
-          expect(await axeViolationsIn(page, ['#qa-console', '.prose [data-slot="class"]', '#panel-pOverQ', '#panel-qInvP'])).toEqual([]);
+          // the kit makes a wide formula a focusable scroller once the fonts are in, off screen
+          // too (the "rules" and "pairs" sections' formulas): the whole page, loaded at 390 px
+          await page.evaluate(() => document.fonts.ready);
+          await fitted(page);
+          expect(await axeViolations(page)).toEqual([]);
         }
         await shoot(page, '#qa-console', `quaternion-algebra-console-${lang}-${size.name}`);
         await shoot(page, '.prose [data-slot="class"]', `quaternion-algebra-class-${lang}-${size.name}`);

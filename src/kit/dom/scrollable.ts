@@ -6,8 +6,11 @@
  * still overflows scrolls sideways: it gets the class `is-overflowing` (the CSS shows a cue that
  * more is there) and, as a scrolling region must be reachable from the keyboard, it is focusable
  * (a named group) exactly while it overflows, and only then: no extra tab stops. A ResizeObserver
- * checks each box after the browser lays it out (content skipped by content-visibility is checked
- * when it is shown), so nothing is measured before the page has its layout.
+ * checks each box after the browser lays it out, so nothing is measured before the page has its
+ * layout. A box inside content that `content-visibility: auto` skips (a prose section off screen)
+ * gets no ResizeObserver notification until it is shown, yet a keyboard user tabs past it before
+ * then: such boxes are checked when the browser is idle, a few at a time, once registered and again
+ * after the window is resized (each check lays out only its own section).
  */
 export interface FitOptions {
   /** The smallest font size, in CSS px, the box may be shrunk to (read at each check: it depends on presentation mode). */
@@ -58,7 +61,10 @@ export function focusableWhileOverflowing(elements: Iterable<HTMLElement>, label
   const boxOf = new WeakMap<Element, HTMLElement>();
   const observer = new ResizeObserver((entries) => {
     const boxes = new Set(entries.map((e) => boxOf.get(e.target)!));
-    boxes.forEach(check);
+    boxes.forEach((el) => {
+      waiting.delete(el); // checked now: no need to wait for an idle period
+      check(el);
+    });
   });
   const boxes: HTMLElement[] = [];
   // a web font that arrives later (KaTeX's, font-display: swap) widens the content but resizes no
@@ -74,4 +80,47 @@ export function focusableWhileOverflowing(elements: Iterable<HTMLElement>, label
       observer.observe(content);
     }
   }
+  // The boxes the observer has not reported by the time the browser is idle (it reports the laid
+  // out ones at the next frame) are in skipped content: check them then. A resize changes their
+  // width too, unreported: check them again after it.
+  const queue = () => checkWhenIdle(boxes, check);
+  requestAnimationFrame(queue);
+  let resized = 0;
+  addEventListener('resize', () => {
+    cancelAnimationFrame(resized);
+    if (boxes.some((el) => el.isConnected)) resized = requestAnimationFrame(queue);
+  });
+}
+
+// Boxes waiting for the browser to be idle, with their checks; body[data-fitting] is there while
+// some wait (a test waits for it to go, as for body[data-pending]).
+const waiting = new Map<HTMLElement, () => void>();
+let draining = false;
+
+function checkWhenIdle(boxes: readonly HTMLElement[], check: (el: HTMLElement) => void): void {
+  for (const el of boxes) if (el.isConnected) waiting.set(el, () => check(el));
+  document.body.toggleAttribute('data-fitting', waiting.size > 0);
+  if (draining || !waiting.size) return;
+  draining = true;
+  whenIdle(function drain(deadline) {
+    // as many as the idle period allows, and at least one, so that a busy page (the idle
+    // timeout) still gets through them
+    for (const [el, check] of waiting) {
+      waiting.delete(el);
+      if (el.isConnected) check();
+      if (waiting.size && deadline.timeRemaining() < 2) return whenIdle(drain);
+    }
+    draining = false;
+    document.body.removeAttribute('data-fitting');
+  });
+}
+
+/** Run `task` when the browser is idle (Safari has no requestIdleCallback: soon after, in a short slice). */
+function whenIdle(task: (deadline: { timeRemaining: () => number }) => void): void {
+  if (typeof requestIdleCallback === 'function') requestIdleCallback(task, { timeout: 2000 });
+  else
+    setTimeout(() => {
+      const end = performance.now() + 8;
+      task({ timeRemaining: () => end - performance.now() });
+    }, 50);
 }
