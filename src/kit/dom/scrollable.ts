@@ -9,8 +9,9 @@
  * checks each box after the browser lays it out, so nothing is measured before the page has its
  * layout. A box inside content that `content-visibility: auto` skips (a prose section off screen)
  * gets no ResizeObserver notification until it is shown, yet a keyboard user tabs past it before
- * then: such boxes are checked when the browser is idle, a few at a time, once registered and again
- * after the window is resized (each check lays out only its own section).
+ * then: such boxes are checked when the browser is idle, a few at a time, once registered, after
+ * the window is resized and after a font arrives, each on a copy measured alone (laying out its
+ * section would cost more than the check).
  */
 export interface FitOptions {
   /** The smallest font size, in CSS px, the box may be shrunk to (read at each check: it depends on presentation mode). */
@@ -35,17 +36,20 @@ function shrink(el: HTMLElement, floor: number): void {
 /** Fit each box to its width (see above); a box still too wide scrolls, focusable and named by `label`. */
 export function focusableWhileOverflowing(elements: Iterable<HTMLElement>, label: (el: HTMLElement) => string, options: FitOptions = {}): void {
   if (typeof ResizeObserver === 'undefined') return;
-  const check = (el: HTMLElement) => {
-    el.style.fontSize = '';
-    if (overflows(el) && options.minFont) {
-      shrink(el, options.minFont(el));
-      if (overflows(el) && options.widen?.(el)) {
-        el.style.fontSize = '';
-        return; // its new width triggers another check
+  /** Fit `box` (the element itself, or a copy of it: see checkApart) to its width; whether it still overflows, or null when it was widened. */
+  const fit = (box: HTMLElement, el: HTMLElement, canWiden: boolean): boolean | null => {
+    box.style.fontSize = '';
+    if (overflows(box) && options.minFont) {
+      shrink(box, options.minFont(el));
+      if (canWiden && overflows(box) && options.widen?.(el)) {
+        box.style.fontSize = '';
+        return null; // its new width triggers another check
       }
-      if (overflows(el) && options.mustFit?.(el)) shrink(el, 1);
+      if (overflows(box) && options.mustFit?.(el)) shrink(box, 1);
     }
-    const over = overflows(el);
+    return overflows(box);
+  };
+  const settle = (el: HTMLElement, over: boolean) => {
     el.classList.toggle('is-overflowing', over);
     if (over) {
       el.tabIndex = 0;
@@ -57,19 +61,53 @@ export function focusableWhileOverflowing(elements: Iterable<HTMLElement>, label
       el.removeAttribute('aria-label');
     }
   };
+  const check = (el: HTMLElement) => {
+    const over = fit(el, el, true);
+    if (over !== null) settle(el, over);
+  };
+  // A box in skipped content: measuring it would lay out its whole section (its inline formulas
+  // too), tens of milliseconds on a phone. A copy of it is measured instead, alone, in a hidden
+  // copy of its parent as wide as the parent's content.
+  const checkApart = (el: HTMLElement) => {
+    const parent = el.parentElement;
+    // a parent with no width is not laid out (display: none): the observer reports the box when it is
+    if (!parent?.parentElement || parent.clientWidth === 0) return;
+    const style = getComputedStyle(parent);
+    const holder = parent.cloneNode(false) as HTMLElement;
+    holder.removeAttribute('id');
+    holder.setAttribute('aria-hidden', 'true');
+    const width = parent.clientWidth - parseFloat(style.paddingLeft) - parseFloat(style.paddingRight);
+    holder.style.cssText = `position: absolute; left: 0; top: 0; visibility: hidden; content-visibility: visible; contain: layout style; padding: 0; border: 0; width: ${width}px`;
+    const copy = el.cloneNode(true) as HTMLElement;
+    holder.append(copy);
+    parent.parentElement.append(holder);
+    const over = fit(copy, el, false)!;
+    el.style.fontSize = copy.style.fontSize;
+    holder.remove();
+    settle(el, over);
+  };
+  // boxes the observer has reported: laid out at least once (asking the browser whether a box is
+  // skipped, checkVisibility, costs a style and layout pass of the skipped content)
+  const reported = new WeakSet<HTMLElement>();
   // the box and its content are both watched: live numbers can widen a matrix inside a box of fixed size
   const boxOf = new WeakMap<Element, HTMLElement>();
   const observer = new ResizeObserver((entries) => {
     const boxes = new Set(entries.map((e) => boxOf.get(e.target)!));
     boxes.forEach((el) => {
       waiting.delete(el); // checked now: no need to wait for an idle period
+      reported.add(el);
       check(el);
     });
   });
   const boxes: HTMLElement[] = [];
   // a web font that arrives later (KaTeX's, font-display: swap) widens the content but resizes no
   // box the observer watches: check again once fonts have loaded
-  document.fonts?.addEventListener?.('loadingdone', () => boxes.filter((el) => el.isConnected).forEach(check));
+  // (the ones in skipped content when the browser is idle, see below)
+  document.fonts?.addEventListener?.('loadingdone', () => {
+    const shown = boxes.filter((el) => el.isConnected && reported.has(el));
+    shown.forEach(check);
+    if (shown.length < boxes.length) checkWhenIdle(boxes.filter((el) => !reported.has(el)), checkApart);
+  });
   for (const el of elements) {
     boxes.push(el);
     boxOf.set(el, el);
@@ -81,9 +119,9 @@ export function focusableWhileOverflowing(elements: Iterable<HTMLElement>, label
     }
   }
   // The boxes the observer has not reported by the time the browser is idle (it reports the laid
-  // out ones at the next frame) are in skipped content: check them then. A resize changes their
-  // width too, unreported: check them again after it.
-  const queue = () => checkWhenIdle(boxes, check);
+  // out ones at the next frame) are in skipped content: check them then, apart. A resize changes
+  // their width too, unreported: check them again after it.
+  const queue = () => checkWhenIdle(boxes, checkApart);
   requestAnimationFrame(queue);
   let resized = 0;
   addEventListener('resize', () => {
@@ -103,8 +141,7 @@ function checkWhenIdle(boxes: readonly HTMLElement[], check: (el: HTMLElement) =
   if (draining || !waiting.size) return;
   draining = true;
   whenIdle(function drain(deadline) {
-    // as many as the idle period allows, and at least one, so that a busy page (the idle
-    // timeout) still gets through them
+    // as many as the idle period allows, and at least one (Safari's stand-in gives a short slice)
     for (const [el, check] of waiting) {
       waiting.delete(el);
       if (el.isConnected) check();
@@ -115,9 +152,14 @@ function checkWhenIdle(boxes: readonly HTMLElement[], check: (el: HTMLElement) =
   });
 }
 
-/** Run `task` when the browser is idle (Safari has no requestIdleCallback: soon after, in a short slice). */
+/**
+ * Run `task` when the browser is idle, with no timeout: an idle period comes after a frame, when
+ * the page's layout is clean, so a check lays out only what it measures; run on a timeout in a
+ * busy page, it would force the layout of everything pending into one long task. (Safari has no
+ * requestIdleCallback: soon after, in a short slice.)
+ */
 function whenIdle(task: (deadline: { timeRemaining: () => number }) => void): void {
-  if (typeof requestIdleCallback === 'function') requestIdleCallback(task, { timeout: 2000 });
+  if (typeof requestIdleCallback === 'function') requestIdleCallback(task);
   else
     setTimeout(() => {
       const end = performance.now() + 8;
