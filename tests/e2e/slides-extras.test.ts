@@ -27,6 +27,8 @@ describe('camera: case 1 of « Calcul du plan de caméra »', () => {
     const plane = cameraPlane(cameraPosition(6, (40 * Math.PI) / 180, (70 * Math.PI) / 180))!;
     for (const axis of ['N', 'U', 'V'] as const) expect(await dataValues(page, axis)).toBeCloseToArray(plane[axis], 1e-12);
     expect(await page.locator('[data-live="planeGap"]').first().textContent()).toMatch(/^(0|\d,\de−\d+)$/);
+    // let the 3D view finish loading first: leaving mid-load aborts its chunks (a 'requestfailed')
+    await drawn(page);
     await page.goto(page.url().replace('phi=70', 'phi=0'));
     await page.locator('body[data-laid-out="true"]').waitFor({ state: 'attached' });
     await updated(page);
