@@ -65,6 +65,15 @@ export function focusableWhileOverflowing(elements: Iterable<HTMLElement>, label
     const over = fit(el, el, true);
     if (over !== null) settle(el, over);
   };
+  // Many boxes at once (the observer's batch, a font): their fonts are reset first and all read in
+  // one layout; only the ones that overflow are then fitted one by one (a layout each), where
+  // checking each in turn cost a layout per box.
+  const checkAll = (list: HTMLElement[]) => {
+    for (const el of list) el.style.fontSize = '';
+    const over = list.filter(overflows);
+    for (const el of list) if (!over.includes(el)) settle(el, false);
+    over.forEach(check);
+  };
   // A box in skipped content: measuring it would lay out its whole section (its inline formulas
   // too), tens of milliseconds on a phone. A copy of it is measured instead, alone, in a hidden
   // copy of its parent as wide as the parent's content.
@@ -92,12 +101,12 @@ export function focusableWhileOverflowing(elements: Iterable<HTMLElement>, label
   // the box and its content are both watched: live numbers can widen a matrix inside a box of fixed size
   const boxOf = new WeakMap<Element, HTMLElement>();
   const observer = new ResizeObserver((entries) => {
-    const boxes = new Set(entries.map((e) => boxOf.get(e.target)!));
-    boxes.forEach((el) => {
+    const boxes = [...new Set(entries.map((e) => boxOf.get(e.target)!))];
+    for (const el of boxes) {
       waiting.delete(el); // checked now: no need to wait for an idle period
       reported.add(el);
-      check(el);
-    });
+    }
+    checkAll(boxes);
   });
   const boxes: HTMLElement[] = [];
   // a web font that arrives later (KaTeX's, font-display: swap) widens the content but resizes no
@@ -105,7 +114,7 @@ export function focusableWhileOverflowing(elements: Iterable<HTMLElement>, label
   // (the ones in skipped content when the browser is idle, see below)
   document.fonts?.addEventListener?.('loadingdone', () => {
     const shown = boxes.filter((el) => el.isConnected && reported.has(el));
-    shown.forEach(check);
+    checkAll(shown);
     if (shown.length < boxes.length) checkWhenIdle(boxes.filter((el) => !reported.has(el)), checkApart);
   });
   for (const el of elements) {
