@@ -86,7 +86,7 @@ export function focusableWhileOverflowing(elements: Iterable<HTMLElement>, label
     holder.removeAttribute('id');
     holder.setAttribute('aria-hidden', 'true');
     const width = parent.clientWidth - parseFloat(style.paddingLeft) - parseFloat(style.paddingRight);
-    holder.style.cssText = `position: absolute; left: 0; top: 0; visibility: hidden; content-visibility: visible; contain: layout style; padding: 0; border: 0; width: ${width}px`;
+    holder.style.cssText = `position: fixed; left: 0; top: 0; visibility: hidden; content-visibility: visible; contain: strict; padding: 0; border: 0; width: ${width}px; height: 0`;
     const copy = el.cloneNode(true) as HTMLElement;
     holder.append(copy);
     parent.parentElement.append(holder);
