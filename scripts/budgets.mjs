@@ -36,9 +36,9 @@ try {
     });
     await page.goto(new URL(path.slice(1), preview.url).href, { waitUntil: 'networkidle' });
     // a lesson's 3D view starts after its first update: count its scripts once it has drawn
-    const viewport = await page.$('[data-viewport]');
+    const viewport = await page.$('#viewport');
     if (viewport) {
-      await page.waitForSelector('[data-viewport][data-scene="ready"]', { timeout: 60_000 }).catch(() => console.error(`${path}: the 3D view did not start`));
+      await page.waitForSelector('#viewport[data-scene="ready"]', { timeout: 60_000 }).catch(() => console.error(`${path}: the 3D view did not start`));
       await page.waitForLoadState('networkidle');
     }
     let raw = 0;
