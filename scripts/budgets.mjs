@@ -91,8 +91,11 @@ function quantiles(d) {
 
 /**
  * The main thread's CPU time (ms) of each `lesson-update` in a Chromium trace: the thread time
- * (tdur) of the innermost complete event that holds the measure's span (the animation-frame
- * callback that ran the update; at worst a little more than the update itself).
+ * (tdur) of the script call that ran it, the innermost `FunctionCall` around the measure's
+ * midpoint (the animation-frame callback; at worst a little more than the update itself). The
+ * midpoint, not the whole span: performance.now() is coarsened with jitter, so a span's end may
+ * fall just after its call's end, and the next enclosing event (the frame's task, with its
+ * style, layout and paint) is not script time.
  */
 function updateThreadTimes(events) {
   const spans = [];
@@ -101,13 +104,13 @@ function updateThreadTimes(events) {
     if (e.name !== 'lesson-update' || (e.ph !== 'b' && e.ph !== 'e')) continue;
     const id = e.id ?? e.id2?.local;
     if (e.ph === 'b') open.set(id, e.ts);
-    else if (open.has(id)) spans.push([open.get(id), e.ts]);
+    else if (open.has(id)) spans.push((open.get(id) + e.ts) / 2);
   }
-  const tasks = events.filter((e) => e.ph === 'X' && e.tdur !== undefined && e.dur !== undefined);
+  const calls = events.filter((e) => e.ph === 'X' && e.name === 'FunctionCall' && e.tdur !== undefined && e.dur !== undefined);
   const out = [];
-  for (const [a, b] of spans) {
+  for (const mid of spans) {
     let best = null;
-    for (const t of tasks) if (t.ts <= a && t.ts + t.dur >= b && (!best || t.dur < best.dur)) best = t;
+    for (const t of calls) if (t.ts <= mid && t.ts + t.dur >= mid && (!best || t.dur < best.dur)) best = t;
     if (best) out.push(best.tdur / 1000);
   }
   return out;

@@ -106,6 +106,11 @@ describe('camera lesson: what is its own', () => {
 
   it('shows the transposed and memory readings of the same matrix', async () => {
     const { page, close } = await open('/lessons/camera/?lang=en');
+    // each cell's text and exactness mark, row by row
+    const grid = () => page.locator('[data-matrix="C"] tr').evaluateAll((trs) => trs.map((tr) => [...tr.querySelectorAll('td')].map((td) => `${td.textContent}${td.classList.contains('is-exact') ? ' exact' : ''}`)));
+    const written = await grid();
+    await page.locator('label[for="view-transposed"]').click();
+    await expect.poll(grid).toEqual(written[0]!.map((_, c) => written.map((row) => row[c]!)));
     await page.locator('label[for="view-memory"]').click();
     const cells = await page.locator('[data-matrix="C"] td').evaluateAll((tds) => tds.map((td) => (td as HTMLElement).dataset.label));
     expect(cells.slice(0, 5)).toEqual(['m[0]', 'm[1]', 'm[2]', 'm[3]', 'm[4]']);

@@ -11,7 +11,7 @@ import { focusableWhileOverflowing } from './scrollable';
 import type { Lang, UiStrings } from '../i18n';
 import { fill } from '../i18n';
 import { formatEntries, type Decimals } from '../format';
-import { asWritten, dataValues, entryAt, vectorDataValues } from '../matrix-views';
+import { dataValues, entryAt, vectorDataValues } from '../matrix-views';
 import { CODE_TARGETS, matrixCode, type CodeTarget } from '../code-export';
 import type { Formulas, PanelSpec, PanelValue } from '../lesson';
 import { h, trustedHtml } from './html';
@@ -136,7 +136,6 @@ export function buildPanels<M>(panels: readonly PanelSpec<M>[], formulas: Formul
       lastValue = value;
       if (isMatrix(value)) {
         const n = value.length === 16 ? 4 : 3;
-        const rows = asWritten(value);
         setValues(dataValues(value));
         // one format for the whole matrix: the texts of its entries in memory order
         const texts = formatEntries(value, decimals, lang);
@@ -150,7 +149,8 @@ export function buildPanels<M>(panels: readonly PanelSpec<M>[], formulas: Formul
         } else {
           const t = view === 'transposed';
           ensureLayout(`${view}${n}`, n, n, (r, c) => (t ? `${c + 1}-${r + 1}` : `${r + 1}-${c + 1}`));
-          for (let r = 0; r < n; r++) for (let c = 0; c < n; c++) write(r * n + c, t ? rows[c]![r]! : rows[r]![c]!, t ? textAt(c + 1, r + 1) : textAt(r + 1, c + 1));
+          // M_ij is value[(j − 1)n + (i − 1)] (column-major): row r, column c shows M_(r+1)(c+1), or its transpose's
+          for (let r = 0; r < n; r++) for (let c = 0; c < n; c++) write(r * n + c, t ? value[r * n + c]! : value[c * n + r]!, t ? textAt(c + 1, r + 1) : textAt(r + 1, c + 1));
         }
         table.classList.toggle('matrix--memory', view === 'memory');
         table.classList.toggle('matrix--transposed', view === 'transposed');
