@@ -10,10 +10,11 @@
  * every axis node (i, 0, k). `canonicalMoves` maps a move written under another twin onto it.
  */
 import {
-  createCylindricalLattice, cylindricalLocalCoords, deformPointCylindrical, deformPointCylindricalMoves, handleCount, handleNodes,
+  createCylindricalLattice, cylindricalLocalCoords, cylindricalWeights, deformPointCylindrical, deformPointCylindricalMoves, handleCount, handleNodes,
   handleOf, handlePosition, withHandles, type CylindricalLattice,
 } from '../../src/math/effd';
-import { createLattice, deformPoint, type Lattice } from '../../src/math/ffd';
+import { createLattice, deformPoint, weightedVolume, type Lattice } from '../../src/math/ffd';
+import { add } from '../../src/math/vec3';
 import type { Vec3 } from '../../src/math/types';
 
 /** The lattice's degrees: l around (8 distinct angles, node 8 is node 0), m outwards, n up. */
@@ -126,17 +127,28 @@ export const restHandle = (h: number): Vec3 => handlePosition(REST, h);
  */
 export function boxMoves(moves: CylindricalLattice): number[] {
   const d: number[] = [];
+  for (const node of BOX_NODES) {
+    // the node's weights were made once: only the sum is redone (deformPointCylindricalMoves' numbers)
+    const Y = node.weights === 'outside' ? node.X : add(node.X, weightedVolume(moves.points, moves.l, moves.m, moves.n, ...node.weights));
+    d.push(Y[0] - node.X[0], Y[1] - node.X[1], Y[2] - node.X[2]);
+  }
+  return d;
+}
+
+// Each box node's place on the cylinder (brought radially onto the wall when outside) and the
+// EFFD sum's weights there: both depend on the rest lattice only, never on the moves.
+const BOX_NODES = (() => {
   const P = BOX_REST.points;
+  const nodes: { X: Vec3; weights: [Float64Array, Float64Array, Float64Array] | 'outside' }[] = [];
   for (let q = 0; q < P.length; q += 3) {
     const x = P[q]! - BASE[0], y = P[q + 1]! - BASE[1];
     const rho = Math.hypot(x, y);
     const f = rho > RADIUS ? RADIUS / rho : 1;
     const X: Vec3 = [BASE[0] + x * f, BASE[1] + y * f, P[q + 2]!];
-    const Y = deformPointCylindricalMoves(moves, X)!;
-    d.push(Y[0] - X[0], Y[1] - X[1], Y[2] - X[2]);
+    nodes.push({ X, weights: cylindricalWeights(REST, X)! });
   }
-  return d;
-}
+  return nodes;
+})();
 
 /** The box lattice with its nodes moved by `nodeMoves` (boxMoves' layout). */
 export function movedBox(nodeMoves: ArrayLike<number>): Lattice {

@@ -4,7 +4,7 @@
  * the frame X0, R, S, T, the degrees l, m, n and the moved points (the URL's P).
  * Also the presets (a bulge, a bend, a twist), written as moves of the current lattice.
  */
-import { controlPoint, createLattice, setControlPoint, type Lattice } from '../../src/math/ffd';
+import { controlPointOffset, createLattice, type Lattice } from '../../src/math/ffd';
 import { add, cross, dot, length, normalize, scale, sub } from '../../src/math/vec3';
 import type { Vec3 } from '../../src/math/types';
 
@@ -53,13 +53,23 @@ export function restPoint(f: Frame, i: number, j: number, k: number): Vec3 {
   return add(add(add(f.X0, scale(f.R, i / f.l)), scale(f.S, j / f.m)), scale(f.T, k / f.n));
 }
 
+// The last lattice built, by its frame and moves: most changes (the probe, the selection, a step)
+// leave both as they were, and the same lattice comes back, unbuilt (a lattice is never written once made).
+let lastBuilt: { key: string; lattice: Lattice } | null = null;
+
 /** The lattice with the moves that apply (those beyond the degrees left out). */
 export function buildLattice(f: Frame, moves: readonly Move[]): Lattice {
-  let lattice = createLattice(f.X0, f.R, f.S, f.T, f.l, f.m, f.n);
+  const key = JSON.stringify([f.X0, f.R, f.S, f.T, f.l, f.m, f.n, moves]);
+  if (lastBuilt?.key === key) return lastBuilt.lattice;
+  const lattice = createLattice(f.X0, f.R, f.S, f.T, f.l, f.m, f.n);
+  // its points were just made here: the moves are written into them (one copy, not one per move)
+  const points = lattice.points as Float64Array;
   for (const mv of moves) {
     if (!inLattice(f, mv)) continue;
-    lattice = setControlPoint(lattice, mv.i, mv.j, mv.k, add(controlPoint(lattice, mv.i, mv.j, mv.k), mv.d));
+    const o = controlPointOffset(lattice, mv.i, mv.j, mv.k);
+    for (let c = 0; c < 3; c++) points[o + c] = points[o + c]! + mv.d[c]!;
   }
+  lastBuilt = { key, lattice };
   return lattice;
 }
 

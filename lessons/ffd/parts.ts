@@ -11,7 +11,7 @@
  * All of them only read the model and write parameters through the store.
  */
 import type { PageContext, PagePart } from '../../src/kit/lesson';
-import { h } from '../../src/kit/dom/html';
+import { h, setAttr, setText } from '../../src/kit/dom/html';
 import { formatNumber, listSeparator } from '../../src/kit/format';
 import type { Lang } from '../../src/kit/i18n';
 import type { FfdModel, FfdParams } from './lesson';
@@ -21,13 +21,6 @@ type Ctx = PageContext<FfdModel, FfdParams>;
 
 const SUB = '₀₁₂₃₄₅₆₇₈₉';
 
-/** Write only what changed: an update rewrites nothing that already reads right (no needless style or layout work). */
-const setText = (el: Element, text: string) => {
-  if (el.textContent !== text) el.textContent = text;
-};
-const setAttr = (el: Element, name: string, value: string) => {
-  if (el.getAttribute(name) !== value) el.setAttribute(name, value);
-};
 const sub = (s: string) => s.replace(/\d/g, (d) => SUB[Number(d)]!);
 
 // ---------------------------------------------------------------- Bernstein bars
@@ -43,7 +36,12 @@ export const bernsteinBars: PagePart<FfdModel, FfdParams> = (ctx: Ctx) => {
   ctx.place(element, { afterPanel: 'rst' });
   let lang = ctx.lang;
 
+  // what the bars were drawn from: a change that moves none of it (a step, the mesh) draws nothing
+  let drawn = '';
   const show = (m: FfdModel) => {
+    const from = JSON.stringify([lang, m.frame.l, m.frame.m, m.frame.n, m.rst, m.weights, m.selected]);
+    if (from === drawn) return;
+    drawn = from;
     setText(title, ctx.words('bars-title'));
     const degree = { r: m.frame.l, s: m.frame.m, t: m.frame.n };
     const index = { r: 'i', s: 'j', t: 'k' } as const;
@@ -64,11 +62,10 @@ export const bernsteinBars: PagePart<FfdModel, FfdParams> = (ctx: Ctx) => {
       [...row.bars.children].forEach((bar, q) => {
         const x = w ? w[q]! : 0;
         const [fill, value, idx] = [...bar.children] as HTMLElement[];
-        const height = `${Math.round(x * 100)}%`;
-        if (fill!.style.height !== height) fill!.style.height = height;
+        setAttr(fill!, 'style', `height: ${Math.round(x * 100)}%`);
         setText(value!, w ? formatNumber(x, 2, lang) : '—');
         setText(idx!, `${index[row.axis]} = ${q}`);
-        if (bar.classList.contains('is-selected') !== (q === selected[row.axis])) bar.classList.toggle('is-selected');
+        setAttr(bar, 'class', q === selected[row.axis] ? 'ffd-bar is-selected' : 'ffd-bar');
       });
     }
   };

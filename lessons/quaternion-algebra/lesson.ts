@@ -161,11 +161,19 @@ export function pairText(q: Quat, lang: Lang): string {
   return `a = ${z(a.re, a.im)}${listSeparator(lang)}b = ${z(b.re, b.im)}`;
 }
 
+/** What the scene reads (the annex's console, the class's session and the other products stay on the page). */
+export type AlgebraSceneModel = Pick<AlgebraModel, 'p' | 'q' | 'pVec' | 'qVec' | 'cross' | 'common' | 'pq' | 'qp' | 'qpqInv' | 'rotation'>;
+
+export const sceneModel = (m: AlgebraModel): AlgebraSceneModel => ({
+  p: m.p, q: m.q, pVec: m.pVec, qVec: m.qVec, cross: m.cross, common: m.common, pq: m.pq, qp: m.qp, qpqInv: m.qpqInv, rotation: m.rotation,
+});
+
 export default defineLesson({
   slug: 'quaternion-algebra',
   params,
   steps: [{ id: 'parts' }, { id: 'rules' }, { id: 'group' }, { id: 'pairs' }, { id: 'annex' }, { id: 'commute' }],
   compute,
+  sceneModel,
   // the words of the examples and of the annex's console (page.ts), and of Hamilton's table (table.ts)
   partSlots: [
     'examples-heading', 'examples-note', 'examples-loaded', 'console-title', 'console-printed', 'console-ours', 'console-gap', 'console-class',

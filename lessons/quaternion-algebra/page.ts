@@ -82,6 +82,7 @@ export function mountExtras(ctx: PageContext<AlgebraModel>): Extras {
   ctx.place(consoleFigure, { afterPanel: 'annexGap' });
 
   let shownLang: Lang | null = null;
+  const shown = { ours: '', session: '', gap: '' };
   return {
     update(model, l) {
       if (shownLang !== l) {
@@ -96,11 +97,13 @@ export function mountExtras(ctx: PageContext<AlgebraModel>): Extras {
         gapLabel.textContent = `${w('console-gap')} `;
         classTitle.textContent = w('console-class');
       }
+      // written only when they change (each write invalidates the page's style)
       const lines = model.annex.lines.join('\n');
-      if (ours.textContent !== lines) ours.textContent = lines;
+      if (shown.ours !== lines) ours.textContent = shown.ours = lines;
       const sessionText = model.classLines.join('\n');
-      if (session.textContent !== sessionText) session.textContent = sessionText;
-      gapValue.textContent = formatExponent(model.annex.gap, l);
+      if (shown.session !== sessionText) session.textContent = shown.session = sessionText;
+      const gap = formatExponent(model.annex.gap, l);
+      if (shown.gap !== gap) gapValue.textContent = shown.gap = gap;
       table.update(model.p, model.q, model.pq, model.qp, l);
     },
   };

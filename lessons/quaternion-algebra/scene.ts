@@ -17,7 +17,7 @@ import { enableDragging } from '../../src/three/drag';
 import { createSegments } from '../../src/three/segments';
 import { add, dot, length, scale, sub } from '../../src/math/vec3';
 import type { Vec3 } from '../../src/math/types';
-import type { AlgebraModel } from './lesson';
+import type { AlgebraSceneModel } from './lesson';
 
 /** Colours of the view (also used by the page's legend): dark enough for labels on the light background. */
 export const COLORS = {
@@ -56,7 +56,7 @@ function labelAt(from: Vec3, to: Vec3, gap = 0.28): Vec3 {
   return l > 0 ? add(to, scale(d, gap / l)) : to;
 }
 
-export const createScene = defineScene<AlgebraModel>((ctx) => {
+export const createScene = defineScene<AlgebraSceneModel>((ctx) => {
   const { viewport } = ctx;
   const { scene } = viewport;
   // From azimuth −55°, elevation 30° (x to the right, y going away, z up): the annex's axis
@@ -101,7 +101,7 @@ export const createScene = defineScene<AlgebraModel>((ctx) => {
   const arc = createArc([0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1], COLORS.rotated);
   scene.add(arc.object);
 
-  let current: AlgebraModel | null = null;
+  let current: AlgebraSceneModel | null = null;
   let lang = ctx.lang;
 
   const dragging = enableDragging(viewport, [

@@ -11,7 +11,7 @@ import { formatNumber, MINUS } from '../../src/kit/format';
 import { fill, type Lang } from '../../src/kit/i18n';
 import { h } from '../../src/kit/dom/html';
 import type { Quat } from '../../src/math/types';
-import { cellsOf, ruleOf, TABLE, term, UNIT_NAMES, unitText, type Unit } from './hamilton';
+import { cellsOf, ruleOf, TABLE, term, UNIT_NAMES, unitText, type Unit, type UnitProduct } from './hamilton';
 
 export interface HamiltonTable {
   readonly element: HTMLElement;
@@ -113,10 +113,21 @@ export function createHamiltonTable(words: (slot: string) => string, markCompone
     announce.textContent = `${rule.textContent} ${contribution.textContent}`;
   }
 
+  // the grid's marks, the rule and the marked component change with the pick and the language only
+  let shownPick: string | null = null;
   function render(): void {
     const [r, c] = selected;
     const product = TABLE[r]![c]!;
     const mirror = TABLE[c]![r]!;
+    const pick = `${r}-${c}-${lang}`;
+    if (shownPick !== pick) {
+      shownPick = pick;
+      renderPick(r, c, product, mirror);
+    }
+    renderNumbers(r, c, product);
+  }
+
+  function renderPick(r: Unit, c: Unit, product: UnitProduct, mirror: UnitProduct): void {
     const same = new Set(cellsOf(product.unit).map(([a, b]) => `${a}-${b}`));
     cells.forEach((row, i) =>
       row.forEach((td, j) => {
@@ -139,29 +150,40 @@ export function createHamiltonTable(words: (slot: string) => string, markCompone
     // the component this cell lands on, marked in the live pq and qp panels (page contract:
     // data-matrix, and data-entry = the 1-based index in [q0, q1, q2, q3])
     markComponent([product.unit + 1]);
+  }
+
+  function renderNumbers(r: Unit, c: Unit, product: UnitProduct): void {
     if (!latest) return;
     const { p, q } = latest;
+    const a = UNIT_NAMES[r]!, b = UNIT_NAMES[c]!;
     const u = UNIT_NAMES[product.unit]!;
     const t = term(p, q, r, c);
     // numbers in the sentences under the grid are written in the page's language
     const num = (x: number) => formatNumber(x, 2, lang ?? undefined);
     const signedInText = (x: number) => (x < 0 ? num(x) : `+${num(x)}`);
-    contribution.textContent = fill(words('table-in-pq'), { ri: SUB[r]!, ci: SUB[c]!, a, b, pv: num(p[r]), qv: num(q[c]), t: signedInText(t.value), u });
+    setText(contribution, fill(words('table-in-pq'), { ri: SUB[r]!, ci: SUB[c]!, a, b, pv: num(p[r]), qv: num(q[c]), t: signedInText(t.value), u }));
     const s1 = sumText(p, q, product.unit, 'p', 'q', num);
     // qp = Σ q_r p_c e_r e_c: written with p first, its terms are the mirror cells
     const s2 = sumText(q, p, product.unit, 'q', 'p', num);
-    sumPq.textContent = fill(words('table-sum-pq'), { u, terms: `${s1.terms} = ${s1.values}`, total: num(s1.total) });
-    sumQp.textContent = fill(words('table-sum-qp'), { u, terms: `${s2.terms} = ${s2.values}`, total: num(s2.total) });
-    note.textContent = product.unit === 0 ? words('table-same') : fill(words('table-differ'), { d: num(s1.total - s2.total), u });
+    setText(sumPq, fill(words('table-sum-pq'), { u, terms: `${s1.terms} = ${s1.values}`, total: num(s1.total) }));
+    setText(sumQp, fill(words('table-sum-qp'), { u, terms: `${s2.terms} = ${s2.values}`, total: num(s2.total) }));
+    setText(note, product.unit === 0 ? words('table-same') : fill(words('table-differ'), { d: num(s1.total - s2.total), u }));
+  }
+
+  // what each paragraph and cell shows, so that an update reads no DOM and writes only what changed
+  const shownText = new WeakMap<Element, string>();
+  function setText(el: Element, text: string): void {
+    if (shownText.get(el) !== text) {
+      shownText.set(el, text);
+      el.textContent = text;
+    }
   }
 
   function setTerms(p: Quat, q: Quat): void {
     cells.forEach((row, r) =>
       row.forEach((td, c) => {
         const t = term(p, q, r as Unit, c as Unit);
-        const text = signed(t.value, lang);
-        const span = td.lastElementChild!;
-        if (span.textContent !== text) span.textContent = text;
+        setText(td.lastElementChild!, signed(t.value, lang));
       }),
     );
   }

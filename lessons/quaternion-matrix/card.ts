@@ -9,7 +9,7 @@
  */
 import { formatList, formatNumber } from '../../src/kit/format';
 import { fill, type Lang } from '../../src/kit/i18n';
-import { h } from '../../src/kit/dom/html';
+import { h, setAttr, setText } from '../../src/kit/dom/html';
 import { caseLines, CASES } from './cases';
 import { formatError, pivotText, type QuaternionMatrixModel } from './lesson';
 
@@ -32,12 +32,12 @@ function deltaText(delta: number): string {
   return `10⁻${sup}°`;
 }
 
-/** Width of an error's bar: log scale from 10⁻¹⁷ (empty) to 1 (full). */
-const barWidth = (e: number | null) => (e === null ? 1 : e === 0 ? 0 : Math.min(1, Math.max(0, (17 + Math.log10(e)) / 17)));
+/**
+ * Width of an error's bar: log scale from 10⁻¹⁷ (empty) to 1 (full), to a 500th of the bar (under
+ * a pixel): rounding noise that moves no pixel rewrites no style.
+ */
+const barWidth = (e: number | null) => (e === null ? 1 : e === 0 ? 0 : Math.round(500 * Math.min(1, Math.max(0, (17 + Math.log10(e)) / 17))) / 500);
 
-function setText(el: Element, text: string): void {
-  if (el.textContent !== text) el.textContent = text;
-}
 
 export interface Card {
   readonly element: HTMLElement;
@@ -97,9 +97,8 @@ export function createCard(words: (slot: string) => string, markPivot: (entries:
       cell: h('td', {}, num, bar),
       set(e: number | null, lang: Lang) {
         setText(num, e === null ? DIVIDES : formatError(e, lang));
-        const w = String(barWidth(e));
-        if (bar.style.getPropertyValue('--w') !== w) bar.style.setProperty('--w', w);
-        bar.classList.toggle('qm-bar--bad', e === null || e > 1e-6);
+        setAttr(bar, 'style', `--w: ${barWidth(e)}`);
+        setAttr(bar, 'class', e === null || e > 1e-6 ? 'qm-bar qm-bar--bad' : 'qm-bar');
       },
     };
   };

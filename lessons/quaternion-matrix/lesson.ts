@@ -261,11 +261,19 @@ export const formatError = formatExponent;
 const PIVOT_TEXT: Readonly<Record<MatrixPivot, string>> = { trace: 'Trace(M)', M11: 'M₁₁', M22: 'M₂₂', M33: 'M₃₃' };
 export const pivotText = (p: MatrixPivot | null) => (p ? PIVOT_TEXT[p] : '—');
 
+/** What the scene reads (the study table, the candidates and the typed matrix stay on the page). */
+export type QuaternionMatrixSceneModel = Pick<QuaternionMatrixModel, 'R' | 'rotation' | 'pivot' | 'axis' | 'angle' | 'backVector' | 'sign'>;
+
+export const sceneModel = (m: QuaternionMatrixModel): QuaternionMatrixSceneModel => ({
+  R: m.R, rotation: m.rotation, pivot: m.pivot, axis: m.axis, angle: m.angle, backVector: m.backVector, sign: m.sign,
+});
+
 export default defineLesson({
   slug: 'quaternion-matrix',
   params,
   steps: [{ id: 'q' }, { id: 'M' }, { id: 'pivot' }, { id: 'back' }, { id: 'precision' }],
   compute,
+  sceneModel,
   // only the active input mode's controls are shown
   groups: { param: 'mode', params: Object.fromEntries(Object.entries(MODE_PARAMS).flatMap(([mode, names]) => names.map((n) => [n, [mode]]))) },
   status,

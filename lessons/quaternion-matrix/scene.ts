@@ -16,7 +16,7 @@ import { setObjectMatrix } from '../../src/three/convert';
 import { createSegments } from '../../src/three/segments';
 import { slerp, toMatrix } from '../../src/math/quaternion';
 import type { Mat4, Quat, Vec3 } from '../../src/math/types';
-import type { QuaternionMatrixModel } from './lesson';
+import type { QuaternionMatrixSceneModel } from './lesson';
 import { formatDegrees } from '../../src/kit/format';
 import type { Lang } from '../../src/kit/i18n';
 
@@ -49,7 +49,7 @@ function rotationOnly(m: Mat4): Mat4 {
 
 const columns = (m: Mat4): [Vec3, Vec3, Vec3] => [0, 4, 8].map((o) => [m[o]!, m[o + 1]!, m[o + 2]!] as Vec3) as [Vec3, Vec3, Vec3];
 
-export const createScene = defineScene<QuaternionMatrixModel>((ctx) => {
+export const createScene = defineScene<QuaternionMatrixSceneModel>((ctx) => {
   const { viewport } = ctx;
   const { scene } = viewport;
   const { width, height } = viewport.size();

@@ -104,7 +104,7 @@ export interface LessonSceneModule<M> {
   readonly createScene: (ctx: never) => { readonly update: (model: M, step: number, options: { animate: boolean }) => void };
 }
 
-export interface LessonSpec<S extends readonly ParamSpec[], M> {
+export interface LessonSpec<S extends readonly ParamSpec[], M, V = M> {
   /** The lesson's folder under lessons/; its title, summary and slides are its entry in catalogue.ts. */
   readonly slug: string;
   readonly params: S;
@@ -125,7 +125,13 @@ export interface LessonSpec<S extends readonly ParamSpec[], M> {
    * (src/runtime/worker.ts finds it by the lesson's slug), else on the page through this import,
    * so it must not touch the DOM, and the model must be plain data (structured-cloneable).
    */
-  readonly scene: () => Promise<LessonSceneModule<M>>;
+  readonly scene: () => Promise<LessonSceneModule<V>>;
+  /**
+   * What of the model the scene reads, when that is less than the model: what crosses to the
+   * worker on each update (a structured clone costs by what it copies; a study table the scene
+   * never draws need not cross). Its type is the scene's model. Default: the model itself.
+   */
+  readonly sceneModel?: (model: M) => V;
   /**
    * What the scene is given when the status is 'degenerate': by default the last valid model
    * (the picture stays); 'current' for a lesson whose scene draws the degenerate case itself.
@@ -198,7 +204,7 @@ export function textProblems(spec: LessonSpec<readonly ParamSpec[], unknown>, fr
  * lesson's title and slides are its catalogue entry) fails the build, which generates the page
  * from that entry (build/lesson-pages.ts), and tests/unit/kit/lesson-pages.test.ts.
  */
-export function defineLesson<const S extends readonly ParamSpec[], M>(spec: LessonSpec<S, M>): LessonSpec<S, M> {
+export function defineLesson<const S extends readonly ParamSpec[], M, V = M>(spec: LessonSpec<S, M, V>): LessonSpec<S, M, V> {
   const problems: string[] = [];
   for (const p of spec.panels) {
     if (p.formula && !(p.formula in spec.formulas)) problems.push(`panel ${p.name}: no formula "${p.formula}"`);

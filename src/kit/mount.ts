@@ -67,9 +67,17 @@ function measured(update: () => void, ran: () => boolean = () => true): void {
   if (ran()) performance.measure('lesson-update', { start: t0, end: performance.now() });
 }
 
-// one query list, read on each update (a new matchMedia per update cost more than the rest of it)
-let motionQuery: MediaQueryList | null = null;
-const reducedMotion = () => (motionQuery ??= matchMedia('(prefers-reduced-motion: reduce)')).matches;
+// the preference, followed by its change event (a new matchMedia per update cost more than the rest of it,
+// and reading `matches` on each update still costs a call into the browser)
+let motionReduced: boolean | null = null;
+const reducedMotion = () => {
+  if (motionReduced === null) {
+    const query = matchMedia('(prefers-reduced-motion: reduce)');
+    motionReduced = query.matches;
+    query.addEventListener('change', () => (motionReduced = query.matches));
+  }
+  return motionReduced;
+};
 
 export interface MountOptions<M, P> {
   /** Where the page goes; default document.body. */
@@ -81,7 +89,7 @@ export interface MountOptions<M, P> {
 }
 
 /** Build the lesson's page and run it; resolves once the first update is on screen. */
-export async function mountLesson<const S extends readonly ParamSpec[], M>(spec: LessonSpec<S, M>, options: MountOptions<M, ParamValues<S>> = {}): Promise<LessonStore<ParamValues<S>, M>> {
+export async function mountLesson<const S extends readonly ParamSpec[], M, V = M>(spec: LessonSpec<S, M, V>, options: MountOptions<M, ParamValues<S>> = {}): Promise<LessonStore<ParamValues<S>, M>> {
   type P = ParamValues<S>;
   const root = options.root ?? document.body;
   const opened = readUrl(spec.params, location.search, spec.steps.length);
@@ -95,7 +103,7 @@ export async function mountLesson<const S extends readonly ParamSpec[], M>(spec:
   const loadText = async (lang: Lang) => {
     if (!texts[lang]) {
       const loaded = (await spec.text[lang]()).default;
-      const missing = missingSlots(spec as unknown as LessonSpec<readonly ParamSpec[], unknown>, lang, loaded);
+      const missing = missingSlots(spec as unknown as LessonSpec<readonly ParamSpec[], unknown, unknown>, lang, loaded);
       if (missing.length) throw new Error(`lesson ${spec.slug}: ${missing.join('; ')}`);
       texts[lang] = loaded.slots;
     }
@@ -168,26 +176,27 @@ export async function mountLesson<const S extends readonly ParamSpec[], M>(spec:
   const urlWriter = createUrlWriter(
     (q) => history.replaceState(null, '', `${location.pathname}?${q}${location.hash}`),
     120,
-    { set: (fn, ms) => window.setTimeout(fn, ms), clear: (id) => clearTimeout(id) },
+    { set: (fn, ms) => window.setTimeout(fn, ms), now: () => performance.now() },
   );
   // the query is made when the debounced write fires, not on every update
   const writeUrl = () => urlWriter.write(() => urlQuery(spec.params, { ...now(), present }, spec.steps.length));
 
   // The {{live}} spans and the links are found again only after the kit wrote a slot's HTML (prose,
   // status, step, exercise, caption: `slotVersion`); a query of the whole page per update cost more than the rest.
-  let liveSpans: HTMLElement[] = [];
+  // Each span with its key and the text the kit last wrote in it: an update reads no DOM.
+  let liveSpans: { el: HTMLElement; key: string; shown: string | null }[] = [];
   let liveFound = -1;
   const renderLive = () => {
     if (!spec.live) return;
     if (liveFound !== slotVersion) {
-      liveSpans = [...root.querySelectorAll<HTMLElement>('[data-live]')];
+      liveSpans = [...root.querySelectorAll<HTMLElement>('[data-live]')].map((el) => ({ el, key: el.dataset.live!, shown: null }));
       liveFound = slotVersion;
     }
     const s = now();
     const values = spec.live(s.model, s.params, s.lang);
-    for (const el of liveSpans) {
-      const v = values[el.dataset.live!];
-      if (v !== undefined && el.textContent !== v) el.textContent = v;
+    for (const span of liveSpans) {
+      const v = values[span.key];
+      if (v !== undefined && span.shown !== v) span.el.textContent = span.shown = v;
     }
   };
   const anchors = new Map<string, { found: number; list: HTMLAnchorElement[] }>();
@@ -222,7 +231,7 @@ export async function mountLesson<const S extends readonly ParamSpec[], M>(spec:
     const s = now();
     const shown = spec.degenerateScene === 'current' ? s.model : lastValid;
     if (!client || shown === null) return;
-    client.send({ type: 'update', model: shown, step: s.step, animate: sceneReady && !reducedMotion(), rev: s.rev });
+    client.send({ type: 'update', model: spec.sceneModel ? spec.sceneModel(shown) : shown, step: s.step, animate: sceneReady && !reducedMotion(), rev: s.rev });
   };
 
   function draw(s: StoreState<P, M>, change: StoreChange): void {
@@ -440,11 +449,7 @@ export async function mountLesson<const S extends readonly ParamSpec[], M>(spec:
     else panels.element.append(element);
     placed.set(key, element);
   };
-  const markEntries = (panel: string, entries: readonly number[], className: string) => {
-    for (const td of panels.element.querySelectorAll<HTMLElement>(`[data-matrix="${CSS.escape(panel)}"] td`)) {
-      td.classList.toggle(className, entries.includes(Number(td.dataset.entry)));
-    }
-  };
+  const markEntries = (panel: string, entries: readonly number[], className: string) => panels.mark(panel, entries, className);
   partHandles = (options.parts ?? []).map((part) =>
     part({
       store,

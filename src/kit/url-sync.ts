@@ -60,16 +60,26 @@ export interface UrlWriter {
  */
 export function createUrlWriter(replace: (query: string) => void, delay: number, timers: {
   set: (fn: () => void, ms: number) => number;
-  clear: (id: number) => void;
+  /** The clock (ms): a write during the wait moves the deadline, with no timer cleared and set again per update. */
+  now: () => number;
 }): UrlWriter {
   let timer: number | undefined;
+  let latest: string | (() => string) = '';
+  let lastWrite = 0;
+  const fire = () => {
+    const quiet = timers.now() - lastWrite;
+    if (quiet < delay) {
+      timer = timers.set(fire, delay - quiet);
+      return;
+    }
+    timer = undefined;
+    replace(typeof latest === 'function' ? latest() : latest);
+  };
   return {
     write(query) {
-      if (timer !== undefined) timers.clear(timer);
-      timer = timers.set(() => {
-        timer = undefined;
-        replace(typeof query === 'function' ? query() : query);
-      }, delay);
+      latest = query;
+      lastWrite = timers.now();
+      if (timer === undefined) timer = timers.set(fire, delay);
     },
   };
 }

@@ -48,7 +48,7 @@ import type { Mat3, Vec3 } from './types';
 // a bundle calls them directly anyway, but an unbundled module loader (Vitest's, where the
 // benchmarks run) may turn every call through an import into a property read on a namespace
 // object, which costs as much as the kernel's arithmetic.
-const { bernsteinVolume, contractWithPartials, contractWithPartialsCubicPower, cubicPowerBasis } = ffd;
+const { bernsteinVolume, bernsteinWeights, contractWithPartials, contractWithPartialsCubicPower, cubicPowerBasis, weightedVolume } = ffd;
 const { fillBernsteinWeights, fillBernsteinWeightsAndDerivatives, writeCofactorNormal, writeUnit } = ffd;
 const { NORMAL_BASIS_STRIDE, writeNormalBasis, writeIdentityNormalBasis } = ffd;
 
@@ -947,12 +947,29 @@ export function displacementLattice(lattice: CylindricalLattice): CylindricalLat
  * @returns X_def, or null when the cylinder is degenerate.
  */
 export function deformPointCylindricalMoves(moves: CylindricalLattice, X: Vec3): Vec3 | null {
-  const rst = cylindricalLocalCoords(moves, X);
+  const w = cylindricalWeights(moves, X);
+  if (w === null) return null;
+  if (w === 'outside') return [X[0], X[1], X[2]];
+  const d = weightedVolume(moves.points, moves.l, moves.m, moves.n, w[0], w[1], w[2]);
+  return [X[0] + d[0], X[1] + d[1], X[2] + d[2]];
+}
+
+/**
+ * The weights of the slide's EFFD sum at X (slide "Extended Free Form Deformation"):
+ * B_l,i(r), B_m,j(s), B_n,k(t) with (r, s, t) = cylindricalLocalCoords(X), s and t clamped
+ * within 1e-9 as deformPointCylindrical does. They depend on X and the cylinder only, not on the
+ * control points: a point that never moves (a node of the lesson's box lattice) has them made once,
+ * and ffd.ts's `weightedVolume` then gives deformPointCylindricalMoves' very numbers.
+ * @param lattice the cylindrical lattice (its base centre, radius, height and degrees).
+ * @param X a point (length units).
+ * @returns [wr, ws, wt], 'outside' when X is outside the cylinder, or null when the cylinder is degenerate.
+ */
+export function cylindricalWeights(lattice: CylindricalLattice, X: Vec3): [Float64Array, Float64Array, Float64Array] | 'outside' | null {
+  const rst = cylindricalLocalCoords(lattice, X);
   if (rst === null) return null;
   const s = insideRadial(rst[1]), t = insideHeight(rst[2]);
-  if (Number.isNaN(s) || Number.isNaN(t)) return [X[0], X[1], X[2]];
-  const d = bernsteinVolume(moves.points, moves.l, moves.m, moves.n, rst[0], s, t);
-  return [X[0] + d[0], X[1] + d[1], X[2] + d[2]];
+  if (Number.isNaN(s) || Number.isNaN(t)) return 'outside';
+  return [bernsteinWeights(lattice.l, rst[0]), bernsteinWeights(lattice.m, s), bernsteinWeights(lattice.n, t)];
 }
 
 /**

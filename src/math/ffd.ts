@@ -557,7 +557,20 @@ export function bernsteinVolume(
   if (points.length !== (l + 1) * (m + 1) * (n + 1) * 3) {
     throw new RangeError('points does not hold (l+1)(m+1)(n+1) control points');
   }
-  const wr = bernsteinWeights(l, r), ws = bernsteinWeights(m, s), wt = bernsteinWeights(n, t);
+  return weightedVolume(points, l, m, n, bernsteinWeights(l, r), bernsteinWeights(m, s), bernsteinWeights(n, t));
+}
+
+/**
+ * The slide's triple sum (slide "Calcul de déformation") with its Bernstein weights given:
+ * Σ_i wr_i [ Σ_j ws_j ( Σ_k wt_k P_ijk ) ], in bernsteinVolume's order (k, then j, then i), so that
+ * it gives bernsteinVolume's very numbers. For points whose parameters never change (weights made
+ * once, the sum redone as the control points move).
+ * @param points P_ijk at ((i·(m+1) + j)·(n+1) + k)·3.
+ * @param l the degree in r; m in s; n in t (not checked: the weights' lengths are l + 1, m + 1, n + 1).
+ * @param wr the weights B_l,i(r) (bernsteinWeights); ws, wt.
+ * @returns the point.
+ */
+export function weightedVolume(points: ArrayLike<number>, l: number, m: number, n: number, wr: ArrayLike<number>, ws: ArrayLike<number>, wt: ArrayLike<number>): Vec3 {
   let X = 0, Y = 0, Z = 0;
   for (let i = 0; i <= l; i++) {
     let Xi = 0, Yi = 0, Zi = 0;

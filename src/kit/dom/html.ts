@@ -21,3 +21,24 @@ export function trustedHtml<K extends keyof HTMLElementTagNameMap>(tag: K, attrs
   el.innerHTML = html;
   return el;
 }
+
+// What was last written through setText / setAttr, per element: an update that would write the
+// same again reads no DOM and writes nothing (each write invalidates the page's style).
+const writtenText = new WeakMap<Node, string>();
+const writtenAttrs = new WeakMap<Element, Map<string, string>>();
+
+/** Set an element's text, unless it is what was last set here. For elements whose text only this function writes. */
+export function setText(el: Element, text: string): void {
+  if (writtenText.get(el) === text) return;
+  writtenText.set(el, text);
+  el.textContent = text;
+}
+
+/** Set an attribute, unless it is what was last set here. For attributes only this function writes. */
+export function setAttr(el: Element, name: string, value: string): void {
+  let attrs = writtenAttrs.get(el);
+  if (!attrs) writtenAttrs.set(el, (attrs = new Map()));
+  if (attrs.get(name) === value) return;
+  attrs.set(name, value);
+  el.setAttribute(name, value);
+}

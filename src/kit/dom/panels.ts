@@ -22,6 +22,8 @@ export interface PanelSet<M> {
   readonly element: HTMLElement;
   update(model: M, decimals: Decimals, view: MatrixView): void;
   setStep(step: number): void;
+  /** Mark the cells of panel `name` whose data-entry is in `entries` with `className` (kept when its grid is rebuilt). */
+  mark(name: string, entries: readonly number[], className: string): void;
   setLang(lang: Lang, strings: UiStrings, captions: Readonly<Record<string, string>>): void;
 }
 
@@ -34,6 +36,14 @@ interface Cell {
 
 function isMatrix(v: PanelValue): v is Float64Array {
   return v instanceof Float64Array && (v.length === 16 || v.length === 9);
+}
+
+/** Whether a panel's value is the one it last drew (same numbers, bit for bit but for NaN's payload). */
+function sameValue(a: PanelValue, b: readonly number[] | number | null): boolean {
+  if (a === null || typeof a === 'number') return Object.is(a, b);
+  if (b === null || typeof b === 'number' || a.length !== b.length) return false;
+  for (let k = 0; k < a.length; k++) if (!Object.is(a[k], b[k])) return false;
+  return true;
 }
 
 export function buildPanels<M>(panels: readonly PanelSpec<M>[], formulas: Formulas, onCopy: (text: string) => Promise<boolean>): PanelSet<M> {
@@ -52,6 +62,13 @@ export function buildPanels<M>(panels: readonly PanelSpec<M>[], formulas: Formul
     let cells: Cell[] = [];
     let layout = '';
     let lastValue: PanelValue = null;
+    // what the grid shows: an update with the same numbers, decimals, reading and language writes nothing
+    let drawn: { value: readonly number[] | number | null; decimals: Decimals; view: MatrixView; lang: Lang | undefined } | null = null;
+    // the lesson's marks on entries (className → data-entry values), applied again to a rebuilt grid
+    const marks = new Map<string, readonly number[]>();
+    const applyMark = (className: string, entries: readonly number[]) => {
+      for (const { td } of cells) td.classList.toggle(className, entries.includes(Number(td.dataset.entry)));
+    };
 
     // Copy as code: a menu of targets and the code itself, visible so it can be selected by hand.
     let codeTarget: CodeTarget = 'gl-matrix';
@@ -110,6 +127,7 @@ export function buildPanels<M>(panels: readonly PanelSpec<M>[], formulas: Formul
         }
         tbody.append(tr);
       }
+      for (const [className, entries] of marks) applyMark(className, entries);
     };
 
     const write = (k: number, x: number, text: string) => {
@@ -131,9 +149,13 @@ export function buildPanels<M>(panels: readonly PanelSpec<M>[], formulas: Formul
     const setValues = (json: string) => {
       if (json !== shownValues) table.dataset.values = shownValues = json;
     };
+    let shownView: MatrixView | null = null;
+    let shownUndefined: boolean | null = null;
     const update = (model: M, decimals: Decimals, view: MatrixView) => {
       const value = spec.value(model);
       lastValue = value;
+      if (drawn && drawn.decimals === decimals && drawn.view === view && drawn.lang === lang && layout !== '' && sameValue(value, drawn.value)) return;
+      drawn = { value: value === null || typeof value === 'number' ? value : Array.from(value), decimals, view, lang };
       if (isMatrix(value)) {
         const n = value.length === 16 ? 4 : 3;
         setValues(dataValues(value));
@@ -152,8 +174,11 @@ export function buildPanels<M>(panels: readonly PanelSpec<M>[], formulas: Formul
           // M_ij is value[(j − 1)n + (i − 1)] (column-major): row r, column c shows M_(r+1)(c+1), or its transpose's
           for (let r = 0; r < n; r++) for (let c = 0; c < n; c++) write(r * n + c, t ? value[r * n + c]! : value[c * n + r]!, t ? textAt(c + 1, r + 1) : textAt(r + 1, c + 1));
         }
-        table.classList.toggle('matrix--memory', view === 'memory');
-        table.classList.toggle('matrix--transposed', view === 'transposed');
+        if (shownView !== view) {
+          shownView = view;
+          table.classList.toggle('matrix--memory', view === 'memory');
+          table.classList.toggle('matrix--transposed', view === 'transposed');
+        }
         // the code is written while it is shown (and when it opens), not on every update
         if (codeDetails?.open) renderCode();
       } else if (value === null) {
@@ -170,13 +195,19 @@ export function buildPanels<M>(panels: readonly PanelSpec<M>[], formulas: Formul
         const texts = formatEntries(value, decimals, lang);
         value.forEach((x, r) => write(r, x, texts[r]!));
       }
-      figure.classList.toggle('is-undefined', value === null);
+      if (shownUndefined !== (value === null)) figure.classList.toggle('is-undefined', (shownUndefined = value === null));
     };
 
     return {
       spec,
       figure,
       update,
+      mark(className: string, entries: readonly number[]) {
+        const before = marks.get(className);
+        if (before && before.length === entries.length && before.every((e, k) => e === entries[k])) return;
+        marks.set(className, [...entries]);
+        applyMark(className, entries);
+      },
       setLang(s: UiStrings, captions: Readonly<Record<string, string>>) {
         caption.innerHTML = captions[`panel-${spec.name}`] ?? spec.name;
         summary.textContent = s.copyAsCode;
@@ -221,6 +252,9 @@ export function buildPanels<M>(panels: readonly PanelSpec<M>[], formulas: Formul
     element,
     update(model, decimals, view) {
       for (const v of views) v.update(model, decimals, view);
+    },
+    mark(name, entries, className) {
+      for (const v of views) if (v.spec.name === name) v.mark(className, entries);
     },
     setStep(step) {
       for (const v of views) v.figure.classList.toggle('is-current', v.spec.steps?.includes(step) ?? false);

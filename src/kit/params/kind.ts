@@ -96,8 +96,19 @@ export function fitNumber(given: unknown, min: number, max: number, step: number
 function snap(x: number, min: number, max: number, step: number): number {
   const top = Math.floor((max - min) / step + 1e-9);
   const k = Math.min(top, Math.max(0, Math.round((x - min) / step)));
-  const decimals = Math.min(100, Math.max(decimalsOf(step), decimalsOf(min)));
+  const decimals = Math.min(100, Math.max(knownDecimals(step), knownDecimals(min)));
   return Number((min + k * step).toFixed(decimals)) + 0;
+}
+
+// A spec's few steps and bounds, each read once (a lattice's value is dozens of numbers snapped per update).
+const decimalsKnown = new Map<number, number>();
+function knownDecimals(x: number): number {
+  let d = decimalsKnown.get(x);
+  if (d === undefined) {
+    d = decimalsOf(x);
+    if (decimalsKnown.size < 256) decimalsKnown.set(x, d);
+  }
+  return d;
 }
 
 // Digits after the decimal point in the shortest form of x (1e-7 → 7, 0.25 → 2, 30 → 0).

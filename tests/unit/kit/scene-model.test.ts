@@ -32,7 +32,8 @@ describe('every lesson model is plain data, as the scene worker receives it', ()
   for (const [path, mod] of Object.entries(lessons)) {
     const spec = mod.default;
     it(`${spec.slug}: the default model survives structuredClone unchanged`, () => {
-      const model = spec.compute(defaults(spec.params) as never);
+      const computed = spec.compute(defaults(spec.params) as never);
+      const model = spec.sceneModel ? spec.sceneModel(computed) : computed;
       expect(notPlain(model), path).toBeNull();
       expect(structuredClone(model)).toEqual(model);
     });

@@ -43,37 +43,74 @@ describe('urlQuery', () => {
 });
 
 describe('createUrlWriter', () => {
-  it('writes the last query once after the quiet delay', () => {
-    const timers = new Map<number, () => void>();
+  // a fake clock and timer list: `advance` runs what falls due, in order
+  function fakeTimers() {
+    let clock = 0;
     let id = 0;
+    const due = new Map<number, { at: number; fn: () => void }>();
+    return {
+      pending: () => due.size,
+      timers: { set: (fn: () => void, ms: number) => (due.set(++id, { at: clock + ms, fn }), id), now: () => clock },
+      advance(ms: number) {
+        const end = clock + ms;
+        for (;;) {
+          const next = [...due.entries()].filter(([, t]) => t.at <= end).sort((a, b) => a[1].at - b[1].at)[0];
+          if (!next) break;
+          due.delete(next[0]);
+          clock = next[1].at;
+          next[1].fn();
+        }
+        clock = end;
+      },
+    };
+  }
+  it('writes the last query once after the quiet delay', () => {
+    const t = fakeTimers();
     const written: string[] = [];
-    const w = createUrlWriter((q) => written.push(q), 120, {
-      set: (fn) => (timers.set(++id, fn), id),
-      clear: (k) => timers.delete(k),
-    });
+    const w = createUrlWriter((q) => written.push(q), 120, t.timers);
     w.write('a=1');
     w.write('a=2');
     w.write('a=3');
-    expect(timers.size).toBe(1);
-    [...timers.values()].forEach((fn) => fn());
+    expect(t.pending()).toBe(1);
+    t.advance(119);
+    expect(written).toEqual([]);
+    t.advance(1);
     expect(written).toEqual(['a=3']);
+    expect(t.pending()).toBe(0);
+  });
+  it('a write during the wait moves the deadline: quiet means 120 ms after the last write', () => {
+    const t = fakeTimers();
+    const written: string[] = [];
+    const w = createUrlWriter((q) => written.push(q), 120, t.timers);
+    for (let k = 0; k < 10; k++) {
+      w.write(`a=${k}`);
+      t.advance(50); // a drag: one write every 50 ms, never 120 ms of quiet
+    }
+    expect(written).toEqual([]);
+    expect(t.pending()).toBe(1);
+    t.advance(69);
+    expect(written).toEqual([]);
+    t.advance(1);
+    expect(written).toEqual(['a=9']);
+    w.write('b=1');
+    t.advance(120);
+    expect(written).toEqual(['a=9', 'b=1']);
   });
   it('makes a lazy query only when it writes, from the state at that time', () => {
-    let fire: (() => void) | undefined;
+    const t = fakeTimers();
     const written: string[] = [];
     let made = 0;
     let state = 1;
-    const w = createUrlWriter((q) => written.push(q), 120, {
-      set: (fn) => ((fire = fn), 1),
-      clear: () => (fire = undefined),
-    });
+    const w = createUrlWriter((q) => written.push(q), 120, t.timers);
     const query = () => (made++, `a=${state}`);
     w.write(query);
     state = 2;
+    t.advance(60);
     w.write(query);
     state = 3;
+    t.advance(119);
     expect(made).toBe(0);
-    fire!();
+    t.advance(1);
     expect(made).toBe(1);
     expect(written).toEqual(['a=3']);
   });

@@ -7,7 +7,7 @@ import { describe, expect, it } from 'vitest';
 import lesson, { compute, DEFAULTS, moveOf, type EffdParams } from '../../../lessons/effd/lesson';
 import { BOX_DEGREE, canonicalMoves, HANDLES, HEIGHT, L, lattices, M, N, PRESETS, presetMoves, RADIUS, type Move } from '../../../lessons/effd/model';
 import { movedBy, stepSelection } from '../../../lessons/effd/editor';
-import { cylindricalControlPoint, deformJacobianCylindricalMoves, deformPointCylindrical } from '../../../src/math/effd';
+import { cylindricalControlPoint, deformJacobianCylindricalMoves, deformPointCylindrical, deformPointCylindricalMoves } from '../../../src/math/effd';
 import type { Vec3 } from '../../../src/math/types';
 import { createStore } from '../../../src/kit/store';
 import { readUrl } from '../../../src/kit/url-sync';
@@ -151,6 +151,25 @@ describe('effd compute: the numbers on the page are the slides’ sums', () => {
 
   it('the declared defaults are compute.ts’s DEFAULTS (the browser tests build their expectations on them)', () => {
     expect(base).toEqual(DEFAULTS);
+  });
+
+  it('boxMoves, with its weights made once, gives deformPointCylindricalMoves’ very numbers at each node', () => {
+    fc.assert(
+      fc.property(paramsArb, (p) => {
+        const m = compute(p);
+        const moves = lattices(m.handleMoves).moves;
+        const D = BOX_DEGREE;
+        let q = 0;
+        for (let a = 0; a <= D; a++) for (let b = 0; b <= D; b++) for (let c = 0; c <= D; c++, q += 3) {
+          const Q: Vec3 = [-RADIUS + (2 * RADIUS * a) / D, -RADIUS + (2 * RADIUS * b) / D, (HEIGHT * c) / D];
+          const rho = Math.hypot(Q[0], Q[1]), f = rho > RADIUS ? RADIUS / rho : 1;
+          const X: Vec3 = [Q[0] * f, Q[1] * f, Q[2]];
+          const Y = deformPointCylindricalMoves(moves, X)!;
+          expect([m.boxMoves[q], m.boxMoves[q + 1], m.boxMoves[q + 2]]).toEqual([Y[0] - X[0], Y[1] - X[1], Y[2] - X[2]]);
+        }
+      }),
+      { numRuns: 30 },
+    );
   });
 
   it('at rest the box lattice leaves the probe in place too', () => {

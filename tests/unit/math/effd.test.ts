@@ -5,6 +5,7 @@ import {
   createCylindricalLattice,
   cylindricalControlPoint,
   cylindricalLocalCoords,
+  cylindricalWeights,
   deformJacobianCylindrical,
   deformNormalsCylindrical,
   deformPointCylindrical,
@@ -27,7 +28,7 @@ import {
   type CylindricalLattice,
   withHandles,
 } from '../../../src/math/effd';
-import { applyControlPointDelta, applyControlPointDeltaNormals } from '../../../src/math/ffd';
+import { applyControlPointDelta, applyControlPointDeltaNormals, weightedVolume } from '../../../src/math/ffd';
 import type { Vec3 } from '../../../src/math/types';
 import { deformNormal } from '../../../src/math/barr';
 import { transformVec3 } from '../../../src/math/mat3';
@@ -771,6 +772,28 @@ describe('the sum applied to the moves: X + Σ B ΔP (displacementLattice and th
       }),
       { numRuns: 100 },
     );
+  });
+
+  it('cylindricalWeights: the Bernstein weights at X’s (r, s, t), outside and degenerate said; the moves’ sum rebuilt from them', () => {
+    fc.assert(
+      fc.property(deformedArb(), angleParam, unit, unit, (L, r, s, t) => {
+        const X = at(L, r, s, t);
+        const w = cylindricalWeights(L, X);
+        if (w === null || w === 'outside') throw new Error('X inside a sound cylinder');
+        const rst = threeParams(L, X);
+        expect(w[0]).toBeCloseToArray(Array.from({ length: L.l + 1 }, (_, i) => B(L.l, i, rst[0])), 1e-12);
+        expect(w[1]).toBeCloseToArray(Array.from({ length: L.m + 1 }, (_, j) => B(L.m, j, rst[1])), 1e-12);
+        expect(w[2]).toBeCloseToArray(Array.from({ length: L.n + 1 }, (_, k) => B(L.n, k, rst[2])), 1e-12);
+        const D = displacementLattice(L);
+        const d = weightedVolume(D.points, D.l, D.m, D.n, w[0], w[1], w[2]);
+        expect([X[0] + d[0], X[1] + d[1], X[2] + d[2]]).toEqual(deformPointCylindricalMoves(D, X));
+        expect(cylindricalWeights(L, at(L, r, 1.5, t))).toBe('outside');
+        expect(cylindricalWeights(L, at(L, r, s, 1.5))).toBe('outside');
+      }),
+      { numRuns: 100 },
+    );
+    const flat = createCylindricalLattice([0, 0, 0], 0, 1, 4, 1, 1);
+    expect(cylindricalWeights(flat, [0.1, 0, 0.5])).toBeNull();
   });
 
   it('equals X + (the triple sum on P) − (the triple sum on P⁰), term by term', () => {

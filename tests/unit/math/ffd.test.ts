@@ -5,6 +5,7 @@ import {
   applyControlPointDelta,
   bernstein,
   bernsteinVolume,
+  weightedVolume,
   bernsteinWeights,
   controlPoint,
   controlPointOffset,
@@ -220,6 +221,17 @@ describe('fillBernsteinWeights / bernsteinVolume', () => {
     );
     expect(() => bernsteinVolume(new Float64Array(8 * 3), 1, 1, 2, 0, 0, 0)).toThrow(RangeError);
     expect(() => bernsteinVolume(new Float64Array(8 * 3), 1, 1, 0, 0, 0, 0)).toThrow(RangeError);
+  });
+
+  it('weightedVolume with the weights given is the triple sum, and bernsteinVolume to the bit', () => {
+    fc.assert(
+      fc.property(deformedLatticeArb(), real(-0.5, 1.5), real(-0.5, 1.5), real(-0.5, 1.5), (L, r, s, t) => {
+        const w = weightedVolume(L.points, L.l, L.m, L.n, bernsteinWeights(L.l, r), bernsteinWeights(L.m, s), bernsteinWeights(L.n, t));
+        expect(w).toEqual(bernsteinVolume(L.points, L.l, L.m, L.n, r, s, t));
+        expect(w).toBeCloseToArray(tripleSum(L, r, s, t), 1e-9);
+      }),
+      { numRuns: 100 },
+    );
   });
 });
 

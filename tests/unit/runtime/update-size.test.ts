@@ -18,7 +18,9 @@ describe('what crosses to the scene on an update', () => {
   for (const mod of Object.values(lessons)) {
     const spec = mod.default;
     it(`${spec.slug}: the default model's update weighs at most 16 KB, as structured clone and as JSON`, () => {
-      const model = spec.compute(defaults(spec.params) as never);
+      const computed = spec.compute(defaults(spec.params) as never);
+      // what crosses: the scene's part of the model where the lesson declares one
+      const model = spec.sceneModel ? spec.sceneModel(computed) : computed;
       const update: ToHost<unknown> = { type: 'update', model, step: spec.steps.length - 1, animate: true, rev: 1 };
       expect(serialize(update).byteLength).toBeLessThanOrEqual(MAX_UPDATE_BYTES);
       // (typed arrays spell out every index in JSON: an upper bound on any text form)
