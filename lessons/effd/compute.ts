@@ -55,7 +55,9 @@ export function compute(p: EffdParams): EffdModel {
   const box = Float64Array.from(boxMoves(l.moves));
   const X: Vec3 = [p.probe[0], p.probe[1], p.probe[2]];
   const rst = cylindricalParams(X);
-  const Psel = handlePosition(l.moved, h);
+  // the moved lattice's handle h, P⁰ + ΔP, without making that lattice
+  const rest = handlePosition(REST, h);
+  const Psel: Vec3 = [rest[0] + d[3 * h]!, rest[1] + d[3 * h + 1]!, rest[2] + d[3 * h + 2]!];
   return {
     object: p.object, mesh: p.mesh, constraint: p.constraint, sum: p.sum, moves, handleMoves: d, boxMoves: box,
     select, selectedHandle: h, twins: nodesOf(h),

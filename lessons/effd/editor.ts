@@ -7,6 +7,7 @@
 import type { PageContext, PagePartHandle } from '../../src/kit/lesson';
 import { latticeMoveAt, withLatticeMove } from '../../src/kit/params';
 import type { Vec3 } from '../../src/math/types';
+import { setAttr, setText } from '../../src/kit/dom/html';
 import { L, M, N } from './model';
 import type { EffdModel, EffdParams } from './compute';
 
@@ -119,10 +120,14 @@ export function editorPart(ctx: PageContext<EffdModel, EffdParams>): PagePartHan
     twinsTitle.textContent = ctx.words('twins-title');
     for (const { b, label } of buttons) b.setAttribute('aria-label', label());
   };
+  // written when the selection changes (not on every update: each write invalidates the page's style)
+  let shownTwins: readonly (readonly [number, number, number])[] | null = null;
   const show = (model: EffdModel) => {
     const [i, j, k] = model.select;
-    name.textContent = `P${i},${j},${k}`;
-    name.dataset.selected = `${i},${j},${k}`;
+    setText(name, `P${i},${j},${k}`);
+    setAttr(name, 'data-selected', `${i},${j},${k}`);
+    if (model.twins === shownTwins) return; // nodesOf gives the same list for the same handle
+    shownTwins = model.twins;
     const values = JSON.stringify(model.twins);
     if (list.dataset.values !== values) {
       list.dataset.values = values;

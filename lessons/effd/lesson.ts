@@ -14,7 +14,7 @@ import { choice, length, vec3 } from '../../src/kit/params';
 import { lattice } from '../../src/kit/params/lattice';
 import { formatNumber, formatVector } from '../../src/kit/format';
 import { canonicalMoves, HEIGHT, L, M, N, PRESETS, presetMoves, RADIUS, sameMoves } from './model';
-import { compute, DEFAULTS, type EffdParams } from './compute';
+import { compute, DEFAULTS, type EffdModel, type EffdParams } from './compute';
 import { DRAG_CONSTRAINTS, type DragConstraint } from '../../src/three/drag-constraints';
 import formulas from './formulas.ts?tex';
 
@@ -83,11 +83,20 @@ function derive(changed: ReadonlySet<string>, p: EffdParams): Readonly<Record<st
 
 const nodeName = (n: readonly number[]) => `P${n[0]},${n[1]},${n[2]}`;
 
+/** What the scene reads (the probe's parameters, the selected point's panels and its twins stay on the page). */
+export type EffdSceneModel = Pick<EffdModel, 'object' | 'mesh' | 'constraint' | 'sum' | 'moves' | 'handleMoves' | 'boxMoves' | 'select' | 'Xdef' | 'Xbox'>;
+
+export const sceneModel = (m: EffdModel): EffdSceneModel => ({
+  object: m.object, mesh: m.mesh, constraint: m.constraint, sum: m.sum, moves: m.moves,
+  handleMoves: m.handleMoves, boxMoves: m.boxMoves, select: m.select, Xdef: m.Xdef, Xbox: m.Xbox,
+});
+
 export default defineLesson({
   slug: 'effd',
   params,
   steps: [{ id: 'lattice' }, { id: 'seam' }, { id: 'axis' }, { id: 'sum' }, { id: 'box' }],
   compute,
+  sceneModel,
   derive,
   groups: { param: 'preset', params: { amount: PRESETS.filter((x) => x !== 'none') } },
   status: (m) => (m.inside ? null : { kind: 'info', slot: 'probe-outside' }),

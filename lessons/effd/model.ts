@@ -13,8 +13,7 @@ import {
   createCylindricalLattice, cylindricalLocalCoords, cylindricalWeights, deformPointCylindrical, deformPointCylindricalMoves, handleCount, handleNodes,
   handleOf, handlePosition, withHandles, type CylindricalLattice,
 } from '../../src/math/effd';
-import { createLattice, deformPoint, weightedVolume, type Lattice } from '../../src/math/ffd';
-import { add } from '../../src/math/vec3';
+import { createLattice, deformPoint, type Lattice } from '../../src/math/ffd';
 import type { Vec3 } from '../../src/math/types';
 
 /** The lattice's degrees: l around (8 distinct angles, node 8 is node 0), m outwards, n up. */
@@ -98,10 +97,16 @@ export function handleMoves(moves: readonly Move[]): number[] {
 }
 
 /** The lattice of the moves (handles = displacements) and the moved lattice (handles = P⁰ + ΔP). */
-export function lattices(handleDisplacements: ArrayLike<number>): { moves: CylindricalLattice; moved: CylindricalLattice } {
+export function lattices(handleDisplacements: ArrayLike<number>): { readonly moves: CylindricalLattice; readonly moved: CylindricalLattice } {
   const D = Float64Array.from(handleDisplacements);
-  const P = Float64Array.from(REST.handles, (x, q) => x + D[q]!);
-  return { moves: withHandles(REST, D), moved: withHandles(REST, P) };
+  // the moved lattice is made when asked for: the sum of moves (the page's default) never reads it
+  let moved: CylindricalLattice | null = null;
+  return {
+    moves: withHandles(REST, D),
+    get moved() {
+      return (moved ??= withHandles(REST, Float64Array.from(REST.handles, (x, q) => x + D[q]!)));
+    },
+  };
 }
 
 /**
@@ -126,28 +131,50 @@ export const restHandle = (h: number): Vec3 => handlePosition(REST, h);
  * grid can come to the same handle moves.
  */
 export function boxMoves(moves: CylindricalLattice): number[] {
-  const d: number[] = [];
-  for (const node of BOX_NODES) {
-    // the node's weights were made once: only the sum is redone (deformPointCylindricalMoves' numbers)
-    const Y = node.weights === 'outside' ? node.X : add(node.X, weightedVolume(moves.points, moves.l, moves.m, moves.n, ...node.weights));
-    d.push(Y[0] - node.X[0], Y[1] - node.X[1], Y[2] - node.X[2]);
+  // the handles that moved (a preset moves a few of them): only their columns are summed
+  const D = moves.handles;
+  const moved: number[] = [];
+  for (let h = 0; h < HANDLES; h++) if (D[3 * h] !== 0 || D[3 * h + 1] !== 0 || D[3 * h + 2] !== 0) moved.push(h);
+  const d = new Array<number>(BOX_NODE_COUNT * 3);
+  for (let q = 0; q < BOX_NODE_COUNT; q++) {
+    let x = 0, y = 0, z = 0;
+    const row = q * HANDLES;
+    for (const h of moved) {
+      const w = BOX_WEIGHTS[row + h]!;
+      x += w * D[3 * h]!;
+      y += w * D[3 * h + 1]!;
+      z += w * D[3 * h + 2]!;
+    }
+    d[3 * q] = x;
+    d[3 * q + 1] = y;
+    d[3 * q + 2] = z;
   }
   return d;
 }
 
-// Each box node's place on the cylinder (brought radially onto the wall when outside) and the
-// EFFD sum's weights there: both depend on the rest lattice only, never on the moves.
-const BOX_NODES = (() => {
+// The sum of moves at a box node's place (brought radially onto the wall when outside), X + Σ B ΔP,
+// is linear in the handles' moves: BOX_WEIGHTS[q · HANDLES + h] is handle h's weight at node q, the
+// sum of B_l,i(r) B_m,j(s) B_n,k(t) over the nodes (i, j, k) bound to h. The places, and so the
+// weights, depend on the rest lattice only: made once, an update only sums.
+const BOX_NODE_COUNT = BOX_REST.points.length / 3;
+const BOX_WEIGHTS = (() => {
   const P = BOX_REST.points;
-  const nodes: { X: Vec3; weights: [Float64Array, Float64Array, Float64Array] | 'outside' }[] = [];
-  for (let q = 0; q < P.length; q += 3) {
-    const x = P[q]! - BASE[0], y = P[q + 1]! - BASE[1];
+  const W = new Float64Array(BOX_NODE_COUNT * HANDLES);
+  const { m, n } = REST;
+  for (let q = 0; q < BOX_NODE_COUNT; q++) {
+    const x = P[3 * q]! - BASE[0], y = P[3 * q + 1]! - BASE[1];
     const rho = Math.hypot(x, y);
     const f = rho > RADIUS ? RADIUS / rho : 1;
-    const X: Vec3 = [BASE[0] + x * f, BASE[1] + y * f, P[q + 2]!];
-    nodes.push({ X, weights: cylindricalWeights(REST, X)! });
+    const w = cylindricalWeights(REST, [BASE[0] + x * f, BASE[1] + y * f, P[3 * q + 2]!]);
+    if (w === null || w === 'outside') continue; // no move there
+    const [wr, ws, wt] = w;
+    for (let i = 0; i < wr.length; i++) {
+      for (let j = 0; j < ws.length; j++) {
+        for (let k = 0; k < wt.length; k++) W[q * HANDLES + REST.nodeHandle[(i * (m + 1) + j) * (n + 1) + k]!]! += wr[i]! * ws[j]! * wt[k]!;
+      }
+    }
   }
-  return nodes;
+  return W;
 })();
 
 /** The box lattice with its nodes moved by `nodeMoves` (boxMoves' layout). */
@@ -175,6 +202,15 @@ function handlesWhere(where: (j: number, k: number) => boolean): { node: readonl
   return out;
 }
 
+// Each preset's handles, found once: the amount changes on every slider tick, the handles never.
+const handlesOfPreset = new Map<Preset, ReturnType<typeof handlesWhere>>();
+function presetHandles(preset: Preset, where: (j: number, k: number) => boolean): ReturnType<typeof handlesWhere> {
+  let found = handlesOfPreset.get(preset);
+  // sorted by (i, j, k) as canonical moves are, so that presetMoves need not sort on every tick
+  if (!found) handlesOfPreset.set(preset, (found = handlesWhere(where).sort((a, b) => a.node[0] - b.node[0] || a.node[1] - b.node[1] || a.node[2] - b.node[2])));
+  return found;
+}
+
 const round = (x: number) => Math.round(x * 1000) / 1000 + 0; // the lattice kind's step (0.001), no −0
 
 /**
@@ -186,32 +222,36 @@ const round = (x: number) => Math.round(x * 1000) / 1000 + 0; // the lattice kin
  */
 export function presetMoves(preset: Preset, a: number): Move[] {
   const moves: Move[] = [];
-  const push = (node: readonly [number, number, number], d: Vec3) => moves.push({ i: node[0], j: node[1], k: node[2], d: [round(d[0]), round(d[1]), round(d[2])] });
+  // each handle once, under its canonical node, in (i, j, k) order: canonical moves once the zero ones are left out
+  const push = (node: readonly [number, number, number], d: Vec3) => {
+    const r: Vec3 = [round(d[0]), round(d[1]), round(d[2])];
+    if (r[0] !== 0 || r[1] !== 0 || r[2] !== 0) moves.push({ i: node[0], j: node[1], k: node[2], d: r });
+  };
   const radial = (p: Vec3): [number, number] => {
     const x = p[0] - BASE[0], y = p[1] - BASE[1], r = Math.hypot(x, y);
     return [x / r, y / r];
   };
   if (preset === 'bulge') {
-    for (const { node, p } of handlesWhere((j, k) => j === M && (k === 1 || k === 2))) {
+    for (const { node, p } of presetHandles('bulge', (j, k) => j === M && (k === 1 || k === 2))) {
       const [ux, uy] = radial(p);
       push(node, [a * ux, a * uy, 0]);
     }
   } else if (preset === 'pinch') {
-    for (const { node, p } of handlesWhere((j, k) => j > 0 && k === 2)) {
+    for (const { node, p } of presetHandles('pinch', (j, k) => j > 0 && k === 2)) {
       const [ux, uy] = radial(p);
       const f = (-a * node[1]) / M;
       push(node, [f * ux, f * uy, 0]);
     }
   } else if (preset === 'twist') {
-    for (const { node, p } of handlesWhere((j) => j > 0)) {
+    for (const { node, p } of presetHandles('twist', (j) => j > 0)) {
       const angle = ((a * Math.PI) / 2) * (node[2] / N);
       const x = p[0] - BASE[0], y = p[1] - BASE[1], c = Math.cos(angle), s = Math.sin(angle);
       push(node, [c * x - s * y - x, s * x + c * y - y, 0]);
     }
   } else if (preset === 'lean') {
-    for (const { node } of handlesWhere(() => true)) push(node, [a * (node[2] / N) ** 2, 0, 0]);
+    for (const { node } of presetHandles('lean', () => true)) push(node, [a * (node[2] / N) ** 2, 0, 0]);
   }
-  return canonicalMoves(moves);
+  return moves;
 }
 
 /** Whether two canonical move lists are the same (same nodes, displacements equal to the kind's step). */

@@ -29,7 +29,7 @@ import { deformPositionsAndNormals } from '../../src/math/ffd';
 import type { Vec3 } from '../../src/math/types';
 import { BOX_DEGREE, L, lattices, M, movedBox, N, REST, type MeshDensity, type Move, type ObjectKind } from './model';
 import { restObject } from './mesh';
-import type { EffdModel } from './lesson';
+import type { EffdSceneModel } from './lesson';
 
 const OBJECT_COLOR = '#e3cfa4';
 /** The P kind's step and range: a drag reports moves on its grid, so the model comes back equal. */
@@ -74,7 +74,7 @@ const roundMove = (x: number) => Math.round(snap(x) * 1000) / 1000 + 0;
 
 const material = () => new MeshStandardMaterial({ color: OBJECT_COLOR, roughness: 0.5, metalness: 0.05, side: DoubleSide, polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1 });
 
-export const createScene = defineScene<EffdModel>((ctx) => {
+export const createScene = defineScene<EffdSceneModel>((ctx) => {
   const { viewport } = ctx;
   const { scene, camera } = viewport;
   // the main picture's target in the middle of the left half: shift the frustum by a quarter of its width
@@ -124,7 +124,7 @@ export const createScene = defineScene<EffdModel>((ctx) => {
   let meshOf: { object: ObjectKind; mesh: MeshDensity } | null = null;
   let boxOf: ObjectKind | null = null;
   let boxKey: string | null = null;
-  let latest: EffdModel | null = null;
+  let latest: EffdSceneModel | null = null;
   let editor: LatticeEditor | null = null;
   /** The handle moves the EFFD mesh shows now (a drag changes them before the model comes back). */
   let shown = new Float64Array(REST.handles.length);
@@ -185,7 +185,7 @@ export const createScene = defineScene<EffdModel>((ctx) => {
     reportTime: (ms) => ctx.reportUpdateTime(ms),
   });
 
-  const rebuild = (model: EffdModel) => {
+  const rebuild = (model: EffdSceneModel) => {
     if (meshOf === null || meshOf.object !== model.object || meshOf.mesh !== model.mesh) {
       if (effdMesh) {
         scene.remove(effdMesh.object);

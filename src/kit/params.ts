@@ -203,6 +203,11 @@ export function clampValue<P extends ParamSpec>(spec: P, value: ValueOf<P>): Val
   return kindOf(spec).fit(spec, value).value as ValueOf<P>;
 }
 
+/** Whether two values of the parameter are the same value, by its kind's rule (no text made). */
+export function sameParamValue<P extends ParamSpec>(spec: P, a: ValueOf<P>, b: ValueOf<P>): boolean {
+  return a === b || kindOf(spec).same(a, b);
+}
+
 /** Whether value equals the parameter's default (component by component for vectors). */
 export function isDefault<P extends ParamSpec>(spec: P, value: ValueOf<P>): boolean {
   return kindOf(spec).same(spec.default, value);

@@ -9,7 +9,7 @@
  * Pure: no DOM. The scheduler is injected, so Node tests drive it by hand.
  */
 import type { Lang } from './i18n';
-import { clampValue, type ParamSpec, type ParamValue } from './params';
+import { clampValue, sameParamValue, type ParamSpec, type ParamValue } from './params';
 
 /** What the store holds after an update: the model is always `compute(params)`. */
 export interface StoreState<P, M> {
@@ -97,7 +97,7 @@ export function createStore<P, M>(o: StoreOptions<P, M>): LessonStore<P, M> {
       const spec = byName.get(name);
       if (!spec) continue;
       const value = clampValue(spec, given as never) as ParamValue;
-      if (sameValue(value, next[name])) continue;
+      if (sameParamValue(spec, value as never, next[name] as never)) continue; // the kind's rule: a lattice's dozens of moves are not turned into text
       next[name] = value;
       changed.add(name);
     }
@@ -195,9 +195,4 @@ export function createStore<P, M>(o: StoreOptions<P, M>): LessonStore<P, M> {
 /** The changes a derive rule may test: the parameters of `changed` among `names`. */
 export function anyChanged(changed: ReadonlySet<string>, names: readonly string[]): boolean {
   return names.some((n) => changed.has(n));
-}
-
-function sameValue(a: unknown, b: unknown): boolean {
-  if (a === b) return true;
-  return typeof a === 'object' && typeof b === 'object' && JSON.stringify(a) === JSON.stringify(b);
 }

@@ -35,10 +35,16 @@ function fitMove(spec: LatticeSpec, entry: unknown): { move: LatticeMove; clampe
   const indices = [i, j, k];
   if (!indices.every((x, a) => typeof x === 'number' && Number.isInteger(x) && x >= 0 && x <= spec.maxIndex[a]!)) return null;
   if (!Array.isArray(d) || d.length !== 3) return null;
-  const parts = d.map((x) => fitNumber(x, -spec.range, spec.range, spec.step, false));
-  if (parts.some((p) => p === null)) return null;
-  const dd = parts.map((p) => p!.value) as unknown as Vec3;
-  return { move: { i: i as number, j: j as number, k: k as number, d: dd }, clamped: parts.some((p) => p!.clamped) };
+  // a loop, not map/some: a lesson's derive hands in dozens of moves on every slider tick
+  const dd: number[] = [];
+  let clamped = false;
+  for (const x of d) {
+    const part = fitNumber(x, -spec.range, spec.range, spec.step, false);
+    if (part === null) return null;
+    dd.push(part.value);
+    clamped ||= part.clamped;
+  }
+  return { move: { i: i as number, j: j as number, k: k as number, d: dd as unknown as Vec3 }, clamped };
 }
 
 const sameMoves = (a: unknown, b: unknown): boolean =>

@@ -153,7 +153,7 @@ describe('effd compute: the numbers on the page are the slides’ sums', () => {
     expect(base).toEqual(DEFAULTS);
   });
 
-  it('boxMoves, with its weights made once, gives deformPointCylindricalMoves’ very numbers at each node', () => {
+  it('boxMoves, summed over the moved handles with weights made once, is deformPointCylindricalMoves at each node (to rounding)', () => {
     fc.assert(
       fc.property(paramsArb, (p) => {
         const m = compute(p);
@@ -165,7 +165,7 @@ describe('effd compute: the numbers on the page are the slides’ sums', () => {
           const rho = Math.hypot(Q[0], Q[1]), f = rho > RADIUS ? RADIUS / rho : 1;
           const X: Vec3 = [Q[0] * f, Q[1] * f, Q[2]];
           const Y = deformPointCylindricalMoves(moves, X)!;
-          expect([m.boxMoves[q], m.boxMoves[q + 1], m.boxMoves[q + 2]]).toEqual([Y[0] - X[0], Y[1] - X[1], Y[2] - X[2]]);
+          expect([m.boxMoves[q]!, m.boxMoves[q + 1]!, m.boxMoves[q + 2]!]).toBeCloseToArray([Y[0] - X[0], Y[1] - X[1], Y[2] - X[2]], 1e-14);
         }
       }),
       { numRuns: 30 },
@@ -252,6 +252,17 @@ describe('effd: P in the URL, canonical', () => {
     expect(moveOf(store.get().model, 8, 2, 1)).toEqual([0.3, 0, 0]);
     // the page writes back only canonical nodes
     expect(serializeParams(lesson.params, store.get().params)).toContain('P=0,0,3,0,0,0.25;0,2,1,0.3,0,0');
+  });
+
+  it('a preset’s moves are canonical as written (each handle once, under its smallest node, sorted, none zero) for any amount', () => {
+    fc.assert(
+      fc.property(fc.constantFrom(...PRESETS), fc.integer({ min: -1000, max: 1000 }), (preset, a) => {
+        const moves = presetMoves(preset, a / 1000);
+        expect(moves).toEqual(canonicalMoves(moves));
+        if (preset === 'none' || a === 0) expect(moves).toEqual([]);
+        else expect(moves.length).toBeGreaterThan(0);
+      }),
+    );
   });
 
   it('a preset writes its moves; moving a point makes it custom; the default is the bulge', () => {
