@@ -21,6 +21,8 @@ const lessonDir = (d) => resolve(process.env.DIST_DIR ? resolve(process.env.DIST
 const lessons = existsSync(lessonDir('')) ? readdirSync(lessonDir('')).filter((d) => existsSync(resolve(lessonDir(d), 'index.html'))) : [];
 const paths = process.argv.slice(2).length ? process.argv.slice(2) : ['/', '/course/', ...lessons.map((s) => `/lessons/${s}/`)];
 const skipLighthouse = process.env.SKIP_LIGHTHOUSE === '1';
+/** How many of the first changes are shown apart (before V8 has optimized the update's code). */
+const FIRST = 20;
 
 // dist/ served with gzip, as a real host would (vite preview does not compress)
 const dist = process.env.DIST_DIR ? resolve(process.env.DIST_DIR) : resolve(root, 'dist');
@@ -69,7 +71,10 @@ try {
         return performance.getEntriesByName('lesson-update').map((e) => e.duration);
       });
       const trace = JSON.parse((await browser.stopTracing()).toString('utf8'));
-      update = { wall: quantiles(wall), cpu: quantiles(updateThreadTimes(trace.traceEvents ?? trace)) };
+      const cpu = updateThreadTimes(trace.traceEvents ?? trace);
+      // The first changes run before V8 has optimized the update's code (2× slower or so): they
+      // are in the p95 (a learner's first drag is one), and also shown apart with the p95 after them.
+      update = { wall: quantiles(wall), cpu: quantiles(cpu), first: quantiles(cpu.slice(0, FIRST)), after: quantiles(cpu.slice(FIRST)) };
     }
     await page.close();
     let lh = { mobile: null, desktop: null };
@@ -141,11 +146,12 @@ async function runLighthouse(url) {
 const kb = (b) => (b / 1024).toFixed(1);
 const ms = (x) => (x == null ? '—' : x.toFixed(3));
 console.log(`Measured ${new Date().toISOString().slice(0, 10)} on ${process.platform} ${process.arch}, Node ${process.version}, Chromium (SwiftShader, no GPU)\n`);
-console.log('| page | JS (KB) | JS gzip (KB) | update script time median / p95 / max (ms) | update wall time median / p95 / max (ms) | Lighthouse mobile perf / a11y | desktop perf / a11y |');
-console.log('| --- | ---: | ---: | --- | --- | --- | --- |');
+console.log(`| page | JS (KB) | JS gzip (KB) | update script time median / p95 / max (ms) | script time, first ${FIRST} changes median / max; p95 of the rest (ms) | update wall time median / p95 / max (ms) | Lighthouse mobile perf / a11y | desktop perf / a11y |`);
+console.log('| --- | ---: | ---: | --- | --- | --- | --- | --- |');
 for (const r of rows) {
   const q = (x) => (x && x.n ? `${ms(x.median)} / ${ms(x.p95)} / ${ms(x.max)} (n=${x.n})` : '—');
   const m = r.lh.mobile ? `${r.lh.mobile.performance} / ${r.lh.mobile.accessibility}` : '—';
   const d = r.lh.desktop ? `${r.lh.desktop.performance} / ${r.lh.desktop.accessibility}` : '—';
-  console.log(`| \`${r.path}\` | ${kb(r.raw)} | ${kb(r.gz)} | ${q(r.update?.cpu)} | ${q(r.update?.wall)} | ${m} | ${d} |`);
+  const split = r.update?.first?.n ? `${ms(r.update.first.median)} / ${ms(r.update.first.max)}; ${ms(r.update.after.p95)}` : '—';
+  console.log(`| \`${r.path}\` | ${kb(r.raw)} | ${kb(r.gz)} | ${q(r.update?.cpu)} | ${split} | ${q(r.update?.wall)} | ${m} | ${d} |`);
 }

@@ -8,6 +8,7 @@
 import { fill, type Lang } from '../../src/kit/i18n';
 import { formatNumber } from '../../src/kit/format';
 import type { ProjectionModel } from './lesson';
+import { setAttr, setText } from '../../src/kit/dom/html';
 
 const W = 420;
 const H = 170;
@@ -71,6 +72,8 @@ export function createDiagram(words: (slot: string) => string, lang: Lang): Diag
   let current = lang;
   let last: ProjectionModel | null = null;
 
+  // every attribute and text goes through setAttr / setText: an update writes only what moved
+  let shownCaption: string | null = null;
   const render = () => {
     const m = last;
     if (!m) return;
@@ -88,10 +91,10 @@ export function createDiagram(words: (slot: string) => string, lang: Lang): Diag
     const at = (zz: number, xx: number): Pt => [oz + s * zz, ox - s * xx];
     const O = at(0, 0), Q = at(d, 0), P = at(z, 0), Po = at(z, x0), Pd = at(d, xd);
     const line = (e: SVGLineElement, a: Pt, b: Pt) => {
-      e.setAttribute('x1', a[0].toFixed(1)); e.setAttribute('y1', a[1].toFixed(1));
-      e.setAttribute('x2', b[0].toFixed(1)); e.setAttribute('y2', b[1].toFixed(1));
+      setAttr(e, 'x1', a[0].toFixed(1)); setAttr(e, 'y1', a[1].toFixed(1));
+      setAttr(e, 'x2', b[0].toFixed(1)); setAttr(e, 'y2', b[1].toFixed(1));
     };
-    const poly = (e: SVGPolygonElement, pts: Pt[]) => e.setAttribute('points', pts.map((p) => `${p[0].toFixed(1)},${p[1].toFixed(1)}`).join(' '));
+    const poly = (e: SVGPolygonElement, pts: Pt[]) => setAttr(e, 'points', pts.map((p) => `${p[0].toFixed(1)},${p[1].toFixed(1)}`).join(' '));
     line(axis, [4, O[1]], [W - 4, O[1]]);
     line(plane, [Q[0], 4], [Q[0], H - 4]);
     if (persp) {
@@ -112,27 +115,31 @@ export function createDiagram(words: (slot: string) => string, lang: Lang): Diag
     const pts = [O, Q, P, Po, Pd];
     const below = [true, true, true, x0 < 0, xd < 0];
     pts.forEach((p, k) => {
-      dots[k]!.setAttribute('cx', p[0].toFixed(1));
-      dots[k]!.setAttribute('cy', p[1].toFixed(1));
-      names[k]!.setAttribute('x', (p[0] + (k === 4 ? -8 : 5)).toFixed(1));
+      setAttr(dots[k]!, 'cx', p[0].toFixed(1));
+      setAttr(dots[k]!, 'cy', p[1].toFixed(1));
+      setAttr(names[k]!, 'x', (p[0] + (k === 4 ? -8 : 5)).toFixed(1));
       // P_d's subscript hangs below its baseline: above its dot, it is raised by that much more
-      names[k]!.setAttribute('y', (p[1] + (below[k] ? 16 : k === 4 ? -10 : -7)).toFixed(1));
+      setAttr(names[k]!, 'y', (p[1] + (below[k] ? 16 : k === 4 ? -10 : -7)).toFixed(1));
     });
     // Q and P, or O and Q, can coincide: hide the second name then
-    names[1]!.style.display = Math.abs(Q[0] - O[0]) < 14 || Math.abs(Q[0] - P[0]) < 14 ? 'none' : '';
-    names[2]!.style.display = Math.abs(P[0] - O[0]) < 14 ? 'none' : '';
-    planeName.setAttribute('x', (Q[0] + 4).toFixed(1));
-    planeName.setAttribute('y', '14');
-    planeName.textContent = persp ? 'z = d' : 'z = 0';
-    axisName.setAttribute('x', String(W - 14));
-    axisName.setAttribute('y', (O[1] - 6).toFixed(1));
+    setAttr(names[1]!, 'display', Math.abs(Q[0] - O[0]) < 14 || Math.abs(Q[0] - P[0]) < 14 ? 'none' : 'inline');
+    setAttr(names[2]!, 'display', Math.abs(P[0] - O[0]) < 14 ? 'none' : 'inline');
+    setAttr(planeName, 'x', (Q[0] + 4).toFixed(1));
+    setAttr(planeName, 'y', '14');
+    setText(planeName, persp ? 'z = d' : 'z = 0');
+    setAttr(axisName, 'x', String(W - 14));
+    setAttr(axisName, 'y', (O[1] - 6).toFixed(1));
 
     const n = (x: number) => formatNumber(x, 2, current);
     const text = persp
       ? fill(words('diagram-perspective'), { d: n(d), x0: n(x0), z: n(z), xd: n(xd) })
       : fill(words('diagram-parallel'), { xd: n(xd) });
-    caption.replaceChildren(...withSubscripts(text));
-    title.textContent = fill(words('diagram-title'), { caption: text.replace(SUBSCRIPTED, '$1$2') });
+    // the caption's nodes are made again only when its words change (not on every update)
+    if (text !== shownCaption) {
+      shownCaption = text;
+      caption.replaceChildren(...withSubscripts(text));
+    }
+    setText(title, fill(words('diagram-title'), { caption: text.replace(SUBSCRIPTED, '$1$2') }));
   };
 
   return {

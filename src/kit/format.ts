@@ -63,13 +63,23 @@ export function formatNumber(x: number, decimals: Decimals = 4, lang?: Lang): st
  * @returns one display text per entry
  */
 export function formatEntries(values: ArrayLike<number>, decimals: Decimals, lang?: Lang): string[] {
-  const xs = Array.from(values);
-  if (xs.every((x) => !Number.isFinite(x) || Number.isInteger(x))) return xs.map((x) => formatNumber(x, decimals, lang));
-  return xs.map((x) => {
-    if (!Number.isFinite(x)) return NOT_FINITE;
-    const fixed = x.toFixed(decimals);
-    return Number(fixed) === 0 ? '0' : inLanguage(withMinus(fixed), lang);
-  });
+  // plain loops: every panel formats its entries on every update
+  let integers = true;
+  for (let k = 0; k < values.length && integers; k++) {
+    const x = values[k]!;
+    if (Number.isFinite(x) && !Number.isInteger(x)) integers = false;
+  }
+  const out = new Array<string>(values.length);
+  for (let k = 0; k < values.length; k++) {
+    const x = values[k]!;
+    if (integers) out[k] = formatNumber(x, decimals, lang);
+    else if (!Number.isFinite(x)) out[k] = NOT_FINITE;
+    else {
+      const fixed = x.toFixed(decimals);
+      out[k] = Number(fixed) === 0 ? '0' : inLanguage(withMinus(fixed), lang);
+    }
+  }
+  return out;
 }
 
 /**

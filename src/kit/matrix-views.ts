@@ -8,7 +8,6 @@
  * Pure: no DOM.
  */
 import type { Mat3, Mat4 } from '../math/types';
-import { fullPrecision } from './format';
 
 /** A matrix in column-major storage: Mat4, Mat3, or any 16- or 9-number array in that order. */
 export type MatrixLike = Mat4 | Mat3 | ArrayLike<number>;
@@ -81,13 +80,26 @@ export function memoryOrder(m: MatrixLike): number[] {
  * `[[m11,m12,m13,m14],…]`, at full precision; −0 is 0 and a non-finite entry is null.
  */
 export function dataValues(m: MatrixLike): string {
-  return JSON.stringify(asWritten(m).map((row) => row.map(fullPrecision)));
+  // written out, not JSON.stringify of rows made for it: it runs for every panel on every update
+  const n = matrixSize(m);
+  let out = '[';
+  for (let i = 0; i < n; i++) {
+    out += i ? ',[' : '[';
+    for (let j = 0; j < n; j++) out += (j ? ',' : '') + jsonNumber(m[j * n + i]!);
+    out += ']';
+  }
+  return out + ']';
 }
+
+// A number as JSON.stringify(fullPrecision(x)) writes it: shortest round trip, −0 as 0, null for NaN, ±Infinity.
+const jsonNumber = (x: number): string => (Number.isFinite(x) ? (x === 0 ? '0' : String(x)) : 'null');
 
 /**
  * The `data-values` of a vector or quaternion: a flat JSON array, `[q0,q1,q2,q3]`, at full
  * precision; −0 is 0 and a non-finite entry is null.
  */
 export function vectorDataValues(v: ArrayLike<number>): string {
-  return JSON.stringify(Array.from(v, fullPrecision));
+  let out = '[';
+  for (let k = 0; k < v.length; k++) out += (k ? ',' : '') + jsonNumber(v[k]!);
+  return out + ']';
 }

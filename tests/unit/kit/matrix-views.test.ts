@@ -1,5 +1,6 @@
 import fc from 'fast-check';
 import { Matrix3, Matrix4 } from 'three';
+import { fullPrecision } from '../../../src/kit/format';
 import { describe, expect, it } from 'vitest';
 import { at, fromRows, toRows, translation, transpose } from '../../../src/math/mat4';
 import {
@@ -110,6 +111,18 @@ describe('data-values', () => {
     const m = fromRows([[-0, NaN, Infinity, -Infinity], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]);
     expect(dataValues(m).startsWith('[[0,null,null,null],')).toBe(true);
     expect(vectorDataValues([-0, NaN, 0.5, 1])).toBe('[0,null,0.5,1]');
+  });
+
+  it('is, to the character, JSON.stringify of the rows as written with fullPrecision (any doubles, −0, NaN, ±Infinity)', () => {
+    const anyDouble = fc.oneof(fc.double(), fc.constantFrom(-0, 0, NaN, Infinity, -Infinity, 5e-324, 1e21, 0.1 + 0.2));
+    fc.assert(fc.property(fc.array(anyDouble, { minLength: 16, maxLength: 16 }), fc.array(anyDouble, { minLength: 9, maxLength: 9 }), (a, b) => {
+      for (const xs of [a, b]) {
+        const m = Float64Array.from(xs), n = Math.sqrt(xs.length);
+        const rows = Array.from({ length: n }, (_, i) => Array.from({ length: n }, (_, j) => fullPrecision(m[j * n + i]!)));
+        expect(dataValues(m)).toBe(JSON.stringify(rows));
+        expect(vectorDataValues(xs)).toBe(JSON.stringify(xs.map(fullPrecision)));
+      }
+    }));
   });
 
   it('writes a vector or quaternion flat', () => {
