@@ -76,6 +76,29 @@ function sceneWorker(): Plugin {
     },
   };
 }
+/**
+ * The two maths fonts every lesson's formulas use (KaTeX's main and math italic), preloaded from
+ * the page's head: without, they are found only once the formulas are laid out, and each one that
+ * arrives swaps in (font-display: swap) and lays out the whole page again, with its fitted formulas.
+ */
+function mathFontsPreload(): Plugin {
+  const FONTS = /\/KaTeX_(Main-Regular|Math-Italic)-[\w-]+\.woff2$/;
+  return {
+    name: 'math-fonts-preload',
+    apply: 'build',
+    transformIndexHtml: {
+      order: 'post',
+      handler(html, ctx) {
+        if (!ctx.bundle || !ctx.path.startsWith('/lessons/')) return html;
+        const up = '../'.repeat(ctx.path.split('/').length - 2);
+        const fonts = Object.keys(ctx.bundle).filter((f) => FONTS.test(`/${f}`)).sort();
+        if (fonts.length !== 2) throw new Error(`math-fonts-preload: expected KaTeX's two fonts in the bundle, found ${fonts.join(', ') || 'none'}`);
+        return fonts.map((f) => ({ tag: 'link', attrs: { rel: 'preload', href: `${up}${f}`, as: 'font', type: 'font/woff2', crossorigin: '' }, injectTo: 'head' as const }));
+      },
+    },
+  };
+}
+
 /** What always loads together with three.js: the view, its orbit control and the host. */
 const VIEW_CHUNK = /\/node_modules\/three\/build\/|\/src\/three\/(viewport|orbit)\.ts$|\/src\/runtime\/host\.ts$/;
 /** The worker's chunk name: its dynamic imports (the scene modules) must not preload with <link>, a worker has no document. */
@@ -87,7 +110,7 @@ const input: Record<string, string> = { index: resolve(root, 'index.html'), cour
 export default defineConfig({
   // Relative base: the built site works from any sub-folder (GitHub Pages, a course server, file shares).
   base: './',
-  plugins: [lessonText(), lessonPages(root), homePage(), coursePage(), sceneWorker()],
+  plugins: [lessonText(), lessonPages(root), homePage(), coursePage(), sceneWorker(), mathFontsPreload()],
   build: {
     target: 'es2022',
     // three.js and the view are one ~560 kB chunk (135 kB gzipped at level 9), loaded after the formulas are on screen

@@ -38,7 +38,7 @@ export function focusableWhileOverflowing(elements: Iterable<HTMLElement>, label
   if (typeof ResizeObserver === 'undefined') return;
   /** Fit `box` (the element itself, or a copy of it: see checkApart) to its width; whether it still overflows, or null when it was widened. */
   const fit = (box: HTMLElement, el: HTMLElement, canWiden: boolean): boolean | null => {
-    box.style.fontSize = '';
+    if (box.style.fontSize) box.style.fontSize = '';
     if (overflows(box) && options.minFont) {
       shrink(box, options.minFont(el));
       if (canWiden && overflows(box) && options.widen?.(el)) {
@@ -69,7 +69,9 @@ export function focusableWhileOverflowing(elements: Iterable<HTMLElement>, label
   // one layout; only the ones that overflow are then fitted one by one (a layout each), where
   // checking each in turn cost a layout per box.
   const checkAll = (list: HTMLElement[]) => {
-    for (const el of list) el.style.fontSize = '';
+    // only a box shrunk before is given its font back (most never are): a write to every box's
+    // style would make all of them, and their thousands of KaTeX spans, to be styled and laid out again
+    for (const el of list) if (el.style.fontSize) el.style.fontSize = '';
     const over = list.filter(overflows);
     for (const el of list) if (!over.includes(el)) settle(el, false);
     over.forEach(check);
@@ -112,10 +114,17 @@ export function focusableWhileOverflowing(elements: Iterable<HTMLElement>, label
   // a web font that arrives later (KaTeX's, font-display: swap) widens the content but resizes no
   // box the observer watches: check again once fonts have loaded
   // (the ones in skipped content when the browser is idle, see below)
+  // Fonts that arrive one after another (a page's maths fonts) are checked for once, at the frame
+  // after the last of them: each check lays out the page, with its thousands of KaTeX boxes.
+  let fontCheck = 0;
   document.fonts?.addEventListener?.('loadingdone', () => {
-    const shown = boxes.filter((el) => el.isConnected && reported.has(el));
-    checkAll(shown);
-    if (shown.length < boxes.length) checkWhenIdle(boxes.filter((el) => !reported.has(el)), checkApart);
+    cancelAnimationFrame(fontCheck);
+    fontCheck = requestAnimationFrame(() => {
+      if (document.fonts.status === 'loading') return; // another loadingdone follows
+      const shown = boxes.filter((el) => el.isConnected && reported.has(el));
+      checkAll(shown);
+      if (shown.length < boxes.length) checkWhenIdle(boxes.filter((el) => !reported.has(el)), checkApart);
+    });
   });
   for (const el of elements) {
     boxes.push(el);
