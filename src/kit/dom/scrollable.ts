@@ -61,20 +61,40 @@ export function focusableWhileOverflowing(elements: Iterable<HTMLElement>, label
       el.removeAttribute('aria-label');
     }
   };
-  const check = (el: HTMLElement) => {
-    const over = fit(el, el, true);
-    if (over !== null) settle(el, over);
-  };
-  // Many boxes at once (the observer's batch, a font): their fonts are reset first and all read in
-  // one layout; only the ones that overflow are then fitted one by one (a layout each), where
-  // checking each in turn cost a layout per box.
+  // Many boxes at once (the observer's batch, a font): each step is done for all of them together,
+  // their reads in one layout and then their writes, where fitting each in turn cost a layout per
+  // box and per shrinking step (on a phone, most of a lesson's load time went there).
   const checkAll = (list: HTMLElement[]) => {
     // only a box shrunk before is given its font back (most never are): a write to every box's
     // style would make all of them, and their thousands of KaTeX spans, to be styled and laid out again
     for (const el of list) if (el.style.fontSize) el.style.fontSize = '';
-    const over = list.filter(overflows);
+    let over = list.filter(overflows);
     for (const el of list) if (!over.includes(el)) settle(el, false);
-    over.forEach(check);
+    const tooWide = new Set(over);
+    if (options.minFont) {
+      // width goes with the font: each box at the size that fits its width, all of them per round
+      for (let round = 0; round < 4 && over.length; round++) {
+        const sizes = over.map((el) => {
+          const size = parseFloat(getComputedStyle(el).fontSize), floor = options.minFont!(el);
+          return size > floor + 0.05 ? Math.max(floor, (size * el.clientWidth) / el.scrollWidth - 0.1) : null;
+        });
+        if (sizes.every((x) => x === null)) break;
+        over.forEach((el, k) => {
+          if (sizes[k] !== null) el.style.fontSize = `${sizes[k]!.toFixed(2)}px`;
+        });
+        over = over.filter(overflows);
+      }
+    }
+    for (const el of tooWide) if (!over.includes(el)) settle(el, false);
+    // still too wide at the smallest font (rare): more room, or, presenting, smaller still; one by one
+    for (const el of over) {
+      if (options.minFont && options.widen?.(el)) {
+        el.style.fontSize = '';
+        continue; // its new width triggers another check
+      }
+      if (options.minFont && options.mustFit?.(el)) shrink(el, 1);
+      settle(el, overflows(el));
+    }
   };
   // A box in skipped content: measuring it would lay out its whole section (its inline formulas
   // too), tens of milliseconds on a phone. A copy of it is measured instead, alone, in a hidden
