@@ -30,6 +30,7 @@ import { buildExercises } from './dom/exercises';
 import { renderStatus } from './dom/status';
 import { showGroups } from './dom/groups';
 import { focusableWhileOverflowing } from './dom/scrollable';
+import { loadMathFontsUsedIn } from './dom/math-fonts';
 import { fitCurrentPanels } from './dom/present-fit';
 import { h } from './dom/html';
 import type { SceneClient, StartSceneClient } from './scene-port';
@@ -301,6 +302,9 @@ export async function mountLesson<const S extends readonly ParamSpec[], M, V = M
     renderViewportMessage();
     renderTiming();
     slotVersion++; // captions, exercises, prose: every slot was written again
+    // every face the formulas use, asked for now (on the first draw too: one arrival, before the
+    // panels are laid out); the other language's may use other faces
+    loadMathFontsUsedIn(root);
   }
 
   // The prose is the page's largest HTML: it is parsed when its column is first shown (below).
@@ -310,6 +314,7 @@ export async function mountLesson<const S extends readonly ParamSpec[], M, V = M
     slotVersion++;
     L.prose.innerHTML = ['intro', ...spec.prose].map((slot) => `<section class="prose__section" data-slot="${slot}">${text[slot]}</section>`).join('');
     focusableWhileOverflowing(L.prose.querySelectorAll<HTMLElement>('div.formula'), () => strings.formulaScrolls, { minFont: () => 14 / 1.21 }); // KaTeX's text ≥ 14 px, then it scrolls
+    loadMathFontsUsedIn(L.prose); // off screen, its faces would be fetched only once laid out
     groups();
   }
 

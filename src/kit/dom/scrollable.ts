@@ -1,3 +1,5 @@
+import { keyOf, usesFace } from './math-fonts';
+
 /**
  * Boxes whose content may be wider than they are (a formula, a live matrix). Each box first fits:
  * its font shrinks until the content fits its width, but never under `minFont` (a matrix must stay
@@ -36,19 +38,6 @@ function shrink(el: HTMLElement, floor: number): void {
 /** Fit each box to its width (see above); a box still too wide scrolls, focusable and named by `label`. */
 export function focusableWhileOverflowing(elements: Iterable<HTMLElement>, label: (el: HTMLElement) => string, options: FitOptions = {}): void {
   if (typeof ResizeObserver === 'undefined') return;
-  /** Fit `box` (the element itself, or a copy of it: see checkApart) to its width; whether it still overflows, or null when it was widened. */
-  const fit = (box: HTMLElement, el: HTMLElement, canWiden: boolean): boolean | null => {
-    if (box.style.fontSize) box.style.fontSize = '';
-    if (overflows(box) && options.minFont) {
-      shrink(box, options.minFont(el));
-      if (canWiden && overflows(box) && options.widen?.(el)) {
-        box.style.fontSize = '';
-        return null; // its new width triggers another check
-      }
-      if (overflows(box) && options.mustFit?.(el)) shrink(box, 1);
-    }
-    return overflows(box);
-  };
   const settle = (el: HTMLElement, over: boolean) => {
     el.classList.toggle('is-overflowing', over);
     if (over) {
@@ -61,10 +50,20 @@ export function focusableWhileOverflowing(elements: Iterable<HTMLElement>, label
       el.removeAttribute('aria-label');
     }
   };
+  // the faces that had loaded when each box was last measured (a face that arrives later and that
+  // the box uses makes it be measured again)
+  const facesAtCheck = new WeakMap<HTMLElement, ReadonlySet<FontFace>>();
+  const measuredWith = (list: readonly HTMLElement[]) => {
+    if (!list.length || !document.fonts) return;
+    const loaded = new Set<FontFace>();
+    for (const face of document.fonts) if (face.status === 'loaded') loaded.add(face);
+    for (const el of list) facesAtCheck.set(el, loaded);
+  };
   // Many boxes at once (the observer's batch, a font): each step is done for all of them together,
   // their reads in one layout and then their writes, where fitting each in turn cost a layout per
   // box and per shrinking step (on a phone, most of a lesson's load time went there).
   const checkAll = (list: HTMLElement[]) => {
+    measuredWith(list);
     // only a box shrunk before is given its font back (most never are): a write to every box's
     // style would make all of them, and their thousands of KaTeX spans, to be styled and laid out again
     for (const el of list) if (el.style.fontSize) el.style.fontSize = '';
@@ -98,11 +97,19 @@ export function focusableWhileOverflowing(elements: Iterable<HTMLElement>, label
   };
   // A box in skipped content: measuring it would lay out its whole section (its inline formulas
   // too), tens of milliseconds on a phone. A copy of it is measured instead, alone, in a hidden
-  // copy of its parent as wide as the parent's content.
-  const checkApart = (el: HTMLElement) => {
+  // copy of its parent as wide as the parent's content; and in steps of one layout each (the
+  // copy's natural size, then each shrinking step), run in idle periods: a big formula's layout
+  // alone takes 25–50 ms on a phone, and the steps of one check in one task made it a long one.
+  const copies = new WeakMap<HTMLElement, HTMLElement>(); // box → the holder of its copy, while measured
+  const dropCopy = (el: HTMLElement) => {
+    copies.get(el)?.remove();
+    copies.delete(el);
+  };
+  const checkApart = (el: HTMLElement): Step | void => {
+    dropCopy(el);
     const parent = el.parentElement;
     // a parent with no width is not laid out (display: none): the observer reports the box when it is
-    if (!parent?.parentElement || parent.clientWidth === 0) return;
+    if (!el.isConnected || !parent?.parentElement || parent.clientWidth === 0) return;
     const style = getComputedStyle(parent);
     const holder = parent.cloneNode(false) as HTMLElement;
     holder.removeAttribute('id');
@@ -110,12 +117,34 @@ export function focusableWhileOverflowing(elements: Iterable<HTMLElement>, label
     const width = parent.clientWidth - parseFloat(style.paddingLeft) - parseFloat(style.paddingRight);
     holder.style.cssText = `position: fixed; left: 0; top: 0; visibility: hidden; content-visibility: visible; contain: strict; padding: 0; border: 0; width: ${width}px; height: 0`;
     const copy = el.cloneNode(true) as HTMLElement;
+    copy.style.fontSize = ''; // measured from its natural size
     holder.append(copy);
     parent.parentElement.append(holder);
-    const over = fit(copy, el, false)!;
-    el.style.fontSize = copy.style.fontSize;
-    holder.remove();
-    settle(el, over);
+    copies.set(el, holder);
+    measuredWith([el]);
+    const floor = options.minFont?.(el);
+    let round = 0;
+    const finish = (over: boolean) => {
+      el.style.fontSize = copy.style.fontSize;
+      dropCopy(el);
+      settle(el, over);
+    };
+    const step = (): Step | void => {
+      if (copies.get(el) !== holder) return; // checked since (by the observer, or a newer copy)
+      if (!el.isConnected) return dropCopy(el);
+      if (!overflows(copy)) return finish(false); // the step's one layout
+      if (floor === undefined) return finish(true);
+      // width goes with the font: the size that fits, then a look at it in the next step
+      const size = parseFloat(getComputedStyle(copy).fontSize);
+      if (round < 4 && size > floor + 0.05) {
+        round++;
+        copy.style.fontSize = `${Math.max(floor, (size * copy.clientWidth) / copy.scrollWidth - 0.1).toFixed(2)}px`;
+        return step;
+      }
+      if (options.mustFit?.(el)) shrink(copy, 1); // rare: too wide at the smallest font, presenting
+      finish(overflows(copy));
+    };
+    return step();
   };
   // boxes the observer has reported: laid out at least once (asking the browser whether a box is
   // skipped, checkVisibility, costs a style and layout pass of the skipped content)
@@ -125,25 +154,36 @@ export function focusableWhileOverflowing(elements: Iterable<HTMLElement>, label
   const observer = new ResizeObserver((entries) => {
     const boxes = [...new Set(entries.map((e) => boxOf.get(e.target)!))];
     for (const el of boxes) {
-      waiting.delete(el); // checked now: no need to wait for an idle period
+      cancelIdleCheck(el); // checked now: no need to wait for an idle period
+      dropCopy(el);
       reported.add(el);
     }
     checkAll(boxes);
   });
   const boxes: HTMLElement[] = [];
-  // a web font that arrives later (KaTeX's, font-display: swap) widens the content but resizes no
-  // box the observer watches: check again once fonts have loaded
-  // (the ones in skipped content when the browser is idle, see below)
-  // Fonts that arrive one after another (a page's maths fonts) are checked for once, at the frame
-  // after the last of them: each check lays out the page, with its thousands of KaTeX boxes.
+  // A web font that arrives later (KaTeX's, font-display: swap) widens the content but resizes no
+  // box the observer watches: the boxes measured before a face arrived, and that use it, are
+  // checked again (the ones in skipped content when the browser is idle, see below). Faces that
+  // arrive one after another are checked for once, at the frame after the last of them.
+  // Only those boxes: each check lays out what it measures, and a face most boxes do not use
+  // (the prose's big delimiters) made every box of the page be fitted again (math-fonts.ts).
   let fontCheck = 0;
-  document.fonts?.addEventListener?.('loadingdone', () => {
+  const arrived = new Set<FontFace>();
+  document.fonts?.addEventListener?.('loadingdone', (event) => {
+    for (const face of (event as FontFaceSetLoadEvent).fontfaces ?? []) arrived.add(face);
     cancelAnimationFrame(fontCheck);
     fontCheck = requestAnimationFrame(() => {
       if (document.fonts.status === 'loading') return; // another loadingdone follows
-      const shown = boxes.filter((el) => el.isConnected && reported.has(el));
-      checkAll(shown);
-      if (shown.length < boxes.length) checkWhenIdle(boxes.filter((el) => !reported.has(el)), checkApart);
+      const faces = [...arrived];
+      arrived.clear();
+      const stale = (el: HTMLElement) => {
+        const seen = facesAtCheck.get(el);
+        return faces.some((face) => !seen?.has(face) && usesFace(el, keyOf(face)));
+      };
+      const live = boxes.filter((el) => el.isConnected);
+      checkAll(live.filter((el) => reported.has(el) && stale(el)));
+      const apart = live.filter((el) => !reported.has(el) && stale(el));
+      if (apart.length) checkWhenIdle(apart, checkApart);
     });
   });
   for (const el of elements) {
@@ -169,21 +209,44 @@ export function focusableWhileOverflowing(elements: Iterable<HTMLElement>, label
 }
 
 // Boxes waiting for the browser to be idle, with their checks; body[data-fitting] is there while
-// some wait (a test waits for it to go, as for body[data-pending]).
-const waiting = new Map<HTMLElement, () => void>();
+// some wait (a test waits for it to go, as for body[data-pending]). A check may come in steps
+// (checkApart): a step returns the next one, run before any other box's check.
+type Step = () => Step | void;
+const waiting = new Map<HTMLElement, Step>();
+let current: { el: HTMLElement; step: Step } | null = null;
 let draining = false;
 
-function checkWhenIdle(boxes: readonly HTMLElement[], check: (el: HTMLElement) => void): void {
-  for (const el of boxes) if (el.isConnected) waiting.set(el, () => check(el));
-  document.body.toggleAttribute('data-fitting', waiting.size > 0);
-  if (draining || !waiting.size) return;
+function cancelIdleCheck(el: HTMLElement): void {
+  waiting.delete(el);
+  if (current?.el === el) current = null;
+}
+
+function checkWhenIdle(boxes: readonly HTMLElement[], check: (el: HTMLElement) => Step | void): void {
+  for (const el of boxes) {
+    if (!el.isConnected) continue;
+    if (current?.el === el) current = null; // checked again from the start
+    waiting.set(el, () => check(el));
+  }
+  document.body.toggleAttribute('data-fitting', waiting.size > 0 || current !== null);
+  if (draining || (!waiting.size && !current)) return;
   draining = true;
   whenIdle(function drain(deadline) {
-    // as many as the idle period allows, and at least one (Safari's stand-in gives a short slice)
-    for (const [el, check] of waiting) {
-      waiting.delete(el);
-      if (el.isConnected) check();
-      if (waiting.size && deadline.timeRemaining() < 2) return whenIdle(drain);
+    // one step at least per idle period, then as many as what is left of it holds (a step can be
+    // a big formula's layout: running past the period's end would make a long task)
+    let longest = 0;
+    for (;;) {
+      if (!current) {
+        const next = waiting.entries().next();
+        if (next.done) break;
+        waiting.delete(next.value[0]);
+        current = { el: next.value[0], step: next.value[1] };
+      }
+      if (longest && deadline.timeRemaining() < longest + 1) return whenIdle(drain);
+      const { el, step } = current;
+      const start = performance.now();
+      const then = step();
+      if (current?.el === el) current = then ? { el, step: then } : null;
+      longest = Math.max(longest, performance.now() - start);
     }
     draining = false;
     document.body.removeAttribute('data-fitting');
