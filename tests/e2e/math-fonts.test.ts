@@ -1,9 +1,10 @@
 // KaTeX's faces on a lesson page (src/kit/dom/math-fonts.ts): the faces its formulas use are asked
 // for as soon as the formulas are on the page, before the browser lays them out (the prose, off
 // screen, is laid out only when scrolled to); and the keys the kit gives the browser's FontFaces
-// are those it gives KaTeX's rules, so a face that arrives late is matched to the boxes using it.
+// are those it gives KaTeX's rules (its table of them is the page's), so a face that arrives late is
+// matched to the boxes using it.
 import { afterAll, describe, expect, it } from 'vitest';
-import { faceKey, mathFaceSelectors } from '../../src/kit/dom/math-fonts';
+import { faceKey, KATEX_FACE_SELECTORS, mathFaceSelectors } from '../../src/kit/dom/math-fonts';
 import { closeBrowser, getBrowser, url } from './support';
 
 afterAll(closeBrowser);
@@ -49,6 +50,9 @@ describe('maths fonts on a lesson page', () => {
     expect(selectors.get('KaTeX_Size3 400 normal')).toBe('.katex .delimsizing.size3');
     expect(selectors.get('KaTeX_Main 400 normal')!.split(', ')).toContain('.katex'); // from the `font` shorthand
     for (const key of selectors.keys()) expect(faces, key).toContain(key);
+    // the table the kit uses, as the browser reads the sheet (the minified one: its rules in another order)
+    const sorted = (m: ReadonlyMap<string, string>) => new Map([...m].map(([k, v]) => [k, v.split(', ').sort().join(', ')]));
+    expect(sorted(selectors)).toEqual(sorted(KATEX_FACE_SELECTORS));
     await context.close();
   });
 });

@@ -64,6 +64,8 @@ export function focusableWhileOverflowing(elements: Iterable<HTMLElement>, label
   // box and per shrinking step (on a phone, most of a lesson's load time went there).
   const checkAll = (list: HTMLElement[]) => {
     measuredWith(list);
+    const fontsBefore = list.map((el) => el.style.fontSize);
+    const widened = new Set<HTMLElement>();
     // only a box shrunk before is given its font back (most never are): a write to every box's
     // style would make all of them, and their thousands of KaTeX spans, to be styled and laid out again
     for (const el of list) if (el.style.fontSize) el.style.fontSize = '';
@@ -89,11 +91,23 @@ export function focusableWhileOverflowing(elements: Iterable<HTMLElement>, label
     for (const el of over) {
       if (options.minFont && options.widen?.(el)) {
         el.style.fontSize = '';
+        widened.add(el);
         continue; // its new width triggers another check
       }
       if (options.minFont && options.mustFit?.(el)) shrink(el, 1);
       settle(el, overflows(el));
     }
+    // a box whose font this check changed resizes, and its content too: the observer will report
+    // the sizes this check gave them, which need no check (it would give the box its font back and
+    // fit it again: twice the layouts of the biggest formulas on a phone)
+    list.forEach((el, k) => {
+      if (el.style.fontSize === fontsBefore[k] || widened.has(el)) return;
+      for (const target of [el, el.firstElementChild]) {
+        if (!target) continue;
+        const { width, height } = target.getBoundingClientRect(); // laid out already: by the last overflow read
+        ownSize.set(target, { width, height });
+      }
+    });
   };
   // A box in skipped content: measuring it would lay out its whole section (its inline formulas
   // too), tens of milliseconds on a phone. A copy of it is measured instead, alone, in a hidden
@@ -151,8 +165,18 @@ export function focusableWhileOverflowing(elements: Iterable<HTMLElement>, label
   const reported = new WeakSet<HTMLElement>();
   // the box and its content are both watched: live numbers can widen a matrix inside a box of fixed size
   const boxOf = new WeakMap<Element, HTMLElement>();
+  // the border-box sizes a check gave its boxes and their contents (see checkAll's end)
+  const ownSize = new WeakMap<Element, { width: number; height: number }>();
+  const isOwnSize = (e: ResizeObserverEntry) => {
+    const own = ownSize.get(e.target);
+    if (!own) return false;
+    ownSize.delete(e.target);
+    const size = e.borderBoxSize?.[0];
+    return size !== undefined && Math.abs(size.inlineSize - own.width) < 0.01 && Math.abs(size.blockSize - own.height) < 0.01;
+  };
   const observer = new ResizeObserver((entries) => {
-    const boxes = [...new Set(entries.map((e) => boxOf.get(e.target)!))];
+    const boxes = [...new Set(entries.filter((e) => !isOwnSize(e)).map((e) => boxOf.get(e.target)!))];
+    if (!boxes.length) return;
     for (const el of boxes) {
       cancelIdleCheck(el); // checked now: no need to wait for an idle period
       dropCopy(el);

@@ -4,7 +4,7 @@ import { readFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { faceKey, faceSelector, mathFaceSelectors, type FontRule } from '../../../src/kit/dom/math-fonts';
+import { faceKey, faceSelector, KATEX_FACE_SELECTORS, mathFaceSelectors, type FontRule } from '../../../src/kit/dom/math-fonts';
 
 const css = readFileSync(createRequire(import.meta.url).resolve('katex/dist/katex-swap.css'), 'utf8').replace(/\/\*[\s\S]*?\*\//g, '');
 
@@ -74,6 +74,10 @@ describe("mathFaceSelectors on KaTeX's sheet", () => {
     expect(selectors.size).toBeGreaterThan(10);
   });
 
+  it('KATEX_FACE_SELECTORS is the sheet’s, written out (when KaTeX changes, copy the expected table)', () => {
+    expect(KATEX_FACE_SELECTORS).toEqual(selectors); // in the order of katex-swap.css
+  });
+
   it('every face a rule sets is a face the sheet declares (the keys of rules and of @font-face agree)', () => {
     for (const key of selectors.keys()) expect(declared, key).toContain(key);
   });
@@ -81,7 +85,7 @@ describe("mathFaceSelectors on KaTeX's sheet", () => {
   it('gives the rules behind the faces the lessons use late: big delimiters, sans serif, bold symbols', () => {
     expect(selectors.get('KaTeX_Size3 400 normal')).toBe('.katex .delimsizing.size3');
     expect(selectors.get('KaTeX_Size1 400 normal')!.split(', ')).toContain('.katex .delimsizing.size1');
-    expect(selectors.get('KaTeX_SansSerif 400 normal')!.split(', ')).toContain('.katex .mathsf');
+    expect(selectors.get('KaTeX_SansSerif 400 normal')).toBe('.katex .textsf, .katex .mathsf'); // two rules name .textsf: once here
     expect(selectors.get('KaTeX_Math 700 italic')!.split(', ')).toContain('.katex .boldsymbol');
     expect(selectors.get('KaTeX_Main 400 normal')!.split(', ')).toContain('.katex');
   });
