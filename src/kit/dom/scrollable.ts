@@ -132,6 +132,9 @@ export function focusableWhileOverflowing(elements: Iterable<HTMLElement>, label
     holder.style.cssText = `position: fixed; left: 0; top: 0; visibility: hidden; content-visibility: visible; contain: strict; padding: 0; border: 0; width: ${width}px; height: 0`;
     const copy = el.cloneNode(true) as HTMLElement;
     copy.style.fontSize = ''; // measured from its natural size
+    // KaTeX's MathML (for screen readers, out of the flow: no width) doubles the copy's elements,
+    // their styling and its layout
+    for (const mathml of Array.from(copy.querySelectorAll('.katex-mathml'))) mathml.remove();
     holder.append(copy);
     parent.parentElement.append(holder);
     copies.set(el, holder);
@@ -236,6 +239,7 @@ export function focusableWhileOverflowing(elements: Iterable<HTMLElement>, label
 // some wait (a test waits for it to go, as for body[data-pending]). A check may come in steps
 // (checkApart): a step returns the next one, run before any other box's check.
 type Step = () => Step | void;
+const IDLE_SLICE_MS = 8;
 const waiting = new Map<HTMLElement, Step>();
 let current: { el: HTMLElement; step: Step } | null = null;
 let draining = false;
@@ -256,7 +260,9 @@ function checkWhenIdle(boxes: readonly HTMLElement[], check: (el: HTMLElement) =
   draining = true;
   whenIdle(function drain(deadline) {
     // one step at least per idle period, then as many as what is left of it holds (a step can be
-    // a big formula's layout: running past the period's end would make a long task)
+    // a big formula's layout: running past the period's end would make a long task), in slices of
+    // about 8 ms at most: an input that comes meanwhile waits no longer than that
+    const began = performance.now();
     let longest = 0;
     for (;;) {
       if (!current) {
@@ -265,7 +271,7 @@ function checkWhenIdle(boxes: readonly HTMLElement[], check: (el: HTMLElement) =
         waiting.delete(next.value[0]);
         current = { el: next.value[0], step: next.value[1] };
       }
-      if (longest && deadline.timeRemaining() < longest + 1) return whenIdle(drain);
+      if (longest && (deadline.timeRemaining() < longest + 1 || performance.now() - began + longest > IDLE_SLICE_MS)) return whenIdle(drain);
       const { el, step } = current;
       const start = performance.now();
       const then = step();
