@@ -26,13 +26,17 @@ export interface FitOptions {
 
 const overflows = (el: HTMLElement) => el.scrollWidth > el.clientWidth + 1;
 
-/** Shrink the box's font towards `floor` until its content fits (a few proportional steps: width goes with the font). */
+/** The font size at which an overflowing box's content fits its width (width goes with the font), not under `floor`; null when it is at `floor` already. */
+function fittingSize(el: HTMLElement, floor: number): number | null {
+  const size = parseFloat(getComputedStyle(el).fontSize);
+  return size > floor + 0.05 ? Math.max(floor, (size * el.clientWidth) / el.scrollWidth - 0.1) : null;
+}
+
+const setSize = (el: HTMLElement, size: number) => (el.style.fontSize = `${size.toFixed(2)}px`);
+
+/** Shrink the box's font towards `floor` until its content fits (a few proportional steps). */
 function shrink(el: HTMLElement, floor: number): void {
-  let size = parseFloat(getComputedStyle(el).fontSize);
-  for (let i = 0; i < 4 && overflows(el) && size > floor + 0.05; i++) {
-    size = Math.max(floor, (size * el.clientWidth) / el.scrollWidth - 0.1);
-    el.style.fontSize = `${size.toFixed(2)}px`;
-  }
+  for (let i = 0, size; i < 4 && overflows(el) && (size = fittingSize(el, floor)) !== null; i++) setSize(el, size);
 }
 
 /** Fit each box to its width (see above); a box still too wide scrolls, focusable and named by `label`. */
@@ -75,13 +79,10 @@ export function focusableWhileOverflowing(elements: Iterable<HTMLElement>, label
     if (options.minFont) {
       // width goes with the font: each box at the size that fits its width, all of them per round
       for (let round = 0; round < 4 && over.length; round++) {
-        const sizes = over.map((el) => {
-          const size = parseFloat(getComputedStyle(el).fontSize), floor = options.minFont!(el);
-          return size > floor + 0.05 ? Math.max(floor, (size * el.clientWidth) / el.scrollWidth - 0.1) : null;
-        });
+        const sizes = over.map((el) => fittingSize(el, options.minFont!(el)));
         if (sizes.every((x) => x === null)) break;
         over.forEach((el, k) => {
-          if (sizes[k] !== null) el.style.fontSize = `${sizes[k]!.toFixed(2)}px`;
+          if (sizes[k] !== null) setSize(el, sizes[k]!);
         });
         over = over.filter(overflows);
       }
@@ -151,11 +152,11 @@ export function focusableWhileOverflowing(elements: Iterable<HTMLElement>, label
       if (!el.isConnected) return dropCopy(el);
       if (!overflows(copy)) return finish(false); // the step's one layout
       if (floor === undefined) return finish(true);
-      // width goes with the font: the size that fits, then a look at it in the next step
-      const size = parseFloat(getComputedStyle(copy).fontSize);
-      if (round < 4 && size > floor + 0.05) {
+      // the size that fits, then a look at it in the next step
+      const size = round < 4 ? fittingSize(copy, floor) : null;
+      if (size !== null) {
         round++;
-        copy.style.fontSize = `${Math.max(floor, (size * copy.clientWidth) / copy.scrollWidth - 0.1).toFixed(2)}px`;
+        setSize(copy, size);
         return step;
       }
       if (options.mustFit?.(el)) shrink(copy, 1); // rare: too wide at the smallest font, presenting
