@@ -57,7 +57,7 @@ export interface StoreOptions<P, M> {
   readonly specs: readonly ParamSpec[];
   readonly compute: (params: P) => M;
   readonly params: P;
-  /** The step to open on; null: the last one (or the one `stepsFollow` names). */
+  /** The step to open on; null: the first one (or the one `stepsFollow` names). */
   readonly step: number | null;
   readonly steps: number;
   /**
@@ -134,8 +134,7 @@ export function createStore<P, M>(o: StoreOptions<P, M>): LessonStore<P, M> {
   };
 
   // The first state: what was given, made whole like any input, without an update.
-  const last = o.steps - 1;
-  let state: StoreState<P, M> = { params: o.params, model: undefined as M, step: clampStep(o.step ?? last), lang: o.lang, rev: 0 };
+  let state: StoreState<P, M> = { params: o.params, model: undefined as M, step: clampStep(o.step ?? 0), lang: o.lang, rev: 0 };
   if (followed) {
     const givenStep = o.step !== null && !o.given?.has(followed.name);
     if (givenStep) pendingStep = state.step;

@@ -1,7 +1,7 @@
 /**
  * The URL and the store: what a query opens on, and the query the state writes back.
  * The query holds every parameter in interface units, then `lang`, `present=1` and `step=k`
- * (only when it is not the last step, the default). Pure, except `createUrlWriter`, which is
+ * (only when it is not the first step, the default: a lesson opens at its beginning). Pure, except `createUrlWriter`, which is
  * handed its clock and its `history.replaceState`.
  */
 import type { Lang } from './i18n';
@@ -36,14 +36,14 @@ export function readUrl<const S extends readonly ParamSpec[]>(specs: S, search: 
   };
 }
 
-/** The query (without '?') for this state: the parameters, lang, present=1, and step unless it is the last. */
+/** The query (without '?') for this state: the parameters, lang, present=1, and step unless it is the first. */
 export function urlQuery<const S extends readonly ParamSpec[]>(
   specs: S,
   state: { params: ParamValues<S>; lang: Lang; present: boolean; step: number },
   steps: number,
 ): string {
   const q = serializeParams(specs, state.params, { lang: state.lang, present: state.present });
-  return state.step === steps - 1 ? q : `${q}&step=${state.step}`;
+  return state.step === 0 || steps <= 1 ? q : `${q}&step=${state.step}`;
 }
 
 export interface UrlWriter {

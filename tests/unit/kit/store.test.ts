@@ -41,9 +41,9 @@ function make(extra: Partial<Parameters<typeof createStore<P, { sum: number }>>[
 }
 
 describe('createStore', () => {
-  it('starts at rev 0 with the model of its parameters and the last step', () => {
+  it('starts at rev 0 with the model of its parameters and the first step', () => {
     const { store } = make();
-    expect(store.get()).toMatchObject({ params: { theta: 30, phi: 60 }, model: { sum: 90 }, step: 2, lang: 'en', rev: 0 });
+    expect(store.get()).toMatchObject({ params: { theta: 30, phi: 60 }, model: { sum: 90 }, step: 0, lang: 'en', rev: 0 });
   });
 
   it('coalesces any number of setParams before a frame into one update, one compute, one rev', () => {
@@ -98,12 +98,12 @@ describe('createStore', () => {
   it('setStep clamps into the steps and is an update of its own (no compute)', () => {
     const { store, frames, computes } = make();
     const before = computes();
-    store.setStep(-4);
-    frames.tick();
-    expect(store.get()).toMatchObject({ step: 0, rev: 1 });
     store.setStep(99);
     frames.tick();
-    expect(store.get()).toMatchObject({ step: 2, rev: 2 });
+    expect(store.get()).toMatchObject({ step: 2, rev: 1 });
+    store.setStep(-4);
+    frames.tick();
+    expect(store.get()).toMatchObject({ step: 0, rev: 2 });
     expect(computes()).toBe(before);
   });
 
@@ -170,12 +170,12 @@ describe('createStore', () => {
 describe('moveStep', () => {
   it('moves from the last step asked for: two moves before a frame are two steps', () => {
     const { store, frames } = make();
-    store.moveStep(-1);
-    store.moveStep(-1);
+    store.moveStep(1);
+    store.moveStep(1);
     frames.tick();
-    expect(store.get()).toMatchObject({ step: 0, rev: 1 });
-    store.moveStep(5);
+    expect(store.get()).toMatchObject({ step: 2, rev: 1 });
+    store.moveStep(-5);
     frames.tick();
-    expect(store.get().step).toBe(2);
+    expect(store.get().step).toBe(0);
   });
 });

@@ -26,15 +26,16 @@ describe('readUrl', () => {
 });
 
 describe('urlQuery', () => {
-  it('writes step only when it is not the last step, then reads back the same state', () => {
-    expect(urlQuery(specs, { params: { rho: 6, theta: 30, axis: [0, -1, 1] }, lang: 'fr', present: false, step: 3 }, 4)).toBe('rho=6&theta=30&axis=0,-1,1&lang=fr');
+  it('writes step only when it is not the first step (a lesson opens at its beginning), then reads back the same state', () => {
+    expect(urlQuery(specs, { params: { rho: 6, theta: 30, axis: [0, -1, 1] }, lang: 'fr', present: false, step: 0 }, 4)).toBe('rho=6&theta=30&axis=0,-1,1&lang=fr');
+    expect(urlQuery(specs, { params: { rho: 6, theta: 30, axis: [0, -1, 1] }, lang: 'fr', present: false, step: 3 }, 4)).toBe('rho=6&theta=30&axis=0,-1,1&lang=fr&step=3');
     fc.assert(
       fc.property(fc.integer({ min: 10, max: 200 }), fc.integer({ min: -180, max: 179 }), fc.integer({ min: 0, max: 3 }), fc.boolean(), (r, t, step, present) => {
         const params = { rho: r / 10, theta: t, axis: [0, -1, 1] as const };
         const q = urlQuery(specs, { params, lang: 'en', present, step }, 4);
         const back = readUrl(specs, `?${q}`, 4);
         expect(back.params).toEqual(params);
-        expect(back.step ?? 3).toBe(step);
+        expect(back.step ?? 0).toBe(step);
         expect(back.present).toBe(present);
         expect(back.notices).toEqual([]);
       }),
