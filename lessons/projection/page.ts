@@ -17,7 +17,6 @@ const CSS = `
 .projection-diagram svg { display: block; max-height: 190px; }
 .projection-diagram figcaption { font-size: 0.9rem; margin-top: 0.25rem; }
 @media (max-width: 600px) { #viewport { aspect-ratio: 4 / 5; } }
-body.present #viewport { max-height: 58vh; }
 @container (max-width: ${STACK_BELOW - 1}px) { .viewport__caption.projection-caption { top: calc(${SPACE_SHARE * 100}% + 8px); } }
 body.present .projection-diagram svg { max-height: 150px; }
 `;

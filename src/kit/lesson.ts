@@ -63,6 +63,16 @@ export interface LessonStatus {
 export type PartPlace = 'below-viewport' | 'after-controls' | 'after-panels' | { readonly afterPanel: string };
 
 /**
+ * How a part is shown while presenting (DESIGN.md, "The lecture hall"): by default, a part placed
+ * under the view or after the controls is a tool (an editor, a preset list) and waits in the
+ * drawer; one placed after a panel is shown with that panel; one after the panels stays beside the
+ * view. Given `steps`, the part is a figure of those steps: beside the view, shown only at them.
+ */
+export interface PlaceOptions {
+  readonly steps?: readonly number[];
+}
+
+/**
  * A page part: a lesson's own main-thread DOM beyond the kit's (editors, a 2D figure), that
  * follows the model and may set parameters. Given to `mountLesson(spec, { parts })` by the
  * lesson's main.ts (lesson.ts stays pure), built right after the kit's layout, with or without
@@ -79,8 +89,8 @@ export interface PageContext<M = unknown, P = unknown> {
   text(slot: string): string;
   /** The same slot as plain text (its HTML's text): for a label, a heading, an aria-label. */
   words(slot: string): string;
-  /** Put the part's element on the page. */
-  place(element: HTMLElement, where: PartPlace): void;
+  /** Put the part's element on the page (and say how it is shown while presenting). */
+  place(element: HTMLElement, where: PartPlace, options?: PlaceOptions): void;
   /** Mark these cells (data-entry, 1-based) of a live panel with a class of the lesson's CSS; [] clears. */
   markEntries(panel: string, entries: readonly number[], className: string): void;
   /** Point every link of the lesson's text whose href begins with `prefix` at `href` (kept on every redraw of the text). */
@@ -146,6 +156,8 @@ export interface LessonSpec<S extends readonly ParamSpec[], M, V = M> {
   readonly stepsFollow?: S[number]['name'];
   /** The slots the lesson's page parts read (`ctx.text`), checked in both languages like the kit's. */
   readonly partSlots?: readonly string[];
+  /** Slots of the lesson's text, one line each in the `?` dialog: its editors' own keys. */
+  readonly shortcuts?: readonly string[];
 
   readonly text: Readonly<Record<Lang, LessonTextLoader>>;
   /** The view's accessible description, per language. */
@@ -169,7 +181,7 @@ export function requiredSlots(spec: LessonSpec<readonly ParamSpec[], unknown>): 
   const slots = ['intro', ...spec.prose, ...spec.steps.map((s) => `step-${s.id}`), ...spec.panels.map((p) => `panel-${p.name}`)];
   if (spec.status) slots.push(...(spec.statusSlots ?? []));
   for (const e of spec.exercises) slots.push(...exerciseSlots(e));
-  slots.push(...(spec.partSlots ?? []));
+  slots.push(...(spec.partSlots ?? []), ...(spec.shortcuts ?? []));
   return slots;
 }
 

@@ -17,10 +17,9 @@ import '../styles/lesson.css';
 import { chooseLang, ui, type Lang, type UiStrings } from './i18n';
 import type { Decimals } from './format';
 import { defaults, type Notice, type ParamSpec, type ParamValue, type ParamValues } from './params';
-import { missingSlots, type LessonSpec, type PagePart, type PagePartHandle, type PartPlace } from './lesson';
+import { missingSlots, type LessonSpec, type PagePart, type PagePartHandle, type PartPlace, type PlaceOptions } from './lesson';
 import { createStore, type LessonStore, type StoreChange, type StoreState } from './store';
 import { createUrlWriter, readUrl, urlQuery } from './url-sync';
-import { keyAction } from './steps';
 import { lessonTitle } from './dom/lesson-title';
 import { buildControls } from './dom/controls';
 import { buildPanels, type MatrixView } from './dom/panels';
@@ -31,7 +30,8 @@ import { renderStatus } from './dom/status';
 import { showGroups } from './dom/groups';
 import { focusableWhileOverflowing } from './dom/scrollable';
 import { loadMathFontsUsedIn } from './dom/math-fonts';
-import { fitCurrentPanels } from './dom/present-fit';
+import { buildPresenting } from './dom/present';
+import { listenForKeys } from './dom/keys';
 import { h } from './dom/html';
 import type { SceneClient, StartSceneClient } from './scene-port';
 
@@ -137,7 +137,10 @@ export async function mountLesson<const S extends readonly ParamSpec[], M, V = M
   const now = () => store.get();
 
   // ---- layout, controls, panels, steps, exercises ---------------------------------------------
-  const L = buildLayout(root, decimals, view);
+  // the memory reading (16 floats) only where a 4×4 matrix is shown; no reading at all without a matrix
+  const firstValues = spec.panels.filter((p) => p.kind === 'matrix').map((p) => p.value(now().model));
+  const views: MatrixView[] = !firstValues.length ? [] : firstValues.some((v) => v instanceof Float64Array && v.length === 16) ? ['written', 'transposed', 'memory'] : ['written', 'transposed'];
+  const L = buildLayout(root, decimals, view, views);
   // what each control last reported: the update does not write a value back into the field being typed in
   const fromControls = new Map<string, ParamValue>();
   const controls = buildControls(spec.params, now().params as Record<string, ParamValue>, firstLang, (name, value) => {
@@ -155,8 +158,9 @@ export async function mountLesson<const S extends readonly ParamSpec[], M, V = M
     }
   });
   L.panelsSection.append(panels.element);
-  // presenting, the current step's panels all in sight: the side column widens where they are not
-  const presentFit = fitCurrentPanels(L.main, L.side, L.stageSticky, () => document.body.classList.contains('present'));
+  // presenting: the view large, the step and its panels beside it, the tools in a drawer
+  const presenting = buildPresenting(L);
+  presenting.addTool(L.controlsSection);
   const stepBar = buildStepBar(L.steps, spec.steps.length, (k) => store.setStep(k), (delta) => store.moveStep(delta));
   // counts the kit's writes of a slot's HTML, which may hold {{live}} spans and links (found again after one)
   let slotVersion = 0;
@@ -169,6 +173,16 @@ export async function mountLesson<const S extends readonly ParamSpec[], M, V = M
 
   // ---- what an update draws ---------------------------------------------------------------------
   let lastValid: M | null = null;
+  // A page opened on a degenerate state has no last valid picture: the view shows the defaults' and says so.
+  let shownDefaults = false;
+  if (spec.status?.(now().model, now().params)?.kind === 'degenerate') {
+    const fallback = defaults(spec.params) as P;
+    const model = spec.compute(fallback);
+    if (spec.status(model, fallback)?.kind !== 'degenerate') {
+      lastValid = model;
+      shownDefaults = true;
+    }
+  }
   let client: SceneClient | null = null;
   let sceneReady = false;
   let partHandles: PagePartHandle<M, P>[] = [];
@@ -217,13 +231,15 @@ export async function mountLesson<const S extends readonly ParamSpec[], M, V = M
     if (spec.groups) showGroups(L.main, spec.groups, String((now().params as Record<string, ParamValue>)[spec.groups.param]));
   };
   const renderStatusBox = () => {
-    if (renderStatus(L.status, notices, spec.status?.(now().model, now().params), spec.params, now().lang, strings, text)) slotVersion++;
+    const note = shownDefaults && spec.degenerateScene !== 'current' ? strings.noPictureYet : null;
+    if (renderStatus(L.status, notices, spec.status?.(now().model, now().params), spec.params, now().lang, strings, text, note)) slotVersion++;
   };
   const renderSteps = () => {
     const s = now();
     stepBar.render(s.step, text[`step-${spec.steps[s.step]!.id}`] ?? '');
     slotVersion++;
     panels.setStep(s.step);
+    presenting.setStep(s.step, new Set(spec.panels.filter((p) => p.steps?.includes(s.step)).map((p) => p.name)));
   };
   const renderPanels = () => panels.update(now().model, decimals, view);
 
@@ -244,7 +260,10 @@ export async function mountLesson<const S extends readonly ParamSpec[], M, V = M
         if (fromControls.get(name) !== v) shown[name] = v;
       }
       controls.set(shown);
-      if (spec.status?.(s.model, s.params)?.kind !== 'degenerate') lastValid = s.model;
+      if (spec.status?.(s.model, s.params)?.kind !== 'degenerate') {
+        lastValid = s.model;
+        shownDefaults = false;
+      }
       renderPanels();
       exercises.refresh(s.params, s.model);
       renderStatusBox();
@@ -254,7 +273,7 @@ export async function mountLesson<const S extends readonly ParamSpec[], M, V = M
     renderLive(); // after the status and the step text: they may hold {{live}} values too
     applyLinks();
     for (const part of partHandles) part.update?.(s.model, s.params, s.step);
-    if (change.step || change.lang) presentFit.reset();
+    if (change.lang) presenting.refit();
     updateScene();
     fromControls.clear();
     document.body.dataset.rev = String(s.rev);
@@ -289,7 +308,16 @@ export async function mountLesson<const S extends readonly ParamSpec[], M, V = M
     exercisesHeading.textContent = strings.exercisesHeading;
     renderProse();
     L.dialogTitle.textContent = strings.shortcutsTitle;
-    L.dialogList.replaceChildren(...[strings.shortcutPresent, strings.shortcutSteps, strings.shortcutFullscreen, strings.shortcutHelp, strings.shortcutEscape].map((x) => h('li', {}, x)));
+    const kitKeys = [strings.shortcutNext, strings.shortcutPrevious, strings.shortcutFirstLast, strings.shortcutPresent, strings.shortcutDrawer, strings.shortcutBlank, strings.shortcutFullscreen, strings.shortcutHelp, strings.shortcutEscape];
+    L.dialogList.replaceChildren(...kitKeys.map((x) => h('li', {}, x)));
+    L.dialogNote.textContent = strings.shortcutClicker;
+    // the lesson's editors' own keys (they act only while the editor has the focus)
+    L.dialogLessonTitle.textContent = strings.shortcutLesson;
+    L.dialogLessonTitle.hidden = L.dialogLesson.hidden = !spec.shortcuts?.length;
+    L.dialogLesson.replaceChildren(...(spec.shortcuts ?? []).map((slot) => h('li', {}, wordsOf(text, slot))));
+    L.drawerButton.textContent = strings.drawerButton;
+    L.drawerTitle.textContent = strings.drawerTitle;
+    L.drawerClose.textContent = strings.close;
     L.dialogClose.textContent = strings.close;
     L.viewportBox.setAttribute('aria-label', spec.viewLabel[lang]);
     controls.setLang(lang);
@@ -341,10 +369,9 @@ export async function mountLesson<const S extends readonly ParamSpec[], M, V = M
   // ---- presentation, language, reset, precision, view, keys -----------------------------------
   const setPresent = (on: boolean) => {
     present = on;
-    document.body.classList.toggle('present', on);
+    presenting.set(on);
     L.presentButton.setAttribute('aria-pressed', String(on));
     L.presentButton.textContent = on ? strings.presentOff : strings.presentOn;
-    presentFit.reset();
     writeUrl();
   };
   L.presentButton.addEventListener('click', () => setPresent(!present));
@@ -378,23 +405,23 @@ export async function mountLesson<const S extends readonly ParamSpec[], M, V = M
   L.helpButton.addEventListener('click', () => L.dialog.showModal());
   L.dialogClose.addEventListener('click', () => L.dialog.close());
 
-  document.addEventListener('keydown', (e) => {
-    const target = e.target as HTMLElement;
-    const action = keyAction({
-      key: e.key,
-      modified: e.ctrlKey || e.metaKey || e.altKey,
-      handled: e.defaultPrevented,
-      typing: target.closest('input, select, textarea, [contenteditable="true"]') !== null,
-      dialogOpen: L.dialog.open,
-    }, spec.steps.length);
-    if (action === null) return;
-    if (action === 'present') setPresent(!present);
-    else if (action === 'next' || action === 'previous') store.moveStep(action === 'next' ? 1 : -1);
-    else if (action === 'fullscreen') {
-      if (document.fullscreenElement) void document.exitFullscreen();
-      else void document.documentElement.requestFullscreen?.().catch(() => undefined);
-    } else L.dialog.showModal();
-    e.preventDefault();
+  listenForKeys(window, {
+    steps: spec.steps.length,
+    dialogOpen: () => L.dialog.open,
+    blanked: () => presenting.blanked,
+    presenting: () => presenting.on,
+    drawerOpen: () => presenting.drawerOpen,
+    act: (action) => {
+      if (action === 'present') setPresent(!present);
+      else if (action === 'next' || action === 'previous') store.moveStep(action === 'next' ? 1 : -1);
+      else if (action === 'first' || action === 'last') store.setStep(action === 'first' ? 0 : spec.steps.length - 1);
+      else if (action === 'blank') presenting.blank(!presenting.blanked);
+      else if (action === 'drawer') presenting.drawer(!presenting.drawerOpen);
+      else if (action === 'fullscreen') {
+        if (document.fullscreenElement) void document.exitFullscreen();
+        else void document.documentElement.requestFullscreen?.().catch(() => undefined);
+      } else L.dialog.showModal();
+    },
   });
 
   // ---- the 3D view (after the formulas are on screen; in a worker where the browser can) -----
@@ -441,7 +468,7 @@ export async function mountLesson<const S extends readonly ParamSpec[], M, V = M
 
   // ---- page parts: the store, the first model, their own words, a place ------------------------
   const placed = new Map<string, Element>();
-  const place = (element: HTMLElement, where: PartPlace) => {
+  const place = (element: HTMLElement, where: PartPlace, placeOptions: PlaceOptions = {}) => {
     const key = typeof where === 'string' ? where : `panel:${where.afterPanel}`;
     const anchor =
       placed.get(key) ??
@@ -453,6 +480,10 @@ export async function mountLesson<const S extends readonly ParamSpec[], M, V = M
     if (anchor) anchor.after(element);
     else panels.element.append(element);
     placed.set(key, element);
+    // presenting: a step's figure beside the view at its steps, a panel's part with its panel, the rest in the drawer
+    if (placeOptions.steps) presenting.addFigure(element, placeOptions.steps);
+    else if (typeof where !== 'string') presenting.addPanelPart(element, where.afterPanel);
+    else if (where !== 'after-panels') presenting.addTool(element);
   };
   const markEntries = (panel: string, entries: readonly number[], className: string) => panels.mark(panel, entries, className);
   partHandles = (options.parts ?? []).map((part) =>

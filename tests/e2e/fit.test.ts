@@ -1,7 +1,10 @@
-// Every lesson fits its screen (issue 10, DESIGN.md "Budgets"): on a projector (1920×1080 and
-// 1280×720, presentation mode) no matrix, formula or panel scrolls sideways or is cut, at every
-// step the current step's panels come first and are all in sight, and no visible text is under
-// 18 CSS px; on a phone (390×844) no live matrix is cut. In both languages, over every lesson in the lessons folder, so new ones are covered.
+// Every lesson fits its screen (DESIGN.md "The lecture hall" and "Budgets"): presenting at
+// 1920×1080, 1280×720 and 1024×768, at every step, stepped with PageDown and PageUp as a clicker
+// does: the 3D view is at least 40 % of the screen, the step's text and its panels are all in
+// sight without scrolling, no matrix, formula, panel, input, console or table scrolls sideways or
+// is cut, no visible text is under 18 CSS px and no timing badge shows; the drawer's controls and
+// editors fit it too. On a phone (390×844) no live matrix is cut. In both languages, over every
+// lesson in the lessons folder, so new ones are covered.
 import { readdirSync, existsSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { afterAll, describe, expect, it } from 'vitest';
@@ -17,6 +20,7 @@ const slugs = readdirSync(lessonsDir).filter((d) => existsSync(resolve(lessonsDi
 const sizes = [
   { name: '1920', width: 1920, height: 1080, present: true },
   { name: '1280', width: 1280, height: 720, present: true },
+  { name: '1024', width: 1024, height: 768, present: true },
   { name: 'phone', width: 390, height: 844, present: false },
 ] as const;
 
@@ -31,8 +35,11 @@ async function fitProblems(page: Page, present: boolean): Promise<string[]> {
       return b.width > 0 && b.height > 0;
     };
     const name = (e: Element) => `${e.tagName.toLowerCase()}.${[...e.classList].join('.')}${e.closest('[data-panel]') ? ` in ${(e.closest('[data-panel]') as HTMLElement).dataset.panel}` : ''}`;
-    // a live matrix scrolls in its .panel__live box: the box is what must not overflow
-    const boxes = present ? '[data-matrix], .panel__live, .panel__formula, .formula, .katex-display, .panel, .panels, .controls' : '[data-matrix], .panel__live';
+    // a live matrix scrolls in its .panel__live box: the box is what must not overflow; presenting,
+    // neither may a field (its text cut), a table, a console or any box of the side column or the drawer
+    const boxes = present
+      ? '[data-matrix], .panel__live, .panel__formula, .formula, .katex-display, .panel, .panels, .controls, .steps, .lesson__side > *, .drawer__body > *, input[type="text"], textarea, table, pre'
+      : '[data-matrix], .panel__live';
     for (const e of document.querySelectorAll(boxes)) {
       if (shown(e) && e.scrollWidth > e.clientWidth + 1) out.push(`overflows: ${name(e)} ${e.scrollWidth} > ${e.clientWidth}`);
     }
@@ -60,6 +67,19 @@ async function fitProblems(page: Page, present: boolean): Promise<string[]> {
         const b = p.getBoundingClientRect();
         if (b.bottom > innerHeight + 1 || b.right > innerWidth + 1) out.push(`current panel below the fold: ${p.dataset.panel} bottom ${Math.round(b.bottom)} > ${innerHeight}`);
       }
+      // the step's text, whole, on the screen; the side column needs no scrolling
+      const stepText = document.querySelector('[data-step-text]');
+      const t = stepText?.getBoundingClientRect();
+      if (!t || !shown(stepText!)) out.push('no step text shown');
+      else if (t.top < -1 || t.bottom > innerHeight + 1) out.push(`step text off screen: ${Math.round(t.top)}–${Math.round(t.bottom)} of ${innerHeight}`);
+      const side = document.querySelector('.lesson__side');
+      if (side && side.scrollHeight > side.clientHeight + 1) out.push(`side column scrolls: ${side.scrollHeight} > ${side.clientHeight}`);
+      // the view is the largest thing on the screen: at least 40 % of it
+      const v = document.querySelector('[data-viewport="main"]')?.getBoundingClientRect() ?? document.getElementById('viewport')?.getBoundingClientRect();
+      const share = v ? (Math.max(0, Math.min(v.right, innerWidth) - Math.max(v.left, 0)) * Math.max(0, Math.min(v.bottom, innerHeight) - Math.max(v.top, 0))) / (innerWidth * innerHeight) : 0;
+      if (share < 0.4) out.push(`3D view is ${(share * 100).toFixed(1)} % of the screen`);
+      const timing = document.querySelector('.viewport__timing');
+      if (timing && shown(timing)) out.push('a timing badge shows');
     }
     return out;
   }, present);
@@ -70,14 +90,16 @@ const settled = (page: Page) =>
   page.evaluate(async () => {
     await document.fonts.ready;
     await new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done)));
+    // presenting, the side column's width is searched one level a frame (src/kit/dom/present.ts)
+    for (let k = 0; k < 60 && document.querySelector('main[data-present-fitting]'); k++) await new Promise((done) => requestAnimationFrame(done));
   });
 
 describe('every lesson fits its screen (built site in headless Chromium)', () => {
   for (const slug of slugs) {
     for (const size of sizes) {
       // one page load per lesson and size: French, then English through the page's own button;
-      // presenting, every step in both languages (French walks back from the last step, English forward)
-      it(`${slug} ${size.name}, French and English${size.present ? ', every step' : ''}`, async () => {
+      // presenting, every step in both languages (French forward with PageDown, English back with PageUp)
+      it(`${slug} ${size.name}, French and English${size.present ? ', every step, and the drawer' : ''}`, async () => {
         const { page, close } = await open(`/lessons/${slug}/?lang=fr${size.present ? '&present=1' : ''}`, { width: size.width, height: size.height });
         const problems: string[] = [];
         const steps = size.present ? await page.locator('.steps__dot').count() : 1;
@@ -94,23 +116,37 @@ describe('every lesson fits its screen (built site in headless Chromium)', () =>
           await screenshot(page, `fit-${slug}-${lang}-${size.name}`);
           if (!size.present) await page.evaluate(() => window.scrollTo(0, 0));
         };
-        const moveStep = async (key: 'ArrowLeft' | 'ArrowRight') => {
-          await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
+        // a clicker's keys, wherever the focus is (the last control used keeps it)
+        const moveStep = async (key: 'PageDown' | 'PageUp') => {
           await page.keyboard.press(key);
           await updated(page);
         };
-        // French: the last step (the default) first, then each one before it
-        await check(`fr step ${steps}`);
+        const shownStep = () => page.evaluate(() => Number(document.querySelector('.steps__dot[aria-current="step"]')?.getAttribute('data-step')));
+        // French: from the first step (the default) forward
+        await check('fr step 1');
         await shoot('fr');
-        for (let k = steps - 1; k >= 1; k--) {
-          await moveStep('ArrowLeft');
+        if (size.present) {
+          // the drawer: its controls and editors fit it, at 18 px or more
+          await page.locator('#drawer-toggle').click();
+          await check('fr drawer');
+          await screenshot(page, `fit-${slug}-fr-${size.name}-drawer`);
+          await page.locator('#drawer-close').click();
+          // a control keeps the focus: the clicker's PageDown must still change the step
+          await page.locator('#lesson-drawer').evaluate((d) => d.querySelector<HTMLElement>('input, select, button')?.focus());
+        }
+        for (let k = 2; k <= steps; k++) {
+          await moveStep('PageDown');
+          if ((await shownStep()) !== k - 1) problems.push(`fr PageDown did not reach step ${k}`);
           await check(`fr step ${k}`);
         }
         await page.locator('#lang-switch').click();
         await page.waitForFunction(() => document.documentElement.lang === 'en');
-        // English: from the first step forward, back to the default
-        for (let k = 1; k <= steps; k++) {
-          if (k > 1) await moveStep('ArrowRight');
+        // English: from the last step back
+        for (let k = steps; k >= 1; k--) {
+          if (k < steps) {
+            await moveStep('PageUp');
+            if ((await shownStep()) !== k - 1) problems.push(`en PageUp did not reach step ${k}`);
+          }
           await check(`en step ${k}`);
         }
         await shoot('en');

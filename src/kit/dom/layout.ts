@@ -1,24 +1,26 @@
 /**
  * The lesson page's skeleton: header (home link, title, presentation, language, help), the stage
  * (3D view and the step bar), the side column (status, controls, panels) and the prose column
- * (prose, exercises), and the shortcuts dialog. Only elements: the wiring is in mount.ts.
+ * (prose, exercises), the presenting drawer and blank screen, and the shortcuts dialog. Only elements: the wiring is in mount.ts.
  */
 import type { MatrixView } from './panels';
 import { h } from './html';
 
 export const VIEWS = ['written', 'transposed', 'memory'] as const satisfies readonly MatrixView[];
 
-/** Build the page's regions under `root` (replacing what it held). */
-export function buildLayout(root: HTMLElement, decimals: number, view: MatrixView) {
+/** Build the page's regions under `root` (replacing what it held); `views` are the matrix readings offered (none: no switch). */
+export function buildLayout(root: HTMLElement, decimals: number, view: MatrixView, views: readonly MatrixView[] = VIEWS) {
   const homeLink = h('a', { class: 'lesson-header__home', href: '../../' });
   const title = h('h1', { class: 'lesson-header__title' });
   const langButton = h('button', { type: 'button', class: 'button', id: 'lang-switch' });
   const presentButton = h('button', { type: 'button', class: 'button', id: 'present-toggle', 'aria-pressed': 'false' });
   const helpButton = h('button', { type: 'button', class: 'button button--icon', id: 'help-toggle', 'aria-haspopup': 'dialog' }, '?');
+  // presenting: the controls and editors wait in a drawer the presenter opens (dom/present.ts)
+  const drawerButton = h('button', { type: 'button', class: 'button', id: 'drawer-toggle', 'aria-expanded': 'false', 'aria-controls': 'lesson-drawer', hidden: true });
   const header = h(
     'header',
     { class: 'site-header lesson-header' },
-    h('div', { class: 'site-header__inner' }, h('div', {}, homeLink, title), h('div', { class: 'lesson-header__tools' }, presentButton, langButton, helpButton)),
+    h('div', { class: 'site-header__inner' }, h('div', {}, homeLink, title), h('div', { class: 'lesson-header__tools' }, drawerButton, presentButton, langButton, helpButton)),
   );
 
   const status = h('div', { class: 'status', role: 'status', 'aria-live': 'polite' });
@@ -33,13 +35,13 @@ export function buildLayout(root: HTMLElement, decimals: number, view: MatrixVie
   const precision = h('select', { id: 'precision', name: 'precision' }, ...[2, 4, 6].map((d) => h('option', { value: d, selected: d === decimals }, String(d))));
   const viewLegend = h('legend');
   const viewHelp = h('p', { class: 'view-help' });
-  const viewRadios = VIEWS.map((v) => {
+  const viewRadios = views.map((v) => {
     const input = h('input', { type: 'radio', name: 'matrix-view', value: v, id: `view-${v}`, checked: v === view });
     const label = h('label', { for: input.id, class: 'chip chip--radio' }, input, h('span'));
     return { v, input, label };
   });
   const controlsTools = h('div', { class: 'controls__tools' }, resetButton, h('span', { class: 'precision' }, precisionLabel, precision));
-  const viewField = h('fieldset', { class: 'view-switch' }, viewLegend, ...viewRadios.map((r) => r.label), viewHelp);
+  const viewField = h('fieldset', { class: 'view-switch', hidden: views.length < 2 }, viewLegend, ...viewRadios.map((r) => r.label), viewHelp);
 
   const formulasHeading = h('h2', { class: 'section-title', id: 'formulas-heading' });
   const panelsSection = h('section', { class: 'panels', 'aria-labelledby': 'formulas-heading' }, formulasHeading);
@@ -49,8 +51,18 @@ export function buildLayout(root: HTMLElement, decimals: number, view: MatrixVie
 
   const dialogTitle = h('h2', { id: 'help-title' });
   const dialogList = h('ul');
+  const dialogNote = h('p', { class: 'help__note' });
+  const dialogLessonTitle = h('h3', { class: 'help__lesson-title' });
+  const dialogLesson = h('ul');
   const dialogClose = h('button', { type: 'button', class: 'button' });
-  const dialog = h('dialog', { class: 'help', 'aria-labelledby': 'help-title' }, dialogTitle, dialogList, dialogClose);
+  const dialog = h('dialog', { class: 'help', 'aria-labelledby': 'help-title' }, dialogTitle, dialogList, dialogNote, dialogLessonTitle, dialogLesson, dialogClose);
+
+  const drawerTitle = h('h2', { class: 'drawer__title', id: 'drawer-title', tabindex: '-1' });
+  const drawerClose = h('button', { type: 'button', class: 'button button--quiet drawer__close', id: 'drawer-close' });
+  const drawerBody = h('div', { class: 'drawer__body' });
+  const drawer = h('aside', { class: 'drawer', id: 'lesson-drawer', 'aria-labelledby': 'drawer-title', hidden: true }, h('div', { class: 'drawer__head' }, drawerTitle, drawerClose), drawerBody);
+  // B blanks the screen while presenting (a click or B again brings the lesson back)
+  const blank = h('div', { class: 'blank-screen', id: 'blank-screen', hidden: true });
 
   const proseColumn = h('div', { class: 'lesson__prose' }, prose, exercisesSection);
   const side = h('div', { class: 'lesson__side' }, status, controlsSection, panelsSection);
@@ -63,11 +75,12 @@ export function buildLayout(root: HTMLElement, decimals: number, view: MatrixVie
     side,
     proseColumn,
   );
-  root.replaceChildren(header, main, dialog);
+  root.replaceChildren(header, main, drawer, blank, dialog);
   return {
     main, side, stageSticky, homeLink, title, langButton, presentButton, helpButton, status, viewportBox, viewportMessage, steps,
+    drawer, drawerButton, drawerTitle, drawerClose, drawerBody, blank,
     controlsHeading, controlsSection, controlsTools, resetButton, precisionLabel, precision, viewLegend, viewHelp, viewRadios, viewField,
-    formulasHeading, panelsSection, prose, proseColumn, exercisesSection, dialog, dialogTitle, dialogList, dialogClose,
+    formulasHeading, panelsSection, prose, proseColumn, exercisesSection, dialog, dialogTitle, dialogList, dialogNote, dialogLessonTitle, dialogLesson, dialogClose,
   };
 }
 

@@ -72,7 +72,10 @@ export function focusableWhileOverflowing(elements: Iterable<HTMLElement>, label
     const widened = new Set<HTMLElement>();
     // only a box shrunk before is given its font back (most never are): a write to every box's
     // style would make all of them, and their thousands of KaTeX spans, to be styled and laid out again
-    for (const el of list) if (el.style.fontSize) el.style.fontSize = '';
+    for (const el of list) {
+      if (el.style.fontSize) el.style.fontSize = '';
+      if ('squeezed' in el.dataset) delete el.dataset.squeezed;
+    }
     let over = list.filter(overflows);
     for (const el of list) if (!over.includes(el)) settle(el, false);
     const tooWide = new Set(over);
@@ -95,7 +98,10 @@ export function focusableWhileOverflowing(elements: Iterable<HTMLElement>, label
         widened.add(el);
         continue; // its new width triggers another check
       }
-      if (options.minFont && options.mustFit?.(el)) shrink(el, 1);
+      if (options.minFont && options.mustFit?.(el)) {
+        shrink(el, 1);
+        el.dataset.squeezed = ''; // under its smallest font: a layout that can give it more room should (dom/present.ts)
+      }
       settle(el, overflows(el));
     }
     // a box whose font this check changed resizes, and its content too: the observer will report
@@ -234,6 +240,18 @@ export function focusableWhileOverflowing(elements: Iterable<HTMLElement>, label
     cancelAnimationFrame(resized);
     if (boxes.some((el) => el.isConnected)) resized = requestAnimationFrame(queue);
   });
+}
+
+/**
+ * Give the boxes under `root` that were squeezed under their smallest font (`data-squeezed`) their
+ * font back, so that they are fitted again: a box as wide as its content keeps its squeezed size
+ * when its column widens, and the observer would never report it.
+ */
+export function unsqueeze(root: ParentNode): void {
+  for (const el of root.querySelectorAll<HTMLElement>('[data-squeezed]')) {
+    el.style.fontSize = '';
+    delete el.dataset.squeezed;
+  }
 }
 
 // Boxes waiting for the browser to be idle, with their checks; body[data-fitting] is there while

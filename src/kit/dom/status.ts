@@ -19,14 +19,17 @@ export function renderStatus(
   lang: Lang,
   strings: UiStrings,
   text: Readonly<Record<string, string>>,
+  /** A sentence of the kit's after the lesson's (the view shows the defaults: no valid picture yet). */
+  note: string | null = null,
 ): boolean {
   // the same words are not written again: role="status" would announce them, and the update pays for it
-  const key = [notices, status?.kind, status?.slot, lang, strings, text] as const;
+  const key = [notices, status?.kind, status?.slot, lang, strings, text, note] as const;
   const last = shownKey.get(box);
   if (last && last.every((x, i) => x === key[i])) return false;
   shownKey.set(box, key);
   box.replaceChildren(...notices.map((n) => h('p', { class: 'status__notice' }, noticeText(n, specs, lang, strings))));
   if (status) box.append(trustedHtml('div', { class: `status__model status__model--${status.kind}`, 'data-status': status.kind }, text[status.slot] ?? status.slot));
+  if (note) box.append(h('p', { class: 'status__notice', 'data-status-note': '' }, note));
   box.hidden = box.childElementCount === 0;
   return true;
 }

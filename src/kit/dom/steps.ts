@@ -17,7 +17,7 @@ export function buildStepBar(section: HTMLElement, count: number, go: (k: number
   const prev = h('button', { type: 'button', class: 'button button--step', id: 'step-prev' }, '←');
   const next = h('button', { type: 'button', class: 'button button--step', id: 'step-next' }, '→');
   const label = h('p', { class: 'steps__label', 'aria-live': 'polite' });
-  const text = h('div', { class: 'steps__text' });
+  const text = h('div', { class: 'steps__text', 'data-step-text': '' });
   const dots = h('ol', { class: 'steps__dots' });
   const heading = h('h2', { class: 'visually-hidden', id: 'steps-heading' });
   section.append(heading, h('div', { class: 'steps__bar' }, prev, dots, next), label, text);
