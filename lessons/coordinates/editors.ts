@@ -15,6 +15,8 @@ import { cylindricalToCartesian, sphericalToCartesian } from '../../src/math/coo
 import type { Vec3 } from '../../src/math/types';
 import { degrees, radians } from '../../src/kit/params';
 import { h } from '../../src/kit/dom/html';
+import { buildNumberField } from '../../src/kit/dom/number-field';
+import type { Lang } from '../../src/kit/i18n';
 import type { CoordinatesModel } from './lesson';
 
 export interface Editors {
@@ -22,7 +24,7 @@ export interface Editors {
   /** Show the model's spherical and cylindrical forms (a field being edited is left alone). */
   show(model: CoordinatesModel): void;
   /** Redraw the words (a language switch): `words(slot)` is a slot of the lesson's text, as plain text. */
-  setWords(words: (slot: string) => string): void;
+  setWords(words: (slot: string) => string, lang: Lang): void;
   /** Enable the fields: from now on an edit sets p through `setP`. */
   connect(setP: (p: Vec3) => void): void;
 }
@@ -66,12 +68,12 @@ export function pointFromEdit(model: CoordinatesModel, form: Form, index: 0 | 1 
   return form === 'spherical' ? sphericalToCartesian(v[0], radians(v[1]), radians(v[2])) : cylindricalToCartesian(v[0], radians(v[1]), v[2]);
 }
 
-/** Text for a field: lengths to 0.01, angles to 0.1°, never "-0". */
-const fieldText = (x: number, angle: boolean) => String(Number(x.toFixed(angle ? 1 : 2)) + 0);
+/** A field's value: lengths to 0.01, angles to 0.1°, never −0. */
+const fieldValue = (x: number, angle: boolean) => Number(x.toFixed(angle ? 1 : 2)) + 0;
 
 
 /** Build the editors (main.ts places them after the kit's controls). */
-export function createEditors(initial: CoordinatesModel, words: (slot: string) => string): Editors {
+export function createEditors(initial: CoordinatesModel, words: (slot: string) => string, lang: Lang): Editors {
   let model = initial;
   let setP: ((p: Vec3) => void) | null = null;
   let editing: HTMLInputElement | null = null;
@@ -87,10 +89,24 @@ export function createEditors(initial: CoordinatesModel, words: (slot: string) =
     const fields = FIELDS.filter((f) => f.form === form).map((f) => {
       const id = `edit-${f.name}`;
       const range = h('input', { type: 'range', id, name: f.name, min: f.min, max: f.max, step: f.step, class: 'control__range', disabled: true });
-      const number = h('input', { type: 'number', min: f.min, max: f.max, step: f.angle ? 0.1 : 0.01, class: 'control__number', inputmode: 'decimal', disabled: true, 'data-edit-number': f.name });
+      // the kit's number field: either decimal mark, a text it cannot read refused with a message
+      const field = buildNumberField({
+        attrs: { disabled: true, 'data-edit-number': f.name },
+        range: { min: f.min, max: f.max, step: f.angle ? 0.1 : 0.01 },
+        lang,
+        unit: f.angle ? '°' : '',
+        fit: (x) => Math.min(f.max, Math.max(f.min, x)),
+        current: () => fieldValue(shownValues(model, f.form)[f.index], f.angle),
+        commit: (x) => {
+          editing = number;
+          commit(x);
+        },
+      });
+      const number = field.input;
       const label = h('label', { class: 'control__component', for: id }, f.symbol);
       const row = h('div', { class: 'control__inputs' }, label, range, number);
       if (f.angle) row.append(h('span', { class: 'control__unit', 'aria-hidden': 'true' }, '°'));
+      row.append(field.message);
       fieldset.append(row);
       labelSetters.push((w) => {
         range.setAttribute('aria-label', w(`editors-${f.name}`) + (f.angle ? ' (°)' : ''));
@@ -112,19 +128,9 @@ export function createEditors(initial: CoordinatesModel, words: (slot: string) =
       });
       range.addEventListener('change', () => release(range));
       range.addEventListener('blur', () => release(range));
-      number.addEventListener('input', () => {
-        const x = number.value.trim() === '' ? NaN : Number(number.value);
-        if (Number.isFinite(x) && x >= f.min && x <= f.max) {
-          editing = number;
-          commit(x);
-        }
-      });
-      number.addEventListener('change', () => {
-        if (number.value.trim() !== '') commit(Number(number.value));
-        release(number);
-      });
+      number.addEventListener('change', () => release(number));
       number.addEventListener('blur', () => release(number));
-      return { f, range, number };
+      return { f, range, number, field };
     });
     element.append(fieldset);
     return fields;
@@ -138,18 +144,20 @@ export function createEditors(initial: CoordinatesModel, words: (slot: string) =
   function show(f: FieldSpec, range: HTMLInputElement, number: HTMLInputElement): void {
     const x = shownValues(model, f.form)[f.index];
     if (editing !== range) range.value = String(x);
-    if (editing !== number) number.value = fieldText(x, f.angle);
+    if (editing !== number) fieldOf.get(number)?.show(fieldValue(x, f.angle));
   }
 
   const all = rows.flat();
+  const fieldOf = new Map(all.map((e) => [e.number, e.field]));
   const editors: Editors = {
     element,
     show(m) {
       model = m;
       for (const { f, range, number } of all) show(f, range, number);
     },
-    setWords(w) {
+    setWords(w, l) {
       labelSetters.forEach((s) => s(w));
+      for (const { field } of all) field.setLang(l);
     },
     connect(fn) {
       setP = fn;
@@ -159,7 +167,7 @@ export function createEditors(initial: CoordinatesModel, words: (slot: string) =
       }
     },
   };
-  editors.setWords(words);
+  editors.setWords(words, lang);
   editors.show(initial);
   return editors;
 }

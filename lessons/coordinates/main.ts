@@ -8,10 +8,10 @@ import './coordinates.css';
 // The spherical and cylindrical editors, right after the kit's controls: they show the model's
 // other forms of p and write p back through the store, with or without the 3D view.
 const editors: PagePart<CoordinatesModel> = (ctx) => {
-  const e = createEditors(ctx.model, ctx.words);
+  const e = createEditors(ctx.model, ctx.words, ctx.lang);
   ctx.place(e.element, 'after-controls');
   e.connect((p) => ctx.store.setParams({ p }));
-  return { update: (model) => e.show(model), setLang: () => e.setWords(ctx.words) };
+  return { update: (model) => e.show(model), setLang: (lang) => e.setWords(ctx.words, lang) };
 };
 
 await mountLesson(lesson, { parts: [editors], scene: startViewportClient });

@@ -82,7 +82,9 @@ const fr = {
   meshUpdateTime: 'mise à jour du maillage : {ms} ms',
   entryFrom: 'coefficient {entry}',
   unitDegrees: '°',
-  numberInvalid: 'Ce n’est pas un nombre : la dernière valeur valable est gardée.',
+  numberInvalid: '« {given} » n’est pas un nombre : la dernière valeur valable, {used}, est gardée. Écrivez par exemple 0,5 (ou 0.5).',
+  numberFitted: '{given} est hors de l’intervalle permis, de {min} à {max} : {used} est utilisé.',
+  numberRounded: '{given} n’est pas une valeur permise ici (pas de {step}) : {used} est utilisé.',
   footer: 'D’après « Univers Virtuels — Transformations », A. Nédélec, ENIB (CERV).',
 } as const;
 
@@ -164,7 +166,9 @@ const en: UiStrings = {
   meshUpdateTime: 'mesh update: {ms} ms',
   entryFrom: 'entry {entry}',
   unitDegrees: '°',
-  numberInvalid: 'Not a number: the last valid value is kept.',
+  numberInvalid: '“{given}” is not a number: the last valid value, {used}, is kept. Write for instance 0.5 (or 0,5).',
+  numberFitted: '{given} is outside the allowed range, {min} to {max}: {used} is used.',
+  numberRounded: '{given} is not a value allowed here (steps of {step}): {used} is used.',
   footer: 'After “Univers Virtuels — Transformations”, A. Nédélec, ENIB (CERV).',
 };
 

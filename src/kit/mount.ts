@@ -146,7 +146,7 @@ export async function mountLesson<const S extends readonly ParamSpec[], M, V = M
   const controls = buildControls(spec.params, now().params as Record<string, ParamValue>, firstLang, (name, value) => {
     fromControls.set(name, value);
     store.setParams({ [name]: value });
-  }, (l) => ui[l].numberInvalid);
+  });
   L.controlsSection.append(controls.element, L.controlsTools, L.viewField);
 
   const panels = buildPanels(spec.panels, spec.formulas, async (code) => {

@@ -72,8 +72,8 @@ describe('barr lesson: what is its own', () => {
     const { page, problems, close } = await open('/lessons/barr/?deformation=taper&amount=0.3&lang=en');
     await sceneReady(page);
     const before = await canvas(page).screenshot();
-    await page.locator('[data-param="amount"] input[type="number"]').fill('-0.6');
-    await page.locator('[data-param="amount"] input[type="number"]').press('Enter');
+    await page.locator('[data-param="amount"] input.control__number').fill('-0.6');
+    await page.locator('[data-param="amount"] input.control__number').press('Enter');
     const status = page.locator('[role="status"] [data-status="degenerate"]');
     await expect.poll(() => status.textContent()).toMatch(/zero at z = 1\.67/);
     expect(await status.textContent()).toMatch(/squeezed to a point/);
@@ -83,8 +83,8 @@ describe('barr lesson: what is its own', () => {
     const during = await canvas(page).screenshot();
     expect(await pixelDifference(page, before, during), 'the picture did not move').toBeLessThan(0.002);
     // back to a valid taper: the picture follows again and the message goes
-    await page.locator('[data-param="amount"] input[type="number"]').fill('-0.3');
-    await page.locator('[data-param="amount"] input[type="number"]').press('Enter');
+    await page.locator('[data-param="amount"] input.control__number').fill('-0.3');
+    await page.locator('[data-param="amount"] input.control__number').press('Enter');
     await expect.poll(() => status.count()).toBe(0);
     const after = await settled(page, () => canvas(page).screenshot().then((b) => b.toString('base64')));
     expect(await pixelDifference(page, before, Buffer.from(after, 'base64'))).toBeGreaterThan(0.005);

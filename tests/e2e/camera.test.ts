@@ -153,7 +153,7 @@ describe('camera lesson: what is its own', () => {
 
   it('the number field rejects text that is not a number, keeps the last valid value and says why', async () => {
     const { page, close } = await open('/lessons/camera/?lang=en');
-    const field = page.locator('[data-param="theta"] input[type="number"]');
+    const field = page.locator('[data-param="theta"] input.control__number');
     const before = await values(page, 'C');
     await field.fill('');
     await field.press('Enter');

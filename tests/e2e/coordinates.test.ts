@@ -116,7 +116,7 @@ describe('coordinates lesson: what is its own', () => {
     expect(await values(page, 'spherical')).toEqual([2, 0, 180]);
     expect(await values(page, 'cylindrical')).toEqual([0, 0, -2]);
     for (const sel of ['.panels', '.lesson__prose']) expect(await page.locator(sel).textContent(), sel).not.toMatch(/NaN|Infinity/);
-    const editorValues = await page.locator('.coord-editors input[type="number"]').evaluateAll((els) => els.map((e) => (e as HTMLInputElement).value));
+    const editorValues = await page.locator('.coord-editors input.control__number').evaluateAll((els) => els.map((e) => (e as HTMLInputElement).value));
     expect(editorValues).toEqual(['2', '0', '180', '0', '0', '-2']);
     await page.locator('input[name="p-x"]').fill('1');
     await expect.poll(() => page.locator('[role="status"] [data-status]').count()).toBe(0);

@@ -46,7 +46,7 @@ async function screenPoint(page: Page, p: Vec3): Promise<{ x: number; y: number 
   return { x: box.x + ((v.x + 1) / 2) * box.width, y: box.y + ((1 - v.y) / 2) * box.height };
 }
 
-const pText = (page: Page) => page.inputValue('input[name="P"]');
+const pText = (page: Page) => page.inputValue('[name="P"]');
 
 describe('ffd lesson: what is its own', () => {
   it('without WebGL the formulas, the controls, the bars and a clear message still show', async () => {

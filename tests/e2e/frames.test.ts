@@ -84,11 +84,11 @@ describe('frames lesson: what is its own', () => {
     await expect.poll(() => page.evaluate(() => location.search)).toMatch(/U=1,0.75,0/);
     // back to N = (0, 0, 1) and V, U of the object frame: the choice follows
     for (const [name, value] of Object.entries({ 'N-z': '1', 'U-x': '0.8', 'U-y': '0.6', 'V-x': '-0.48', 'V-y': '0.64', 'V-z': '0.6' })) {
-      await page.locator(`[data-param="${name.split('-')[0]}"] input[type="number"]`).nth('xyz'.indexOf(name.slice(-1))).fill(value);
+      await page.locator(`[data-param="${name.split('-')[0]}"] input.control__number`).nth('xyz'.indexOf(name.slice(-1))).fill(value);
     }
-    await page.locator('[data-param="N"] input[type="number"]').nth(0).fill('0.36');
-    await page.locator('[data-param="N"] input[type="number"]').nth(1).fill('-0.48');
-    await page.locator('[data-param="N"] input[type="number"]').nth(2).fill('0.8');
+    await page.locator('[data-param="N"] input.control__number').nth(0).fill('0.36');
+    await page.locator('[data-param="N"] input.control__number').nth(1).fill('-0.48');
+    await page.locator('[data-param="N"] input.control__number').nth(2).fill('0.8');
     await expect.poll(() => checkedPreset(page)).toBe('object');
     expect(await statusText(page)).toMatch(/orthonormé direct/);
     await close();

@@ -114,8 +114,8 @@ describe('homogeneous lesson: what is its own', () => {
     const { page, problems, close } = await open('/lessons/homogeneous/?lang=en');
     await sceneReady(page);
     const before = await mainCanvas(page).screenshot();
-    await page.locator('[data-param="proj"] input[type="number"]').nth(2).fill('0.3');
-    await page.locator('[data-param="proj"] input[type="number"]').nth(2).press('Enter');
+    await page.locator('[data-param="proj"] input.control__number').nth(2).fill('0.3');
+    await page.locator('[data-param="proj"] input.control__number').nth(2).press('Enter');
     // w′ = 0.3·z + 1 with z = 1.5
     await expect.poll(async () => (await values(page, 'Pprime'))[3]).toBeCloseTo(1.45, 12);
     expect(await dataValues(page, 'M')).toBeCloseToArray(withLastRow(product(translation(2, 0, 0), Rz90, S), [0, 0, 0.3], 1), 1e-12);

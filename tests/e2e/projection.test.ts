@@ -107,8 +107,8 @@ describe('projection lesson: what is its own', () => {
     expect(await page.locator('[data-exercise="w"]').getAttribute('class')).toMatch(/is-done/);
     const image = page.locator('[data-exercise="image"]');
     expect(await image.getAttribute('class')).not.toMatch(/is-done/);
-    await page.locator('[data-param="d"] input[type="number"]').fill('2');
-    await page.locator('[data-param="d"] input[type="number"]').press('Enter');
+    await page.locator('[data-param="d"] input.control__number').fill('2');
+    await page.locator('[data-param="d"] input.control__number').press('Enter');
     for (const [c, v] of [['x', '2'], ['y', '-1'], ['z', '4']] as const) {
       await page.locator(`input[name="p-${c}"]`).fill(v);
     }

@@ -101,7 +101,7 @@ describe('quaternion-algebra: what is its own', () => {
     // exercise 2 wants the default p kept: the button changed p, so it is not met; typing q⃗ ∥ p⃗ meets it
     expect(await page.locator('[data-exercise="commute"]').getAttribute('class')).not.toMatch(/is-done/);
     await page.locator('#reset').click();
-    const qFields = page.locator('[data-param="q"] input[type="number"]');
+    const qFields = page.locator('[data-param="q"] input.control__number');
     for (const [k, x] of ['0.3', '0.2', '0.2', '0.6'].entries()) {
       await qFields.nth(k).fill(x);
       await qFields.nth(k).press('Enter');
@@ -142,7 +142,7 @@ describe('quaternion-algebra: what is its own', () => {
     expect(await page.locator('.steps__label').textContent()).toBe('Étape 5 sur 6');
     expect(await page.locator('#panel-annexQP').getAttribute('class')).toMatch(/is-current/);
     expect(await page.locator('[data-param="p"] label.control__component').allTextContents()).toEqual(['p₀', 'p₁', 'p₂', 'p₃']);
-    expect(await page.locator('[data-param="p"] input[type="number"]').first().getAttribute('aria-label')).toBe('p = [p₀, p⃗] p₀');
+    expect(await page.locator('[data-param="p"] input.control__number').first().getAttribute('aria-label')).toBe('p = [p₀, p⃗] p₀');
     await close();
   });
 

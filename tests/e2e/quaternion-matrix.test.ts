@@ -72,7 +72,7 @@ describe('quaternion-matrix lesson: what is its own', () => {
     await drawn(page);
     const before = await mainCanvas(page).screenshot();
     // stretch column 1: not a rotation any more
-    const field = page.locator('[data-param="c1"] input[type="number"]').nth(1);
+    const field = page.locator('[data-param="c1"] input.control__number').nth(1);
     await field.fill('1.2');
     await field.press('Enter');
     await expect.poll(() => page.locator('[data-status="degenerate"]').textContent()).toMatch(/not a rotation/);

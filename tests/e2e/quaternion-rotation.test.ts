@@ -71,8 +71,8 @@ describe('quaternion-rotation: what is its own', () => {
     await expect.poll(() => page.locator('input[name="section"][value="euler"]').isChecked()).toBe(true);
     await expect.poll(() => page.evaluate(() => location.search)).toContain('section=euler');
     expect(await page.locator('[data-param="axis"]').isVisible()).toBe(false);
-    await page.locator('[data-param="yaw"] input[type="number"]').fill('90');
-    await page.locator('[data-param="yaw"] input[type="number"]').press('Enter');
+    await page.locator('[data-param="yaw"] input.control__number').fill('90');
+    await page.locator('[data-param="yaw"] input.control__number').press('Enter');
     await expect.poll(() => page.locator('[data-status="info"]').textContent()).toMatch(/Gimbal lock.*pitch \+ roll/);
     expect(Math.abs((await values(page, 'eulerDet'))![0]!)).toBeLessThan(1e-15);
     expect(await page.locator('[data-exercise="lock"]').getAttribute('class')).toMatch(/is-done/);
@@ -86,7 +86,7 @@ describe('quaternion-rotation: what is its own', () => {
     // the view may have sent a phase before it got the paused model: wait until it has drawn that
     await expect.poll(() => page.locator('input[name="play"][value="pause"]').isChecked()).toBe(true);
     await drawn(page);
-    const phase = await page.inputValue('[data-param="phase"] input[type="number"]');
+    const phase = await page.inputValue('[data-param="phase"] input.control__number');
     const paused = await values(page, 'pAnnex');
     // paused means nothing moves over time: this one wait is for time itself
     await page.waitForTimeout(400);

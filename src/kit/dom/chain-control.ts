@@ -4,11 +4,11 @@
  * and below the list a select and a button to add a step; focus follows the step moved.
  */
 import type { Lang } from '../i18n';
-import { formatForInput } from '../format';
 import { fill } from '../i18n';
 import { chainOp, type ChainSpec, type ChainStep } from '../params/chain-spec';
 import type { ControlContext, ParamControl } from '../params/kind';
 import { h } from './html';
+import { buildNumberField, type NumberField } from './number-field';
 
 /** The chain control's own words (the kit's dictionary, i18n.ts, holds the page's). */
 const chainWords = {
@@ -36,7 +36,7 @@ export function buildChainControl(
   ctx: ControlContext<readonly ChainStep[]>,
   fit: (steps: readonly ChainStep[]) => readonly ChainStep[],
 ): ParamControl<readonly ChainStep[]> {
-  const { onChange, invalidText } = ctx;
+  const { onChange } = ctx;
   let value = ctx.initial;
   let currentLang = ctx.lang;
   const legend = h('legend', { class: 'control__label' });
@@ -51,7 +51,7 @@ export function buildChainControl(
   const element = h('fieldset', { class: 'control control--chain', 'data-param': spec.name }, legend, list, empty, footer, announce);
   const itemName = (k: number) => `${spec.prefix}${k + 1}`;
   // The numbers shown per step and field, to update them in place while the structure stays.
-  let fields: { input: HTMLInputElement; error: HTMLElement; k: number; f: number }[] = [];
+  let fields: { field: NumberField; input: HTMLInputElement; error: HTMLElement; k: number; f: number }[] = [];
 
   const commit = (next: readonly ChainStep[]) => {
     value = fit(next);
@@ -74,46 +74,28 @@ export function buildChainControl(
         render({ k, action: 'op' });
       });
       const row = h('div', { class: 'control__inputs chain__fields' });
-      op.fields.forEach((field, f) => {
-        const inputId = `param-${spec.name}-${k + 1}-${field.name}`;
-        const input = h('input', {
-          type: 'number', id: inputId, name: `${spec.name}-${k + 1}-${field.name}`, class: 'control__number chain__number',
-          min: field.min, max: field.max, step: field.step, inputmode: 'decimal',
-          'aria-label': `${name} ${field.label[currentLang]}${field.unit ? ` (${field.unit})` : ''}`,
-        });
-        input.value = formatForInput(step.args[f]!);
-        const error = h('span', { class: 'control__error', 'aria-live': 'polite' });
+      op.fields.forEach((field_, f) => {
+        const inputId = `param-${spec.name}-${k + 1}-${field_.name}`;
         const setArg = (x: number) => value.map((s, j) => (j === k ? { op: s.op, args: s.args.map((a, i) => (i === f ? x : a)) } : s));
-        const read = () => (input.value.trim() === '' ? NaN : Number(input.value));
-        input.addEventListener('input', () => {
-          const x = read();
-          if (!Number.isFinite(x)) return;
-          const next = setArg(x);
-          // wait until the learner finishes typing a value out of range
-          if (JSON.stringify(fit(next)) !== JSON.stringify(next)) return;
-          error.textContent = '';
-          input.removeAttribute('aria-invalid');
-          commit(next);
+        const field = buildNumberField({
+          attrs: {
+            id: inputId, name: `${spec.name}-${k + 1}-${field_.name}`, class: 'control__number chain__number',
+            'aria-label': `${name} ${field_.label[currentLang]}${field_.unit ? ` (${field_.unit})` : ''}`,
+          },
+          range: field_,
+          lang: currentLang,
+          unit: field_.unit === '°' ? '°' : '',
+          fit: (x) => fit(setArg(x))[k]!.args[f]!,
+          current: () => value[k]?.args[f] ?? field_.default,
+          commit: (x) => commit(setArg(x)),
         });
-        input.addEventListener('change', () => {
-          const x = read();
-          if (Number.isFinite(x)) {
-            error.textContent = '';
-            input.removeAttribute('aria-invalid');
-            commit(setArg(x));
-            input.value = formatForInput(value[k]!.args[f]!);
-          } else {
-            error.textContent = invalidText(currentLang);
-            input.setAttribute('aria-invalid', 'true');
-          }
-        });
-        input.addEventListener('blur', () => {
-          if (input.getAttribute('aria-invalid') !== 'true' && value[k]) input.value = formatForInput(value[k]!.args[f]!);
-        });
-        row.append(h('label', { class: 'control__component chain__field-label', for: inputId }, field.label[currentLang]), input);
-        if (field.unit) row.append(h('span', { class: 'control__unit', 'aria-hidden': 'true' }, field.unit));
+        const input = field.input;
+        const error = field.message;
+        field.show(step.args[f]!);
+        row.append(h('label', { class: 'control__component chain__field-label', for: inputId }, field_.label[currentLang]), input);
+        if (field_.unit) row.append(h('span', { class: 'control__unit', 'aria-hidden': 'true' }, field_.unit));
         row.append(error);
-        fields.push({ input, error, k, f });
+        fields.push({ field, input, error, k, f });
       });
       const button = (action: 'up' | 'down' | 'remove', glyph: string, disabled: boolean, run: () => { k: number; action: string; say: string }) => {
         const b = h('button', { type: 'button', class: 'button button--quiet chain__button', 'data-chain-action': action, 'aria-label': fill(words[action], { item: name }), title: fill(words[action], { item: name }), disabled }, glyph);
@@ -170,10 +152,7 @@ export function buildChainControl(
       value = next;
       if (rebuild) render();
       else {
-        for (const { input, k, f } of fields) {
-          if (document.activeElement === input && input.getAttribute('aria-invalid') === 'true') continue;
-          input.value = formatForInput(value[k]!.args[f]!);
-        }
+        for (const { field, k, f } of fields) field.show(value[k]!.args[f]!);
       }
     },
     setLang(l) {

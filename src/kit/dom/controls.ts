@@ -22,7 +22,6 @@ export function buildControls(
   initial: Readonly<Record<string, ParamValue>>,
   lang: Lang,
   onChange: (name: string, value: ParamValue) => void,
-  invalidText: (lang: Lang) => string,
 ): Controls {
   const element = h('div', { class: 'controls__list' });
   const controls = new Map<string, ParamControl<ParamValue>>();
@@ -31,7 +30,6 @@ export function buildControls(
       initial: initial[spec.name] as never,
       lang,
       onChange: (value: ParamValue) => onChange(spec.name, value),
-      invalidText,
     }) as ParamControl<ParamValue>;
     controls.set(spec.name, control);
     element.append(control.element);

@@ -20,6 +20,7 @@ const latticeWords = {
     many: '{count} points déplacés.',
     reset: 'Remettre la grille au repos',
     partly: 'Entrées illisibles ou hors de la grille ignorées.',
+    invalid: 'Ce texte ne se lit pas comme une liste de points (six nombres par point, point décimal, « ; » entre deux points) : la grille d’avant est gardée.',
   },
   en: {
     hint: 'Moved points, one per “;”: i,j,k,dx,dy,dz (displacement from the rest position).',
@@ -28,6 +29,7 @@ const latticeWords = {
     many: '{count} points moved.',
     reset: 'Put the lattice back at rest',
     partly: 'Entries that could not be read or lie outside the lattice were left out.',
+    invalid: 'This text does not read as a list of points (six numbers a point, a decimal point, “;” between points): the lattice before it is kept.',
   },
 } as const satisfies Record<Lang, Record<string, string>>;
 
@@ -42,8 +44,9 @@ export function buildLatticeControl(
   let currentLang = ctx.lang;
   const label = h('label', { class: 'control__label', for: id });
   const hint = h('p', { class: 'control__hint', id: `${id}-hint` });
-  const input = h('input', {
-    type: 'text', id, name: spec.name, class: 'control__text lattice__text', spellcheck: 'false', autocomplete: 'off',
+  // a text area: a lattice of many moved points is a long text, wrapped rather than cut
+  const input = h('textarea', {
+    rows: 3, id, name: spec.name, class: 'control__text lattice__text', spellcheck: 'false', autocomplete: 'off',
     'aria-describedby': `${id}-hint ${id}-count`,
   });
   const error = h('span', { class: 'control__error', 'aria-live': 'polite' });
@@ -69,12 +72,12 @@ export function buildLatticeControl(
     input.removeAttribute('aria-invalid');
   };
 
-  input.addEventListener('change', () => {
+  const commitText = () => {
     const candidate = kind.read(spec, input.value.trim());
     const fitted = candidate === undefined ? null : kind.fit(spec, candidate);
     // unreadable as a whole: keep the last valid lattice and leave the text for the learner to fix
     if (fitted === null || (fitted.status === 'invalid' && fitted.value === spec.default && input.value.trim() !== '')) {
-      error.textContent = ctx.invalidText(currentLang);
+      error.textContent = latticeWords[currentLang].invalid;
       input.setAttribute('aria-invalid', 'true');
       return;
     }
@@ -84,6 +87,13 @@ export function buildLatticeControl(
     ctx.onChange(value);
     input.value = kind.write(spec, value);
     showCount();
+  };
+  input.addEventListener('change', commitText);
+  // Enter commits, as in a one-line field (the text has no line breaks of its own)
+  input.addEventListener('keydown', (e) => {
+    if (e.key !== 'Enter') return;
+    e.preventDefault();
+    commitText();
   });
   input.addEventListener('blur', () => {
     if (input.getAttribute('aria-invalid') !== 'true') show();

@@ -1,13 +1,14 @@
 /**
  * The control of a number or of a vector of numbers (angle, length, integer, vec3, quaternion):
  * one labelled range (name = the parameter, or `<param>-<component>`) beside a number field a
- * component. A typed value that is not valid is shown as an error next to the field while the
- * last valid value stays in use; a typed value out of range waits until the learner finishes.
+ * component. The field reads either decimal mark (number-field.ts): a text that is not a number
+ * is refused with a message while the last valid value stays in use; a value out of range waits
+ * until the learner finishes, and is then brought into range with a message.
  */
 import type { Lang } from '../i18n';
-import { formatForInput } from '../format';
 import type { ControlContext, Label, ParamControl } from '../params/kind';
 import { h } from './html';
+import { buildNumberField } from './number-field';
 
 /** What a numeric kind tells its control. */
 export interface NumberControlShape<V> {
@@ -35,7 +36,6 @@ export function buildNumberControl<V extends number | readonly number[]>(shape: 
   wrapper.append(title);
   const labelSetters: ((lang: Lang) => void)[] = [(l) => (title.textContent = shape.label[l])];
   let current = ctx.initial;
-  let currentLang = ctx.lang;
   const unit = shape.unit;
 
   const shows = shape.components.map((component, k) => {
@@ -46,64 +46,51 @@ export function buildNumberControl<V extends number | readonly number[]>(shape: 
       type: 'range', id: rangeId, name: component ? `${shape.name}-${component}` : shape.name,
       min: r.min, max: r.max, step: r.step, class: 'control__range',
     });
-    const number = h('input', {
-      type: 'number', min: r.min, max: r.max, step: r.step, class: 'control__number', inputmode: 'decimal',
-      'data-param-number': shape.name,
+    const valueAt = (v: V) => (component ? (v as readonly number[])[k]! : (v as number));
+    const withComponent = (x: number): V => {
+      if (!component) return x as V;
+      const arr = [...(current as readonly number[])];
+      arr[k] = x;
+      return arr as unknown as V;
+    };
+    const field = buildNumberField({
+      attrs: { 'data-param-number': shape.name },
+      range: r,
+      lang: ctx.lang,
+      unit: unit === '°' ? '°' : '',
+      fit: (x) => valueAt(shape.fit(withComponent(x))),
+      current: () => valueAt(current),
+      commit: (x) => {
+        current = shape.fit(withComponent(x));
+        ctx.onChange(current);
+        const text = String(valueAt(current));
+        if (range.value !== text) range.value = text;
+      },
     });
-    const error = h('span', { class: 'control__error', 'aria-live': 'polite' });
+    const number = field.input;
     const row = h('div', { class: 'control__inputs' });
     if (component) row.append(h('label', { class: 'control__component', for: rangeId }, shown!));
     row.append(range, number);
     if (unit) row.append(h('span', { class: 'control__unit', 'aria-hidden': 'true' }, unit));
-    row.append(error);
+    row.append(field.message);
     wrapper.append(row);
     labelSetters.push((l) => {
       const base = shape.label[l] + (shown ? ` ${shown}` : '');
       number.setAttribute('aria-label', `${base}${unit ? ` (${unit})` : ''}`);
+      field.setLang(l);
     });
 
-    const commit = (x: number, from: 'range' | 'number', final: boolean) => {
-      let next: V;
-      if (component) {
-        const arr = [...(current as readonly number[])];
-        arr[k] = x;
-        next = arr as unknown as V;
-      } else next = x as V;
-      const fitted = shape.fit(next);
-      const outOfRange = JSON.stringify(fitted) !== JSON.stringify(next);
-      if (from === 'number' && outOfRange && !final) return; // wait until the learner finishes typing
-      error.textContent = '';
-      number.removeAttribute('aria-invalid');
-      current = fitted;
-      ctx.onChange(fitted);
-      if (final || from === 'range') show(fitted);
-    };
-
-    range.addEventListener('input', () => commit(Number(range.value), 'range', false));
-    number.addEventListener('input', () => {
-      const x = number.value.trim() === '' ? NaN : Number(number.value);
-      if (Number.isFinite(x)) commit(x, 'number', false);
-    });
-    number.addEventListener('change', () => {
-      const x = number.value.trim() === '' ? NaN : Number(number.value);
-      if (Number.isFinite(x)) commit(x, 'number', true);
-      else {
-        // keep the last valid value, say why, and leave the text for the learner to fix
-        error.textContent = ctx.invalidText(currentLang);
-        number.setAttribute('aria-invalid', 'true');
-      }
-    });
-    number.addEventListener('blur', () => {
-      if (number.getAttribute('aria-invalid') !== 'true') show(current);
+    range.addEventListener('input', () => {
+      current = shape.fit(withComponent(Number(range.value)));
+      ctx.onChange(current);
+      show(current);
     });
 
     const show = (v: V) => {
-      const x = component ? (v as readonly number[])[k]! : (v as number);
       // a field is written only when its text changes: each write costs the page a style pass
-      const rangeText = String(x);
+      const rangeText = String(valueAt(v));
       if (range.value !== rangeText) range.value = rangeText;
-      const numberText = formatForInput(x);
-      if (number.value !== numberText && (document.activeElement !== number || number.getAttribute('aria-invalid') !== 'true')) number.value = numberText;
+      field.show(valueAt(v));
     };
     return show;
   });
@@ -115,7 +102,6 @@ export function buildNumberControl<V extends number | readonly number[]>(shape: 
       shows.forEach((show) => show(v));
     },
     setLang(l) {
-      currentLang = l;
       labelSetters.forEach((f) => f(l));
     },
   };

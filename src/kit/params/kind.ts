@@ -31,8 +31,6 @@ export interface ControlContext<V> {
   readonly lang: Lang;
   /** The learner chose a (valid) value. */
   readonly onChange: (value: V) => void;
-  /** The message shown next to a field whose text is not a number. */
-  readonly invalidText: (lang: Lang) => string;
 }
 
 /** A parameter's control on the page. */
