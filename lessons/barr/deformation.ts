@@ -13,8 +13,9 @@
  * - scale: the slide's "transformation d'échelle" with e_x = 1 + a, e_y = e_z = 1 (no profile);
  * - taper: r(z) = 1 + a·g(z) (a per length unit);
  * - twist: θ(z) = a·g(z), a in DEGREES per length unit;
- * - bend (Barr 1984, going further than the slides): the bar's axis bends towards +x with
- *   curvature k = a in degrees per length unit (its top turns by a·HEIGHT degrees); no profile.
+ * - bend (Barr 1984, going further than the slides): the bar's axis bends towards +x (a > 0) with
+ *   curvature k = a·π/180 radians per length unit, a in degrees per unit (its top turns by
+ *   a·HEIGHT degrees; the radius is 1/k); no profile.
  * The shapes: linear g = z; quadratic g = z²/H (same top value, slow start); sine
  * g = (H/π)·sin(πz/H) (back to 0 at the top: a waist or a barrel, a twist that comes back).
  */
@@ -68,7 +69,7 @@ function profileOf(kind: ProfileKind, base: number, rate: number): Profile {
 export const taperProfile = (s: DeformationSpec): Profile => profileOf(s.profile, 1, s.amount);
 /** The twist's θ(z) = a·g(z), in radians (a is in degrees per unit). */
 export const twistProfile = (s: DeformationSpec): Profile => profileOf(s.profile, 0, toRadians(s.amount));
-/** Barr's bend parameters: curvature k = a (degrees per unit, as radians), bending the whole height, base fixed. */
+/** Barr's bend parameters: curvature k = a·π/180 (a in degrees per unit, k in radians per unit), bending the whole height, base fixed. */
 export const bendParams = (s: DeformationSpec): BendParams => ({ k: toRadians(s.amount), ymin: 0, ymax: HEIGHT, y0: 0 });
 
 // The bend of src/math works along y in the y–z plane; the bar stands along z and bends towards x.
@@ -181,25 +182,6 @@ export function singularPlace(spec: DeformationSpec): { axis: 'x' | 'z'; at: num
         z = (HEIGHT / Math.PI) * Math.asin(s);
       }
       return z <= HEIGHT ? { axis: 'z', at: z } : null;
-    }
-  }
-}
-
-/** The largest distance from the axis of the deformed prism's cross-sections (its girth), sampled over the height. */
-export function largestReach(spec: DeformationSpec): number {
-  const circumradius = APOTHEM / Math.cos(Math.PI / SIDES);
-  switch (spec.kind) {
-    case 'scale':
-      return circumradius * Math.max(1, Math.abs(1 + spec.amount));
-    case 'twist':
-      return circumradius;
-    case 'bend':
-      return HEIGHT; // a bent bar stays within its own length of the base
-    case 'taper': {
-      const r = taperProfile(spec);
-      let most = 0;
-      for (let k = 0; k <= 64; k++) most = Math.max(most, Math.abs(r.f((k / 64) * HEIGHT)));
-      return circumradius * most;
     }
   }
 }

@@ -1,29 +1,35 @@
 /**
- * The Barr lesson (slides "Déformations" and "Modèles de Barr"): a bar (an octagonal prism) is
+ * The Barr lesson (slides "Déformations", "Modèles de Barr et Sedeberg" and "Modèles de Barr"): a bar (an octagonal prism) is
  * deformed by the slide's scale, taper r = f(z) and twist θ = f(z), or by Barr's bend (going
  * further); at the probe P the page shows the Jacobian J, its cofactor matrix J̃ = det(J)·ᵗ[J⁻¹],
  * det J, the normal n before, the naive J n and the right N = J̃ n after. The view shows the same
  * deformed bar twice: shaded with normals carried like tangents (J n, wrong) and with N (right).
  *
  * The deformations and what `amount` means for each are in deformation.ts (shared with the scene).
+ *
+ * The intensity: `amount` (a) is what compute reads and what the URL has always held, the
+ * intensity of the deformation chosen. Each deformation also has its own slider, with its own
+ * range (AMOUNT_RANGES: hundredths for the scale and the taper, tens of degrees for the twist and
+ * the bend), which keeps its value while another deformation is shown; `derive` keeps `amount`
+ * and the shown slider equal, and `groups` shows only the chosen deformation's slider (the
+ * `amount` control itself is never shown). An `amount` from the URL beyond the slider's range is
+ * used as given and said in role="status" (the slider stays at its end), never silently changed.
  */
 import { determinant3, transformVec3 } from '../../src/math/mat3';
 import { cross, dot, length } from '../../src/math/vec3';
 import type { Mat3, Vec3 } from '../../src/math/types';
 import { defineLesson } from '../../src/kit/lesson';
 import { choice, length as lengthParam, vec3 } from '../../src/kit/params';
-import { formatNumber } from '../../src/kit/format';
+import { formatNumber, type Decimals } from '../../src/kit/format';
 import type { Lang } from '../../src/kit/i18n';
+import type { Derive } from '../../src/kit/store';
 import {
-  deformer, HEIGHT, largestReach, nearestFace, singularPlace, taperProfile, twistProfile,
+  deformer, HEIGHT, nearestFace, singularPlace, taperProfile, twistProfile,
   type DeformationKind, type DeformationSpec, type FaceId, type ProfileKind,
 } from './deformation';
 import formulas from './formulas.ts?tex';
 
 export { HEIGHT, APOTHEM, SIDES, type DeformationKind, type DeformationSpec, type ProfileKind } from './deformation';
-
-/** Above this girth (distance from the axis) the deformed bar no longer fits the view: said in role="status". */
-export const LARGE_REACH = 3;
 
 export interface BarrModel {
   /** The deformation as plain data: the scene rebuilds the same map from it. */
@@ -56,9 +62,28 @@ export interface BarrModel {
   readonly top: number | null;
   /** Where det J = 0 on the bar (det J ≤ 0 somewhere: the picture keeps its last valid state), or null. */
   readonly singular: { readonly axis: 'x' | 'z'; readonly at: number } | null;
-  /** The largest distance from the axis of the deformed bar. */
-  readonly reach: number;
+  /** Whether `amount` lies beyond the range of its deformation's slider (only from a URL). */
+  readonly outsideSlider: boolean;
 }
+
+/** Each deformation's slider: its parameter and range (a in the deformation's unit, on a grid of 0.01). */
+export const AMOUNT_RANGES = {
+  // e_x = 1 + a from −0.5 (mirrored) to 2.5; det J = e_x ≤ 0 from a = −1 on
+  scale: { name: 'amountScale', min: -1.5, max: 1.5, default: 0.5, label: { fr: 'Intensité a (échelle)', en: 'Amount a (scale)' } },
+  // r(2) = 1 + 2a from −3 to 3 (linear); r = 0 on the bar from a = −0.5 (linear), −π/2 (sine)
+  taper: { name: 'amountTaper', min: -2, max: 1, default: 0.3, label: { fr: 'Intensité a (effilement)', en: 'Amount a (taper)' } },
+  twist: { name: 'amountTwist', min: -180, max: 180, default: 90, label: { fr: 'Intensité a (torsion, ° par unité)', en: 'Amount a (twist, ° per unit)' } },
+  // the bend pinches the bar from |a| = 360/π ≈ 114.59 on: the range goes beyond, to show it
+  bend: { name: 'amountBend', min: -180, max: 180, default: 45, label: { fr: 'Intensité a (flexion, ° par unité)', en: 'Amount a (bend, ° per unit)' } },
+} as const satisfies Record<DeformationKind, { name: string; min: number; max: number; default: number; label: { fr: string; en: string } }>;
+
+/** The step of every intensity: a hundredth of the deformation's unit. */
+export const AMOUNT_STEP = 0.01;
+
+const amountParam = <K extends DeformationKind>(kind: K) => {
+  const r = AMOUNT_RANGES[kind];
+  return lengthParam(r.name, r.label, { min: r.min, max: r.max, step: AMOUNT_STEP, default: r.default });
+};
 
 export const params = [
   choice('deformation', { fr: 'Déformation', en: 'Deformation' }, {
@@ -78,11 +103,44 @@ export const params = [
     ],
     default: 'linear',
   }),
-  lengthParam('amount', { fr: 'Intensité a', en: 'Amount a' }, { min: -180, max: 180, step: 0.01, default: 90 }),
+  // what compute reads and the URL holds; its control is never shown (the deformation's own slider is)
+  lengthParam('amount', { fr: 'Intensité a', en: 'Amount a' }, { min: -180, max: 180, step: AMOUNT_STEP, default: AMOUNT_RANGES.twist.default }),
+  amountParam('scale'),
+  amountParam('taper'),
+  amountParam('twist'),
+  amountParam('bend'),
   vec3('probe', { fr: 'Point sondé P', en: 'Probe P' }, { min: [-1, -1, 0], max: [1, 1, HEIGHT], step: 0.01, default: [0.15, -0.5, 1] }),
 ] as const;
 
-export type BarrParams = { deformation: DeformationKind; profile: ProfileKind; amount: number; probe: Vec3 };
+/** What compute reads. */
+export type BarrState = { deformation: DeformationKind; profile: ProfileKind; amount: number; probe: Vec3 };
+/** Every parameter: the state and each deformation's slider. */
+export type BarrParams = BarrState & { amountScale: number; amountTaper: number; amountTwist: number; amountBend: number };
+
+type AmountName = (typeof AMOUNT_RANGES)[DeformationKind]['name'];
+const amountName = (kind: DeformationKind): AmountName => AMOUNT_RANGES[kind].name;
+/** Whether a lies within the range of that deformation's slider. */
+export const withinSlider = (kind: DeformationKind, a: number): boolean => a >= AMOUNT_RANGES[kind].min && a <= AMOUNT_RANGES[kind].max;
+
+/**
+ * `amount` and the chosen deformation's slider kept equal (the store fits every value it is given
+ * into its parameter's range and grid):
+ * - `amount` given (the URL, a page's query): the slider takes it, at its end when a is beyond its
+ *   range; `amount` keeps what was given (the status says so);
+ * - another deformation chosen: `amount` becomes that deformation's slider value;
+ * - the slider moved: `amount` follows it (unless it is only the slider taking an `amount` beyond its range).
+ */
+export const derive: Derive<BarrParams> = (changed, p) => {
+  const name = amountName(p.deformation);
+  if (changed.has('amount')) return p[name] === p.amount ? null : { [name]: p.amount };
+  if (changed.has('deformation')) return p[name] === p.amount ? null : { amount: p[name] };
+  if (changed.has(name)) {
+    const r = AMOUNT_RANGES[p.deformation];
+    const atItsEnd = Math.min(r.max, Math.max(r.min, p.amount));
+    return p[name] === p.amount || (!withinSlider(p.deformation, p.amount) && p[name] === atItsEnd) ? null : { amount: p[name] };
+  }
+  return null;
+};
 
 const DEG = 180 / Math.PI;
 
@@ -93,7 +151,7 @@ function angleBetween(u: Vec3, v: Vec3): number | null {
   return Math.atan2(length(cross(u, v)), dot(u, v)) * DEG;
 }
 
-export function compute(p: BarrParams): BarrModel {
+export function compute(p: BarrState): BarrModel {
   const deformation: DeformationSpec = { kind: p.deformation, profile: p.profile, amount: p.amount };
   const d = deformer(deformation);
   const P: Vec3 = [p.probe[0], p.probe[1], p.probe[2]];
@@ -118,22 +176,22 @@ export function compute(p: BarrParams): BarrModel {
     naiveError: angleBetween(Jn, N),
     profileAtP, slopeAtP, top,
     singular: singularPlace(deformation),
-    reach: largestReach(deformation),
+    outsideSlider: !withinSlider(p.deformation, p.amount),
   };
 }
 
 /** The page's status: det J = 0 somewhere (degenerate: the last valid picture stays), or what else to know. */
 function status(m: BarrModel): { kind: 'degenerate' | 'info'; slot: string } | null {
   if (m.singular) return { kind: 'degenerate', slot: `singular-${m.deformation.kind}` };
-  if (m.reach > LARGE_REACH) return { kind: 'info', slot: 'large' };
+  if (m.outsideSlider) return { kind: 'info', slot: 'amount-outside' };
   if ((m.deformation.kind === 'scale' || m.deformation.kind === 'bend') && m.deformation.profile !== 'linear') return { kind: 'info', slot: 'profile-unused' };
   return null;
 }
 
-const num = (x: number, lang: Lang, decimals: 2 | 4 = 2): string => {
-  const s = formatNumber(x, decimals);
-  return lang === 'fr' ? s.replace('.', ',') : s;
-};
+const num = (x: number, lang: Lang, decimals: Decimals = 2): string => formatNumber(x, decimals, lang);
+const RAD = Math.PI / 180;
+/** The unit after θ′ and k (a symbol: the same for one or many). */
+const RAD_PER_UNIT: Record<Lang, string> = { fr: 'rad par unité', en: 'rad per unit' };
 
 const FACE_NAMES: Record<Lang, (face: FaceId) => string> = {
   fr: (f) => (f === 'top' ? 'le dessus (z = 2)' : f === 'bottom' ? 'le dessous (z = 0)' : `la face latérale ${f.slice(5)}`),
@@ -148,7 +206,12 @@ export default defineLesson({
   steps: [{ id: 'deform' }, { id: 'jacobian' }, { id: 'naive' }, { id: 'cofactor' }, { id: 'volume' }, { id: 'twist' }],
   compute,
   status,
-  statusSlots: ['singular-scale', 'singular-taper', 'singular-bend', 'large', 'profile-unused'],
+  statusSlots: ['singular-scale', 'singular-taper', 'singular-bend', 'amount-outside', 'profile-unused'],
+  derive,
+  groups: {
+    param: 'deformation',
+    params: { amount: [], ...Object.fromEntries(Object.entries(AMOUNT_RANGES).map(([kind, r]) => [r.name, [kind]])) },
+  },
   panels: [
     { name: 'Pdef', kind: 'vector', value: (m) => m.Pdef, formula: 'Pdef', steps: [0] },
     { name: 'J', kind: 'matrix', value: (m) => m.J, formula: 'J', steps: [1, 5], code: true },
@@ -159,7 +222,7 @@ export default defineLesson({
     { name: 'detJ', kind: 'scalar', value: (m) => m.detJ, formula: 'detJ', steps: [4] },
   ],
   formulas,
-  prose: ['barr', 'profiles', 'jacobians', 'normals', 'slip', 'bend', 'probe'],
+  prose: ['barr', 'profiles', 'jacobians', 'normals', 'slip', 'bend', 'probe', 'merits'],
   exercises: [
     {
       id: 'half-top',
@@ -173,25 +236,38 @@ export default defineLesson({
       // the twist with θ′ ≠ 0, P on a face where J n ∥ N: the middle line of a side face (or the axis on a cap)
       check: (p, m) => p.deformation === 'twist' && m.slopeAtP !== null && Math.abs(m.slopeAtP) >= 1 && m.onSurface && m.naiveError !== null && m.naiveError < 0.01,
     },
+    // the prediction is committed here, before the bend is tried and the detJ panel read
+    { id: 'neutral-predict', kind: 'choice', options: ['inner', 'middle', 'outer', 'everywhere'], answer: 'middle' },
     {
       id: 'neutral',
       kind: 'state',
       // det J = 1 − k·x for the bend: 1 on the plane x = 0 (the neutral fibre), P on the surface, a real bend
       check: (p, m) => p.deformation === 'bend' && Math.abs(p.amount) >= 5 && m.onSurface && m.singular === null && near(m.detJ, 1, 1e-12),
     },
-    { id: 'volume', kind: 'choice', options: ['volume', 'normals', 'shape'], answer: 'volume' },
+    // det J = 1 keeps volumes, not lengths: a vertical edge at ρ becomes a helix of length 2·√(1 + θ′²ρ²)
+    { id: 'lengths', kind: 'choice', options: ['same', 'longer', 'shorter'], answer: 'longer' },
   ],
-  live: (m, p, lang) => ({
-    face: FACE_NAMES[lang](m.face),
-    profileAtP: m.profileAtP === null ? '—' : num(m.profileAtP, lang),
-    slopeAtP: m.slopeAtP === null ? '—' : num(m.slopeAtP, lang),
-    top: m.top === null ? '—' : num(m.top, lang),
-    error: m.naiveError === null ? '—' : `${num(m.naiveError, lang, 2)}°`,
-    det: num(m.detJ, lang, 4),
-    at: m.singular ? `${m.singular.axis} = ${num(m.singular.at, lang)}` : '—',
-    amount: num(p.amount, lang),
-    reach: num(m.reach, lang),
-  }),
+  live: (m, p, lang) => {
+    const kind = m.deformation.kind;
+    const bendK = kind === 'bend' ? p.amount * RAD : null;
+    const r = AMOUNT_RANGES[kind];
+    return {
+      face: FACE_NAMES[lang](m.face),
+      profileAtP: m.profileAtP === null ? '—' : num(m.profileAtP, lang),
+      slopeAtP: m.slopeAtP === null ? '—' : num(m.slopeAtP, lang),
+      // the twist's θ′ in radians per unit, as J uses it: f′·π/180
+      thetaPrime: kind === 'twist' && m.slopeAtP !== null ? `${num(m.slopeAtP * RAD, lang, 4)} ${RAD_PER_UNIT[lang]}` : '—',
+      top: m.top === null ? '—' : num(m.top, lang),
+      error: m.naiveError === null ? '—' : `${num(m.naiveError, lang, 2)}°`,
+      det: num(m.detJ, lang, 4),
+      at: m.singular ? `${m.singular.axis} = ${num(m.singular.at, lang)}` : '—',
+      amount: num(p.amount, lang),
+      // the bend's curvature k = a·π/180 (radians per unit) and its radius 1/k
+      k: bendK === null ? '—' : `${num(bendK, lang, 4)} ${RAD_PER_UNIT[lang]}`,
+      radius: bendK === null ? '—' : bendK === 0 ? '∞' : num(1 / bendK, lang),
+      range: `${num(r.min, lang)} ${lang === 'fr' ? 'à' : 'to'} ${num(r.max, lang)}`,
+    };
+  },
   scene: () => import('./scene'),
   text: { fr: () => import('./text.fr.md'), en: () => import('./text.en.md') },
   viewLabel: {

@@ -4,13 +4,18 @@
  * - left, the bar shaded with its normals carried like tangent vectors, J n (wrong), with
  *   arrows of J n at a few vertices;
  * - right, the same positions shaded with N = det(J)·ᵗ[J⁻¹]·n = J̃ n (right), with arrows of N.
- * Both show the undeformed bar's edges in grey, the probe P_def, and there the normal of each
+ * Both show the undeformed bar's edges in grey dashes, the probe P_def, and there the normal of each
  * view; at the Jacobian step, the columns of J at P_def (the images of i, j, k).
+ * What the first two steps name would often be inside the deformed bar (the rest bar's edges lie
+ * within a twisted bar; a column of J may point into it): at the first step the dashes are drawn
+ * over the bar, and the columns are drawn twice, solid where they are in sight and faint over
+ * the bar where it hides them.
  * The mesh lives here (in the worker): the model carries only the deformation as data, and
  * deformation.ts turns it into the same point map and Jacobian that compute used.
  */
 import {
-  BufferAttribute, BufferGeometry, Color, DirectionalLight, FrontSide, LineBasicMaterial, LineSegments, Mesh, MeshStandardMaterial, type Object3D,
+  BufferAttribute, BufferGeometry, Color, DirectionalLight, FrontSide, LineBasicMaterial, LineDashedMaterial, LineSegments, Mesh, MeshBasicMaterial,
+  MeshStandardMaterial, type Object3D,
 } from 'three';
 import { defineScene } from '../../src/runtime/scene';
 import type { Lang } from '../../src/kit/i18n';
@@ -32,7 +37,9 @@ const FACE_COLORS = ['#f3e6c9', '#dcc59b'];
 const CAP_COLOR = '#ece3cf';
 const ARROW_LENGTH = 0.38;
 const PROBE_ARROW = 0.75;
-const STEP = { jacobian: 1, naive: 2, cofactor: 3 } as const;
+const STEP = { deform: 0, jacobian: 1, naive: 2, cofactor: 3 } as const;
+// drawn after the bar, over it (depth test off)
+const OVER = 10;
 
 const CAPTIONS: Record<Lang, { naive: string; right: string }> = {
   fr: { naive: 'Faux : J n', right: 'Juste : N = J̃ n' },
@@ -153,10 +160,15 @@ export const createScene = defineScene<BarrModel>((ctx) => {
   edgeGeometry.setAttribute('position', position);
   edgeGeometry.setIndex(rest.edges);
   const edgeLines = new LineSegments(edgeGeometry, new LineBasicMaterial({ color: '#4a5568' }));
+  // the rest bar's edges, dashed (a dashed line needs its segments' own vertices: no index)
   const ghostGeometry = new BufferGeometry();
-  ghostGeometry.setAttribute('position', new BufferAttribute(new Float32Array(rest.positions), 3));
-  ghostGeometry.setIndex(rest.edges);
-  const ghost = new LineSegments(ghostGeometry, new LineBasicMaterial({ color: '#8d99ab', transparent: true, opacity: 0.55 }));
+  const ghostPositions = new Float32Array(rest.edges.length * 3);
+  rest.edges.forEach((v, k) => ghostPositions.set(rest.positions.subarray(3 * v, 3 * v + 3), 3 * k));
+  ghostGeometry.setAttribute('position', new BufferAttribute(ghostPositions, 3));
+  const ghostMaterial = new LineDashedMaterial({ color: '#5f6b7d', dashSize: 0.07, gapSize: 0.045, transparent: true, opacity: 0.85 });
+  const ghost = new LineSegments(ghostGeometry, ghostMaterial);
+  ghost.computeLineDistances();
+  ghost.renderOrder = OVER;
 
   const grid = createGroundGrid({ size: 6, divisions: 12 });
   const lights = createLights();
@@ -170,9 +182,23 @@ export const createScene = defineScene<BarrModel>((ctx) => {
   const probeNaive = createArrow([0, 0, 0], [0, 0, 1], NAIVE_COLOR, { radius: 0.022 });
   const probeRight = createArrow([0, 0, 0], [0, 0, 1], RIGHT_COLOR, { radius: 0.022 });
   const columns = AXIS_COLORS.map((c) => createArrow([0, 0, 0], [0, 0, 1], c, { radius: 0.014 }));
+  // the same columns, faint and over the bar: what the bar hides of them stays in sight
+  const columnsThrough = AXIS_COLORS.map((c) => {
+    const arrow = createArrow([0, 0, 0], [0, 0, 1], c, { radius: 0.014 });
+    arrow.object.traverse((o) => {
+      if (o instanceof Mesh && o.material instanceof MeshBasicMaterial) {
+        o.material.transparent = true;
+        o.material.opacity = 0.55;
+        o.material.depthTest = false;
+        o.material.depthWrite = false;
+        o.renderOrder = OVER;
+      }
+    });
+    return arrow;
+  });
 
   scene.add(naiveMesh, rightMesh, edgeLines, ghost);
-  for (const o of [grid, lights, probe, probeNaive, probeRight, ...naiveArrows, ...rightArrows, ...columns]) scene.add(o.object);
+  for (const o of [grid, lights, probe, probeNaive, probeRight, ...naiveArrows, ...rightArrows, ...columns, ...columnsThrough]) scene.add(o.object);
 
   const naiveOnly: Object3D[] = [naiveMesh, probeNaive.object, ...naiveArrows.map((a) => a.object)];
   const rightOnly: Object3D[] = [rightMesh, probeRight.object, ...rightArrows.map((a) => a.object)];
@@ -225,9 +251,15 @@ export const createScene = defineScene<BarrModel>((ctx) => {
       // the columns of J: where the unit steps along i, j, k from P go (shortened to stay readable)
       columns.forEach((arrow, j) => {
         const c: Vec3 = [model.J[3 * j]!, model.J[3 * j + 1]!, model.J[3 * j + 2]!];
-        arrow.update(model.Pdef, add(model.Pdef, scale(c, 0.45)));
-        arrow.setVisible(step === STEP.jacobian);
+        const tip = add(model.Pdef, scale(c, 0.45));
+        for (const a of [arrow, columnsThrough[j]!]) {
+          a.update(model.Pdef, tip);
+          a.setVisible(step === STEP.jacobian);
+        }
       });
+      // at the first step the rest bar is seen whole, over the deformed one; later only where it is in sight
+      ghostMaterial.depthTest = step !== STEP.deform;
+      ghostMaterial.opacity = step === STEP.deform ? 0.85 : 0.5;
       for (const a of naiveArrows) a.setVisible(step >= STEP.naive);
       for (const a of rightArrows) a.setVisible(step >= STEP.cofactor);
       probeNaive.setVisible(step >= STEP.naive);

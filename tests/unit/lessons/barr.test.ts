@@ -1,8 +1,12 @@
 // The Barr lesson's compute against src/math, central finite differences of the deformation
-// itself, the cofactor identities, the slide's twist matrices entry for entry, and the exercises.
+// itself, the cofactor identities, the slide's twist matrices entry for entry, the exercises,
+// each deformation's amount slider (its range, and `amount` kept equal to it by the store), the
+// live values the text shows, and what the text must not give away before an exercise.
+import { readFileSync } from 'node:fs';
+import { resolve } from 'node:path';
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import lesson, { compute, type BarrParams } from '../../../lessons/barr/lesson';
+import lesson, { AMOUNT_RANGES, AMOUNT_STEP, compute, type BarrParams, type BarrState } from '../../../lessons/barr/lesson';
 import {
   APOTHEM, deformer, HEIGHT, nearestFace, profileShape, sideNormal, singularPlace, taperProfile, twistProfile,
   type DeformationKind, type DeformationSpec, type ProfileKind,
@@ -11,7 +15,11 @@ import { deformNormal, linearProfile, taperJacobian, twistCofactor, twistJacobia
 import { cofactor3, determinant3, identity3, multiply3, toRows3, transformVec3, transpose3 } from '../../../src/math/mat3';
 import { cross, dot, length } from '../../../src/math/vec3';
 import type { Vec3 } from '../../../src/math/types';
-import { defaults, parseParams, serializeParams } from '../../../src/kit/params';
+import { formatNumber } from '../../../src/kit/format';
+import { defaults, parseParams, serializeParams, type LengthSpec } from '../../../src/kit/params';
+import { createStore } from '../../../src/kit/store';
+import { readUrl } from '../../../src/kit/url-sync';
+import { parseLessonText } from '../../../src/kit/build/markdown';
 import { jacobianFD } from '../../support/finite-differences';
 
 const rad = Math.PI / 180;
@@ -21,16 +29,36 @@ const PROFILES: readonly ProfileKind[] = ['linear', 'quadratic', 'sine'];
 // Numbers on a 1e-2 grid, as the controls give them (amount and probe have step 0.01).
 const grid = (min: number, max: number) => fc.integer({ min: Math.round(min * 100), max: Math.round(max * 100) }).map((k) => k / 100);
 const probeArb: fc.Arbitrary<Vec3> = fc.tuple(grid(-1, 1), grid(-1, 1), grid(0, HEIGHT));
-/** Amounts where det J > 0 on the whole bar, per kind (the drawable ones). */
+/** Amounts where det J > 0 on the whole bar, per kind (the drawable ones), within each slider's range. */
 const amountArb = (kind: DeformationKind) =>
-  kind === 'taper' ? grid(-0.45, 1.5) : kind === 'scale' ? grid(-0.9, 2) : kind === 'bend' ? grid(-110, 110) : grid(-180, 180);
-const paramsArb: fc.Arbitrary<BarrParams> = fc
+  kind === 'taper' ? grid(-0.45, 1) : kind === 'scale' ? grid(-0.9, 1.5) : kind === 'bend' ? grid(-110, 110) : grid(-180, 180);
+const paramsArb: fc.Arbitrary<BarrState> = fc
   .record({ deformation: fc.constantFrom(...KINDS), profile: fc.constantFrom(...PROFILES), probe: probeArb })
   .chain((p) => amountArb(p.deformation).map((amount) => ({ ...p, amount })));
 
-const spec = (p: BarrParams): DeformationSpec => ({ kind: p.deformation, profile: p.profile, amount: p.amount });
+const start = defaults(lesson.params) as BarrParams;
+/** Every parameter: a state, the chosen deformation's slider at its amount, the other sliders anywhere on theirs. */
+const sliderArb = (kind: DeformationKind) => grid(AMOUNT_RANGES[kind].min, AMOUNT_RANGES[kind].max);
+const fullArb: fc.Arbitrary<BarrParams> = fc
+  .tuple(paramsArb, sliderArb('scale'), sliderArb('taper'), sliderArb('twist'), sliderArb('bend'))
+  .map(([p, amountScale, amountTaper, amountTwist, amountBend]) => ({
+    ...p, amountScale, amountTaper, amountTwist, amountBend, [AMOUNT_RANGES[p.deformation].name]: p.amount,
+  }));
+
+/** The lesson's store as a page opens it on this query (its derive run on what the query names), with a tick to flush changes. */
+function store(query: string) {
+  const url = readUrl(lesson.params, query, lesson.steps.length);
+  const frames: (() => void)[] = [];
+  const s = createStore({
+    specs: lesson.params, compute: lesson.compute, params: url.params, given: url.given, step: null,
+    steps: lesson.steps.length, lang: 'en', derive: lesson.derive, schedule: (fn) => frames.push(fn),
+  });
+  return { store: s, set: (patch: Partial<BarrParams>) => { s.setParams(patch); frames.splice(0).forEach((fn) => fn()); } };
+}
+const opened = (query: string) => store(query).store.get();
+const spec = (p: BarrState): DeformationSpec => ({ kind: p.deformation, profile: p.profile, amount: p.amount });
 // The bend's derivative in z jumps at the ends of the bent region (z = 0, z = H) unless x = 0: keep FD away from them.
-const awayFromKinks = (p: BarrParams) => p.deformation !== 'bend' || (p.probe[2] > 0.01 && p.probe[2] < HEIGHT - 0.01);
+const awayFromKinks = (p: BarrState) => p.deformation !== 'bend' || (p.probe[2] > 0.01 && p.probe[2] < HEIGHT - 0.01);
 
 describe('barr lesson compute', () => {
   it('J is the central finite difference of the deformation, for every kind and profile', () => {
@@ -46,7 +74,7 @@ describe('barr lesson compute', () => {
 
   it('the taper and the twist are src/math’s, with r(z) = 1 + a·z and θ(z) = a·z (a in degrees per unit) for the linear profile', () => {
     fc.assert(
-      fc.property(probeArb, grid(-0.45, 1.5), grid(-180, 180), (P, a, deg) => {
+      fc.property(probeArb, grid(-0.45, 1), grid(-180, 180), (P, a, deg) => {
         const taper = compute({ deformation: 'taper', profile: 'linear', amount: a, probe: P });
         expect(taper.J).toBeCloseToArray(taperJacobian(P, linearProfile(1, a)), 1e-15);
         expect(taper.profileAtP).toBeCloseTo(1 + a * P[2], 14);
@@ -164,7 +192,7 @@ describe('barr lesson compute', () => {
 
   it('det J ≤ 0 on the bar is found and announced as degenerate: a taper with r(z) = 0, a flat or mirrored scale, a pinched bend', () => {
     const at = (kind: DeformationKind, profile: ProfileKind, amount: number) => {
-      const p: BarrParams = { deformation: kind, profile, amount, probe: [0.5, 0, 1] };
+      const p: BarrParams = { ...start, deformation: kind, profile, amount, probe: [0.5, 0, 1] };
       const m = compute(p);
       return { m, status: lesson.status!(m, p) };
     };
@@ -190,8 +218,11 @@ describe('barr lesson compute', () => {
     expect(pinched.status).toEqual({ kind: 'degenerate', slot: 'singular-bend' });
     expect(1 - 114.6 * rad * pinched.m.singular!.at).toBeCloseTo(0, 14);
     expect(at('twist', 'linear', -180).m.singular).toBeNull();
-    // too wide to see; a profile the deformation ignores
-    expect(at('taper', 'linear', 90).status).toEqual({ kind: 'info', slot: 'large' });
+    // an amount beyond its deformation's slider (only a URL can give one); a profile the deformation ignores
+    expect(at('taper', 'linear', 90).status).toEqual({ kind: 'info', slot: 'amount-outside' });
+    expect(at('scale', 'linear', 1.51).status).toEqual({ kind: 'info', slot: 'amount-outside' });
+    expect(at('scale', 'linear', 1.5).status).toBeNull();
+    expect(at('taper', 'linear', -2.5).status?.kind).toBe('degenerate'); // the degenerate case first
     expect(at('bend', 'sine', 30).status).toEqual({ kind: 'info', slot: 'profile-unused' });
     expect(at('twist', 'sine', 30).status).toBeNull();
   });
@@ -221,8 +252,6 @@ describe('barr lesson: exercises and URL', () => {
     if (!e || e.kind !== 'state') throw new Error(`no state exercise ${id}`);
     return e.check(p, compute(p));
   };
-  const start = defaults(lesson.params) as BarrParams;
-
   it('has at least three exercises with instant feedback (state checks)', () => expect(state.length).toBeGreaterThanOrEqual(3));
 
   it('no exercise is met in the default state, nor after one click on any choice', () => {
@@ -252,17 +281,189 @@ describe('barr lesson: exercises and URL', () => {
 
   it('its parameters round-trip through the URL, and the default is the twist of the slides', () => {
     fc.assert(
-      fc.property(paramsArb, (p) => {
+      fc.property(fullArb, (p) => {
         const back = parseParams(lesson.params, serializeParams(lesson.params, p));
         expect(back.values).toEqual(p);
         expect(back.notices).toEqual([]);
+        // and the page's store opens on that very state (derive has nothing to change)
+        expect(opened(serializeParams(lesson.params, p)).params).toEqual(p);
       }),
     );
-    expect(start).toEqual({ deformation: 'twist', profile: 'linear', amount: 90, probe: [0.15, -0.5, 1] });
+    expect(start).toEqual({
+      deformation: 'twist', profile: 'linear', amount: 90, probe: [0.15, -0.5, 1],
+      amountScale: 0.5, amountTaper: 0.3, amountTwist: 90, amountBend: 45,
+    });
+  });
+
+  it('the choice exercises’ answers are the maths’: det J = 1 on x = 0 only for the bend, and a twisted edge gets longer', () => {
+    const choice = (id: string) => {
+      const e = lesson.exercises.find((x) => x.id === id);
+      if (!e || e.kind !== 'choice') throw new Error(`no choice exercise ${id}`);
+      return e;
+    };
+    expect(choice('neutral-predict').answer).toBe('middle');
+    // bending towards +x (a > 0): det J < 1 on the inner side x = 0.5, 1 on x = 0, > 1 on the outer side x = −0.5
+    const det = (x: number) => compute({ deformation: 'bend', profile: 'linear', amount: 45, probe: [x, 0.5, 1] }).detJ;
+    expect(det(0.5)).toBeLessThan(1);
+    expect(det(0)).toBe(1);
+    expect(det(-0.5)).toBeGreaterThan(1);
+    expect(choice('lengths').answer).toBe('longer');
+    // the edge at a corner of the octagon, under the starting twist, summed as a polyline of 4000 pieces:
+    // the helix of the text, 2·√(1 + θ′²ρ²) with θ′ = π/2 and ρ the circumradius, ≈ 2.63
+    const rho = APOTHEM / Math.cos(Math.PI / 8);
+    const corner: Vec3 = [rho * Math.cos(Math.PI / 8), rho * Math.sin(Math.PI / 8), 0];
+    const F = deformer({ kind: 'twist', profile: 'linear', amount: start.amount }).point;
+    let edge = 0;
+    let prev = F(corner);
+    for (let k = 1; k <= 4000; k++) {
+      const q = F([corner[0], corner[1], (k / 4000) * HEIGHT]);
+      edge += length([q[0] - prev[0], q[1] - prev[1], q[2] - prev[2]]);
+      prev = q;
+    }
+    const helix = 2 * Math.sqrt(1 + (Math.PI / 2) ** 2 * rho ** 2);
+    expect(edge).toBeCloseTo(helix, 6);
+    expect(helix.toFixed(2)).toBe('2.63');
   });
 
   it('the default model is finite everywhere', () => {
     const m = compute(start);
     for (const v of [m.J, m.Jcof, m.n, m.N, m.Jn, m.Pdef]) for (const x of v) expect(Number.isFinite(x)).toBe(true);
   });
+});
+
+describe('barr lesson: each deformation’s amount slider', () => {
+  const specOf = (name: string) => lesson.params.find((p) => p.name === name) as LengthSpec;
+  const sliders = (Object.keys(AMOUNT_RANGES) as DeformationKind[]).map((kind) => ({ kind, spec: specOf(AMOUNT_RANGES[kind].name) }));
+  // a slider of 300 px, its thumb included: one pixel of drag moves it by (max − min)/300
+  const perPixel = (s: LengthSpec) => (s.max - s.min) / 300;
+
+  it('the scale and the taper move by at most one step (0.01) a pixel on a 300 px slider, so 0.5 is reached by dragging', () => {
+    for (const { kind, spec: s } of sliders.filter((x) => x.kind === 'scale' || x.kind === 'taper')) {
+      expect(s.step, kind).toBe(AMOUNT_STEP);
+      expect(perPixel(s), kind).toBeLessThanOrEqual(s.step + 1e-12);
+      expect(s.min, kind).toBeLessThan(0.5);
+      expect(s.max, kind).toBeGreaterThanOrEqual(0.5);
+    }
+    // the old single slider, −180 to 180, moved 1.2 a pixel at 300 px (0.84 at the 430 px of the report)
+    expect((180 - -180) / 300).toBeGreaterThan(1);
+  });
+
+  it('each range holds what its deformation shows: tens of degrees for the twist, the bend’s pinch beyond 360/π, the degenerate taper and scale', () => {
+    const range = (kind: DeformationKind) => specOf(AMOUNT_RANGES[kind].name);
+    expect([range('twist').min, range('twist').max]).toEqual([-180, 180]);
+    expect(range('bend').max).toBeGreaterThan(360 / Math.PI);
+    expect(singularPlace({ kind: 'bend', profile: 'linear', amount: range('bend').max })).not.toBeNull();
+    expect(singularPlace({ kind: 'taper', profile: 'linear', amount: range('taper').min })).not.toBeNull();
+    expect(singularPlace({ kind: 'taper', profile: 'sine', amount: range('taper').min })).not.toBeNull(); // the sine waist pinches from −π/2
+    expect(singularPlace({ kind: 'scale', profile: 'linear', amount: range('scale').min })).not.toBeNull();
+    // every slider lies within the range of `amount` itself, on the same grid
+    const amount = specOf('amount');
+    for (const { spec: s } of sliders) {
+      expect(s.min).toBeGreaterThanOrEqual(amount.min);
+      expect(s.max).toBeLessThanOrEqual(amount.max);
+      expect(s.step).toBe(amount.step);
+      expect(s.default).toBeGreaterThanOrEqual(s.min);
+      expect(s.default).toBeLessThanOrEqual(s.max);
+    }
+  });
+
+  it('only the chosen deformation’s slider is shown, and never the `amount` control itself', () => {
+    const shown = lesson.groups!.params!;
+    expect(shown.amount).toEqual([]);
+    for (const { kind, spec: s } of sliders) expect(shown[s.name]).toEqual([kind]);
+  });
+
+  it('moving the shown slider sets `amount`; another deformation brings back its own slider’s value; the others stay', () => {
+    const { store: s, set } = store('');
+    set({ deformation: 'taper' });
+    expect(s.get().params).toMatchObject({ amount: 0.3, amountTaper: 0.3, amountTwist: 90 });
+    set({ amountTaper: 0.5 });
+    expect(s.get().params.amount).toBe(0.5);
+    expect(s.get().model.top).toBeCloseTo(2, 14); // r(2) = 1 + 0.5·2
+    set({ deformation: 'twist' });
+    expect(s.get().params).toMatchObject({ amount: 90, amountTaper: 0.5 });
+    set({ amountBend: 30 }); // a hidden slider moved: nothing shown changes
+    expect(s.get().params).toMatchObject({ deformation: 'twist', amount: 90, amountBend: 30 });
+    set({ deformation: 'bend' });
+    expect(s.get().params.amount).toBe(30);
+  });
+
+  it('`amount` from the URL means what it always meant: the shown slider takes it, whatever the other sliders say', () => {
+    expect(opened('?deformation=taper&amount=-0.25').params).toMatchObject({ amount: -0.25, amountTaper: -0.25 });
+    expect(opened('?deformation=taper&amount=-0.25&amountTaper=0.7').params).toMatchObject({ amount: -0.25, amountTaper: -0.25 });
+    expect(opened('?deformation=bend&amount=30').params).toMatchObject({ amount: 30, amountBend: 30, amountTwist: 90 });
+    // no amount in the URL: the slider's value is the amount
+    expect(opened('?deformation=taper&amountTaper=0.7').params.amount).toBe(0.7);
+    expect(opened('?deformation=scale').params.amount).toBe(0.5);
+    expect(opened('?amount=12.5').params).toMatchObject({ deformation: 'twist', amountTwist: 12.5 });
+  });
+
+  it('an `amount` beyond the slider’s range is used as given and said, the slider at its end; moving it brings a back', () => {
+    const { store: s, set } = store('?deformation=taper&amount=90');
+    expect(s.get().params).toMatchObject({ amount: 90, amountTaper: 1 });
+    expect(s.get().model.outsideSlider).toBe(true);
+    expect(lesson.status!(s.get().model, s.get().params)).toEqual({ kind: 'info', slot: 'amount-outside' });
+    expect(lesson.live!(s.get().model, s.get().params, 'fr').range).toBe('\u22122 à 1');
+    expect(lesson.live!(s.get().model, s.get().params, 'en').range).toBe('\u22122 to 1');
+    // the page writes that state back, and it opens the same
+    expect(opened(serializeParams(lesson.params, s.get().params)).params).toEqual(s.get().params);
+    set({ amountTaper: 0.99 });
+    expect(s.get().params.amount).toBe(0.99);
+    expect(lesson.status!(s.get().model, s.get().params)).toBeNull();
+  });
+});
+
+describe('barr lesson: the live values of the text', () => {
+  it('θ′ in radians per unit is f′·π/180, the number J uses: J₁₃ = −θ′Y', () => {
+    fc.assert(
+      fc.property(probeArb, grid(-180, 180), fc.constantFrom(...PROFILES), (P, deg, profile) => {
+        const p: BarrParams = { ...start, deformation: 'twist', profile, amount: deg, amountTwist: deg, probe: P };
+        const m = compute(p);
+        const thetaPrime = m.slopeAtP! * rad;
+        expect(m.J[6]!).toBeCloseTo(-thetaPrime * m.Pdef[1], 12);
+        expect(lesson.live!(m, p, 'en').thetaPrime).toBe(`${formatNumber(thetaPrime, 4, 'en')} rad per unit`);
+      }),
+    );
+    const m = compute(start);
+    expect(lesson.live!(m, start, 'fr').thetaPrime).toBe('1,5708 rad par unité'); // π/2: 90° per unit
+  });
+
+  it('the bend’s k = a·π/180 and radius 1/k; the bound 114,59 is 360/π, where 1/k reaches the face x = 0.5', () => {
+    const p: BarrParams = { ...start, deformation: 'bend', amount: 45, amountBend: 45 };
+    const live = lesson.live!(compute(p), p, 'fr');
+    expect(live.k).toBe('0,7854 rad par unité');
+    expect(live.radius).toBe('1,27');
+    expect(lesson.live!(compute({ ...p, amount: 0 }), { ...p, amount: 0 }, 'en').radius).toBe('∞');
+    expect(lesson.live!(compute(start), start, 'en').k).toBe('—');
+    expect(1 / ((360 / Math.PI) * rad)).toBeCloseTo(APOTHEM, 14);
+    expect((360 / Math.PI).toFixed(2)).toBe('114.59');
+  });
+
+  it('French numbers in the live values: decimal comma, U+2212 minus', () => {
+    const p: BarrParams = { ...start, deformation: 'taper', amount: -0.25, amountTaper: -0.25 };
+    const live = lesson.live!(compute(p), p, 'fr');
+    expect(live.amount).toBe('\u22120,25');
+    expect(live.top).toBe('0,50');
+  });
+});
+
+describe('barr lesson: the text gives no exercise away before it is asked', () => {
+  const dir = resolve(import.meta.dirname, '../../../lessons/barr');
+  for (const lang of ['fr', 'en'] as const) {
+    it(`${lang}: the prose, the steps and the panels do not say where det J = 1 for the bend, nor that a twisted edge gets longer`, () => {
+      // the Markdown source of each slot (as written, before the build typesets it)
+      const source = readFileSync(resolve(dir, `text.${lang}.md`), 'utf8');
+      const slots = Object.fromEntries([...source.matchAll(/<!-- slot: ([\w-]+) -->\n([\s\S]*?)(?=\n<!-- slot: |$)/g)].map((m) => [m[1]!, m[2]!]));
+      expect(Object.keys(slots)).toEqual(Object.keys(parseLessonText(source, `barr/text.${lang}.md`)));
+      const shownFirst = Object.entries(slots).filter(([id]) => !id.startsWith('exercise-'));
+      expect(shownFirst.length).toBeGreaterThan(20);
+      // det J = 1 − kx (the bend's J may show its entries (1 − kx) sin θ, not its determinant)
+      const detOfBend = [/= 1 - kx/, /\\det J = \(1 - kx\)/];
+      const giveaways = [...detOfBend, ...(lang === 'fr' ? [/fibre neutre/, /allong/, /hélice/] : [/neutral fibre/, /(?<!no )longer/, /helix/])];
+      for (const [id, text] of shownFirst) for (const g of giveaways) expect(text, `${id} says ${g}`).not.toMatch(g);
+      // the answers are in the exercises' feedback
+      expect(slots['exercise-neutral-predict-right']).toMatch(detOfBend[0]!);
+      expect(slots['exercise-lengths-right']).toMatch(lang === 'fr' ? /hélice/ : /helix/);
+    });
+  }
 });
