@@ -316,6 +316,8 @@ export async function mountLesson<const S extends readonly ParamSpec[], M, V = M
     L.dialogLessonTitle.hidden = L.dialogLesson.hidden = !spec.shortcuts?.length;
     L.dialogLesson.replaceChildren(...(spec.shortcuts ?? []).map((slot) => h('li', {}, wordsOf(text, slot))));
     L.drawerButton.textContent = strings.drawerButton;
+    L.scrollToggle.textContent = strings.swipeScrolls;
+    L.scrollToggle.title = strings.swipeScrollsHelp;
     L.drawerTitle.textContent = strings.drawerTitle;
     L.drawerClose.textContent = strings.close;
     L.dialogClose.textContent = strings.close;
@@ -402,6 +404,11 @@ export async function mountLesson<const S extends readonly ParamSpec[], M, V = M
       renderPanels();
     }),
   );
+  L.scrollToggle.addEventListener('click', () => {
+    const on = L.scrollToggle.getAttribute('aria-pressed') !== 'true';
+    L.scrollToggle.setAttribute('aria-pressed', String(on));
+    L.viewportBox.classList.toggle('viewport--scrolls', on);
+  });
   L.helpButton.addEventListener('click', () => L.dialog.showModal());
   L.dialogClose.addEventListener('click', () => L.dialog.close());
 

@@ -26,7 +26,9 @@ export function buildLayout(root: HTMLElement, decimals: number, view: MatrixVie
   const status = h('div', { class: 'status', role: 'status', 'aria-live': 'polite' });
   const viewportBox = h('div', { class: 'viewport', id: 'viewport' });
   const viewportMessage = h('p', { class: 'viewport__message', hidden: true });
-  viewportBox.append(viewportMessage);
+  // on a touch screen a swipe on the view turns it; pressed, a swipe scrolls the page instead
+  const scrollToggle = h('button', { type: 'button', class: 'viewport__scroll-toggle', 'aria-pressed': 'false' });
+  viewportBox.append(viewportMessage, scrollToggle);
   const steps = h('section', { class: 'steps', 'aria-labelledby': 'steps-heading' });
 
   const controlsHeading = h('h2', { class: 'section-title', id: 'controls-heading' });
@@ -70,14 +72,15 @@ export function buildLayout(root: HTMLElement, decimals: number, view: MatrixVie
   const main = h(
     'main',
     { class: 'lesson', id: 'main' },
-    // the stage sticks while the side column scrolls, and only then: its wrapper spans the first row
-    h('div', { class: 'lesson__stage' }, stageSticky),
-    side,
+    // the stage sticks while the side column scrolls, and only then: its wrapper spans the first row;
+    // on a phone the view alone sticks while the steps, controls and panels under it scroll (the
+    // work wrapper is its containing block: the view leaves when the prose comes)
+    h('div', { class: 'lesson__work' }, h('div', { class: 'lesson__stage' }, stageSticky), side),
     proseColumn,
   );
   root.replaceChildren(header, main, drawer, blank, dialog);
   return {
-    main, side, stageSticky, homeLink, title, langButton, presentButton, helpButton, status, viewportBox, viewportMessage, steps,
+    main, side, stageSticky, homeLink, title, langButton, presentButton, helpButton, status, viewportBox, viewportMessage, scrollToggle, steps,
     drawer, drawerButton, drawerTitle, drawerClose, drawerBody, blank,
     controlsHeading, controlsSection, controlsTools, resetButton, precisionLabel, precision, viewLegend, viewHelp, viewRadios, viewField,
     formulasHeading, panelsSection, prose, proseColumn, exercisesSection, dialog, dialogTitle, dialogList, dialogNote, dialogLessonTitle, dialogLesson, dialogClose,
