@@ -16,6 +16,8 @@ export interface ConclusionPoint {
   text: Text;
   /** The lessons that teach it, by slug. */
   slugs: readonly string[];
+  /** Where the line is not the slide's word for word: what the slide writes and why it is changed. */
+  note?: Text;
 }
 
 export interface ConclusionPart {
@@ -26,7 +28,7 @@ export interface ConclusionPart {
   points: readonly ConclusionPoint[];
 }
 
-/** Slide « Conclusion ». The slide writes "Calculs matriciel" and "Sedeberg": corrected here. */
+/** Slide « Conclusion ». The slide writes "Calculs matriciel" and "Sedeberg": corrected here; "Rigides (Barr)" is corrected with a note. */
 export const conclusion: readonly ConclusionPart[] = [
   {
     id: 'matrices',
@@ -53,7 +55,16 @@ export const conclusion: readonly ConclusionPart[] = [
     title: { fr: 'Déformations', en: 'Deformations' },
     parts: ['deformations'],
     points: [
-      { text: { fr: 'rigides (Barr), souples (Sederberg)', en: 'rigid (Barr), free-form (Sederberg)' }, slugs: ['barr', 'ffd', 'effd'] },
+      {
+        text: { fr: 'globales (Barr), souples (Sederberg)', en: 'global (Barr), free-form (Sederberg)' },
+        slugs: ['barr', 'ffd', 'effd'],
+        // the conclusion's slide writes "Rigides (Barr)"; its slide « Déformations » says
+        // « déformations globales linéaires ou non (modèles de Barr) »
+        note: {
+          fr: 'La diapositive écrit «\u202fRigides (Barr)\u202f», mais une torsion ou un effilement n’est pas rigide\u202f: il change les distances et les angles de l’objet. La diapositive «\u202fDéformations\u202f» les dit plus justement «\u202fglobales, linéaires ou non\u202f»\u202f: une même formule, réglée par quelques paramètres, déplace tout l’objet.',
+          en: 'The slide writes “Rigides (Barr)” (rigid), but a twist or a taper is not rigid: it changes the object’s distances and angles. The slide “Déformations” says it better: “global, linear or not”, one formula, set by a few parameters, that moves the whole object.',
+        },
+      },
       { text: { fr: 'calcul des normales après déformation', en: 'normals after a deformation' }, slugs: ['barr'] },
     ],
   },

@@ -37,7 +37,8 @@ function part(p: ConclusionPart, lang: Lang, built: readonly string[]): string {
       const links = lessons.length
         ? ` <span class="course-point__lessons"><span class="visually-hidden">${w.taughtIn}${lang === 'fr' ? '\u202f: ' : ': '}</span>${lessons.map((e) => lessonLink(e, lang, built)).join(' ')}</span>`
         : '';
-      return `<li class="course-point"><span class="course-point__text">${point.text[lang]}</span>${links}</li>`;
+      const note = point.note ? ` <span class="course-point__note">${point.note[lang]}</span>` : '';
+      return `<li class="course-point"><span class="course-point__text">${point.text[lang]}</span>${note}${links}</li>`;
     })
     .join('');
   const lessons = catalogue.filter((e) => p.parts.includes(e.part));

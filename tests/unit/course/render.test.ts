@@ -31,6 +31,19 @@ describe('renderCourse', () => {
     }
   });
 
+  it('the deformations’ first point calls Barr’s models global, not rigid, and says what the slide writes', () => {
+    for (const lang of ['fr', 'en'] as const) {
+      const html = renderCourse(lang, []);
+      const part = /<section class="course-part" data-part="deformations".*?<\/section>/s.exec(html)![0];
+      const texts = [...part.matchAll(/<span class="course-point__text">(.*?)<\/span>/g)].map((m) => m[1]!);
+      expect(texts[0]).toBe(lang === 'fr' ? 'globales (Barr), souples (Sederberg)' : 'global (Barr), free-form (Sederberg)');
+      expect(texts.join(' ')).not.toMatch(/rigid/i);
+      const note = /<span class="course-point__note">(.*?)<\/span>/.exec(part)![1]!;
+      expect(note).toContain(lang === 'fr' ? '«\u202fRigides (Barr)\u202f»' : '“Rigides (Barr)”');
+      expect(note).toMatch(lang === 'fr' ? /torsion ou un effilement n’est pas rigide/ : /twist or a taper is not rigid/);
+    }
+  });
+
   it('French: the page’s text has a narrow no-break space before : ; ! ? and inside « », never an ordinary one', () => {
     const html = renderCourse('fr', []);
     // the page's own text (the header and footer are the site's, from i18n.ts)
