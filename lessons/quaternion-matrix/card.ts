@@ -7,7 +7,7 @@
  * - the largest candidate marked in the `pivot` panel (through the kit: `markPivot`).
  * Everything shown is read from the model (lesson.ts, cases.ts): no state, no maths of its own.
  */
-import { formatList, formatNumber } from '../../src/kit/format';
+import { formatList, formatNumber, shortest } from '../../src/kit/format';
 import { fill, type Lang } from '../../src/kit/i18n';
 import { h, setAttr, setText } from '../../src/kit/dom/html';
 import { caseLines, CASES } from './cases';
@@ -23,11 +23,14 @@ const COLUMN_SLOTS = ['card-col-delta', 'card-col-q0', 'card-col-trace', 'card-c
 /** What a cell says where the formula divides by zero (a symbol, the same in every language). */
 const DIVIDES = '÷ 0';
 
-/** δ written short: 10°, 1°, 0.1°, 0.01°, then powers of ten (10⁻³°), and 0. */
-function deltaText(delta: number): string {
+/**
+ * δ written short: 10°, 1°, 0.1°, 0.01° (0,1° and 0,01° in French, the page's decimal mark),
+ * then powers of ten (10⁻³°), and 0.
+ */
+export function deltaText(delta: number, lang: Lang): string {
   if (delta === 0) return '0';
   const k = Math.round(Math.log10(delta));
-  if (k >= -2) return `${delta}°`;
+  if (k >= -2) return `${lang === 'fr' ? shortest(delta).replace('.', ',') : shortest(delta)}°`;
   const sup = String(-k).replace(/\d/g, (d) => '⁰¹²³⁴⁵⁶⁷⁸⁹'[Number(d)]!);
   return `10⁻${sup}°`;
 }
@@ -147,7 +150,7 @@ export function createCard(words: (slot: string) => string, markPivot: (entries:
     }
     m.sweep.forEach((row, k) => {
       const r = sweepRows[k]!;
-      r.delta.set(deltaText(row.delta));
+      r.delta.set(deltaText(row.delta, lang));
       r.q0.set(row.q0 === null ? '—' : formatError(Math.abs(row.q0), lang));
       r.trace.set(row.errTrace, lang);
       r.pivot.set(row.errPivot, lang);

@@ -23,7 +23,7 @@ function lessonCard(entry: CatalogueEntry, index: number, lang: Lang, available:
     `<span class="lesson-card__picture" aria-hidden="true">${thumbnail(entry.slug)}</span>` +
     `<span class="lesson-card__text"><span class="lesson-card__title"><span class="lesson-card__number">${index + 1}</span> ${entry.title[lang]}</span>` +
     `<span class="lesson-card__summary">${entry.summary[lang]}</span>` +
-    `<span class="lesson-card__slides"><span class="visually-hidden">${s.slidesLabel} : </span>${entry.slides.join(' · ')}</span>` +
+    `<span class="lesson-card__slides"><span class="visually-hidden">${s.slidesLabel}${lang === 'fr' ? '\u202f: ' : ': '}</span>${entry.slides.join(' · ')}</span>` +
     (available ? '' : `<span class="lesson-card__soon">${s.lessonSoon}</span>`) +
     `</span>`;
   const card = available

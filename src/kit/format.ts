@@ -5,7 +5,7 @@
  *
  * One rule per language, for every number a reader reads (panels, captions, status, step text,
  * page parts, labels in the 3D view): French writes a decimal comma and separates coordinates
- * with « ; » (`(0,50 ; −1)`), English a decimal point and « , » (`(0.50, −1)`). Why: a French
+ * with « ; » (`(0,50 ; −1)`, a narrow no-break space before the « ; »), English a decimal point and « , » (`(0.50, −1)`). Why: a French
  * reader is taught and writes 0,5 (the comma is the French decimal mark, ISO 80000-1 allows
  * both), and a page that showed 0.3333 in its matrices but 1,20 in its captions read as two
  * conventions. What is code or data, not read as prose, keeps the point in every language:
@@ -84,11 +84,12 @@ export function formatEntries(values: ArrayLike<number>, decimals: Decimals, lan
 
 /**
  * What separates the items of a list of numbers in a language: « ; » in French, where the
- * comma is the decimal mark, and « , » in English.
+ * comma is the decimal mark, with the narrow no-break space French prints before it (U+202F,
+ * so a line never starts with « ; ») and a plain space after; « , » in English.
  * @param lang the page's language
  */
 export function listSeparator(lang: Lang): string {
-  return lang === 'fr' ? ' ; ' : ', ';
+  return lang === 'fr' ? '\u202f; ' : ', ';
 }
 
 /**

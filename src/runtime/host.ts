@@ -9,6 +9,7 @@
  * messages are the same either way and are plain data.
  */
 import type { Lang } from '../kit/i18n';
+import { frenchTypography } from '../kit/typography';
 import type { SceneStatus, ToScene } from '../kit/scene-port';
 import { createViewport, disposeObject, type Viewport, type ViewportTarget } from '../three/viewport';
 import type { ForwardedEvent } from './event-proxy';
@@ -109,7 +110,10 @@ export function startHost<M>(options: HostOptions<M>): (message: ToHost<M>) => v
     reportUpdateTime: (ms) => {
       if (Number.isFinite(ms) && ms >= 0) send({ type: 'updateTime', ms });
     },
-    caption: (id, caption) => {
+    caption: (id, given) => {
+      // French as printed (U+202F before : ; ! ? and inside « »), as the kit does for labels:
+      // a scene writes its captions plainly ('Faux : J n')
+      const caption = given && lang === 'fr' ? { ...given, text: frenchTypography(given.text) } : given;
       const key = JSON.stringify(caption);
       if (captions.get(id) === key) return;
       captions.set(id, key);

@@ -33,7 +33,8 @@ export interface SceneContext {
   /**
    * Show, change or (with null) remove the caption `id` over the view. The scene may run in a
    * worker, with no DOM: this is its only way to put text on the page (labels inside the 3D
-   * view are drawn by src/three/label.ts).
+   * view are drawn by src/three/label.ts). In French the host gives its text French typography
+   * (src/kit/typography.ts): the scene writes « Faux : J n » with plain spaces.
    */
   readonly caption: (id: string, caption: Caption | null) => void;
   /**

@@ -141,19 +141,19 @@ describe('formatEntries: one format per matrix or vector', () => {
 });
 
 describe('lists, vectors, quaternions, angles and small quantities', () => {
-  it('separates coordinates with « ; » in French and « , » in English', () => {
-    expect(listSeparator('fr')).toBe(' ; ');
+  it('separates coordinates with « ; » in French (a narrow no-break space before it) and « , » in English', () => {
+    expect(listSeparator('fr')).toBe('\u202f; ');
     expect(listSeparator('en')).toBe(', ');
-    expect(formatVector([0.5, -1, 2], 2, 'fr')).toBe('(0,50 ; −1 ; 2)');
+    expect(formatVector([0.5, -1, 2], 2, 'fr')).toBe('(0,50\u202f; −1\u202f; 2)');
     expect(formatVector([0.5, -1, 2], 2, 'en')).toBe('(0.50, −1, 2)');
     expect(formatVector([-1e-9, 0, Math.SQRT1_2], 4, 'en')).toBe('(0, 0, 0.7071)');
     expect(formatVector(null, 2, 'fr')).toBe(NOT_FINITE);
-    expect(formatList([1, 0.25], 2, 'fr')).toBe('1 ; 0,25');
+    expect(formatList([1, 0.25], 2, 'fr')).toBe('1\u202f; 0,25');
     expect(formatList([], 2, 'en')).toBe('');
   });
 
   it('brackets a quaternion scalar first', () => {
-    expect(formatQuaternion([1, 1, 0.5, 0], 2, 'fr')).toBe('[1 ; (1 ; 0,50 ; 0)]');
+    expect(formatQuaternion([1, 1, 0.5, 0], 2, 'fr')).toBe('[1\u202f; (1\u202f; 0,50\u202f; 0)]');
     expect(formatQuaternion([Math.SQRT1_2, 0, 0, -Math.SQRT1_2], 2, 'en')).toBe('[0.71, (0, 0, −0.71)]');
     expect(formatQuaternion(null, 2, 'en')).toBe(NOT_FINITE);
   });
@@ -165,7 +165,7 @@ describe('lists, vectors, quaternions, angles and small quantities', () => {
       const inner = en.slice(1, -1);
       const back = inner === '' ? [] : inner.split(', ').map((s) => Number(s.replace(MINUS, '-')));
       expect(back).toEqual(v.map((x) => Number(formatNumber(x, d).replace(MINUS, '-'))));
-      expect(formatVector(v, d, 'fr').split(' ; ')).toHaveLength(Math.max(1, v.length));
+      expect(formatVector(v, d, 'fr').split('\u202f; ')).toHaveLength(Math.max(1, v.length));
     }));
   });
 

@@ -191,7 +191,7 @@ describe('homogeneous lesson compute', () => {
 
   it('writes the steps as the page shows them, in each language', () => {
     expect(stepText({ op: 'T', args: [2, 0, -1.5] }, 'en')).toBe('T(2, 0, −1.50)');
-    expect(stepText({ op: 'T', args: [2, 0, -1.5] }, 'fr')).toBe('T(2 ; 0 ; −1,50)'); // French: decimal comma
+    expect(stepText({ op: 'T', args: [2, 0, -1.5] }, 'fr')).toBe('T(2\u202f; 0\u202f; −1,50)'); // French: decimal comma
     expect(stepText({ op: 'Rz', args: [90] }, 'en')).toBe('Rz(90°)');
     expect(factorMatrix({ op: 'Ry', args: [90] })).toBeCloseToArray(rotationY(Math.PI / 2), 0);
   });

@@ -297,13 +297,13 @@ describe('quaternion-algebra declaration', () => {
 
   it('writes p and q both ways, [q0, q⃗] and q0 + q1 i + q2 j + q3 k, and as the annex’s pair', () => {
     expect(bracketText([1, 1, 0.5, 0], 'en')).toBe('[1, (1, 0.50, 0)]');
-    expect(bracketText([1, 1, 0.5, 0], 'fr')).toBe('[1 ; (1 ; 0,50 ; 0)]'); // French: decimal comma
+    expect(bracketText([1, 1, 0.5, 0], 'fr')).toBe('[1\u202f; (1\u202f; 0,50\u202f; 0)]'); // French: decimal comma
     expect(hamiltonText([1, 1, 0.5, 0], 'en')).toBe('1 + i + 0.50 j');
     expect(hamiltonText([1, 1, 0.5, 0], 'fr')).toBe('1 + i + 0,50 j');
     expect(hamiltonText([0, -1, 0, 2], 'en')).toBe('−i + 2 k');
     expect(hamiltonText([0, 0, 0, 0], 'en')).toBe('0');
     expect(hamiltonText([-0.5, 0, 0, -1], 'en')).toBe('−0.50 − k');
     expect(pairText([1, 1, 0.5, -2], 'en')).toBe('a = 1 + 1 i, b = 0.50 − 2 i');
-    expect(pairText([1, 1, 0.5, -2], 'fr')).toBe('a = 1 + 1 i ; b = 0,50 − 2 i');
+    expect(pairText([1, 1, 0.5, -2], 'fr')).toBe('a = 1 + 1 i\u202f; b = 0,50 − 2 i');
   });
 });

@@ -9,6 +9,7 @@ import { fromMatrix, normalize, toMatrix } from '../../../src/math/quaternion';
 import { transformPoint } from '../../../src/math/mat4';
 import { defaults, parseParams, serializeParams } from '../../../src/kit/params';
 import { formatNumber } from '../../../src/kit/format';
+import { deltaText } from '../../../lessons/quaternion-matrix/card';
 import type { Quat, Vec3 } from '../../../src/math/types';
 
 const rad = Math.PI / 180;
@@ -322,5 +323,12 @@ describe('the lesson as a page', () => {
     expect(m22(base)).toBe(false);
     expect(m22(withParams({ mode: 'axis', axis: [0, 1, 0], theta: 170 }))).toBe(true);
     expect(m22(withParams({ mode: 'matrix', c1: [0, 1.2, 0] }))).toBe(false);
+  });
+});
+
+describe('the study table’s δ column', () => {
+  it('writes each δ of the sweep with the page’s decimal mark: 0,1° in French, 0.1° in English', () => {
+    expect(SWEEP_DELTAS.map((d) => deltaText(d, 'fr'))).toEqual(['10°', '1°', '0,1°', '0,01°', '10⁻³°', '10⁻⁴°', '10⁻⁵°', '10⁻⁶°', '10⁻⁷°', '0']);
+    expect(SWEEP_DELTAS.map((d) => deltaText(d, 'en')).slice(0, 5)).toEqual(['10°', '1°', '0.1°', '0.01°', '10⁻³°']);
   });
 });

@@ -293,3 +293,30 @@ describe('startHost with a scene', () => {
     expect(h.sent.filter((m) => m.type === 'updateTime')).toEqual([{ type: 'updateTime', ms: 3.25 }]);
   });
 });
+
+describe('captions over the view', () => {
+  beforeEach(() => {
+    frameQueue = [];
+    vi.stubGlobal('requestAnimationFrame', (cb: FrameRequestCallback) => frameQueue.push(cb));
+  });
+  afterEach(() => vi.unstubAllGlobals());
+
+  it('a French caption gets French typography, an English one is sent as written, each once', async () => {
+    const h = hostWithScene();
+    h.handle({ type: 'lang', lang: 'fr' });
+    h.handle(h.update(1));
+    await settle();
+    const ctx = h.scene.createScene.mock.calls[0]![0];
+    const captions = () => h.sent.filter((m) => m.type === 'caption');
+    ctx.caption('naive', { text: 'Faux : J n', className: 'x' });
+    ctx.caption('naive', { text: 'Faux : J n', className: 'x' });
+    expect(captions()).toEqual([{ type: 'caption', id: 'naive', caption: { text: 'Faux\u202f: J n', className: 'x' } }]);
+    h.handle({ type: 'lang', lang: 'en' });
+    ctx.caption('naive', { text: 'Wrong: J n', className: 'x' });
+    ctx.caption('other', null);
+    expect(captions().slice(1)).toEqual([
+      { type: 'caption', id: 'naive', caption: { text: 'Wrong: J n', className: 'x' } },
+      { type: 'caption', id: 'other', caption: null },
+    ]);
+  });
+});
