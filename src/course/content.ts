@@ -61,8 +61,8 @@ export const conclusion: readonly ConclusionPart[] = [
         // the conclusion's slide writes "Rigides (Barr)"; its slide « Déformations » says
         // « déformations globales linéaires ou non (modèles de Barr) »
         note: {
-          fr: 'La diapositive écrit «\u202fRigides (Barr)\u202f», mais une torsion ou un effilement n’est pas rigide\u202f: il change les distances et les angles de l’objet. La diapositive «\u202fDéformations\u202f» les dit plus justement «\u202fglobales, linéaires ou non\u202f»\u202f: une même formule, réglée par quelques paramètres, déplace tout l’objet.',
-          en: 'The slide writes “Rigides (Barr)” (rigid), but a twist or a taper is not rigid: it changes the object’s distances and angles. The slide “Déformations” says it better: “global, linear or not”, one formula, set by a few parameters, that moves the whole object.',
+          fr: 'La diapositive écrit «\u202fRigides (Barr)\u202f», mais une torsion ou un effilement n’est pas rigide\u202f: il change les distances et les angles de l’objet. La diapositive «\u202fDéformations\u202f» les dit «\u202fglobales, linéaires ou non\u202f».',
+          en: 'The slide writes “Rigides (Barr)” (rigid), but a twist or a taper is not rigid: it changes the object’s distances and angles. The slide “Déformations” calls them “global, linear or not”.',
         },
       },
       { text: { fr: 'calcul des normales après déformation', en: 'normals after a deformation' }, slugs: ['barr'] },

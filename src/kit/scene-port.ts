@@ -40,6 +40,12 @@ export interface SceneClient<M = unknown> {
   readonly mode: 'worker' | 'page';
   send(message: ToScene<M>): void;
   setLabel(label: string): void;
+  /**
+   * Put the view's camera back at the scene's starting pose (its home: where the scene placed
+   * it), undoing the reader's orbits, pans and zooms; the parameters are not touched. The view's
+   * own "recentre" button does the same.
+   */
+  resetView(): void;
 }
 
 /** Start the scene client; `M`: the lesson's model type (what `send` takes in an update). */

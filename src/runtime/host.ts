@@ -1,7 +1,8 @@
 /**
  * The scene host: the half of a lesson page that owns three.js. It makes the viewport, loads
  * the lesson's scene module, builds the scene and keeps it up to date from the messages the page
- * sends (the model, the step, the language, the size, the forwarded pointer events).
+ * sends (the model, the step, the language, the size, the forwarded pointer events, a reset of
+ * the view's camera).
  *
  * It runs in a Web Worker on an OffscreenCanvas (worker.ts), so three.js's start-up, shader
  * compilation and software-rendered frames never block the page; or, where a browser cannot
@@ -23,6 +24,8 @@ export type ToHost<M = unknown> =
   | ToScene<M>
   | { readonly type: 'resize'; readonly width: number; readonly height: number; readonly pixelRatio: number }
   | { readonly type: 'event'; readonly event: ForwardedEvent }
+  /** Put the main camera back at the scene's starting pose (Viewport.resetView). */
+  | { readonly type: 'resetView' }
   /** The view goes away (the page is hidden or unloaded): dispose the scene and the viewport. */
   | { readonly type: 'stop' };
 
@@ -201,6 +204,9 @@ export function startHost<M>(options: HostOptions<M>): (message: ToHost<M>) => v
         else loseContext?.restoreContext();
         break;
       }
+      case 'resetView':
+        viewport.resetView();
+        break;
       case 'stop':
         stop(viewport);
         break;

@@ -5,19 +5,22 @@
  *   compiles its shaders and renders there, and the page's thread stays free for the controls
  *   and the formulas. The page forwards the canvas's pointer and wheel events and its size;
  * - else on this thread (the same host, the page's canvas, no forwarding).
- * Either way the page sends plain messages (model, step, language) and receives plain ones
- * (status, parameters set by a drag, the cursor, captions, frames drawn, console lines).
+ * Either way the page sends plain messages (model, step, language, a reset of the camera) and
+ * receives plain ones (status, parameters set by a drag, the cursor, captions, frames drawn,
+ * console lines). Over the view's top-right corner it puts a "recentre" button (`resetView`).
  *
  * When the page is hidden or unloaded (`pagehide`) the scene and its renderer are disposed; a
  * page restored from the back/forward cache (`pageshow`, persisted) starts them again on a
  * fresh canvas, with the last model and language.
  */
-import type { SceneClient, SceneClientOptions, StartSceneClient } from '../kit/scene-port';
+import type { Lang } from '../kit/i18n';
+import type { SceneClient, SceneClientOptions, SceneStatus, StartSceneClient } from '../kit/scene-port';
 import type { FromHost, ToHost } from './host';
 import { FORWARDED_EVENTS, type ForwardedEvent } from './event-proxy';
 import type { Caption, SceneModule } from './scene';
 import type { ToWorker } from './worker';
 import sceneWorkerUrl from 'virtual:scene-worker';
+import './viewport-client.css';
 
 export type HostStatus = Extract<FromHost, { type: 'status' }>['status'];
 
@@ -39,6 +42,41 @@ function makeCanvas(box: HTMLElement, label: string): HTMLCanvasElement {
   canvas.className = 'viewport__canvas';
   box.append(canvas);
   return canvas;
+}
+
+/** The name of the view's "recentre" button, in each language (the view's own control: the kit's words do not reach here). */
+export const RECENTRE_LABEL: Readonly<Record<Lang, string>> = { fr: 'Recentrer la vue', en: 'Recentre the view' };
+
+// a target: a ring, its centre and four ticks (drawn in the button's text colour)
+const RECENTRE_ICON =
+  '<svg viewBox="0 0 24 24" width="22" height="22" aria-hidden="true" focusable="false"><circle cx="12" cy="12" r="6.5" fill="none" stroke="currentColor" stroke-width="2"/>' +
+  '<circle cx="12" cy="12" r="2.2" fill="currentColor"/><path d="M12 1.5v4M12 18.5v4M1.5 12h4M18.5 12h4" stroke="currentColor" stroke-width="2" stroke-linecap="round"/></svg>';
+
+/**
+ * The button over the view's top-right corner that puts the camera back where the scene placed
+ * it (`resetView`): hidden until the view has drawn, and while it cannot draw (no WebGL, a failed
+ * scene, a lost context).
+ */
+function makeRecentre(box: HTMLElement, lang: Lang, onClick: () => void) {
+  const button = document.createElement('button');
+  button.type = 'button';
+  button.className = 'viewport__recentre';
+  button.dataset.viewportAction = 'recentre';
+  button.hidden = true;
+  button.innerHTML = RECENTRE_ICON;
+  button.addEventListener('click', onClick);
+  box.append(button);
+  const setLang = (l: Lang) => {
+    button.setAttribute('aria-label', RECENTRE_LABEL[l]);
+    button.title = RECENTRE_LABEL[l];
+  };
+  setLang(lang);
+  return {
+    setLang,
+    status(status: SceneStatus) {
+      button.hidden = !(status === 'ready' || status === 'contextRestored');
+    },
+  };
 }
 
 /** One run of the host: on a canvas of its own, in a worker or on this thread, until `stop`. */
@@ -84,9 +122,12 @@ export const startViewportClient: StartSceneClient = <M>(o: ViewportClientOption
     }
   };
 
+  const recentre = makeRecentre(box, lang, () => resetView());
+
   const receive = (m: FromHost) => {
     switch (m.type) {
       case 'status':
+        recentre.status(m.status);
         o.onStatus(m.status);
         break;
       case 'setParams':
@@ -246,9 +287,15 @@ export const startViewportClient: StartSceneClient = <M>(o: ViewportClientOption
 
   const send = (m: ToHost<M>) => {
     if (m.type === 'update') lastUpdate = m;
-    else if (m.type === 'lang') lang = m.lang;
+    else if (m.type === 'lang') {
+      lang = m.lang;
+      recentre.setLang(lang);
+    }
     session?.send(m);
   };
+  function resetView(): void {
+    session?.send({ type: 'resetView' });
+  }
 
   // The view goes away with the page; a page restored from the back/forward cache gets it back.
   addEventListener('pagehide', () => {
@@ -271,5 +318,6 @@ export const startViewportClient: StartSceneClient = <M>(o: ViewportClientOption
       label = next;
       session?.canvas().setAttribute('aria-label', next);
     },
+    resetView,
   };
 };

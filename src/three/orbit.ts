@@ -10,10 +10,10 @@
  *
  * Listens on the element in the bubbling phase, so a handle's capture-phase `pointerdown` that
  * calls stopImmediatePropagation (drag.ts, lattice.ts) keeps a press from orbiting; `enabled =
- * false` pauses it while a handle is dragged. Works on a canvas or on the worker's ElementProxy
+ * false` pauses it while a handle is dragged; `reset` puts the camera back at a given pose. Works on a canvas or on the worker's ElementProxy
  * (the events it forwards are the ones listened to here).
  */
-import { EventDispatcher, Matrix4, Quaternion, Spherical, Vector3, type PerspectiveCamera } from 'three';
+import { EventDispatcher, Matrix4, Quaternion, Spherical, Vector3, type PerspectiveCamera, type Vector3Like } from 'three';
 
 /** Events of the orbit control. */
 export interface OrbitEvents {
@@ -70,6 +70,20 @@ export class OrbitControl extends EventDispatcher<OrbitEvents> {
   /** Keep the camera's distance within bounds and turn it towards the target; `change` if it moved. */
   update(): boolean {
     return this.apply(0, 0, 1);
+  }
+
+  /**
+   * Put the camera back at `position`, looking at `target` (the view's starting pose: what
+   * OrbitControls' `reset` does with its saved state), within the distance bounds, and end any
+   * gesture in progress, so a finger or button still down does not carry on from the old pose.
+   * `change` if the camera moved.
+   */
+  reset(position: Readonly<Vector3Like>, target: Readonly<Vector3Like>): boolean {
+    this.pointers.clear();
+    this.gesture = null;
+    this.target.set(target.x, target.y, target.z);
+    this.camera.position.set(position.x, position.y, position.z);
+    return this.update();
   }
 
   dispose(): void {

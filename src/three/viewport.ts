@@ -166,7 +166,7 @@ export interface Viewport {
   animate(step: (dt: number) => boolean): () => void;
   /** Move the main camera (and the orbit target), and make that the pose `resetView` returns to. */
   setHome(position: Vec3, target?: Vec3): void;
-  /** Put the main camera back at its home pose. */
+  /** Put the main camera back at its home pose (ending an orbit in progress). */
   resetView(): void;
   /** Free the renderer, the controls, the observers, everything in the scene. */
   dispose(): void;
@@ -538,12 +538,13 @@ export function createViewport(target: ViewportTarget, options: ViewportOptions 
       viewport.resetView();
     },
     resetView() {
-      camera.position.set(homePosition[0], homePosition[1], homePosition[2]);
+      const [px, py, pz] = homePosition;
+      const [tx, ty, tz] = homeTarget;
       if (controls) {
-        controls.target.set(homeTarget[0], homeTarget[1], homeTarget[2]);
-        controls.update(); // also turns the camera towards the target
+        controls.reset({ x: px, y: py, z: pz }, { x: tx, y: ty, z: tz }); // also turns the camera towards the target
       } else {
-        camera.lookAt(homeTarget[0], homeTarget[1], homeTarget[2]);
+        camera.position.set(px, py, pz);
+        camera.lookAt(tx, ty, tz);
       }
       camera.updateMatrixWorld();
       requestRender();

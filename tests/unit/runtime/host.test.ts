@@ -70,6 +70,7 @@ function fakeViewport() {
       return () => void (steps = steps.filter((s) => s !== step));
     },
     compile: vi.fn(async () => undefined),
+    resetView: vi.fn(),
     dispose: vi.fn(() => void (disposed = true)),
     scene: new Scene(),
     mainView,
@@ -318,5 +319,28 @@ describe('captions over the view', () => {
       { type: 'caption', id: 'naive', caption: { text: 'Wrong: J n', className: 'x' } },
       { type: 'caption', id: 'other', caption: null },
     ]);
+  });
+});
+
+describe('the view’s reset', () => {
+  beforeEach(() => {
+    frameQueue = [];
+    vi.stubGlobal('requestAnimationFrame', (cb: FrameRequestCallback) => frameQueue.push(cb));
+  });
+  afterEach(() => vi.unstubAllGlobals());
+
+  it('puts the camera back at its home (Viewport.resetView), leaves the scene’s model alone, and does nothing once stopped', async () => {
+    const h = hostWithScene();
+    h.handle(h.update(1));
+    await settle();
+    tick();
+    const updates = h.updates.length;
+    h.handle({ type: 'resetView' });
+    expect(h.fake.viewport.resetView).toHaveBeenCalledTimes(1);
+    tick();
+    expect(h.updates.length).toBe(updates);
+    h.handle({ type: 'stop' });
+    h.handle({ type: 'resetView' });
+    expect(h.fake.viewport.resetView).toHaveBeenCalledTimes(1);
   });
 });

@@ -2,6 +2,7 @@
 // replaces: the same events, replayed on the worker's ElementProxy, move both cameras alike.
 import { PerspectiveCamera, Vector3 } from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { ElementProxy, type ForwardedEvent } from '../../../src/runtime/event-proxy';
 import { OrbitControl } from '../../../src/three/orbit';
@@ -136,5 +137,71 @@ describe('OrbitControl moves the camera as OrbitControls does', () => {
     expect(p.ours.cam.position.toArray()).toEqual(at.toArray());
     expect(changes).toBe(0);
     p.ours.controls.dispose();
+  });
+});
+
+describe('OrbitControl.reset: back to the view’s starting pose, as OrbitControls’ reset', () => {
+  const gesture = fc.record({
+    kind: fc.constantFrom('rotate', 'pan', 'shift-pan', 'dolly', 'wheel'),
+    from: fc.tuple(fc.integer({ min: 0, max: W }), fc.integer({ min: 0, max: H })),
+    to: fc.tuple(fc.integer({ min: -W, max: 2 * W }), fc.integer({ min: -H, max: 2 * H })),
+    wheel: fc.integer({ min: -800, max: 800 }),
+  });
+
+  it('after any orbits, pans and dollies, the camera, its target and its turn are the starting ones', () => {
+    fc.assert(
+      fc.property(fc.array(gesture, { minLength: 1, maxLength: 6 }), (gestures) => {
+        const p = pair();
+        p.theirs.controls.saveState(); // their starting pose: the one ours is reset to
+        const home = { position: p.ours.cam.position.clone(), target: p.ours.controls.target.clone(), turn: p.ours.cam.quaternion.clone() };
+        for (const g of gestures) {
+          if (g.kind === 'wheel') p.send({ type: 'wheel', clientX: g.from[0], clientY: g.from[1], deltaX: 0, deltaY: g.wheel, deltaZ: 0, deltaMode: 0 });
+          else if (g.kind === 'pan') p.drag(g.from, g.to, { button: 2, buttons: 2 });
+          else if (g.kind === 'shift-pan') p.drag(g.from, g.to, { shiftKey: true });
+          else if (g.kind === 'dolly') p.drag(g.from, g.to, { button: 1, buttons: 4 });
+          else p.drag(g.from, g.to);
+        }
+        let changes = 0;
+        p.ours.controls.addEventListener('change', () => changes++);
+        const moved = p.ours.cam.position.distanceTo(home.position) > 1e-9 || p.ours.cam.quaternion.angleTo(home.turn) > 1e-9;
+        expect(p.ours.controls.reset(home.position, home.target)).toBe(moved);
+        expect(changes).toBe(moved ? 1 : 0);
+        p.theirs.controls.reset();
+        for (const side of [p.theirs, p.ours]) side.cam.updateMatrixWorld();
+        p.same();
+        for (const k of [0, 1, 2] as const) {
+          expect(p.ours.cam.position.getComponent(k)).toBeCloseTo(home.position.getComponent(k), 12);
+          expect(p.ours.controls.target.getComponent(k)).toBeCloseTo(home.target.getComponent(k), 12);
+        }
+        expect(p.ours.cam.quaternion.angleTo(home.turn)).toBeLessThan(1e-7);
+        // and from there it orbits as a fresh control does
+        p.drag([400, 300], [470, 250]);
+        p.same();
+      }),
+      { numRuns: 60 },
+    );
+  });
+
+  it('ends a gesture in progress: the button or finger still down moves nothing until pressed again', () => {
+    const p = pair();
+    const home = { position: p.ours.cam.position.clone(), target: p.ours.controls.target.clone() };
+    const mouse = { button: 0, ctrlKey: false, shiftKey: false, altKey: false, metaKey: false, pointerId: 1, pointerType: 'mouse' };
+    p.ours.element.deliver({ type: 'pointerdown', clientX: 400, clientY: 300, buttons: 1, ...mouse });
+    p.ours.element.deliver({ type: 'pointermove', clientX: 480, clientY: 260, buttons: 1, ...mouse });
+    expect(p.ours.cam.position.distanceTo(home.position)).toBeGreaterThan(0.5);
+    p.ours.controls.reset(home.position, home.target);
+    p.ours.element.deliver({ type: 'pointermove', clientX: 560, clientY: 220, buttons: 1, ...mouse });
+    p.ours.element.deliver({ type: 'pointerup', clientX: 560, clientY: 220, buttons: 0, ...mouse });
+    expect(p.ours.cam.position.distanceTo(home.position)).toBeLessThan(1e-12);
+    // the next press orbits again
+    p.ours.element.deliver({ type: 'pointerdown', clientX: 400, clientY: 300, buttons: 1, ...mouse });
+    p.ours.element.deliver({ type: 'pointermove', clientX: 480, clientY: 300, buttons: 1, ...mouse });
+    expect(p.ours.cam.position.distanceTo(home.position)).toBeGreaterThan(0.5);
+  });
+
+  it('keeps a starting pose outside the distance bounds within them, as update does', () => {
+    const p = pair({ minDistance: 2, maxDistance: 20 });
+    p.ours.controls.reset(new Vector3(100, 0, 0), new Vector3(0, 0, 0));
+    expect(p.ours.cam.position.length()).toBeCloseTo(20, 9);
   });
 });
