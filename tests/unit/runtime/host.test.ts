@@ -70,6 +70,7 @@ function fakeViewport() {
       return () => void (steps = steps.filter((s) => s !== step));
     },
     compile: vi.fn(async () => undefined),
+    resetView: vi.fn(),
     dispose: vi.fn(() => void (disposed = true)),
     scene: new Scene(),
     mainView,
@@ -291,5 +292,55 @@ describe('startHost with a scene', () => {
     ctx.reportUpdateTime(Number.NaN);
     ctx.reportUpdateTime(-1);
     expect(h.sent.filter((m) => m.type === 'updateTime')).toEqual([{ type: 'updateTime', ms: 3.25 }]);
+  });
+});
+
+describe('captions over the view', () => {
+  beforeEach(() => {
+    frameQueue = [];
+    vi.stubGlobal('requestAnimationFrame', (cb: FrameRequestCallback) => frameQueue.push(cb));
+  });
+  afterEach(() => vi.unstubAllGlobals());
+
+  it('a French caption gets French typography, an English one is sent as written, each once', async () => {
+    const h = hostWithScene();
+    h.handle({ type: 'lang', lang: 'fr' });
+    h.handle(h.update(1));
+    await settle();
+    const ctx = h.scene.createScene.mock.calls[0]![0];
+    const captions = () => h.sent.filter((m) => m.type === 'caption');
+    ctx.caption('naive', { text: 'Faux : J n', className: 'x' });
+    ctx.caption('naive', { text: 'Faux : J n', className: 'x' });
+    expect(captions()).toEqual([{ type: 'caption', id: 'naive', caption: { text: 'Faux\u202f: J n', className: 'x' } }]);
+    h.handle({ type: 'lang', lang: 'en' });
+    ctx.caption('naive', { text: 'Wrong: J n', className: 'x' });
+    ctx.caption('other', null);
+    expect(captions().slice(1)).toEqual([
+      { type: 'caption', id: 'naive', caption: { text: 'Wrong: J n', className: 'x' } },
+      { type: 'caption', id: 'other', caption: null },
+    ]);
+  });
+});
+
+describe('the view’s reset', () => {
+  beforeEach(() => {
+    frameQueue = [];
+    vi.stubGlobal('requestAnimationFrame', (cb: FrameRequestCallback) => frameQueue.push(cb));
+  });
+  afterEach(() => vi.unstubAllGlobals());
+
+  it('puts the camera back at its home (Viewport.resetView), leaves the scene’s model alone, and does nothing once stopped', async () => {
+    const h = hostWithScene();
+    h.handle(h.update(1));
+    await settle();
+    tick();
+    const updates = h.updates.length;
+    h.handle({ type: 'resetView' });
+    expect(h.fake.viewport.resetView).toHaveBeenCalledTimes(1);
+    tick();
+    expect(h.updates.length).toBe(updates);
+    h.handle({ type: 'stop' });
+    h.handle({ type: 'resetView' });
+    expect(h.fake.viewport.resetView).toHaveBeenCalledTimes(1);
   });
 });
