@@ -32,6 +32,7 @@ import { focusableWhileOverflowing } from './dom/scrollable';
 import { loadMathFontsUsedIn } from './dom/math-fonts';
 import { buildPresenting } from './dom/present';
 import { listenForKeys } from './dom/keys';
+import { attachHistory } from './dom/history';
 import { h } from './dom/html';
 import type { SceneClient, StartSceneClient } from './scene-port';
 
@@ -189,12 +190,15 @@ export async function mountLesson<const S extends readonly ParamSpec[], M, V = M
   let viewportProblem: 'noWebGL' | 'contextLost' | 'sceneFailed' | 'sceneLoading' | null = null;
   const links = new Map<string, string>();
   const urlWriter = createUrlWriter(
-    (q) => history.replaceState(null, '', `${location.pathname}?${q}${location.hash}`),
+    // history.state keeps undo's marker (dom/history.ts)
+    (q) => history.replaceState(history.state, '', `${location.pathname}?${q}${location.hash}`),
     120,
     { set: (fn, ms) => window.setTimeout(fn, ms), now: () => performance.now() },
   );
   // the query is made when the debounced write fires, not on every update
   const writeUrl = () => urlWriter.write(() => urlQuery(spec.params, { ...now(), present }, spec.steps.length));
+  // Ctrl+Z / Ctrl+Shift+Z and the browser's Back and Forward walk through the settled states
+  attachHistory(store, { specs: spec.params, query: (params) => urlQuery(spec.params, { ...now(), params, present }, spec.steps.length) });
 
   // The {{live}} spans and the links are found again only after the kit wrote a slot's HTML (prose,
   // status, step, exercise, caption: `slotVersion`); a query of the whole page per update cost more than the rest.
@@ -308,7 +312,7 @@ export async function mountLesson<const S extends readonly ParamSpec[], M, V = M
     exercisesHeading.textContent = strings.exercisesHeading;
     renderProse();
     L.dialogTitle.textContent = strings.shortcutsTitle;
-    const kitKeys = [strings.shortcutNext, strings.shortcutPrevious, strings.shortcutFirstLast, strings.shortcutPresent, strings.shortcutDrawer, strings.shortcutBlank, strings.shortcutFullscreen, strings.shortcutHelp, strings.shortcutEscape];
+    const kitKeys = [strings.shortcutNext, strings.shortcutPrevious, strings.shortcutFirstLast, strings.shortcutPresent, strings.shortcutDrawer, strings.shortcutBlank, strings.shortcutFullscreen, strings.shortcutUndo, strings.shortcutHelp, strings.shortcutEscape];
     L.dialogList.replaceChildren(...kitKeys.map((x) => h('li', {}, x)));
     L.dialogNote.textContent = strings.shortcutClicker;
     // the lesson's editors' own keys (they act only while the editor has the focus)
@@ -391,6 +395,7 @@ export async function mountLesson<const S extends readonly ParamSpec[], M, V = M
     notices = [];
     renderStatusBox();
     store.setParams(defaults(spec.params) as Record<string, unknown>);
+    client?.resetView(); // and the view's own orbit
   });
   L.precision.addEventListener('change', () => {
     decimals = Number(L.precision.value) as Decimals;
