@@ -62,7 +62,11 @@ export function latticeEditor<M, P>(o: LatticeEditorOptions<M>): PagePart<M, P> 
   return (ctx: PageContext<M, P>): PagePartHandle<M, P> => {
     const id = `lattice-editor-${++editors}`;
     const title = h('h2', { class: 'lattice-editor__title', id: `${id}-title` });
-    const current = h('p', { class: 'lattice-editor__current', id: `${id}-current`, 'aria-live': 'polite' });
+    // what is selected, in three runs: its name, the displacement's label, the displacement (kept on one line)
+    const pointName = h('span', { class: 'lattice-editor__name' });
+    const dLabel = h('span');
+    const dValue = h('span', { class: 'lattice-editor__vector' });
+    const current = h('p', { class: 'lattice-editor__current', id: `${id}-current`, 'aria-live': 'polite' }, pointName, dLabel, dValue);
     const hint = h('p', { class: 'lattice-editor__hint' });
     const help = h('p', { class: 'lattice-editor__help', id: `${id}-help` });
     // the key surface: focusable on its own, apart from the buttons (a click on a button leaves ← → to the page)
@@ -119,7 +123,9 @@ export function latticeEditor<M, P>(o: LatticeEditorOptions<M>): PagePart<M, P> 
       const node = o.selected(m);
       const w = EDITOR_WORDS[lang];
       setAttr(current, 'data-selected', node.join(','));
-      setText(current, `${w.selected} ${name(node)}, ${w.displacement} = ${formatVector(o.displacement(m), 2, lang)}`);
+      setText(pointName, `${w.selected} ${name(node)}`);
+      setText(dLabel, `, ${w.displacement} = `);
+      setText(dValue, formatVector(o.displacement(m), 2, lang));
     };
     words();
     show(ctx.model);
