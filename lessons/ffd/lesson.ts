@@ -18,14 +18,17 @@ import { choice, integer, vec3 } from '../../src/kit/params';
 import { lattice } from '../../src/kit/params/lattice';
 import { formatNumber, formatVector } from '../../src/kit/format';
 import type { Lang } from '../../src/kit/i18n';
+import { boundSelection, withinDegrees } from '../../src/kit/lattice-keys';
+import { plural, type PluralForms } from '../../src/kit/plural';
 import { DRAG_CONSTRAINTS, type DragConstraint } from '../../src/three/drag-constraints';
 import {
-  buildLattice, DEFAULT_FRAME, matchingPreset, MAX_DEGREE, presetMoves, restPoint, splitMoves,
+  buildLattice, DEFAULT_FRAME, DEFAULT_PROBE, matchingPreset, MAX_DEGREE, moveAt, presetMoves, restPoint, splitMoves,
   type Frame, type Move, type PresetName,
 } from './lattice';
 import formulas from './formulas.ts?tex';
 
 export type MeshKind = 'teapot' | 'box' | 'dense';
+export type Undeformed = 'hide' | 'show';
 export type PresetChoice = PresetName | 'custom';
 
 /** The default state: the bulge preset on the default 4 × 4 × 4 lattice. */
@@ -62,14 +65,21 @@ export const params = [
   vec3('R', { fr: 'Arête R', en: 'Edge R' }, { min: -5, max: 5, step: 0.01, default: DEFAULT_FRAME.R }),
   vec3('S', { fr: 'Arête S', en: 'Edge S' }, { min: -5, max: 5, step: 0.01, default: DEFAULT_FRAME.S }),
   vec3('T', { fr: 'Arête T', en: 'Edge T' }, { min: -5, max: 5, step: 0.01, default: DEFAULT_FRAME.T }),
-  vec3('probe', { fr: 'Point sondé X', en: 'Probe X' }, { min: -4, max: 4, step: 0.01, default: [0.6, -0.4, 1] }),
+  vec3('probe', { fr: 'Point sondé X', en: 'Probe X' }, { min: -4, max: 4, step: 0.01, default: DEFAULT_PROBE }),
   choice('mesh', { fr: 'Objet', en: 'Object' }, {
     options: [
       { value: 'teapot', label: { fr: 'théière', en: 'teapot' } },
       { value: 'box', label: { fr: 'pavé subdivisé', en: 'subdivided box' } },
-      { value: 'dense', label: { fr: 'théière dense (104 000 sommets)', en: 'dense teapot (104,000 vertices)' } },
+      { value: 'dense', label: { fr: 'théière dense (104\u202f000 sommets)', en: 'dense teapot (104,000 vertices)' } },
     ],
     default: 'teapot',
+  }),
+  choice('undeformed', { fr: 'Objet non déformé', en: 'Undeformed object' }, {
+    options: [
+      { value: 'hide', label: { fr: 'caché', en: 'hidden' } },
+      { value: 'show', label: { fr: 'montré en fil de fer', en: 'shown as a wireframe' } },
+    ],
+    default: 'hide',
   }),
 ] as const;
 
@@ -87,6 +97,7 @@ export interface FfdParams {
   readonly T: Vec3;
   readonly probe: Vec3;
   readonly mesh: MeshKind;
+  readonly undeformed: Undeformed;
 }
 
 export interface FfdModel {
@@ -104,21 +115,40 @@ export interface FfdModel {
   readonly Xdef: Vec3 | null;
   /** B_l,i(r), B_m,j(s), B_n,k(t) at the probe (null outside the box or when coplanar). */
   readonly weights: { readonly r: readonly number[]; readonly s: readonly number[]; readonly t: readonly number[] } | null;
-  /** The selected point (its indices brought inside the degrees), at rest and where it is. */
+  /** The selected point (its indices brought inside the degrees), at rest, where it is, and its displacement d_ijk. */
   readonly selected: readonly [number, number, number];
   readonly selectedRest: Vec3;
   readonly selectedPoint: Vec3;
+  readonly selectedMove: Vec3;
   /** Its weight at the probe, B_l,i(r) B_m,j(s) B_n,k(t) (null outside the box). */
   readonly selectedWeight: number | null;
-  /** The control point with the largest weight at the probe (null outside the box). */
-  readonly heaviest: readonly [number, number, number] | null;
+  /**
+   * The control points with the largest weight at the probe, every one of them when several tie
+   * (at the centre of a 3 × 3 × 3 box, eight do), in (i, j, k) order; null outside the box.
+   */
+  readonly heaviest: readonly (readonly [number, number, number])[] | null;
   readonly constraint: DragConstraint;
   readonly mesh: MeshKind;
+  /** Draw the object at rest beside the deformed one (a faint wireframe). */
+  readonly undeformed: boolean;
 }
 
 const frameOf = (p: FfdParams): Frame => ({ X0: p.X0, R: p.R, S: p.S, T: p.T, l: p.l, m: p.m, n: p.n });
 
-const argmax = (w: readonly number[]): number => w.reduce((best, x, q) => (x > w[best]! ? q : best), 0);
+/**
+ * Two weights this close (relative) are a tie: B_3,1(1/2) = B_3,2(1/2) exactly, but r, s, t come
+ * from cross products and may miss 1/2 by a rounding.
+ */
+export const TIE = 1e-9;
+
+/** Whether B_n,i(u) = w[i] is one of the largest of w (ties included). */
+export const isLargest = (w: readonly number[], i: number): boolean => {
+  const top = Math.max(...w);
+  return w[i] !== undefined && w[i]! >= top * (1 - TIE);
+};
+
+/** Every index of a largest weight of w. */
+const largest = (w: readonly number[]): number[] => w.map((_, q) => q).filter((q) => isLargest(w, q));
 
 export function compute(p: FfdParams): FfdModel {
   const frame = frameOf(p);
@@ -144,10 +174,12 @@ export function compute(p: FfdParams): FfdModel {
     selected,
     selectedRest: restPoint(frame, si, sj, sk),
     selectedPoint: controlPoint(lat, si, sj, sk),
+    selectedMove: moveAt(applied, si, sj, sk),
     selectedWeight: weights ? weights.r[si]! * weights.s[sj]! * weights.t[sk]! : null,
-    heaviest: weights ? [argmax(weights.r), argmax(weights.s), argmax(weights.t)] : null,
+    heaviest: weights ? largest(weights.r).flatMap((i) => largest(weights.s).flatMap((j) => largest(weights.t).map((k) => [i, j, k] as const))) : null,
     constraint: p.constraint,
     mesh: p.mesh,
+    undeformed: p.undeformed === 'show',
   };
 }
 
@@ -159,26 +191,48 @@ const FRAME_PARAMS = ['l', 'm', 'n', 'X0', 'R', 'S', 'T'] as const;
  * new frame or degree recomputes a chosen preset for the new lattice (your own points keep their
  * displacements, and those beyond the new degrees are ignored, kept in P: compute says so).
  * P given in the URL wins over a preset given with it.
+ * The selection stays within the degrees: `select=5,5,5` on a 3 × 3 × 3 lattice becomes 3,3,3
+ * (in the control and in the URL: what is shown is what is used), and a lower degree brings it in.
  */
 export function derive(changed: ReadonlySet<string>, p: FfdParams): Record<string, unknown> | null {
   const frame = frameOf(p);
+  const patch: Record<string, unknown> = {};
+  if (!withinDegrees(p.select, [p.l, p.m, p.n])) patch.select = boundSelection(p.select, [p.l, p.m, p.n]);
   if (changed.has('P')) {
     const preset = matchingPreset(frame, p.P) ?? 'custom';
-    return preset === p.preset ? null : { preset };
+    if (preset !== p.preset) patch.preset = preset;
+  } else if (p.preset !== 'custom' && (changed.has('preset') || FRAME_PARAMS.some((name) => changed.has(name)))) {
+    patch.P = presetMoves(p.preset, frame);
   }
-  if (p.preset !== 'custom' && (changed.has('preset') || FRAME_PARAMS.some((name) => changed.has(name)))) {
-    return { P: presetMoves(p.preset, frame) };
-  }
-  return null;
+  return Object.keys(patch).length ? patch : null;
 }
 
 /** The page's status: no box (coplanar edges), the probe outside the box, or points of P beyond the degrees. */
 function status(m: FfdModel): { kind: 'degenerate' | 'info'; slot: string } | null {
   if (m.coplanar) return { kind: 'degenerate', slot: 'coplanar' };
   if (!m.inside) return { kind: 'info', slot: 'outside' };
-  if (m.ignored.length) return { kind: 'info', slot: 'ignored' };
+  // one point or several (a count ≥ 1 takes the same form in French and in English)
+  if (m.ignored.length) return { kind: 'info', slot: m.ignored.length === 1 ? 'ignored-one' : 'ignored-other' };
   return null;
 }
+
+/** The counted phrases the text shows live, in each language. */
+const COUNTED: Readonly<Record<'count' | 'moved' | 'ignored' | 'heaviest', Readonly<Record<Lang, PluralForms>>>> = {
+  count: { fr: { one: '{n} point de contrôle', other: '{n} points de contrôle' }, en: { one: '{n} control point', other: '{n} control points' } },
+  moved: {
+    fr: { zero: 'aucun point n’est déplacé', one: '{n} point est déplacé', other: '{n} points sont déplacés' },
+    en: { zero: 'no point is moved', one: '{n} point is moved', other: '{n} points are moved' },
+  },
+  ignored: {
+    fr: { zero: 'aucun n’est ignoré', one: '{n} est ignoré', other: '{n} sont ignorés' },
+    en: { zero: 'none is ignored', one: '{n} is ignored', other: '{n} are ignored' },
+  },
+  heaviest: {
+    fr: { one: 'le point le plus lourd est {list}', other: '{n} points sont à égalité, les plus lourds : {list}' },
+    en: { one: 'the heaviest point is {list}', other: '{n} points tie for the heaviest: {list}' },
+  },
+};
+const counted = (what: keyof typeof COUNTED, n: number, lang: Lang): string => plural(lang, n, COUNTED[what][lang]);
 
 const num = (x: number, lang: Lang, decimals: 2 | 4 = 2): string => formatNumber(x, decimals, lang);
 const pointName = (ijk: readonly number[]): string => `P${ijk.join('')}`;
@@ -192,7 +246,7 @@ export default defineLesson({
   compute,
   derive,
   status,
-  statusSlots: ['coplanar', 'outside', 'ignored'],
+  statusSlots: ['coplanar', 'outside', 'ignored-one', 'ignored-other'],
   degenerateScene: 'last-valid',
   panels: [
     { name: 'rst', kind: 'vector', value: (m) => m.rst, formula: 'rst', steps: [1] },
@@ -201,7 +255,7 @@ export default defineLesson({
     { name: 'Xdef', kind: 'vector', value: (m) => m.Xdef, formula: 'Xdef', steps: [4] },
   ],
   formulas,
-  prose: ['box', 'rst', 'grid', 'bernstein', 'sum', 'editing', 'degrees', 'normals', 'speed'],
+  prose: ['box', 'rst', 'grid', 'bernstein', 'sum', 'editing', 'degrees', 'tradeoffs', 'normals', 'speed'],
   exercises: [
     {
       id: 'centre',
@@ -212,8 +266,10 @@ export default defineLesson({
     {
       id: 'heaviest',
       kind: 'state',
-      // the selected point is the one whose B_l,i(r) B_m,j(s) B_n,k(t) is the largest at the probe
-      check: (p, m) => m.heaviest !== null && m.heaviest.every((x, a) => x === p.select[a]) && m.selected.every((x, a) => x === p.select[a]),
+      // the selected point's B_l,i(r) B_m,j(s) B_n,k(t) is the largest at the probe: each factor is
+      // one of the largest of its row, so every point that ties for the maximum is right
+      check: (p, m) => m.weights !== null && m.selected.every((x, a) => x === p.select[a])
+        && isLargest(m.weights.r, m.selected[0]) && isLargest(m.weights.s, m.selected[1]) && isLargest(m.weights.t, m.selected[2]),
     },
     {
       id: 'lift',
@@ -225,30 +281,33 @@ export default defineLesson({
         return near(shift[0], 0, 0.002) && near(shift[1], 0, 0.002) && near(shift[2], 0.1, 0.002);
       },
     },
-    { id: 'partition', kind: 'choice', options: ['zero', 'one', 'depends'], answer: 'one' },
+    // every point moved by the same d: the weights add up to 1 (the partition of unity), the teapot moves by d
+    { id: 'translate', kind: 'choice', options: ['deform', 'translate', 'near'], answer: 'translate' },
   ],
   live: (m, p, lang) => ({
     rst: m.rst ? formatVector(m.rst, 2, lang) : '—',
     selected: pointName(m.selected),
     selectedRest: formatVector(m.selectedRest, 2, lang),
     weight: m.selectedWeight === null ? '—' : num(m.selectedWeight, lang, 4),
-    heaviest: m.heaviest ? pointName(m.heaviest) : '—',
-    count: String((m.frame.l + 1) * (m.frame.m + 1) * (m.frame.n + 1)),
-    moved: String(m.moves.length),
-    ignored: String(m.ignored.length),
+    heaviest: m.heaviest
+      ? counted('heaviest', m.heaviest.length, lang).replace('{list}', m.heaviest.map(pointName).join(', '))
+      : '—',
+    count: counted('count', (m.frame.l + 1) * (m.frame.m + 1) * (m.frame.n + 1), lang),
+    moved: counted('moved', m.moves.length, lang),
+    ignored: counted('ignored', m.ignored.length, lang),
+    ignoredCount: String(m.ignored.length),
     ignoredList: m.ignored.map((mv) => pointName([mv.i, mv.j, mv.k])).join(', '),
     degrees: `l = ${p.l}, m = ${p.m}, n = ${p.n}`,
     shift: m.Xdef ? formatVector(sub(m.Xdef, m.X), 2, lang) : '—',
     centre: formatVector(add(p.X0, [(p.R[0] + p.S[0] + p.T[0]) / 2, (p.R[1] + p.S[1] + p.T[1]) / 2, (p.R[2] + p.S[2] + p.T[2]) / 2]), 2, lang),
   }),
   partSlots: [
-    'bars-title', 'bars-r', 'bars-s', 'bars-t', 'keys-title', 'keys-help', 'keys-previous', 'keys-next', 'keys-selected',
-    'degree-kept', 'degree-ignored', 'degree-preset', 'degree-none',
+    'bars-title', 'bars-r', 'bars-s', 'bars-t', 'degree-kept-one', 'degree-kept-other', 'degree-ignored-one', 'degree-ignored-other', 'degree-preset', 'degree-none',
   ],
   scene: () => import('./scene'),
   text: { fr: () => import('./text.fr.md'), en: () => import('./text.en.md') },
   viewLabel: {
-    fr: 'Vue 3D : une théière dans une boîte de déformation, la grille de ses points de contrôle reliés par des arêtes, le point choisi en orange, le point sondé et son image déformée. Les points se déplacent à la souris ou au doigt, ou au clavier avec les boutons sous la vue.',
-    en: '3D view: a teapot inside a deformation box, the grid of its control points joined by edges, the selected point in orange, the probe and its deformed image. Points move with the mouse or a finger, or from the keyboard with the buttons below the view.',
+    fr: 'Vue 3D : une théière dans une boîte de déformation, la grille de ses points de contrôle reliés par des arêtes, le point choisi en orange, le point sondé en violet et son image déformée en rose, et sur demande la théière non déformée en fil de fer. Les points se déplacent à la souris ou au doigt, ou au clavier avec l’éditeur sous la vue.',
+    en: '3D view: a teapot inside a deformation box, the grid of its control points joined by edges, the selected point in orange, the probe in violet and its deformed image in pink, and on request the undeformed teapot as a wireframe. Points move with the mouse or a finger, or from the keyboard with the editor below the view.',
   },
 });

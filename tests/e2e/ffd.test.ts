@@ -1,8 +1,10 @@
 // The FFD lesson in a real browser: the shared page contract, then its own checks: without
 // WebGL; a pointer drag of a control point along an axis (constraint=x) moves only its x, and
-// the panels follow; a touch drag; keyboard selection and moves; a P in the URL restores the
-// state; the dense mesh (104k vertices) shows its update time; a degree change says what became
-// of the moved points.
+// the panels follow; a touch drag; the kit's lattice editor (its keys only on its key surface,
+// never Page Up / Page Down, ← → to the steps after a click on its buttons, a point put back at
+// rest); the selection bounded by the degrees; the undeformed object drawn on request; a P in
+// the URL restores the state; the dense mesh (104k vertices) shows its update time; a degree
+// change says what became of the moved points.
 import { afterAll, describe, expect, it } from 'vitest';
 import type { Page } from 'playwright';
 import { PerspectiveCamera, Vector3 } from 'three';
@@ -11,9 +13,13 @@ import { DEFAULT_FRAME, presetMoves } from '../../lessons/ffd/lattice';
 import { defaults } from '../../src/kit/params';
 import type { Vec3 } from '../../src/math/types';
 import { closeBrowser, open, screenshot } from './support';
-import { dataValues, drawn, lessonContract, mainCanvas as canvas, sceneReady, settled } from './lesson-contract';
+import { dataValues, drawn, lessonContract, mainCanvas as canvas, sceneReady, settled, updated } from './lesson-contract';
+import { pixelDifference } from './pixels';
 
 afterAll(closeBrowser);
+
+/** expect.poll with room for a loaded machine (its default waits 1 s). */
+const until = <T>(read: () => T | Promise<T>) => expect.poll(read, { timeout: 20_000 });
 
 const SLOW = 120_000;
 const DEFAULTS = defaults(lesson.params) as unknown as FfdParams;
@@ -47,17 +53,21 @@ async function screenPoint(page: Page, p: Vec3): Promise<{ x: number; y: number 
 }
 
 const pText = (page: Page) => page.inputValue('input[name="P"]');
+const query = (page: Page, name: string) => page.evaluate((n) => new URLSearchParams(location.search).get(n), name);
+const shownStep = (page: Page) => page.getAttribute('.steps__dot[aria-current="step"]', 'data-step');
+const editor = (page: Page) => page.locator('[data-lattice-editor]');
+const surface = (page: Page) => page.locator('[data-lattice-editor] [data-key-surface]');
 
 describe('ffd lesson: what is its own', () => {
   it('without WebGL the formulas, the controls, the bars and a clear message still show', async () => {
     const { page, problems, close } = await open('/lessons/ffd/?lang=en', { noWebGL: true });
-    await expect.poll(() => page.locator('.viewport__message').textContent()).toMatch(/WebGL is not available/);
+    await until(() => page.locator('.viewport__message').textContent()).toMatch(/WebGL is not available/);
     const m = model({});
     expect(await dataValues(page, 'rst')).toBeCloseToArray([...m.rst!], 1e-12);
     expect(await dataValues(page, 'Br')).toBeCloseToArray([...m.weights!.r], 1e-12);
     // the keyboard editor works without the view
-    await page.locator('.ffd-keys [data-action="z+"]').click();
-    await expect.poll(() => pText(page)).toMatch(/(^|;)3,0,3,0,0,0\.1(;|$)/);
+    await editor(page).locator('[data-action="z+"]').click();
+    await until(() => pText(page)).toMatch(/(^|;)3,0,3,0,0,0\.05(;|$)/);
     expect(problems).toEqual([]);
     await close();
   }, SLOW);
@@ -109,22 +119,104 @@ describe('ffd lesson: what is its own', () => {
     await close();
   }, SLOW);
 
-  it('the keyboard selects a point and moves it, and the kit’s step keys stay out of the way', async () => {
+  it('the editor’s keys act on its key surface only: ← → x, ↓ ↑ y, Shift+↑ z, [ ] the point; Page Up / Page Down never move it', async () => {
     const { page, problems, close } = await open('/lessons/ffd/?preset=rest&select=1,1,1&lang=en');
     await sceneReady(page);
-    const step = await page.getAttribute('body', 'data-step').catch(() => null);
-    await page.locator('.ffd-keys [data-action="next"]').focus();
+    await page.locator('.steps__dot[data-step="2"]').click();
+    await until(() => shownStep(page)).toBe('2');
+    await surface(page).focus();
     await page.keyboard.press(']'); // next point: (1,1,2)
-    await expect.poll(() => page.inputValue('input[name="select-z"]')).toBe('2');
-    await page.keyboard.press('ArrowRight'); // x + 0.1
+    await until(() => page.inputValue('input[name="select-z"]')).toBe('2');
+    await page.keyboard.press('ArrowRight'); // x + 0.05
     await page.keyboard.press('ArrowRight');
-    await page.keyboard.press('PageUp'); // z + 0.1
-    await expect.poll(() => pText(page)).toBe('1,1,2,0.2,0,0.1');
-    expect(await page.getAttribute('body', 'data-step').catch(() => null)).toBe(step);
-    expect(await page.locator('.ffd-keys__current').textContent()).toMatch(/P₁₁₂/);
-    const m = model({ preset: 'custom', P: [{ i: 1, j: 1, k: 2, d: [0.2, 0, 0.1] }], select: [1, 1, 2] });
+    await page.keyboard.press('ArrowUp'); // y + 0.05
+    await page.keyboard.press('Shift+ArrowUp'); // z + 0.05
+    await page.keyboard.press('Shift+ArrowUp');
+    await page.keyboard.press('ArrowDown'); // y − 0.05
+    await until(() => pText(page)).toBe('1,1,2,0.1,0,0.1');
+    // the clicker's keys and the kit's are not the editor's: the point stays
+    for (const key of ['PageUp', 'PageDown', ' ']) await page.keyboard.press(key);
+    await updated(page);
+    expect(await pText(page)).toBe('1,1,2,0.1,0,0.1');
+    // the keys moved the point, not the step
+    expect(await shownStep(page)).toBe('2');
+    expect(await editor(page).locator('.lattice-editor__current').textContent()).toMatch(/P₁₁₂, displacement d = \(0\.10, 0, 0\.10\)/);
+    const m = model({ preset: 'custom', P: [{ i: 1, j: 1, k: 2, d: [0.1, 0, 0.1] }], select: [1, 1, 2] });
     expect(await dataValues(page, 'Xdef')).toBeCloseToArray([...m.Xdef!], 1e-12);
     await drawn(page);
+    expect(problems).toEqual([]);
+    await close();
+  }, SLOW);
+
+  it('after a click on an editor button, ← → change the step and leave the point; the buttons move, walk and reset it', async () => {
+    const { page, problems, close } = await open('/lessons/ffd/?P=3,0,3,0,0,0.4;1,1,1,0.2,0,0&select=1,1,1&lang=fr');
+    await sceneReady(page);
+    await page.locator('.steps__dot[data-step="1"]').click();
+    await until(() => shownStep(page)).toBe('1');
+    await editor(page).locator('[data-action="x+"]').click();
+    await until(() => pText(page)).toBe('1,1,1,0.25,0,0;3,0,3,0,0,0.4');
+    await page.keyboard.press('ArrowRight');
+    await until(() => shownStep(page)).toBe('2');
+    await page.keyboard.press('ArrowLeft');
+    await until(() => shownStep(page)).toBe('1');
+    expect(await pText(page)).toBe('1,1,1,0.25,0,0;3,0,3,0,0,0.4');
+    // the point put back at rest, by the button, then by a key on the surface
+    await editor(page).locator('[data-action="reset"]').click();
+    await until(() => pText(page)).toBe('3,0,3,0,0,0.4');
+    await editor(page).locator('[data-action="previous"]').click(); // (1,1,0)
+    await editor(page).locator('[data-action="next"]').click();
+    await editor(page).locator('[data-action="next"]').click(); // (1,1,2)
+    await until(() => page.inputValue('input[name="select-z"]')).toBe('2');
+    await page.locator('input[name="select-x"]').fill('3');
+    await page.locator('input[name="select-y"]').fill('0');
+    await page.locator('input[name="select-z"]').fill('3');
+    await page.locator('input[name="select-z"]').press('Enter');
+    await until(() => page.getAttribute('.lattice-editor__current', 'data-selected')).toBe('3,0,3');
+    await surface(page).focus();
+    await page.keyboard.press('Delete');
+    await until(() => pText(page)).toBe('');
+    expect(await page.isChecked('input[name="preset"][value="rest"]')).toBe(true);
+    // French words in the editor, as printed
+    expect(await editor(page).locator('.lattice-editor__current').textContent()).toMatch(/^Point choisi\u202f: P₃₀₃, déplacement d = \(0 ; 0 ; 0\)$/);
+    expect(await editor(page).locator('[data-action="x+"]').textContent()).toBe('x +0,05');
+    expect(problems).toEqual([]);
+    await close();
+  }, SLOW);
+
+  it('the selection is bounded by the degrees: select=5,5,5 on a 3 × 3 × 3 lattice shows and writes 3,3,3; a lower degree brings it in', async () => {
+    const { page, problems, close } = await open('/lessons/ffd/?select=5,5,5&lang=en');
+    await updated(page);
+    for (const c of ['x', 'y', 'z']) expect(await page.inputValue(`input[name="select-${c}"]`)).toBe('3');
+    await until(() => query(page, 'select')).toBe('3,3,3');
+    expect(await editor(page).locator('.lattice-editor__current').getAttribute('data-selected')).toBe('3,3,3');
+    await page.locator('input[name="select-y"]').fill('5');
+    await page.locator('input[name="select-y"]').press('Enter');
+    await until(() => page.inputValue('input[name="select-y"]')).toBe('3');
+    await page.locator('input[name="m"]').first().fill('2');
+    await until(() => page.inputValue('input[name="select-y"]')).toBe('2');
+    await until(() => query(page, 'select')).toBe('3,2,3');
+    const m = model({ m: 2, select: [3, 2, 3], P: presetMoves('bulge', { ...DEFAULT_FRAME, m: 2 }) });
+    expect(await dataValues(page, 'Pijk')).toBeCloseToArray([...m.selectedPoint], 1e-12);
+    expect(problems).toEqual([]);
+    await close();
+  }, SLOW);
+
+  it('the undeformed object: a toggle, kept in the URL, drawn in the view as a wireframe', async () => {
+    const { page, problems, close } = await open('/lessons/ffd/?lang=en');
+    await sceneReady(page);
+    // the page scrolled to the toggle first, so that the three pictures are taken at one place
+    await page.locator('label[for="param-undeformed-show"]').scrollIntoViewIfNeeded();
+    await drawn(page);
+    const before = await canvas(page).screenshot();
+    await page.locator('label[for="param-undeformed-show"]').click();
+    await until(() => query(page, 'undeformed')).toBe('show');
+    await drawn(page);
+    const after = await canvas(page).screenshot();
+    expect(await pixelDifference(page, before, after), 'share of pixels the wireframe changed').toBeGreaterThan(0.01);
+    await screenshot(page, 'ffd-undeformed');
+    await page.locator('label[for="param-undeformed-hide"]').click();
+    await drawn(page);
+    expect(await pixelDifference(page, before, await canvas(page).screenshot())).toBeLessThan(0.002);
     expect(problems).toEqual([]);
     await close();
   }, SLOW);
@@ -137,9 +229,9 @@ describe('ffd lesson: what is its own', () => {
     const m = model({ preset: 'custom', P: [{ i: 1, j: 1, k: 1, d: [0.2, 0, 0] }, { i: 3, j: 0, k: 3, d: [0, 0, 0.4] }] });
     expect(await dataValues(page, 'Xdef')).toBeCloseToArray([...m.Xdef!], 1e-12);
     await page.locator('input[name="l"]').first().fill('2');
-    await expect.poll(() => page.locator('.ffd-degree-note').textContent()).toMatch(/1 moved points no longer exist \(P₃₀₃\)/);
-    expect(await page.locator('.ffd-degree-note').textContent()).toMatch(/1 moved points keep their displacement/);
-    await expect.poll(() => page.locator('[role="status"]').textContent()).toMatch(/P303/);
+    await until(() => page.locator('.ffd-degree-note').textContent()).toMatch(/one moved point no longer exists \(P₃₀₃\)/);
+    expect(await page.locator('.ffd-degree-note').textContent()).toMatch(/one moved point keeps its displacement/);
+    await until(() => page.locator('[role="status"]').textContent()).toMatch(/One moved point of P \(P303\) does not exist/);
     expect(await pText(page)).toBe('1,1,1,0.2,0,0;3,0,3,0,0,0.4'); // kept in P
     await drawn(page);
     expect(problems).toEqual([]);
@@ -150,7 +242,7 @@ describe('ffd lesson: what is its own', () => {
     const { page, problems, close } = await open('/lessons/ffd/?mesh=dense&lang=fr');
     await sceneReady(page);
     const timing = page.locator('.viewport__timing');
-    await expect.poll(() => timing.isVisible()).toBe(true);
+    await until(() => timing.isVisible()).toBe(true);
     expect(await timing.textContent()).toMatch(/^mise à jour du maillage\u202f: \d+,\d\u00a0ms$/);
     expect(Number(await timing.getAttribute('data-update-ms'))).toBeGreaterThan(0);
     await page.locator('label[for="param-preset-twist"]').click();

@@ -2,15 +2,17 @@
 // products (written here), X_def by a direct triple Bernstein sum with factorials (written here),
 // the mesh normals against central finite differences of the deformation (the Jacobian) and the
 // cofactor rule; property tests with fast-check; the URL's P round trip; derive (presets,
-// degree changes); the presets; the keyboard's actions; the exercises.
+// degree changes, the selection kept within the degrees); the presets; the exercises (every
+// maximum accepted); the counted phrases; the starting camera's framing.
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
+import { PerspectiveCamera, Vector3 } from 'three';
 import lesson, { compute, derive, type FfdModel, type FfdParams } from '../../../lessons/ffd/lesson';
 import {
-  buildLattice, DEFAULT_FRAME, latticeEdges, latticeKey, matchingPreset, moveAt, pointIndex, pointIndices, presetMoves, PRESETS, restPoint,
-  withMove, type Frame, type Move,
+  boxCorners, buildLattice, DEFAULT_FRAME, DEFAULT_PROBE, framingDistance, HOME_CAMERA, latticeEdges, latticeKey, matchingPreset, moveAt, pointIndex,
+  pointIndices, presetMoves, PRESETS, restPoint, withMove, type Frame, type Move,
 } from '../../../lessons/ffd/lattice';
-import { applyKeyAction, degreeChange, KEY_STEP, keyToAction } from '../../../lessons/ffd/parts';
+import { degreeChange } from '../../../lessons/ffd/parts';
 import { controlPoint, deformJacobian, deformPoint, deformPositionsAndNormals } from '../../../src/math/ffd';
 import { cofactor3, transformVec3 } from '../../../src/math/mat3';
 import { add, cross, dot, normalize, scale, sub } from '../../../src/math/vec3';
@@ -101,14 +103,16 @@ describe('ffd lesson compute', () => {
         expect(m.selected).toEqual([Math.min(sel[0], f.l), Math.min(sel[1], f.m), Math.min(sel[2], f.n)]);
         expect(m.selectedWeight!).toBeCloseTo(B(f.l, i, r) * B(f.m, j, s) * B(f.n, k, t), 12);
         expect(m.selectedPoint).toBeCloseToArray(add(restPoint(f, i, j, k), moveAt(moves, i, j, k)), 1e-12);
-        // the heaviest point: the largest product, found by brute force
-        let best = -1, arg: number[] = [];
+        // the heaviest points: every largest product, found by brute force
+        let best = -1;
+        for (let a = 0; a <= f.l; a++) for (let b = 0; b <= f.m; b++) for (let c = 0; c <= f.n; c++) best = Math.max(best, B(f.l, a, r) * B(f.m, b, s) * B(f.n, c, t));
+        const ties: number[][] = [];
         for (let a = 0; a <= f.l; a++) for (let b = 0; b <= f.m; b++) for (let c = 0; c <= f.n; c++) {
-          const x = B(f.l, a, r) * B(f.m, b, s) * B(f.n, c, t);
-          if (x > best + 1e-15) [best, arg] = [x, [a, b, c]];
+          if (B(f.l, a, r) * B(f.m, b, s) * B(f.n, c, t) >= best * (1 - 1e-9)) ties.push([a, b, c]);
         }
-        expect(B(f.l, m.heaviest![0], r) * B(f.m, m.heaviest![1], s) * B(f.n, m.heaviest![2], t)).toBeCloseTo(best, 12);
-        expect(arg.length).toBe(3);
+        expect(m.heaviest).toEqual(ties);
+        // i = ⌊(l+1)r⌋ is one of them (r < 1 here)
+        expect(m.heaviest).toContainEqual([Math.floor((f.l + 1) * r), Math.floor((f.m + 1) * s), Math.floor((f.n + 1) * t)]);
       }),
       { numRuns: 100 },
     );
@@ -138,9 +142,11 @@ describe('ffd lesson compute', () => {
     const m = compute(p);
     expect(m.moves).toEqual([P[0]]);
     expect(m.ignored).toEqual([P[1]]);
-    expect(lesson.status!(m, p)).toEqual({ kind: 'info', slot: 'ignored' });
+    expect(lesson.status!(m, p)).toEqual({ kind: 'info', slot: 'ignored-one' });
     expect(m.Xdef).toBeCloseToArray(slideXdef({ ...DEFAULT_FRAME, l: 2 }, [P[0]!], m.X), 1e-12);
     expect(lesson.live!(m, p, 'en').ignoredList).toBe('P303');
+    const two = params({ preset: 'custom', P: [...P, { i: 2, j: 2, k: 2, d: [0, 0.1, 0] }], l: 1 });
+    expect(lesson.status!(compute(two), two)).toEqual({ kind: 'info', slot: 'ignored-other' });
   });
 
   it('the model is small plain data (the mesh stays in the worker): under 16 KB with every point moved', () => {
@@ -252,8 +258,27 @@ describe('derive: presets and degrees', () => {
     const s = b.store.get();
     expect(s.params.P).toEqual(own);
     expect(s.model.ignored).toEqual([own[1]]);
-    expect(degreeChange({ l: 3, m: 3, n: 3 }, s.params, s.model)!.map((x) => x.slot)).toEqual(['degree-ignored', 'degree-kept']);
+    expect(degreeChange({ l: 3, m: 3, n: 3 }, s.params, s.model)!.map((x) => x.slot)).toEqual(['degree-ignored-one', 'degree-kept-one']);
     expect(degreeChange({ l: 2, m: 3, n: 3 }, s.params, s.model)).toBeNull();
+  });
+
+  it('the selection stays within the degrees: select=5,5,5 on a 3 × 3 × 3 lattice is 3,3,3, in the parameter (the control, the URL) too', () => {
+    const { store, tick } = start('?select=5,5,5');
+    expect(store.get().params.select).toEqual([3, 3, 3]);
+    expect(store.get().model.selected).toEqual([3, 3, 3]);
+    // a lower degree brings the selection in; a higher one leaves it
+    store.setParams({ m: 1 });
+    tick();
+    expect(store.get().params.select).toEqual([3, 1, 3]);
+    store.setParams({ m: 4 });
+    tick();
+    expect(store.get().params.select).toEqual([3, 1, 3]);
+    // typed beyond the degrees: what is used
+    store.setParams({ select: [0, 5, 2] });
+    tick();
+    expect(store.get().params.select).toEqual([0, 4, 2]);
+    const b = start('?l=2&select=5,1,5');
+    expect(b.store.get().params.select).toEqual([2, 1, 3]);
   });
 
   it('P in the URL wins over a preset given with it', () => {
@@ -294,7 +319,7 @@ describe('presets', () => {
   });
 });
 
-describe('the lattice helpers and the keyboard', () => {
+describe('the lattice helpers', () => {
   it('pointIndex is the order of lattice.points; latticeEdges join neighbours only', () => {
     fc.assert(
       fc.property(frameArb, (f) => {
@@ -315,19 +340,6 @@ describe('the lattice helpers and the keyboard', () => {
       { numRuns: 30 },
     );
   });
-
-  it('keys move the selected point by one step, and walk the points in order (wrapping)', () => {
-    expect(['ArrowLeft', 'ArrowRight', 'ArrowDown', 'ArrowUp', 'PageDown', 'PageUp', '[', ']', 'a'].map(keyToAction)).toEqual(['x-', 'x+', 'y-', 'y+', 'z-', 'z+', 'previous', 'next', null]);
-    const p = params({ preset: 'rest', P: [], select: [1, 2, 3] });
-    expect(applyKeyAction('z+', p)).toEqual({ P: [{ i: 1, j: 2, k: 3, d: [0, 0, KEY_STEP] }], select: [1, 2, 3] });
-    const p2 = params({ preset: 'custom', P: [{ i: 1, j: 2, k: 3, d: [0, 0, KEY_STEP] }], select: [1, 2, 3] });
-    expect(applyKeyAction('z-', p2)).toEqual({ P: [], select: [1, 2, 3] });
-    expect(applyKeyAction('next', p)).toEqual({ select: [1, 3, 0] });
-    expect(applyKeyAction('next', params({ select: [3, 3, 3] }))).toEqual({ select: [0, 0, 0] });
-    expect(applyKeyAction('previous', params({ select: [0, 0, 0] }))).toEqual({ select: [3, 3, 3] });
-    // a selection beyond the degrees is the point compute shows (clamped), here P_222 of a 3×3×3 grid
-    expect(applyKeyAction('x+', params({ select: [5, 5, 5], l: 2, m: 2, n: 2, preset: 'rest', P: [] }))).toEqual({ P: [{ i: 2, j: 2, k: 2, d: [KEY_STEP, 0, 0] }], select: [2, 2, 2] });
-  });
 });
 
 describe('exercises: none is met by the defaults or by a preset; each is met where it should be', () => {
@@ -338,6 +350,7 @@ describe('exercises: none is met by the defaults or by a preset; each is met whe
   const presetStates = PRESETS.map((name) => params({ preset: name, P: presetMoves(name, DEFAULT_FRAME) }));
 
   it('not met at the defaults nor with any preset', () => {
+    expect(DEFAULTS.probe).toEqual(DEFAULT_PROBE);
     for (const id of ['centre', 'heaviest', 'lift']) {
       expect(check(id, DEFAULTS), `${id} at the defaults`).toBe(false);
       for (const p of presetStates) expect(check(id, p), `${id} with ${p.preset}`).toBe(false);
@@ -350,10 +363,43 @@ describe('exercises: none is met by the defaults or by a preset; each is met whe
     expect(check('centre', params({ T: [0.8, 0, 1.8], probe: [0, 0, 0.8] }))).toBe(false);
   });
 
-  it('heaviest: selecting the argmax of the weights', () => {
+  it('heaviest: selecting a point of largest weight; at the centre every one of the 8 that tie is right', () => {
     const m = compute(DEFAULTS);
-    expect(check('heaviest', params({ select: [...m.heaviest!] as unknown as Vec3 }))).toBe(true);
-    expect(check('heaviest', params({ select: [0, 0, 0] }))).toBe(false);
+    expect(m.heaviest).toEqual([[0, 0, 0]]);
+    expect(check('heaviest', params({ select: [0, 0, 0] }))).toBe(true);
+    expect(check('heaviest', params({ select: [1, 0, 0] }))).toBe(false);
+    // the probe at the centre: r = s = t = 1/2, B_3,1 = B_3,2 = 0.375 on each axis
+    const centre: Vec3 = [0, 0, 0.8];
+    const c = compute(params({ probe: centre }));
+    expect(c.rst).toBeCloseToArray([0.5, 0.5, 0.5], 1e-12);
+    expect(c.heaviest).toHaveLength(8);
+    for (const i of [1, 2]) for (const j of [1, 2]) for (const k of [1, 2]) {
+      expect(c.heaviest).toContainEqual([i, j, k]);
+      expect(check('heaviest', params({ probe: centre, select: [i, j, k] })), `P${i}${j}${k}`).toBe(true);
+    }
+    for (const sel of [[0, 1, 1], [1, 1, 3], [3, 2, 1]] as Vec3[]) expect(check('heaviest', params({ probe: centre, select: sel }))).toBe(false);
+    expect(lesson.live!(c, params({ probe: centre }), 'en').heaviest).toBe('8 points tie for the heaviest: P111, P112, P121, P122, P211, P212, P221, P222');
+    expect(lesson.live!(m, DEFAULTS, 'fr').heaviest).toBe('le point le plus lourd est P000');
+  });
+
+  it('the text’s figures: B_3,0(0.2) = 0.512 > B_3,1(0.2) = 0.384 although 1/3 is nearer to 0.2 than 0; i = ⌊(n+1)u⌋', () => {
+    expect(B(3, 0, 0.2)).toBeCloseTo(0.512, 12);
+    expect(B(3, 1, 0.2)).toBeCloseTo(0.384, 12);
+    expect(B(3, 1, 0.5)).toBeCloseTo(0.375, 12);
+    fc.assert(fc.property(fc.integer({ min: 1, max: 8 }), fc.double({ min: 0, max: 0.999, noNaN: true }), (n, u) => {
+      const w = Array.from({ length: n + 1 }, (_, i) => B(n, i, u));
+      const top = Math.max(...w);
+      expect(w[Math.floor((n + 1) * u)]!).toBeGreaterThanOrEqual(top * (1 - 1e-12));
+    }));
+  });
+
+  it('linear precision and the partition of unity: Σ B_l,i(r) = 1 and Σ (i/l) B_l,i(r) = r (the rest identity)', () => {
+    fc.assert(fc.property(fc.integer({ min: 1, max: 8 }), fc.double({ min: 0, max: 1, noNaN: true }), (l, r) => {
+      let sum = 0, mean = 0;
+      for (let i = 0; i <= l; i++) [sum, mean] = [sum + B(l, i, r), mean + (i / l) * B(l, i, r)];
+      expect(sum).toBeCloseTo(1, 12);
+      expect(mean).toBeCloseTo(r, 12);
+    }));
   });
 
   it('lift: one point moved by (0, 0, 0.1/w) lifts the probe by 0.1', () => {
@@ -361,5 +407,53 @@ describe('exercises: none is met by the defaults or by a preset; each is met whe
     const dz = Math.round((0.1 / m.selectedWeight!) * 1000) / 1000;
     expect(check('lift', params({ preset: 'custom', P: [{ i: 2, j: 1, k: 2, d: [0, 0, dz] }] }))).toBe(true);
     expect(check('lift', params({ preset: 'custom', P: [{ i: 2, j: 1, k: 2, d: [0, 0, dz * 2] }] }))).toBe(false);
+  });
+});
+
+describe('what the page shows', () => {
+  it('counts are pluralised: « 1 point est déplacé », « aucun n’est ignoré », “1 point is moved”', () => {
+    const one = params({ preset: 'custom', P: [{ i: 1, j: 1, k: 1, d: [0.2, 0, 0] }] });
+    const live = (p: FfdParams, lang: 'fr' | 'en') => lesson.live!(compute(p), p, lang);
+    expect([live(one, 'fr').moved, live(one, 'fr').ignored]).toEqual(['1 point est déplacé', 'aucun n’est ignoré']);
+    expect([live(one, 'en').moved, live(one, 'en').ignored]).toEqual(['1 point is moved', 'none is ignored']);
+    const none = params({ preset: 'rest', P: [] });
+    expect(live(none, 'fr').moved).toBe('aucun point n’est déplacé');
+    expect(live(DEFAULTS, 'en').moved).toBe(`${presetMoves('bulge', DEFAULT_FRAME).length} points are moved`);
+    expect(live(DEFAULTS, 'fr').count).toBe('64 points de contrôle');
+    expect(live(params({ l: 5, m: 5, n: 5 }), 'fr').count).toBe('216 points de contrôle');
+    // the degree notes choose their slot by the count
+    const b = params({ preset: 'custom', P: [{ i: 1, j: 1, k: 1, d: [0.2, 0, 0] }, { i: 3, j: 0, k: 3, d: [0, 0, 0.4] }], l: 2 });
+    expect(degreeChange({ l: 3, m: 3, n: 3 }, b, compute(b))!.map((x) => x.slot)).toEqual(['degree-ignored-one', 'degree-kept-one']);
+  });
+
+  it('the undeformed object: hidden by default, shown with undeformed=show', () => {
+    expect(compute(DEFAULTS).undeformed).toBe(false);
+    expect(compute(params({ undeformed: 'show' })).undeformed).toBe(true);
+    expect(serializeParams(lesson.params, params({ undeformed: 'show' }))).toMatch(/undeformed=show/);
+  });
+
+  it('the starting camera frames the whole lattice (the box and the default bulge’s points beyond it), on a phone’s narrow view as on a wide one', () => {
+    const lattice = buildLattice(DEFAULT_FRAME, presetMoves('bulge', DEFAULT_FRAME)).points;
+    const framed: Vec3[] = [...boxCorners(DEFAULT_FRAME)];
+    for (let q = 0; q < lattice.length; q += 3) framed.push([lattice[q]!, lattice[q + 1]!, lattice[q + 2]!]);
+    for (const aspect of [390 / 292, 16 / 9, 1, 0.6]) {
+      const d = framingDistance(framed, HOME_CAMERA.position, HOME_CAMERA.target, 40, aspect);
+      const back = normalize(sub(HOME_CAMERA.position, HOME_CAMERA.target))!;
+      const camera = new PerspectiveCamera(40, aspect, 0.1, 100);
+      camera.up.set(0, 0, 1);
+      camera.position.set(...add(HOME_CAMERA.target, scale(back, d)));
+      camera.lookAt(...HOME_CAMERA.target);
+      camera.updateMatrixWorld();
+      for (const p of framed) {
+        const v = new Vector3(...p).project(camera);
+        expect(Math.max(Math.abs(v.x), Math.abs(v.y)), `aspect ${aspect}`).toBeLessThanOrEqual(0.92 + 1e-9);
+      }
+      // never nearer than the wide screen's pose
+      expect(d).toBeGreaterThanOrEqual(Math.hypot(...sub(HOME_CAMERA.position, HOME_CAMERA.target)) - 1e-12);
+    }
+    // a phone's square view must move back: the wide pose cuts the bulge's points; a projector's keeps it
+    const wide = Math.hypot(...sub(HOME_CAMERA.position, HOME_CAMERA.target));
+    expect(framingDistance(framed, HOME_CAMERA.position, HOME_CAMERA.target, 40, 1)).toBeGreaterThan(wide + 0.5);
+    expect(framingDistance(framed, HOME_CAMERA.position, HOME_CAMERA.target, 40, 1920 / 700)).toBeCloseTo(wide, 12);
   });
 });
