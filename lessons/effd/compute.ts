@@ -39,10 +39,13 @@ export interface EffdModel {
   readonly inside: boolean;
   readonly Xdef: Vec3;
   readonly Xbox: Vec3;
+  /** Draw the object at rest beside the deformed ones (a faint wireframe in each half). */
+  readonly undeformed: boolean;
 }
 
 export type EffdParams = {
   object: ObjectKind; preset: Preset | 'custom'; amount: number; P: readonly Move[]; select: Vec3; constraint: DragConstraint; probe: Vec3; sum: Sum; mesh: MeshDensity;
+  undeformed: 'hide' | 'show';
 };
 
 export function compute(p: EffdParams): EffdModel {
@@ -64,6 +67,7 @@ export function compute(p: EffdParams): EffdModel {
     Psel, dPsel: [d[3 * h]!, d[3 * h + 1]!, d[3 * h + 2]!],
     probe: X, rst, inside: rst[1] <= 1 && rst[2] >= 0 && rst[2] <= 1,
     Xdef: effdImage(p.sum, l, X), Xbox: boxImage(movedBox(box), X),
+    undeformed: p.undeformed === 'show',
   };
 }
 
@@ -71,7 +75,8 @@ export function compute(p: EffdParams): EffdModel {
 /** The parameters the page opens with (lesson.ts declares them with these defaults). */
 export const DEFAULTS: EffdParams = {
   object: 'vase', preset: DEFAULT_PRESET, amount: DEFAULT_AMOUNT, P: presetMoves(DEFAULT_PRESET, DEFAULT_AMOUNT),
-  select: [0, M, 2], constraint: 'view', probe: [0.75, 0, 1], sum: 'moves', mesh: 'default',
+  // the probe outside the vase (whose radius at mid-height is 0.8), where its dot is seen
+  select: [0, M, 2], constraint: 'view', probe: [1, 0, 1], sum: 'moves', mesh: 'default', undeformed: 'hide',
 };
 
 /** The move of handle (canonical node) i, j, k in the model, or [0, 0, 0]. */

@@ -13,6 +13,8 @@ import { defineLesson } from '../../src/kit/lesson';
 import { choice, length, vec3 } from '../../src/kit/params';
 import { lattice } from '../../src/kit/params/lattice';
 import { formatNumber, formatVector } from '../../src/kit/format';
+import type { Lang } from '../../src/kit/i18n';
+import { plural, type PluralForms } from '../../src/kit/plural';
 import { canonicalMoves, HEIGHT, L, M, N, PRESETS, presetMoves, RADIUS, sameMoves } from './model';
 import { compute, DEFAULTS, type EffdModel, type EffdParams } from './compute';
 import { DRAG_CONSTRAINTS, type DragConstraint } from '../../src/three/drag-constraints';
@@ -22,7 +24,7 @@ export { L, M, N, RADIUS, HEIGHT } from './model';
 export { compute, DEFAULTS, moveOf, type EffdModel, type EffdParams } from './compute';
 
 const OPTIONS_PRESET = [
-  { value: 'none', label: { fr: 'aucun', en: 'none' } },
+  { value: 'none', label: { fr: 'aucun point déplacé', en: 'no point moved' } },
   { value: 'bulge', label: { fr: 'renflement', en: 'bulge' } },
   { value: 'pinch', label: { fr: 'pincement', en: 'pinch' } },
   { value: 'twist', label: { fr: 'torsion', en: 'twist' } },
@@ -35,7 +37,7 @@ export const params = [
     options: [{ value: 'vase', label: { fr: 'vase', en: 'vase' } }, { value: 'cylinder', label: { fr: 'cylindre', en: 'cylinder' } }],
     default: 'vase',
   }),
-  choice('preset', { fr: 'Déformation type', en: 'Preset' }, { options: OPTIONS_PRESET, default: DEFAULTS.preset }),
+  choice('preset', { fr: 'Préréglage', en: 'Preset' }, { options: OPTIONS_PRESET, default: DEFAULTS.preset }),
   length('amount', { fr: 'Intensité a', en: 'Amount a' }, { min: -1, max: 1, step: 0.01, default: DEFAULTS.amount }),
   lattice('P', { fr: 'Points de contrôle déplacés P', en: 'Moved control points P' }, {
     maxIndex: [L, M, N], range: 2, step: 0.001, default: DEFAULTS.P,
@@ -56,8 +58,15 @@ export const params = [
     default: 'moves',
   }),
   choice('mesh', { fr: 'Maillage', en: 'Mesh' }, {
-    options: [{ value: 'default', label: { fr: 'léger', en: 'light' } }, { value: 'dense', label: { fr: 'dense (100 000 sommets)', en: 'dense (100,000 vertices)' } }],
+    options: [{ value: 'default', label: { fr: 'léger', en: 'light' } }, { value: 'dense', label: { fr: 'dense (100\u202f000 sommets)', en: 'dense (100,000 vertices)' } }],
     default: 'default',
+  }),
+  choice('undeformed', { fr: 'Objet non déformé', en: 'Undeformed object' }, {
+    options: [
+      { value: 'hide', label: { fr: 'caché', en: 'hidden' } },
+      { value: 'show', label: { fr: 'montré en fil de fer', en: 'shown as a wireframe' } },
+    ],
+    default: DEFAULTS.undeformed,
   }),
 ] as const;
 
@@ -83,12 +92,25 @@ function derive(changed: ReadonlySet<string>, p: EffdParams): Readonly<Record<st
 
 const nodeName = (n: readonly number[]) => `P${n[0]},${n[1]},${n[2]}`;
 
+/** The counted phrases the text shows live, in each language. */
+const COUNTED: Readonly<Record<'moved' | 'twins', Readonly<Record<Lang, PluralForms>>>> = {
+  moved: {
+    fr: { zero: 'aucun point de contrôle n’est déplacé', one: '{n} point de contrôle est déplacé', other: '{n} points de contrôle sont déplacés' },
+    en: { zero: 'no control point is moved', one: '{n} control point is moved', other: '{n} control points are moved' },
+  },
+  // the selected node and its twins (itself included): alone, or one of n merged nodes
+  twins: {
+    fr: { one: 'n’est fondu avec aucun autre nœud', other: 'est l’un des {n} nœuds fondus en un seul point\u202f: {list}' },
+    en: { one: 'is merged with no other node', other: 'is one of {n} nodes merged into one point: {list}' },
+  },
+};
+
 /** What the scene reads (the probe's parameters, the selected point's panels and its twins stay on the page). */
-export type EffdSceneModel = Pick<EffdModel, 'object' | 'mesh' | 'constraint' | 'sum' | 'moves' | 'handleMoves' | 'boxMoves' | 'select' | 'Xdef' | 'Xbox'>;
+export type EffdSceneModel = Pick<EffdModel, 'object' | 'mesh' | 'constraint' | 'sum' | 'moves' | 'handleMoves' | 'boxMoves' | 'select' | 'Xdef' | 'Xbox' | 'undeformed'>;
 
 export const sceneModel = (m: EffdModel): EffdSceneModel => ({
   object: m.object, mesh: m.mesh, constraint: m.constraint, sum: m.sum, moves: m.moves,
-  handleMoves: m.handleMoves, boxMoves: m.boxMoves, select: m.select, Xdef: m.Xdef, Xbox: m.Xbox,
+  handleMoves: m.handleMoves, boxMoves: m.boxMoves, select: m.select, Xdef: m.Xdef, Xbox: m.Xbox, undeformed: m.undeformed,
 });
 
 export default defineLesson({
@@ -109,38 +131,28 @@ export default defineLesson({
     { name: 'Xbox', kind: 'vector', value: (m) => m.Xbox, formula: 'Xbox', steps: [4] },
   ],
   formulas,
-  prose: ['lattice', 'seam', 'axis', 'sum', 'rest', 'box', 'drag', 'further'],
+  prose: ['lattice', 'seam', 'axis', 'sum', 'ring', 'box', 'drag', 'types', 'tradeoffs', 'further'],
   exercises: [
-    {
-      id: 'lift-top',
-      kind: 'state',
-      // the top centre, the handle of every (i, 0, 3), lifted by 0.3 or more and nothing else moved; one of its nodes selected
-      check: (p, m) => m.moves.length === 1 && m.moves[0]!.i === 0 && m.moves[0]!.j === 0 && m.moves[0]!.k === N
-        && m.moves[0]!.d[2] >= 0.3 - 1e-9 && Math.hypot(m.moves[0]!.d[0], m.moves[0]!.d[1]) <= 0.05 && p.select[1] === 0 && p.select[2] === N,
-    },
-    {
-      id: 'seam-twin',
-      kind: 'state',
-      // P_8,j,k (on the face r = 1) selected and moved outwards (+x at the angle 0) by 0.25 or more, alone
-      check: (p, m) => p.select[0] === L && p.select[1] > 0 && m.moves.length === 1 && m.dPsel[0] >= 0.25 - 1e-9
-        && Math.hypot(m.dPsel[1], m.dPsel[2]) <= 0.05,
-    },
+    // predictions, then a way to try them (in the answer): the top of the axis lifted (a dome, weight (1 − s)² t³)…
+    { id: 'dome', kind: 'choice', options: ['block', 'dome', 'tear'], answer: 'dome' },
+    // …a seam twin pushed (one point under two names: no crack, the move stored under (0, j, k))…
+    { id: 'seam', kind: 'choice', options: ['crack', 'nothing', 'both'], answer: 'both' },
     { id: 'handles', kind: 'choice', options: ['108', '96', '68'], answer: '68' },
-    { id: 'round', kind: 'choice', options: ['seam', 'even', 'opposite'], answer: 'seam' },
+    // …and the amount doubled (X_def − X = Σ B ΔP is linear in the moves)
+    { id: 'double', kind: 'choice', options: ['same', 'double', 'more'], answer: 'double' },
   ],
   live: (m, _p, lang) => ({
     selected: nodeName(m.select),
-    twinCount: String(m.twins.length),
-    twins: m.twins.map(nodeName).join(', '),
-    moved: String(m.moves.length),
+    twinsOf: plural(lang, m.twins.length, COUNTED.twins[lang]).replace('{list}', m.twins.map(nodeName).join(', ')),
+    moved: plural(lang, m.moves.length, COUNTED.moved[lang]),
     gap: formatNumber(Math.hypot(m.Xdef[0] - m.Xbox[0], m.Xdef[1] - m.Xbox[1], m.Xdef[2] - m.Xbox[2]), 2, lang),
     rst: formatVector(m.rst, 2, lang),
   }),
-  partSlots: ['editor-title', 'editor-select', 'editor-move', 'editor-reset', 'editor-keys', 'twins-title'],
+  partSlots: ['twins-title'],
   scene: () => import('./scene'),
   text: { fr: () => import('./text.fr.md'), en: () => import('./text.en.md') },
   viewLabel: {
-    fr: 'Vue 3D en deux moitiés : à gauche, le vase dans la grille cylindrique de l’EFFD, ses points de contrôle et le point choisi avec ses jumeaux ; à droite, le même vase déformé par une grille parallélépipédique 4 × 4 × 4 qui reçoit les mêmes déplacements.',
-    en: '3D view in two halves: on the left, the vase in the EFFD’s cylindrical lattice, its control points and the selected point with its twins; on the right, the same vase deformed by a 4 × 4 × 4 box lattice given the same moves.',
+    fr: 'Vue 3D en deux moitiés : à gauche, le vase dans la grille cylindrique de l’EFFD, ses points de contrôle et le point choisi avec ses jumeaux ; à droite, le même vase déformé par une grille parallélépipédique 4 × 4 × 4 qui reçoit les mêmes déplacements ; sur demande, le vase non déformé en fil de fer dans les deux moitiés.',
+    en: '3D view in two halves: on the left, the vase in the EFFD’s cylindrical lattice, its control points and the selected point with its twins; on the right, the same vase deformed by a 4 × 4 × 4 box lattice given the same moves; on request, the undeformed vase as a wireframe in both halves.',
   },
 });

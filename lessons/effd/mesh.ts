@@ -9,8 +9,8 @@ import { subdividedCylinder, type TriangleMesh } from '../../src/three/geometry'
 import { HEIGHT, type MeshDensity, type ObjectKind } from './model';
 
 const CYLINDER_RADIUS = 0.8;
-/** Divisions (around, up, cap rings): light, and dense (≥ 100,000 vertices). */
-const DIVISIONS: Record<MeshDensity, readonly [number, number, number]> = { default: [64, 48, 8], dense: [360, 272, 8] };
+/** Divisions (around, up, cap rings): light, dense (≥ 100,000 vertices), and the coarse one the rest object's wireframe shows. */
+const DIVISIONS: Record<MeshDensity | 'ghost', readonly [number, number, number]> = { default: [64, 48, 8], dense: [360, 272, 8], ghost: [24, 12, 2] };
 
 /** The vase's radius at height z: a foot, a belly low down, a neck, a flared lip. */
 export function vaseRadius(z: number): number {
@@ -23,7 +23,7 @@ function vaseSlope(z: number): number {
 }
 
 /** The object at rest as flat arrays (positions, unit normals, triangles). */
-export function restObject(object: ObjectKind, density: MeshDensity): TriangleMesh {
+export function restObject(object: ObjectKind, density: MeshDensity | 'ghost'): TriangleMesh {
   const [around, up, rings] = DIVISIONS[density];
   const mesh = subdividedCylinder(CYLINDER_RADIUS, 0, HEIGHT, around, up, rings);
   if (object === 'cylinder') return mesh;

@@ -9,11 +9,16 @@
  * - right, drawn over the main view's right half with its own scene and a camera that copies the
  *   main one: the same object deformed by the 4 × 4 × 4 box lattice given the same moves
  *   (model.ts `boxMoves`), always on the light mesh.
+ * On request (`undeformed`), the object at rest as a faint wireframe in both halves, seen through
+ * the deformed ones. The starting camera stands back far enough for both lattices to fit their
+ * halves, on a phone's narrow canvas too.
  * The meshes live here (in the worker): the model carries only the moves. A drag updates the mesh
  * incrementally (the handle's weights once, then a multiply-add per vertex); anything else
  * evaluates the whole sum again; the time of the last update goes to the page.
  */
-import { DirectionalLight, MeshStandardMaterial, PerspectiveCamera, Scene, DoubleSide, Color } from 'three';
+import {
+  BufferAttribute, BufferGeometry, Color, DirectionalLight, DoubleSide, Mesh, MeshBasicMaterial, MeshStandardMaterial, PerspectiveCamera, Scene,
+} from 'three';
 import { defineScene } from '../../src/runtime/scene';
 import type { Lang } from '../../src/kit/i18n';
 import { createGroundGrid, createLights, createPointMarker } from '../../src/three/markers';
@@ -27,7 +32,8 @@ import {
 } from '../../src/math/effd';
 import { deformPositionsAndNormals } from '../../src/math/ffd';
 import type { Vec3 } from '../../src/math/types';
-import { BOX_DEGREE, L, lattices, M, movedBox, N, REST, type MeshDensity, type Move, type ObjectKind } from './model';
+import { add, normalize, scale, sub } from '../../src/math/vec3';
+import { BOX_DEGREE, framingDistance, HOME_CAMERA, L, lattices, M, movedBox, N, REST, type MeshDensity, type Move, type ObjectKind } from './model';
 import { restObject } from './mesh';
 import type { EffdSceneModel } from './lesson';
 
@@ -72,6 +78,14 @@ const keyOf = (object: ObjectKind, mesh: MeshDensity, sum: string, moves: readon
 const snap = (x: number) => Math.min(P_RANGE, Math.max(-P_RANGE, Math.round(x / P_STEP) * P_STEP)) + 0;
 const roundMove = (x: number) => Math.round(snap(x) * 1000) / 1000 + 0;
 
+/** The object at rest as a faint wireframe (drawn after the deformed object, without the depth test, so it shows through). */
+function createGhost(geometry: BufferGeometry, material: MeshBasicMaterial): Mesh<BufferGeometry, MeshBasicMaterial> {
+  const ghost = new Mesh(geometry, material);
+  ghost.renderOrder = 2;
+  ghost.visible = false;
+  return ghost;
+}
+
 const material = () => new MeshStandardMaterial({ color: OBJECT_COLOR, roughness: 0.5, metalness: 0.05, side: DoubleSide, polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1 });
 
 export const createScene = defineScene<EffdSceneModel>((ctx) => {
@@ -79,7 +93,26 @@ export const createScene = defineScene<EffdSceneModel>((ctx) => {
   const { scene, camera } = viewport;
   // the main picture's target in the middle of the left half: shift the frustum by a quarter of its width
   camera.setViewOffset(1, 1, 0.25, 0, 1, 1);
-  viewport.setHome([5.3, -6.2, 4.5], [0, 0, 0.9]);
+  // The starting pose, further back on a narrow canvas (a phone) so that each lattice fits its
+  // half (half the canvas's width: the aspect the framing uses). The canvas's size may change after
+  // the scene starts (the layout settling, a phone turned): while the camera is still at its home
+  // pose, the pose follows the new shape.
+  const { position: from, target } = HOME_CAMERA;
+  const back = normalize(sub(from, target))!;
+  let framed: Vec3[] = [];
+  for (const x of [-1, 1]) for (const y of [-1, 1]) for (const z of [0, 1]) framed.push([x * 1.2, y * 1.2, z * 2]);
+  let home: { aspect: number; position: Vec3 } | null = null;
+  const frameFor = (width: number, height: number, again = false) => {
+    const aspect = width > 0 && height > 0 ? width / 2 / height : 2 / 3;
+    if (!again && home && Math.abs(home.aspect - aspect) < 1e-3) return;
+    const p = camera.position;
+    // (the orbit control's own update may move it by a rounding: a thousandth of a unit is still home)
+    const atHome = home === null || Math.hypot(p.x - home.position[0], p.y - home.position[1], p.z - home.position[2]) < 1e-3;
+    const position = add(target, scale(back, framingDistance(framed, from, target, camera.fov, aspect)));
+    home = { aspect, position };
+    if (atHome) viewport.setHome(position, target);
+  };
+  frameFor(viewport.size().width, viewport.size().height);
 
   // ---- the box view: its own scene and a camera that follows the main one
   const boxScene = new Scene();
@@ -96,7 +129,9 @@ export const createScene = defineScene<EffdSceneModel>((ctx) => {
   viewport.controls?.addEventListener('change', followMain);
   followMain();
   const boxView: View = { camera: boxCamera, rect: splitRect(1), scene: boxScene };
-  viewport.setViews([viewport.mainView, boxView]);
+  // first a view that draws nothing: its rectangle is asked for with the canvas's size before each frame
+  const sizeWatch: View = { camera, rect: (w, h) => (frameFor(w, h), { x: 0, y: 0, w: 0, h: 0 }) };
+  viewport.setViews([sizeWatch, viewport.mainView, boxView]);
 
   for (const [s, lights, grid] of [[scene, createLights(), createGroundGrid({ size: 6, divisions: 12 })], [boxScene, createLights(), createGroundGrid({ size: 6, divisions: 12 })]] as const) {
     const side = new DirectionalLight('#ffffff', 0.8);
@@ -124,6 +159,24 @@ export const createScene = defineScene<EffdSceneModel>((ctx) => {
   let meshOf: { object: ObjectKind; mesh: MeshDensity } | null = null;
   let boxOf: ObjectKind | null = null;
   let boxKey: string | null = null;
+  // the object at rest, once in each half (one geometry, one material)
+  const ghostMaterial = new MeshBasicMaterial({ color: '#334155', wireframe: true, transparent: true, opacity: 0.18, depthTest: false, depthWrite: false });
+  let ghostOf: ObjectKind | null = null;
+  let ghosts: Mesh<BufferGeometry, MeshBasicMaterial>[] = [];
+  const useGhosts = (object: ObjectKind) => {
+    if (ghostOf === object) return;
+    for (const [g, s] of ghosts.map((g, q) => [g, q === 0 ? scene : boxScene] as const)) s.remove(g);
+    ghosts[0]?.geometry.dispose();
+    // fewer lines than the light mesh: a wireframe of every edge would be a blur
+    const rest = restObject(object, 'ghost');
+    const geometry = new BufferGeometry();
+    geometry.setAttribute('position', new BufferAttribute(rest.positions, 3));
+    geometry.setIndex(new BufferAttribute(rest.indices, 1));
+    ghosts = [createGhost(geometry, ghostMaterial), createGhost(geometry, ghostMaterial)];
+    scene.add(ghosts[0]!);
+    boxScene.add(ghosts[1]!);
+    ghostOf = object;
+  };
   let latest: EffdSceneModel | null = null;
   let editor: LatticeEditor | null = null;
   /** The handle moves the EFFD mesh shows now (a drag changes them before the model comes back). */
@@ -211,8 +264,17 @@ export const createScene = defineScene<EffdSceneModel>((ctx) => {
 
   return {
     update(model) {
+      if (latest === null) {
+        // the first lattices shown are the ones to frame
+        const pts = [...nodePoints(model.handleMoves), ...movedBox(model.boxMoves).points];
+        framed = [...framed];
+        for (let q = 0; q < pts.length; q += 3) framed.push([pts[q]!, pts[q + 1]!, pts[q + 2]!]);
+        frameFor(viewport.size().width, viewport.size().height, true);
+      }
       latest = model;
       rebuild(model);
+      useGhosts(model.object);
+      for (const g of ghosts) g.visible = model.undeformed;
       const key = keyOf(model.object, model.mesh, model.sum, model.moves);
       const redrew = editor!.show(key, nodePoints(model.handleMoves), edges, (sp, sn, op, on) => {
         const l = lattices(model.handleMoves);
@@ -241,6 +303,8 @@ export const createScene = defineScene<EffdSceneModel>((ctx) => {
     setLang,
     dispose() {
       editor?.dispose();
+      ghosts[0]?.geometry.dispose();
+      ghostMaterial.dispose();
       viewport.controls?.removeEventListener('change', followMain);
       for (const id of ['effd', 'box']) ctx.caption(id, null);
     },

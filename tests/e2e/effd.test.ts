@@ -1,7 +1,9 @@
 // The EFFD lesson in a real browser: the shared page contract, then its own checks: the twins
 // panel, a drag of a merged point in the 3D view moving all its twins (one P entry, under the
-// canonical node), the keyboard editor, a URL naming a twin restored canonically, the dense
-// mesh's update time, presenting, and the page without WebGL.
+// canonical node), the kit's lattice editor (keys on its key surface only, a merged twin moved and
+// reset under its canonical node, ← → to the steps after a click on its buttons), the undeformed
+// object drawn on request, a URL naming a twin restored canonically, the dense mesh's update
+// time, presenting, and the page without WebGL.
 import { afterAll, describe, expect, it } from 'vitest';
 import type { Page } from 'playwright';
 import { PerspectiveCamera, Vector3 } from 'three';
@@ -9,10 +11,13 @@ import { compute, DEFAULTS, type EffdParams } from '../../lessons/effd/compute';
 import { presetMoves } from '../../lessons/effd/model';
 import type { Vec3 } from '../../src/math/types';
 import { closeBrowser, open, screenshot } from './support';
-import { pixelStats } from './pixels';
+import { pixelDifference, pixelStats } from './pixels';
 import { dataValues, drawn, lessonContract, mainCanvas as canvas, sceneReady, updated } from './lesson-contract';
 
 afterAll(closeBrowser);
+
+/** expect.poll with room for a loaded machine (its default waits 1 s). */
+const until = <T>(read: () => T | Promise<T>) => expect.poll(read, { timeout: 20_000 });
 
 const model = (p: Partial<EffdParams>) => compute({ ...DEFAULTS, ...p } as EffdParams);
 const vector = async (page: Page, name: string) => (await dataValues(page, name)) as number[];
@@ -46,6 +51,10 @@ async function screenPoint(page: Page, p: Vec3): Promise<{ x: number; y: number 
 }
 
 const twins = async (page: Page) => JSON.parse((await page.getAttribute('[data-matrix="twins"]', 'data-values'))!) as number[][];
+const editor = (page: Page) => page.locator('[data-lattice-editor]');
+const surface = (page: Page) => page.locator('[data-lattice-editor] [data-key-surface]');
+const shownStep = (page: Page) => page.getAttribute('.steps__dot[aria-current="step"]', 'data-step');
+const query = (page: Page, name: string) => page.evaluate((n) => new URLSearchParams(location.search).get(n), name);
 
 describe('effd lesson: what is its own', () => {
   it('the twins panel lists the selected point’s merged nodes: the seam pair, the nine nodes of an axis level', async () => {
@@ -54,7 +63,7 @@ describe('effd lesson: what is its own', () => {
     expect(await twins(page)).toEqual([[0, 2, 2], [8, 2, 2]]);
     await page.locator('input[name="select-y"]').fill('0');
     await page.locator('input[name="select-y"]').press('Enter');
-    await expect.poll(() => twins(page)).toEqual(Array.from({ length: 9 }, (_, i) => [i, 0, 2]));
+    await until(() => twins(page)).toEqual(Array.from({ length: 9 }, (_, i) => [i, 0, 2]));
     expect(await page.locator('[data-matrix="twins"] li').count()).toBe(9);
     expect(problems).toEqual([]);
     await close();
@@ -82,7 +91,7 @@ describe('effd lesson: what is its own', () => {
     // every twin is at the same place: select another twin, same P and same move
     await page.locator('input[name="select-x"]').fill('6');
     await page.locator('input[name="select-x"]').press('Enter');
-    await expect.poll(async () => (await page.locator('input[name="select-x"]').inputValue())).toBe('6');
+    await until(async () => (await page.locator('input[name="select-x"]').inputValue())).toBe('6');
     await updated(page);
     expect(await vector(page, 'dPsel')).toEqual(moved);
     expect(await page.locator('.viewport__timing').getAttribute('data-update-ms')).toMatch(/^\d/);
@@ -90,24 +99,74 @@ describe('effd lesson: what is its own', () => {
     await close();
   });
 
-  it('the editor: keys choose a node and move it; moving a seam twin writes the canonical node', async () => {
-    const { page, problems, close } = await open('/lessons/effd/?preset=none&select=7,2,1&lang=en');
+  it('the editor: keys on its key surface move a seam twin under its canonical node; Delete resets it; [ ] walk the points', async () => {
+    const { page, problems, close } = await open('/lessons/effd/?preset=none&select=8,2,1&lang=en');
     await updated(page);
-    const editor = page.locator('.effd-editor');
-    await editor.focus();
-    await page.keyboard.press('i'); // i + 1: P8,2,1, the seam twin of P0,2,1
-    await expect.poll(() => page.locator('input[name="select-x"]').inputValue()).toBe('8');
+    await page.locator('.steps__dot[data-step="1"]').click();
+    await until(() => shownStep(page)).toBe('1');
     expect(await twins(page)).toEqual([[0, 2, 1], [8, 2, 1]]);
-    for (let n = 0; n < 3; n++) await page.keyboard.press('x');
-    await expect.poll(() => vector(page, 'dPsel')).toEqual([0.15, 0, 0]);
+    await surface(page).focus();
+    for (let n = 0; n < 3; n++) await page.keyboard.press('ArrowRight');
+    await until(() => vector(page, 'dPsel')).toEqual([0.15, 0, 0]);
     await page.waitForFunction(() => decodeURIComponent(location.search).includes('P=0,2,1,0.15,0,0'));
-    await page.keyboard.press('Shift+X');
-    await expect.poll(() => vector(page, 'dPsel')).toEqual([0.1, 0, 0]);
-    // the buttons do the same, and "put it back" resets the point
-    await page.locator('.effd-editor [data-action="reset"]').click();
-    await expect.poll(() => vector(page, 'dPsel')).toEqual([0, 0, 0]);
-    await page.locator('.effd-editor [data-action="move-z+"]').click();
-    await expect.poll(() => vector(page, 'dPsel')).toEqual([0, 0, 0.05]);
+    await page.keyboard.press('Shift+ArrowDown'); // z − 0.05
+    await page.keyboard.press('ArrowUp'); // y + 0.05
+    await until(() => vector(page, 'dPsel')).toEqual([0.15, 0.05, -0.05]);
+    // the clicker's keys are not the editor's, and the editor's were not the step's
+    for (const key of ['PageDown', 'PageUp', ' ']) await page.keyboard.press(key);
+    await updated(page);
+    expect(await vector(page, 'dPsel')).toEqual([0.15, 0.05, -0.05]);
+    expect(await shownStep(page)).toBe('1');
+    expect(await editor(page).locator('.lattice-editor__current').textContent()).toMatch(/P8,2,1, displacement d = \(0\.15, 0\.05, −0\.05\)/);
+    await page.keyboard.press('Backspace');
+    await until(() => vector(page, 'dPsel')).toEqual([0, 0, 0]);
+    await page.waitForFunction(() => !new URLSearchParams(location.search).has('P') || new URLSearchParams(location.search).get('P') === '');
+    // the next point after the seam twin P8,2,1 (the last nodes are twins): back to P0,0,0, an axis point of nine nodes
+    await page.keyboard.press(']');
+    await until(() => twins(page)).toEqual(Array.from({ length: 9 }, (_, i) => [i, 0, 0]));
+    await page.keyboard.press('[');
+    await until(() => page.inputValue('input[name="select-x"]')).toBe('7');
+    expect(await page.inputValue('input[name="select-z"]')).toBe('3');
+    expect(problems).toEqual([]);
+    await close();
+  });
+
+  it('after a click on an editor button, ← → change the step and leave the point; the buttons move and reset it', async () => {
+    const { page, problems, close } = await open('/lessons/effd/?preset=none&select=5,0,3&lang=fr');
+    await updated(page);
+    await page.locator('.steps__dot[data-step="2"]').click();
+    await until(() => shownStep(page)).toBe('2');
+    await editor(page).locator('[data-action="z+"]').click();
+    await until(() => vector(page, 'dPsel')).toEqual([0, 0, 0.05]);
+    await page.waitForFunction(() => decodeURIComponent(location.search).includes('P=0,0,3,0,0,0.05'));
+    await page.keyboard.press('ArrowRight');
+    await until(() => shownStep(page)).toBe('3');
+    await page.keyboard.press('ArrowLeft');
+    await until(() => shownStep(page)).toBe('2');
+    expect(await vector(page, 'dPsel')).toEqual([0, 0, 0.05]);
+    await editor(page).locator('[data-action="reset"]').click();
+    await until(() => vector(page, 'dPsel')).toEqual([0, 0, 0]);
+    expect(await editor(page).locator('[data-action="reset"]').textContent()).toBe('Remettre ce point au repos');
+    expect(await editor(page).locator('.lattice-editor__current').textContent()).toBe('Point choisi\u202f: P5,0,3, déplacement d = (0 ; 0 ; 0)');
+    expect(problems).toEqual([]);
+    await close();
+  });
+
+  it('the undeformed object: a toggle, kept in the URL, drawn in both halves', async () => {
+    const { page, problems, close } = await open('/lessons/effd/?lang=en');
+    await sceneReady(page);
+    await page.addStyleTag({ content: '.viewport__timing { visibility: hidden; }' });
+    await page.locator('label[for="param-undeformed-show"]').scrollIntoViewIfNeeded();
+    await drawn(page);
+    const box = (await canvas(page).boundingBox())!;
+    const half = (x: number) => ({ x, y: box.y + 2, width: Math.floor(box.width / 2) - 4, height: Math.floor(box.height) - 4 });
+    const before = [await page.screenshot({ clip: half(box.x + 2) }), await page.screenshot({ clip: half(box.x + box.width / 2 + 2) })];
+    await page.locator('label[for="param-undeformed-show"]').click();
+    await until(() => query(page, 'undeformed')).toBe('show');
+    await drawn(page);
+    const after = [await page.screenshot({ clip: half(box.x + 2) }), await page.screenshot({ clip: half(box.x + box.width / 2 + 2) })];
+    for (const k of [0, 1]) expect(await pixelDifference(page, before[k]!, after[k]!), `half ${k}`).toBeGreaterThan(0.01);
+    await screenshot(page, 'effd-undeformed');
     expect(problems).toEqual([]);
     await close();
   });
@@ -128,12 +187,12 @@ describe('effd lesson: what is its own', () => {
     const { page, problems, close } = await open('/lessons/effd/?mesh=dense&lang=en');
     await sceneReady(page);
     const timing = page.locator('.viewport__timing');
-    await expect.poll(() => timing.getAttribute('data-update-ms')).toMatch(/^\d/);
+    await until(() => timing.getAttribute('data-update-ms')).toMatch(/^\d/);
     const first = Number(await timing.getAttribute('data-update-ms'));
     expect(first).toBeGreaterThan(0);
-    await page.locator('.effd-editor [data-action="move-x+"]').click();
+    await editor(page).locator('[data-action="x+"]').click();
     await drawn(page);
-    await expect.poll(async () => Number(await timing.getAttribute('data-update-ms'))).not.toBe(first);
+    await until(async () => Number(await timing.getAttribute('data-update-ms'))).not.toBe(first);
     console.log(`effd dense mesh: full update ${first.toFixed(1)} ms, after a move ${(await timing.getAttribute('data-update-ms'))} ms`);
     expect(await timing.textContent()).toMatch(/ms/);
     expect(problems).toEqual([]);
@@ -178,10 +237,10 @@ describe('effd lesson: what is its own', () => {
 
   it('without WebGL the formulas, the editor, the twins and a clear message still show', async () => {
     const { page, problems, close } = await open('/lessons/effd/?preset=none&lang=en', { noWebGL: true });
-    await expect.poll(() => page.locator('.viewport__message').textContent()).toMatch(/WebGL is not available/);
+    await until(() => page.locator('.viewport__message').textContent()).toMatch(/WebGL is not available/);
     expect(await twins(page)).toEqual([[0, 2, 2], [8, 2, 2]]);
-    await page.locator('.effd-editor [data-action="move-y+"]').click();
-    await expect.poll(() => vector(page, 'dPsel')).toEqual([0, 0.05, 0]);
+    await editor(page).locator('[data-action="y+"]').click();
+    await until(() => vector(page, 'dPsel')).toEqual([0, 0.05, 0]);
     expect(problems).toEqual([]);
     await close();
   });

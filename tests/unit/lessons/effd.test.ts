@@ -1,12 +1,17 @@
 // The EFFD lesson's compute against src/math and against sums written out here term by term
 // (the slide's triple Bernstein sum over the 108 nodes, with the merges as the test states them),
 // the box lattice's FFD sum, finite differences of the map, the twins, the P round trip and its
-// canonicalisation through the store, and the exercises (met by built states, by no preset).
+// canonicalisation through the store, the shared editor on this lattice (its order, merged
+// points written canonically), the counted phrases, the text's figures, the exercises, the framing.
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import lesson, { compute, DEFAULTS, moveOf, type EffdParams } from '../../../lessons/effd/lesson';
 import { BOX_DEGREE, canonicalMoves, HANDLES, HEIGHT, L, lattices, M, N, PRESETS, presetMoves, RADIUS, type Move } from '../../../lessons/effd/model';
-import { movedBy, stepSelection } from '../../../lessons/effd/editor';
+import { canonicalOf, HANDLE_NODES } from '../../../lessons/effd/editor';
+import { framingDistance, HOME_CAMERA, movedBox } from '../../../lessons/effd/model';
+import { PerspectiveCamera, Vector3 } from 'three';
+import { vaseRadius } from '../../../lessons/effd/mesh';
+import { applyToMoves, stepNode } from '../../../src/kit/lattice-keys';
 import { cylindricalControlPoint, deformJacobianCylindricalMoves, deformPointCylindrical, deformPointCylindricalMoves } from '../../../src/math/effd';
 import type { Vec3 } from '../../../src/math/types';
 import { createStore } from '../../../src/kit/store';
@@ -275,7 +280,7 @@ describe('effd: P in the URL, canonical', () => {
     tick();
     expect(store.get().params.P).toEqual(presetMoves('twist', -0.5));
     const s = store.get();
-    store.setParams({ P: movedBy(s.model, s.params.P, 2, 1) });
+    store.setParams({ P: applyToMoves(s.params.P, canonicalOf(s.model.select), 'z+') });
     tick();
     expect(store.get().params.preset).toBe('custom');
     store.setParams({ preset: 'none' });
@@ -283,59 +288,179 @@ describe('effd: P in the URL, canonical', () => {
     expect(store.get().params.P).toEqual([]);
   });
 
-  it('the editor: moving a seam twin writes the canonical node; stepping the selection wraps', () => {
+  it('the editor: a move or a reset of a seam twin is stored under the canonical node; [ ] walk the 68 points once each', () => {
     const { store, tick } = start('?preset=none&select=8,2,1');
     const s = store.get();
-    store.setParams({ P: movedBy(s.model, s.params.P, 0, 1) });
+    expect(canonicalOf(s.model.select)).toEqual([0, 2, 1]);
+    store.setParams({ P: applyToMoves(s.params.P, canonicalOf(s.model.select), 'x+') });
     tick();
     expect(store.get().params.P).toEqual([{ i: 0, j: 2, k: 1, d: [0.05, 0, 0] }]);
-    expect(stepSelection([8, 2, 3], 0, 1)).toEqual([0, 2, 3]);
-    expect(stepSelection([0, 0, 0], 2, -1)).toEqual([0, 0, 3]);
+    expect(store.get().model.dPsel).toEqual([0.05, 0, 0]);
+    // a move named under a twin, as a page's pending state could hold it, is canonical once set
+    store.setParams({ P: applyToMoves(store.get().params.P, [5, 0, 3], 'z+') });
+    tick();
+    expect(store.get().params.P).toEqual([{ i: 0, j: 0, k: 3, d: [0, 0, 0.05] }, { i: 0, j: 2, k: 1, d: [0.05, 0, 0] }]);
+    store.setParams({ P: applyToMoves(store.get().params.P, canonicalOf([8, 2, 1]), 'reset') });
+    tick();
+    expect(store.get().params.P).toEqual([{ i: 0, j: 0, k: 3, d: [0, 0, 0.05] }]);
+    // the order: every handle once, canonical, sorted
+    expect(HANDLE_NODES).toHaveLength(HANDLES);
+    expect(new Set(HANDLE_NODES.map(key)).size).toBe(HANDLES);
+    for (const n of HANDLE_NODES) expect(canonical(n[0], n[1], n[2])).toEqual([...n]);
+    expect(HANDLE_NODES.slice(0, 5)).toEqual([[0, 0, 0], [0, 0, 1], [0, 0, 2], [0, 0, 3], [0, 1, 0]]);
+    // a twin not in the list steps from where it stands: after P8,2,1 comes the first point, before it the last
+    expect(stepNode(HANDLE_NODES, [8, 2, 1], 1)).toEqual([0, 0, 0]);
+    expect(stepNode(HANDLE_NODES, [8, 2, 1], -1)).toEqual([7, 2, 3]);
+    expect(stepNode(HANDLE_NODES, [3, 0, 2], 1)).toEqual([3, 1, 0]); // an axis twin (3, 0, 2): after it, (3, 1, 0)
   });
 });
 
-describe('effd exercises', () => {
-  const state = (p: Partial<EffdParams>) => {
-    const params = { ...base, ...p } as EffdParams;
-    return { params, model: compute(params) };
-  };
-  const met = (id: string, s: { params: EffdParams; model: ReturnType<typeof compute> }) => {
+describe('effd exercises and the text’s figures', () => {
+  const choice = (id: string) => {
     const ex = lesson.exercises.find((e) => e.id === id)!;
-    return ex.kind === 'state' && ex.check(s.params, s.model);
+    return ex.kind === 'choice' ? ex : null;
   };
-
-  it('are not met by the defaults nor by any preset, at any amount', () => {
-    const states = [state({})];
-    for (const preset of PRESETS) for (const amount of [-1, -0.5, 0.3, 0.5, 1]) states.push(state({ preset, amount, P: presetMoves(preset, amount) }));
-    for (const s of states) for (const ex of lesson.exercises) if (ex.kind === 'state') expect(ex.check(s.params, s.model), `${ex.id} ${s.params.preset}`).toBe(false);
+  /** A point on the cylinder at (r, s, t). */
+  const at = (r: number, s: number, t: number): Vec3 => [RADIUS * s * Math.cos(2 * Math.PI * r), RADIUS * s * Math.sin(2 * Math.PI * r), HEIGHT * t];
+  const radialPush = (P: readonly Move[], r: number, s: number, t: number) => {
+    const X = at(r, s, t), Y = add(X, tripleSum(moveAt(P), rst(X)));
+    return (Y[0] - X[0]) * Math.cos(2 * Math.PI * r) + (Y[1] - X[1]) * Math.sin(2 * Math.PI * r);
+  };
+  /** Every handle of the outer ring (j = 2, every level) pushed out radially by 0.1. */
+  const ring: Move[] = HANDLE_NODES.filter((n) => n[1] === M).map(([i, j, k]) => {
+    const a = (2 * Math.PI * i) / L;
+    return { i, j, k, d: [0.1 * Math.cos(a), 0.1 * Math.sin(a), 0] };
   });
 
-  it('lift-top: the top axis point lifted alone by 0.3, an axis node at the top selected', () => {
-    expect(met('lift-top', state({ preset: 'custom', select: [3, 0, 3], P: [{ i: 0, j: 0, k: 3, d: [0, 0, 0.3] }] }))).toBe(true);
-    expect(met('lift-top', state({ preset: 'custom', select: [3, 0, 3], P: [{ i: 0, j: 0, k: 3, d: [0, 0, 0.2] }] }))).toBe(false);
-    expect(met('lift-top', state({ preset: 'custom', select: [3, 1, 3], P: [{ i: 0, j: 0, k: 3, d: [0, 0, 0.3] }] }))).toBe(false);
+  it('every exercise is a prediction (a choice), its answer among its options', () => {
+    expect(lesson.exercises.map((e) => [e.id, e.kind])).toEqual([['dome', 'choice'], ['seam', 'choice'], ['handles', 'choice'], ['double', 'choice']]);
+    for (const e of lesson.exercises) if (e.kind === 'choice') expect(e.options).toContain(e.answer);
+    expect(choice('handles')!.answer).toBe(String(HANDLES));
   });
 
-  it('seam-twin: P_8,2,1 selected and pushed along +x by 0.25, alone', () => {
-    expect(met('seam-twin', state({ preset: 'custom', select: [8, 2, 1], P: [{ i: 0, j: 2, k: 1, d: [0.25, 0, 0] }] }))).toBe(true);
-    expect(met('seam-twin', state({ preset: 'custom', select: [0, 2, 1], P: [{ i: 0, j: 2, k: 1, d: [0.25, 0, 0] }] }))).toBe(false);
-    expect(met('seam-twin', state({ preset: 'custom', select: [8, 2, 1], P: [{ i: 0, j: 2, k: 1, d: [0, 0.25, 0] }] }))).toBe(false);
+  it('one ring pushed by 0.1: +0.100 at the seam, +0.053 half a turn away, a crease at the seam (slopes ±0.23); the bulge: 0.225 and 0.119', () => {
+    expect(radialPush(ring, 0, 1, 0.5)).toBeCloseTo(0.1, 12);
+    expect(radialPush(ring, 0.5, 1, 0.5)).toBeCloseTo(0.0531, 4);
+    expect(compute({ ...base, preset: 'custom', P: ring, probe: at(0.5, 1, 0.5) }).Xdef[0]).toBeCloseTo(-RADIUS - 0.0531, 4);
+    // the most at the seam, the least half a turn away, and nowhere the same all round
+    for (const r of [0.1, 0.25, 0.4, 0.6, 0.75, 0.9]) {
+      expect(radialPush(ring, r, 1, 0.5)).toBeLessThan(0.1);
+      expect(radialPush(ring, r, 1, 0.5)).toBeGreaterThan(0.0531);
+    }
+    const e = 1e-6;
+    expect((radialPush(ring, e, 1, 0.5) - radialPush(ring, 0, 1, 0.5)) / e).toBeCloseTo(-0.2343, 3);
+    expect((radialPush(ring, 0, 1, 0.5) - radialPush(ring, 1 - e, 1, 0.5)) / e).toBeCloseTo(0.2343, 3);
+    const bulge = presetMoves('bulge', 0.3);
+    expect(radialPush(bulge, 0, 1, 0.5)).toBeCloseTo(0.225, 12);
+    expect(radialPush(bulge, 0.5, 1, 0.5)).toBeCloseTo(0.1194, 4);
   });
 
-  it('round: with the bulge, the vase swells most at the seam (one Bézier piece around the ring is not the same at every angle)', () => {
-    const m = compute({ ...base, preset: 'bulge', amount: 0.3, P: presetMoves('bulge', 0.3), sum: 'moves' });
-    const push = (deg: number) => {
-      const a = (deg * Math.PI) / 180, X: Vec3 = [0.8 * Math.cos(a), 0.8 * Math.sin(a), 0.75];
-      const Y = add(X, tripleSum(moveAt(m.moves), rst(X)));
-      return Math.hypot(Y[0], Y[1]) - 0.8;
+  it('the slide’s sum at rest brings the wall half a turn from the seam to 0.53 of the radius', () => {
+    const m = compute({ ...base, preset: 'none', P: [], sum: 'slide', probe: [-RADIUS, 0, 1] });
+    expect(-m.Xdef[0] / RADIUS).toBeCloseTo(0.5308, 4);
+  });
+
+  it('dome: the top axis point weighs (1 − s)² t³: lifted by 0.3, the centre rises 0.3, the rim of the top (ρ = 0.55) 0.088', () => {
+    const lift = { ...base, preset: 'custom' as const, P: [{ i: 0, j: 0, k: N, d: [0, 0, 0.3] as Vec3 }] };
+    expect(vaseRadius(HEIGHT)).toBeCloseTo(0.55, 12);
+    expect(compute({ ...lift, probe: [0, 0, HEIGHT] }).Xdef[2] - HEIGHT).toBeCloseTo(0.3, 12);
+    const rim = compute({ ...lift, probe: [0.55, 0, HEIGHT] }).Xdef[2] - HEIGHT;
+    expect(rim).toBeCloseTo(0.3 * (1 - 0.55 / RADIUS) ** 2, 12);
+    expect(rim).toBeCloseTo(0.088, 3);
+    expect((1 - 0.55 / RADIUS) ** 2).toBeCloseTo(0.29, 2);
+    fc.assert(fc.property(probeArb, (X) => {
+      const [, s, t] = rst(X);
+      expect(compute({ ...lift, probe: X }).Xdef[2] - X[2]).toBeCloseTo(0.3 * (1 - s) ** 2 * t ** 3, 12);
+    }));
+    expect(choice('dome')!.answer).toBe('dome');
+  });
+
+  it('seam: pushing P8,2,1 is pushing P0,2,1 (one P entry under (0, 2, 1)): the same surface on both sides of the seam', () => {
+    const a = compute({ ...base, preset: 'custom', P: canonicalMoves([{ i: 8, j: 2, k: 1, d: [0.25, 0, 0] }]), probe: at(0.02, 1, 1 / 3) });
+    expect(a.moves).toEqual([{ i: 0, j: 2, k: 1, d: [0.25, 0, 0] }]);
+    const before = compute({ ...base, preset: 'custom', P: a.moves, probe: at(0.98, 1, 1 / 3) });
+    // mirror images across the seam (the plane y = 0)
+    expect([before.Xdef[0], -before.Xdef[1], before.Xdef[2]]).toBeCloseToArray(a.Xdef, 1e-12);
+    expect(choice('seam')!.answer).toBe('both');
+  });
+
+  it('double: the amount doubled doubles X_def − X (linear in ΔP), exactly (0.15625 → 0.3125 at the starting probe); not with Σ B P', () => {
+    const shift = (amount: number, sum: 'moves' | 'slide', probe: Vec3 = base.probe) => {
+      const m = compute({ ...base, amount, P: presetMoves('bulge', amount), sum, probe });
+      return m.Xdef.map((x, c) => x - probe[c]!);
     };
-    for (const deg of [45, 90, 180, 270]) expect(push(0)).toBeGreaterThan(push(deg) + 0.02);
-    const round = lesson.exercises.find((e) => e.id === 'round')!;
-    expect(round.kind === 'choice' && round.answer).toBe('seam');
+    expect(shift(0.3, 'moves')).toBeCloseToArray([0.15625, 0, 0], 1e-12);
+    expect(shift(0.6, 'moves')).toBeCloseToArray([0.3125, 0, 0], 1e-12);
+    fc.assert(fc.property(fc.integer({ min: 1, max: 500 }), (k) => {
+      const a = k / 1000;
+      expect(shift(2 * a, 'moves')).toBeCloseToArray(shift(a, 'moves').map((x) => 2 * x), 1e-12);
+    }), { numRuns: 20 });
+    // the slide's sum gives the point back at rest on the seam (the starting probe's r = 0), not elsewhere: its gap adds on
+    expect(shift(0.6, 'slide')).toBeCloseToArray(shift(0.3, 'slide').map((x) => 2 * x), 1e-12);
+    const away: Vec3 = [-1, 0, 1];
+    expect(Math.abs(shift(0.6, 'slide', away)[0]! - 2 * shift(0.3, 'slide', away)[0]!)).toBeGreaterThan(0.1);
+    expect(choice('double')!.answer).toBe('double');
+  });
+});
+
+describe('effd: what the page shows', () => {
+  it('counts are pluralised: « n’est fondu avec aucun autre nœud », « l’un des 2 nœuds », « aucun point de contrôle n’est déplacé »', () => {
+    const live = (p: Partial<EffdParams>, lang: 'fr' | 'en') => {
+      const params = { ...base, ...p } as EffdParams;
+      return lesson.live!(compute(params), params, lang);
+    };
+    expect(live({ select: [3, 1, 2] }, 'fr').twinsOf).toBe('n’est fondu avec aucun autre nœud');
+    expect(live({ select: [8, 2, 1] }, 'fr').twinsOf).toBe('est l’un des 2 nœuds fondus en un seul point\u202f: P0,2,1, P8,2,1');
+    expect(live({ select: [8, 2, 1] }, 'en').twinsOf).toBe('is one of 2 nodes merged into one point: P0,2,1, P8,2,1');
+    expect(live({ preset: 'none', P: [] }, 'fr').moved).toBe('aucun point de contrôle n’est déplacé');
+    expect(live({ preset: 'custom', P: [{ i: 0, j: 2, k: 1, d: [0.1, 0, 0] }] }, 'fr').moved).toBe('1 point de contrôle est déplacé');
+    expect(live({}, 'en').moved).toBe(`${presetMoves('bulge', 0.3).length} control points are moved`);
   });
 
-  it('the choice exercises have their answers among their options (68 handles: the count above)', () => {
-    const handles = lesson.exercises.find((e) => e.id === 'handles')!;
-    expect(handles.kind === 'choice' && handles.answer).toBe(String(HANDLES));
+  it('the undeformed object: hidden by default, shown with undeformed=show (the scene reads it)', () => {
+    expect(compute(base).undeformed).toBe(false);
+    const p = { ...base, undeformed: 'show' as const };
+    expect(lesson.sceneModel!(compute(p)).undeformed).toBe(true);
+    expect(serializeParams(lesson.params, p)).toMatch(/undeformed=show/);
+  });
+
+  it('the starting camera: far enough back for each lattice to fit its half of the canvas, on a phone too', () => {
+    const m = compute(base);
+    const nodes = lattices(m.handleMoves).moved.points, boxPoints = movedBox(m.boxMoves).points;
+    const pts = (a: ArrayLike<number>): Vec3[] => Array.from({ length: a.length / 3 }, (_, q) => [a[3 * q]!, a[3 * q + 1]!, a[3 * q + 2]!]);
+    const all = [...pts(nodes), ...pts(boxPoints)];
+    const wide = Math.hypot(...HOME_CAMERA.position.map((x, c) => x - HOME_CAMERA.target[c]!));
+    for (const [w, h] of [[364, 364], [364, 273], [1200, 700], [1920, 1080]] as const) {
+      const d = framingDistance(all, HOME_CAMERA.position, HOME_CAMERA.target, 40, w / 2 / h);
+      expect(d).toBeGreaterThanOrEqual(wide - 1e-12);
+      const back = HOME_CAMERA.position.map((x, c) => x - HOME_CAMERA.target[c]!).map((x) => x / wide);
+      const place = (camera: PerspectiveCamera) => {
+        camera.up.set(0, 0, 1);
+        camera.position.set(...(HOME_CAMERA.target.map((x, c) => x + back[c]! * d) as [number, number, number]));
+        camera.lookAt(...HOME_CAMERA.target);
+        camera.updateMatrixWorld();
+        camera.updateProjectionMatrix();
+        return camera;
+      };
+      // the left half: the whole canvas's frustum shifted by a quarter of its width (scene.ts)
+      const main = new PerspectiveCamera(40, w / h, 0.1, 100);
+      main.setViewOffset(1, 1, 0.25, 0, 1, 1);
+      place(main);
+      for (const p of pts(nodes)) {
+        const v = new Vector3(...p).project(main);
+        expect(v.x, `${w}×${h}`).toBeGreaterThanOrEqual(-1);
+        expect(v.x).toBeLessThanOrEqual(0);
+        expect(Math.abs(v.y)).toBeLessThanOrEqual(1);
+      }
+      // the right half: its own camera at the same pose, the half's aspect
+      const right = place(new PerspectiveCamera(40, w / 2 / h, 0.1, 100));
+      for (const p of pts(boxPoints)) {
+        const v = new Vector3(...p).project(right);
+        expect(Math.max(Math.abs(v.x), Math.abs(v.y)), `${w}×${h}`).toBeLessThanOrEqual(1);
+      }
+    }
+    // a phone's square canvas moves the camera back; a projector's keeps the wide pose
+    expect(framingDistance(all, HOME_CAMERA.position, HOME_CAMERA.target, 40, 182 / 364)).toBeGreaterThan(wide + 1);
+    expect(framingDistance(all, HOME_CAMERA.position, HOME_CAMERA.target, 40, 960 / 1080)).toBeCloseTo(wide, 12);
   });
 });
