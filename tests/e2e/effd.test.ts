@@ -99,7 +99,7 @@ describe('effd lesson: what is its own', () => {
     await close();
   });
 
-  it('the editor: keys on its key surface move a seam twin under its canonical node; Delete resets it; [ ] walk the points', async () => {
+  it('the editor: keys on its key surface move a seam twin under its canonical node; Backspace resets it; [ ] walk the points', async () => {
     const { page, problems, close } = await open('/lessons/effd/?preset=none&select=8,2,1&lang=en');
     await updated(page);
     await page.locator('.steps__dot[data-step="1"]').click();
