@@ -9,6 +9,7 @@
  *
  * Geometry, merges, presets and the box mapping are in model.ts (shared with the scene).
  */
+import { EDITOR_SHORTCUTS } from '../../src/kit/lattice-keys';
 import { defineLesson } from '../../src/kit/lesson';
 import { choice, length, vec3 } from '../../src/kit/params';
 import { lattice } from '../../src/kit/params/lattice';
@@ -148,6 +149,7 @@ export default defineLesson({
     gap: formatNumber(Math.hypot(m.Xdef[0] - m.Xbox[0], m.Xdef[1] - m.Xbox[1], m.Xdef[2] - m.Xbox[2]), 2, lang),
     rst: formatVector(m.rst, 2, lang),
   }),
+  shortcuts: EDITOR_SHORTCUTS,
   partSlots: ['twins-title'],
   scene: () => import('./scene'),
   text: { fr: () => import('./text.fr.md'), en: () => import('./text.en.md') },

@@ -18,7 +18,7 @@ import { choice, integer, vec3 } from '../../src/kit/params';
 import { lattice } from '../../src/kit/params/lattice';
 import { formatNumber, formatVector } from '../../src/kit/format';
 import type { Lang } from '../../src/kit/i18n';
-import { boundSelection, withinDegrees } from '../../src/kit/lattice-keys';
+import { boundSelection, EDITOR_SHORTCUTS, withinDegrees } from '../../src/kit/lattice-keys';
 import { plural, type PluralForms } from '../../src/kit/plural';
 import { DRAG_CONSTRAINTS, type DragConstraint } from '../../src/three/drag-constraints';
 import {
@@ -301,6 +301,7 @@ export default defineLesson({
     shift: m.Xdef ? formatVector(sub(m.Xdef, m.X), 2, lang) : '—',
     centre: formatVector(add(p.X0, [(p.R[0] + p.S[0] + p.T[0]) / 2, (p.R[1] + p.S[1] + p.T[1]) / 2, (p.R[2] + p.S[2] + p.T[2]) / 2]), 2, lang),
   }),
+  shortcuts: EDITOR_SHORTCUTS,
   partSlots: [
     'bars-title', 'bars-r', 'bars-s', 'bars-t', 'degree-kept-one', 'degree-kept-other', 'degree-ignored-one', 'degree-ignored-other', 'degree-preset', 'degree-none',
   ],

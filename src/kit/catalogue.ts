@@ -117,11 +117,12 @@ const entries: readonly CatalogueEntry[] = [
       'Déformations', 'Modèles de Barr', 'Transformation d’échelle', 'Déformation d’échelle (tapering) sur un axe',
       'Déformation, torsion autour d’un axe', 'Problème : calcul de normales après déformation', 'Solution : Jacobien de la déformation',
       'Calcul de la normale au point déformé', 'Calcul de normales après torsion autour de l’axe O_z', 'Matrice des cofacteurs',
+      'Modèles de Barr et Sedeberg',
     ],
     title: { fr: 'Déformations de Barr', en: 'Barr deformations' },
     summary: {
-      fr: 'Effilement et torsion, leur jacobien, et des normales justes grâce à J⁻ᵀ.',
-      en: 'Taper and twist, their Jacobian, and correct normals thanks to J⁻ᵀ.',
+      fr: 'Effilement et torsion, leur matrice jacobienne, et des normales justes grâce à J⁻ᵀ.',
+      en: 'Taper and twist, their Jacobian matrix, and correct normals thanks to J⁻ᵀ.',
     },
   },
   {

@@ -197,3 +197,9 @@ export const EDITOR_KEYS: Readonly<Record<Lang, readonly { readonly keys: string
     { keys: 'Delete, Backspace, 0', does: 'put the point back at rest' },
   ],
 };
+
+/** The editor's keys as lines of a lesson's `?` dialog (LessonSpec.shortcuts): what they do, and while what has the focus. */
+export const EDITOR_SHORTCUTS: Readonly<Record<Lang, readonly string[]>> = {
+  fr: [EDITOR_WORDS.fr.title + ', quand la zone des touches de l’éditeur a le focus :', ...EDITOR_KEYS.fr.map((k) => `${k.keys} : ${k.does}`)],
+  en: [EDITOR_WORDS.en.title + ', while the editor’s key area has the focus:', ...EDITOR_KEYS.en.map((k) => `${k.keys}: ${k.does}`)],
+};

@@ -156,8 +156,8 @@ export interface LessonSpec<S extends readonly ParamSpec[], M, V = M> {
   readonly stepsFollow?: S[number]['name'];
   /** The slots the lesson's page parts read (`ctx.text`), checked in both languages like the kit's. */
   readonly partSlots?: readonly string[];
-  /** Slots of the lesson's text, one line each in the `?` dialog: its editors' own keys. */
-  readonly shortcuts?: readonly string[];
+  /** Lines of the `?` dialog, per language: the keys of the lesson's editors (they act only while the editor has the focus). */
+  readonly shortcuts?: Readonly<Record<Lang, readonly string[]>>;
 
   readonly text: Readonly<Record<Lang, LessonTextLoader>>;
   /** The view's accessible description, per language. */
@@ -181,7 +181,7 @@ export function requiredSlots(spec: LessonSpec<readonly ParamSpec[], unknown>): 
   const slots = ['intro', ...spec.prose, ...spec.steps.map((s) => `step-${s.id}`), ...spec.panels.map((p) => `panel-${p.name}`)];
   if (spec.status) slots.push(...(spec.statusSlots ?? []));
   for (const e of spec.exercises) slots.push(...exerciseSlots(e));
-  slots.push(...(spec.partSlots ?? []), ...(spec.shortcuts ?? []));
+  slots.push(...(spec.partSlots ?? []));
   return slots;
 }
 

@@ -31,6 +31,7 @@ import { showGroups } from './dom/groups';
 import { focusableWhileOverflowing } from './dom/scrollable';
 import { loadMathFontsUsedIn } from './dom/math-fonts';
 import { buildPresenting } from './dom/present';
+import { frenchTypography } from './typography';
 import { listenForKeys } from './dom/keys';
 import { attachHistory } from './dom/history';
 import { h } from './dom/html';
@@ -317,8 +318,9 @@ export async function mountLesson<const S extends readonly ParamSpec[], M, V = M
     L.dialogNote.textContent = strings.shortcutClicker;
     // the lesson's editors' own keys (they act only while the editor has the focus)
     L.dialogLessonTitle.textContent = strings.shortcutLesson;
-    L.dialogLessonTitle.hidden = L.dialogLesson.hidden = !spec.shortcuts?.length;
-    L.dialogLesson.replaceChildren(...(spec.shortcuts ?? []).map((slot) => h('li', {}, wordsOf(text, slot))));
+    const lessonKeys = spec.shortcuts?.[lang] ?? [];
+    L.dialogLessonTitle.hidden = L.dialogLesson.hidden = !lessonKeys.length;
+    L.dialogLesson.replaceChildren(...lessonKeys.map((line) => h('li', {}, lang === 'fr' ? frenchTypography(line) : line)));
     L.drawerButton.textContent = strings.drawerButton;
     L.scrollToggle.textContent = strings.swipeScrolls;
     L.scrollToggle.title = strings.swipeScrollsHelp;

@@ -49,7 +49,10 @@ async function fitProblems(page: Page, present: boolean): Promise<string[]> {
       const walker = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT);
       for (let n = walker.nextNode(); n; n = walker.nextNode()) {
         const e = n.parentElement;
-        if (!n.textContent?.trim() || !e || !shown(e) || e.closest('[aria-hidden="true"], .visually-hidden, .katex-mathml')) continue;
+        if (!n.textContent?.trim() || !e || !shown(e) || e.closest('.visually-hidden, .katex-mathml')) continue;
+        // KaTeX's drawn formula is hidden from screen readers (its MathML speaks), not from the eye: its scripts count
+        const unspoken = e.closest('[aria-hidden="true"]');
+        if (unspoken && !unspoken.classList.contains('katex-html')) continue;
         // an SVG's text is drawn at its font size times the SVG's scale
         const svgScale = e instanceof SVGGraphicsElement ? Math.abs(e.getScreenCTM()?.a ?? 1) : 1;
         const size = parseFloat(getComputedStyle(e).fontSize) * svgScale;
