@@ -34,7 +34,7 @@ export interface KeyPress {
   /** A widget (a grid, a lesson's table) used the key already. */
   readonly handled: boolean;
   readonly focus: KeyFocus;
-  /** The focus was reached from the keyboard (`:focus-visible`), not by a click. */
+  /** The focus was reached from the keyboard (Tab), not by a click. */
   readonly focusVisible: boolean;
   /** The shortcuts dialog is open (it has its own keys). */
   readonly dialogOpen: boolean;

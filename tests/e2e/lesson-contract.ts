@@ -108,6 +108,9 @@ export function lessonContract(c: LessonContract): void {
     it(`moving ${c.control.name} changes ${c.changes.matrix}’s data-values and the picture`, async () => {
       const { page, problems, close } = await open(`${path}?lang=en`);
       await sceneReady(page);
+      // at the last step (End), where a lesson's view draws all it has: the first may show only the frame it starts from
+      await page.keyboard.press('End');
+      await drawn(page);
       const before = await mainCanvas(page).screenshot();
       const valuesBefore = await dataValues(page, c.changes.matrix);
       await page.locator(`input[name="${c.control.name}"]`).first().fill(c.control.value);
@@ -123,7 +126,7 @@ export function lessonContract(c: LessonContract): void {
 
     it('a URL with parameters restores them', async () => {
       const { page, close } = await open(`${path}?${c.restore.query}`);
-      for (const [name, value] of Object.entries(c.restore.inputs)) expect(await page.inputValue(`input[name="${name}"]`), name).toBe(value);
+      for (const [name, value] of Object.entries(c.restore.inputs)) expect(await page.inputValue(`[name="${name}"]`), name).toBe(value);
       if (c.restore.matrix) expect(await dataValues(page, c.restore.matrix.name)).toBeCloseToArray(c.restore.matrix.expected as number[], 1e-12);
       await page.waitForFunction(() => location.search.includes('lang='));
       await close();

@@ -56,9 +56,11 @@ export function buildExercises<P, M>(exercises: readonly ExerciseSpec<P, M>[], i
       options.forEach(({ o, label }) => {
         const span = label.lastElementChild!;
         span.innerHTML = text[`exercise-${ex.id}-${o}`]!;
-        // A typeset option's name for assistive technology: its visible glyphs, not the LaTeX source.
-        const visible = [...span.querySelectorAll('.katex-html')].map((e) => e.textContent).join(' ');
-        label.firstElementChild!.setAttribute('aria-label', (visible || span.textContent || o).replace(/[\u200b\s]+/g, ' ').trim());
+        // An option's name for assistive technology: its words with each formula's visible glyphs (not
+        // the LaTeX source nor the MathML); only the source's spaces collapse, French no-break spaces stay.
+        const named = span.cloneNode(true) as HTMLElement;
+        for (const k of named.querySelectorAll('.katex')) k.replaceWith(k.querySelector('.katex-html')?.textContent ?? '');
+        label.firstElementChild!.setAttribute('aria-label', (named.textContent || o).replace(/[\u200b \t\n\r\f]+/g, ' ').trim());
       });
       refresh();
     };

@@ -36,6 +36,13 @@ export interface KeyState {
 
 /** Listen for the page's keys on `win` (the lesson's window). */
 export function listenForKeys(win: Window, state: KeyState): void {
+  // Whether the focused element got the focus from the keyboard (Tab), not from a click: Space
+  // presses a button a keyboard user reached, and steps after a click on it. (`:focus-visible`
+  // cannot tell: a key pressed after a click makes the clicked button match it.)
+  let pointerAt = -Infinity;
+  let clicked: EventTarget | null = null;
+  win.addEventListener('pointerdown', () => (pointerAt = performance.now()), { capture: true });
+  win.addEventListener('focusin', (e) => (clicked = performance.now() - pointerAt < 1000 ? e.target : null), { capture: true });
   const pressOf = (e: KeyboardEvent): KeyPress => {
     const target = e.target as Element | null;
     return {
@@ -44,7 +51,7 @@ export function listenForKeys(win: Window, state: KeyState): void {
       shift: e.shiftKey,
       handled: e.defaultPrevented,
       focus: keyFocus(target),
-      focusVisible: target instanceof Element && target.matches(':focus-visible'),
+      focusVisible: target !== null && target !== clicked,
       dialogOpen: state.dialogOpen(),
       blanked: state.blanked(),
       presenting: state.presenting(),
