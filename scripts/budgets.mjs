@@ -33,8 +33,11 @@ try {
   for (const path of paths) {
     const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
     const scripts = new Set();
+    // the lesson's text, a JSON file fetched by a two-line module (src/kit/build/vite-plugin.ts): shown apart
+    const texts = new Set();
     page.on('response', (r) => {
       if (r.request().resourceType() === 'script') scripts.add(new URL(r.url()).pathname);
+      else if (new URL(r.url()).pathname.endsWith('.json')) texts.add(new URL(r.url()).pathname);
     });
     await page.goto(new URL(path.slice(1), preview.url).href, { waitUntil: 'networkidle' });
     // a lesson's 3D view starts after its first update: count its scripts once it has drawn
@@ -50,6 +53,8 @@ try {
       raw += file.length;
       gz += gzipSync(file, { level: 9 }).length;
     }
+    let textGz = 0;
+    for (const t of texts) textGz += gzipSync(readFileSync(resolve(dist, t.slice(1))), { level: 9 }).length;
     // One parameter change per frame, 200 times: the first range control driven through its values.
     // Wall time (the `lesson-update` measure) counts whatever else the 2 shared cores run meanwhile
     // (SwiftShader's raster threads, other processes); script time is the main thread's CPU time
@@ -79,7 +84,7 @@ try {
     await page.close();
     let lh = { mobile: null, desktop: null };
     if (!skipLighthouse) lh = await runLighthouse(new URL(path.slice(1), preview.url).href);
-    rows.push({ path, raw, gz, update, lh });
+    rows.push({ path, raw, gz, textGz, update, lh });
     console.error(`measured ${path}`);
   }
 } finally {
@@ -146,12 +151,12 @@ async function runLighthouse(url) {
 const kb = (b) => (b / 1024).toFixed(1);
 const ms = (x) => (x == null ? '—' : x.toFixed(3));
 console.log(`Measured ${new Date().toISOString().slice(0, 10)} on ${process.platform} ${process.arch}, Node ${process.version}, Chromium (SwiftShader, no GPU)\n`);
-console.log(`| page | JS (KB) | JS gzip (KB) | update script time median / p95 / max (ms) | script time, first ${FIRST} changes median / max; p95 of the rest (ms) | update wall time median / p95 / max (ms) | Lighthouse mobile perf / a11y | desktop perf / a11y |`);
-console.log('| --- | ---: | ---: | --- | --- | --- | --- | --- |');
+console.log(`| page | JS (KB) | JS gzip (KB) | text JSON gzip (KB) | update script time median / p95 / max (ms) | script time, first ${FIRST} changes median / max; p95 of the rest (ms) | update wall time median / p95 / max (ms) | Lighthouse mobile perf / a11y | desktop perf / a11y |`);
+console.log('| --- | ---: | ---: | ---: | --- | --- | --- | --- | --- |');
 for (const r of rows) {
   const q = (x) => (x && x.n ? `${ms(x.median)} / ${ms(x.p95)} / ${ms(x.max)} (n=${x.n})` : '—');
   const m = r.lh.mobile ? `${r.lh.mobile.performance} / ${r.lh.mobile.accessibility}` : '—';
   const d = r.lh.desktop ? `${r.lh.desktop.performance} / ${r.lh.desktop.accessibility}` : '—';
   const split = r.update?.first?.n ? `${ms(r.update.first.median)} / ${ms(r.update.first.max)}; ${ms(r.update.after.p95)}` : '—';
-  console.log(`| \`${r.path}\` | ${kb(r.raw)} | ${kb(r.gz)} | ${q(r.update?.cpu)} | ${split} | ${q(r.update?.wall)} | ${m} | ${d} |`);
+  console.log(`| \`${r.path}\` | ${kb(r.raw)} | ${kb(r.gz)} | ${kb(r.textGz)} | ${q(r.update?.cpu)} | ${split} | ${q(r.update?.wall)} | ${m} | ${d} |`);
 }

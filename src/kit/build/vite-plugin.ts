@@ -1,11 +1,15 @@
 /**
  * Vite plugin: build-time typesetting for lessons.
- * - `import fr from './text.fr.md'` → `{ slots: Record<id, html> }` (see markdown.ts);
+ * - `import fr from './text.fr.md'` → `{ slots: Record<id, html> }` (see markdown.ts). In a build the
+ *   slots are a JSON file of their own, fetched by a two-line module: a lesson's text is data, not
+ *   code, and the page's JavaScript (its budget, DESIGN.md "Budgets") is what the browser parses
+ *   and compiles; JSON is parsed far faster. In the dev server and the tests, the module holds them;
  * - `import formulas from './formulas.ts?tex'` → the module's default export (plain data, no
  *   imports) with every `{ tex }` → `{ html }` and every `{ matrix: string[][] }` → `{ html, rows, cols }`.
  * Both ship KaTeX's HTML as `shippedKatex` trims it (the TeX annotation dropped, the MathML kept).
  */
 import { readFileSync } from 'node:fs';
+import { basename, dirname } from 'node:path';
 import ts from 'typescript';
 import type { Plugin } from 'vite';
 import { parseLessonText, shippedKatex, tex, texMatrix } from './markdown.ts';
@@ -35,16 +39,28 @@ function typeset(value: unknown, where: string): unknown {
 }
 
 export function lessonText(): Plugin {
+  let build = false;
   return {
     name: 'lesson-text',
     enforce: 'pre',
+    configResolved(config) {
+      build = config.command === 'build' && !config.build.ssr;
+    },
     async load(id) {
       const [file, query] = id.split('?');
       if (!file) return null;
       if (file.endsWith('.md') && query === undefined) {
         this.addWatchFile(file);
         const slots = Object.fromEntries(Object.entries(parseLessonText(readFileSync(file, 'utf8'), file)).map(([id, html]) => [id, shippedKatex(html)]));
-        return { code: `export default ${JSON.stringify({ slots })};`, map: null };
+        if (!build) return { code: `export default ${JSON.stringify({ slots })};`, map: null };
+        // lessons/<slug>/text.<lang>.md → assets/<slug>-text.<lang>-<hash>.json
+        const name = `${basename(dirname(file))}-${basename(file).replace(/\.md$/, '.json')}`;
+        const ref = this.emitFile({ type: 'asset', name, source: JSON.stringify({ slots }) });
+        const url = `import.meta.ROLLUP_FILE_URL_${ref}`;
+        return {
+          code: `const r = await fetch(${url});\nif (!r.ok) throw new Error(\`\${${url}}: HTTP \${r.status}\`);\nexport default await r.json();`,
+          map: null,
+        };
       }
       if (query === 'tex') {
         this.addWatchFile(file);
