@@ -239,20 +239,26 @@ const pointName = (ijk: readonly number[]): string => `P${ijk.join('')}`;
 
 export const near = (a: number, b: number, eps: number): boolean => Math.abs(a - b) <= eps;
 
+/** The steps, in order: a panel or a figure names the step that explains it by its id. */
+export const STEPS = [{ id: 'box' }, { id: 'rst' }, { id: 'grid' }, { id: 'bernstein' }, { id: 'sum' }, { id: 'normals' }] as const;
+export const stepOf = (id: (typeof STEPS)[number]['id']): number => STEPS.findIndex((s) => s.id === id);
+/** The step whose text names the Bernstein bars (parts.ts shows them there while presenting). */
+export const BERNSTEIN_STEP = stepOf('bernstein');
+
 export default defineLesson({
   slug: 'ffd',
   params,
-  steps: [{ id: 'box' }, { id: 'rst' }, { id: 'grid' }, { id: 'bernstein' }, { id: 'sum' }, { id: 'normals' }],
+  steps: STEPS,
   compute,
   derive,
   status,
   statusSlots: ['coplanar', 'outside', 'ignored-one', 'ignored-other'],
   degenerateScene: 'last-valid',
   panels: [
-    { name: 'rst', kind: 'vector', value: (m) => m.rst, formula: 'rst', steps: [1] },
-    { name: 'Pijk', kind: 'vector', value: (m) => m.selectedPoint, formula: 'Pijk', steps: [2] },
-    { name: 'w', kind: 'scalar', value: (m) => m.selectedWeight, formula: 'w', steps: [3] },
-    { name: 'Xdef', kind: 'vector', value: (m) => m.Xdef, formula: 'Xdef', steps: [4] },
+    { name: 'rst', kind: 'vector', value: (m) => m.rst, formula: 'rst', steps: [stepOf('rst')] },
+    { name: 'Pijk', kind: 'vector', value: (m) => m.selectedPoint, formula: 'Pijk', steps: [stepOf('grid')] },
+    { name: 'w', kind: 'scalar', value: (m) => m.selectedWeight, formula: 'w', steps: [stepOf('bernstein')] },
+    { name: 'Xdef', kind: 'vector', value: (m) => m.Xdef, formula: 'Xdef', steps: [stepOf('sum')] },
   ],
   formulas,
   prose: ['box', 'rst', 'grid', 'bernstein', 'sum', 'editing', 'degrees', 'tradeoffs', 'normals', 'speed'],

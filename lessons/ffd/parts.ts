@@ -2,6 +2,7 @@
  * The FFD lesson's page parts (main-thread DOM, given the store by the kit):
  * - `bernsteinBars`: the probe's Bernstein weights B_l,i(r), B_m,j(s), B_n,k(t) as three rows of
  *   bars (data-matrix "Br", "Bs", "Bt" with their data-values), the selected point's bars marked;
+ *   under the panel rst, and presenting a figure of the step that explains them;
  * - `pointEditor`: the kit's lattice editor (src/kit/dom/lattice-editor.ts, the same as EFFD's)
  *   on this lattice: every node of the box, in (i, j, k) order;
  * - `degreeNote`: when a degree changes, what became of the moved points (kept, or beyond the
@@ -15,7 +16,7 @@ import { boxNodes, type LatticeNode } from '../../src/kit/lattice-keys';
 import { formatNumber } from '../../src/kit/format';
 import type { Lang } from '../../src/kit/i18n';
 import { pluralCategory } from '../../src/kit/plural';
-import type { FfdModel, FfdParams } from './lesson';
+import { BERNSTEIN_STEP, type FfdModel, type FfdParams } from './lesson';
 
 type Ctx = PageContext<FfdModel, FfdParams>;
 
@@ -33,7 +34,8 @@ export const bernsteinBars: PagePart<FfdModel, FfdParams> = (ctx: Ctx) => {
     return { axis, label, bars, row: h('div', { class: 'ffd-bars__row' }, label, bars) };
   });
   const element = h('section', { class: 'ffd-bars', 'aria-labelledby': 'ffd-bars-title' }, title, ...rows.map((r) => r.row));
-  ctx.place(element, { afterPanel: 'rst' });
+  // under the (r, s, t) panel (the prose says so); presenting, a figure of the weights' step, whose text names the bars
+  ctx.place(element, { afterPanel: 'rst' }, { steps: [BERNSTEIN_STEP] });
   let lang = ctx.lang;
 
   // what the bars were drawn from: a change that moves none of it (a step, the mesh) draws nothing
@@ -51,7 +53,7 @@ export const bernsteinBars: PagePart<FfdModel, FfdParams> = (ctx: Ctx) => {
       const d = degree[row.axis];
       const w = m.weights ? m.weights[row.axis] : null;
       const at = u ? formatNumber(u[row.axis], 2, lang) : '—';
-      setText(row.label, `${ctx.words(`bars-${row.axis}`)} B${sub(`${d}`)},${index[row.axis]}(${row.axis} = ${at})`);
+      setText(row.label, `${ctx.words(`bars-${row.axis}`)} B${sub(`${d}`)},${index[row.axis]}(${row.axis}\u00a0=\u00a0${at})`);
       setAttr(row.bars, 'data-values', JSON.stringify(w ?? null));
       setAttr(row.bars, 'aria-label', w ? w.map((x, q) => `B${sub(`${d},${q}`)} = ${formatNumber(x, 2, lang)}`).join(', ') : '—');
       const count = d + 1;

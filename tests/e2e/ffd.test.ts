@@ -4,11 +4,11 @@
 // never Page Up / Page Down, ← → to the steps after a click on its buttons, a point put back at
 // rest); the selection bounded by the degrees; the undeformed object drawn on request; a P in
 // the URL restores the state; the dense mesh (104k vertices) shows its update time; a degree
-// change says what became of the moved points.
+// change says what became of the moved points; presenting, the Bernstein bars at the weights’ step.
 import { afterAll, describe, expect, it } from 'vitest';
 import type { Page } from 'playwright';
 import { PerspectiveCamera, Vector3 } from 'three';
-import lesson, { compute, type FfdParams } from '../../lessons/ffd/lesson';
+import lesson, { BERNSTEIN_STEP, compute, type FfdParams } from '../../lessons/ffd/lesson';
 import { DEFAULT_FRAME, presetMoves } from '../../lessons/ffd/lattice';
 import { defaults } from '../../src/kit/params';
 import type { Vec3 } from '../../src/math/types';
@@ -177,7 +177,7 @@ describe('ffd lesson: what is its own', () => {
     await until(() => pText(page)).toBe('');
     expect(await page.isChecked('input[name="preset"][value="rest"]')).toBe(true);
     // French words in the editor, as printed
-    expect(await editor(page).locator('.lattice-editor__current').textContent()).toMatch(/^Point choisi\u202f: P₃₀₃, déplacement d = \(0 ; 0 ; 0\)$/);
+    expect(await editor(page).locator('.lattice-editor__current').textContent()).toMatch(/^Point choisi\u202f: P₃₀₃, déplacement d = \(0\u202f; 0\u202f; 0\)$/);
     expect(await editor(page).locator('[data-action="x+"]').textContent()).toBe('x +0,05');
     expect(problems).toEqual([]);
     await close();
@@ -236,6 +236,30 @@ describe('ffd lesson: what is its own', () => {
     await drawn(page);
     expect(problems).toEqual([]);
     await close();
+  }, SLOW);
+
+  it('presenting, the Bernstein bars are a figure of the weights’ step: beside the view at that step only, whole, in the window', async () => {
+    for (const size of [{ width: 1280, height: 720 }, { width: 1024, height: 768 }]) {
+      const { page, problems, close } = await open('/lessons/ffd/?present=1&lang=en&step=0', size);
+      await sceneReady(page);
+      const bars = page.locator('.ffd-bars');
+      for (let k = 0; k < lesson.steps.length; k++) {
+        if (k > 0) await page.keyboard.press('PageDown');
+        await until(() => shownStep(page)).toBe(String(k));
+        expect(await bars.isVisible(), `the bars at step ${k + 1}`).toBe(k === BERNSTEIN_STEP);
+        if (k !== BERNSTEIN_STEP) continue;
+        // in the side column with the weight's panel, after it, all of them in the window
+        expect(await bars.evaluate((e) => e.parentElement?.classList.contains('lesson__side'))).toBe(true);
+        const [w, b] = [(await page.locator('#panel-w').boundingBox())!, (await bars.boundingBox())!];
+        expect(b.y).toBeGreaterThanOrEqual(w.y + w.height);
+        expect(b.y + b.height, 'the bars above the window’s bottom').toBeLessThanOrEqual(size.height);
+        expect(b.x + b.width, 'the bars inside the window').toBeLessThanOrEqual(size.width);
+        const m = model({});
+        expect(await dataValues(page, 'Bt')).toBeCloseToArray([...m.weights!.t], 1e-12);
+      }
+      expect(problems).toEqual([]);
+      await close();
+    }
   }, SLOW);
 
   it('the dense mesh (over 100k vertices) deforms and shows its update time', async () => {
