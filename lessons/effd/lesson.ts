@@ -114,10 +114,14 @@ export const sceneModel = (m: EffdModel): EffdSceneModel => ({
   handleMoves: m.handleMoves, boxMoves: m.boxMoves, select: m.select, Xdef: m.Xdef, Xbox: m.Xbox, undeformed: m.undeformed,
 });
 
+/** The steps, in order: a panel names the steps that explain it by their ids. */
+export const STEPS = [{ id: 'lattice' }, { id: 'seam' }, { id: 'axis' }, { id: 'sum' }, { id: 'box' }] as const;
+export const stepOf = (id: (typeof STEPS)[number]['id']): number => STEPS.findIndex((s) => s.id === id);
+
 export default defineLesson({
   slug: 'effd',
   params,
-  steps: [{ id: 'lattice' }, { id: 'seam' }, { id: 'axis' }, { id: 'sum' }, { id: 'box' }],
+  steps: STEPS,
   compute,
   sceneModel,
   derive,
@@ -125,11 +129,12 @@ export default defineLesson({
   status: (m) => (m.inside ? null : { kind: 'info', slot: 'probe-outside' }),
   statusSlots: ['probe-outside'],
   panels: [
-    { name: 'rst', kind: 'vector', value: (m) => m.rst, formula: 'rst', steps: [0] },
-    { name: 'Psel', kind: 'vector', value: (m) => m.Psel, formula: 'Psel', steps: [1, 2] },
-    { name: 'dPsel', kind: 'vector', value: (m) => m.dPsel, formula: 'dPsel', steps: [1, 2] },
-    { name: 'Xdef', kind: 'vector', value: (m) => m.Xdef, formula: 'Xdef', steps: [3] },
-    { name: 'Xbox', kind: 'vector', value: (m) => m.Xbox, formula: 'Xbox', steps: [4] },
+    { name: 'rst', kind: 'vector', value: (m) => m.rst, formula: 'rst', steps: [stepOf('lattice')] },
+    { name: 'Psel', kind: 'vector', value: (m) => m.Psel, formula: 'Psel', steps: [stepOf('seam'), stepOf('axis')] },
+    { name: 'dPsel', kind: 'vector', value: (m) => m.dPsel, formula: 'dPsel', steps: [stepOf('seam'), stepOf('axis')] },
+    // at the box step too: the two probes together, EFFD's and the box lattice's, to compare
+    { name: 'Xdef', kind: 'vector', value: (m) => m.Xdef, formula: 'Xdef', steps: [stepOf('sum'), stepOf('box')] },
+    { name: 'Xbox', kind: 'vector', value: (m) => m.Xbox, formula: 'Xbox', steps: [stepOf('box')] },
   ],
   formulas,
   prose: ['lattice', 'seam', 'axis', 'sum', 'ring', 'box', 'drag', 'types', 'tradeoffs', 'further'],
@@ -154,7 +159,7 @@ export default defineLesson({
   scene: () => import('./scene'),
   text: { fr: () => import('./text.fr.md'), en: () => import('./text.en.md') },
   viewLabel: {
-    fr: 'Vue 3D en deux moitiés : à gauche, le vase dans la grille cylindrique de l’EFFD, ses points de contrôle et le point choisi avec ses jumeaux ; à droite, le même vase déformé par une grille parallélépipédique 4 × 4 × 4 qui reçoit les mêmes déplacements ; sur demande, le vase non déformé en fil de fer dans les deux moitiés.',
-    en: '3D view in two halves: on the left, the vase in the EFFD’s cylindrical lattice, its control points and the selected point with its twins; on the right, the same vase deformed by a 4 × 4 × 4 box lattice given the same moves; on request, the undeformed vase as a wireframe in both halves.',
+    fr: 'Vue 3D en deux moitiés (côte à côte, ou l’une au-dessus de l’autre quand la vue est plus haute que large) : à gauche (en haut), le vase dans la grille cylindrique de l’EFFD, ses points de contrôle et le point choisi avec ses jumeaux ; à droite (en bas), le même vase déformé par une grille parallélépipédique 4 × 4 × 4 qui reçoit les mêmes déplacements ; sur demande, le vase non déformé en fil de fer dans les deux moitiés.',
+    en: '3D view in two halves (side by side, or one above the other when the view is taller than wide): on the left (top), the vase in the EFFD’s cylindrical lattice, its control points and the selected point with its twins; on the right (bottom), the same vase deformed by a 4 × 4 × 4 box lattice given the same moves; on request, the undeformed vase as a wireframe in both halves.',
   },
 });

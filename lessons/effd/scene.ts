@@ -1,13 +1,14 @@
 /**
  * The EFFD lesson's 3D view: one canvas, the same object twice, side by side (as in the barr
- * lesson), seen from the same orbiting camera:
- * - left, the main view: the object deformed by EFFD inside its cylindrical lattice, whose
+ * lesson; stacked when the canvas is taller than wide, as presenting on a 4:3 screen), seen from
+ * the same orbiting camera:
+ * - left (top), the main view: the object deformed by EFFD inside its cylindrical lattice, whose
  *   control points can be dragged (src/three/lattice-editor.ts). Every NODE (i, j, k) is a dot, so
  *   that merged nodes (twins) are dots of their own that sit together, are highlighted together,
  *   and move together while one of them is dragged. The main camera's picture is shifted (a view
- *   offset) so that its target sits in the middle of the left half;
- * - right, drawn over the main view's right half with its own scene and a camera that copies the
- *   main one: the same object deformed by the 4 × 4 × 4 box lattice given the same moves
+ *   offset) so that its target sits in the middle of its half;
+ * - right (bottom), drawn over the main view's other half with its own scene and a camera that
+ *   copies the main one: the same object deformed by the 4 × 4 × 4 box lattice given the same moves
  *   (model.ts `boxMoves`), always on the light mesh.
  * On request (`undeformed`), the object at rest as a faint wireframe in both halves, seen through
  * the deformed ones. The starting camera stands back far enough for both lattices to fit their
@@ -91,30 +92,26 @@ const material = () => new MeshStandardMaterial({ color: OBJECT_COLOR, roughness
 export const createScene = defineScene<EffdSceneModel>((ctx) => {
   const { viewport } = ctx;
   const { scene, camera } = viewport;
-  // the main picture's target in the middle of the left half: shift the frustum by a quarter of its width
-  camera.setViewOffset(1, 1, 0.25, 0, 1, 1);
-  // The starting pose, further back on a narrow canvas (a phone) so that each lattice fits its
-  // half (half the canvas's width: the aspect the framing uses). The canvas's size may change after
-  // the scene starts (the layout settling, a phone turned): while the camera is still at its home
-  // pose, the pose follows the new shape.
-  const { position: from, target } = HOME_CAMERA;
-  const back = normalize(sub(from, target))!;
-  let framed: Vec3[] = [];
-  for (const x of [-1, 1]) for (const y of [-1, 1]) for (const z of [0, 1]) framed.push([x * 1.2, y * 1.2, z * 2]);
-  let home: { aspect: number; position: Vec3 } | null = null;
-  const frameFor = (width: number, height: number, again = false) => {
-    const aspect = width > 0 && height > 0 ? width / 2 / height : 2 / 3;
-    if (!again && home && Math.abs(home.aspect - aspect) < 1e-3) return;
-    const p = camera.position;
-    // (the orbit control's own update may move it by a rounding: a thousandth of a unit is still home)
-    const atHome = home === null || Math.hypot(p.x - home.position[0], p.y - home.position[1], p.z - home.position[2]) < 1e-3;
-    const position = add(target, scale(back, framingDistance(framed, from, target, camera.fov, aspect)));
-    home = { aspect, position };
-    if (atHome) viewport.setHome(position, target);
+  // ---- the two halves: side by side while the canvas is at least as wide as tall (splitRect's
+  // rule), stacked, the EFFD one on top, when it is taller (presenting on a 4:3 screen). The main
+  // picture's target sits in the middle of its half: its frustum is shifted by a quarter of the
+  // canvas's width, or of its height when stacked (a view offset: picking still uses the whole
+  // canvas). The box camera sees what one half of the main camera sees: its field, or half of it
+  // when stacked (a half is then half as tall as the main frustum).
+  let stacked: boolean | null = null;
+  let lang = ctx.lang;
+  const showCaptions = () => {
+    const more = stacked ? ' effd-caption--stacked' : '';
+    ctx.caption('effd', { text: CAPTIONS[lang].effd, className: `effd-caption effd-caption--effd${more}` });
+    ctx.caption('box', { text: CAPTIONS[lang].box, className: `effd-caption effd-caption--box${more}` });
   };
-  frameFor(viewport.size().width, viewport.size().height);
+  const setLang = (next: Lang) => {
+    lang = next;
+    showCaptions();
+  };
+  /** The vertical field (degrees) one half of the view shows. */
+  const halfField = () => (stacked ? (2 * Math.atan(Math.tan((camera.fov * Math.PI) / 360) / 2) * 180) / Math.PI : camera.fov);
 
-  // ---- the box view: its own scene and a camera that follows the main one
   const boxScene = new Scene();
   boxScene.background = new Color(VIEWPORT_BACKGROUND);
   const boxCamera = new PerspectiveCamera(camera.fov, 1, camera.near, camera.far);
@@ -122,10 +119,41 @@ export const createScene = defineScene<EffdSceneModel>((ctx) => {
   const followMain = () => {
     boxCamera.position.copy(camera.position);
     boxCamera.quaternion.copy(camera.quaternion);
-    boxCamera.fov = camera.fov;
+    boxCamera.fov = halfField();
     boxCamera.zoom = camera.zoom;
     boxCamera.updateProjectionMatrix();
   };
+  const arrange = (width: number, height: number) => {
+    const next = height > width;
+    if (next === stacked) return;
+    stacked = next;
+    camera.setViewOffset(1, 1, stacked ? 0 : 0.25, stacked ? 0.25 : 0, 1, 1);
+    followMain();
+    showCaptions();
+  };
+
+  // The starting pose, further back on a narrow canvas (a phone) so that each lattice fits its
+  // half (the aspect and the field the framing uses are one half's). The canvas's size may change
+  // after the scene starts (the layout settling, a phone turned, presenting): while the camera is
+  // still at its home pose, the pose follows the new shape.
+  const { position: from, target } = HOME_CAMERA;
+  const back = normalize(sub(from, target))!;
+  let framed: Vec3[] = [];
+  for (const x of [-1, 1]) for (const y of [-1, 1]) for (const z of [0, 1]) framed.push([x * 1.2, y * 1.2, z * 2]);
+  let home: { aspect: number; stacked: boolean; position: Vec3 } | null = null;
+  const frameFor = (width: number, height: number, again = false) => {
+    arrange(width, height);
+    const aspect = width > 0 && height > 0 ? (stacked ? (2 * width) / height : width / 2 / height) : 2 / 3;
+    if (!again && home && home.stacked === stacked && Math.abs(home.aspect - aspect) < 1e-3) return;
+    const p = camera.position;
+    // (the orbit control's own update may move it by a rounding: a thousandth of a unit is still home)
+    const atHome = home === null || Math.hypot(p.x - home.position[0], p.y - home.position[1], p.z - home.position[2]) < 1e-3;
+    const position = add(target, scale(back, framingDistance(framed, from, target, halfField(), aspect)));
+    home = { aspect, stacked: stacked === true, position };
+    if (atHome) viewport.setHome(position, target);
+  };
+  frameFor(viewport.size().width, viewport.size().height);
+
   viewport.controls?.addEventListener('change', followMain);
   followMain();
   const boxView: View = { camera: boxCamera, rect: splitRect(1), scene: boxScene };
@@ -147,11 +175,6 @@ export const createScene = defineScene<EffdSceneModel>((ctx) => {
   scene.add(handles.object, probeEffd.object);
   boxScene.add(boxHandles.object, probeBox.object);
 
-  const setLang = (lang: Lang) => {
-    ctx.caption('effd', { text: CAPTIONS[lang].effd, className: 'effd-caption effd-caption--effd' });
-    ctx.caption('box', { text: CAPTIONS[lang].box, className: 'effd-caption effd-caption--box' });
-  };
-  setLang(ctx.lang);
 
   // ---- the meshes (rebuilt when the object or the density changes)
   let effdMesh: DeformedMesh | null = null;

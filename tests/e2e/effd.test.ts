@@ -3,11 +3,13 @@
 // canonical node), the kit's lattice editor (keys on its key surface only, a merged twin moved and
 // reset under its canonical node, ← → to the steps after a click on its buttons), the undeformed
 // object drawn on request, a URL naming a twin restored canonically, the dense mesh's update
-// time, presenting, and the page without WebGL.
+// time, presenting (each step’s own panels, the halves and their captions stacked on a 4:3 screen),
+// and the page without WebGL.
 import { afterAll, describe, expect, it } from 'vitest';
 import type { Page } from 'playwright';
 import { PerspectiveCamera, Vector3 } from 'three';
 import { compute, DEFAULTS, type EffdParams } from '../../lessons/effd/compute';
+import lesson from '../../lessons/effd/lesson';
 import { presetMoves } from '../../lessons/effd/model';
 import type { Vec3 } from '../../src/math/types';
 import { closeBrowser, open, screenshot } from './support';
@@ -48,6 +50,23 @@ async function screenPoint(page: Page, p: Vec3): Promise<{ x: number; y: number 
   camera.updateMatrixWorld();
   const v = new Vector3(...p).project(camera);
   return { x: box.x + ((v.x + 1) / 2) * box.width, y: box.y + ((1 - v.y) / 2) * box.height };
+}
+
+/** The share of a screenshot's pixels that are coloured (red and blue apart by more than 40: the vase, the lattices; the background and the ground grid are grey). */
+async function colouredShare(page: Page, png: Buffer): Promise<number> {
+  return page.evaluate(async (b64) => {
+    const img = new Image();
+    img.src = `data:image/png;base64,${b64}`;
+    await img.decode();
+    const c = document.createElement('canvas');
+    [c.width, c.height] = [img.width, img.height];
+    const ctx = c.getContext('2d')!;
+    ctx.drawImage(img, 0, 0);
+    const px = ctx.getImageData(0, 0, c.width, c.height).data;
+    let n = 0;
+    for (let k = 0; k < px.length; k += 4) if (Math.abs(px[k]! - px[k + 2]!) > 40) n++;
+    return n / (px.length / 4);
+  }, png.toString('base64'));
 }
 
 const twins = async (page: Page) => JSON.parse((await page.getAttribute('[data-matrix="twins"]', 'data-values'))!) as number[][];
@@ -147,7 +166,7 @@ describe('effd lesson: what is its own', () => {
     await editor(page).locator('[data-action="reset"]').click();
     await until(() => vector(page, 'dPsel')).toEqual([0, 0, 0]);
     expect(await editor(page).locator('[data-action="reset"]').textContent()).toBe('Remettre ce point au repos');
-    expect(await editor(page).locator('.lattice-editor__current').textContent()).toBe('Point choisi\u202f: P5,0,3, déplacement d = (0 ; 0 ; 0)');
+    expect(await editor(page).locator('.lattice-editor__current').textContent()).toBe('Point choisi\u202f: P5,0,3, déplacement d = (0\u202f; 0\u202f; 0)');
     expect(problems).toEqual([]);
     await close();
   });
@@ -215,16 +234,49 @@ describe('effd lesson: what is its own', () => {
     await close();
   });
 
-  it('presents at 1920×1080 and 1280×720 with the panels on screen; review screenshots of the presets', async () => {
-    for (const size of [{ width: 1920, height: 1080 }, { width: 1280, height: 720 }]) {
-      const { page, close } = await open('/lessons/effd/?present=1&lang=fr', size);
+  it('presents at 1920×1080, 1280×720 and 1024×768: each step’s own panels in the window, X_def with X_box at the box step; the halves stacked on a 4:3 screen; review screenshots of the presets', async () => {
+    // the panels each step explains (lesson.ts), stepped as a clicker does; the twins go with dPsel
+    const stepPanels = [['rst'], ['Psel', 'dPsel'], ['Psel', 'dPsel'], ['Xdef'], ['Xdef', 'Xbox']];
+    expect(stepPanels.length).toBe(lesson.steps.length);
+    for (const size of [{ width: 1920, height: 1080 }, { width: 1280, height: 720 }, { width: 1024, height: 768 }]) {
+      const { page, problems, close } = await open('/lessons/effd/?present=1&lang=fr&step=0', size);
       await sceneReady(page);
       expect(await page.locator('.lesson__prose').isVisible()).toBe(false);
-      for (const name of ['rst', 'Xdef', 'Xbox']) {
-        const b = (await page.locator(`[data-matrix="${name}"]`).boundingBox())!;
-        expect(b.x + b.width, `${name} inside the window`).toBeLessThanOrEqual(size.width);
+      for (const [k, names] of stepPanels.entries()) {
+        if (k > 0) await page.keyboard.press('PageDown');
+        await until(() => shownStep(page)).toBe(String(k));
+        const shown = await page.locator('.panels .panel').evaluateAll((ps) => ps.filter((p) => getComputedStyle(p).display !== 'none').map((p) => (p as HTMLElement).dataset.panel));
+        expect(shown, `step ${k + 1}'s panels`).toEqual(names);
+        expect(await page.locator('.effd-twins').isVisible(), `the twins at step ${k + 1}`).toBe(names.includes('dPsel'));
+        for (const name of names) {
+          const b = (await page.locator(`[data-matrix="${name}"]`).boundingBox())!;
+          expect(b.x + b.width, `${name} inside the window`).toBeLessThanOrEqual(size.width);
+          expect(b.y + b.height, `${name} above the window's bottom`).toBeLessThanOrEqual(size.height);
+        }
+      }
+      const view = (await canvas(page).boundingBox())!;
+      const stacked = view.height > view.width;
+      if (size.width === 1024) expect(stacked, 'on a 4:3 screen the view is taller than wide: the halves are stacked').toBe(true);
+      const effdCaption = (await page.locator('[data-caption="effd"]').boundingBox())!;
+      const boxCaption = (await page.locator('[data-caption="box"]').boundingBox())!;
+      if (stacked) {
+        expect(effdCaption.y + effdCaption.height, 'the EFFD caption on the upper half').toBeLessThanOrEqual(view.y + view.height / 2);
+        expect(boxCaption.y, 'the box caption on the lower half').toBeGreaterThanOrEqual(view.y + view.height / 2);
+        // the EFFD picture is centred in its half: its object and lattice (coloured pixels) stay clear of the halves' border
+        await page.addStyleTag({ content: '.effd-caption { visibility: hidden; }' });
+        await drawn(page);
+        const strip = await page.screenshot({ clip: { x: view.x + 2, y: view.y + view.height / 2 - 14, width: view.width - 4, height: 10 } });
+        expect(await colouredShare(page, strip), 'coloured pixels along the bottom of the upper half').toBeLessThan(0.01);
+        for (const y of [view.y + 2, view.y + view.height / 2 + 2]) {
+          const stats = await pixelStats(page, await page.screenshot({ clip: { x: view.x + 2, y, width: view.width - 4, height: Math.floor(view.height / 2) - 4 } }));
+          expect(stats.nonBackground, 'each half draws its object').toBeGreaterThan(0.05);
+        }
+      } else {
+        expect(effdCaption.x + effdCaption.width, 'the EFFD caption on the left half').toBeLessThanOrEqual(view.x + view.width / 2);
+        expect(boxCaption.x, 'the box caption on the right half').toBeGreaterThanOrEqual(view.x + view.width / 2);
       }
       await screenshot(page, `effd-fr-present-${size.width}x${size.height}`);
+      expect(problems).toEqual([]);
       await close();
     }
     for (const q of ['preset=pinch&amount=0.4', 'preset=twist&amount=0.8', 'preset=lean&amount=0.6&object=cylinder', 'preset=bulge&sum=slide', 'preset=bulge&amount=0.5&step=4']) {
