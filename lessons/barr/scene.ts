@@ -1,9 +1,9 @@
 /**
- * The Barr lesson's 3D view: one canvas, two views side by side of the same deformed bar, seen
- * by the same orbiting camera (src/three/viewport.ts splitRect):
- * - left, the bar shaded with its normals carried like tangent vectors, J n (wrong), with
+ * The Barr lesson's 3D view: one canvas, two views side by side of the same deformed bar (stacked
+ * when the canvas is taller than wide), seen by the same orbiting camera (src/three/viewport.ts splitRect):
+ * - left (top), the bar shaded with its normals carried like tangent vectors, J n (wrong), with
  *   arrows of J n at a few vertices;
- * - right, the same positions shaded with N = det(J)·ᵗ[J⁻¹]·n = J̃ n (right), with arrows of N.
+ * - right (bottom), the same positions shaded with N = det(J)·ᵗ[J⁻¹]·n = J̃ n (right), with arrows of N.
  * Both show the undeformed bar's edges in grey dashes, the probe P_def, and there the normal of each
  * view; at the Jacobian step, the columns of J at P_def (the images of i, j, k).
  * What the first two steps name would often be inside the deformed bar (the rest bar's edges lie
@@ -202,17 +202,36 @@ export const createScene = defineScene<BarrModel>((ctx) => {
 
   const naiveOnly: Object3D[] = [naiveMesh, probeNaive.object, ...naiveArrows.map((a) => a.object)];
   const rightOnly: Object3D[] = [rightMesh, probeRight.object, ...rightArrows.map((a) => a.object)];
-  const views: View[] = [
-    { camera: viewport.camera, rect: splitRect(0), hide: rightOnly },
-    { camera: viewport.camera, rect: splitRect(1), hide: naiveOnly },
-  ];
-  viewport.setViews(views);
-
-  const setLang = (lang: Lang) => {
-    ctx.caption('naive', { text: CAPTIONS[lang].naive, className: 'barr-caption barr-caption--naive' });
-    ctx.caption('right', { text: CAPTIONS[lang].right, className: 'barr-caption barr-caption--right' });
+  // the halves side by side, or stacked when the canvas is taller than wide (splitRect; presenting
+  // on a 4:3 screen): each caption on its half's top-left corner
+  let lang = ctx.lang;
+  let stacked = false;
+  const showCaptions = () => {
+    const more = stacked ? ' barr-caption--stacked' : '';
+    ctx.caption('naive', { text: CAPTIONS[lang].naive, className: `barr-caption barr-caption--naive${more}` });
+    ctx.caption('right', { text: CAPTIONS[lang].right, className: `barr-caption barr-caption--right${more}` });
+  };
+  const setLang = (next: Lang) => {
+    lang = next;
+    showCaptions();
   };
   setLang(ctx.lang);
+  const [first, second] = [splitRect(0), splitRect(1)];
+  const views: View[] = [
+    {
+      camera: viewport.camera,
+      rect: (width, height) => {
+        if (height > width !== stacked) {
+          stacked = height > width;
+          showCaptions();
+        }
+        return first(width, height);
+      },
+      hide: rightOnly,
+    },
+    { camera: viewport.camera, rect: second, hide: naiveOnly },
+  ];
+  viewport.setViews(views);
 
   const unit = (v: Vec3): Vec3 => normalize(v) ?? [0, 0, 0];
   const arrowIndex = new Map(rest.arrowAt.map((v, k) => [v, k]));

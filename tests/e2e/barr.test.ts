@@ -2,9 +2,11 @@
 // deformation choice changes J, a URL restores the state, a taper with r(z) = 0 is announced and
 // the picture stays, both halves of the view are drawn (and differ: J n against N), what the first
 // two steps name is in sight (the rest bar over the deformed one, the columns of J), each
-// deformation's own amount slider (dragged and keyed to 0.5), presenting.
+// deformation’s own amount slider (dragged and keyed to 0.5), presenting (each step’s own panels,
+// each caption on its half, the halves stacked on a 4:3 screen).
 import { afterAll, describe, expect, it } from 'vitest';
 import type { Page } from 'playwright';
+import lesson from '../../lessons/barr/lesson';
 import { deformer } from '../../lessons/barr/deformation';
 import { toRows3 } from '../../src/math/mat3';
 import type { Vec3 } from '../../src/math/types';
@@ -255,21 +257,45 @@ describe('barr lesson: what is its own', () => {
     await close();
   });
 
-  it('presents at 1920×1080 and 1280×720 with the panels and both views on screen', async () => {
-    for (const size of [{ width: 1920, height: 1080 }, { width: 1280, height: 720 }]) {
-      const { page, close } = await open('/lessons/barr/?present=1&lang=fr', size);
+  it('presents at 1920×1080, 1280×720 and 1024×768: at each step its own panels in the window, each caption on its own half', async () => {
+    // the panels each step explains (lesson.ts), stepped as a clicker does
+    const stepPanels = [['Pdef'], ['J'], ['n', 'Jn'], ['Jcof', 'N'], ['detJ'], ['J', 'Jcof']];
+    expect(stepPanels.length).toBe(lesson.steps.length);
+    for (const size of [{ width: 1920, height: 1080 }, { width: 1280, height: 720 }, { width: 1024, height: 768 }]) {
+      const { page, problems, close } = await open('/lessons/barr/?present=1&lang=fr&step=0', size);
       await sceneReady(page);
       expect(await page.locator('.lesson__prose').isVisible()).toBe(false);
-      for (const name of ['J', 'Jcof', 'N']) {
-        const box = (await page.locator(`[data-matrix="${name}"]`).boundingBox())!;
-        expect(box.x + box.width, `${name} inside the window`).toBeLessThanOrEqual(size.width);
-        const scroll = await page.locator(`#panel-${name}`).evaluate((el) => el.scrollWidth - el.clientWidth);
-        expect(scroll, `${name} does not scroll sideways`).toBeLessThanOrEqual(0);
+      for (const [k, names] of stepPanels.entries()) {
+        if (k > 0) await page.keyboard.press('PageDown');
+        await expect.poll(() => page.getAttribute('.steps__dot[aria-current="step"]', 'data-step')).toBe(String(k));
+        const shown = await page.locator('.panels .panel').evaluateAll((ps) => ps.filter((p) => getComputedStyle(p).display !== 'none').map((p) => (p as HTMLElement).dataset.panel));
+        expect(shown, `step ${k + 1}'s panels`).toEqual(names);
+        for (const name of names) {
+          const box = (await page.locator(`[data-matrix="${name}"]`).boundingBox())!;
+          expect(box.x + box.width, `${name} inside the window`).toBeLessThanOrEqual(size.width);
+          expect(box.y + box.height, `${name} above the window's bottom`).toBeLessThanOrEqual(size.height);
+          const scroll = await page.locator(`#panel-${name}`).evaluate((el) => el.scrollWidth - el.clientWidth);
+          expect(scroll, `${name} does not scroll sideways`).toBeLessThanOrEqual(0);
+        }
+      }
+      // the halves side by side, or stacked in a view taller than wide: each caption on its own half
+      const view = (await canvas(page).boundingBox())!;
+      const stacked = view.height > view.width;
+      if (size.width === 1024) expect(stacked, 'on a 4:3 screen the view is taller than wide: the halves are stacked').toBe(true);
+      const naive = (await page.locator('[data-caption="naive"]').boundingBox())!;
+      const right = (await page.locator('[data-caption="right"]').boundingBox())!;
+      if (stacked) {
+        expect(naive.y + naive.height, 'the “Wrong” caption on the upper half').toBeLessThanOrEqual(view.y + view.height / 2);
+        expect(right.y, 'the “Right” caption on the lower half').toBeGreaterThanOrEqual(view.y + view.height / 2);
+      } else {
+        expect(naive.x + naive.width, 'the “Wrong” caption on the left half').toBeLessThanOrEqual(view.x + view.width / 2);
+        expect(right.x, 'the “Right” caption on the right half').toBeGreaterThanOrEqual(view.x + view.width / 2);
       }
       await screenshot(page, `barr-fr-present-${size.width}x${size.height}`);
+      expect(problems).toEqual([]);
       await close();
     }
-  });
+  }, 120_000);
 
   it('writes review screenshots of each deformation and profile', async () => {
     for (const q of ['deformation=scale&amount=1', 'deformation=taper&amount=0.4', 'deformation=taper&profile=sine&amount=-1.2', 'deformation=bend&amount=45', 'deformation=twist&profile=sine&amount=150']) {
