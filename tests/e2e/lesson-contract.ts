@@ -123,7 +123,7 @@ export function lessonContract(c: LessonContract): void {
 
     it('a URL with parameters restores them', async () => {
       const { page, close } = await open(`${path}?${c.restore.query}`);
-      for (const [name, value] of Object.entries(c.restore.inputs)) expect(await page.inputValue(`input[name="${name}"]`), name).toBe(value);
+      for (const [name, value] of Object.entries(c.restore.inputs)) expect(await page.inputValue(`:is(input, textarea)[name="${name}"]`), name).toBe(value);
       if (c.restore.matrix) expect(await dataValues(page, c.restore.matrix.name)).toBeCloseToArray(c.restore.matrix.expected as number[], 1e-12);
       await page.waitForFunction(() => location.search.includes('lang='));
       await close();
