@@ -17,6 +17,11 @@ export interface LessonContract {
   changes: { matrix: string; expected?: unknown };
   /** Open this query: the named inputs must show these values and the panel these data-values. */
   restore: { query: string; inputs: Readonly<Record<string, string>>; matrix?: { name: string; expected: unknown } };
+  /**
+   * The step the first two checks (the picture drawn, a control moving it) open on, when the first
+   * step does not draw what the control moves (a lesson opens on its first step).
+   */
+  step?: number;
 }
 
 // How long a state may take to come on a loaded CI machine (a test's own limit is 120 s).
@@ -93,8 +98,9 @@ export async function sceneReady(page: Page): Promise<void> {
 export function lessonContract(c: LessonContract): void {
   const path = `/lessons/${c.slug}/`;
   describe(`${c.slug}: the page contract`, () => {
+    const atStep = c.step ? `&step=${c.step}` : '';
     it('loads with no console error or warning, draws the 3D view and shows its panels', async () => {
-      const { page, problems, close } = await open(`${path}?lang=en`);
+      const { page, problems, close } = await open(`${path}?lang=en${atStep}`);
       await sceneReady(page);
       for (const name of c.panels) await page.locator(`[data-matrix="${name}"]`).waitFor();
       const stats = await pixelStats(page, await mainCanvas(page).screenshot());
@@ -106,7 +112,7 @@ export function lessonContract(c: LessonContract): void {
     });
 
     it(`moving ${c.control.name} changes ${c.changes.matrix}’s data-values and the picture`, async () => {
-      const { page, problems, close } = await open(`${path}?lang=en`);
+      const { page, problems, close } = await open(`${path}?lang=en${atStep}`);
       await sceneReady(page);
       const before = await mainCanvas(page).screenshot();
       const valuesBefore = await dataValues(page, c.changes.matrix);
