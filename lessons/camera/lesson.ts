@@ -31,7 +31,10 @@ export interface CameraModel {
   C: Mat4;
   /** The largest |product − C| over the 16 entries: rounding only. */
   maxDiff: number;
-  /** The frame after each step: WCS, then after T, Rz·T, Ru·Rz·T, Mu·Ru·Rz·T (= U, V, N at C). */
+  /**
+   * The frame at each step: WCS, then after T, Rz·T, Ru·Rz·T, Mu·Ru·Rz·T, and the rows U, V, N of
+   * the closed form C (the last two equal to rounding).
+   */
   stepFrames: Frame[];
   /** (U ∧ V) · N: −1 for the slide's left-handed camera frame. */
   handedness: number;
@@ -67,7 +70,7 @@ export function compute(p: { rho: number; theta: number; phi: number }): CameraM
   let maxDiff = 0;
   for (let k = 0; k < 16; k++) maxDiff = Math.max(maxDiff, Math.abs(prod[k]! - C[k]!));
   const world: Frame = { U: [1, 0, 0], V: [0, 1, 0], N: [0, 0, 1], origin: [0, 0, 0] };
-  const stepFrames = [world, frameOf(T, position), frameOf(product(Rz, T), position), frameOf(product(Ru, Rz, T), position), frameOf(prod, position)];
+  const stepFrames = [world, frameOf(T, position), frameOf(product(Rz, T), position), frameOf(product(Ru, Rz, T), position), frameOf(prod, position), frameOf(C, position)];
   const [U, V, N] = rowsOf(C) as [Vec3, Vec3, Vec3];
   const plane = cameraPlane(position);
   const planeGap = plane && Math.max(...[...plane.U, ...plane.V, ...plane.N].map((x, k) => Math.abs(x - [...U, ...V, ...N][k]!)));
@@ -82,7 +85,7 @@ export function compute(p: { rho: number; theta: number; phi: number }): CameraM
 export default defineLesson({
   slug: 'camera',
   params,
-  steps: [{ id: 'wcs' }, { id: 'T' }, { id: 'Rz' }, { id: 'Ru' }, { id: 'Mu' }],
+  steps: [{ id: 'wcs' }, { id: 'T' }, { id: 'Rz' }, { id: 'Ru' }, { id: 'Mu' }, { id: 'C' }],
   compute,
   status: (m) => (m.pole ? { kind: 'info', slot: `pole-${m.pole}` } : null),
   statusSlots: ['pole-north', 'pole-south'],
@@ -91,9 +94,9 @@ export default defineLesson({
     { name: 'Rz', kind: 'matrix', value: (m) => m.Rz, formula: 'Rz', steps: [2], code: true },
     { name: 'Ru', kind: 'matrix', value: (m) => m.Ru, formula: 'Ru', steps: [3], code: true },
     { name: 'Mu', kind: 'matrix', value: (m) => m.Mu, formula: 'Mu', steps: [4], code: true },
-    { name: 'MuRuRzT', kind: 'matrix', value: (m) => m.product, formula: 'product', code: true },
-    { name: 'C', kind: 'matrix', value: (m) => m.C, formula: 'C', steps: [4], code: true },
-    { name: 'maxDiff', kind: 'scalar', value: (m) => m.maxDiff, formula: 'maxDiff' },
+    { name: 'MuRuRzT', kind: 'matrix', value: (m) => m.product, formula: 'product', steps: [4], code: true },
+    { name: 'C', kind: 'matrix', value: (m) => m.C, formula: 'C', steps: [5], code: true },
+    { name: 'maxDiff', kind: 'scalar', value: (m) => m.maxDiff, formula: 'maxDiff', steps: [5] },
     // the slide "Calcul du plan de caméra (U, V)", case 1, before the factors
     { name: 'N', kind: 'vector', value: (m) => m.plane?.N ?? null, formula: 'planeN', steps: [0] },
     { name: 'U', kind: 'vector', value: (m) => m.plane?.U ?? null, formula: 'planeU', steps: [0] },

@@ -28,7 +28,7 @@ lessonContract({
 describe('camera lesson: what is its own', () => {
   it('a URL restores the step too', async () => {
     const { page, close } = await open('/lessons/camera/?lang=fr&step=2');
-    expect(await page.locator('.steps__label').textContent()).toBe('Étape 3 sur 5');
+    expect(await page.locator('.steps__label').textContent()).toBe('Étape 3 sur 6');
     expect(await page.locator('#panel-Rz').getAttribute('class')).toMatch(/is-current/);
     await close();
   });
@@ -69,14 +69,18 @@ describe('camera lesson: what is its own', () => {
   });
 
   it('presentation mode hides the prose and steps with the arrow keys; P toggles it', async () => {
-    const { page, close } = await open('/lessons/camera/?present=1&lang=en');
+    // the last step, the closed form: presenting shows only that step's panels
+    const { page, close } = await open('/lessons/camera/?present=1&lang=en&step=5');
     expect(await page.locator('.lesson__prose').isVisible()).toBe(false);
     expect(await page.locator('[data-matrix="C"]').isVisible()).toBe(true);
+    expect(await page.locator('[data-matrix="MuRuRzT"]').isVisible()).toBe(false);
     await page.locator('h1').click();
     await page.keyboard.press('ArrowLeft');
     await updated(page);
-    expect(await page.locator('.steps__label').textContent()).toBe('Step 4 of 5');
-    expect(await page.locator('#panel-Ru').getAttribute('class')).toMatch(/is-current/);
+    expect(await page.locator('.steps__label').textContent()).toBe('Step 5 of 6');
+    expect(await page.locator('#panel-Mu').getAttribute('class')).toMatch(/is-current/);
+    expect(await page.locator('[data-matrix="MuRuRzT"]').isVisible()).toBe(true);
+    expect(await page.locator('[data-matrix="C"]').isVisible()).toBe(false);
     await page.keyboard.press('p');
     expect(await page.locator('.lesson__prose').isVisible()).toBe(true);
     await page.keyboard.press('?');

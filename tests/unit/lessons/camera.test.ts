@@ -30,10 +30,15 @@ describe('camera lesson compute', () => {
     fc.assert(
       fc.property(paramsArb, (p) => {
         const m = compute(p);
-        const last = m.stepFrames[4]!;
+        // step 5, the product Mu·Ru·Rz·T; step 6, the closed form's rows themselves
+        const product = m.stepFrames[4]!;
+        const closed = m.stepFrames[5]!;
+        expect(m.stepFrames).toHaveLength(lesson.steps.length);
         const rows = [0, 1, 2].map((i) => [m.C[i], m.C[4 + i], m.C[8 + i]]);
-        expect([last.U, last.V, last.N]).toBeCloseToArray(rows, 1e-14);
-        expect(last.origin).toBeCloseToArray(m.position, 0);
+        expect([product.U, product.V, product.N]).toBeCloseToArray(rows, 1e-14);
+        expect([closed.U, closed.V, closed.N]).toBeCloseToArray(rows, 0);
+        expect(product.origin).toBeCloseToArray(m.position, 0);
+        expect(closed.origin).toBeCloseToArray(m.position, 0);
         expect(m.handedness).toBeCloseTo(-1, 12);
         // the camera sees its own position at the origin of the CCS, and O at depth ρ along N
         expect(transformPoint(m.C, m.position)).toBeCloseToArray([0, 0, 0], 1e-13 * p.rho);
