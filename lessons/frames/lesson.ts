@@ -148,7 +148,7 @@ export function derivePreset(changed: ReadonlySet<string>, p: { preset: string; 
 export default defineLesson({
   slug: 'frames',
   params,
-  steps: [{ id: 'wcs' }, { id: 'ocs' }, { id: 'matrix' }, { id: 'coordinates' }, { id: 'ccs' }, { id: 'orthonormal' }],
+  steps: [{ id: 'wcs' }, { id: 'ocs' }, { id: 'matrix' }, { id: 'coordinates' }, { id: 'ccs' }, { id: 'orthonormal' }, { id: 'inverse' }, { id: 'transpose' }],
   compute: (p) => compute(p),
   derive: derivePreset,
   status: (m) => ({ kind: m.shape === 'flat' ? 'degenerate' : 'info', slot: statusSlot(m) }),
@@ -163,8 +163,8 @@ export default defineLesson({
     { name: 'pCamera', kind: 'vector', value: (m) => m.pCamera, formula: 'pCamera', steps: [4] },
     { name: 'RRt', kind: 'matrix', value: (m) => m.RRt, formula: 'RRt', steps: [5] },
     { name: 'det', kind: 'scalar', value: (m) => m.det, formula: 'det', steps: [5] },
-    { name: 'Cinv', kind: 'matrix', value: (m) => m.Cinv, formula: 'Cinv', steps: [5], code: true },
-    { name: 'pBack', kind: 'vector', value: (m) => m.pBack, formula: 'pBack', steps: [3, 5] },
+    { name: 'Cinv', kind: 'matrix', value: (m) => m.Cinv, formula: 'Cinv', steps: [6], code: true },
+    { name: 'pBack', kind: 'vector', value: (m) => m.pBack, formula: 'pBack', steps: [3, 7] },
     // the frame itself, last: the controls above already show these numbers
     { name: 'U', kind: 'vector', value: (m) => m.U, formula: 'U', steps: [1] },
     { name: 'V', kind: 'vector', value: (m) => m.V, formula: 'V', steps: [1] },

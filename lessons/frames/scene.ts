@@ -25,7 +25,7 @@ import { homePose } from './view';
 const CAMERA_COLORS = ['#ad1457', '#558b2f', '#283593'] as const;
 const POINT_COLOR = '#b8323f';
 const PATH_GREY = '#5b6472';
-/** First step at which each group appears (steps: wcs, ocs, matrix, coordinates, ccs, orthonormal). */
+/** First step at which each group appears (steps: wcs, ocs, matrix, coordinates, ccs, orthonormal, inverse, transpose). */
 const FROM_STEP = { object: 1, objectPath: 3, camera: 4 } as const;
 /** Below this distance P′ and P are one point (rounding only). */
 const GHOST_MIN = 1e-6;

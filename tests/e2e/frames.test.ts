@@ -40,6 +40,8 @@ lessonContract({
     inputs: { 'U-x': '1', 'N-z': '-1', 'origin-y': '2', 'p-x': '0.5' },
     matrix: { name: 'C', expected: rowsC({ U: [1, 0, 0], V: [0, 1, 0], N: [0, 0, -1], origin: [1, 2, 0.5] }) },
   },
+  // the first step draws the world frame alone: the object's frame, which U-x moves, comes at the second
+  step: 1,
 });
 
 describe('frames lesson: what is its own', () => {
