@@ -214,7 +214,7 @@ export const isIdentity = (m: Mat4) => sameMatrix(m, identity());
 export default defineLesson({
   slug: 'homogeneous',
   params,
-  steps: [{ id: 'chain' }, { id: 'product' }, { id: 'order' }, { id: 'row' }, { id: 'blocks' }, { id: 'projective' }],
+  steps: [{ id: 'chain' }, { id: 'product' }, { id: 'point' }, { id: 'order' }, { id: 'row' }, { id: 'blocks' }, { id: 'projective' }],
   compute,
   status: (m) =>
     m.problem === 'singular' ? { kind: 'info', slot: 'singular' } : m.problem ? { kind: 'degenerate', slot: m.problem } : null,
@@ -223,10 +223,10 @@ export default defineLesson({
     ...Array.from({ length: MAX_FACTORS }, (_, k) => ({
       name: `M${k + 1}`, kind: 'matrix' as const, steps: [0], value: (m: HomogeneousModel) => m.factors[k]?.matrix ?? null,
     })),
-    { name: 'M', kind: 'matrix', value: (m) => m.M, formula: 'M', steps: [1, 4, 5], code: true },
-    { name: 'P', kind: 'vector', value: (m) => m.P, formula: 'P', steps: [1, 3] },
-    { name: 'Pprime', kind: 'vector', value: (m) => m.Pprime, formula: 'Pprime', steps: [1] },
-    { name: 'PprimeT', kind: 'vector', value: (m) => m.PprimeT, formula: 'PprimeT', steps: [3] },
+    { name: 'M', kind: 'matrix', value: (m) => m.M, formula: 'M', steps: [1, 5, 6], code: true },
+    { name: 'P', kind: 'vector', value: (m) => m.P, formula: 'P', steps: [2, 4] },
+    { name: 'Pprime', kind: 'vector', value: (m) => m.Pprime, formula: 'Pprime', steps: [2] },
+    { name: 'PprimeT', kind: 'vector', value: (m) => m.PprimeT, formula: 'PprimeT', steps: [4] },
   ],
   formulas,
   prose: ['elementary', 'order', 'transposed', 'blocks', 'projective'],

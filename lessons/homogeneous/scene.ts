@@ -19,7 +19,7 @@ import type { HomogeneousModel } from './lesson';
 const PART_COLORS: Record<Face['part'], string> = { wall: '#f4e3c1', roof: '#b8323f', door: '#5b3a1e', chimney: '#7a5c48', floor: '#c9b99b' };
 const GHOST = '#e07b00';
 const STAGE = '#5a6b85';
-const STEP = { chain: 0, order: 2, blocks: 4 } as const;
+const STEP = { chain: 0, order: 3, blocks: 5 } as const;
 
 interface HouseStyle {
   readonly faces: boolean;
