@@ -36,6 +36,8 @@ const TARGET_COLOR = '#c0392b';
 const SLIDE_V_COLOR = '#c2185b'; // the slide's V (pointing down): another hue than V′'s teal
 const [U_COLOR, VFIX_COLOR, N_COLOR] = FRAME_COLORS;
 const MARGIN = 12;
+/** The first step that shows each thing (steps: N, U, V, Cslide, fix, C): U and V with the slide's picture, then V′ with the upright one. */
+const STEP = { U: 1, V: 2, fix: 4 } as const;
 /**
  * The main view's home pose: far enough to see most of the eye's box [−8, 8]³, from an azimuth
  * (−15°) at 45° to both U and N of the default camera (θ = 30°), so neither is seen end-on.
@@ -173,13 +175,13 @@ export const createScene = defineScene<LookAtModel>((ctx) => {
       sight.update(eye, target);
 
       showVector('N', N, eye, true);
-      showVector('U', U, eye, step >= 1);
-      showVector('V', V, eye, step >= 2);
-      showVector('Vfix', Vfix, eye, step >= 3);
+      showVector('U', U, eye, step >= STEP.U);
+      showVector('V', V, eye, step >= STEP.V);
+      showVector('Vfix', Vfix, eye, step >= STEP.fix);
 
       const vertical = model.degenerate === 'down' || model.degenerate === 'up';
-      ringLabel.setVisible(vertical && step >= 1);
-      ring.setVisible(vertical && step >= 1);
+      ringLabel.setVisible(vertical && step >= STEP.U);
+      ring.setVisible(vertical && step >= STEP.U);
       if (vertical) {
         ring.update(eye, add(eye, [1.2, 0, 0]), add(eye, [1.2, 0, 0]), [0, 0, 1], 2 * Math.PI);
         ringLabel.setPosition(add(eye, [1.45, 0, 0.2]));
@@ -187,9 +189,9 @@ export const createScene = defineScene<LookAtModel>((ctx) => {
 
       // The pyramid of the frame being explained (its "up" mark is on the V side); the pictures.
       const distance = length(sub(target, eye));
-      const shownV = step === 2 ? V : Vfix;
+      const shownV = step < STEP.fix ? V : Vfix;
       const hasFrame = U !== null && N !== null && shownV !== null && C !== null && mirror !== null;
-      frustum.setVisible(hasFrame && step >= 2);
+      frustum.setVisible(hasFrame && step >= STEP.V);
       if (hasFrame) {
         frustum.setFromCamera(eye, U, shownV, N, (FOV_Y * Math.PI) / 180, ASPECT, 0.4, Math.min(3, Math.max(distance * 0.45, 0.6)));
         setCameraFromViewMatrix(fixCamera, C);
@@ -202,8 +204,8 @@ export const createScene = defineScene<LookAtModel>((ctx) => {
         mirrored.matrixWorldNeedsUpdate = true;
       }
       const views: View[] = [viewport.mainView];
-      if (hasFrame && step >= 2) views.push(slideView);
-      if (hasFrame && step >= 3) views.push(fixView);
+      if (hasFrame && step >= STEP.V) views.push(slideView);
+      if (hasFrame && step >= STEP.fix) views.push(fixView);
       slideCaption.shown = views.includes(slideView);
       fixCaption.shown = views.includes(fixView);
       showCaption(slideCaption);

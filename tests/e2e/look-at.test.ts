@@ -85,8 +85,9 @@ async function screenPoint(page: Page, p: Vec3): Promise<{ x: number; y: number 
 }
 
 describe('look-at lesson: what is its own', () => {
+  // the insets show from the slide's V (step 3) and the fixed V′ (step 5) on: these open on the last step, C
   it('the slide’s frame gives the fixed picture flipped top to bottom (left inset vs right inset)', async () => {
-    const { page, problems, close } = await open('/lessons/look-at/?lang=en');
+    const { page, problems, close } = await open('/lessons/look-at/?lang=en&step=5');
     await sceneReady(page);
     expect(await dataValues(page, 'UVN')).toEqual([expect.closeTo(1, 12)]);
     expect(await dataValues(page, 'UVNfix')).toEqual([expect.closeTo(-1, 12)]);
@@ -102,7 +103,7 @@ describe('look-at lesson: what is its own', () => {
   }, SLOW);
 
   it('N ∥ k is announced as degenerate, drawn without U or pictures, and never reads NaN', async () => {
-    const { page, problems, close } = await open('/lessons/look-at/?eye=0,0,5&target=0,0,0&lang=en');
+    const { page, problems, close } = await open('/lessons/look-at/?eye=0,0,5&target=0,0,0&lang=en&step=5');
     await sceneReady(page);
     const status = page.locator('[data-status="degenerate"]');
     await expect.poll(() => status.textContent()).toMatch(/straight above O′.*N ∧ k = 0/);
@@ -160,7 +161,7 @@ describe('look-at lesson: what is its own', () => {
   }, SLOW);
 
   it('a point hidden behind an inset cannot be grabbed through it', async () => {
-    const { page, problems, close } = await open('/lessons/look-at/?lang=en');
+    const { page, problems, close } = await open('/lessons/look-at/?lang=en&step=5');
     await sceneReady(page);
     const box = (await canvas(page).boundingBox())!;
     const inset = await insetRect(page, 0);
@@ -209,7 +210,7 @@ describe('look-at lesson: what is its own', () => {
   }, SLOW);
 
   it('the language switch changes the text, the captions and the link’s language', async () => {
-    const { page, close } = await open('/lessons/look-at/?lang=fr');
+    const { page, close } = await open('/lessons/look-at/?lang=fr&step=5');
     await sceneReady(page);
     expect(await page.locator('h1').textContent()).toBe('Choisir la direction de visée');
     expect(await page.locator('#viewport .viewport__caption').first().textContent()).toMatch(/diapositive/);
