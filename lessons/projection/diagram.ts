@@ -65,7 +65,8 @@ export function createDiagram(words: (slot: string) => string, lang: Lang): Diag
     }
     return text;
   });
-  const planeName = el('text', { 'font-size': 12, fill: '#1b4965' }, svg);
+  // hung from the top edge, so that a larger font (presenting) grows downwards, inside the figure
+  const planeName = el('text', { 'font-size': 12, fill: '#1b4965', 'dominant-baseline': 'hanging' }, svg);
   const axisName = el('text', { 'font-size': 12, fill: '#1565c0' }, svg);
   axisName.textContent = 'z';
 
@@ -125,7 +126,7 @@ export function createDiagram(words: (slot: string) => string, lang: Lang): Diag
     setAttr(names[1]!, 'display', Math.abs(Q[0] - O[0]) < 14 || Math.abs(Q[0] - P[0]) < 14 ? 'none' : 'inline');
     setAttr(names[2]!, 'display', Math.abs(P[0] - O[0]) < 14 ? 'none' : 'inline');
     setAttr(planeName, 'x', (Q[0] + 4).toFixed(1));
-    setAttr(planeName, 'y', '14');
+    setAttr(planeName, 'y', '3');
     setText(planeName, persp ? 'z = d' : 'z = 0');
     setAttr(axisName, 'x', String(W - 14));
     setAttr(axisName, 'y', (O[1] - 6).toFixed(1));

@@ -186,7 +186,7 @@ const near = (a: readonly number[] | null, b: readonly number[], eps = 1e-9) => 
 export default defineLesson({
   slug: 'projection',
   params,
-  steps: [{ id: 'types' }, { id: 'thales' }, { id: 'axis' }, { id: 'matrix' }, { id: 'three' }],
+  steps: [{ id: 'types' }, { id: 'thales' }, { id: 'axis' }, { id: 'matrix' }, { id: 'divide' }, { id: 'three' }, { id: 'vanishing' }],
   compute,
   status: (m) =>
     m.degenerate ? { kind: 'degenerate', slot: m.degenerate } : m.behind ? { kind: 'info', slot: 'behind' } : null,
@@ -198,13 +198,13 @@ export default defineLesson({
     { name: 'MP', kind: 'matrix', value: (m) => m.MP, formula: 'MP', steps: [3], code: true },
     { name: 'Po', kind: 'vector', value: (m) => m.Po, formula: 'Po', steps: [1] },
     { name: 'Ph', kind: 'vector', value: (m) => m.Ph, formula: 'Ph', steps: [3] },
-    // w is P_h's last entry: shown, but not one of the matrix step's own panels (its three, M_P, P_h and P_d, fit a 1280×720 projector beside the view; P_o is step 2's)
-    { name: 'w', kind: 'scalar', value: (m) => m.w, formula: 'w', steps: [] },
-    { name: 'Pd', kind: 'vector', value: (m) => m.Pd, formula: 'Pd', steps: [1, 2, 3] },
-    { name: 'MP3', kind: 'matrix', value: (m) => m.MP3, formula: 'MP3', steps: [4], code: true },
-    { name: 'Fx', kind: 'vector', value: (m) => m.F[0], formula: 'Fx', steps: [4] },
-    { name: 'Fy', kind: 'vector', value: (m) => m.F[1], formula: 'Fy', steps: [4] },
-    { name: 'Fz', kind: 'vector', value: (m) => m.F[2], formula: 'Fz', steps: [4] },
+    // w, P_h's last entry, and the divide by it: the step after the matrix's
+    { name: 'w', kind: 'scalar', value: (m) => m.w, formula: 'w', steps: [4] },
+    { name: 'Pd', kind: 'vector', value: (m) => m.Pd, formula: 'Pd', steps: [2, 4] },
+    { name: 'MP3', kind: 'matrix', value: (m) => m.MP3, formula: 'MP3', steps: [5], code: true },
+    { name: 'Fx', kind: 'vector', value: (m) => m.F[0], formula: 'Fx', steps: [6] },
+    { name: 'Fy', kind: 'vector', value: (m) => m.F[1], formula: 'Fy', steps: [6] },
+    { name: 'Fz', kind: 'vector', value: (m) => m.F[2], formula: 'Fz', steps: [6] },
   ],
   formulas,
   prose: ['types', 'thales', 'matrix', 'three-axes', 'infinity'],

@@ -18,17 +18,24 @@ const CSS = `
 .projection-diagram figcaption { font-size: 0.9rem; margin-top: 0.25rem; }
 @media (max-width: 600px) { #viewport { aspect-ratio: 4 / 5; } }
 @container (max-width: ${STACK_BELOW - 1}px) { .viewport__caption.projection-caption { top: calc(${SPACE_SHARE * 100}% + 8px); } }
+body.present .projection-diagram { padding: 0.3rem; }
 body.present .projection-diagram svg { max-height: 150px; }
+/* beside the view (a figure of its steps) it may be larger where the screen is tall */
+body.present .lesson__side .projection-diagram svg { max-height: min(240px, 24vh); }
 `;
 
 type Params = ParamValues<typeof lesson.params>;
+
+/** The steps whose text the figure illustrates: Thalès's similar triangles, and x_d = d·x₀/z. */
+export const FIGURE_STEPS = ['thales', 'axis'].map((id) => lesson.steps.findIndex((s) => s.id === id));
 
 export const projectionFigure: PagePart<ProjectionModel, Params> = (ctx) => {
   const style = document.createElement('style');
   style.textContent = CSS;
   document.head.append(style);
   const diagram = createDiagram(ctx.words, ctx.lang);
-  ctx.place(diagram.element, 'below-viewport');
+  // a figure of the Thalès and one-axis steps (presenting shows it beside the view then, and not in the drawer)
+  ctx.place(diagram.element, 'below-viewport', { steps: FIGURE_STEPS });
   return {
     update(model, params) {
       if (lesson.status?.(model, params)?.kind !== 'degenerate') diagram.update(model);

@@ -22,6 +22,8 @@ import { GRID } from './grid';
 import { SPACE_SHARE, STACK_BELOW } from './layout';
 
 const GAP = 2;
+/** The first of the three-axes steps (steps: types, thales, axis, matrix, divide, three, vanishing): the grid of cubes shows at the first step and from there. */
+const STEP_THREE = 5;
 
 function spaceRect(width: number, height: number): ViewRect {
   if (width < STACK_BELOW) {
@@ -217,7 +219,7 @@ export const createScene = defineScene<ProjectionModel>((ctx) => {
       }
 
       // the grid of cubes and its image in space; the vanishing points on the axes
-      cubeGroup.visible = step === 0 || step === 4;
+      cubeGroup.visible = step === 0 || step >= STEP_THREE;
       const picture = model.picture!;
       imageGrid.set(picture.segments.map((s) => [s.from, s.to]), colorsOf(picture.segments));
       vanishing.forEach((v, k) => {

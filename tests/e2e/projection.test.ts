@@ -116,16 +116,37 @@ describe('projection lesson: what is its own', () => {
     await close();
   });
 
-  it('presentation mode highlights M_P, P_h and P_d at the matrix step (w, P_h\'s last entry, is shown but not highlighted)', async () => {
+  it('presentation mode shows M_P and P_h at the matrix step, then w and P_d at the divide; the Thalès figure at its two steps only', async () => {
     const { page, close } = await open('/lessons/projection/?present=1&lang=en&step=3');
     expect(await page.locator('.lesson__prose').isVisible()).toBe(false);
-    for (const name of ['MP', 'Ph', 'Pd']) expect(await page.locator(`#panel-${name}`).getAttribute('class'), name).toMatch(/is-current/);
-    for (const name of ['w', 'Po']) expect(await page.locator(`#panel-${name}`).getAttribute('class'), name).not.toMatch(/is-current/);
+    const current = async (names: string[]) => {
+      for (const name of names) expect(await page.locator(`#panel-${name}`).getAttribute('class'), name).toMatch(/is-current/);
+      for (const name of ['MP', 'Ph', 'w', 'Pd', 'Po', 'MP3'].filter((n) => !names.includes(n))) {
+        expect(await page.locator(`#panel-${name}`).isVisible(), `${name} hidden`).toBe(false);
+      }
+    };
+    await current(['MP', 'Ph']);
+    const figure = page.locator('.projection-diagram');
+    expect(await figure.isVisible()).toBe(false);
     await page.locator('h1').click();
     await page.keyboard.press('ArrowRight');
     await updated(page);
-    expect(await page.locator('.steps__label').textContent()).toBe('Step 5 of 5');
-    expect(await page.locator('#panel-MP3').getAttribute('class')).toMatch(/is-current/);
+    expect(await page.locator('.steps__label').textContent()).toBe('Step 5 of 7');
+    await current(['w', 'Pd']);
+    // back to the one-axis step, then Thalès: the figure is beside the view, in the side column, not in the drawer
+    for (const label of ['Step 4 of 7', 'Step 3 of 7', 'Step 2 of 7']) {
+      await page.keyboard.press('PageUp');
+      await updated(page);
+      expect(await page.locator('.steps__label').textContent()).toBe(label);
+    }
+    await expect.poll(() => figure.isVisible()).toBe(true);
+    expect(await figure.evaluate((f) => f.closest('.lesson__side') !== null)).toBe(true);
+    await current(['Po']);
+    await page.keyboard.press('End');
+    await updated(page);
+    expect(await page.locator('.steps__label').textContent()).toBe('Step 7 of 7');
+    await current(['Fx', 'Fy', 'Fz']);
+    expect(await figure.isVisible()).toBe(false);
     await close();
   });
 });
