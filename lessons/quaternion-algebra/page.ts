@@ -13,12 +13,25 @@ import type { PageContext } from '../../src/kit/lesson';
 import { h } from '../../src/kit/dom/html';
 import { PRINTED_LINES } from './annex';
 import { createHamiltonTable } from './table';
-import { PRESETS, type AlgebraModel } from './lesson';
+import lesson, { PRESETS, type AlgebraModel } from './lesson';
 
 // The examples (their p and q) are the lesson's, beside its exercises: lesson.ts's PRESETS.
 export { PRESETS };
 
 // The words are slots of the lesson's text (`examples-…`, `example-<id>`, `console-…`: lesson.ts's `partSlots`).
+
+/** The step of this id (lesson.ts's steps): the console and the session are figures of theirs. */
+const stepOf = (id: string) => lesson.steps.findIndex((s) => s.id === id);
+
+/**
+ * A console's text, with a line-break opportunity (<wbr>) after each `+` and `, `: the lines of
+ * 80 and more characters wrap between a quaternion's terms where the console wraps (presenting,
+ * at 18 px), never inside a number. The text itself is unchanged (textContent is the printed lines).
+ */
+export function setConsoleText(pre: HTMLElement, text: string): void {
+  const parts = text.split(/(?<=\+|, )/);
+  pre.replaceChildren(...parts.flatMap((part, k) => (k < parts.length - 1 ? [part, document.createElement('wbr')] : [part])));
+}
 
 export interface Extras {
   update(model: AlgebraModel, lang: Lang): void;
@@ -57,15 +70,17 @@ export function mountExtras(ctx: PageContext<AlgebraModel>): Extras {
   });
   ctx.place(presets, 'after-controls');
   ctx.place(table.element, 'after-controls');
-  // ---- the annex's console, placed after the annex panels
+  // ---- the annex's console, after the annex panels, in three figures (each of its own step, presenting):
+  // what the slide prints, what the port prints with the gap, the rest of the class on the page's p and q
   const consoleTitle = h('figcaption', { class: 'panel__caption' });
   const printedTitle = h('p', { class: 'qa-console__title' });
-  const oursTitle = h('p', { class: 'qa-console__title' });
-  const printed = h('pre', { class: 'qa-console', 'data-console': 'printed' }, ['{logname@hostname} python quaternions.py', ...PRINTED_LINES].join('\n'));
+  const oursTitle = h('figcaption', { class: 'panel__caption' });
+  const printed = h('pre', { class: 'qa-console', 'data-console': 'printed' });
+  setConsoleText(printed, ['{logname@hostname} python quaternions.py', ...PRINTED_LINES].join('\n'));
   const ours = h('pre', { class: 'qa-console', 'data-console': 'ours' });
   const gapLabel = h('span');
   const gapValue = h('span', { class: 'live', 'data-console': 'gap' });
-  const classTitle = h('p', { class: 'qa-console__title' });
+  const classTitle = h('figcaption', { class: 'panel__caption' });
   const session = h('pre', { class: 'qa-console', 'data-console': 'class' });
   const consoleFigure = h(
     'figure',
@@ -73,13 +88,23 @@ export function mountExtras(ctx: PageContext<AlgebraModel>): Extras {
     consoleTitle,
     printedTitle,
     h('div', { class: 'qa-console__scroll', tabindex: 0, role: 'group', 'aria-label': 'python quaternions.py' }, printed),
+  );
+  const oursFigure = h(
+    'figure',
+    { class: 'panel panel--wide qa-console-panel', id: 'qa-console-ours' },
     oursTitle,
     h('div', { class: 'qa-console__scroll', tabindex: 0, role: 'group', 'aria-label': 'JavaScript' }, ours),
     h('p', { class: 'qa-console__gap' }, gapLabel, gapValue),
+  );
+  const sessionFigure = h(
+    'figure',
+    { class: 'panel panel--wide qa-console-panel', id: 'qa-class' },
     classTitle,
     h('div', { class: 'qa-console__scroll', tabindex: 0, role: 'group', 'aria-label': 'python' }, session),
   );
-  ctx.place(consoleFigure, { afterPanel: 'annexGap' });
+  ctx.place(consoleFigure, { afterPanel: 'annexGap' }, { steps: [stepOf('print')] });
+  ctx.place(oursFigure, { afterPanel: 'annexGap' }, { steps: [stepOf('ours')] });
+  ctx.place(sessionFigure, { afterPanel: 'annexGap' }, { steps: [stepOf('class')] });
 
   let shownLang: Lang | null = null;
   const shown = { ours: '', session: '', gap: '' };
@@ -99,9 +124,9 @@ export function mountExtras(ctx: PageContext<AlgebraModel>): Extras {
       }
       // written only when they change (each write invalidates the page's style)
       const lines = model.annex.lines.join('\n');
-      if (shown.ours !== lines) ours.textContent = shown.ours = lines;
+      if (shown.ours !== lines) setConsoleText(ours, (shown.ours = lines));
       const sessionText = model.classLines.join('\n');
-      if (shown.session !== sessionText) session.textContent = shown.session = sessionText;
+      if (shown.session !== sessionText) setConsoleText(session, (shown.session = sessionText));
       const gap = formatExponent(model.annex.gap, l);
       if (shown.gap !== gap) gapValue.textContent = shown.gap = gap;
       table.update(model.p, model.q, model.pq, model.qp, l);

@@ -30,7 +30,7 @@ export const COLORS = {
   rotated: '#b8323f',
 } as const;
 
-const STEP = { parts: 0, rules: 1, group: 2, pairs: 3, annex: 4, commute: 5 } as const;
+const STEP = { parts: 0, rules: 1, group: 2, divide: 3, pairs: 4, annex: 5, print: 6, ours: 7, class: 8, commute: 9 } as const;
 
 type ArrowName = 'p' | 'q' | 'qConj' | 'cross' | 'pq' | 'qp' | 'diff' | 'rotated';
 
@@ -44,8 +44,12 @@ const SHOWN: Record<number, readonly ArrowName[]> = {
   [STEP.parts]: ['p', 'q'],
   [STEP.rules]: ['p', 'q', 'pq'],
   [STEP.group]: ['p', 'q', 'qConj'],
+  [STEP.divide]: ['p', 'q'],
   [STEP.pairs]: ['p', 'q', 'pq'],
   [STEP.annex]: ['p', 'q', 'rotated'],
+  [STEP.print]: ['p', 'q', 'rotated'],
+  [STEP.ours]: ['p', 'q', 'rotated'],
+  [STEP.class]: ['p', 'q'],
   [STEP.commute]: ['p', 'q', 'cross', 'pq', 'qp', 'diff'],
 };
 

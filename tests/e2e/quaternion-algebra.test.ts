@@ -132,14 +132,36 @@ describe('quaternion-algebra: what is its own', () => {
   });
 
   it('presentation steps light the panels of each step; the French page names p’s components p₀…p₃', async () => {
-    const { page, close } = await open('/lessons/quaternion-algebra/?lang=fr&present=1');
+    const { page, close } = await open('/lessons/quaternion-algebra/?lang=fr&present=1&step=9');
     expect(await page.locator('.lesson__prose').isVisible()).toBe(false);
-    expect(await page.locator('.steps__label').textContent()).toBe('Étape 6 sur 6');
+    expect(await page.locator('.steps__label').textContent()).toBe('Étape 10 sur 10');
     expect(await page.locator('#panel-pqMinusQp').getAttribute('class')).toMatch(/is-current/);
     await page.locator('h1').click();
-    await page.keyboard.press('ArrowLeft');
-    await updated(page);
-    expect(await page.locator('.steps__label').textContent()).toBe('Étape 5 sur 6');
+    // back through the annex: the Python session, the page's console with the gap, the slide's console, the test's panels
+    const back = async (label: string) => {
+      await page.keyboard.press('PageUp');
+      await updated(page);
+      expect(await page.locator('.steps__label').textContent()).toBe(label);
+    };
+    const figures = ['#qa-class', '#qa-console-ours', '#qa-console'];
+    const onlyFigure = async (shown: string | null) => {
+      for (const f of figures) expect(await page.locator(f).isVisible(), f).toBe(f === shown);
+      if (shown) expect(await page.locator(shown).evaluate((e) => e.closest('.lesson__side') !== null)).toBe(true);
+    };
+    await onlyFigure(null);
+    await back('Étape 9 sur 10');
+    await onlyFigure('#qa-class');
+    await back('Étape 8 sur 10');
+    await onlyFigure('#qa-console-ours');
+    expect(await page.locator('#panel-annexGap').getAttribute('class')).toMatch(/is-current/);
+    await back('Étape 7 sur 10');
+    await onlyFigure('#qa-console');
+    // the slide's long lines wrap between a quaternion's terms, at 18 px or more, instead of scrolling out of sight
+    const printed = page.locator('[data-console="printed"]');
+    expect(await printed.evaluate((e) => e.scrollWidth <= e.clientWidth + 1 && parseFloat(getComputedStyle(e).fontSize) >= 18)).toBe(true);
+    expect(await printed.evaluate((e) => e.getBoundingClientRect().height > 5 * parseFloat(getComputedStyle(e).lineHeight))).toBe(true);
+    await back('Étape 6 sur 10');
+    await onlyFigure(null);
     expect(await page.locator('#panel-annexQP').getAttribute('class')).toMatch(/is-current/);
     expect(await page.locator('[data-param="p"] label.control__component').allTextContents()).toEqual(['p₀', 'p₁', 'p₂', 'p₃']);
     expect(await page.locator('[data-param="p"] input[type="number"]').first().getAttribute('aria-label')).toBe('p = [p₀, p⃗] p₀');
