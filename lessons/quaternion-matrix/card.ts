@@ -39,8 +39,20 @@ function deltaText(delta: number): string {
 const barWidth = (e: number | null) => (e === null ? 1 : e === 0 ? 0 : Math.round(500 * Math.min(1, Math.max(0, (17 + Math.log10(e)) / 17))) / 500);
 
 
+/**
+ * The card is four boxes, one after the other on the page; presenting, each goes with its own step
+ * (main.ts): the largest candidate with the four candidates, the case's formulas with M → q, the
+ * round trip with q back, the study table at its step.
+ */
 export interface Card {
+  /** The title and max(Trace, M₁₁, M₂₂, M₃₃) with its numbers: the case taken. */
   readonly element: HTMLElement;
+  /** The chosen case's four formulas, the numbers substituted. */
+  readonly cases: HTMLElement;
+  /** The round trip, +q or −q. */
+  readonly trip: HTMLElement;
+  /** The half-turn study table. */
+  readonly study: HTMLElement;
   show(model: QuaternionMatrixModel, lang: Lang): void;
 }
 
@@ -55,7 +67,7 @@ export function createCard(words: (slot: string) => string, markPivot: (entries:
   const maxLine = h('p', { class: 'qm-card__max' });
   const lines = h('ol', { class: 'qm-card__lines' });
   const roundTrip = h('p', { class: 'qm-card__round-trip' });
-  const studyTitle = h('h3', { class: 'qm-card__study-title' });
+  const studyTitle = h('h3', { class: 'qm-card__study-title', id: 'qm-study-title' });
   const caption = h('caption', { class: 'visually-hidden' });
   const legend = h('p', { class: 'qm-study__legend', 'aria-hidden': 'true' });
   const headRow = h('tr');
@@ -64,13 +76,19 @@ export function createCard(words: (slot: string) => string, markPivot: (entries:
   const element = h(
     'section',
     { class: 'qm-card', id: 'qm-card', 'aria-labelledby': title.id },
-    title, note, maxLine, lines, roundTrip, studyTitle, legend, h('div', { class: 'qm-study__scroll' }, table),
+    title, note, maxLine,
   );
+  // (a box, not a region of its own: the card's title names the one region)
+  const cases = h('div', { class: 'qm-card qm-card--cases', id: 'qm-cases' }, lines);
+  const trip = h('div', { class: 'qm-card qm-card--trip', id: 'qm-trip' }, roundTrip);
+  const study = h('section', { class: 'qm-card qm-card--study', id: 'qm-study', 'aria-labelledby': studyTitle.id }, studyTitle, legend, h('div', { class: 'qm-study__scroll' }, table));
   // A table wider than the column scrolls; a scrolling region must be reachable from the keyboard,
-  // so it is focusable exactly while it overflows (as the kit does for its panels).
-  const scroll = element.querySelector<HTMLElement>('.qm-study__scroll')!;
+  // so it is focusable exactly while it overflows, and shows the kit's cue (as the kit does for its
+  // panels; presenting, the kit then widens the side column until it fits).
+  const scroll = study.querySelector<HTMLElement>('.qm-study__scroll')!;
   const checkOverflow = () => {
     const over = scroll.scrollWidth > scroll.clientWidth + 1;
+    scroll.classList.toggle('is-overflowing', over);
     if (over) {
       scroll.tabIndex = 0;
       scroll.setAttribute('role', 'group');
@@ -157,13 +175,16 @@ export function createCard(words: (slot: string) => string, markPivot: (entries:
 
   return {
     element,
+    cases,
+    trip,
+    study,
     show(model, lang) {
       setText(title, words('card-title'));
       if (model.problem === null && model.R && model.candidates && model.pivot) lastValid = model;
       note.hidden = model.problem === null;
       setText(note, words('card-none'));
       if (lastValid) render(lastValid, lang);
-      element.hidden = lastValid === null;
+      for (const box of [element, cases, trip, study]) box.hidden = lastValid === null;
       const index = model.pivot ? CASES.indexOf(model.pivot) : -1;
       markPivot(index >= 0 ? [index + 1] : []);
     },

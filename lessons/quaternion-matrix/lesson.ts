@@ -271,7 +271,7 @@ export const sceneModel = (m: QuaternionMatrixModel): QuaternionMatrixSceneModel
 export default defineLesson({
   slug: 'quaternion-matrix',
   params,
-  steps: [{ id: 'q' }, { id: 'M' }, { id: 'pivot' }, { id: 'back' }, { id: 'precision' }],
+  steps: [{ id: 'q' }, { id: 'M' }, { id: 'rotation' }, { id: 'pivot' }, { id: 'back' }, { id: 'sign' }, { id: 'precision' }, { id: 'study' }],
   compute,
   sceneModel,
   // only the active input mode's controls are shown
@@ -285,14 +285,15 @@ export default defineLesson({
   ],
   panels: [
     { name: 'q', kind: 'vector', value: (m) => m.q, formula: 'q', steps: [0] },
-    { name: 'qBack', kind: 'vector', value: (m) => m.qBack, formula: 'qBack', steps: [3] },
+    { name: 'qBack', kind: 'vector', value: (m) => m.qBack, formula: 'qBack', steps: [5] },
     { name: 'M', kind: 'matrix', value: (m) => m.M, formula: 'M', steps: [1], code: true },
-    { name: 'pivot', kind: 'vector', value: (m) => m.candidates, formula: 'pivot', steps: [2] },
-    { name: 'qTrace', kind: 'vector', value: (m) => m.qTrace, formula: 'qTrace', steps: [4] },
-    { name: 'errTrace', kind: 'scalar', value: (m) => m.errTrace, formula: 'errTrace', steps: [4] },
-    { name: 'errPivot', kind: 'scalar', value: (m) => m.errPivot, formula: 'errPivot', steps: [4] },
-    { name: 'det', kind: 'scalar', value: (m) => m.det, formula: 'det' },
-    { name: 'orthoError', kind: 'scalar', value: (m) => m.orthoError, formula: 'orthoError' },
+    { name: 'pivot', kind: 'vector', value: (m) => m.candidates, formula: 'pivot', steps: [3] },
+    { name: 'qTrace', kind: 'vector', value: (m) => m.qTrace, formula: 'qTrace', steps: [6] },
+    { name: 'errTrace', kind: 'scalar', value: (m) => m.errTrace, formula: 'errTrace', steps: [6] },
+    { name: 'errPivot', kind: 'scalar', value: (m) => m.errPivot, formula: 'errPivot', steps: [6] },
+    // M is a rotation: its columns orthonormal, det 1 (a typed matrix may be neither: the matrix mode)
+    { name: 'det', kind: 'scalar', value: (m) => m.det, formula: 'det', steps: [2] },
+    { name: 'orthoError', kind: 'scalar', value: (m) => m.orthoError, formula: 'orthoError', steps: [2] },
   ],
   formulas,
   prose: ['general-form', 'four-cases', 'double-cover', 'precision', 'conventions'],

@@ -20,6 +20,8 @@ import type { QuaternionMatrixSceneModel } from './lesson';
 import { formatDegrees } from '../../src/kit/format';
 import type { Lang } from '../../src/kit/i18n';
 
+/** The steps the picture changes at (steps: q, M, rotation, pivot, back, sign, precision, study): the teapot turned by M, the pivot's column lit, q back drawn. */
+const STEP = { M: 1, pivot: 3, back: 4 } as const;
 const AXIS_INK = '#14213d';
 const BACK_COLOR = '#b8323f';
 const DIM = '#a3abb9';
@@ -96,7 +98,7 @@ export const createScene = defineScene<QuaternionMatrixSceneModel>((ctx) => {
     },
     update(model, step, { animate }) {
       const R = model.R ? rotationOnly(model.R) : rotationOnly(toMatrix(IDENTITY));
-      const turned = step >= 1;
+      const turned = step >= STEP.M;
       const target = turned && model.rotation ? model.rotation : IDENTITY;
 
       // the turned frame: the columns of M (of the typed matrix as it is, in matrix mode)
@@ -104,7 +106,7 @@ export const createScene = defineScene<QuaternionMatrixSceneModel>((ctx) => {
       frame.setFrame(c1, c2, c3, [0, 0, 0]);
       frame.setVisible(turned);
       const pivotColumn = model.pivot === 'M11' ? 0 : model.pivot === 'M22' ? 1 : model.pivot === 'M33' ? 2 : -1;
-      frame.arrows.forEach((a, k) => a.setColor(step === 2 && pivotColumn >= 0 && k !== pivotColumn ? DIM : FRAME_COLORS[k]!));
+      frame.arrows.forEach((a, k) => a.setColor(step === STEP.pivot && pivotColumn >= 0 && k !== pivotColumn ? DIM : FRAME_COLORS[k]!));
 
       // the quaternion's axis and angle (the identity has no axis: nothing to draw)
       const u = model.axis;
@@ -129,7 +131,7 @@ export const createScene = defineScene<QuaternionMatrixSceneModel>((ctx) => {
 
       // the way back: qBack's vector part, along q⃗ (+q) or against it (−q)
       const b = model.backVector;
-      const showBack = step >= 3 && b !== null && lengthV(b) > 1e-12;
+      const showBack = step >= STEP.back && b !== null && lengthV(b) > 1e-12;
       backArrow.setVisible(showBack);
       backLabel.setVisible(showBack);
       if (showBack) {

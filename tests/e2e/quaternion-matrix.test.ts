@@ -26,6 +26,8 @@ lessonContract({
     inputs: { theta: '90', 'axis-z': '1' },
     matrix: { name: 'M', expected: toRows(toMatrix(fromAxisAngle([0, 0, 1], 90 * rad)!)) },
   },
+  // the first step draws the axis alone: the teapot turns by M from the second on
+  step: 1,
 });
 
 const cellClasses = (page: Page, name: string) =>
@@ -92,17 +94,38 @@ describe('quaternion-matrix lesson: what is its own', () => {
     await close();
   });
 
-  it('presentation mode steps through the lesson; the keyboard alone changes the input mode', async () => {
-    const { page, close } = await open(`${path}?present=1&lang=fr`);
+  it('presentation mode steps through the lesson, each box of the case card at its step; the keyboard alone changes the input mode', async () => {
+    const { page, close } = await open(`${path}?present=1&lang=fr&step=3`);
     expect(await page.locator('.lesson__prose').isVisible()).toBe(false);
-    expect(await page.locator('#qm-card').isVisible()).toBe(true);
-    await page.locator('h1').click();
-    await page.keyboard.press('ArrowLeft');
-    await page.keyboard.press('ArrowLeft');
-    await updated(page);
-    expect(await page.locator('.steps__label').textContent()).toBe('Étape 3 sur 5');
+    const boxes = ['#qm-card', '#qm-cases', '#qm-trip', '#qm-study'];
+    const onlyBox = async (shown: string | null) => {
+      for (const b of boxes) expect(await page.locator(b).isVisible(), b).toBe(b === shown);
+    };
+    // the four candidates and the largest of them, with its numbers
+    expect(await page.locator('.steps__label').textContent()).toBe('Étape 4 sur 8');
     expect(await page.locator('#panel-pivot').getAttribute('class')).toMatch(/is-current/);
-    // Tab to the mode radios, then an arrow key picks the next mode
+    await onlyBox('#qm-card');
+    await page.locator('h1').click();
+    const next = async (label: string) => {
+      await page.keyboard.press('PageDown');
+      await updated(page);
+      expect(await page.locator('.steps__label').textContent()).toBe(label);
+    };
+    // the chosen case's formulas with the numbers, then q back and the round trip
+    await next('Étape 5 sur 8');
+    await onlyBox('#qm-cases');
+    await next('Étape 6 sur 8');
+    await onlyBox('#qm-trip');
+    expect(await page.locator('#panel-qBack').getAttribute('class')).toMatch(/is-current/);
+    await next('Étape 7 sur 8');
+    await onlyBox(null);
+    // the study at its own step, beside the view, not cut
+    await next('Étape 8 sur 8');
+    await onlyBox('#qm-study');
+    expect(await page.locator('#qm-study').evaluate((e) => e.closest('.lesson__side') !== null)).toBe(true);
+    expect(await page.locator('.qm-study__scroll').evaluate((e) => e.scrollWidth <= e.clientWidth + 1)).toBe(true);
+    // the controls are in the drawer while presenting: open it, Tab to the mode radios, an arrow key picks the next mode
+    await page.locator('#drawer-toggle').click();
     let guard = 0;
     while (guard++ < 40) {
       await page.keyboard.press('Tab');
