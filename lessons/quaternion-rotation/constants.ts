@@ -1,8 +1,26 @@
 /** Constants of the quaternion-rotation lesson shared by lesson.ts and scene.ts (no text, no kit). */
 import type { Vec3 } from '../../src/math/types';
 
-export const SECTIONS = ['rotate', 'compose', 'euler', 'annex', 'slerp'] as const;
+/**
+ * The lesson's sections, one per presentation step (the `section` parameter's values, in order):
+ * each is one idea of one of the five parts below, small enough to fit a projector beside the view.
+ * A URL written before a part was split names its first section (`section=compose`), which is kept.
+ */
+export const SECTIONS = ['rotate', 'point', 'compose', 'assoc', 'reverse', 'euler', 'gimbal', 'annex', 'y-up', 'slerp'] as const;
 export type Section = (typeof SECTIONS)[number];
+
+/** The five parts: the scene draws one part's objects, the page shows one part's controls, panels, prose and exercises. */
+export const PARTS = ['rotate', 'compose', 'euler', 'annex', 'slerp'] as const;
+export type Part = (typeof PARTS)[number];
+
+/** The part each section belongs to. */
+export const PART_OF: Readonly<Record<Section, Part>> = {
+  rotate: 'rotate', point: 'rotate',
+  compose: 'compose', assoc: 'compose', reverse: 'compose',
+  euler: 'euler', gimbal: 'euler',
+  annex: 'annex', 'y-up': 'annex',
+  slerp: 'slerp',
+};
 
 /** The six orders of three rotations about j (pitch), k (yaw) and i (roll); the slide's is `pyr`. */
 export const ORDERS = ['pyr', 'pry', 'ypr', 'yrp', 'rpy', 'ryp'] as const;

@@ -1,11 +1,14 @@
 /**
  * The quaternion rotation lesson (slides "Quaternions et rotations", "Enchaînement de rotations"
- * and the annex's PyOpenGL animation). Five sections, one per presentation step:
- *   rotate  — p' = q p q⁻¹ with q = [cos θ/2, sin θ/2 q̂]: the point, the circle it travels;
- *   compose — q2(q1 p q1⁻¹)q2⁻¹ = (q2q1) p (q2q1)⁻¹, and the other order q1q2;
- *   euler   — q = q_pitch q_yaw q_roll as the slide writes it, the other orders, gimbal lock;
- *   annex   — the sphere turning about (√2/2, −√2/2, 0) and why the annex needed xyz_to_zxy;
+ * and the annex's PyOpenGL animation). Five parts, in ten sections, one per presentation step
+ * (constants.ts: SECTIONS, PART_OF):
+ *   rotate  — q = [cos θ/2, sin θ/2 q̂] (rotate), then p' = q p q⁻¹: the point, the circle it travels (point);
+ *   compose — q2q1 (compose), q2(q1 p q1⁻¹)q2⁻¹ = (q2q1) p (q2q1)⁻¹ (assoc), the other order q1q2 (reverse);
+ *   euler   — q = q_pitch q_yaw q_roll as the slide writes it (euler), the other orders, gimbal lock (gimbal);
+ *   annex   — the sphere turning about (√2/2, −√2/2, 0) (annex), and why the annex needed xyz_to_zxy (y-up);
  *   slerp   — slerp(q_a, ±q_b, t), the short and the long way, the path of a point.
+ * The page and the scene show one part at a time (its controls, panels, prose, exercises, objects);
+ * presenting shows only the section's own panels.
  *
  * Conventions: quaternions scalar first [q0, q1, q2, q3]; Hamilton's product, so q2q1 rotates by
  * q1 first; z-up world: roll about i (x), pitch about j (y), yaw about k (z), every angle by the
@@ -20,11 +23,11 @@ import type { Quat, Vec3 } from '../../src/math/types';
 import { defineLesson } from '../../src/kit/lesson';
 import { angle, choice, degrees, length, radians, vec3, type ParamValues } from '../../src/kit/params';
 import { formatDegrees, formatExponent, formatNumber, formatQuaternion, formatVector } from '../../src/kit/format';
-import { ANNEX_AXIS, ANNEX_POINT, BODY_NOSE, BODY_WING, ORDERS, SECTIONS, SLERP_SAMPLES, orderText, type Order, type Section } from './constants';
+import { ANNEX_AXIS, ANNEX_POINT, BODY_NOSE, BODY_WING, ORDERS, PART_OF, SECTIONS, SLERP_SAMPLES, orderText, type Order, type Part, type Section } from './constants';
 import formulas from './formulas.ts?tex';
 
 // The constants the scene needs too live in constants.ts (the scene runs in a worker without this file's text).
-export { ANNEX_AXIS, ANNEX_POINT, BODY_NOSE, BODY_WING, ORDERS, SECTIONS, SLERP_SAMPLES, orderText, type Order, type Section } from './constants';
+export { ANNEX_AXIS, ANNEX_POINT, BODY_NOSE, BODY_WING, ORDERS, PART_OF, PARTS, SECTIONS, SLERP_SAMPLES, orderText, type Order, type Part, type Section } from './constants';
 
 /** The annex's `xyz_to_zxy`, as its Python writes it: `x,y,z=point; z,x,y=x,y,z; return x,y,z`, i.e. (y, z, x). */
 export function xyzToZxy(point: Vec3): Vec3 {
@@ -78,6 +81,8 @@ export interface SlerpModel {
 
 export interface RotationModel {
   section: Section;
+  /** The part the section belongs to: what the scene draws. */
+  part: Part;
   // -- rotate
   axis: Vec3;
   /** q̂ = axis/‖axis‖; null for a zero axis. */
@@ -133,18 +138,23 @@ export interface RotationModel {
     radius: number;
   };
   slerp: SlerpModel;
-  /** What cannot be computed in the section shown. */
+  /** What cannot be computed in the part shown. */
   degenerate: 'axis-zero' | 'axis2-zero' | 'antipodal' | null;
 }
 
 export const params = [
   choice('section', { fr: 'Partie', en: 'Section' }, {
     options: [
-      { value: 'rotate', label: { fr: '1. Rotation p′ = q p q⁻¹', en: '1. Rotation p′ = q p q⁻¹' } },
-      { value: 'compose', label: { fr: '2. Enchaînement', en: '2. Composition' } },
-      { value: 'euler', label: { fr: '3. Tangage, lacet, roulis', en: '3. Pitch, yaw, roll' } },
-      { value: 'annex', label: { fr: '4. L’animation de l’annexe', en: '4. The annex’s animation' } },
-      { value: 'slerp', label: { fr: '5. Interpolation (slerp)', en: '5. Interpolation (slerp)' } },
+      { value: 'rotate', label: { fr: '1. Rotation : le quaternion q', en: '1. Rotation: the quaternion q' } },
+      { value: 'point', label: { fr: '2. Le point : p′ = q p q⁻¹', en: '2. The point: p′ = q p q⁻¹' } },
+      { value: 'compose', label: { fr: '3. Enchaînement : q₂q₁', en: '3. Composition: q₂q₁' } },
+      { value: 'assoc', label: { fr: '4. Associativité', en: '4. Associativity' } },
+      { value: 'reverse', label: { fr: '5. L’autre ordre : q₁q₂', en: '5. The other order: q₁q₂' } },
+      { value: 'euler', label: { fr: '6. Tangage, lacet, roulis', en: '6. Pitch, yaw, roll' } },
+      { value: 'gimbal', label: { fr: '7. L’ordre, le blocage de cardan', en: '7. The order, gimbal lock' } },
+      { value: 'annex', label: { fr: '8. L’animation de l’annexe', en: '8. The annex’s animation' } },
+      { value: 'y-up', label: { fr: '9. L’annexe, y vers le haut', en: '9. The annex, y up' } },
+      { value: 'slerp', label: { fr: '10. Interpolation (slerp)', en: '10. Interpolation (slerp)' } },
     ],
     default: 'rotate',
   }),
@@ -187,26 +197,32 @@ export function orderedProduct(order: Order, f: { p: Quat; y: Quat; r: Quat }): 
   return mul(mul(f[a!], f[b!]), f[c!]);
 }
 
-/** Where each control, panel, prose slot and exercise belongs (main.ts shows only the current section's). */
+/** The sections of these parts. */
+const of = (...parts: readonly Part[]): readonly Section[] => SECTIONS.filter((s) => parts.includes(PART_OF[s]));
+
+/**
+ * Where each control, panel, prose slot and exercise belongs, by part: shown in every section of
+ * its parts (main.ts shows only the current part's); presenting narrows the panels to the step's own.
+ */
 export const SECTION_OF = {
   params: {
-    section: SECTIONS, axis: ['rotate', 'compose', 'slerp'], angle: ['rotate', 'compose', 'slerp'], point: ['rotate', 'compose'],
-    axis2: ['compose', 'slerp'], angle2: ['compose', 'slerp'], pitch: ['euler'], yaw: ['euler'], roll: ['euler'], order: ['euler'],
-    play: ['annex'], speed: ['annex'], phase: ['annex'], t: ['slerp'], path: ['slerp'],
+    section: SECTIONS, axis: of('rotate', 'compose', 'slerp'), angle: of('rotate', 'compose', 'slerp'), point: of('rotate', 'compose'),
+    axis2: of('compose', 'slerp'), angle2: of('compose', 'slerp'), pitch: of('euler'), yaw: of('euler'), roll: of('euler'), order: of('euler'),
+    play: of('annex'), speed: of('annex'), phase: of('annex'), t: of('slerp'), path: of('slerp'),
   },
   panels: {
-    axisUnit: ['rotate'], q: ['rotate', 'compose'], p: ['rotate'], qp: ['rotate'], pPrime: ['rotate'],
-    q2: ['compose'], q2q1: ['compose'], q1q2: ['compose'], pCompose: ['compose'], pProduct: ['compose'], pSwapped: ['compose'], assocGap: ['compose'],
-    qPitch: ['euler'], qYaw: ['euler'], qRoll: ['euler'], qPYR: ['euler'], qOrder: ['euler'], orderAngle: ['euler'], eulerDet: ['euler'],
-    qAnnex: ['annex'], pAnnex: ['annex'], pGL: ['annex'],
-    qa: ['slerp'], qb: ['slerp'], cosOmega: ['slerp'], slerp: ['slerp'],
+    axisUnit: of('rotate'), q: of('rotate', 'compose'), p: of('rotate'), qp: of('rotate'), pPrime: of('rotate'),
+    q2: of('compose'), q2q1: of('compose'), q1q2: of('compose'), pCompose: of('compose'), pProduct: of('compose'), pSwapped: of('compose'), assocGap: of('compose'),
+    qPitch: of('euler'), qYaw: of('euler'), qRoll: of('euler'), qPYR: of('euler'), qOrder: of('euler'), orderAngle: of('euler'), eulerDet: of('euler'),
+    qAnnex: of('annex'), pAnnex: of('annex'), pGL: of('annex'),
+    qa: of('slerp'), qb: of('slerp'), cosOmega: of('slerp'), slerp: of('slerp'),
   },
   prose: {
-    rotation: ['rotate'], 'normalised-axis': ['rotate'], composition: ['compose'], euler: ['euler'], gimbal: ['euler'],
-    annex: ['annex'], 'y-up': ['annex'], slerp: ['slerp'], 'q-and-minus-q': ['slerp', 'rotate'],
+    rotation: of('rotate'), 'normalised-axis': of('rotate'), composition: of('compose'), euler: of('euler'), gimbal: of('euler'),
+    annex: of('annex'), 'y-up': of('annex'), slerp: of('slerp'), 'q-and-minus-q': of('slerp', 'rotate'),
   },
-  exercises: { 'annex-test': ['rotate'], 'full-turn': ['rotate'], commute: ['compose'], lock: ['euler'], 'gl-up': ['annex'], 'long-way': ['slerp'] },
-} as const satisfies Record<string, Record<string, readonly Section[]>>;
+  exercises: { 'annex-test': of('rotate'), 'full-turn': of('rotate'), commute: of('compose'), lock: of('euler'), 'gl-up': of('annex'), 'long-way': of('slerp') },
+} satisfies Record<string, Record<string, readonly Section[]>>;
 
 const EPS = 1e-9;
 
@@ -298,15 +314,17 @@ export function compute(p: Params): RotationModel {
   const annexCenter = scale(ANNEX_AXIS, dot(ANNEX_POINT, ANNEX_AXIS));
 
   const slerpModel = slerpOf(q, q2, p);
-  const needs1 = p.section === 'rotate' || p.section === 'compose' || p.section === 'slerp';
-  const needs2 = p.section === 'compose' || p.section === 'slerp';
+  const part = PART_OF[p.section];
+  const needs1 = part === 'rotate' || part === 'compose' || part === 'slerp';
+  const needs2 = part === 'compose' || part === 'slerp';
   let degenerate: RotationModel['degenerate'] = null;
   if (needs1 && q === null) degenerate = 'axis-zero';
   else if (needs2 && q2 === null) degenerate = 'axis2-zero';
-  else if (p.section === 'slerp' && slerpModel.q === null) degenerate = 'antipodal';
+  else if (part === 'slerp' && slerpModel.q === null) degenerate = 'antipodal';
 
   return {
     section: p.section,
+    part,
     axis: p.axis, axisUnit, theta, q, qInv, p: p.point, pQuat, qp, pPrimeQuat, pPrime, circle,
     axis2: p.axis2, axis2Unit: normalize(p.axis2), theta2, q2, q2q1, q1q2, p1, pCompose, pProduct, p2, pSwapped,
     assocGap: distance(pCompose, pProduct), orderGap: distance(pProduct, pSwapped), commute,
@@ -324,44 +342,44 @@ export default defineLesson({
   params,
   steps: SECTIONS.map((id) => ({ id })),
   compute,
-  // the five sections are the five steps; each shows only its own controls, panels, prose and exercises
+  // the ten sections are the ten steps; each shows only its part's controls, panels, prose and exercises
   stepsFollow: 'section',
   groups: { param: 'section', ...SECTION_OF },
   status: (m) => {
     if (m.degenerate) return { kind: 'degenerate', slot: `degenerate-${m.degenerate}` };
-    if (m.section === 'euler' && m.euler.lock) return { kind: 'info', slot: `gimbal-${m.euler.lock}` };
-    if (m.section === 'euler' && m.euler.orderLock) return { kind: 'info', slot: 'gimbal-other' };
-    if (m.section === 'compose' && m.commute) return { kind: 'info', slot: 'commute' };
+    if (m.part === 'euler' && m.euler.lock) return { kind: 'info', slot: `gimbal-${m.euler.lock}` };
+    if (m.part === 'euler' && m.euler.orderLock) return { kind: 'info', slot: 'gimbal-other' };
+    if (m.part === 'compose' && m.commute) return { kind: 'info', slot: 'commute' };
     return null;
   },
   statusSlots: ['degenerate-axis-zero', 'degenerate-axis2-zero', 'degenerate-antipodal', 'gimbal-plus', 'gimbal-minus', 'gimbal-other', 'commute'],
   panels: [
     { name: 'axisUnit', kind: 'vector', value: (m) => m.axisUnit, formula: 'axisUnit', steps: [0] },
-    { name: 'q', kind: 'vector', value: (m) => m.q, formula: 'q', steps: [0, 1] },
-    { name: 'p', kind: 'vector', value: (m) => m.pQuat, formula: 'p' },
-    { name: 'qp', kind: 'vector', value: (m) => m.qp, formula: 'qp' },
-    { name: 'pPrime', kind: 'vector', value: (m) => m.pPrime, formula: 'pPrime', steps: [0] },
-    { name: 'q2', kind: 'vector', value: (m) => m.q2, formula: 'q2' },
-    { name: 'q2q1', kind: 'vector', value: (m) => m.q2q1, formula: 'q2q1', steps: [1] },
-    { name: 'q1q2', kind: 'vector', value: (m) => m.q1q2, formula: 'q1q2', steps: [1] },
-    { name: 'pCompose', kind: 'vector', value: (m) => m.pCompose, formula: 'pCompose' },
-    { name: 'pProduct', kind: 'vector', value: (m) => m.pProduct, formula: 'pProduct', steps: [1] },
-    { name: 'pSwapped', kind: 'vector', value: (m) => m.pSwapped, formula: 'pSwapped', steps: [1] },
-    { name: 'assocGap', kind: 'scalar', value: (m) => m.assocGap, formula: 'assocGap' },
-    { name: 'qPitch', kind: 'vector', value: (m) => m.euler.qPitch, formula: 'qPitch' },
-    { name: 'qYaw', kind: 'vector', value: (m) => m.euler.qYaw, formula: 'qYaw' },
-    { name: 'qRoll', kind: 'vector', value: (m) => m.euler.qRoll, formula: 'qRoll' },
-    { name: 'qPYR', kind: 'vector', value: (m) => m.euler.q, formula: 'qPYR', steps: [2] },
-    { name: 'qOrder', kind: 'vector', value: (m) => m.euler.qOrder, formula: 'qOrder', steps: [2] },
-    { name: 'orderAngle', kind: 'scalar', value: (m) => m.euler.orderAngle, formula: 'orderAngle' },
-    { name: 'eulerDet', kind: 'scalar', value: (m) => m.euler.det, formula: 'eulerDet', steps: [2] },
-    { name: 'qAnnex', kind: 'vector', value: (m) => m.annex.q, formula: 'qAnnex', steps: [3] },
-    { name: 'pAnnex', kind: 'vector', value: (m) => m.annex.pPrime, formula: 'pAnnex', steps: [3] },
-    { name: 'pGL', kind: 'vector', value: (m) => m.annex.gl, formula: 'pGL', steps: [3] },
-    { name: 'qa', kind: 'vector', value: (m) => m.slerp.qa, formula: 'qa' },
-    { name: 'qb', kind: 'vector', value: (m) => m.slerp.qb, formula: 'qb' },
-    { name: 'cosOmega', kind: 'scalar', value: (m) => m.slerp.cosOmega, formula: 'cosOmega' },
-    { name: 'slerp', kind: 'vector', value: (m) => m.slerp.q, formula: 'slerp', steps: [4] },
+    { name: 'q', kind: 'vector', value: (m) => m.q, formula: 'q', steps: [0, 2] },
+    { name: 'p', kind: 'vector', value: (m) => m.pQuat, formula: 'p', steps: [1] },
+    { name: 'qp', kind: 'vector', value: (m) => m.qp, formula: 'qp', steps: [1] },
+    { name: 'pPrime', kind: 'vector', value: (m) => m.pPrime, formula: 'pPrime', steps: [1] },
+    { name: 'q2', kind: 'vector', value: (m) => m.q2, formula: 'q2', steps: [2] },
+    { name: 'q2q1', kind: 'vector', value: (m) => m.q2q1, formula: 'q2q1', steps: [2] },
+    { name: 'q1q2', kind: 'vector', value: (m) => m.q1q2, formula: 'q1q2', steps: [4] },
+    { name: 'pCompose', kind: 'vector', value: (m) => m.pCompose, formula: 'pCompose', steps: [3] },
+    { name: 'pProduct', kind: 'vector', value: (m) => m.pProduct, formula: 'pProduct', steps: [3, 4] },
+    { name: 'pSwapped', kind: 'vector', value: (m) => m.pSwapped, formula: 'pSwapped', steps: [4] },
+    { name: 'assocGap', kind: 'scalar', value: (m) => m.assocGap, formula: 'assocGap', steps: [3] },
+    { name: 'qPitch', kind: 'vector', value: (m) => m.euler.qPitch, formula: 'qPitch', steps: [5] },
+    { name: 'qYaw', kind: 'vector', value: (m) => m.euler.qYaw, formula: 'qYaw', steps: [5] },
+    { name: 'qRoll', kind: 'vector', value: (m) => m.euler.qRoll, formula: 'qRoll', steps: [5] },
+    { name: 'qPYR', kind: 'vector', value: (m) => m.euler.q, formula: 'qPYR', steps: [5, 6] },
+    { name: 'qOrder', kind: 'vector', value: (m) => m.euler.qOrder, formula: 'qOrder', steps: [6] },
+    { name: 'orderAngle', kind: 'scalar', value: (m) => m.euler.orderAngle, formula: 'orderAngle', steps: [6] },
+    { name: 'eulerDet', kind: 'scalar', value: (m) => m.euler.det, formula: 'eulerDet', steps: [6] },
+    { name: 'qAnnex', kind: 'vector', value: (m) => m.annex.q, formula: 'qAnnex', steps: [7] },
+    { name: 'pAnnex', kind: 'vector', value: (m) => m.annex.pPrime, formula: 'pAnnex', steps: [7, 8] },
+    { name: 'pGL', kind: 'vector', value: (m) => m.annex.gl, formula: 'pGL', steps: [8] },
+    { name: 'qa', kind: 'vector', value: (m) => m.slerp.qa, formula: 'qa', steps: [9] },
+    { name: 'qb', kind: 'vector', value: (m) => m.slerp.qb, formula: 'qb', steps: [9] },
+    { name: 'cosOmega', kind: 'scalar', value: (m) => m.slerp.cosOmega, formula: 'cosOmega', steps: [9] },
+    { name: 'slerp', kind: 'vector', value: (m) => m.slerp.q, formula: 'slerp', steps: [9] },
   ],
   formulas,
   prose: ['rotation', 'normalised-axis', 'composition', 'euler', 'gimbal', 'annex', 'y-up', 'slerp', 'q-and-minus-q'],
@@ -384,7 +402,7 @@ export default defineLesson({
         return apart && turns;
       },
     },
-    { id: 'lock', kind: 'state', check: (p) => p.section === 'euler' && Math.abs(p.yaw) === 90 },
+    { id: 'lock', kind: 'state', check: (p) => PART_OF[p.section] === 'euler' && Math.abs(p.yaw) === 90 },
     { id: 'gl-up', kind: 'choice', options: ['x', 'y', 'z'], answer: 'z' },
     { id: 'long-way', kind: 'choice', options: ['same', 'reverse', 'other'], answer: 'other' },
   ],

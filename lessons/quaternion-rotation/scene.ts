@@ -1,5 +1,6 @@
 /**
- * The quaternion-rotation lesson's 3D view, one group of objects per section (model.section):
+ * The quaternion-rotation lesson's 3D view, one group of objects per part (model.part; each of the
+ * lesson's sections shows one part, constants.ts):
  * - rotate: the axis (its tip draggable) and the normalised axis q̂, the point p (draggable), its
  *   image p′ = q p q⁻¹, the circle p travels around the axis and the arc of angle θ;
  * - compose: two axes, the path p → q₁ → q₂ (solid) and the other order (light), both ends;
@@ -25,7 +26,7 @@ import { rotatePoint } from '../../src/math/quaternion';
 import { add, normalize, scale, sub } from '../../src/math/vec3';
 import type { Vec3 } from '../../src/math/types';
 import type { RotationModel } from './lesson';
-import { ANNEX_AXIS, ANNEX_POINT, BODY_NOSE, orderText, SECTIONS, SLERP_SAMPLES, type Section } from './constants';
+import { ANNEX_AXIS, ANNEX_POINT, BODY_NOSE, orderText, PARTS, SLERP_SAMPLES, type Part } from './constants';
 import { createPlane } from './plane';
 import { EULER_AT, HOMES } from './views';
 
@@ -56,13 +57,13 @@ export const createScene = defineScene<RotationModel>((ctx) => {
   const grid = keep(createGroundGrid({ size: 8, divisions: 8 }));
   scene.add(axes.object, grid.object, keep(createLights()).object);
 
-  const groups = Object.fromEntries(SECTIONS.map((s) => [s, new Group()])) as Record<Section, Group>;
+  const groups = Object.fromEntries(PARTS.map((s) => [s, new Group()])) as Record<Part, Group>;
   for (const g of Object.values(groups)) {
     g.visible = false;
     scene.add(g);
   }
-  /** A section's objects are shown once it has had one valid model (before that they would be placeholders). */
-  const drawn: Record<Section, boolean> = { rotate: false, compose: false, euler: false, annex: false, slerp: false };
+  /** A part's objects are shown once it has had one valid model (before that they would be placeholders). */
+  const drawn: Record<Part, boolean> = { rotate: false, compose: false, euler: false, annex: false, slerp: false };
 
   const label = (text: string, color: string, height = 0.3) => keep(createLabel(text, { color, height }));
   const marker = (color: string, radius: number) => keep(createPointMarker({ color, radius }));
@@ -302,8 +303,8 @@ export const createScene = defineScene<RotationModel>((ctx) => {
     return true;
   }
 
-  const draw: Record<Section, (m: RotationModel) => boolean> = { rotate: drawRotate, compose: drawCompose, euler: drawEuler, annex: drawAnnex, slerp: drawSlerp };
-  const handles: Record<Section, { visible: boolean }[]> = {
+  const draw: Record<Part, (m: RotationModel) => boolean> = { rotate: drawRotate, compose: drawCompose, euler: drawEuler, annex: drawAnnex, slerp: drawSlerp };
+  const handles: Record<Part, { visible: boolean }[]> = {
     rotate: [R.tip.object, R.p.object], compose: [C.tip1.object, C.tip2.object, C.p.object], euler: [], annex: [], slerp: [],
   };
 
@@ -330,7 +331,7 @@ export const createScene = defineScene<RotationModel>((ctx) => {
     }
   };
 
-  let shown: Section | null = null;
+  let shown: Part | null = null;
   const setLang = (lang: Lang) => {
     E.pitchLabel.setText(WORDS[lang].pitch);
     E.yawLabel.setText(WORDS[lang].yaw);
@@ -341,23 +342,23 @@ export const createScene = defineScene<RotationModel>((ctx) => {
   return {
     update(model, _step, { animate }) {
       current = model;
-      const section = model.section;
-      if (section !== shown) {
-        shown = section;
-        const home = HOMES[section];
+      const part = model.part;
+      if (part !== shown) {
+        shown = part;
+        const home = HOMES[part];
         viewport.setHome(home.position, home.target);
-        grid.setVisible(section !== 'annex');
-        axes.setVisible(section !== 'annex');
+        grid.setVisible(part !== 'annex');
+        axes.setVisible(part !== 'annex');
       }
-      if (draw[section](model)) drawn[section] = true;
-      for (const s of SECTIONS) {
-        groups[s].visible = s === section && drawn[s];
-        for (const h of handles[s]) h.visible = s === section && drawn[s];
+      if (draw[part](model)) drawn[part] = true;
+      for (const s of PARTS) {
+        groups[s].visible = s === part && drawn[s];
+        for (const h of handles[s]) h.visible = s === part && drawn[s];
       }
       // the animation keeps its own unrounded θ; a θ set by the learner (slider, URL) restarts it from there
       if (!writing) exactPhase = model.annex.phase;
       speed = model.annex.speed;
-      runAnimation(animate && section === 'annex' && model.annex.playing && speed > 0);
+      runAnimation(animate && part === 'annex' && model.annex.playing && speed > 0);
       viewport.requestRender();
     },
     setLang,

@@ -3,10 +3,11 @@
  * no imports, shared by scene.ts and the browser test (which computes where a handle is drawn).
  */
 type Vec3 = readonly [number, number, number];
-type Section = 'rotate' | 'compose' | 'euler' | 'annex' | 'slerp';
+/** The scene's five parts (constants.ts's PARTS; repeated here, as this file imports nothing). */
+type Part = 'rotate' | 'compose' | 'euler' | 'annex' | 'slerp';
 
-/** The main camera's home pose for each section (z-up; the viewport's field of view is 40°). */
-export const HOMES: Readonly<Record<Section, { position: Vec3; target: Vec3 }>> = {
+/** The main camera's home pose for each part (z-up; the viewport's field of view is 40°). */
+export const HOMES: Readonly<Record<Part, { position: Vec3; target: Vec3 }>> = {
   // seen from well off the plane of the default circle (⊥ (0, −1, 1)), so it reads as a wide ellipse
   rotate: { position: [4.6, -3.8, 3.7], target: [0, 0, 0.2] },
   compose: { position: [5.2, -2.6, 3.8], target: [0, 0, 0.2] },

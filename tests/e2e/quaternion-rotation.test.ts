@@ -47,13 +47,13 @@ describe('quaternion-rotation: what is its own', () => {
   it('sections and steps move together, each showing its own controls and panels, with the slide’s values', async () => {
     const { page, problems, close } = await open('/lessons/quaternion-rotation/?lang=en');
     await sceneReady(page);
-    expect(await page.locator('.steps__label').textContent()).toBe('Step 1 of 5');
+    expect(await page.locator('.steps__label').textContent()).toBe('Step 1 of 10');
     expect(await page.locator('[data-param="pitch"]').isVisible()).toBe(false);
     const rotatePicture = await canvas(page).screenshot();
 
     // choosing a section moves to its step; composition: one product, both orders
     await page.locator('label[for="param-section-compose"]').click();
-    await expect.poll(() => page.locator('.steps__label').textContent()).toBe('Step 2 of 5');
+    await expect.poll(() => page.locator('.steps__label').textContent()).toBe('Step 3 of 10');
     expect(await page.locator('[data-matrix="q2q1"]').isVisible()).toBe(true);
     expect(await page.locator('[data-matrix="pPrime"]').isVisible()).toBe(false);
     expect(await page.locator('[data-param="axis2"]').isVisible()).toBe(true);
@@ -65,11 +65,18 @@ describe('quaternion-rotation: what is its own', () => {
     await drawn(page);
     expect(await pixelDifference(page, rotatePicture, await canvas(page).screenshot()), 'the view changed with the section').toBeGreaterThan(0.01);
 
-    // the arrow key moves to the next step, which chooses the section (and the URL follows)
+    // the arrow key moves to the next step, which chooses the section (and the URL follows): associativity,
+    // a section of the same part, whose controls and panels stay
     await page.locator('h1').click();
     await page.keyboard.press('ArrowRight');
+    await expect.poll(() => page.locator('input[name="section"][value="assoc"]').isChecked()).toBe(true);
+    await expect.poll(() => page.evaluate(() => location.search)).toContain('section=assoc');
+    expect(await page.locator('[data-param="axis2"]').isVisible()).toBe(true);
+    expect(await page.locator('#panel-assocGap').getAttribute('class')).toMatch(/is-current/);
+    expect(await page.locator('#panel-q2q1').getAttribute('class')).not.toMatch(/is-current/);
+    // a dot moves to pitch, yaw, roll: another part
+    await page.locator('.steps__dot[data-step="5"]').click();
     await expect.poll(() => page.locator('input[name="section"][value="euler"]').isChecked()).toBe(true);
-    await expect.poll(() => page.evaluate(() => location.search)).toContain('section=euler');
     expect(await page.locator('[data-param="axis"]').isVisible()).toBe(false);
     await page.locator('[data-param="yaw"] input[type="number"]').fill('90');
     await page.locator('[data-param="yaw"] input[type="number"]').press('Enter');
@@ -78,7 +85,7 @@ describe('quaternion-rotation: what is its own', () => {
     expect(await page.locator('[data-exercise="lock"]').getAttribute('class')).toMatch(/is-done/);
 
     // the annex plays by itself: θ and the sphere's position advance; Pause stops them, and the URL keeps θ
-    await page.locator('.steps__dot[data-step="3"]').click();
+    await page.locator('.steps__dot[data-step="7"]').click();
     await expect.poll(() => page.locator('input[name="section"][value="annex"]').isChecked()).toBe(true);
     const first = await values(page, 'pAnnex');
     await expect.poll(async () => JSON.stringify(await values(page, 'pAnnex'))).not.toBe(JSON.stringify(first));
@@ -98,7 +105,7 @@ describe('quaternion-rotation: what is its own', () => {
     expect(paused).toBeCloseToArray([...p], 1e-12);
 
     // slerp: the long way uses −q_b, cos Ω changes sign, the end orientation is the same rotation
-    await page.locator('.steps__dot[data-step="4"]').click();
+    await page.locator('.steps__dot[data-step="9"]').click();
     await expect.poll(() => page.locator('input[name="section"][value="slerp"]').isChecked()).toBe(true);
     const shortB = (await values(page, 'qb'))!;
     const shortCos = (await values(page, 'cosOmega'))![0]!;
@@ -145,10 +152,28 @@ describe('quaternion-rotation: what is its own', () => {
     await close();
   }, SLOW);
 
+  it('the URLs of the five parts open on their first section; presenting shows only the section’s own panels', async () => {
+    // a URL written when the lesson had five sections names one of them: each is still a section, the first of its part
+    for (const [section, label] of [['compose', 'Step 3 of 10'], ['euler', 'Step 6 of 10'], ['annex', 'Step 8 of 10'], ['slerp', 'Step 10 of 10']] as const) {
+      const { page, close } = await open(`/lessons/quaternion-rotation/?lang=en&section=${section}`);
+      expect(await page.locator('.steps__label').textContent(), section).toBe(label);
+      await close();
+    }
+    const { page, close } = await open('/lessons/quaternion-rotation/?lang=en&present=1&section=reverse');
+    expect(await page.locator('.steps__label').textContent()).toBe('Step 5 of 10');
+    const shown = () => page.locator('.panels .panel').evaluateAll((ps) => ps.filter((p) => getComputedStyle(p).display !== 'none').map((p) => (p as HTMLElement).dataset.panel));
+    expect(await shown()).toEqual(['q1q2', 'pProduct', 'pSwapped']);
+    // PageDown: pitch, yaw, roll, and its four quaternions
+    await page.keyboard.press('PageDown');
+    await expect.poll(() => page.locator('input[name="section"][value="euler"]').isChecked()).toBe(true);
+    await expect.poll(shown).toEqual(['qPitch', 'qYaw', 'qRoll', 'qPYR']);
+    await close();
+  }, SLOW);
+
   it('without WebGL the sections, formulas and values still work, with a clear message', async () => {
     const { page, problems, close } = await open('/lessons/quaternion-rotation/?lang=fr&section=slerp', { noWebGL: true });
     await expect.poll(() => page.locator('.viewport__message').textContent()).toMatch(/WebGL/);
-    expect(await page.locator('.steps__label').textContent()).toBe('Étape 5 sur 5');
+    expect(await page.locator('.steps__label').textContent()).toBe('Étape 10 sur 10');
     await page.locator('input[name="t"]').fill('1');
     await expect.poll(async () => values(page, 'slerp')).toEqual(expect.arrayContaining([expect.any(Number)]));
     const end = (await values(page, 'slerp'))!;

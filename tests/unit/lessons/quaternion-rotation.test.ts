@@ -5,7 +5,7 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { Euler, Quaternion, Vector3 } from 'three';
 import lesson, {
-  ANNEX_AXIS, ANNEX_POINT, BODY_NOSE, ORDERS, SECTION_OF, SECTIONS, compute, orderText, orderedProduct, params, xyzToZxy, type Params,
+  ANNEX_AXIS, ANNEX_POINT, BODY_NOSE, ORDERS, PART_OF, PARTS, SECTION_OF, SECTIONS, compute, orderText, orderedProduct, params, xyzToZxy, type Params,
 } from '../../../lessons/quaternion-rotation/lesson';
 import { fromPitchYawRoll, fromXYZW, inverse, mul, rotatePoint, toAxisAngle } from '../../../src/math/quaternion';
 import type { Quat, Vec3 } from '../../../src/math/types';
@@ -95,7 +95,7 @@ describe('quaternion-rotation: p′ = q p q⁻¹', () => {
   it('a zero axis is degenerate where it is used, and nothing reads NaN', () => {
     for (const section of SECTIONS) {
       const m = compute(at({ section, axis: [0, 0, 0] }));
-      const expected = section === 'euler' || section === 'annex' ? null : 'axis-zero';
+      const expected = PART_OF[section] === 'euler' || PART_OF[section] === 'annex' ? null : 'axis-zero';
       expect(m.degenerate, section).toBe(expected);
       for (const k of ['q', 'qInv', 'qp', 'pPrime', 'axisUnit', 'circle', 'q2q1', 'pCompose', 'pSwapped', 'assocGap'] as const) expect(m[k]).toBeNull();
       expect(lesson.status!(m, at({ section }))?.kind ?? null).toBe(expected ? 'degenerate' : section === 'compose' ? null : null);
@@ -313,5 +313,20 @@ describe('quaternion-rotation: the page', () => {
     }
     // a panel highlighted at step k belongs to section k
     for (const p of lesson.panels) for (const k of p.steps ?? []) expect((SECTION_OF.panels as Record<string, readonly string[]>)[p.name]).toContain(SECTIONS[k]);
+  });
+
+  it('each section shows one of the five parts, in the parts’ order, and the sections of a part show the same things', () => {
+    // the sections of each part follow each other, the parts in their order, each part's first section named after it (the URLs of before the split)
+    expect([...new Set(SECTIONS.map((s) => PART_OF[s]))]).toEqual([...PARTS]);
+    for (const part of PARTS) expect(SECTIONS.find((s) => PART_OF[s] === part)).toBe(part);
+    for (const k of SECTIONS.keys()) if (k > 0) expect(PARTS.indexOf(PART_OF[SECTIONS[k]!])).toBeGreaterThanOrEqual(PARTS.indexOf(PART_OF[SECTIONS[k - 1]!]));
+    // what a section shows on the page is its part's: the same list for two sections of one part
+    for (const list of Object.values(SECTION_OF)) {
+      for (const where of Object.values(list) as (readonly string[])[]) {
+        for (const s of SECTIONS) expect(where.includes(s), s).toBe(where.some((t) => PART_OF[t as typeof s] === PART_OF[s]));
+      }
+    }
+    // and the model says which part the scene draws
+    for (const section of SECTIONS) expect(compute(at({ section })).part).toBe(PART_OF[section]);
   });
 });
