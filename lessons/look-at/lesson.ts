@@ -136,14 +136,17 @@ const handednessWord = (h: 'direct' | 'indirect' | null, lang: Lang) =>
 /** The sentence under the link to the camera lesson: what it opens, and what differs. */
 function cameraNote(m: LookAtModel, lang: Lang): string {
   const { rho, theta, phi, clamped, relative } = m.camera;
-  const parts = [`ρ = ${rho}, θ = ${theta}°, φ = ${phi}°`];
+  // as the page prints numbers: a decimal comma and no-break spaces before « : » and « ; » in French
+  const n = (x: number) => (lang === 'fr' ? String(x).replace('.', ',').replace('-', '\u2212') : String(x).replace('-', '\u2212'));
+  const list = lang === 'fr' ? '\u202f; ' : ', '; // a French decimal comma cannot also separate the values
+  const parts = [`ρ = ${n(rho)}${list}θ = ${n(theta)}°${list}φ = ${n(phi)}°`];
   if (relative) {
     parts.push(lang === 'fr'
-      ? 'la leçon sur la caméra vise toujours O : elle s’ouvre avec l’œil placé par rapport au point visé (C − O′)'
+      ? 'la leçon sur la caméra vise toujours O\u202f: elle s’ouvre avec l’œil placé par rapport au point visé (C − O′)'
       : 'the camera lesson always aims at O: it opens with the eye placed relative to the aimed point (C − O′)');
   }
-  if (clamped) parts.push(lang === 'fr' ? 'ρ est ramené dans [1, 20], l’intervalle de cette leçon' : 'ρ is brought into [1, 20], that lesson’s range');
-  return parts.join(lang === 'fr' ? ' ; ' : '; ');
+  if (clamped) parts.push(lang === 'fr' ? 'ρ est ramené dans [1\u202f; 20], l’intervalle de cette leçon' : 'ρ is brought into [1, 20], that lesson’s range');
+  return parts.join(lang === 'fr' ? '\u202f; ' : '; ');
 }
 
 export default defineLesson({

@@ -161,7 +161,7 @@ export async function mountLesson<const S extends readonly ParamSpec[], M, V = M
   });
   L.panelsSection.append(panels.element);
   // presenting: the view large, the step and its panels beside it, the tools in a drawer
-  const presenting = buildPresenting(L);
+  const presenting = buildPresenting(L, () => panels.unwiden());
   presenting.addTool(L.controlsSection);
   const stepBar = buildStepBar(L.steps, spec.steps.length, (k) => store.setStep(k), (delta) => store.moveStep(delta));
   // counts the kit's writes of a slot's HTML, which may hold {{live}} spans and links (found again after one)

@@ -162,12 +162,14 @@ describe('camera lesson: what is its own', () => {
     await field.fill('');
     await field.press('Enter');
     await field.blur();
-    expect(await page.locator('[data-param="theta"] .control__error').textContent()).toMatch(/Not a number/);
+    expect(await page.locator('[data-param="theta"] .control__error').textContent()).toBe('The field is empty: the last valid value, 30°, is kept.');
     expect(await values(page, 'C')).toEqual(before);
     await field.fill('400');
     await field.press('Enter');
     // θ wraps (400° is the same direction as 40°); φ would be clamped
     expect(await page.inputValue('input[name="theta"]')).toBe('40');
+    // and the field says so: nothing changes silently
+    expect(await page.locator('[data-param="theta"] .control__error').textContent()).toBe('400° is outside the allowed range, −180° to 180°: 40° is used.');
     await close();
   });
 });

@@ -83,6 +83,10 @@ async function fitProblems(page: Page, present: boolean): Promise<string[]> {
       if (share < 0.4) out.push(`3D view is ${(share * 100).toFixed(1)} % of the screen`);
       const timing = document.querySelector('.viewport__timing');
       if (timing && shown(timing)) out.push('a timing badge shows');
+      // a box squeezed under its smallest font, or scrolling sideways, beside the view or in the open drawer
+      for (const e of document.querySelectorAll('.lesson__side [data-squeezed], .lesson__side .is-overflowing, .drawer:not([hidden]) .is-overflowing')) {
+        if (shown(e)) out.push(`${'squeezed' in (e as HTMLElement).dataset ? 'squeezed' : 'scrolls sideways'}: ${name(e)}`);
+      }
     }
     return out;
   }, present);

@@ -61,6 +61,28 @@ function frenchProse(state: StateCore): void {
   }
 }
 
+// punctuation that must not start a line after the formula it follows (with French's no-break space before it)
+const TRAILING = /^[\u00a0\u202f]?[.,;:!?)\]»…]+/;
+
+/**
+ * A formula and the punctuation right after it stay on one line: a browser may break after
+ * KaTeX's inline boxes, and « (f, g, h) » then ended a line with its « . » alone on the next.
+ * The punctuation moves into the formula's token (`meta.trail`), drawn with it in one span.
+ */
+function mathKeepsPunctuation(state: StateCore): void {
+  for (const block of state.tokens) {
+    if (block.type !== 'inline' || !block.children) continue;
+    block.children.forEach((t, k) => {
+      const next = block.children![k + 1];
+      if (t.type !== 'math_inline' || next?.type !== 'text') return;
+      const trail = TRAILING.exec(next.content)?.[0];
+      if (!trail) return;
+      t.meta = { ...(t.meta as object | null), trail };
+      next.content = next.content.slice(trail.length);
+    });
+  }
+}
+
 const DOLLAR = 0x24;
 const LIVE = /^\{\{([A-Za-z0-9_-]+)\}\}/;
 
@@ -121,7 +143,12 @@ function lessonMarkdown(): MarkdownIt {
   md.block.ruler.before('paragraph', 'math_block', mathBlock, { alt: ['reference', 'blockquote', 'list'] });
   const where = (env: unknown) => (env as RenderEnv | undefined)?.where ?? '';
   md.core.ruler.push('french_prose', frenchProse);
-  md.renderer.rules.math_inline = (tokens, i, _o, env) => tex(tokens[i]!.content, false, where(env));
+  md.core.ruler.push('math_keeps_punctuation', mathKeepsPunctuation);
+  md.renderer.rules.math_inline = (tokens, i, _o, env) => {
+    const formula = tex(tokens[i]!.content, false, where(env));
+    const trail = (tokens[i]!.meta as { trail?: string } | null)?.trail;
+    return trail ? `<span class="nobr">${formula}${md.utils.escapeHtml(trail)}</span>` : formula;
+  };
   md.renderer.rules.math_display_inline = (tokens, i, _o, env) =>
     `<span class="formula">${tex(tokens[i]!.content, true, where(env))}</span>`;
   md.renderer.rules.math_block = (tokens, i, _o, env) => `<div class="formula">${tex(tokens[i]!.content, true, where(env))}</div>\n`;

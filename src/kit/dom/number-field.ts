@@ -57,7 +57,7 @@ export function buildNumberField(o: NumberFieldOptions): NumberField {
     const x = parseDecimal(given);
     if (x === null) {
       if (!final) return;
-      message.textContent = fill(ui[lang].numberInvalid, { given, used: shown(o.current()) });
+      message.textContent = fill(given === '' ? ui[lang].numberEmpty : ui[lang].numberInvalid, { given, used: shown(o.current()) });
       input.setAttribute('aria-invalid', 'true');
       return;
     }

@@ -25,6 +25,8 @@ export interface PanelSet<M> {
   /** Mark the cells of panel `name` whose data-entry is in `entries` with `className` (kept when its grid is rebuilt). */
   mark(name: string, entries: readonly number[], className: string): void;
   setLang(lang: Lang, strings: UiStrings, captions: Readonly<Record<string, string>>): void;
+  /** Their column changed width (presenting, the side's share): every panel gets a new chance to fit one column. */
+  unwiden(): void;
 }
 
 interface Cell {
@@ -259,6 +261,7 @@ export function buildPanels<M>(panels: readonly PanelSpec<M>[], formulas: Formul
     setStep(step) {
       for (const v of views) v.figure.classList.toggle('is-current', v.spec.steps?.includes(step) ?? false);
     },
+    unwiden,
     setLang(l, s, captions) {
       lang = l;
       strings = s;

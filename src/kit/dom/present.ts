@@ -48,7 +48,8 @@ interface Moved {
   mark: Comment | null;
 }
 
-export function buildPresenting(L: Layout): Presenting {
+/** `onResize`: the side's share changed (its panels may fit fewer or more columns). */
+export function buildPresenting(L: Layout, onResize: () => void = () => undefined): Presenting {
   let on = false;
   let drawerOpen = false;
   let blanked = false;
@@ -78,16 +79,25 @@ export function buildPresenting(L: Layout): Presenting {
   let phase: 'idle' | 'search' | 'confirm' = 'idle';
   let best = { level: 0, badness: Infinity };
   let settled = '';
+  let reopened = false;
   const apply = (k: number) => {
     // a box squeezed at a narrower side is as wide as its squeezed content: its size would not
     // change with the side's, and it would not be fitted again
     if (k > level) unsqueeze(L.side);
+    const changed = k !== level || !L.main.style.getPropertyValue('--side-share');
     level = k;
     L.main.style.setProperty('--side-share', `${SIDE_SHARES[k]! * 100}%`);
+    if (changed) onResize();
   };
   const viewShare = () => {
     const b = L.viewportBox.getBoundingClientRect();
     return (b.width * b.height) / (window.innerWidth * window.innerHeight);
+  };
+  // the view's share at level k, told from the present one (the view loses what the side gains)
+  const viewShareAt = (k: number) => {
+    const b = L.viewportBox.getBoundingClientRect();
+    const width = b.width - (SIDE_SHARES[k]! - SIDE_SHARES[level]!) * L.main.clientWidth;
+    return (width * b.height) / (window.innerWidth * window.innerHeight);
   };
   // what the side hides: the height it would scroll, and a box squeezed under its smallest font or scrolling sideways
   const badness = () => Math.max(0, L.side.scrollHeight - L.side.clientHeight - 1) + 1000 * L.side.querySelectorAll('[data-squeezed], .is-overflowing').length;
@@ -99,6 +109,17 @@ export function buildPresenting(L: Layout): Presenting {
       return;
     }
     if (phase === 'confirm') {
+      // a box fitted in the frame after the measure may overflow now (a table that scrolls):
+      // searching goes on from here while there are wider shares to try (once: the measure of a
+      // level may change only so often)
+      const bad = badness();
+      if (!reopened && bad > best.badness && level + 1 < SIDE_SHARES.length && viewShareAt(level + 1) >= VIEW_SHARE) {
+        reopened = true;
+        phase = 'search';
+        best = { level, badness: bad };
+        apply(level + 1);
+        return;
+      }
       phase = 'idle';
       settled = signature();
       delete L.main.dataset.presentFitting;
@@ -125,6 +146,7 @@ export function buildPresenting(L: Layout): Presenting {
   const choose = () => {
     if (!on) return;
     phase = 'search';
+    reopened = false;
     L.main.dataset.presentFitting = ''; // tests wait for the search's end (main[data-present-fitting] gone)
     best = { level: 0, badness: Infinity };
     apply(0);

@@ -25,6 +25,16 @@ describe('lesson text files', () => {
 });
 
 describe('renderMarkdown', () => {
+  it('keeps a formula and the punctuation right after it on one line, French no-break space included', () => {
+    const en = renderMarkdown('The map $(f, g, h)$. Then $x$, $y$ and $z$ alone.');
+    expect(en).toMatch(/<span class="nobr"><span class="katex">.*?<\/span>\.<\/span> Then/);
+    expect(en.match(/class="nobr"/g)).toHaveLength(2); // (f, g, h). and x, — not y nor z
+    const fr = renderMarkdown('On a $x$ : donc $y$ ; voilà $z$.', '', 'fr');
+    expect(fr).toMatch(/\u202f:<\/span> donc/);
+    expect(fr).toMatch(/\u202f;<\/span> voilà/);
+    expect(fr).toMatch(/\.<\/span>(<\/p>)?\s*$/);
+  });
+
   it('renders paragraphs, lists, headings, emphasis, code and links', () => {
     const html = renderMarkdown('### Title\n\nSome **bold** and *em* and `code` and [a link](../x/).\n\n- one\n- two');
     expect(html).toContain('<h3>Title</h3>');

@@ -191,3 +191,22 @@ describe('look-at lesson: one example by hand', () => {
     expect(rowsOf(m.Cslide!)).toBeCloseToArray([[0, 1, 0], [0, 0, -1], [-1, 0, 0]], 1e-15);
   });
 });
+
+describe('the note on the camera lesson’s link', () => {
+  it('is printed as French is in French (decimal commas, « ; » between values, no-break spaces), plainly in English', () => {
+    const base = defaults(lesson.params);
+    // the eye placed relative to a moved aimed point (ρ a decimal), then so close that the camera lesson's ρ is clamped
+    for (const eye of [[7.5, 0.3, 6.1], [1.3, 0, 0]] as const) {
+      const p = { ...base, eye, target: [1, 0, 0] as const };
+      const m = compute(p);
+      const fr = lesson.live!(m, p, 'fr').cameraNote!;
+      const en = lesson.live!(m, p, 'en').cameraNote!;
+      expect(fr, fr).not.toMatch(/\d\.\d/);
+      expect(fr, fr).not.toMatch(/ [;:]/);
+      expect(fr, fr).toMatch(/^ρ = \d+(,\d+)?\u202f; θ = −?\d+(,\d+)?°\u202f; φ = \d+(,\d+)?°\u202f; la leçon sur la caméra vise toujours O\u202f: /);
+      expect(en, en).toMatch(/^ρ = \d+(\.\d+)?, θ = −?\d+(\.\d+)?°, φ = \d+(\.\d+)?°; the camera lesson always aims at O: /);
+    }
+    const close = compute({ ...base, eye: [1.3, 0, 0], target: [1, 0, 0] });
+    expect(lesson.live!(close, { ...base, eye: [1.3, 0, 0], target: [1, 0, 0] }, 'fr').cameraNote).toMatch(/ρ est ramené dans \[1\u202f; 20\]/);
+  });
+});
