@@ -80,7 +80,9 @@ describe('frenchTypography', () => {
 describe('the Markdown pipeline prints French prose, and only prose', () => {
   it('French slots get the typography; formulas, code and link addresses keep theirs', () => {
     const html = renderMarkdown("Soit $f(x; y)$ : c'est `a:b ? 'c'` et [l'aide](../x/?a=1) !", 'x.fr.md', 'fr');
-    expect(html).toContain(`${N}: c’est`);
+    // The formula and its colon share one unbreakable span; the colon keeps its narrow space.
+    expect(html).toContain(`</span>${N}:</span> c’est`);
+    expect(html).toMatch(/<span class="nobr"><span class="katex">/);
     expect(html).toContain("<code>a:b ? 'c'</code>");
     expect(html).toContain('href="../x/?a=1"');
     expect(html).toContain(`l’aide</a>${N}!`);
