@@ -1,7 +1,7 @@
 // The EFFD slides' formulas as LaTeX, typeset at build time (imported with `?tex`). No imports:
 // this file is evaluated by the build.
 export default {
-  rst: { tex: '(r, s, t) = \\left(\\tfrac{\\theta}{2\\pi},\\ \\tfrac{\\rho}{\\rho_{max}},\\ \\tfrac{z - z_0}{H}\\right)' },
+  rst: { tex: '(r, s, t) = \\left(\\tfrac{\\theta}{2\\pi},\\ \\tfrac{\\rho}{\\rho_{\\max}},\\ \\tfrac{z - z_0}{H}\\right)' },
   Psel: { tex: '\\overrightarrow{P_{ijk}}' },
   dPsel: { tex: '\\Delta\\overrightarrow{P_{ijk}} = \\overrightarrow{P_{ijk}} - \\overrightarrow{P^0_{ijk}}' },
   // on two lines, so that it fits a phone and the side column beside the view while presenting
