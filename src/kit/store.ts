@@ -9,7 +9,7 @@
  * Pure: no DOM. The scheduler is injected, so Node tests drive it by hand.
  */
 import type { Lang } from './i18n';
-import { clampValue, sameParamValue, type ParamSpec, type ParamValue } from './params';
+import { clampValue, paramOptions, sameParamValue, type ParamSpec, type ParamValue } from './params';
 
 /** What the store holds after an update: the model is always `compute(params)`. */
 export interface StoreState<P, M> {
@@ -67,7 +67,7 @@ export interface StoreOptions<P, M> {
   readonly given?: ReadonlySet<string>;
   readonly lang: Lang;
   readonly derive?: Derive<P>;
-  /** A choice parameter whose k-th option is step k (choosing it moves to its step, and back). */
+  /** A parameter whose kind offers values to pick from (a choice): its k-th is step k (choosing it moves to its step, and back). */
   readonly stepsFollow?: string;
   readonly schedule: Scheduler;
 }
@@ -79,9 +79,8 @@ const DERIVE_ROUNDS = 4;
 export function createStore<P, M>(o: StoreOptions<P, M>): LessonStore<P, M> {
   const byName = new Map(o.specs.map((s) => [s.name, s]));
   const followed = o.stepsFollow ? byName.get(o.stepsFollow) : undefined;
-  const optionsOf = (spec: ParamSpec | undefined): readonly string[] =>
-    spec && 'options' in spec ? (spec.options as readonly { value: string }[]).map((x) => x.value) : [];
-  const stepValues = optionsOf(followed);
+  // the followed parameter's k-th value (a choice's k-th option, as its kind lists them) is step k
+  const stepValues: readonly ParamValue[] = followed ? paramOptions(followed) : [];
   const clampStep = (i: number) => Math.max(0, Math.min(o.steps - 1, Math.round(i)));
 
   let pending: Record<string, ParamValue> | null = null;
@@ -121,7 +120,7 @@ export function createStore<P, M>(o: StoreOptions<P, M>): LessonStore<P, M> {
     const params = pending ?? (state.params as Record<string, ParamValue>);
     let step = pendingStep ?? state.step;
     if (followed && all.has(followed.name)) {
-      const k = stepValues.indexOf(params[followed.name] as string);
+      const k = stepValues.findIndex((v) => sameParamValue(followed, v as never, params[followed.name] as never));
       if (k >= 0) step = clampStep(k);
     }
     const lang = pendingLang ?? state.lang;

@@ -1,6 +1,12 @@
-/** The angle kind: DEGREES in the URL and the controls (`?theta=30`), clamped or wrapped into range. */
+/**
+ * The angle kind: DEGREES in the URL and the controls (`?theta=30`), clamped or wrapped into
+ * range. Values are held in these interface units; a lesson's compute converts with
+ * `radians(deg)` (src/math works in radians).
+ */
 import { buildNumberControl } from '../dom/number-control';
-import { scalarKind, type Label, type ParamKind, type SpecBase } from './kind';
+import type { Label, ParamKind, SpecBase } from './kind';
+import { scalarKind } from './numeric';
+import { checked } from './registry';
 
 /** An angle in DEGREES (in the URL and the controls); optionally wrapped instead of clamped. */
 export interface AngleSpec<N extends string = string> extends SpecBase<N> {
@@ -13,8 +19,10 @@ export interface AngleSpec<N extends string = string> extends SpecBase<N> {
   readonly default: number;
 }
 
-/** Declare an angle (checked by the facade's `checked`). */
-export function angleSpec<N extends string>(name: N, label: Label, o: { min: number; max: number; step: number; default: number; wrap?: boolean }): AngleSpec<N> {
+type AngleOptions = { min: number; max: number; step: number; default: number; wrap?: boolean };
+
+/** The declaration as data, not yet checked (`angle()` checks it). */
+export function angleSpec<N extends string>(name: N, label: Label, o: AngleOptions): AngleSpec<N> {
   return { kind: 'angle', name, label, min: o.min, max: o.max, step: o.step, wrap: o.wrap ?? false, default: o.default };
 }
 
@@ -25,3 +33,22 @@ export const angleKind: ParamKind<AngleSpec> = {
     range: () => ({ min: spec.min, max: spec.max, step: spec.step }), fit: (v) => angleKind.fit(spec, v).value,
   }, ctx),
 };
+
+/**
+ * An angle in degrees.
+ * @example angle('theta', { fr: 'θ (azimut)', en: 'θ (azimuth)' }, { min: -180, max: 180, step: 1, default: 30, wrap: true })
+ * @throws RangeError on an invalid declaration
+ */
+export function angle<N extends string>(name: N, label: Label, o: AngleOptions): AngleSpec<N> {
+  return checked(angleKind, angleSpec(name, label, o));
+}
+
+/** Degrees to radians: deg / 180 · π (exact for 90, 180, 360…). */
+export function radians(deg: number): number {
+  return (deg / 180) * Math.PI;
+}
+
+/** Radians to degrees: rad / π · 180 (degrees(Math.PI) is exactly 180). */
+export function degrees(rad: number): number {
+  return (rad / Math.PI) * 180;
+}

@@ -50,7 +50,7 @@ export interface ChainSpec<N extends string = string> extends SpecBase<N> {
   readonly default: readonly ChainStep[];
 }
 
-/** Declare a chain (checked by the facade's `checked`). */
+/** The declaration as data, not yet checked (`chain()` in chain.ts checks it). */
 export function chainSpec<N extends string>(
   name: N,
   label: Label,

@@ -4,15 +4,16 @@
  * wrapped, snapped). A step that cannot be read (unknown operation, wrong count, not a number)
  * or beyond the maximum length is dropped with an 'invalid' notice; a text none of whose steps
  * can be read, or one left with fewer steps than the minimum, takes the default. The empty text
- * is the empty chain. Its range is that of its LENGTH. Its builder `chain()` is here, not in the
- * facade (../params.ts): the lesson that declares a chain imports it from this module, so only
- * its page holds the chain's editor.
+ * is the empty chain. Its range is that of its LENGTH. The facade (../params.ts) does not
+ * re-export its builder `chain()`: the lesson that declares a chain imports it from this module,
+ * so only its page holds the chain's editor.
  */
 import { shortest } from '../format';
 import { buildChainControl } from '../dom/chain-control';
-import { fitNumber, MAX_NUMBER_TEXT, readNumber, type Label, type ParamKind, type Status } from './kind';
+import type { Label, ParamKind, Status } from './kind';
+import { fitNumber, MAX_NUMBER_TEXT, readNumber } from './numeric';
 import { chainOp, chainSpec, type ChainOp, type ChainSpec, type ChainStep } from './chain-spec';
-import { checked } from '../params';
+import { checked } from './registry';
 
 export { chainOp, chainSpec, type ChainField, type ChainOp, type ChainSpec, type ChainStep } from './chain-spec';
 
@@ -90,6 +91,10 @@ export const chainKind: ParamKind<ChainSpec> = {
   // commas and semicolons stay readable (`chain=T(1,0,0);Rz(30)`; parentheses are never encoded)
   encode: (text) => encodeURIComponent(text).replace(/%2C/gi, ',').replace(/%3B/gi, ';'),
   same: sameSteps,
+  labels: (spec, print) => ({
+    ...spec,
+    ops: Object.freeze(spec.ops.map((op) => Object.freeze({ ...op, label: print(op.label), fields: Object.freeze(op.fields.map((f) => Object.freeze({ ...f, label: print(f.label) }))) }))),
+  }),
   control: (spec, ctx) => buildChainControl(spec, ctx, (steps) => chainKind.fit(spec, steps).value),
 };
 

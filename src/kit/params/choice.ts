@@ -1,6 +1,7 @@
 /** The choice kind: one of a fixed set of string values (`?mode=perspective`); a value not offered is invalid. */
 import { buildChoiceControl } from '../dom/choice-control';
 import type { Label, ParamKind, SpecBase } from './kind';
+import { checked } from './registry';
 
 /** One option of a choice: the URL value and its label. */
 export interface ChoiceOption<V extends string = string> {
@@ -15,7 +16,7 @@ export interface ChoiceSpec<N extends string = string, V extends string = string
   readonly default: V;
 }
 
-/** Declare a choice (checked by the facade's `checked`). */
+/** The declaration as data, not yet checked (`choice()` checks it). */
 export function choiceSpec<N extends string, V extends string>(name: N, label: Label, o: { options: readonly ChoiceOption<V>[]; default: V }): ChoiceSpec<N, V> {
   const options = Object.freeze(o.options.map((opt) => Object.freeze({ value: opt.value, label: opt.label })));
   return { kind: 'choice', name, label, options, default: o.default };
@@ -35,5 +36,20 @@ export const choiceKind: ParamKind<ChoiceSpec> = {
   fit: (spec, value) => (offers(spec, value) ? { value: value as string, status: 'ok' } : { value: spec.default, status: 'invalid' }),
   write: (_spec, value) => value,
   same: (a, b) => a === b,
+  labels: (spec, print) => ({ ...spec, options: Object.freeze(spec.options.map((o) => Object.freeze({ ...o, label: print(o.label) }))) }),
+  options: (spec) => spec.options.map((o) => o.value),
   control: (spec, ctx) => buildChoiceControl(spec, ctx),
 };
+
+/**
+ * One of a set of string values; the value type is the union of the options' values.
+ * @example choice('mode', { fr: 'projection', en: 'projection' }, { options: [{ value: 'parallel', label: … }, { value: 'perspective', label: … }], default: 'perspective' })
+ * @throws RangeError on no options, duplicate values, or a default not among them
+ */
+export function choice<N extends string, const V extends string>(
+  name: N,
+  label: Label,
+  o: { options: readonly ChoiceOption<V>[]; default: NoInfer<V> },
+): ChoiceSpec<N, V> {
+  return checked(choiceKind, choiceSpec<N, V>(name, label, o));
+}

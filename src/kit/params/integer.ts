@@ -1,6 +1,8 @@
 /** The integer kind: an integer in [min, max] (a lattice degree, a number of steps); the URL text must be an integer. */
 import { buildNumberControl } from '../dom/number-control';
-import { readNumber, scalarKind, type Label, type ParamKind, type SpecBase } from './kind';
+import type { Label, ParamKind, SpecBase } from './kind';
+import { readNumber, scalarKind } from './numeric';
+import { checked } from './registry';
 
 /** An integer in [min, max] (a lattice degree, a number of steps). */
 export interface IntegerSpec<N extends string = string> extends SpecBase<N> {
@@ -10,8 +12,10 @@ export interface IntegerSpec<N extends string = string> extends SpecBase<N> {
   readonly default: number;
 }
 
-/** Declare an integer (checked by the facade's `checked`). */
-export function integerSpec<N extends string>(name: N, label: Label, o: { min: number; max: number; default: number }): IntegerSpec<N> {
+type IntegerOptions = { min: number; max: number; default: number };
+
+/** The declaration as data, not yet checked (`integer()` checks it). */
+export function integerSpec<N extends string>(name: N, label: Label, o: IntegerOptions): IntegerSpec<N> {
   return { kind: 'integer', name, label, min: o.min, max: o.max, default: o.default };
 }
 
@@ -31,3 +35,12 @@ export const integerKind: ParamKind<IntegerSpec> = {
     range: () => ({ min: spec.min, max: spec.max, step: 1 }), fit: (v) => integerKind.fit(spec, v).value,
   }, ctx),
 };
+
+/**
+ * An integer in [min, max].
+ * @example integer('l', { fr: 'degré l', en: 'degree l' }, { min: 1, max: 5, default: 2 })
+ * @throws RangeError on an invalid declaration (bounds or default not integers)
+ */
+export function integer<N extends string>(name: N, label: Label, o: IntegerOptions): IntegerSpec<N> {
+  return checked(integerKind, integerSpec(name, label, o));
+}

@@ -28,7 +28,7 @@ export interface LatticeSpec<N extends string = string> extends SpecBase<N> {
   readonly default: LatticeMoves;
 }
 
-/** Declare a lattice (checked by the facade's `checked`). */
+/** The declaration as data, not yet checked (`lattice()` in lattice.ts checks it). */
 export function latticeSpec<N extends string>(
   name: N,
   label: Label,

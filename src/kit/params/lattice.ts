@@ -15,16 +15,17 @@
  *
  * The kind knows neither the lattice's degrees (l, m, n are other parameters) nor which points
  * a lesson merges: dropping points beyond the current degrees and writing a merged point under
- * one name are the lesson's `derive`. Its builder `lattice()` is here, not in the facade
- * (../params.ts): the lessons that declare a lattice import it from this module, so only their
+ * one name are the lesson's `derive`. The facade (../params.ts) does not re-export its builder
+ * `lattice()`: the lessons that declare a lattice import it from this module, so only their
  * pages hold the lattice's editor.
  */
 import type { Vec3 } from '../../math/types';
 import { shortest } from '../format';
 import { buildLatticeControl } from '../dom/lattice-control';
-import { fitNumber, MAX_NUMBER_TEXT, rangeProblem, readNumber, type Label, type ParamKind, type Status } from './kind';
+import type { Label, ParamKind, Status } from './kind';
+import { fitNumber, MAX_NUMBER_TEXT, rangeProblem, readNumber } from './numeric';
 import { freezeMoves, latticeSpec, type LatticeMove, type LatticeMoves, type LatticeSpec } from './lattice-spec';
-import { checked } from '../params';
+import { checked } from './registry';
 
 export { latticeMoveAt, latticeSpec, withLatticeMove, type LatticeMove, type LatticeMoves, type LatticeSpec } from './lattice-spec';
 

@@ -1,6 +1,8 @@
 /** The length kind: any real quantity with a range, a step and a unit to print ('' or 'u'), clamped into range. */
 import { buildNumberControl } from '../dom/number-control';
-import { scalarKind, type Label, type ParamKind, type SpecBase } from './kind';
+import type { Label, ParamKind, SpecBase } from './kind';
+import { scalarKind } from './numeric';
+import { checked } from './registry';
 
 /** A length or any real quantity with a range, a step and a unit to print ('' or 'u'). */
 export interface LengthSpec<N extends string = string> extends SpecBase<N> {
@@ -12,8 +14,10 @@ export interface LengthSpec<N extends string = string> extends SpecBase<N> {
   readonly default: number;
 }
 
-/** Declare a length (checked by the facade's `checked`). */
-export function lengthSpec<N extends string>(name: N, label: Label, o: { min: number; max: number; step: number; default: number; unit?: string }): LengthSpec<N> {
+type LengthOptions = { min: number; max: number; step: number; default: number; unit?: string };
+
+/** The declaration as data, not yet checked (`length()` checks it). */
+export function lengthSpec<N extends string>(name: N, label: Label, o: LengthOptions): LengthSpec<N> {
   return { kind: 'length', name, label, min: o.min, max: o.max, step: o.step, unit: o.unit ?? '', default: o.default };
 }
 
@@ -24,3 +28,12 @@ export const lengthKind: ParamKind<LengthSpec> = {
     range: () => ({ min: spec.min, max: spec.max, step: spec.step }), fit: (v) => lengthKind.fit(spec, v).value,
   }, ctx),
 };
+
+/**
+ * A length (or any real quantity) with its unit, '' by default.
+ * @example length('rho', { fr: 'ρ', en: 'ρ' }, { min: 1, max: 20, step: 0.1, default: 6, unit: 'u' })
+ * @throws RangeError on an invalid declaration
+ */
+export function length<N extends string>(name: N, label: Label, o: LengthOptions): LengthSpec<N> {
+  return checked(lengthKind, lengthSpec(name, label, o));
+}

@@ -4,7 +4,9 @@
  */
 import type { Quat } from '../../math/types';
 import { buildNumberControl } from '../dom/number-control';
-import { perComponent, vectorKind, type Label, type ParamKind, type SpecBase } from './kind';
+import type { Label, ParamKind, SpecBase } from './kind';
+import { perComponent, vectorKind } from './numeric';
+import { checked } from './registry';
 
 /** A quaternion written `q0,q1,q2,q3` (scalar first, as on the slides). */
 export interface QuaternionSpec<N extends string = string> extends SpecBase<N> {
@@ -17,8 +19,10 @@ export interface QuaternionSpec<N extends string = string> extends SpecBase<N> {
   readonly default: Quat;
 }
 
-/** Declare a quaternion (checked by the facade's `checked`). */
-export function quaternionSpec<N extends string>(name: N, label: Label, o: { min: number | Quat; max: number | Quat; step: number; default: Quat; allowZero?: boolean }): QuaternionSpec<N> {
+type QuaternionOptions = { min: number | Quat; max: number | Quat; step: number; default: Quat; allowZero?: boolean };
+
+/** The declaration as data, not yet checked (`quaternion()` checks it). */
+export function quaternionSpec<N extends string>(name: N, label: Label, o: QuaternionOptions): QuaternionSpec<N> {
   return {
     kind: 'quaternion', name, label, step: o.step, allowZero: o.allowZero ?? false,
     min: perComponent(o.min, 4) as unknown as Quat, max: perComponent(o.max, 4) as unknown as Quat, default: Object.freeze([...o.default]) as unknown as Quat,
@@ -35,3 +39,13 @@ export const quaternionKind: ParamKind<QuaternionSpec> = {
     range: (k) => ({ min: spec.min[k]!, max: spec.max[k]!, step: spec.step }), fit: (v) => quaternionKind.fit(spec, v).value,
   }, ctx),
 };
+
+/**
+ * A quaternion q0,q1,q2,q3 (scalar first); min and max for all components or one per component;
+ * `allowZero` (default false) says whether 0,0,0,0 is valid.
+ * @example quaternion('q', { fr: 'q', en: 'q' }, { min: -1, max: 1, step: 0.01, default: [1, 0, 0, 0] })
+ * @throws RangeError on an invalid declaration (including a zero default when zero is not allowed)
+ */
+export function quaternion<N extends string>(name: N, label: Label, o: QuaternionOptions): QuaternionSpec<N> {
+  return checked(quaternionKind, quaternionSpec(name, label, o));
+}

@@ -7,7 +7,9 @@
  */
 import type { Vec3 } from '../../math/types';
 import { buildNumberControl } from '../dom/number-control';
-import { fitNumber, perComponent, rangeProblem, vectorKind, type Label, type ParamKind, type SpecBase } from './kind';
+import type { Label, ParamKind, SpecBase } from './kind';
+import { fitNumber, perComponent, rangeProblem, vectorKind } from './numeric';
+import { checked } from './registry';
 
 /** A 3D vector written `x,y,z` in the URL, with a range per component and one step. */
 export interface Vec3Spec<N extends string = string> extends SpecBase<N> {
@@ -22,8 +24,10 @@ export interface Vec3Spec<N extends string = string> extends SpecBase<N> {
   readonly shown?: readonly [string, string, string];
 }
 
-/** Declare a vector (checked by the facade's `checked`). */
-export function vec3Spec<N extends string>(name: N, label: Label, o: { min: number | Vec3; max: number | Vec3; step: number; default: Vec3; direction?: boolean; shown?: readonly [string, string, string] }): Vec3Spec<N> {
+type Vec3Options = { min: number | Vec3; max: number | Vec3; step: number; default: Vec3; direction?: boolean; shown?: readonly [string, string, string] };
+
+/** The declaration as data, not yet checked (`vec3()` checks it). */
+export function vec3Spec<N extends string>(name: N, label: Label, o: Vec3Options): Vec3Spec<N> {
   return {
     kind: 'vec3', name, label, step: o.step,
     min: perComponent(o.min, 3) as unknown as Vec3, max: perComponent(o.max, 3) as unknown as Vec3, default: Object.freeze([...o.default]) as unknown as Vec3,
@@ -63,3 +67,13 @@ export const vec3Kind: ParamKind<Vec3Spec> = {
     range: (k) => ({ min: spec.min[k]!, max: spec.max[k]!, step: spec.step }), fit: (v) => vec3Kind.fit(spec, v).value,
   }, ctx),
 };
+
+/**
+ * A 3D vector, `x,y,z` in the URL; min and max are one number for all components or one per component.
+ * With `direction: true` (a rotation axis) a vector outside the box is scaled as a whole into it, keeping its direction.
+ * @example vec3('axis', { fr: 'axe', en: 'axis' }, { min: -1, max: 1, step: 0.01, default: [0, -1, 1] })
+ * @throws RangeError on an invalid declaration
+ */
+export function vec3<N extends string>(name: N, label: Label, o: Vec3Options): Vec3Spec<N> {
+  return checked(vec3Kind, vec3Spec(name, label, o));
+}
