@@ -4,7 +4,8 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { createStore, type Scheduler } from '../../../src/kit/store';
-import { angle, choice, defaults, vec3 } from '../../../src/kit/params';
+import { angle, checked, choice, defaults, vec3, type ParamSpec } from '../../../src/kit/params';
+import type { ParamKind, SpecBase } from '../../../src/kit/params/kind';
 
 const specs = [
   angle('theta', { fr: 'θ', en: 'θ' }, { min: -180, max: 180, step: 1, default: 30, wrap: true }),
@@ -155,6 +156,38 @@ describe('createStore', () => {
     expect(withPart.store.get()).toMatchObject({ step: 2, params: { part: 'c' } });
     const stepOnly = make({ stepsFollow: 'part', step: 1 });
     expect(stepOnly.store.get()).toMatchObject({ step: 1, params: { part: 'b' } });
+  });
+
+  it('stepsFollow asks the kind for its values: a kind of this test’s own, with no options field, offers its levels', () => {
+    interface LevelSpec extends SpecBase<'level'> {
+      readonly kind: 'level';
+      readonly levels: readonly number[];
+      readonly default: number;
+    }
+    const levelKind: ParamKind<LevelSpec> = {
+      check: (spec) => (spec.levels.length ? null : 'no levels'),
+      read: (_spec, text) => Number(text),
+      fit: (spec, v) => (spec.levels.includes(v as number) ? { value: v as number, status: 'ok' } : { value: spec.default, status: 'invalid' }),
+      write: (_spec, v) => String(v),
+      same: (a, b) => a === b,
+      options: (spec) => spec.levels,
+      control: () => {
+        throw new Error('no control in Node');
+      },
+    };
+    const level = checked(levelKind, { kind: 'level', name: 'level', label: { fr: 'niveau', en: 'level' }, levels: [10, 20, 30], default: 10 });
+    const frames = fakeFrames();
+    const store = createStore<{ level: number }, number>({
+      specs: [level] as unknown as readonly ParamSpec[], compute: (p) => p.level, params: { level: 10 },
+      step: 2, steps: 3, lang: 'en', stepsFollow: 'level', schedule: frames.schedule,
+    });
+    expect(store.get()).toMatchObject({ step: 2, params: { level: 30 } }); // a given step sets the level
+    store.setParams({ level: 20 });
+    frames.tick();
+    expect(store.get()).toMatchObject({ step: 1, model: 20 });
+    store.setParams({ level: 25 }); // not a level: the kind's default, the default's step
+    frames.tick();
+    expect(store.get()).toMatchObject({ step: 0, params: { level: 10 } });
   });
 
   it('setLang is an update that keeps params and model', () => {

@@ -1,7 +1,7 @@
 // The chain kind at the module level (tests/unit/kit/chain-param.test.ts checks it through the facade).
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { chainKind, chainSpec, type ChainStep } from '../../../../src/kit/params/chain';
+import { chain, chainKind, chainSpec, type ChainStep } from '../../../../src/kit/params/chain';
 
 const label = { fr: 'x', en: 'x' };
 const spec = chainSpec('chain', label, {
@@ -30,6 +30,16 @@ describe('chainKind', () => {
       expect(back.status).toBe('ok');
       expect(chainKind.same(back.value, steps)).toBe(true);
     }));
+  });
+
+  it('prints its operations’ and fields’ French labels (the builder)', () => {
+    const fr = (text: string) => ({ fr: text, en: 'x' });
+    const c = chain('c', fr('chaîne :'), {
+      ops: [{ id: 'R', label: fr("rotation d'axe z !"), fields: [{ name: 'a', label: fr('angle ?'), min: 0, max: 1, step: 1, default: 0 }] }],
+      maxLength: 2, default: [],
+    });
+    expect([c.label.fr, c.ops[0]!.label.fr, c.ops[0]!.fields[0]!.label.fr]).toEqual(['chaîne :', 'rotation d’axe z !', 'angle ?']);
+    expect(c.ops[0]!.fields[0]).toMatchObject({ name: 'a', min: 0, max: 1, step: 1 });
   });
 
   it('refuses a declaration without ops or with a bad length', () => {
