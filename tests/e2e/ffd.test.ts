@@ -13,7 +13,7 @@ import { DEFAULT_FRAME, presetMoves } from '../../lessons/ffd/lattice';
 import { defaults } from '../../src/kit/params';
 import type { Vec3 } from '../../src/math/types';
 import { closeBrowser, open, screenshot } from './support';
-import { dataValues, drawn, lessonContract, mainCanvas as canvas, sceneReady, settled, updated } from './lesson-contract';
+import { dataValues, drawn, fitted, lessonContract, mainCanvas as canvas, sceneReady, settled, updated } from './lesson-contract';
 import { pixelDifference } from './pixels';
 
 afterAll(closeBrowser);
@@ -248,6 +248,7 @@ describe('ffd lesson: what is its own', () => {
         await until(() => shownStep(page)).toBe(String(k));
         expect(await bars.isVisible(), `the bars at step ${k + 1}`).toBe(k === BERNSTEIN_STEP);
         if (k !== BERNSTEIN_STEP) continue;
+        await fitted(page);
         // in the side column with the weight's panel, after it, all of them in the window
         expect(await bars.evaluate((e) => e.parentElement?.classList.contains('lesson__side'))).toBe(true);
         const [w, b] = [(await page.locator('#panel-w').boundingBox())!, (await bars.boundingBox())!];

@@ -36,11 +36,13 @@ export async function updated(page: Page): Promise<void> {
  * Wait until the boxes that fit their content (src/kit/dom/scrollable.ts) have been checked at
  * the page's present size: two frames for the observer to report the laid-out ones, then none
  * waits for the idle check that the ones in skipped content (content-visibility: auto) get
- * (body[data-fitting]).
+ * (body[data-fitting]) and, presenting, for the search of the side column's width to end.
  */
 export async function fitted(page: Page): Promise<void> {
   await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
   await page.waitForFunction(() => !document.body.hasAttribute('data-fitting'), undefined, { timeout: STATE_TIMEOUT });
+  // presenting, the side column's width is searched one level a frame (src/kit/dom/present.ts)
+  await page.waitForFunction(() => !document.querySelector('main[data-present-fitting]'), undefined, { timeout: STATE_TIMEOUT });
 }
 
 /**
