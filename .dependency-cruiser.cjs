@@ -32,9 +32,11 @@ module.exports = {
     {
       name: 'not-to-unresolvable',
       severity: 'error',
-      comment: 'An import the checker cannot resolve escapes every other rule. (virtual:scene-worker is the worker\'s address, made by vite.config.ts.)',
+      comment:
+        'An import the checker cannot resolve escapes every other rule. (virtual:scene-worker is the worker\'s address, made by vite.config.ts; ' +
+        'virtual:lesson-scenes the worker\'s list of the built lessons\' scene modules, made by src/kit/build/lesson-scenes.ts.)',
       from: {},
-      to: { couldNotResolve: true, pathNot: '^virtual:scene-worker$' },
+      to: { couldNotResolve: true, pathNot: '^virtual:(scene-worker|lesson-scenes)$' },
     },
     {
       name: 'math-imports-nothing',
@@ -74,7 +76,7 @@ module.exports = {
       severity: 'error',
       comment: 'src/runtime is the one place that knows the lessons\' scene modules; nothing else of a lesson.',
       from: { path: '^src/runtime/' },
-      to: { pathNot: ['^src/(runtime|kit|three|math)/', '^lessons/[^/]+/scene\\.ts$', pkg('three'), '^virtual:scene-worker$'] },
+      to: { pathNot: ['^src/(runtime|kit|three|math)/', '^lessons/[^/]+/scene\\.ts$', pkg('three'), '^virtual:(scene-worker|lesson-scenes)$'] },
     },
     {
       name: 'lesson-imports-kit-three-runtime-math',

@@ -2,6 +2,8 @@ import { resolve } from 'node:path';
 import { defineConfig, type Plugin } from 'vite';
 import { lessonText } from './src/kit/build/vite-plugin.ts';
 import { discoverLessons, lessonInputs, lessonPages } from './src/kit/build/lesson-pages.ts';
+import { lessonScenes } from './src/kit/build/lesson-scenes.ts';
+import { lessonTextCheck } from './src/kit/build/text-check.ts';
 import { renderHome } from './src/home/render.ts';
 import { renderCourse } from './src/course/render.ts';
 import { courseHeads } from './src/course/content.ts';
@@ -110,7 +112,7 @@ const input: Record<string, string> = { index: resolve(root, 'index.html'), cour
 export default defineConfig({
   // Relative base: the built site works from any sub-folder (GitHub Pages, a course server, file shares).
   base: './',
-  plugins: [lessonText(), lessonPages(root), homePage(), coursePage(), sceneWorker(), mathFontsPreload()],
+  plugins: [lessonText(), lessonPages(root), lessonScenes(root), lessonTextCheck(root), homePage(), coursePage(), sceneWorker(), mathFontsPreload()],
   build: {
     target: 'es2022',
     // three.js and the view are one ~560 kB chunk (135 kB gzipped at level 9), loaded after the formulas are on screen

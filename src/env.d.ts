@@ -13,3 +13,8 @@ declare module 'virtual:scene-worker' {
   const url: string;
   export default url;
 }
+declare module 'virtual:lesson-scenes' {
+  /** The built lessons' scene modules by slug, each loaded on demand (src/kit/build/lesson-scenes.ts). */
+  const scenes: Readonly<Record<string, () => Promise<unknown>>>;
+  export default scenes;
+}

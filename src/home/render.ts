@@ -1,21 +1,21 @@
 /**
  * The home page's content for one language, as an HTML string. Used at build time (the page is
  * served with both languages already in it, so nothing moves when the script runs) — see the
- * `home-page` plugin in vite.config.ts. Pure: no DOM.
+ * `home-page` plugin in vite.config.ts. No DOM; reads the lessons' thumbnails from their folders.
  */
-import { catalogue, type CatalogueEntry } from '../kit/catalogue.ts';
-import { ui, type Lang, type UiKey } from '../kit/i18n.ts';
-import { thumbnail } from './thumbnails.ts';
+import { catalogue, partHeading, type CatalogueEntry } from '../kit/catalogue.ts';
+import { readThumbnail } from '../kit/build/lesson-entries.ts';
+import { ui, type Lang } from '../kit/i18n.ts';
 import { words as courseWords } from '../course/content.ts';
 
-const partKey: Record<CatalogueEntry['part'], UiKey> = {
-  coordinates: 'partCoordinates',
-  matrices: 'partMatrices',
-  camera: 'partCamera',
-  projection: 'partProjection',
-  quaternions: 'partQuaternions',
-  deformations: 'partDeformations',
-};
+/**
+ * The drawing of a lesson's card, from its folder (lessons/<slug>/thumbnail.svg): static SVG,
+ * no WebGL context per card.
+ * @throws Error naming the file to add when the lesson has none (never a blank card)
+ */
+export function thumbnail(slug: string, dir?: string): string {
+  return `<svg viewBox="0 0 120 80" width="120" height="80" focusable="false">${readThumbnail(slug, dir)}</svg>`;
+}
 
 function lessonCard(entry: CatalogueEntry, index: number, lang: Lang, available: boolean): string {
   const s = ui[lang];
@@ -40,7 +40,7 @@ function lessonParts(lang: Lang, built: readonly string[]): string {
     if (entry.part !== part) {
       if (part !== null) out.push('</ol></section>');
       part = entry.part;
-      out.push(`<section class="lesson-part"><h3 class="lesson-part__title">${ui[lang][partKey[entry.part]]}</h3><ol class="lesson-list" start="${i + 1}">`);
+      out.push(`<section class="lesson-part"><h3 class="lesson-part__title">${partHeading(entry.part, lang)}</h3><ol class="lesson-list" start="${i + 1}">`);
     }
     out.push(lessonCard(entry, i, lang, built.includes(entry.slug)));
   });

@@ -115,7 +115,7 @@ export interface LessonSceneModule<M> {
 }
 
 export interface LessonSpec<S extends readonly ParamSpec[], M, V = M> {
-  /** The lesson's folder under lessons/; its title, summary and slides are its entry in catalogue.ts. */
+  /** The lesson's folder under lessons/; its title, summary and slides are its entry.ts (catalogue.ts lists them). */
   readonly slug: string;
   readonly params: S;
   readonly steps: readonly StepSpec[];
@@ -192,29 +192,43 @@ export function slotDifferences(a: LessonText, b: LessonText): { onlyInFirst: st
   return { onlyInFirst: ka.filter((k) => !kb.includes(k)), onlyInSecond: kb.filter((k) => !ka.includes(k)) };
 }
 
-/** The slots of `requiredSlots` that one language's text lacks, as messages. */
+/**
+ * A missing slot as the build and the page report it: the file to add it to, the slot's name
+ * and the marker that opens it, e.g. `lessons/camera/text.fr.md: missing slot "intro" (add "<!-- slot: intro -->")`.
+ * @param slug the lesson
+ * @param lang the text's language
+ * @param slot the slot's name
+ * @param why what needs it, when that helps (the other language has it)
+ */
+export function missingSlotMessage(slug: string, lang: Lang, slot: string, why = ''): string {
+  return `lessons/${slug}/text.${lang}.md: missing slot "${slot}" (add "<!-- slot: ${slot} -->"${why ? `; ${why}` : ''})`;
+}
+
+/** The slots of `requiredSlots` that one language's text lacks, as messages (`missingSlotMessage`). */
 export function missingSlots(spec: LessonSpec<readonly ParamSpec[], unknown>, lang: Lang, text: LessonText): string[] {
-  return requiredSlots(spec).filter((slot) => !(slot in text.slots)).map((slot) => `text.${lang}.md lacks slot "${slot}"`);
+  return requiredSlots(spec).filter((slot) => !(slot in text.slots)).map((slot) => missingSlotMessage(spec.slug, lang, slot));
 }
 
 /**
- * What keeps a lesson's two texts from being shown: missing slots, or FR/EN out of step (the
- * unit tests run it on every lesson; the page checks the language it loads with missingSlots).
+ * What keeps a lesson's two texts from being shown: missing slots, or FR/EN out of step, each
+ * naming the file to add the slot to (the build runs it on every lesson it builds,
+ * build/text-check.ts; the page checks the language it loads with missingSlots).
  */
 export function textProblems(spec: LessonSpec<readonly ParamSpec[], unknown>, fr: LessonText, en: LessonText): string[] {
   const problems = [...missingSlots(spec, 'fr', fr), ...missingSlots(spec, 'en', en)];
   const diff = slotDifferences(fr, en);
-  for (const s of diff.onlyInFirst) problems.push(`slot "${s}" is in French only`);
-  for (const s of diff.onlyInSecond) problems.push(`slot "${s}" is in English only`);
+  const required = requiredSlots(spec);
+  for (const s of diff.onlyInSecond) if (!required.includes(s)) problems.push(missingSlotMessage(spec.slug, 'fr', s, 'text.en.md has it'));
+  for (const s of diff.onlyInFirst) if (!required.includes(s)) problems.push(missingSlotMessage(spec.slug, 'en', s, 'text.fr.md has it'));
   return problems;
 }
 
 /**
  * Declare a lesson. Throws at load time on a declaration the page could not show: a panel
- * formula that does not exist, duplicate names (the texts are checked when they load, and for
- * every lesson by tests/unit/kit/lesson-text.test.ts). A slug the catalogue does not list (the
- * lesson's title and slides are its catalogue entry) fails the build, which generates the page
- * from that entry (build/lesson-pages.ts), and tests/unit/kit/lesson-pages.test.ts.
+ * formula that does not exist, duplicate names (the texts are checked when they load, and by
+ * the build for every lesson it builds: build/text-check.ts). A lesson folder without its
+ * entry.ts (the lesson's title and slides) fails the build, which generates the page from that
+ * entry (build/lesson-pages.ts), and tests/unit/kit/lesson-pages.test.ts.
  */
 export function defineLesson<const S extends readonly ParamSpec[], M, V = M>(spec: LessonSpec<S, M, V>): LessonSpec<S, M, V> {
   const problems: string[] = [];

@@ -9,6 +9,7 @@ import type { ViewportTarget } from '../three/viewport';
 import { ElementProxy } from './event-proxy';
 import { startHost, type FromHost, type ToHost } from './host';
 import type { SceneModule } from './scene';
+import scenes from 'virtual:lesson-scenes';
 
 /** The first message: the canvas (transferred), the lesson and the size. */
 export interface WorkerInit {
@@ -26,9 +27,6 @@ export interface WorkerInit {
  * any lesson, so the model is `unknown` here; the page's side is typed by the lesson's model.
  */
 export type ToWorker<M = unknown> = WorkerInit | ToHost<M>;
-
-// Every lesson's scene module, each its own chunk: the worker loads only the one it is given.
-const scenes = import.meta.glob<SceneModule<unknown>>('../../lessons/*/scene.ts');
 
 // (typed by hand: the DOM library types `self` as a Window, whose postMessage takes an origin)
 const scope = self as unknown as { postMessage(message: unknown): void };
@@ -67,7 +65,8 @@ self.onmessage = (e: MessageEvent<ToWorker>) => {
         return () => resizeListeners.delete(listener);
       },
     };
-    const load = scenes[`../../lessons/${message.slug}/scene.ts`];
+    // the built lessons' scene modules (src/kit/build/lesson-scenes.ts), each its own chunk
+    const load = Object.hasOwn(scenes, message.slug) ? (scenes[message.slug] as () => Promise<SceneModule<unknown>>) : undefined;
     handle = startHost({
       target,
       lang: message.lang,

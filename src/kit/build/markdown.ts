@@ -174,23 +174,31 @@ export function textLang(file: string): 'fr' | 'en' {
 }
 
 /**
- * A whole text file → its slots, in file order. Text before the first slot marker is an error.
- * @param lang the file's language; by default read from its name (`text.fr.md`)
+ * A whole text file cut at its slot markers: each slot's id and Markdown, in file order. No
+ * marker, text before the first one or a slot written twice is an error naming the file.
  */
-export function parseLessonText(md: string, file = '', lang: 'fr' | 'en' = textLang(file)): Slots {
-  const slots: Slots = {};
+export function splitLessonText(md: string, file = ''): [id: string, markdown: string][] {
   const re = /^<!--\s*slot:\s*([A-Za-z0-9-]+)\s*-->\s*$/gm;
   const marks = [...md.matchAll(re)];
   if (marks.length === 0) throw new Error(`${file}: no <!-- slot: id --> marker`);
   const before = md.slice(0, marks[0]!.index).trim();
   if (before) throw new Error(`${file}: text before the first slot marker`);
-  marks.forEach((m, k) => {
+  const seen = new Set<string>();
+  return marks.map((m, k) => {
     const id = m[1]!;
-    if (id in slots) throw new Error(`${file}: slot "${id}" appears twice`);
+    if (seen.has(id)) throw new Error(`${file}: slot "${id}" appears twice`);
+    seen.add(id);
     const end = k + 1 < marks.length ? marks[k + 1]!.index : md.length;
-    slots[id] = renderMarkdown(md.slice(m.index! + m[0].length, end), `${file}#${id}`, lang);
+    return [id, md.slice(m.index! + m[0].length, end)];
   });
-  return slots;
+}
+
+/**
+ * A whole text file → its slots as HTML, in file order (`splitLessonText`).
+ * @param lang the file's language; by default read from its name (`text.fr.md`)
+ */
+export function parseLessonText(md: string, file = '', lang: 'fr' | 'en' = textLang(file)): Slots {
+  return Object.fromEntries(splitLessonText(md, file).map(([id, body]) => [id, renderMarkdown(body, `${file}#${id}`, lang)]));
 }
 
 /**

@@ -1,4 +1,4 @@
-// The lessons' pages generated from the catalogue (src/kit/build/lesson-pages.ts): every lesson
+// The lessons' pages generated from their entries (src/kit/build/lesson-pages.ts): every lesson
 // folder is found and listed, and its page has the right <html lang>, <title> and description in
 // each language once its inline boot script has run (run here against a minimal document).
 import { mkdirSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
@@ -88,7 +88,7 @@ describe('the catalogue is the one source of every lesson page', () => {
     const listed = catalogue.map((e) => e.slug);
     expect(new Set(listed).size).toBe(listed.length);
     for (const slug of slugs) expect(listed).toContain(slug);
-    expect(() => catalogueEntry('no-such-lesson')).toThrow(/no entry in src\/kit\/catalogue\.ts/);
+    expect(() => catalogueEntry('no-such-lesson')).toThrow(/^lessons\/no-such-lesson\/entry\.ts: missing/);
   });
 
   for (const slug of slugs) {

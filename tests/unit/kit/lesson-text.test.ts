@@ -1,11 +1,13 @@
 // Every lesson's French and English text files have the same slots (Mathigon's drift, caught),
 // and the build-time Markdown/KaTeX renderer does what lesson text relies on.
-import { readFileSync } from 'node:fs';
-import { resolve } from 'node:path';
-import { describe, expect, it } from 'vitest';
+import { mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join, resolve } from 'node:path';
+import { afterAll, describe, expect, it } from 'vitest';
 import { parseLessonText, renderMarkdown, shippedKatex, texMatrix, tex } from '../../../src/kit/build/markdown';
 import { discoverLessons } from '../../../src/kit/build/lesson-pages';
-import { slotDifferences, textProblems, type LessonSpec } from '../../../src/kit/lesson';
+import { lessonTextProblems } from '../../../src/kit/build/text-check';
+import { missingSlotMessage, requiredSlots, slotDifferences, textProblems, type LessonSpec } from '../../../src/kit/lesson';
 import type { ParamSpec } from '../../../src/kit/params';
 
 const lessonsDir = resolve(import.meta.dirname, '../../../lessons');
@@ -168,10 +170,43 @@ describe('every lesson declares the slots its page reads, in both languages', ()
     });
   }
 
-  it('the check names what is missing', () => {
+  it('the check names the file, the slot and the marker to add', () => {
     const spec = Object.values(lessons)[0]!.default;
     const problems = textProblems(spec, { slots: { intro: 'x' } }, { slots: { intro: 'x', extra: 'y' } });
-    expect(problems).toContain('text.fr.md lacks slot "prose"'.replace('prose', spec.prose[0] ?? 'prose'));
-    expect(problems).toContain('slot "extra" is in English only');
+    const slot = requiredSlots(spec).find((s) => s !== 'intro')!;
+    expect(problems).toContain(`lessons/${spec.slug}/text.fr.md: missing slot "${slot}" (add "<!-- slot: ${slot} -->")`);
+    expect(problems).toContain(`lessons/${spec.slug}/text.en.md: missing slot "${slot}" (add "<!-- slot: ${slot} -->")`);
+    expect(problems).toContain(`lessons/${spec.slug}/text.fr.md: missing slot "extra" (add "<!-- slot: extra -->"; text.en.md has it)`);
+    // a required slot one language lacks is said once, as missing there
+    expect(problems.filter((p) => p.includes(`"${slot}"`))).toHaveLength(2);
+    expect(missingSlotMessage('camera', 'fr', 'intro')).toBe('lessons/camera/text.fr.md: missing slot "intro" (add "<!-- slot: intro -->")');
+  });
+});
+
+describe('the build stops on a missing slot (src/kit/build/text-check.ts)', () => {
+  const dir = mkdtempSync(join(tmpdir(), 'text-check-'));
+  afterAll(() => rmSync(dir, { recursive: true, force: true }));
+  const lesson = (slug: string, declared: string, fr: string, en: string) => {
+    mkdirSync(join(dir, slug));
+    // what textProblems reads of a declaration (requiredSlots), and its two texts
+    writeFileSync(join(dir, slug, 'lesson.ts'), `export default { slug: '${declared}', prose: ['why'], steps: [{ id: 'one' }], panels: [], exercises: [],
+  text: { fr: () => import('./text.fr.md'), en: () => import('./text.en.md') } };\n`);
+    writeFileSync(join(dir, slug, 'text.fr.md'), fr);
+    writeFileSync(join(dir, slug, 'text.en.md'), en);
+  };
+  const all = '<!-- slot: intro -->\nA\n<!-- slot: why -->\nB\n<!-- slot: step-one -->\nC\n';
+  lesson('whole', 'whole', all, all);
+  lesson('short', 'short', '<!-- slot: intro -->\nA\n<!-- slot: step-one -->\nC\n', all);
+  lesson('moved', 'other', all, all);
+
+  it('loads each lesson’s declaration and texts as the build does, and names the file and the slot', async () => {
+    expect(await lessonTextProblems(dir, ['whole'])).toEqual([]);
+    expect(await lessonTextProblems(dir, ['whole', 'short', 'moved'])).toEqual([
+      'lessons/short/text.fr.md: missing slot "why" (add "<!-- slot: why -->")',
+      'lessons/moved/lesson.ts: its slug is "other", not its folder\'s name "moved"',
+    ]);
+  });
+  it('the site’s lesson camera passes', async () => {
+    expect(await lessonTextProblems(resolve(import.meta.dirname, '../../../lessons'), ['camera'])).toEqual([]);
   });
 });

@@ -5,7 +5,7 @@ import { readdirSync, readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { parseLessonText, renderMarkdown } from '../../../src/kit/build/markdown';
-import { catalogue } from '../../../src/kit/catalogue';
+import { catalogue, partHeading, parts } from '../../../src/kit/catalogue';
 import { ui } from '../../../src/kit/i18n';
 import { frenchTypography, frenchTypographyFaults, NNBSP } from '../../../src/kit/typography';
 import type { LessonSpec } from '../../../src/kit/lesson';
@@ -138,9 +138,10 @@ describe('French as printed, over everything French a page shows', () => {
     expect(faults).toEqual([]);
   });
 
-  it('catalogue.ts: every French title, summary and slide title', () => {
+  it('the lessons’ entry.ts: every French title, summary and slide title, and the parts’ headings', () => {
     const faults = catalogue.flatMap((e) =>
       [e.title.fr, proseOf(e.summary.fr), ...e.slides].flatMap((s) => frenchTypographyFaults(s).map((f) => `${e.slug}: ${f}`)));
+    faults.push(...parts.flatMap((p) => frenchTypographyFaults(partHeading(p.id, 'fr')).map((f) => `part ${p.id}: ${f}`)));
     expect(faults).toEqual([]);
   });
 });
