@@ -2,8 +2,8 @@
  * The course page's content, in French and English: the lecture's conclusion (three parts, each
  * with the catalogue parts its lessons belong to, and its points with the lessons that teach
  * them), its bibliography and its « Adresses au Net », as the last slides give them. Lessons are
- * named by slug and looked up in the catalogue when the page is rendered, so a lesson added to the
- * catalogue appears here by itself, and a slug the catalogue does not (yet) have is left out.
+ * named by slug and looked up in the catalogue when the page is rendered, so a lesson folder added
+ * under lessons/ appears here by itself, and a slug the catalogue does not (yet) have is left out.
  * Pure data; French typography is written in (U+202F before ; : ! ? and inside « »).
  */
 import type { CatalogueEntry } from '../kit/catalogue';
