@@ -77,7 +77,8 @@ export interface PlaceOptions {
  * follows the model and may set parameters. Given to `mountLesson(spec, { parts })` by the
  * lesson's main.ts (lesson.ts stays pure), built right after the kit's layout, with or without
  * WebGL. It gets the store and the first model, never the kit's DOM: it places its own element,
- * reads its words from the lesson's text (`partSlots`), and asks the kit for what it shows.
+ * reads its words from the lesson's text (`partSlots`), and asks the kit for what it shows. What it
+ * sets up beyond its element it undoes in its handle's `dispose` (PagePartHandle).
  */
 export interface PageContext<M = unknown, P = unknown> {
   /** The lesson's store: `setParams` to change parameters, `subscribe` to follow them. */
@@ -97,10 +98,17 @@ export interface PageContext<M = unknown, P = unknown> {
   setLinks(prefix: string, href: string): void;
 }
 
+/** What a page part gives back to the kit: what it does on an update, a new language, the page's end. */
 export interface PagePartHandle<M, P> {
   /** After every change of the model (the current one, degenerate or not). */
   update?(model: M, params: P, step: number): void;
   setLang?(lang: Lang): void;
+  /**
+   * The page is torn down (it is left for good, or `mountLesson`'s `signal` aborts): undo what the
+   * part set up outside its element (store subscriptions, listeners on the window or document,
+   * timers, observers). Called once, after the last update; the part's element is not used again.
+   */
+  dispose?(): void;
 }
 
 export type PagePart<M, P = unknown> = (ctx: PageContext<M, P>) => PagePartHandle<M, P>;

@@ -16,8 +16,8 @@ export interface ExerciseViews<P, M> {
   setText(text: Readonly<Record<string, string>>, strings: UiStrings): void;
 }
 
-/** Build one box per exercise (data-exercise = its id); `onWrite` hears of every feedback rewritten (an answer chosen included). */
-export function buildExercises<P, M>(exercises: readonly ExerciseSpec<P, M>[], initial: { params: P; model: M }, onWrite: () => void = () => undefined): ExerciseViews<P, M> {
+/** Build one box per exercise (data-exercise = its id); `onWrite` hears of every feedback rewritten (an answer chosen included): the exercise and the feedback's HTML. */
+export function buildExercises<P, M>(exercises: readonly ExerciseSpec<P, M>[], initial: { params: P; model: M }, onWrite: (id: string, html: string) => void = () => undefined): ExerciseViews<P, M> {
   let text: Readonly<Record<string, string>> = {};
   let strings: UiStrings | null = null;
   let latest = initial;
@@ -48,7 +48,7 @@ export function buildExercises<P, M>(exercises: readonly ExerciseSpec<P, M>[], i
       // only a new word is written: a polite live region announces each write, and parsing costs
       if (html === shown) return false;
       feedback.innerHTML = shown = html;
-      onWrite();
+      onWrite(ex.id, html);
       return true;
     };
     const setText = () => {

@@ -1,0 +1,52 @@
+/**
+ * A lesson's store on its page (store.ts): one update per animation frame, each recorded as the
+ * `lesson-update` performance measure scripts/budgets.mjs reads; body[data-pending] while an update
+ * waits for its frame (tests wait for state, not for time). Its state is kept in the URL, which
+ * undo and the browser's history walk through (url-sync.ts, dom/history.ts).
+ */
+import type { Lang } from '../i18n';
+import type { ParamSpec, ParamValues } from '../params';
+import type { LessonSpec } from '../lesson';
+import { createStore, type LessonStore } from '../store';
+import { createUrlWriter, urlQuery, type UrlState } from '../url-sync';
+import { attachHistory } from '../dom/history';
+
+/** Run one update (compute and draw; `ran` says whether there was one) as the `lesson-update` measure. */
+export function measured(update: () => void, ran: () => boolean = () => true): void {
+  const t0 = performance.now();
+  update();
+  if (ran()) performance.measure('lesson-update', { start: t0, end: performance.now() });
+}
+
+/** The store of the state the page opened on (`opened`, read from its URL), in `lang`. */
+export function pageStore<const S extends readonly ParamSpec[], M, V>(spec: LessonSpec<S, M, V>, opened: UrlState<S>, lang: Lang): LessonStore<ParamValues<S>, M> {
+  const store = createStore<ParamValues<S>, M>({
+    specs: spec.params, compute: spec.compute, params: opened.params, given: opened.given, step: opened.step, steps: spec.steps.length,
+    lang, derive: spec.derive, stepsFollow: spec.stepsFollow,
+    schedule: (fn) => {
+      document.body.dataset.pending = '';
+      requestAnimationFrame(() => {
+        delete document.body.dataset.pending;
+        const rev = store.get().rev;
+        measured(fn, () => store.get().rev !== rev);
+      });
+    },
+  });
+  return store;
+}
+
+/**
+ * Keep the page's URL in step with its store and `present` (presenting): returns the write to call
+ * after each update (debounced; the query is made when it fires). Ctrl+Z / Ctrl+Shift+Z and the
+ * browser's Back and Forward walk through the settled states.
+ */
+export function syncUrl<const S extends readonly ParamSpec[], M, V>(spec: LessonSpec<S, M, V>, store: LessonStore<ParamValues<S>, M>, present: () => boolean): () => void {
+  const writer = createUrlWriter(
+    // history.state keeps undo's marker (dom/history.ts)
+    (q) => history.replaceState(history.state, '', `${location.pathname}?${q}${location.hash}`),
+    120,
+    { set: (fn, ms) => window.setTimeout(fn, ms), now: () => performance.now() },
+  );
+  attachHistory(store, { specs: spec.params, query: (params) => urlQuery(spec.params, { ...store.get(), params, present: present() }, spec.steps.length) });
+  return () => writer.write(() => urlQuery(spec.params, { ...store.get(), present: present() }, spec.steps.length));
+}
