@@ -12,7 +12,7 @@ import type { Lang, UiStrings } from '../i18n';
 import { fill } from '../i18n';
 import { formatEntries, type Decimals } from '../format';
 import { dataValues, entryAt, vectorDataValues } from '../matrix-views';
-import { CODE_TARGETS, matrixCode, type CodeTarget } from '../code-export';
+import { buildPanelCode } from './panel-code';
 import type { Formulas, PanelSpec, PanelValue } from '../lesson';
 import { h, trustedHtml } from './html';
 
@@ -63,7 +63,6 @@ export function buildPanels<M>(panels: readonly PanelSpec<M>[], formulas: Formul
     figure.append(h('div', { class: 'panel__live' }, table));
     let cells: Cell[] = [];
     let layout = '';
-    let lastValue: PanelValue = null;
     // what the grid shows: an update with the same numbers, decimals, reading and language writes nothing
     let drawn: { value: readonly number[] | number | null; decimals: Decimals; view: MatrixView; lang: Lang | undefined } | null = null;
     // the lesson's marks on entries (className → data-entry values), applied again to a rebuilt grid
@@ -72,35 +71,9 @@ export function buildPanels<M>(panels: readonly PanelSpec<M>[], formulas: Formul
       for (const { td } of cells) td.classList.toggle(className, entries.includes(Number(td.dataset.entry)));
     };
 
-    // Copy as code: a menu of targets and the code itself, visible so it can be selected by hand.
-    let codeTarget: CodeTarget = 'gl-matrix';
-    const codeBlock = h('code');
-    const copyStatus = h('span', { class: 'panel__copy-status', role: 'status' });
-    const summary = h('summary');
-    const targetButtons = CODE_TARGETS.map((t) => {
-      const b = h('button', { type: 'button', class: 'chip', 'data-target': t.id, 'aria-pressed': String(t.id === codeTarget) }, t.label);
-      b.addEventListener('click', async () => {
-        codeTarget = t.id;
-        targetButtons.forEach((x) => x.setAttribute('aria-pressed', String(x.dataset.target === codeTarget)));
-        renderCode();
-        const ok = await onCopy(codeBlock.textContent ?? '');
-        copyStatus.textContent = strings ? (ok ? strings.copied : strings.copyFailed) : '';
-      });
-      return b;
-    });
-    let codeDetails: HTMLDetailsElement | null = null;
-    const renderCode = () => {
-      // matrixCode refuses non-finite entries (no language can spell them): show nothing then
-      if (isMatrix(lastValue) && lastValue.every(Number.isFinite)) codeBlock.textContent = matrixCode(lastValue, codeTarget, spec.name);
-      else codeBlock.textContent = '';
-    };
-    if (spec.code && spec.kind === 'matrix') {
-      codeDetails = h('details', { class: 'panel__code' }, summary, h('div', { class: 'panel__targets' }, ...targetButtons), h('pre', {}, codeBlock), copyStatus);
-      codeDetails.addEventListener('toggle', () => {
-        if (codeDetails!.open) renderCode();
-      });
-      figure.append(codeDetails);
-    }
+    // copy as code (matrices only)
+    const code = spec.code && spec.kind === 'matrix' ? buildPanelCode(spec.name, onCopy, () => strings) : null;
+    if (code) figure.append(code.element);
 
     // Light up the symbolic entry a live number comes from.
     const link = (entry: string | undefined, on: boolean) => {
@@ -155,7 +128,7 @@ export function buildPanels<M>(panels: readonly PanelSpec<M>[], formulas: Formul
     let shownUndefined: boolean | null = null;
     const update = (model: M, decimals: Decimals, view: MatrixView) => {
       const value = spec.value(model);
-      lastValue = value;
+      code?.setValue(value);
       if (drawn && drawn.decimals === decimals && drawn.view === view && drawn.lang === lang && layout !== '' && sameValue(value, drawn.value)) return;
       drawn = { value: value === null || typeof value === 'number' ? value : Array.from(value), decimals, view, lang };
       if (isMatrix(value)) {
@@ -181,8 +154,7 @@ export function buildPanels<M>(panels: readonly PanelSpec<M>[], formulas: Formul
           table.classList.toggle('matrix--memory', view === 'memory');
           table.classList.toggle('matrix--transposed', view === 'transposed');
         }
-        // the code is written while it is shown (and when it opens), not on every update
-        if (codeDetails?.open) renderCode();
+        code?.refresh();
       } else if (value === null) {
         setValues('null');
         ensureLayout('undefined', 1, 1, () => '');
@@ -212,8 +184,7 @@ export function buildPanels<M>(panels: readonly PanelSpec<M>[], formulas: Formul
       },
       setLang(s: UiStrings, captions: Readonly<Record<string, string>>) {
         caption.innerHTML = captions[`panel-${spec.name}`] ?? spec.name;
-        summary.textContent = s.copyAsCode;
-        copyStatus.textContent = '';
+        code?.setLang(s);
         table.setAttribute('aria-label', spec.name);
         layout = ''; // entry titles are translated: rebuild on next update
       },

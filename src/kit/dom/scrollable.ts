@@ -1,4 +1,6 @@
 import { keyOf, usesFace } from './math-fonts';
+import { fittingSize, overflows, setSize, shrink } from './font-fit';
+import { cancelIdleCheck, checkWhenIdle, type Step } from './idle-checks';
 
 /**
  * Boxes whose content may be wider than they are (a formula, a live matrix). Each box first fits:
@@ -24,20 +26,6 @@ export interface FitOptions {
   mustFit?: (el: HTMLElement) => boolean;
 }
 
-const overflows = (el: HTMLElement) => el.scrollWidth > el.clientWidth + 1;
-
-/** The font size at which an overflowing box's content fits its width (width goes with the font), not under `floor`; null when it is at `floor` already. */
-function fittingSize(el: HTMLElement, floor: number): number | null {
-  const size = parseFloat(getComputedStyle(el).fontSize);
-  return size > floor + 0.05 ? Math.max(floor, (size * el.clientWidth) / el.scrollWidth - 0.1) : null;
-}
-
-const setSize = (el: HTMLElement, size: number) => (el.style.fontSize = `${size.toFixed(2)}px`);
-
-/** Shrink the box's font towards `floor` until its content fits (a few proportional steps). */
-function shrink(el: HTMLElement, floor: number): void {
-  for (let i = 0, size; i < 4 && overflows(el) && (size = fittingSize(el, floor)) !== null; i++) setSize(el, size);
-}
 
 /** Fit each box to its width (see above); a box still too wide scrolls, focusable and named by `label`. */
 export function focusableWhileOverflowing(elements: Iterable<HTMLElement>, label: (el: HTMLElement) => string, options: FitOptions = {}): void {
@@ -240,79 +228,4 @@ export function focusableWhileOverflowing(elements: Iterable<HTMLElement>, label
     cancelAnimationFrame(resized);
     if (boxes.some((el) => el.isConnected)) resized = requestAnimationFrame(queue);
   });
-}
-
-/**
- * Give the boxes under `root` that were squeezed under their smallest font (`data-squeezed`) their
- * font back, so that they are fitted again: a box as wide as its content keeps its squeezed size
- * when its column widens, and the observer would never report it.
- */
-export function unsqueeze(root: ParentNode): void {
-  for (const el of root.querySelectorAll<HTMLElement>('[data-squeezed]')) {
-    el.style.fontSize = '';
-    delete el.dataset.squeezed;
-  }
-}
-
-// Boxes waiting for the browser to be idle, with their checks; body[data-fitting] is there while
-// some wait (a test waits for it to go, as for body[data-pending]). A check may come in steps
-// (checkApart): a step returns the next one, run before any other box's check.
-type Step = () => Step | void;
-const IDLE_SLICE_MS = 8;
-const waiting = new Map<HTMLElement, Step>();
-let current: { el: HTMLElement; step: Step } | null = null;
-let draining = false;
-
-function cancelIdleCheck(el: HTMLElement): void {
-  waiting.delete(el);
-  if (current?.el === el) current = null;
-}
-
-function checkWhenIdle(boxes: readonly HTMLElement[], check: (el: HTMLElement) => Step | void): void {
-  for (const el of boxes) {
-    if (!el.isConnected) continue;
-    if (current?.el === el) current = null; // checked again from the start
-    waiting.set(el, () => check(el));
-  }
-  document.body.toggleAttribute('data-fitting', waiting.size > 0 || current !== null);
-  if (draining || (!waiting.size && !current)) return;
-  draining = true;
-  whenIdle(function drain(deadline) {
-    // one step at least per idle period, then as many as what is left of it holds (a step can be
-    // a big formula's layout: running past the period's end would make a long task), in slices of
-    // about 8 ms at most: an input that comes meanwhile waits no longer than that
-    const began = performance.now();
-    let longest = 0;
-    for (;;) {
-      if (!current) {
-        const next = waiting.entries().next();
-        if (next.done) break;
-        waiting.delete(next.value[0]);
-        current = { el: next.value[0], step: next.value[1] };
-      }
-      if (longest && (deadline.timeRemaining() < longest + 1 || performance.now() - began + longest > IDLE_SLICE_MS)) return whenIdle(drain);
-      const { el, step } = current;
-      const start = performance.now();
-      const then = step();
-      if (current?.el === el) current = then ? { el, step: then } : null;
-      longest = Math.max(longest, performance.now() - start);
-    }
-    draining = false;
-    document.body.removeAttribute('data-fitting');
-  });
-}
-
-/**
- * Run `task` when the browser is idle, with no timeout: an idle period comes after a frame, when
- * the page's layout is clean, so a check lays out only what it measures; run on a timeout in a
- * busy page, it would force the layout of everything pending into one long task. (Safari has no
- * requestIdleCallback: soon after, in a short slice.)
- */
-function whenIdle(task: (deadline: { timeRemaining: () => number }) => void): void {
-  if (typeof requestIdleCallback === 'function') requestIdleCallback(task);
-  else
-    setTimeout(() => {
-      const end = performance.now() + 8;
-      task({ timeRemaining: () => end - performance.now() });
-    }, 50);
 }
