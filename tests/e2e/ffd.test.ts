@@ -248,7 +248,9 @@ describe('ffd lesson: what is its own', () => {
         await until(() => shownStep(page)).toBe(String(k));
         expect(await bars.isVisible(), `the bars at step ${k + 1}`).toBe(k === BERNSTEIN_STEP);
         if (k !== BERNSTEIN_STEP) continue;
-        // in the side column with the weight's panel, after it, all of them in the window
+        // in the side column with the weight's panel, after it, all of them in the window, once the
+        // side's width is chosen (searched one level a frame: src/kit/dom/present-fit.ts)
+        await page.waitForFunction(() => !document.querySelector('main[data-present-fitting]'), undefined, { timeout: 30_000 });
         expect(await bars.evaluate((e) => e.parentElement?.classList.contains('lesson__side'))).toBe(true);
         const [w, b] = [(await page.locator('#panel-w').boundingBox())!, (await bars.boundingBox())!];
         expect(b.y).toBeGreaterThanOrEqual(w.y + w.height);

@@ -1,5 +1,5 @@
 // Undo and the browser's history on a lesson page (src/kit/dom/history.ts, wired in
-// src/kit/mount.ts): Ctrl+Z and Ctrl+Shift+Z / Ctrl+Y undo and redo parameter changes — a slider
+// src/kit/page/page-store.ts): Ctrl+Z and Ctrl+Shift+Z / Ctrl+Y undo and redo parameter changes — a slider
 // moved several times in a row is one change —, the browser's Back and Forward walk through the
 // same settled states, Ctrl+Z in a number field is the field's own, and undo never leaves the page.
 import { afterAll, describe, expect, it } from 'vitest';

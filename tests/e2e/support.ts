@@ -76,7 +76,7 @@ export async function open(path: string, options: OpenOptions = {}): Promise<Ope
   });
   await page.goto(url(path), { waitUntil: 'load' });
   // A lesson page builds itself once its language's text has loaded, then lays out its panels
-  // and prose one per frame (src/kit/mount.ts): tests start from the page a reader sees settled.
+  // and prose one per frame (src/kit/page/staged-reveal.ts): tests start from the page a reader sees settled.
   if (path.includes('/lessons/')) await page.locator('body[data-laid-out="true"]').waitFor({ state: 'attached', timeout: 30_000 });
   return { page, context, problems, close: () => context.close() };
 }

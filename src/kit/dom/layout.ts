@@ -1,7 +1,7 @@
 /**
  * The lesson page's skeleton: header (home link, title, presentation, language, help), the stage
  * (3D view and the step bar), the side column (status, controls, panels) and the prose column
- * (prose, exercises), the presenting drawer and blank screen, and the shortcuts dialog. Only elements: the wiring is in mount.ts.
+ * (prose, exercises), the presenting drawer and blank screen, and the shortcuts dialog. Only elements: the wiring is in mount.ts and src/kit/page/.
  */
 import type { MatrixView } from './panels';
 import { h } from './html';
