@@ -97,7 +97,7 @@ const settled = (page: Page) =>
   page.evaluate(async () => {
     await document.fonts.ready;
     await new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done)));
-    // presenting, the side column's width is searched one level a frame (src/kit/dom/present.ts)
+    // presenting, the side column's width is searched one level a frame (src/kit/dom/present-fit.ts)
     for (let k = 0; k < 60 && document.querySelector('main[data-present-fitting]'); k++) await new Promise((done) => requestAnimationFrame(done));
   });
 

@@ -41,7 +41,7 @@ export async function updated(page: Page): Promise<void> {
 export async function fitted(page: Page): Promise<void> {
   await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
   await page.waitForFunction(() => !document.body.hasAttribute('data-fitting'), undefined, { timeout: STATE_TIMEOUT });
-  // presenting, the side column's width is searched one level a frame (src/kit/dom/present.ts)
+  // presenting, the side column's width is searched one level a frame (src/kit/dom/present-fit.ts)
   await page.waitForFunction(() => !document.querySelector('main[data-present-fitting]'), undefined, { timeout: STATE_TIMEOUT });
 }
 
