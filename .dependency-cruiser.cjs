@@ -4,6 +4,7 @@
 //   src/kit     -> src/math (plus its own styles; src/kit/build may use katex, markdown-it, typescript, vite, Node)
 //   src/runtime -> src/kit, src/three, src/math, three, the lessons' scene modules
 //   lessons/<a> -> src/kit, src/three, src/runtime, src/math, three, and never lessons/<b>
+//   lessons/<a>/scene.ts -> never lessons/<a>/lesson.ts (both import lessons/<a>/model.ts)
 // and no cycles. Type-only imports count (tsPreCompilationDeps): a type is a dependency too.
 // Each rule lists what a layer MAY import, so a new kind of import has to be allowed on purpose.
 
@@ -16,18 +17,21 @@ module.exports = {
     {
       name: 'no-circular',
       severity: 'error',
-      comment: 'A cycle means two modules are one module in two files: cut it where the arrow points up the layers.',
-      from: { path: '^src/' },
+      comment:
+        'A cycle means two modules are one module in two files: cut it where the arrow points up the layers. No exception, ' +
+        'not even through a type: what a lesson\'s page and worker share is in its model.ts, which imports neither.',
+      from: { path: '^(src|lessons)/' },
       to: { circular: true },
     },
     {
-      name: 'no-circular-in-lessons',
+      name: 'scene-never-imports-lesson',
       severity: 'error',
       comment:
-        'No cycle that runs on import. Allowed: a lesson.ts that loads its scene.ts lazily (import()) while the scene ' +
-        'imports the type of the lesson\'s model (import type), the one way a scene is typed by its model.',
-      from: { path: '^lessons/' },
-      to: { circular: true, viaOnly: { dependencyTypesNot: ['type-only'] } },
+        'A scene (the worker\'s side) never imports its lesson.ts (the page\'s declaration: panels, ?tex formulas, exercises), ' +
+        'not even a type: the model\'s types and compute are in the lesson\'s model.ts.',
+      from: { path: '^lessons/[^/]+/scene\\.ts$' },
+      // directly or through another file of the lesson
+      to: { path: '^lessons/[^/]+/lesson\\.ts$', reachable: true },
     },
     {
       name: 'not-to-unresolvable',

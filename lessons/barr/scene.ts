@@ -25,7 +25,7 @@ import { transformVec3 } from '../../src/math/mat3';
 import { add, normalize, scale } from '../../src/math/vec3';
 import type { Vec3 } from '../../src/math/types';
 import { APOTHEM, deformer, HEIGHT, SIDES, sideNormal } from './deformation';
-import type { BarrModel } from './lesson';
+import type { BarrModel } from './model';
 
 const ACROSS = 6; // segments across each side face
 const UP = 40; // segments up the height

@@ -10,7 +10,7 @@ import { createTeapot } from '../../src/three/teapot';
 import { setCameraFromViewMatrix } from '../../src/three/convert';
 import { insetRect } from '../../src/three/viewport';
 import type { Vec3 } from '../../src/math/types';
-import type { CameraModel, Frame } from './lesson';
+import type { CameraModel, Frame } from './model';
 
 const FOV_Y = 50; // degrees, the inset camera's vertical field of view
 const ASPECT = 4 / 3; // the inset keeps this shape, so the frustum drawn outside is exactly what it shows

@@ -17,7 +17,7 @@ import { degrees, radians } from '../../src/kit/params';
 import { h } from '../../src/kit/dom/html';
 import { buildNumberField } from '../../src/kit/dom/number-field';
 import type { Lang } from '../../src/kit/i18n';
-import type { CoordinatesModel } from './lesson';
+import type { CoordinatesModel } from './model';
 
 export interface Editors {
   readonly element: HTMLElement;

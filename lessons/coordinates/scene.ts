@@ -15,7 +15,7 @@ import { createSegments } from '../../src/three/segments';
 import { enableDragging } from '../../src/three/drag';
 import { add, cross, length, normalize, scale } from '../../src/math/vec3';
 import type { Vec3 } from '../../src/math/types';
-import type { CoordinatesModel } from './lesson';
+import type { CoordinatesModel } from './model';
 
 const COLORS = {
   point: '#b8323f',

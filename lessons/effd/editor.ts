@@ -13,8 +13,8 @@ import { latticeEditor } from '../../src/kit/dom/lattice-editor';
 import type { LatticeNode } from '../../src/kit/lattice-keys';
 import { handleOf } from '../../src/math/effd';
 import { setText } from '../../src/kit/dom/html';
-import { canonicalNode, HANDLES, REST } from './model';
-import type { EffdModel, EffdParams } from './compute';
+import { canonicalNode, HANDLES, REST } from './lattice';
+import type { EffdModel, EffdParams } from './model';
 
 /** Every control point once, under its canonical node, in (i, j, k) order: what [ ] walk. */
 export const HANDLE_NODES: readonly LatticeNode[] = Array.from({ length: HANDLES }, (_, h) => canonicalNode(h))

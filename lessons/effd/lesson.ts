@@ -7,7 +7,8 @@
  * handles (a drag in the view, the editor's buttons, presets, the URL `P`), sees the selected
  * point's twins move with it, and the same moves tried on a box lattice beside it.
  *
- * Geometry, merges, presets and the box mapping are in model.ts (shared with the scene).
+ * Geometry, merges, presets and the box mapping are in lattice.ts, the model, `compute` and what
+ * the scene reads of it in model.ts (both shared with the scene).
  */
 import { EDITOR_SHORTCUTS } from '../../src/kit/lattice-keys';
 import { defineLesson } from '../../src/kit/lesson';
@@ -16,13 +17,13 @@ import { lattice } from '../../src/kit/params/lattice';
 import { formatNumber, formatVector } from '../../src/kit/format';
 import type { Lang } from '../../src/kit/i18n';
 import { plural, type PluralForms } from '../../src/kit/plural';
-import { canonicalMoves, HEIGHT, L, M, N, PRESETS, presetMoves, RADIUS, sameMoves } from './model';
-import { compute, DEFAULTS, type EffdModel, type EffdParams } from './compute';
+import { canonicalMoves, HEIGHT, L, M, N, PRESETS, presetMoves, RADIUS, sameMoves } from './lattice';
+import { compute, DEFAULTS, sceneModel, type EffdParams } from './model';
 import { DRAG_CONSTRAINTS, type DragConstraint } from '../../src/three/drag-constraints';
 import formulas from './formulas.ts?tex';
 
-export { L, M, N, RADIUS, HEIGHT } from './model';
-export { compute, DEFAULTS, moveOf, type EffdModel, type EffdParams } from './compute';
+export { L, M, N, RADIUS, HEIGHT } from './lattice';
+export { compute, DEFAULTS, moveOf, sceneModel, type EffdModel, type EffdParams, type EffdSceneModel } from './model';
 
 const OPTIONS_PRESET = [
   { value: 'none', label: { fr: 'aucun point déplacé', en: 'no point moved' } },
@@ -105,14 +106,6 @@ const COUNTED: Readonly<Record<'moved' | 'twins', Readonly<Record<Lang, PluralFo
     en: { one: 'is merged with no other node', other: 'is one of {n} nodes merged into one point: {list}' },
   },
 };
-
-/** What the scene reads (the probe's parameters, the selected point's panels and its twins stay on the page). */
-export type EffdSceneModel = Pick<EffdModel, 'object' | 'mesh' | 'constraint' | 'sum' | 'moves' | 'handleMoves' | 'boxMoves' | 'select' | 'Xdef' | 'Xbox' | 'undeformed'>;
-
-export const sceneModel = (m: EffdModel): EffdSceneModel => ({
-  object: m.object, mesh: m.mesh, constraint: m.constraint, sum: m.sum, moves: m.moves,
-  handleMoves: m.handleMoves, boxMoves: m.boxMoves, select: m.select, Xdef: m.Xdef, Xbox: m.Xbox, undeformed: m.undeformed,
-});
 
 /** The steps, in order: a panel names the steps that explain it by their ids. */
 export const STEPS = [{ id: 'lattice' }, { id: 'seam' }, { id: 'axis' }, { id: 'sum' }, { id: 'box' }] as const;

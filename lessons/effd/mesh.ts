@@ -6,7 +6,7 @@
  * ∝ (cos a, sin a, −ρ′(z)).
  */
 import { subdividedCylinder, type TriangleMesh } from '../../src/three/geometry';
-import { HEIGHT, type MeshDensity, type ObjectKind } from './model';
+import { HEIGHT, type MeshDensity, type ObjectKind } from './lattice';
 
 const CYLINDER_RADIUS = 0.8;
 /** Divisions (around, up, cap rings): light, dense (≥ 100,000 vertices), and the coarse one the rest object's wireframe shows. */

@@ -9,7 +9,7 @@
  *   offset) so that its target sits in the middle of its half;
  * - right (bottom), drawn over the main view's other half with its own scene and a camera that
  *   copies the main one: the same object deformed by the 4 × 4 × 4 box lattice given the same moves
- *   (model.ts `boxMoves`), always on the light mesh.
+ *   (lattice.ts `boxMoves`), always on the light mesh.
  * On request (`undeformed`), the object at rest as a faint wireframe in both halves, seen through
  * the deformed ones. The starting camera stands back far enough for both lattices to fit their
  * halves, on a phone's narrow canvas too.
@@ -34,9 +34,9 @@ import {
 import { deformPositionsAndNormals } from '../../src/math/ffd';
 import type { Vec3 } from '../../src/math/types';
 import { add, normalize, scale, sub } from '../../src/math/vec3';
-import { BOX_DEGREE, framingDistance, HOME_CAMERA, L, lattices, M, movedBox, N, REST, type MeshDensity, type Move, type ObjectKind } from './model';
+import { BOX_DEGREE, framingDistance, HOME_CAMERA, L, lattices, M, movedBox, N, REST, type MeshDensity, type Move, type ObjectKind } from './lattice';
 import { restObject } from './mesh';
-import type { EffdSceneModel } from './lesson';
+import type { EffdSceneModel } from './model';
 
 const OBJECT_COLOR = '#e3cfa4';
 /** The P kind's step and range: a drag reports moves on its grid, so the model comes back equal. */

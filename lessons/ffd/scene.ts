@@ -28,7 +28,7 @@ import {
   boxCorners, buildLattice, DEFAULT_FRAME, framingDistance, HOME_CAMERA, latticeEdges, latticeKey, moveAt, onGrid, pointIndex, pointIndices,
   TEAPOT_SIZE, withMove, type Frame, type Move,
 } from './lattice';
-import type { FfdModel, MeshKind } from './lesson';
+import type { FfdModel, MeshKind } from './model';
 
 const MESHES: Record<MeshKind, () => TriangleMesh> = {
   teapot: () => teapotMesh(TEAPOT_SIZE, 8),

@@ -18,7 +18,7 @@ import { setObjectMatrix } from '../../src/three/convert';
 import { createPolyline, createSegments } from '../../src/three/segments';
 import { enableDragging } from '../../src/three/drag';
 import { add, scale } from '../../src/math/vec3';
-import type { FramesModel } from './lesson';
+import type { FramesModel } from './model';
 import { homePose } from './view';
 
 /** Colours of the camera's axes: other hues than the world's and the object's. */

@@ -14,7 +14,7 @@ import { createSegments, type Segment } from '../../src/three/segments';
 import { transformPoint } from '../../src/math/mat4';
 import type { Mat4, Vec3 } from '../../src/math/types';
 import { edges, faces, oneSign, RIDGE_END, wOver, type Face } from './house';
-import type { HomogeneousModel } from './lesson';
+import type { HomogeneousModel } from './model';
 
 const PART_COLORS: Record<Face['part'], string> = { wall: '#f4e3c1', roof: '#b8323f', door: '#5b3a1e', chimney: '#7a5c48', floor: '#c9b99b' };
 const GHOST = '#e07b00';

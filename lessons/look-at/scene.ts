@@ -26,7 +26,7 @@ import { enableDragging } from '../../src/three/drag';
 import type { View, ViewRect } from '../../src/three/viewport';
 import { add, length, scale, sub } from '../../src/math/vec3';
 import type { Vec3 } from '../../src/math/types';
-import type { LookAtModel } from './lesson';
+import type { LookAtModel } from './model';
 
 const FOV_Y = 50; // degrees, the insets' vertical field of view
 const ASPECT = 4 / 3; // the insets keep this shape, so the pyramid drawn outside is what they show

@@ -7,7 +7,7 @@
  */
 import { fill, type Lang } from '../../src/kit/i18n';
 import { formatNumber } from '../../src/kit/format';
-import type { ProjectionModel } from './lesson';
+import type { ProjectionModel } from './model';
 import { setAttr, setText } from '../../src/kit/dom/html';
 
 const W = 420;

@@ -17,7 +17,7 @@ import { AXIS_COLORS, createAxes, createLabel, createPointMarker, type Label } f
 import { createSegments, type RGB } from '../../src/three/segments';
 import type { View, ViewRect } from '../../src/three/viewport';
 import type { Vec3 } from '../../src/math/types';
-import type { ProjectionModel } from './lesson';
+import type { ProjectionModel } from './model';
 import { GRID } from './grid';
 import { SPACE_SHARE, STACK_BELOW } from './layout';
 

@@ -17,7 +17,7 @@ import { enableDragging } from '../../src/three/drag';
 import { createSegments } from '../../src/three/segments';
 import { add, dot, length, scale, sub } from '../../src/math/vec3';
 import type { Vec3 } from '../../src/math/types';
-import type { AlgebraSceneModel } from './lesson';
+import type { AlgebraSceneModel } from './model';
 
 /** Colours of the view (also used by the page's legend): dark enough for labels on the light background. */
 export const COLORS = {

@@ -11,7 +11,8 @@ import { formatList, formatNumber, shortest } from '../../src/kit/format';
 import { fill, type Lang } from '../../src/kit/i18n';
 import { h, setAttr, setText } from '../../src/kit/dom/html';
 import { caseLines, CASES } from './cases';
-import { formatError, pivotText, type QuaternionMatrixModel } from './lesson';
+import { formatError, pivotText } from './lesson';
+import type { QuaternionMatrixModel } from './model';
 
 const SUB = ['₀', '₁', '₂', '₃'];
 

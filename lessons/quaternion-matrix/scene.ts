@@ -16,7 +16,7 @@ import { setObjectMatrix } from '../../src/three/convert';
 import { createSegments } from '../../src/three/segments';
 import { slerp, toMatrix } from '../../src/math/quaternion';
 import type { Mat4, Quat, Vec3 } from '../../src/math/types';
-import type { QuaternionMatrixSceneModel } from './lesson';
+import type { QuaternionMatrixSceneModel } from './model';
 import { formatDegrees } from '../../src/kit/format';
 import type { Lang } from '../../src/kit/i18n';
 

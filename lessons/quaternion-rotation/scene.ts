@@ -25,7 +25,7 @@ import { createPolyline, type Polyline } from '../../src/three/segments';
 import { rotatePoint } from '../../src/math/quaternion';
 import { add, normalize, scale, sub } from '../../src/math/vec3';
 import type { Vec3 } from '../../src/math/types';
-import type { RotationModel } from './lesson';
+import type { RotationModel } from './model';
 import { ANNEX_AXIS, ANNEX_POINT, BODY_NOSE, orderText, PARTS, SLERP_SAMPLES, type Part } from './constants';
 import { createPlane } from './plane';
 import { EULER_AT, HOMES } from './views';

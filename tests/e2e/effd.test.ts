@@ -8,9 +8,9 @@
 import { afterAll, describe, expect, it } from 'vitest';
 import type { Page } from 'playwright';
 import { PerspectiveCamera, Vector3 } from 'three';
-import { compute, DEFAULTS, type EffdParams } from '../../lessons/effd/compute';
+import { compute, DEFAULTS, type EffdParams } from '../../lessons/effd/model';
 import lesson from '../../lessons/effd/lesson';
-import { presetMoves } from '../../lessons/effd/model';
+import { presetMoves } from '../../lessons/effd/lattice';
 import type { Vec3 } from '../../src/math/types';
 import { closeBrowser, open, screenshot } from './support';
 import { pixelDifference, pixelStats } from './pixels';

@@ -6,9 +6,9 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import lesson, { compute, DEFAULTS, moveOf, type EffdParams } from '../../../lessons/effd/lesson';
-import { BOX_DEGREE, canonicalMoves, HANDLES, HEIGHT, L, lattices, M, N, PRESETS, presetMoves, RADIUS, type Move } from '../../../lessons/effd/model';
+import { BOX_DEGREE, canonicalMoves, HANDLES, HEIGHT, L, lattices, M, N, PRESETS, presetMoves, RADIUS, type Move } from '../../../lessons/effd/lattice';
 import { canonicalOf, HANDLE_NODES } from '../../../lessons/effd/editor';
-import { framingDistance, HOME_CAMERA, movedBox } from '../../../lessons/effd/model';
+import { framingDistance, HOME_CAMERA, movedBox } from '../../../lessons/effd/lattice';
 import { PerspectiveCamera, Vector3 } from 'three';
 import { vaseRadius } from '../../../lessons/effd/mesh';
 import { applyToMoves, stepNode } from '../../../src/kit/lattice-keys';
@@ -154,7 +154,7 @@ describe('effd compute: the numbers on the page are the slides’ sums', () => {
     );
   }, 30_000); // 64 nodes a run, each a 108-term sum: seconds on a loaded machine
 
-  it('the declared defaults are compute.ts’s DEFAULTS (the browser tests build their expectations on them)', () => {
+  it('the declared defaults are model.ts’s DEFAULTS (the browser tests build their expectations on them)', () => {
     expect(base).toEqual(DEFAULTS);
   });
 
