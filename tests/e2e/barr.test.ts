@@ -1,4 +1,4 @@
-// The Barr lesson in a real browser: the shared page contract, then its own checks: the
+// The Barr lesson in a real browser: its own checks (the page contract is lessons-contract.test.ts): its control and URL against src/math; the
 // deformation choice changes J, a URL restores the state, a taper with r(z) = 0 is announced and
 // the picture stays, both halves of the view are drawn (and differ: J n against N), what the first
 // two steps name is in sight (the rest bar over the deformed one, the columns of J), each
@@ -13,7 +13,7 @@ import type { Vec3 } from '../../src/math/types';
 import { LABEL_INK } from '../../src/three/colors';
 import { closeBrowser, open, screenshot } from './support';
 import { pixelDifference, pixelStats } from './pixels';
-import { dataValues, drawn, lessonContract, mainCanvas as canvas, sceneReady, settled } from './lesson-contract';
+import { dataValues, drawn, lessonValues, mainCanvas as canvas, sceneReady, settled } from './lesson-contract';
 
 afterAll(closeBrowser);
 
@@ -24,9 +24,8 @@ const J = (kind: 'scale' | 'taper' | 'twist' | 'bend', profile: 'linear' | 'quad
   toRows3(deformer({ kind, profile, amount }).jacobian(P));
 const PROBE: Vec3 = [0.15, -0.5, 1];
 
-lessonContract({
+lessonValues({
   slug: 'barr',
-  panels: ['Pdef', 'J', 'n', 'Jn', 'Jcof', 'N', 'detJ'],
   control: { name: 'amountTwist', value: '120' },
   changes: { matrix: 'J', expected: J('twist', 'linear', 120, PROBE) },
   restore: {

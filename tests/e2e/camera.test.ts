@@ -1,21 +1,20 @@
-// The camera lesson in a real browser: the page contract (name=, data-matrix/data-values,
-// data-viewport, role=status), the 3D view, the URL, languages, presentation, keyboard, axe, no WebGL.
+// The camera lesson in a real browser: what is its own (the page contract is lessons-contract.test.ts): its control and
+// URL against src/math, the step in the URL, languages, presentation, keyboard, no WebGL, a lost context.
 import { afterAll, describe, expect, it } from 'vitest';
 import type { Page } from 'playwright';
 import { cameraMatrix } from '../../src/math/camera';
 import { toRows } from '../../src/math/mat4';
 import { closeBrowser, open } from './support';
 import { pixelStats } from './pixels';
-import { dataValues, lessonContract, mainCanvas as canvas, sceneReady, updated } from './lesson-contract';
+import { dataValues, lessonValues, mainCanvas as canvas, sceneReady, updated } from './lesson-contract';
 
 afterAll(closeBrowser);
 
 const rad = Math.PI / 180;
 const values = async (page: Page, name: string) => (await dataValues(page, name)) as number[][];
 
-lessonContract({
+lessonValues({
   slug: 'camera',
-  panels: ['T', 'Rz', 'Ru', 'Mu', 'MuRuRzT', 'C', 'maxDiff'],
   control: { name: 'theta', value: '120' },
   changes: { matrix: 'C', expected: toRows(cameraMatrix(8, 120 * rad, 60 * rad)) },
   restore: {

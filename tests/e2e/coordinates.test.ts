@@ -1,4 +1,4 @@
-// The coordinates lesson in a real browser: the page contract, then what is its own — the
+// The coordinates lesson in a real browser: what is its own (the page contract is lessons-contract.test.ts) — its control and URL against src/math, the
 // spherical and cylindrical editors writing p back, dragging P in the 3D view, flipping an axis
 // of the triad, and the origin and z axis announced in role=status, never NaN.
 import { afterAll, describe, expect, it } from 'vitest';
@@ -6,7 +6,7 @@ import type { Page } from 'playwright';
 import { cartesianToCylindrical, cartesianToSpherical } from '../../src/math/coordinates';
 import type { Vec3 } from '../../src/math/types';
 import { closeBrowser, open } from './support';
-import { dataValues, settled, lessonContract, mainCanvas, sceneReady, drawn } from './lesson-contract';
+import { dataValues, settled, lessonValues, mainCanvas, sceneReady, drawn } from './lesson-contract';
 import { densestColour, pixelDifference } from './pixels';
 
 afterAll(closeBrowser);
@@ -22,9 +22,8 @@ const cylindrical = (p: Vec3) => {
 };
 const values = async (page: Page, name: string) => (await dataValues(page, name)) as number[];
 
-lessonContract({
+lessonValues({
   slug: 'coordinates',
-  panels: ['p', 'spherical', 'cylindrical', 'triad', 'triple'],
   control: { name: 'p-x', value: '-3' },
   changes: { matrix: 'spherical', expected: spherical([-3, 1.5, 2]) },
   restore: {

@@ -1,4 +1,4 @@
-// The EFFD lesson in a real browser: the shared page contract, then its own checks: the twins
+// The EFFD lesson in a real browser: its own checks (the page contract is lessons-contract.test.ts): its control and URL against src/math, the twins
 // panel, a drag of a merged point in the 3D view moving all its twins (one P entry, under the
 // canonical node), the kit's lattice editor (keys on its key surface only, a merged twin moved and
 // reset under its canonical node, ← → to the steps after a click on its buttons), the undeformed
@@ -14,7 +14,7 @@ import { presetMoves } from '../../lessons/effd/lattice';
 import type { Vec3 } from '../../src/math/types';
 import { closeBrowser, open, screenshot } from './support';
 import { pixelDifference, pixelStats } from './pixels';
-import { dataValues, drawn, lessonContract, mainCanvas as canvas, sceneReady, updated } from './lesson-contract';
+import { dataValues, drawn, lessonValues, mainCanvas as canvas, sceneReady, updated } from './lesson-contract';
 
 afterAll(closeBrowser);
 
@@ -24,9 +24,8 @@ const until = <T>(read: () => T | Promise<T>) => expect.poll(read, { timeout: 20
 const model = (p: Partial<EffdParams>) => compute({ ...DEFAULTS, ...p } as EffdParams);
 const vector = async (page: Page, name: string) => (await dataValues(page, name)) as number[];
 
-lessonContract({
+lessonValues({
   slug: 'effd',
-  panels: ['rst', 'Psel', 'dPsel', 'Xdef', 'Xbox', 'twins'],
   control: { name: 'amount', value: '0.6' },
   changes: { matrix: 'Xdef', expected: model({ amount: 0.6, P: presetMoves('bulge', 0.6) }).Xdef },
   restore: {

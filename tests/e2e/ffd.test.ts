@@ -1,4 +1,4 @@
-// The FFD lesson in a real browser: the shared page contract, then its own checks: without
+// The FFD lesson in a real browser: its own checks (the page contract is lessons-contract.test.ts): its control and URL against src/math; without
 // WebGL; a pointer drag of a control point along an axis (constraint=x) moves only its x, and
 // the panels follow; a touch drag; the kit's lattice editor (its keys only on its key surface,
 // never Page Up / Page Down, ← → to the steps after a click on its buttons, a point put back at
@@ -13,7 +13,7 @@ import { DEFAULT_FRAME, presetMoves } from '../../lessons/ffd/lattice';
 import { defaults } from '../../src/kit/params';
 import type { Vec3 } from '../../src/math/types';
 import { closeBrowser, open, screenshot } from './support';
-import { dataValues, drawn, lessonContract, mainCanvas as canvas, sceneReady, settled, updated } from './lesson-contract';
+import { dataValues, drawn, lessonValues, mainCanvas as canvas, sceneReady, settled, updated } from './lesson-contract';
 import { pixelDifference } from './pixels';
 
 afterAll(closeBrowser);
@@ -27,9 +27,8 @@ const model = (patch: Partial<FfdParams>) => compute({ ...DEFAULTS, ...patch });
 /** The camera's home pose in scene.ts (the viewport's fov is 40°). */
 const HOME = { position: [4.3, -5.4, 3.7] as Vec3, target: [0, 0, 0.75] as Vec3 };
 
-lessonContract({
+lessonValues({
   slug: 'ffd',
-  panels: ['rst', 'Pijk', 'w', 'Xdef'],
   control: { name: 'l', value: '1' },
   // (a new degree recomputes the preset, bulge by default, for the new grid: the lesson's derive)
   changes: { matrix: 'Xdef', expected: [...model({ l: 1, P: presetMoves('bulge', { ...DEFAULT_FRAME, l: 1 }) }).Xdef!] },

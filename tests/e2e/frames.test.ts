@@ -1,4 +1,4 @@
-// The frames lesson in a real browser: the page contract, then what is its own — the presets
+// The frames lesson in a real browser: what is its own (the page contract is lessons-contract.test.ts) — its control and URL against src/math, the presets
 // and the vector controls kept in step, what the page says when the frame is not orthonormal,
 // the flat (degenerate) triad, the camera frame as one more frame, dragging P in the 3D view.
 import { readFileSync } from 'node:fs';
@@ -12,7 +12,7 @@ import type { Vec3 } from '../../src/math/types';
 import { PRESETS } from '../../lessons/frames/presets';
 import { HOME_FOV, homePose } from '../../lessons/frames/view';
 import { closeBrowser, open, url } from './support';
-import { dataValues, lessonContract, settled, mainCanvas, sceneReady } from './lesson-contract';
+import { dataValues, lessonValues, settled, mainCanvas, sceneReady } from './lesson-contract';
 import { pixelStats } from './pixels';
 
 afterAll(closeBrowser);
@@ -30,9 +30,8 @@ const vector = async (page: Page, name: string) => (await dataValues(page, name)
 const checkedPreset = (page: Page) => page.locator('input[name="preset"]:checked').getAttribute('value');
 const statusText = (page: Page) => page.locator('[role="status"]').first().textContent();
 
-lessonContract({
+lessonValues({
   slug: 'frames',
-  panels: ['U', 'V', 'N', 'origin', 'C', 'pWorld', 'pObject', 'pCamera', 'RRt', 'det', 'Cinv', 'pBack'],
   control: { name: 'U-x', value: '1.5' },
   changes: { matrix: 'C', expected: rowsC({ ...PRESETS.object, U: [1.5, 0.6, 0] }) },
   restore: {

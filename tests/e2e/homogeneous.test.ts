@@ -1,4 +1,4 @@
-// The homogeneous lesson in a real browser: the page contract, then what is its own — the chain
+// The homogeneous lesson in a real browser: what is its own (the page contract is lessons-contract.test.ts) — its control and URL against src/math, the chain
 // edited from the keyboard (add, move, remove, with focus following), the order of two factors
 // and its ghost, the row-vector form, the tinted blocks of [M], the projective part, w′ = 0.
 import { afterAll, describe, expect, it } from 'vitest';
@@ -8,7 +8,7 @@ import { radians } from '../../src/kit/params';
 import type { Mat4 } from '../../src/math/types';
 import { closeBrowser, open } from './support';
 import { pixelDifference } from './pixels';
-import { dataValues, lessonContract, mainCanvas, sceneReady, drawn } from './lesson-contract';
+import { dataValues, lessonValues, mainCanvas, sceneReady, drawn } from './lesson-contract';
 
 afterAll(closeBrowser);
 
@@ -26,9 +26,8 @@ const withLastRow = (m: Mat4, p: readonly number[], e: number) => {
 };
 const values = async (page: Page, name: string) => (await dataValues(page, name)) as number[];
 
-lessonContract({
+lessonValues({
   slug: 'homogeneous',
-  panels: ['M1', 'M2', 'M3', 'M', 'P', 'Pprime', 'PprimeT'],
   control: { name: 'chain-3-x', value: '3' },
   changes: { matrix: 'M', expected: rows(product(translation(3, 0, 0), Rz90, S)) },
   restore: {

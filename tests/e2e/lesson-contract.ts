@@ -1,16 +1,15 @@
-// What every lesson page must do, checked the same way for each (DESIGN.md "What every page
-// exposes"): it loads with no console error or warning, draws its 3D view, a control changes a
-// data-values matrix and the picture, a parameter URL restores the state, axe-core finds nothing
-// in either language, in presentation mode or at a phone's size, and review screenshots are written.
+// What the lesson pages' browser tests share: waiting for a page to settle (its panels, its 3D
+// view), reading its panels, and `lessonValues`, a lesson's own check that its control and its URL
+// give the values src/math computes. The contract every lesson page keeps (console, 3D view, URL
+// restore, no WebGL, axe, screenshots) is lessons-contract.test.ts, run on every lesson found.
 import { describe, expect, it } from 'vitest';
 import type { Page } from 'playwright';
-import { axeViolations, open, reviewSizes, screenshot } from './support';
-import { pixelDifference, pixelStats } from './pixels';
+import { open } from './support';
+import { pixelDifference } from './pixels';
 
-export interface LessonContract {
+/** A lesson's own values: one control and the panel it moves, one URL and what it must restore. */
+export interface LessonValues {
   slug: string;
-  /** Panels that must be on the page (data-matrix names). */
-  panels: readonly string[];
   /** Move this control (`name=`) to this value... */
   control: { name: string; value: string };
   /** ...and this panel's data-values must change (to `expected` rows, when given). */
@@ -18,8 +17,8 @@ export interface LessonContract {
   /** Open this query: the named inputs must show these values and the panel these data-values. */
   restore: { query: string; inputs: Readonly<Record<string, string>>; matrix?: { name: string; expected: unknown } };
   /**
-   * The step the first two checks (the picture drawn, a control moving it) open on, when the first
-   * step does not draw what the control moves (a lesson opens on its first step).
+   * The step the control check opens on, when the first step does not draw what the control
+   * moves (a lesson opens on its first step).
    */
   step?: number;
 }
@@ -95,22 +94,15 @@ export async function sceneReady(page: Page): Promise<void> {
   await drawn(page);
 }
 
-export function lessonContract(c: LessonContract): void {
+/**
+ * A lesson's own values, checked in the browser: moving `control` gives `changes.matrix` the
+ * values src/math computes and changes the picture; opening `restore.query` shows its inputs and
+ * values. (What every lesson page must do is lessons-contract.test.ts.)
+ */
+export function lessonValues(c: LessonValues): void {
   const path = `/lessons/${c.slug}/`;
-  describe(`${c.slug}: the page contract`, () => {
+  describe(`${c.slug}: its control and its URL give src/math's values`, () => {
     const atStep = c.step ? `&step=${c.step}` : '';
-    it('loads with no console error or warning, draws the 3D view and shows its panels', async () => {
-      const { page, problems, close } = await open(`${path}?lang=en${atStep}`);
-      await sceneReady(page);
-      for (const name of c.panels) await page.locator(`[data-matrix="${name}"]`).waitFor();
-      const stats = await pixelStats(page, await mainCanvas(page).screenshot());
-      expect(stats.colours, 'distinct colours in the canvas').toBeGreaterThan(20);
-      expect(stats.nonBackground, 'share of the canvas that is not background').toBeGreaterThan(0.05);
-      expect(await page.locator('.panels').textContent()).not.toMatch(/NaN|undefined|Infinity/);
-      expect(problems).toEqual([]);
-      await close();
-    });
-
     it(`moving ${c.control.name} changes ${c.changes.matrix}’s data-values and the picture`, async () => {
       const { page, problems, close } = await open(`${path}?lang=en${atStep}`);
       await sceneReady(page);
@@ -136,30 +128,6 @@ export function lessonContract(c: LessonContract): void {
       if (c.restore.matrix) expect(await dataValues(page, c.restore.matrix.name)).toBeCloseToArray(c.restore.matrix.expected as number[], 1e-12);
       await page.waitForFunction(() => location.search.includes('lang='));
       await close();
-    });
-
-    it('has no axe-core violation in French, in English, in presentation mode, and on a phone', async () => {
-      const phone = reviewSizes.find((size) => size.name === 'phone')!;
-      for (const [q, size] of [['lang=fr'], ['lang=en'], ['lang=en&present=1'], ['lang=en', phone]] as const) {
-        const { page, close } = await open(`${path}?${q}`, size);
-        await sceneReady(page);
-        // on a phone a display formula wider than the column must be a focusable scroller, in
-        // the prose's sections off screen too (scrollable-region-focusable)
-        if (size) await fitted(page);
-        expect(await axeViolations(page), size ? `${q} at ${size.width}×${size.height}` : q).toEqual([]);
-        await close();
-      }
-    });
-
-    it('writes review screenshots at phone and projector sizes, in both languages and presenting', async () => {
-      for (const size of reviewSizes) {
-        for (const q of ['lang=fr', 'lang=en', 'lang=en&present=1']) {
-          const { page, close } = await open(`${path}?${q}`, size);
-          await sceneReady(page);
-          await screenshot(page, `${c.slug}-${q.replace(/lang=|&present=1/g, (m) => (m === 'lang=' ? '' : '-present'))}-${size.name}`);
-          await close();
-        }
-      }
     });
   });
 }

@@ -1,4 +1,4 @@
-// The look-at lesson in a real browser: the page contract, then what is its own: the slide's
+// The look-at lesson in a real browser: what is its own (the page contract is lessons-contract.test.ts): its control and URL against src/math, the slide's
 // picture is the fixed picture upside down, N ∥ k is announced and drawn without U, C and O′ can
 // be dragged (src/three/drag.ts), and the link opens the camera lesson at the same position.
 import { afterAll, describe, expect, it } from 'vitest';
@@ -8,7 +8,7 @@ import { cameraMatrix, lookAtMatrix } from '../../src/math/camera';
 import { toRows } from '../../src/math/mat4';
 import type { Vec3 } from '../../src/math/types';
 import { closeBrowser, open } from './support';
-import { dataValues, lessonContract, settled, mainCanvas as canvas, sceneReady, drawn } from './lesson-contract';
+import { dataValues, lessonValues, settled, mainCanvas as canvas, sceneReady, drawn } from './lesson-contract';
 import { HOME } from '../../lessons/look-at/scene';
 
 afterAll(closeBrowser);
@@ -19,9 +19,8 @@ const SLOW = 120_000;
 const C = (eye: Vec3, target: Vec3 = [0, 0, 0]) => toRows(lookAtMatrix(eye, target)!);
 const eyeOf = async (page: Page) => Promise.all(['x', 'y', 'z'].map((c) => page.inputValue(`input[name="eye-${c}"]`)));
 
-lessonContract({
+lessonValues({
   slug: 'look-at',
-  panels: ['N', 'U', 'V', 'UVN', 'Cslide', 'Vfix', 'UVNfix', 'C'],
   control: { name: 'eye-x', value: '-4' },
   changes: { matrix: 'C', expected: C([-4, 3.5, 4]) },
   restore: {

@@ -1,4 +1,4 @@
-// The projection lesson in a real browser: the page contract, then what is its own — M_P, w and the
+// The projection lesson in a real browser: what is its own (the page contract is lessons-contract.test.ts) — its control and URL against src/math, M_P, w and the
 // divide for the probe, ∞ in the URL (dx=inf), one to three vanishing points on the cube grid,
 // the parallel mode, the w = 0 and all-infinite degenerate cases, the exercises.
 import { afterAll, describe, expect, it, vi } from 'vitest';
@@ -7,7 +7,7 @@ import { perspective, perspective3 } from '../../src/math/projection';
 import { toRows } from '../../src/math/mat4';
 import { closeBrowser, open } from './support';
 import { pixelDifference } from './pixels';
-import { dataValues, lessonContract, mainCanvas, sceneReady, drawn, updated } from './lesson-contract';
+import { dataValues, lessonValues, mainCanvas, sceneReady, drawn, updated } from './lesson-contract';
 
 afterAll(closeBrowser);
 // The contract opens three pages in one test (axe, screenshots); on the shared 2-core machine with
@@ -17,9 +17,8 @@ vi.setConfig({ testTimeout: 120_000 });
 const values = async (page: Page, name: string) => (await dataValues(page, name)) as number[] | number[][] | null;
 const status = (page: Page) => page.locator('[role="status"]').first();
 
-lessonContract({
+lessonValues({
   slug: 'projection',
-  panels: ['Mpar', 'MP', 'Po', 'Ph', 'w', 'Pd', 'MP3', 'Fx', 'Fy', 'Fz'],
   control: { name: 'd', value: '4.5' },
   changes: { matrix: 'MP', expected: toRows(perspective(4.5)!) },
   restore: {

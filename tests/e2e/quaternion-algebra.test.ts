@@ -1,4 +1,4 @@
-// The quaternion-algebra lesson in a real browser: the page contract, then what is its own —
+// The quaternion-algebra lesson in a real browser: what is its own (the page contract is lessons-contract.test.ts) — its control and URL against src/math,
 // Hamilton's table driven from the keyboard, the example buttons writing p and q through the
 // kit's fields, the annex's console printing the slide's digits, q = 0 announced with no NaN,
 // presentation steps, and the page without WebGL.
@@ -7,7 +7,7 @@ import type { Page } from 'playwright';
 import { mul } from '../../src/math/quaternion';
 import type { Quat } from '../../src/math/types';
 import { closeBrowser, open } from './support';
-import { dataValues, lessonContract, mainCanvas, sceneReady, settled, drawn, updated } from './lesson-contract';
+import { dataValues, lessonValues, mainCanvas, sceneReady, settled, drawn, updated } from './lesson-contract';
 import { densestColour, pixelDifference } from './pixels';
 
 afterAll(closeBrowser);
@@ -26,9 +26,8 @@ const values = async (page: Page, name: string) => (await dataValues(page, name)
 const P: Quat = [1, 0.5, 0.5, 1.5];
 const Q: Quat = [0.5, -0.5, 1, 0.5];
 
-lessonContract({
+lessonValues({
   slug: 'quaternion-algebra',
-  panels: ['p', 'q', 'pPlusQ', 'pq', 'qp', 'pqMinusQp', 'pCrossQ', 'qConj', 'qNorm', 'qInv', 'qqInv', 'complexPair', 'pairGap', 'qpqInv', 'annexQP', 'annexResult', 'annexPoint', 'annexGap'],
   control: { name: 'p-q1', value: '-1' },
   changes: { matrix: 'pq', expected: mul([1, -1, 0.5, 1.5], Q) },
   restore: {

@@ -1,4 +1,4 @@
-// The quaternion ⇄ matrix lesson in a real browser: the shared page contract, then what is its own —
+// The quaternion ⇄ matrix lesson in a real browser: what is its own (the page contract is lessons-contract.test.ts) — its control and URL against src/math,
 // the input modes, the pivot marked and its case spelled out with numbers, −q from the round trip,
 // a typed non-rotation refused with the last rotation kept, the half-turn study, presentation,
 // keyboard, and no WebGL. Few pages, each doing several checks (the machine has 2 cores).
@@ -8,16 +8,15 @@ import { fromAxisAngle, toMatrix } from '../../src/math/quaternion';
 import { toRows } from '../../src/math/mat4';
 import { closeBrowser, open } from './support';
 import { pixelDifference } from './pixels';
-import { dataValues, lessonContract, mainCanvas, sceneReady, drawn, updated } from './lesson-contract';
+import { dataValues, lessonValues, mainCanvas, sceneReady, drawn, updated } from './lesson-contract';
 
 afterAll(closeBrowser);
 
 const path = '/lessons/quaternion-matrix/';
 const rad = Math.PI / 180;
 
-lessonContract({
+lessonValues({
   slug: 'quaternion-matrix',
-  panels: ['q', 'qBack', 'M', 'pivot', 'qTrace', 'errTrace', 'errPivot', 'det', 'orthoError'],
   control: { name: 'q-q0', value: '0.2' },
   // q = [0.2, −0.3, 0.1, 0.3]: the general form as src/math computes it (M44 = ‖q‖² = 0.23)
   changes: { matrix: 'M', expected: toRows(toMatrix([0.2, -0.3, 0.1, 0.3])) },

@@ -1,4 +1,4 @@
-// The quaternion-rotation lesson in a real browser: the page contract, then what is its own:
+// The quaternion-rotation lesson in a real browser: what is its own (the page contract is lessons-contract.test.ts): its control and URL against src/math,
 // sections and presentation steps move together and show only their part, the annex's animation
 // plays and pauses through its parameters, a zero axis is announced with no NaN, the axis tip can
 // be dragged (src/three/drag.ts), and the page works without WebGL.
@@ -8,7 +8,7 @@ import { PerspectiveCamera, Vector3 } from 'three';
 import { fromAxisAngle, fromPitchYawRoll, mul, rotatePoint } from '../../src/math/quaternion';
 import type { Vec3 } from '../../src/math/types';
 import { closeBrowser, open } from './support';
-import { dataValues, lessonContract, mainCanvas as canvas, sceneReady, settled, drawn } from './lesson-contract';
+import { dataValues, lessonValues, mainCanvas as canvas, sceneReady, settled, drawn } from './lesson-contract';
 import { pixelDifference } from './pixels';
 import { HOMES } from '../../lessons/quaternion-rotation/views';
 
@@ -19,9 +19,8 @@ const SLOW = 120_000;
 const values = async (page: Page, name: string) => (await dataValues(page, name)) as number[] | null;
 const axisOf = async (page: Page) => Promise.all(['x', 'y', 'z'].map((c) => page.inputValue(`input[name="axis-${c}"]`)));
 
-lessonContract({
+lessonValues({
   slug: 'quaternion-rotation',
-  panels: ['axisUnit', 'q', 'p', 'qp', 'pPrime'],
   control: { name: 'angle', value: '150' },
   changes: { matrix: 'pPrime', expected: [...rotatePoint(fromAxisAngle([0, -1, 1], 150 * rad)!, [1, 1, 1])!] },
   restore: {

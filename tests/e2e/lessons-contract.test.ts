@@ -1,0 +1,182 @@
+// The browser contract of every lesson page (DESIGN.md "What every page exposes"), run on every
+// lesson folder found (lessons/<slug>/lesson.ts; with LESSONS=a,b, the ones the site was built
+// with), from the lesson's declaration alone: a new lesson is covered with no test file of its own.
+// For each lesson, one page load per size, the language and presentation switched in the page by
+// its own buttons (as a reader does), plus one load without WebGL:
+// - it loads with no console error or warning, has every panel it declares (data-matrix) with no
+//   NaN, axe-core finds nothing in English, presenting and French, at its last step its 3D view
+//   is drawn, and its first slider moved changes the panels' data-values;
+// - the URL the page then wrote, opened without WebGL, says so and restores every input and
+//   panel, with the formulas typeset;
+// - on a phone, axe-core finds nothing, and review screenshots are written at phone and projector
+//   sizes, in both languages and presenting.
+// It reuses the suite's browser and preview server (global-setup.ts).
+import { existsSync, readdirSync } from 'node:fs';
+import { resolve } from 'node:path';
+import { afterAll, describe, expect, it } from 'vitest';
+import type { Page } from 'playwright';
+import { axeViolations, closeBrowser, open, reviewSizes, screenshot } from './support';
+import { pixelStats } from './pixels';
+import { drawn, fitted, mainCanvas, sceneReady, updated } from './lesson-contract';
+
+afterAll(closeBrowser);
+
+const lessonsDir = resolve(import.meta.dirname, '../../lessons');
+const only = process.env.LESSONS?.split(',').map((s) => s.trim()).filter(Boolean);
+/** Every lesson folder (one with a lesson.ts), or those of LESSONS when the site was built with it. */
+const slugs = readdirSync(lessonsDir, { withFileTypes: true })
+  .filter((d) => d.isDirectory() && existsSync(resolve(lessonsDir, d.name, 'lesson.ts')))
+  .map((d) => d.name)
+  .filter((slug) => !only?.length || only.includes(slug))
+  .sort();
+
+/** What the contract reads of a lesson's declaration: the names of its panels. */
+interface Declared {
+  default: { slug: string; panels: readonly { name: string }[] };
+}
+const declarations = import.meta.glob<Declared>('../../lessons/*/lesson.ts');
+const declared = async (slug: string): Promise<Declared['default']> => {
+  const load = declarations[`../../lessons/${slug}/lesson.ts`];
+  if (!load) throw new Error(`lessons/${slug}/lesson.ts was not found by import.meta.glob`);
+  return (await load()).default;
+};
+
+/** The page's state: every panel's data-values and every named input's value (a radio or a box: checked or not). */
+async function pageState(page: Page): Promise<{ panels: Record<string, string>; inputs: Record<string, string> }> {
+  await updated(page);
+  return page.evaluate(() => {
+    const panels: Record<string, string> = {};
+    for (const t of document.querySelectorAll<HTMLElement>('[data-matrix]')) panels[t.dataset.matrix!] = t.dataset.values ?? '';
+    const inputs: Record<string, string> = {};
+    for (const e of document.querySelectorAll<HTMLInputElement | HTMLTextAreaElement | HTMLSelectElement>('input[name], textarea[name], select[name]')) {
+      const checkable = e instanceof HTMLInputElement && (e.type === 'radio' || e.type === 'checkbox');
+      inputs[checkable ? `${e.name}=${e.value}` : e.name] = checkable ? String(e.checked) : e.value;
+    }
+    return { panels, inputs };
+  });
+}
+
+/**
+ * A value of the slider other than its own, on its grid, halfway towards the middle of its range
+ * (away from the ends, where a lesson often has a degenerate case, or bounds a value by another);
+ * one step towards the middle when that is no move.
+ */
+function anotherValue(min: number, max: number, step: number, value: number): string {
+  const decimals = Math.max(0, Math.ceil(-Math.log10(step) - 1e-9));
+  const snap = (x: number) => Math.min(max, Math.max(min, min + Math.round((x - min) / step) * step));
+  const mid = (min + max) / 2;
+  let next = snap(value + (mid === value ? (max - mid) / 2 : (mid - value) / 2));
+  if (Math.abs(next - value) < step / 2) next = snap(value + (value > mid ? -step : step));
+  return String(Number(next.toFixed(decimals)));
+}
+
+/** Switch the page's language with its own button (the other language's text loads on demand). */
+async function switchLang(page: Page, lang: 'fr' | 'en'): Promise<void> {
+  if ((await page.evaluate(() => document.documentElement.lang)) === lang) return;
+  // a DOM click: on a phone the header's buttons may sit in a closed drawer
+  await page.evaluate(() => document.getElementById('lang-switch')!.click());
+  await page.waitForFunction((l) => document.documentElement.lang === l, lang);
+  await updated(page);
+  await fitted(page);
+  await drawn(page);
+}
+
+/** Presenting on or off with the page's own button, once its layout has settled. */
+async function setPresenting(page: Page, on: boolean): Promise<void> {
+  if ((await page.getAttribute('#present-toggle', 'aria-pressed')) === String(on)) return;
+  await page.evaluate(() => document.getElementById('present-toggle')!.click());
+  await page.waitForFunction((o) => document.body.classList.contains('present') === o && !document.querySelector('main[data-present-fitting]'), on);
+  await fitted(page);
+  await drawn(page);
+}
+
+/** The three ways a reader sees a page, in the order the tests switch to them: English, presenting, French. */
+const VIEWS = [
+  { name: 'en', lang: 'en', present: false },
+  { name: 'en-present', lang: 'en', present: true },
+  { name: 'fr', lang: 'fr', present: false },
+] as const;
+
+async function showView(page: Page, view: (typeof VIEWS)[number]): Promise<void> {
+  if (!view.present) await setPresenting(page, false);
+  await switchLang(page, view.lang);
+  if (view.present) await setPresenting(page, true);
+}
+
+for (const slug of slugs) {
+  const path = `/lessons/${slug}/`;
+  describe(`${slug}: the page contract`, () => {
+    /** The URL the first test's page wrote after its slider moved, and the state it showed. */
+    let moved: { search: string; state: Awaited<ReturnType<typeof pageState>>; slider: string } | null = null;
+
+    it('loads with no console error or warning, shows its panels with no NaN, has no axe-core violation (English, presenting, French), draws its view, and a slider moves its panels', async () => {
+      const { page, problems, close } = await open(`${path}?lang=en`);
+      await sceneReady(page);
+      const lesson = await declared(slug);
+      expect(lesson.slug, 'the declared slug is the folder’s name').toBe(slug);
+      for (const { name } of lesson.panels) expect(await page.locator(`[data-matrix="${name}"]`).count(), `panel ${name}`).toBe(1);
+      expect(await page.locator('.panels').textContent()).not.toMatch(/NaN|undefined|Infinity/);
+      for (const view of VIEWS) {
+        await showView(page, view);
+        expect(await axeViolations(page), view.name).toEqual([]);
+      }
+      await setPresenting(page, false);
+
+      // at the last step (End), where a lesson's view draws all it has: the first may show only the frame it starts from
+      await page.keyboard.press('End');
+      await drawn(page);
+      const stats = await pixelStats(page, await mainCanvas(page).screenshot());
+      expect(stats.colours, 'distinct colours in the canvas').toBeGreaterThan(20);
+      expect(stats.nonBackground, 'share of the canvas that is not background').toBeGreaterThan(0.05);
+
+      const slider = page.locator('.controls input[type="range"]:visible').first();
+      const [name, param, min, max, step, value] = await slider.evaluate((e: HTMLInputElement) => [
+        e.name, e.closest('[data-param]')?.getAttribute('data-param') ?? e.name, e.min, e.max, e.step, e.value,
+      ]);
+      const before = await pageState(page);
+      const urlBefore = await page.evaluate((p) => new URLSearchParams(location.search).get(p), param!);
+      await slider.fill(anotherValue(Number(min), Number(max), Number(step), Number(value)));
+      await drawn(page);
+      const after = await pageState(page);
+      expect(Object.keys(after.panels).filter((k) => after.panels[k] !== before.panels[k]), `panels changed by ${name}`).not.toEqual([]);
+      // the URL is written once the page is quiet (src/kit/url-sync.ts)
+      await page.waitForFunction(([p, b]) => new URLSearchParams(location.search).get(p!) !== b, [param, urlBefore] as const);
+      moved = { search: await page.evaluate(() => location.search), state: await pageState(page), slider: name! };
+      expect(problems).toEqual([]);
+      await close();
+    });
+
+    it('the URL it writes restores every input and panel, and without WebGL it says so and still shows them', async () => {
+      expect(moved, 'the first test wrote no URL').not.toBeNull();
+      const { search, state, slider } = moved!;
+      expect(search, `the URL after moving ${slider}`).toMatch(/lang=fr/);
+      const { page, problems, close } = await open(`${path}${search}`, { noWebGL: true });
+      await expect.poll(() => page.locator('.viewport__message').textContent()).toMatch(/WebGL/);
+      const restored = await pageState(page);
+      expect(restored.inputs).toEqual(state.inputs);
+      expect(restored.panels).toEqual(state.panels);
+      expect(await page.locator('.katex').count(), 'formulas typeset').toBeGreaterThan(0);
+      expect(problems).toEqual([]);
+      await close();
+    });
+
+    it('has no axe-core violation on a phone, and writes review screenshots at phone and projector sizes (English, presenting, French)', async () => {
+      for (const size of reviewSizes) {
+        const { page, problems, close } = await open(`${path}?lang=en`, size);
+        await sceneReady(page);
+        if (size.name === 'phone') {
+          // a display formula wider than the column must be a focusable scroller, in the prose's
+          // sections off screen too (scrollable-region-focusable)
+          await fitted(page);
+          expect(await axeViolations(page), `at ${size.width}×${size.height}`).toEqual([]);
+        }
+        for (const view of VIEWS) {
+          await showView(page, view);
+          await screenshot(page, `${slug}-${view.name}-${size.name}`);
+        }
+        expect(problems).toEqual([]);
+        await close();
+      }
+    });
+  });
+}
