@@ -24,16 +24,6 @@ module.exports = {
       to: { circular: true },
     },
     {
-      name: 'scene-never-imports-lesson',
-      severity: 'error',
-      comment:
-        'A scene (the worker\'s side) never imports its lesson.ts (the page\'s declaration: panels, ?tex formulas, exercises), ' +
-        'not even a type: the model\'s types and compute are in the lesson\'s model.ts.',
-      from: { path: '^lessons/[^/]+/scene\\.ts$' },
-      // directly or through another file of the lesson
-      to: { path: '^lessons/[^/]+/lesson\\.ts$', reachable: true },
-    },
-    {
       name: 'not-to-unresolvable',
       severity: 'error',
       comment: 'An import the checker cannot resolve escapes every other rule. (virtual:scene-worker is the worker\'s address, made by vite.config.ts.)',
@@ -94,6 +84,16 @@ module.exports = {
       comment: 'A lesson never imports another lesson: what two lessons share belongs in the kit or src/three.',
       from: { path: '^lessons/([^/]+)/' },
       to: { path: '^lessons/', pathNot: '^lessons/$1/' },
+    },
+    {
+      name: 'scene-never-imports-lesson',
+      severity: 'error',
+      comment:
+        'A scene (the worker\'s side) never imports its lesson.ts (the page\'s declaration: panels, ?tex formulas, exercises), ' +
+        'not even a type: the model\'s types and compute are in the lesson\'s model.ts.',
+      from: { path: '^lessons/[^/]+/scene\\.ts$' },
+      // directly or through another file of the lesson
+      to: { path: '^lessons/[^/]+/lesson\\.ts$', reachable: true },
     },
   ],
   options: {
