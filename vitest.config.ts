@@ -1,12 +1,14 @@
 import { defineConfig } from 'vitest/config';
 import { lessonText } from './src/kit/build/vite-plugin.ts';
+import { lessonSlug } from './src/kit/build/lesson-slug.ts';
 
 // Two projects: `unit` runs in Node (src/math, lesson compute, the kit's pure parts, benchmarks);
 // `e2e` drives the built site in one headless Chromium against one `vite preview` server,
 // both started once by tests/e2e/global-setup.ts.
 export default defineConfig({
-  // lesson text (.md) and formulas (?tex) are typeset at import time, in Node as in the build
-  plugins: [lessonText()],
+  // a lesson's slug is its folder's name; lesson text (.md) and formulas (?tex) are typeset at
+  // import time, in Node as in the build
+  plugins: [lessonSlug(), lessonText()],
   test: {
     projects: [
       {

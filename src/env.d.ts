@@ -18,3 +18,10 @@ declare module 'virtual:lesson-scenes' {
   const scenes: Readonly<Record<string, () => Promise<unknown>>>;
   export default scenes;
 }
+interface ImportMeta {
+  /**
+   * In a module of `lessons/<slug>/`, the folder's name: a lesson is named by its folder, so a copy
+   * under a new name is a new lesson (replaced at build and test time by src/kit/build/lesson-slug.ts).
+   */
+  readonly lessonSlug: string;
+}

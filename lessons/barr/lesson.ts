@@ -103,7 +103,7 @@ const FACE_NAMES: Record<Lang, (face: FaceId) => string> = {
 const near = (a: number, b: number, eps = 1e-9) => Math.abs(a - b) <= eps;
 
 export default defineLesson({
-  slug: 'barr',
+  slug: import.meta.lessonSlug,
   params,
   steps: [{ id: 'deform' }, { id: 'jacobian' }, { id: 'naive' }, { id: 'cofactor' }, { id: 'volume' }, { id: 'twist' }],
   compute,

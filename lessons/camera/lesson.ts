@@ -18,7 +18,7 @@ export const params = [
 ] as const;
 
 export default defineLesson({
-  slug: 'camera',
+  slug: import.meta.lessonSlug,
   params,
   steps: [{ id: 'wcs' }, { id: 'T' }, { id: 'Rz' }, { id: 'Ru' }, { id: 'Mu' }, { id: 'C' }],
   compute,

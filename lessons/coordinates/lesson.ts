@@ -43,7 +43,7 @@ const near = (a: number, b: number, tol: number) => Math.abs(a - b) <= tol;
 const axisNames: Record<Flip, string> = { none: '(i, j, k)', x: '(−i, j, k)', y: '(i, −j, k)', z: '(i, j, −k)' };
 
 export default defineLesson({
-  slug: 'coordinates',
+  slug: import.meta.lessonSlug,
   params,
   steps: [{ id: 'triads' }, { id: 'cartesian' }, { id: 'spherical' }, { id: 'cylindrical' }],
   compute,

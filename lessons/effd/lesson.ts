@@ -112,7 +112,7 @@ export const STEPS = [{ id: 'lattice' }, { id: 'seam' }, { id: 'axis' }, { id: '
 export const stepOf = (id: (typeof STEPS)[number]['id']): number => STEPS.findIndex((s) => s.id === id);
 
 export default defineLesson({
-  slug: 'effd',
+  slug: import.meta.lessonSlug,
   params,
   steps: STEPS,
   compute,

@@ -140,7 +140,7 @@ export const stepOf = (id: (typeof STEPS)[number]['id']): number => STEPS.findIn
 export const BERNSTEIN_STEP = stepOf('bernstein');
 
 export default defineLesson({
-  slug: 'ffd',
+  slug: import.meta.lessonSlug,
   params,
   steps: STEPS,
   compute,

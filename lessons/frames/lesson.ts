@@ -66,7 +66,7 @@ export function derivePreset(changed: ReadonlySet<string>, p: { preset: string; 
 }
 
 export default defineLesson({
-  slug: 'frames',
+  slug: import.meta.lessonSlug,
   params,
   steps: [{ id: 'wcs' }, { id: 'ocs' }, { id: 'matrix' }, { id: 'coordinates' }, { id: 'ccs' }, { id: 'orthonormal' }, { id: 'inverse' }, { id: 'transpose' }],
   compute: (p) => compute(p),

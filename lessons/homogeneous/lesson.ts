@@ -78,7 +78,7 @@ function ghostText(m: HomogeneousModel, p: HomogeneousParams, lang: Lang): strin
 export const isIdentity = (m: Mat4) => sameMatrix(m, identity());
 
 export default defineLesson({
-  slug: 'homogeneous',
+  slug: import.meta.lessonSlug,
   params,
   steps: [{ id: 'chain' }, { id: 'product' }, { id: 'point' }, { id: 'order' }, { id: 'row' }, { id: 'blocks' }, { id: 'projective' }],
   compute,

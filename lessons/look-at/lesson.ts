@@ -50,7 +50,7 @@ function cameraNote(m: LookAtModel, lang: Lang): string {
 }
 
 export default defineLesson({
-  slug: 'look-at',
+  slug: import.meta.lessonSlug,
   params,
   steps: [{ id: 'N' }, { id: 'U' }, { id: 'V' }, { id: 'Cslide' }, { id: 'fix' }, { id: 'C' }],
   compute,

@@ -46,7 +46,7 @@ const same = (a: Mat4, b: Mat4) => a.every((x, k) => Math.abs(x - b[k]!) < 1e-12
 const near = (a: readonly number[] | null, b: readonly number[], eps = 1e-9) => a !== null && a.every((x, k) => Math.abs(x - b[k]!) < eps);
 
 export default defineLesson({
-  slug: 'projection',
+  slug: import.meta.lessonSlug,
   params,
   steps: [{ id: 'types' }, { id: 'thales' }, { id: 'axis' }, { id: 'matrix' }, { id: 'divide' }, { id: 'three' }, { id: 'vanishing' }],
   compute,

@@ -78,7 +78,7 @@ export function pairText(q: Quat, lang: Lang): string {
 }
 
 export default defineLesson({
-  slug: 'quaternion-algebra',
+  slug: import.meta.lessonSlug,
   params,
   steps: [
     { id: 'parts' }, { id: 'rules' }, { id: 'group' }, { id: 'divide' }, { id: 'pairs' }, { id: 'annex' }, { id: 'print' }, { id: 'ours' }, { id: 'class' }, { id: 'commute' },

@@ -79,7 +79,7 @@ const PIVOT_TEXT: Readonly<Record<MatrixPivot, string>> = { trace: 'Trace(M)', M
 export const pivotText = (p: MatrixPivot | null) => (p ? PIVOT_TEXT[p] : '—');
 
 export default defineLesson({
-  slug: 'quaternion-matrix',
+  slug: import.meta.lessonSlug,
   params,
   steps: [{ id: 'q' }, { id: 'M' }, { id: 'rotation' }, { id: 'pivot' }, { id: 'back' }, { id: 'sign' }, { id: 'precision' }, { id: 'study' }],
   compute,

@@ -108,7 +108,7 @@ export const SECTION_OF = {
 const DASH = '—';
 
 export default defineLesson({
-  slug: 'quaternion-rotation',
+  slug: import.meta.lessonSlug,
   params,
   steps: SECTIONS.map((id) => ({ id })),
   compute,

@@ -13,6 +13,7 @@ import { relative, resolve } from 'node:path';
 import { runnerImport, type Plugin } from 'vite';
 import { discoverLessons } from './lesson-pages.ts';
 import { splitLessonText } from './markdown.ts';
+import { lessonSlug } from './lesson-slug.ts';
 
 const ID = 'virtual:lesson-text-check';
 /** The project's root: the runner resolves the kit and three.js from here. */
@@ -67,7 +68,7 @@ export async function lessonTextProblems(lessonsDir: string, slugs: readonly str
     resolveId: (id) => (id === ID ? '\0' + ID : null),
     load: (id) => (id === '\0' + ID ? textCheckModule(lessonsDir, slugs) : null),
   };
-  const { module } = await runnerImport<{ default: string[] }>(ID, { root: ROOT, logLevel: 'error', plugins: [slotNamesOnly(), source] });
+  const { module } = await runnerImport<{ default: string[] }>(ID, { root: ROOT, logLevel: 'error', plugins: [lessonSlug(), slotNamesOnly(), source] });
   return module.default;
 }
 
