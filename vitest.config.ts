@@ -25,6 +25,8 @@ export default defineConfig({
         },
       },
       {
+        // the shared contract reads each lesson's declaration (its slug is its folder's name)
+        plugins: [lessonSlug()],
         test: {
           name: 'e2e',
           environment: 'node',
