@@ -9,7 +9,9 @@
  * - deformPositionsCylindrical: the slide's sum, Σ B P, a full re-evaluation;
  * - deformPositionsCylindricalMoves: X + Σ B ΔP (what the lesson draws), a full re-evaluation;
  * - …AndNormals…: the same with the normals N = J̃ n in one pass;
- * - handleWeights + handleNormalBasisMoves: once per drag start;
+ * - handleWeights + handleNormalBasisMoves: once per drag start, without a workspace and with one
+ *   (createEffdWorkspace) after a drag of another handle (the moves differ from those of the last
+ *   drag start by that handle: every drag start but the first);
  * - applyControlPointDelta (+ applyControlPointDeltaNormals): once per drag frame.
  *
  *   npx vitest bench --run --project unit bench/effd.bench.ts
@@ -19,7 +21,7 @@
 import { bench, describe } from 'vitest';
 import { applyControlPointDelta, applyControlPointDeltaNormals, NORMAL_BASIS_STRIDE } from '../src/math/ffd';
 import {
-  createCylindricalLattice, deformPositionsAndNormalsCylindrical, deformPositionsAndNormalsCylindricalMoves, deformPositionsCylindrical,
+  createCylindricalLattice, createEffdWorkspace, deformPositionsAndNormalsCylindrical, handlePosition, moveHandle, deformPositionsAndNormalsCylindricalMoves, deformPositionsCylindrical,
   deformPositionsCylindricalMoves, displacementLattice, handleNormalBasisMoves, handleOf, handleWeights, withHandles, type CylindricalLattice,
 } from '../src/math/effd';
 import { prng } from './prng';
@@ -54,6 +56,10 @@ for (const [name, l, m, n] of [['4×4×4 (l = 4, m = 3, n = 3)', 4, 3, 3], ['the
   const moved = perturbed(l, m, n);
   const moves = displacementLattice(moved);
   const rim = handleOf(moved, 1, m, 1);
+  const other = handleOf(moved, 2, 1, 2);
+  const movesDragged = moveHandle(moves, other, handlePosition(moves, other).map((x) => x + 0.03) as unknown as [number, number, number]);
+  const workspace = createEffdWorkspace();
+  let flip = 0;
   describe(`EFFD, ${name}, 100k vertices`, () => {
     bench('full: deformPositionsCylindrical (Σ B P)', () => void deformPositionsCylindrical(moved, mesh, out), options);
     bench('full: deformPositionsCylindricalMoves (X + Σ B ΔP)', () => void deformPositionsCylindricalMoves(moves, mesh, out), options);
@@ -61,6 +67,11 @@ for (const [name, l, m, n] of [['4×4×4 (l = 4, m = 3, n = 3)', 4, 3, 3], ['the
     bench('full with normals: deformPositionsAndNormalsCylindricalMoves', () => void deformPositionsAndNormalsCylindricalMoves(moves, mesh, normals, out, outN), options);
     bench('drag start: handleWeights (a rim handle)', () => void handleWeights(moves, mesh, rim, weights), options);
     bench('drag start, normals: handleNormalBasisMoves', () => void handleNormalBasisMoves(moves, mesh, normals, rim, basis), options);
+    bench('drag start with a workspace, after a drag of another handle: handleWeights + handleNormalBasisMoves', () => {
+      const lattice = ++flip % 2 === 0 ? moves : movesDragged;
+      handleWeights(lattice, mesh, rim, weights, workspace);
+      handleNormalBasisMoves(lattice, mesh, normals, rim, basis, workspace);
+    }, options);
     bench('drag frame: applyControlPointDelta', () => applyControlPointDelta(base, weights, [0.01, -0.02, 0.005], out), options);
     bench('drag frame, normals: applyControlPointDeltaNormals', () => applyControlPointDeltaNormals(basis, [0.01, -0.02, 0.005], outN), options);
   });

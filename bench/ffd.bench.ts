@@ -22,6 +22,12 @@
  *   (103,968 vertices) in the lesson's 4×4×4 lattice with the twist preset: a full update
  *   (positions and normals), a drag start (weights and normal basis of one point), and one drag
  *   frame (positions and normals by Δ).
+ * - the drag start with a workspace (createFfdWorkspace, createEffdWorkspace: the caller's
+ *   per-vertex tables, src/math/kernels/vertex-tables.ts), in the three states a scene meets:
+ *   "after a drag" (the lattice differs from the one of the previous drag start by the node that
+ *   drag moved: the case of every drag but the first), "after a preset" (every node moved: the
+ *   partials made afresh from the tables) and "first drag" (a new workspace: tables and partials
+ *   made). Each case alternates two lattices so that every call meets the state it names.
  *
  * Times are the CPU time of the process (process.cpuUsage, user + system, 1 µs resolution), not
  * wall time: on the shared 2-core machine the other agents' load preempts the benchmark and
@@ -35,11 +41,13 @@ import {
   controlPoint,
   controlPointNormalBasis,
   controlPointWeights,
+  createFfdWorkspace,
   createLattice,
   deformNormals,
   deformPositions,
   deformPositionsAndNormals,
   setControlPoint,
+  type FfdWorkspace,
   type Lattice,
 } from '../src/math/ffd';
 import {
@@ -48,8 +56,11 @@ import {
   deformPositionsAndNormalsCylindrical,
   deformPositionsCylindrical,
   handleNormalBasis,
+  createEffdWorkspace,
   handleOf,
   handleWeights,
+  moveHandle,
+  handlePosition,
   withHandles,
 } from '../src/math/effd';
 import { createDeformedMesh } from '../src/three/deformed-mesh';
@@ -134,6 +145,44 @@ describe('FFD on 100k vertices, 4×4×4 lattice (l = m = n = 3)', () => {
   }, cpuTime);
 });
 
+// Two lattices a drag apart (node (1, 2, 1) moved), and one with every node moved (a preset).
+const dragged = setControlPoint(perturbed, 1, 2, 1, [0.4, 0.7, 0.35]);
+const preset = createLattice([0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1], 3, 3, 3);
+for (let q = 0; q < preset.points.length; q++) preset.points[q] = perturbed.points[q]! + 0.01 * Math.sin(q);
+const ffdWorkspace = createFfdWorkspace();
+let flip = 0;
+const ffdDragStart = (lattice: Lattice, ws: FfdWorkspace | undefined) => {
+  controlPointWeights(lattice, mesh, 1, 2, 1, weights, ws);
+  controlPointNormalBasis(lattice, mesh, normals, 1, 2, 1, normalBasis, ws);
+};
+
+describe('FFD drag start on 100k vertices, 4×4×4 lattice: weights and normal basis of one point', () => {
+  bench('without a workspace (controlPointWeights + controlPointNormalBasis, from scratch)', () => {
+    ffdDragStart(perturbed, undefined);
+  }, cpuTime);
+  bench('workspace, after a drag (one node moved since the last drag start)', () => {
+    ffdDragStart(++flip % 2 === 0 ? perturbed : dragged, ffdWorkspace);
+  }, cpuTime);
+  bench('workspace, after a preset without a full pass in between (every node moved: partials afresh)', () => {
+    ffdDragStart(++flip % 2 === 0 ? perturbed : preset, ffdWorkspace);
+  }, cpuTime);
+  bench('workspace: a full pass (deformPositionsAndNormals, keeping the partials) after a preset', () => {
+    deformPositionsAndNormals(++flip % 2 === 0 ? perturbed : preset, mesh, normals, out, outNormals, ffdWorkspace);
+  }, cpuTime);
+  bench('workspace: that full pass, then the drag start (minus the line above: the drag start after a preset)', () => {
+    const lattice = ++flip % 2 === 0 ? perturbed : preset;
+    deformPositionsAndNormals(lattice, mesh, normals, out, outNormals, ffdWorkspace);
+    ffdDragStart(lattice, ffdWorkspace);
+  }, cpuTime);
+  bench('workspace, first drag (a new workspace: tables and partials made)', () => {
+    ffdDragStart(perturbed, createFfdWorkspace());
+  }, cpuTime);
+});
+
+const effdWorkspace = createEffdWorkspace();
+const rimHandle = handleOf(cylinder, 3, 2, 1), otherHandle = handleOf(cylinder, 5, 1, 2);
+const cylinderDragged = moveHandle(cylinder, otherHandle, handlePosition(cylinder, otherHandle).map((x) => x + 0.03) as unknown as [number, number, number]);
+
 describe('EFFD on 100k vertices, cylindrical lattice l = 8, m = 2, n = 3', () => {
   bench('deformPositionsCylindrical, perturbed handles', () => {
     deformPositionsCylindrical(cylinder, mesh, out);
@@ -149,6 +198,11 @@ describe('EFFD on 100k vertices, cylindrical lattice l = 8, m = 2, n = 3', () =>
   }, cpuTime);
   bench('handleNormalBasis of a rim handle (drag start, normals)', () => {
     handleNormalBasis(cylinder, mesh, normals, handleOf(cylinder, 3, 2, 1), normalBasis);
+  }, cpuTime);
+  bench('drag start with a workspace, after a drag of another handle: handleWeights + handleNormalBasis', () => {
+    const lattice = ++flip % 2 === 0 ? cylinder : cylinderDragged;
+    handleWeights(lattice, mesh, rimHandle, weights, effdWorkspace);
+    handleNormalBasis(lattice, mesh, normals, rimHandle, normalBasis, effdWorkspace);
   }, cpuTime);
   bench('applyControlPointDelta with the rim handle weights (one EFFD drag frame)', () => {
     frame++;
@@ -168,12 +222,25 @@ const prepareDrag = (sp: Float32Array, sn: Float32Array, w: Float32Array, b: Flo
 lessonMesh.full(fullUpdate);
 lessonMesh.beginDrag(prepareDrag);
 
+// The lesson's drag start with a workspace, after a drag of another point (2, 1, 1) (see above).
+const lessonWorkspace = createFfdWorkspace();
+const lessonDragged = setControlPoint(lessonLattice, 2, 1, 1, controlPoint(lessonLattice, 2, 1, 1).map((x) => x + 0.05) as unknown as [number, number, number]);
+let lessonFlip = 0;
+const prepareDragWorkspace = (sp: Float32Array, sn: Float32Array, w: Float32Array, b: Float32Array) => {
+  const lattice = ++lessonFlip % 2 === 0 ? lessonLattice : lessonDragged;
+  controlPointWeights(lattice, sp, 2, 1, 2, w, lessonWorkspace);
+  controlPointNormalBasis(lattice, sp, sn, 2, 1, 2, b, lessonWorkspace);
+};
+
 describe(`FFD lesson: dense teapot (${teapot.positions.length / 3} vertices), 4×4×4 lattice, twist preset`, () => {
   bench('full update: positions and normals (a preset, a degree, a typed P)', () => {
     lessonMesh.full(fullUpdate);
   }, cpuTime);
   bench('drag start: the point\'s weights and normal basis', () => {
     lessonMesh.beginDrag(prepareDrag);
+  }, cpuTime);
+  bench('drag start with a workspace, after a drag of another point', () => {
+    lessonMesh.beginDrag(prepareDragWorkspace);
   }, cpuTime);
   // (tinybench runs the cases in order: the drag started by the case above is still going)
   bench('one drag frame: positions and normals by Δ', () => {

@@ -50,6 +50,28 @@ export function fillBernsteinWeightsAndDerivatives(w: Float64Array, dw: Float64A
   w[0] = v * w[0]!;
 }
 
+/**
+ * fillBernsteinWeightsAndDerivatives writing into one table at an offset: T[o + i] = B_{n,i}(u)
+ * and T[o + n + 1 + i] = d/du B_{n,i}(u), i = 0..n, by the same operations in the same order (the
+ * same numbers, bit for bit; tested). For the drag tables of ./vertex-tables.ts, where a call of
+ * TypedArray.set per row would cost more than the row.
+ */
+export function fillBernsteinWeightsAndDerivativesAt(T: Float64Array, o: number, n: number, u: number): void {
+  const v = 1 - u, e = o + n + 1;
+  T[o] = 1;
+  for (let d = 1; d < n; d++) {
+    T[o + d] = u * T[o + d - 1]!;
+    for (let i = d - 1; i >= 1; i--) T[o + i] = v * T[o + i]! + u * T[o + i - 1]!;
+    T[o] = v * T[o]!;
+  }
+  T[e] = -n * T[o]!;
+  for (let i = 1; i < n; i++) T[e + i] = n * (T[o + i - 1]! - T[o + i]!);
+  T[e + n] = n * T[o + n - 1]!;
+  T[o + n] = u * T[o + n - 1]!;
+  for (let i = n - 1; i >= 1; i--) T[o + i] = v * T[o + i]! + u * T[o + i - 1]!;
+  T[o] = v * T[o]!;
+}
+
 /** C(n, i) for i = 0..n, by Pascal's rule (exact in doubles for any degree a lattice uses). */
 export function binomialRow(n: number): Float64Array {
   const c = new Float64Array(n + 1);

@@ -22,11 +22,11 @@ import { checkNormals } from './ffd-frame';
 import { addIdentityPartials, angleParameter, AXIS_NUDGE, checkHandle, checkMesh, degenerate, handleNodes, insideHeight, insideRadial, TWO_PI } from './effd-frame';
 import { prepareNormals } from './effd-net';
 import { foldedPartials } from './effd-normals';
-import { effdScratch, type EffdScratch, type EffdWorkspace } from './effd-workspace';
+import { effdScratch, effdTableKey, type EffdScratch, type EffdWorkspace } from './effd-workspace';
 import { newTables, refreshPartials, tablesMatch, type VertexTables } from './vertex-tables';
 
 // Bound once to module constants (see ./ffd-deform.ts).
-const { fillBernsteinWeights, fillBernsteinWeightsAndDerivatives } = bernsteinKernels;
+const { fillBernsteinWeights, fillBernsteinWeightsAndDerivatives, fillBernsteinWeightsAndDerivativesAt } = bernsteinKernels;
 const { NORMAL_BASIS_STRIDE, writeIdentityNormalBasis, writeNormalBasis, writeNormalBasisAt } = normalKernels;
 
 /** inside[v] of the tables: outside the cylinder, inside, inside on the axis (basis from scratch). */
@@ -59,7 +59,7 @@ export function handleWeights(lattice: CylindricalLattice, src: Float32Array, h:
   const nodes = Int32Array.from(handleNodes(lattice, h).flat()); // i, j, k per merged node
   const sc = effdScratch(lattice, ws);
   if (ws) {
-    const t = effdTables(lattice, src, sc, ws);
+    const t = effdTables(lattice, src, ws);
     const { w, stride, inside } = t;
     const oS = 2 * (l + 1), oT = oS + 2 * (m + 1);
     for (let q = 0; q < nodes.length; q += 3) {
@@ -159,68 +159,67 @@ function normalBasis(
     ds: new Float64Array(m + 1), wt: new Float64Array(n + 1), dt: new Float64Array(n + 1),
   };
   if (ws) {
-    basisFromTables(ctx, effdTables(lattice, srcPositions, sc, ws), srcPositions, srcNormals, out);
+    basisFromTables(ctx, effdTables(lattice, srcPositions, ws), srcPositions, srcNormals, out);
     return true;
   }
-  for (let v = 0, b = 0; v < srcPositions.length; v += 3, b += NORMAL_BASIS_STRIDE) {
-    basisAt(ctx, out, b, srcPositions[v]!, srcPositions[v + 1]!, srcPositions[v + 2]!, srcNormals[v]!, srcNormals[v + 1]!, srcNormals[v + 2]!);
-  }
+  basisDirect(ctx, srcPositions, srcNormals, out);
   return true;
 }
 
-// One vertex's basis from scratch: the folded partials at (r, s, t) (just off the axis for an axis
-// vertex), the identity's when addIdentity, and the gradient of the handle's weight.
-function basisAt(ctx: BasisContext, out: Float32Array, b: number, px: number, py: number, pz: number, nx: number, ny: number, nz: number): void {
-  const { lattice, sc, nodes, wr, dr, ws, ds, wt, dt } = ctx;
+// Every vertex's basis from scratch (basisAt's steps, written in the loop).
+function basisDirect(ctx: BasisContext, srcPositions: Float32Array, srcNormals: Float32Array, out: Float32Array): void {
+  const { lattice, sc, nodes, addIdentity, wr, dr, ws, ds, wt, dt } = ctx;
   const { l, m, n, radius, height } = lattice;
-  const c = lattice.baseCenter;
-  let dx = px - c[0], dy = py - c[1];
-  let rho = Math.sqrt(dx * dx + dy * dy);
-  let s = insideRadial(rho / radius);
-  const t = insideHeight((pz - c[2]) / height);
-  if (s !== s || t !== t) {
-    writeIdentityNormalBasis(out, b, nx, ny, nz);
-    return;
-  }
-  let r: number;
-  const nudge = AXIS_NUDGE * radius;
-  if (rho < nudge) {
-    dx = nudge * Math.cos(Math.PI / l);
-    dy = nudge * Math.sin(Math.PI / l);
-    rho = nudge;
-    r = 0.5 / l;
-    s = AXIS_NUDGE;
-  } else {
-    r = angleParameter(dx, dy);
-  }
   const res = sc.partials;
-  foldedPartials(lattice, sc, r, s, t);
-  if (ctx.addIdentity) addIdentityPartials(res, 3, dx, dy, rho, radius, height);
-  fillBernsteinWeightsAndDerivatives(wr, dr, l, r);
-  fillBernsteinWeightsAndDerivatives(ws, ds, m, s);
-  fillBernsteinWeightsAndDerivatives(wt, dt, n, t);
-  let gs = 0, gr = 0, gt = 0;
-  for (let q = 0; q < nodes.length; q += 3) {
-    const i = nodes[q]!, j = nodes[q + 1]!, k = nodes[q + 2]!;
-    gs += wr[i]! * ds[j]! * wt[k]!;
-    gr += dr[i]! * ws[j]! * wt[k]!;
-    gt += wr[i]! * ws[j]! * dt[k]!;
+  const c = lattice.baseCenter, cx = c[0], cy = c[1], cz = c[2];
+  const sigmaR = height > 0 ? radius : -radius, sigma2Pi = height > 0 ? TWO_PI : -TWO_PI, absH = Math.abs(height);
+  const nudge = AXIS_NUDGE * radius, nudgeX = nudge * Math.cos(Math.PI / l), nudgeY = nudge * Math.sin(Math.PI / l);
+  for (let v = 0, b = 0; v < srcPositions.length; v += 3, b += NORMAL_BASIS_STRIDE) {
+    const nx = srcNormals[v]!, ny = srcNormals[v + 1]!, nz = srcNormals[v + 2]!;
+    let dx = srcPositions[v]! - cx, dy = srcPositions[v + 1]! - cy;
+    let rho = Math.sqrt(dx * dx + dy * dy);
+    let s = insideRadial(rho / radius);
+    const t = insideHeight((srcPositions[v + 2]! - cz) / height);
+    if (s !== s || t !== t) {
+      writeIdentityNormalBasis(out, b, nx, ny, nz);
+      continue;
+    }
+    let r: number;
+    if (rho < nudge) {
+      dx = nudgeX;
+      dy = nudgeY;
+      rho = nudge;
+      r = 0.5 / l;
+      s = AXIS_NUDGE;
+    } else {
+      r = angleParameter(dx, dy);
+    }
+    foldedPartials(lattice, sc, r, s, t);
+    if (addIdentity) addIdentityPartials(res, 3, dx, dy, rho, radius, height);
+    fillBernsteinWeightsAndDerivatives(wr, dr, l, r);
+    fillBernsteinWeightsAndDerivatives(ws, ds, m, s);
+    fillBernsteinWeightsAndDerivatives(wt, dt, n, t);
+    let gs = 0, gr = 0, gt = 0;
+    for (let q = 0; q < nodes.length; q += 3) {
+      const i = nodes[q]!, j = nodes[q + 1]!, k = nodes[q + 2]!;
+      gs += wr[i]! * ds[j]! * wt[k]!;
+      gr += dr[i]! * ws[j]! * wt[k]!;
+      gt += wr[i]! * ws[j]! * dt[k]!;
+    }
+    writeNormalBasis(out, b, res, sigmaR * (dx * nx + dy * ny), sigma2Pi * rho * (dx * ny - dy * nx), rho * absH * nz, gs, gr, gt);
   }
-  const sigmaR = height > 0 ? radius : -radius, sigma2Pi = height > 0 ? TWO_PI : -TWO_PI;
-  writeNormalBasis(out, b, res, sigmaR * (dx * nx + dy * ny), sigma2Pi * rho * (dx * ny - dy * nx), rho * Math.abs(height) * nz, gs, gr, gt);
 }
 
 // The workspace's tables for this mesh and cylinder: per vertex r, s, t as handleWeights takes
 // them, dx, dy, ρ, and the unfolded weight rows with their derivatives.
-function effdTables(lattice: CylindricalLattice, src: Float32Array, sc: EffdScratch, ws: EffdWorkspace): VertexTables {
+function effdTables(lattice: CylindricalLattice, src: Float32Array, ws: EffdWorkspace): VertexTables {
   const { l, m, n, radius, height, baseCenter: c } = lattice;
-  const key = [c[0], c[1], c[2], radius, height];
+  const key = effdTableKey(lattice);
   if (tablesMatch(ws.tables, 'effd', src, key, l, m, n)) return ws.tables;
   ws.tables = null;
   const t = newTables('effd', src, key, l, m, n);
   const { inside, params, w, stride } = t;
   const G = t.geometry!;
-  const { wr, ws: wS, wt, dr, ds, dt } = sc;
   const oS = 2 * (l + 1), oT = oS + 2 * (m + 1), nudge = AXIS_NUDGE * radius;
   for (let v = 0, b = 0; v < t.count; v++, b += stride) {
     const dx = src[3 * v]! - c[0], dy = src[3 * v + 1]! - c[1];
@@ -236,15 +235,9 @@ function effdTables(lattice: CylindricalLattice, src: Float32Array, sc: EffdScra
     G[3 * v] = dx;
     G[3 * v + 1] = dy;
     G[3 * v + 2] = rho;
-    fillBernsteinWeightsAndDerivatives(wr, dr, l, r);
-    fillBernsteinWeightsAndDerivatives(wS, ds, m, s);
-    fillBernsteinWeightsAndDerivatives(wt, dt, n, u);
-    w.set(wr, b);
-    w.set(dr, b + l + 1);
-    w.set(wS, b + oS);
-    w.set(ds, b + oS + m + 1);
-    w.set(wt, b + oT);
-    w.set(dt, b + oT + n + 1);
+    fillBernsteinWeightsAndDerivativesAt(w, b, l, r);
+    fillBernsteinWeightsAndDerivativesAt(w, b + oS, m, s);
+    fillBernsteinWeightsAndDerivativesAt(w, b + oT, n, u);
   }
   ws.tables = t;
   return t;
@@ -281,7 +274,8 @@ function basisFromTables(ctx: BasisContext, t: VertexTables, srcP: Float32Array,
       continue;
     }
     if (where === ON_AXIS) {
-      basisAt(ctx, out, b, srcP[3 * v]!, srcP[3 * v + 1]!, srcP[3 * v + 2]!, nx, ny, nz);
+      // (a few vertices, if any: views of one vertex)
+      basisDirect(ctx, srcP.subarray(3 * v, 3 * v + 3), srcN.subarray(3 * v, 3 * v + 3), out.subarray(b, b + NORMAL_BASIS_STRIDE));
       continue;
     }
     let gs = 0, gr = 0, gt = 0;

@@ -8,7 +8,9 @@
  *
  * Scratch: per call, or the caller's workspace (./effd-workspace.ts). No module-level state.
  * Trap: a vertex on the axis (within AXIS_NUDGE·radius) takes the normal just off it, at the angle
- * π/l, where the angle, hence J, is defined.
+ * π/l, where the angle, hence J, is defined. With a workspace whose drag tables are for this mesh
+ * and cylinder, a pass also keeps the partials of the slide's sum (before the identity's) there,
+ * for the next drag start (./effd-drag.ts).
  */
 import type { CylindricalLattice } from './lattices';
 import * as bernsteinKernels from './bernstein';
@@ -17,7 +19,8 @@ import * as normalKernels from './normals';
 import { checkNormals, copyUnitNormals } from './ffd-frame';
 import { addIdentityPartials, angleParameter, AXIS_NUDGE, checkMesh, degenerate, insideHeight, insideRadial, TWO_PI } from './effd-frame';
 import { prepareNormals } from './effd-net';
-import { effdScratch, type EffdScratch, type EffdWorkspace } from './effd-workspace';
+import { effdScratch, matchingEffdTables, type EffdScratch, type EffdWorkspace } from './effd-workspace';
+import { keptPartials, partialsToKeep } from './vertex-tables';
 
 // Bound once to module constants (see ./ffd-deform.ts).
 const { fillBernsteinWeightsAndDerivatives } = bernsteinKernels;
@@ -75,7 +78,7 @@ export function foldedPartials(lattice: CylindricalLattice, sc: EffdScratch, r: 
 // σ the sign of the height; the positive factor is dropped, since N is normalised.
 function deformCylindricalNormals(
   lattice: CylindricalLattice, sc: EffdScratch, srcP: Float32Array, srcN: Float32Array, outP: Float32Array | null, outN: Float32Array,
-  addIdentity: boolean,
+  addIdentity: boolean, keep: Float64Array | null,
 ): void {
   const { l, radius, height } = lattice;
   const res = sc.partials;
@@ -105,6 +108,7 @@ function deformCylindricalNormals(
       outP[v + 1] = addIdentity ? res[1]! + y : res[1]!;
       outP[v + 2] = addIdentity ? res[2]! + z : res[2]!;
     }
+    if (keep !== null && rho >= nudge) for (let q = 0, p = 3 * v; q < 9; q++) keep[p + q] = res[3 + q]!;
     if (rho < nudge) {
       // on (or next to) the axis the angle is undefined: take the normal just off it, at the angle
       // π/l (inside the first sector, away from the seam)
@@ -150,7 +154,9 @@ export function deformNormalsCylindrical(
   }
   const sc = effdScratch(lattice, ws);
   prepareNormals(lattice, sc.net);
-  deformCylindricalNormals(lattice, sc, srcPositions, srcNormals, null, outNormals, false);
+  const kept = matchingEffdTables(lattice, srcPositions, ws);
+  deformCylindricalNormals(lattice, sc, srcPositions, srcNormals, null, outNormals, false, kept && partialsToKeep(kept));
+  if (kept) keptPartials(kept, lattice.points);
   return true;
 }
 
@@ -182,7 +188,9 @@ export function deformPositionsAndNormalsCylindrical(
   }
   const sc = effdScratch(lattice, ws);
   prepareNormals(lattice, sc.net);
-  deformCylindricalNormals(lattice, sc, srcPositions, srcNormals, outPositions, outNormals, false);
+  const kept = matchingEffdTables(lattice, srcPositions, ws);
+  deformCylindricalNormals(lattice, sc, srcPositions, srcNormals, outPositions, outNormals, false, kept && partialsToKeep(kept));
+  if (kept) keptPartials(kept, lattice.points);
   return true;
 }
 
@@ -210,7 +218,9 @@ export function deformPositionsAndNormalsCylindricalMoves(
   }
   const sc = effdScratch(moves, ws);
   prepareNormals(moves, sc.net);
-  deformCylindricalNormals(moves, sc, srcPositions, srcNormals, outPositions, outNormals, true);
+  const kept = matchingEffdTables(moves, srcPositions, ws);
+  deformCylindricalNormals(moves, sc, srcPositions, srcNormals, outPositions, outNormals, true, kept && partialsToKeep(kept));
+  if (kept) keptPartials(kept, moves.points);
   return true;
 }
 

@@ -15,7 +15,7 @@ import type { CylindricalLattice } from './lattices';
 import { binomialRow } from './bernstein';
 import { checkCylinder } from './effd-frame';
 import { newFoldedNet, type FoldedNet } from './effd-net';
-import type { VertexTables } from './vertex-tables';
+import { tablesMatch, type VertexTables } from './vertex-tables';
 
 /** The scratch of one vertex and one mesh pass, sized for one lattice's degrees. */
 export type EffdScratch = {
@@ -68,4 +68,16 @@ export function effdScratch(lattice: CylindricalLattice, ws?: EffdWorkspace): Ef
   };
   if (ws) ws.scratch = sc;
   return sc;
+}
+
+/** The cylinder the drag tables are for: base centre, radius, height. */
+export function effdTableKey(lattice: CylindricalLattice): number[] {
+  const c = lattice.baseCenter;
+  return [c[0], c[1], c[2], lattice.radius, lattice.height];
+}
+
+/** The workspace's drag tables when they are for this mesh and this lattice's cylinder and degrees. */
+export function matchingEffdTables(lattice: CylindricalLattice, src: Float32Array, ws?: EffdWorkspace): VertexTables | null {
+  const t = ws?.tables ?? null;
+  return tablesMatch(t, 'effd', src, effdTableKey(lattice), lattice.l, lattice.m, lattice.n) ? t : null;
 }

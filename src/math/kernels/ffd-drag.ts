@@ -21,11 +21,11 @@ import * as bernsteinKernels from './bernstein';
 import * as contractKernels from './contract';
 import * as normalKernels from './normals';
 import { binomial, boxVolumeInverse, checkNormals, controlPointOffset, fillDual, insideParameter } from './ffd-frame';
-import { ffdScratch, type FfdScratch, type FfdWorkspace } from './ffd-workspace';
+import { ffdScratch, ffdTableKey, type FfdScratch, type FfdWorkspace } from './ffd-workspace';
 import { newTables, refreshPartials, tablesMatch, type VertexTables } from './vertex-tables';
 
 // Bound once to module constants (see ./ffd-deform.ts).
-const { fillBernsteinWeightsAndDerivatives } = bernsteinKernels;
+const { fillBernsteinWeightsAndDerivatives, fillBernsteinWeightsAndDerivativesAt } = bernsteinKernels;
 const { contractWithPartials, contractWithPartialsCubicPower, cubicPowerBasis } = contractKernels;
 const { NORMAL_BASIS_STRIDE, writeIdentityNormalBasis, writeNormalBasis, writeNormalBasisAt } = normalKernels;
 
@@ -161,13 +161,13 @@ function basisDirect(
 
 // The workspace's tables for this mesh and frame, made when they are not there.
 function ffdTables(lattice: Lattice, src: Float32Array, sc: FfdScratch, ws: FfdWorkspace): VertexTables {
-  const { l, m, n, origin: o, R, S, T } = lattice;
-  const key = [o[0], o[1], o[2], R[0], R[1], R[2], S[0], S[1], S[2], T[0], T[1], T[2]];
+  const { l, m, n, origin: o } = lattice;
+  const key = ffdTableKey(lattice);
   if (tablesMatch(ws.tables, 'ffd', src, key, l, m, n)) return ws.tables;
   ws.tables = null; // the old tables can be collected while the new ones are made
   const t = newTables('ffd', src, key, l, m, n);
   const { inside, params, w, stride } = t;
-  const { wr, ws: wS, wt, dwr, dws, dwt, dual: d } = sc;
+  const d = sc.dual;
   const d0 = d[0]!, d1 = d[1]!, d2 = d[2]!, d3 = d[3]!, d4 = d[4]!, d5 = d[5]!, d6 = d[6]!, d7 = d[7]!, d8 = d[8]!;
   const oS = 2 * (l + 1), oT = oS + 2 * (m + 1);
   for (let v = 0, b = 0; v < t.count; v++, b += stride) {
@@ -180,15 +180,9 @@ function ffdTables(lattice: Lattice, src: Float32Array, sc: FfdScratch, ws: FfdW
     params[3 * v] = r;
     params[3 * v + 1] = s;
     params[3 * v + 2] = u;
-    fillBernsteinWeightsAndDerivatives(wr, dwr, l, r);
-    fillBernsteinWeightsAndDerivatives(wS, dws, m, s);
-    fillBernsteinWeightsAndDerivatives(wt, dwt, n, u);
-    w.set(wr, b);
-    w.set(dwr, b + l + 1);
-    w.set(wS, b + oS);
-    w.set(dws, b + oS + m + 1);
-    w.set(wt, b + oT);
-    w.set(dwt, b + oT + n + 1);
+    fillBernsteinWeightsAndDerivativesAt(w, b, l, r);
+    fillBernsteinWeightsAndDerivativesAt(w, b + oS, m, s);
+    fillBernsteinWeightsAndDerivativesAt(w, b + oT, n, u);
   }
   ws.tables = t;
   return t;

@@ -7,13 +7,17 @@
  *
  * Scratch: see ./ffd-workspace.ts (per call, or the caller's workspace). No module-level state.
  * Trap: outNormals may be srcNormals and outPositions srcPositions (each vertex is read whole first).
+ * With a workspace whose drag tables are for this mesh and frame (made by a drag start), the pass
+ * also keeps the partials it computes there (9 numbers a vertex), so that the next drag start
+ * (after a preset, a typed P, …) needs no contraction of its own.
  */
 import type { Lattice } from './lattices';
 import * as bernsteinKernels from './bernstein';
 import * as contractKernels from './contract';
 import * as normalKernels from './normals';
 import { affineGrid, boxVolumeInverse, checkMesh, checkNormals, copyUnitNormals, fillDual, insideParameter, isRestState } from './ffd-frame';
-import { ffdScratch, type FfdScratch, type FfdWorkspace } from './ffd-workspace';
+import { ffdScratch, matchingFfdTables, type FfdScratch, type FfdWorkspace } from './ffd-workspace';
+import { keptPartials, partialsToKeep } from './vertex-tables';
 
 // Bound once to module constants (see ./ffd-deform.ts).
 const { fillBernsteinWeightsAndDerivatives } = bernsteinKernels;
@@ -25,6 +29,7 @@ const { writeCofactorNormal, writeUnit } = normalKernels;
 // D̃ n = det(D)·(R·n, S·n, T·n), D⁻¹ being [R S T].
 function deformMeshNormals(
   lattice: Lattice, sc: FfdScratch, srcP: Float32Array, srcN: Float32Array, outP: Float32Array | null, outN: Float32Array,
+  keep: Float64Array | null,
 ): void {
   const { l, m, n, points: P, R, S, T } = lattice;
   const o = lattice.origin, ox = o[0], oy = o[1], oz = o[2];
@@ -66,6 +71,7 @@ function deformMeshNormals(
       outP[v + 1] = res[1]!;
       outP[v + 2] = res[2]!;
     }
+    if (keep !== null) for (let c = 0, p = 3 * v; c < 9; c++) keep[p + c] = res[3 + c]!;
     writeCofactorNormal(outN, v, res, Rx * nx + Ry * ny + Rz * nz, Sx * nx + Sy * ny + Sz * nz, Tx * nx + Ty * ny + Tz * nz);
   }
 }
@@ -100,7 +106,9 @@ export function deformNormals(
     copyUnitNormals(srcPositions, srcNormals, outNormals);
     return true;
   }
-  deformMeshNormals(lattice, sc, srcPositions, srcNormals, null, outNormals);
+  const kept = matchingFfdTables(lattice, srcPositions, ws);
+  deformMeshNormals(lattice, sc, srcPositions, srcNormals, null, outNormals, kept && partialsToKeep(kept));
+  if (kept) keptPartials(kept, lattice.points);
   return true;
 }
 
@@ -133,7 +141,9 @@ export function deformPositionsAndNormals(
     copyUnitNormals(srcPositions, srcNormals, outNormals);
     return fillDual(lattice, sc.dual);
   }
-  deformMeshNormals(lattice, sc, srcPositions, srcNormals, outPositions, outNormals);
+  const kept = matchingFfdTables(lattice, srcPositions, ws);
+  deformMeshNormals(lattice, sc, srcPositions, srcNormals, outPositions, outNormals, kept && partialsToKeep(kept));
+  if (kept) keptPartials(kept, lattice.points);
   return true;
 }
 

@@ -18,7 +18,7 @@
  */
 import type { Lattice } from './lattices';
 import { checkLattice } from './ffd-frame';
-import type { VertexTables } from './vertex-tables';
+import { tablesMatch, type VertexTables } from './vertex-tables';
 
 /** The scratch of one vertex and of one mesh pass, sized for one lattice's degrees. */
 export type FfdScratch = {
@@ -76,4 +76,16 @@ export function ffdScratch(lattice: Lattice, ws?: FfdWorkspace): FfdScratch {
   };
   if (ws) ws.scratch = sc;
   return sc;
+}
+
+/** The frame the drag tables of a box lattice are for: origin, R, S, T. */
+export function ffdTableKey(lattice: Lattice): number[] {
+  const { origin: o, R, S, T } = lattice;
+  return [o[0], o[1], o[2], R[0], R[1], R[2], S[0], S[1], S[2], T[0], T[1], T[2]];
+}
+
+/** The workspace's drag tables when they are for this mesh and this lattice's frame and degrees. */
+export function matchingFfdTables(lattice: Lattice, src: Float32Array, ws?: FfdWorkspace): VertexTables | null {
+  const t = ws?.tables ?? null;
+  return tablesMatch(t, 'ffd', src, ffdTableKey(lattice), lattice.l, lattice.m, lattice.n) ? t : null;
 }

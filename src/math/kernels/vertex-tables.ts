@@ -129,3 +129,19 @@ export function refreshPartials(t: VertexTables, points: Float64Array, order: 'r
   if (moved.length > 0) updatePartials(t, points, moved, order);
   return true;
 }
+
+/**
+ * For a full normals pass that keeps the partials it computes (when the workspace's tables are
+ * for its mesh): the array to write them into, 9 a vertex at 9v, in the kernel's order.
+ */
+export function partialsToKeep(t: VertexTables): Float64Array {
+  t.partials ??= new Float64Array(t.count * 9);
+  t.points = null; // not valid until keptPartials
+  return t.partials;
+}
+
+/** The pass that wrote partialsToKeep(t) is over: they are now the partials of `points`. */
+export function keptPartials(t: VertexTables, points: Float64Array): void {
+  t.points = Float64Array.from(points);
+  t.updates = 0;
+}
