@@ -10,12 +10,13 @@
  */
 import type { CylindricalLattice } from './lattices';
 import * as bernsteinKernels from './bernstein';
-import { angleParameter, checkMesh, degenerate, insideHeight, insideRadial } from './effd-frame';
+import * as effdFrame from './effd-frame';
 import { foldNet } from './effd-net';
 import { effdScratch, type EffdScratch, type EffdWorkspace } from './effd-workspace';
 
 // Bound once to module constants (see ./ffd-deform.ts).
 const { fillBernsteinByPowers, fillBernsteinWeights } = bernsteinKernels;
+const { angleParameter, checkMesh, degenerate, insideHeight, insideRadial } = effdFrame;
 
 /**
  * Deforms a whole mesh by EFFD (`deformPointCylindrical` per vertex, in Float32), nothing allocated

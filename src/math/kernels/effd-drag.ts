@@ -19,15 +19,17 @@ import type { CylindricalLattice } from './lattices';
 import * as bernsteinKernels from './bernstein';
 import * as normalKernels from './normals';
 import { checkNormals } from './ffd-frame';
-import { addIdentityPartials, angleParameter, AXIS_NUDGE, checkHandle, checkMesh, degenerate, handleNodes, insideHeight, insideRadial, TWO_PI } from './effd-frame';
+import * as effdFrame from './effd-frame';
 import { prepareNormals } from './effd-net';
-import { foldedPartials } from './effd-normals';
+import * as effdNormals from './effd-normals';
 import { effdScratch, effdTableKey, type EffdScratch, type EffdWorkspace } from './effd-workspace';
 import { newTables, refreshPartials, tablesMatch, type VertexTables } from './vertex-tables';
 
 // Bound once to module constants (see ./ffd-deform.ts).
 const { fillBernsteinWeights, fillBernsteinWeightsAndDerivatives, fillBernsteinWeightsAndDerivativesAt } = bernsteinKernels;
-const { NORMAL_BASIS_STRIDE, writeIdentityNormalBasis, writeNormalBasis, writeNormalBasisAt } = normalKernels;
+const { NORMAL_BASIS_STRIDE, writeIdentityNormalBasis, writeNormalBasisAt } = normalKernels;
+const { addIdentityPartials, angleParameter, AXIS_NUDGE, checkHandle, checkMesh, degenerate, handleNodes, insideHeight, insideRadial, TWO_PI } = effdFrame;
+const { foldedPartials } = effdNormals;
 
 /** inside[v] of the tables: outside the cylinder, inside, inside on the axis (basis from scratch). */
 const OUTSIDE = 0, INSIDE = 1, ON_AXIS = 2;
@@ -206,7 +208,7 @@ function basisDirect(ctx: BasisContext, srcPositions: Float32Array, srcNormals: 
       gr += dr[i]! * ws[j]! * wt[k]!;
       gt += wr[i]! * ws[j]! * dt[k]!;
     }
-    writeNormalBasis(out, b, res, sigmaR * (dx * nx + dy * ny), sigma2Pi * rho * (dx * ny - dy * nx), rho * absH * nz, gs, gr, gt);
+    writeNormalBasisAt(out, b, res, 3, sigmaR * (dx * nx + dy * ny), sigma2Pi * rho * (dx * ny - dy * nx), rho * absH * nz, gs, gr, gt);
   }
 }
 
@@ -216,8 +218,8 @@ function effdTables(lattice: CylindricalLattice, src: Float32Array, ws: EffdWork
   const { l, m, n, radius, height, baseCenter: c } = lattice;
   const key = effdTableKey(lattice);
   if (tablesMatch(ws.tables, 'effd', src, key, l, m, n)) return ws.tables;
-  ws.tables = null;
-  const t = newTables('effd', src, key, l, m, n);
+  const t = newTables('effd', src, key, l, m, n, ws.tables);
+  ws.tables = null; // until they are filled
   const { inside, params, w, stride } = t;
   const G = t.geometry!;
   const oS = 2 * (l + 1), oT = oS + 2 * (m + 1), nudge = AXIS_NUDGE * radius;
@@ -254,7 +256,7 @@ function freshPartials(lattice: CylindricalLattice, sc: EffdScratch, t: VertexTa
     for (let q = 0; q < 9; q++) M[p + q] = res[3 + q]!;
   }
   t.partials = M;
-  t.points = Float64Array.from(lattice.points);
+  t.points = lattice.points.slice();
   t.updates = 0;
 }
 
@@ -291,7 +293,7 @@ function basisFromTables(ctx: BasisContext, t: VertexTables, srcP: Float32Array,
     if (addIdentity) {
       for (let e = 0; e < 9; e++) res[3 + e] = M[p + e]!;
       addIdentityPartials(res, 3, dx, dy, rho, radius, height);
-      writeNormalBasis(out, b, res, m0, mr, mt, gs, gr, gt);
+      writeNormalBasisAt(out, b, res, 3, m0, mr, mt, gs, gr, gt);
     } else {
       writeNormalBasisAt(out, b, M, p, m0, mr, mt, gs, gr, gt);
     }

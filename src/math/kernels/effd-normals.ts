@@ -16,8 +16,8 @@ import type { CylindricalLattice } from './lattices';
 import * as bernsteinKernels from './bernstein';
 import * as contractKernels from './contract';
 import * as normalKernels from './normals';
-import { checkNormals, copyUnitNormals } from './ffd-frame';
-import { addIdentityPartials, angleParameter, AXIS_NUDGE, checkMesh, degenerate, insideHeight, insideRadial, TWO_PI } from './effd-frame';
+import * as frameKernels from './ffd-frame';
+import * as effdFrame from './effd-frame';
 import { prepareNormals } from './effd-net';
 import { effdScratch, matchingEffdTables, type EffdScratch, type EffdWorkspace } from './effd-workspace';
 import { keptPartials, partialsToKeep } from './vertex-tables';
@@ -26,6 +26,8 @@ import { keptPartials, partialsToKeep } from './vertex-tables';
 const { fillBernsteinWeightsAndDerivatives } = bernsteinKernels;
 const { contractWithPartials, contractWithPartialsCubicPower } = contractKernels;
 const { writeCofactorNormal, writeUnit } = normalKernels;
+const { checkNormals, copyUnitNormals } = frameKernels;
+const { addIdentityPartials, angleParameter, AXIS_NUDGE, checkMesh, degenerate, insideHeight, insideRadial, TWO_PI } = effdFrame;
 
 // The folded sum and its partials at (r, s, t) into sc.partials, in the order (s, r, t):
 // res[3..5] = ∂/∂s, res[6..8] = ∂/∂r, res[9..11] = ∂/∂t (the folded net has j slowest).

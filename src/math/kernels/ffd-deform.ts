@@ -11,7 +11,7 @@
 import type { Lattice } from './lattices';
 import * as bernsteinKernels from './bernstein';
 import * as contractKernels from './contract';
-import { affineGrid, checkMesh, fillDual, insideParameter, isRestState } from './ffd-frame';
+import * as frameKernels from './ffd-frame';
 import { ffdScratch, type FfdScratch, type FfdWorkspace } from './ffd-workspace';
 
 // Bound once to module constants: an unbundled module loader (Vitest's, where the benchmarks run)
@@ -19,6 +19,7 @@ import { ffdScratch, type FfdScratch, type FfdWorkspace } from './ffd-workspace'
 // much as a kernel's arithmetic in a loop over 100k vertices (docs/benchmarks.md, 2026-12-16).
 const { fillBernsteinWeights } = bernsteinKernels;
 const { contractInto } = contractKernels;
+const { affineGrid, checkMesh, fillDual, insideParameter, isRestState } = frameKernels;
 
 // The mesh kernel for any degree: the same sum as deformPoint, contracted as the slide nests it
 // (over k, then j, then i; k is contiguous in P), so a vertex costs (l+1)(m+1)(n+1) + (l+1)(m+1) + (l+1)

@@ -20,14 +20,15 @@ import type { Lattice } from './lattices';
 import * as bernsteinKernels from './bernstein';
 import * as contractKernels from './contract';
 import * as normalKernels from './normals';
-import { binomial, boxVolumeInverse, checkNormals, controlPointOffset, fillDual, insideParameter } from './ffd-frame';
+import * as frameKernels from './ffd-frame';
 import { ffdScratch, ffdTableKey, type FfdScratch, type FfdWorkspace } from './ffd-workspace';
 import { newTables, refreshPartials, tablesMatch, type VertexTables } from './vertex-tables';
 
 // Bound once to module constants (see ./ffd-deform.ts).
 const { fillBernsteinWeightsAndDerivatives, fillBernsteinWeightsAndDerivativesAt } = bernsteinKernels;
 const { contractWithPartials, contractWithPartialsCubicPower, cubicPowerBasis } = contractKernels;
-const { NORMAL_BASIS_STRIDE, writeIdentityNormalBasis, writeNormalBasis, writeNormalBasisAt } = normalKernels;
+const { NORMAL_BASIS_STRIDE, writeIdentityNormalBasis, writeNormalBasisAt } = normalKernels;
+const { binomial, boxVolumeInverse, checkNormals, controlPointOffset, fillDual, insideParameter } = frameKernels;
 
 /**
  * The weight of one control point in every vertex, for dragging it (slide "Calcul de déformation":
@@ -151,8 +152,7 @@ function basisDirect(
     fillBernsteinWeightsAndDerivatives(wt, dwt, n, t);
     if (cubic) contractWithPartialsCubicPower(res, C, wr, dwr, 0, l + 1, ws, dws, m + 1, t);
     else contractWithPartials(res, P, wr, dwr, 0, l + 1, ws, dws, m + 1, wt, dwt, n + 1);
-    writeNormalBasis(
-      out, b, res,
+    writeNormalBasisAt(out, b, res, 3,
       Rx * nx + Ry * ny + Rz * nz, Sx * nx + Sy * ny + Sz * nz, Tx * nx + Ty * ny + Tz * nz,
       dwr[i]! * ws[j]! * wt[k]!, wr[i]! * dws[j]! * wt[k]!, wr[i]! * ws[j]! * dwt[k]!,
     );
@@ -164,8 +164,8 @@ function ffdTables(lattice: Lattice, src: Float32Array, sc: FfdScratch, ws: FfdW
   const { l, m, n, origin: o } = lattice;
   const key = ffdTableKey(lattice);
   if (tablesMatch(ws.tables, 'ffd', src, key, l, m, n)) return ws.tables;
-  ws.tables = null; // the old tables can be collected while the new ones are made
-  const t = newTables('ffd', src, key, l, m, n);
+  const t = newTables('ffd', src, key, l, m, n, ws.tables);
+  ws.tables = null; // until they are filled
   const { inside, params, w, stride } = t;
   const d = sc.dual;
   const d0 = d[0]!, d1 = d[1]!, d2 = d[2]!, d3 = d[3]!, d4 = d[4]!, d5 = d[5]!, d6 = d[6]!, d7 = d[7]!, d8 = d[8]!;
@@ -211,7 +211,7 @@ function freshPartials(lattice: Lattice, sc: FfdScratch, t: VertexTables): void 
     for (let c = 0; c < 9; c++) M[p + c] = res[3 + c]!;
   }
   t.partials = M;
-  t.points = Float64Array.from(P);
+  t.points = P.slice();
   t.updates = 0;
 }
 

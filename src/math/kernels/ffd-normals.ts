@@ -15,7 +15,7 @@ import type { Lattice } from './lattices';
 import * as bernsteinKernels from './bernstein';
 import * as contractKernels from './contract';
 import * as normalKernels from './normals';
-import { affineGrid, boxVolumeInverse, checkMesh, checkNormals, copyUnitNormals, fillDual, insideParameter, isRestState } from './ffd-frame';
+import * as frameKernels from './ffd-frame';
 import { ffdScratch, matchingFfdTables, type FfdScratch, type FfdWorkspace } from './ffd-workspace';
 import { keptPartials, partialsToKeep } from './vertex-tables';
 
@@ -23,6 +23,7 @@ import { keptPartials, partialsToKeep } from './vertex-tables';
 const { fillBernsteinWeightsAndDerivatives } = bernsteinKernels;
 const { contractWithPartials, contractWithPartialsCubicPower, cubicPowerBasis } = contractKernels;
 const { writeCofactorNormal, writeUnit } = normalKernels;
+const { affineGrid, boxVolumeInverse, checkMesh, checkNormals, copyUnitNormals, fillDual, insideParameter, isRestState } = frameKernels;
 
 // The mesh kernel for normals (and, when outP is given, positions): per vertex the sum and its
 // partials in one contraction (contractWithPartials), then N = M̃·(D̃ n) (writeCofactorNormal), with

@@ -49,16 +49,10 @@ export const NORMAL_BASIS_STRIDE = 6;
 /**
  * Writes one vertex's normal basis at out[o..o+5]: N₀ and U such that the normal after a move Δ
  * of the dragged point is N₀ + U∧Δ (see controlPointNormalBasis), from the partials a, b, c of the
- * sum (res[3..11]), m = D̃ n and the gradient g of the dragged point's weight in the same parameters:
+ * sum at M[p..p+8] (p = 3 for res[3..11] of the contractions, 9v for the drag tables), m = D̃ n and
+ * the gradient g of the dragged point's weight in the same parameters:
  * N₀ = m₀ b∧c + m₁ c∧a + m₂ a∧b,  U = m₀ (g₂b − g₁c) + m₁ (g₀c − g₂a) + m₂ (g₁a − g₀b).
  */
-export function writeNormalBasis(
-  out: Float32Array, o: number, res: Float64Array, m0: number, m1: number, m2: number, g0: number, g1: number, g2: number,
-): void {
-  writeNormalBasisAt(out, o, res, 3, m0, m1, m2, g0, g1, g2);
-}
-
-/** writeNormalBasis with the partials a, b, c read at M[p..p+8] (the drag tables' layout). */
 export function writeNormalBasisAt(
   out: Float32Array, o: number, M: Float64Array, p: number, m0: number, m1: number, m2: number, g0: number, g1: number, g2: number,
 ): void {

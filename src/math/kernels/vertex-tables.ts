@@ -59,14 +59,24 @@ export function tablesMatch(
 }
 
 /** Empty tables for these positions, frame and degrees (the caller fills inside, params, w, geometry). */
-export function newTables(kind: 'ffd' | 'effd', src: Float32Array, key: ArrayLike<number>, l: number, m: number, n: number): VertexTables {
+export function newTables(
+  kind: 'ffd' | 'effd', src: Float32Array, key: ArrayLike<number>, l: number, m: number, n: number, old: VertexTables | null = null,
+): VertexTables {
   const count = src.length / 3;
   const stride = 2 * (l + m + n + 3);
+  // the old tables' memory when it fits (a new frame, the mesh changed in place): no 20-30 MB to allocate again
+  const reuse = old !== null && old.kind === kind && old.count === count && old.stride === stride;
+  if (reuse) {
+    old.src.set(src);
+    old.inside.fill(0);
+  }
   return {
-    kind, count, src: Float32Array.from(src), key: Float64Array.from(key), l, m, n, stride,
-    inside: new Uint8Array(count), params: new Float64Array(count * 3), w: new Float64Array(count * stride),
-    geometry: kind === 'effd' ? new Float64Array(count * 3) : null,
-    partials: null, points: null, updates: 0,
+    kind, count, src: reuse ? old.src : src.slice(), key: Float64Array.from(key), l, m, n, stride,
+    inside: reuse ? old.inside : new Uint8Array(count),
+    params: reuse ? old.params : new Float64Array(count * 3),
+    w: reuse ? old.w : new Float64Array(count * stride),
+    geometry: reuse ? old.geometry : kind === 'effd' ? new Float64Array(count * 3) : null,
+    partials: reuse ? old.partials : null, points: null, updates: 0,
   };
 }
 
@@ -114,7 +124,7 @@ export function updatePartials(t: VertexTables, points: Float64Array, moved: num
       M[p + 8]! += gt * dz;
     }
   }
-  t.points = Float64Array.from(points);
+  t.points = points.slice();
   t.updates++;
 }
 
@@ -142,6 +152,6 @@ export function partialsToKeep(t: VertexTables): Float64Array {
 
 /** The pass that wrote partialsToKeep(t) is over: they are now the partials of `points`. */
 export function keptPartials(t: VertexTables, points: Float64Array): void {
-  t.points = Float64Array.from(points);
+  t.points = points.slice();
   t.updates = 0;
 }
