@@ -197,7 +197,14 @@ function basisDirect(ctx: BasisContext, srcPositions: Float32Array, srcNormals: 
       r = angleParameter(dx, dy);
     }
     foldedPartials(lattice, sc, r, s, t);
-    if (addIdentity) addIdentityPartials(res, 3, dx, dy, rho, radius, height);
+    if (addIdentity) {
+      // addIdentityPartials(res, 3, …) written out: this loop runs per vertex
+      res[3]! += (radius * dx) / rho;
+      res[4]! += (radius * dy) / rho;
+      res[6]! += -TWO_PI * dy;
+      res[7]! += TWO_PI * dx;
+      res[11]! += height;
+    }
     fillBernsteinWeightsAndDerivatives(wr, dr, l, r);
     fillBernsteinWeightsAndDerivatives(ws, ds, m, s);
     fillBernsteinWeightsAndDerivatives(wt, dt, n, t);
