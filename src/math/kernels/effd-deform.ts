@@ -16,7 +16,7 @@ import { effdScratch, type EffdScratch, type EffdWorkspace } from './effd-worksp
 
 // Bound once to module constants (see ./ffd-deform.ts).
 const { fillBernsteinByPowers, fillBernsteinWeights } = bernsteinKernels;
-const { angleParameter, checkMesh, degenerate, insideHeight, insideRadial } = effdFrame;
+const { checkMesh, degenerate, insideHeight, insideRadial, TWO_PI } = effdFrame;
 
 /**
  * Deforms a whole mesh by EFFD (`deformPointCylindrical` per vertex, in Float32), nothing allocated
@@ -63,7 +63,10 @@ function deformCylindrical(lattice: CylindricalLattice, sc: EffdScratch, src: Fl
       out[v + 2] = z;
       continue;
     }
-    const r = angleParameter(dx, dy);
+    let angle = Math.atan2(dy, dx); // angleParameter(dx, dy), written out in the per-vertex loop
+    if (angle < 0) angle += TWO_PI;
+    let r = angle / TWO_PI;
+    if (!(r < 1)) r = 0;
     fillBernsteinWeights(wr, l, r);
     if (fold) wr[0]! += wr[l]!;
     fillBernsteinWeights(ws, m, s);
@@ -133,7 +136,10 @@ function deformCylindricalCubicT(lattice: CylindricalLattice, sc: EffdScratch, s
       out[v + 2] = z;
       continue;
     }
-    const r = angleParameter(dx, dy);
+    let angle = Math.atan2(dy, dx); // angleParameter(dx, dy), written out in the per-vertex loop
+    if (angle < 0) angle += TWO_PI;
+    let r = angle / TWO_PI;
+    if (!(r < 1)) r = 0;
     fillBernsteinByPowers(wr, binomials, l, r);
     if (fold) wr[0]! += wr[l]!;
     fillBernsteinWeights(ws, m, s);

@@ -27,7 +27,7 @@ const { fillBernsteinWeightsAndDerivatives } = bernsteinKernels;
 const { contractWithPartials, contractWithPartialsCubicPower } = contractKernels;
 const { writeCofactorNormal, writeUnit } = normalKernels;
 const { checkNormals, copyUnitNormals } = frameKernels;
-const { addIdentityPartials, angleParameter, AXIS_NUDGE, checkMesh, degenerate, insideHeight, insideRadial, TWO_PI } = effdFrame;
+const { addIdentityPartials, AXIS_NUDGE, checkMesh, degenerate, insideHeight, insideRadial, TWO_PI } = effdFrame;
 
 // The folded sum and its partials at (r, s, t) into sc.partials, in the order (s, r, t):
 // res[3..5] = ∂/∂s, res[6..8] = ∂/∂r, res[9..11] = ∂/∂t (the folded net has j slowest).
@@ -103,7 +103,10 @@ function deformCylindricalNormals(
       writeUnit(outN, v, nx, ny, nz);
       continue;
     }
-    const r = angleParameter(dx, dy);
+    let angle = Math.atan2(dy, dx); // angleParameter(dx, dy), written out in the per-vertex loop
+    if (angle < 0) angle += TWO_PI;
+    let r = angle / TWO_PI;
+    if (!(r < 1)) r = 0;
     foldedPartials(lattice, sc, r, s, t);
     if (outP !== null) {
       outP[v] = addIdentity ? res[0]! + x : res[0]!;
