@@ -19,7 +19,7 @@ import { ffdScratch, type FfdScratch, type FfdWorkspace } from './ffd-workspace'
 // much as a kernel's arithmetic in a loop over 100k vertices (docs/benchmarks.md, 2026-12-16).
 const { fillBernsteinWeights } = bernsteinKernels;
 const { contractInto } = contractKernels;
-const { affineGrid, checkLattice, checkMesh, fillDual, insideParameter, isRestState } = frameKernels;
+const { affineGrid, checkLattice, checkMesh, coplanarAxes, fillDual, insideParameter, isRestLattice } = frameKernels;
 
 // The mesh kernel for any degree: the same sum as deformPoint, contracted as the slide nests it
 // (over k, then j, then i; k is contiguous in P), so a vertex costs (l+1)(m+1)(n+1) + (l+1)(m+1) + (l+1)
@@ -111,24 +111,18 @@ function deformMeshCubicT(lattice: Lattice, sc: FfdScratch, src: Float32Array, o
 export function deformPositions(lattice: Lattice, src: Float32Array, out: Float32Array, ws?: FfdWorkspace): boolean {
   checkMesh(src, out);
   checkLattice(lattice);
-  // without a workspace, only the frame's two small arrays until the full kernel is needed (the
-  // rest lattice, a copy, is called on every update of an undeformed lesson)
-  const kept = ws ? ffdScratch(lattice, ws) : null;
-  const dual = kept?.dual ?? new Float64Array(9), affine = kept?.affine ?? new Float64Array(12);
-  if (!fillDual(lattice, dual)) {
+  // the two short cuts first, without any array (a lesson with an undeformed lattice calls this on every update)
+  const coplanar = coplanarAxes(lattice);
+  if (coplanar || isRestLattice(lattice)) {
     if (out !== src) out.set(src);
-    return false;
+    return !coplanar;
   }
-  if (affineGrid(lattice, affine)) {
-    if (isRestState(lattice, affine)) {
-      if (out !== src) out.set(src);
-      return true;
-    }
-    deformAffine(lattice, dual, affine, src, out);
+  const sc = ffdScratch(lattice, ws);
+  fillDual(lattice, sc.dual);
+  if (affineGrid(lattice, sc.affine)) {
+    deformAffine(lattice, sc.dual, sc.affine, src, out);
     return true;
   }
-  const sc = kept ?? ffdScratch(lattice);
-  sc.dual.set(dual);
   if (lattice.n === 3) deformMeshCubicT(lattice, sc, src, out);
   else deformMesh(lattice, sc, src, out);
   return true;

@@ -75,6 +75,48 @@ export function fillDual(lattice: Lattice, dual: Float64Array): boolean {
   return true;
 }
 
+/** Whether R, S, T are coplanar as fillDual decides it (fillDual would return false), without its array. */
+export function coplanarAxes(lattice: Lattice): boolean {
+  const { R, S, T } = lattice;
+  const dr = R[0] * (S[1] * T[2] - S[2] * T[1]) + R[1] * (S[2] * T[0] - S[0] * T[2]) + R[2] * (S[0] * T[1] - S[1] * T[0]);
+  const scale = Math.hypot(R[0], R[1], R[2]) * Math.hypot(S[0], S[1], S[2]) * Math.hypot(T[0], T[1], T[2]);
+  return !(Math.abs(dr) > COPLANAR_RATIO * scale) || !Number.isFinite(dr);
+}
+
+/**
+ * affineGrid(lattice, ·) && isRestState(lattice, ·) (the identity: deformPositions' copy) with the
+ * affine grid in locals: no array for the call that a lesson with an undeformed lattice makes on
+ * every update. The same tests, the same numbers.
+ */
+export function isRestLattice(lattice: Lattice): boolean {
+  const { l, m, n, points: P, origin: o, R, S, T } = lattice;
+  const il = l * (m + 1) * (n + 1) * 3, jm = m * (n + 1) * 3, kn = n * 3;
+  const A0 = P[0]!, A1 = P[1]!, A2 = P[2]!;
+  const a0 = P[il]! - A0, a1 = P[il + 1]! - A1, a2 = P[il + 2]! - A2;
+  const b0 = P[jm]! - A0, b1 = P[jm + 1]! - A1, b2 = P[jm + 2]! - A2;
+  const c0 = P[kn]! - A0, c1 = P[kn + 1]! - A1, c2 = P[kn + 2]! - A2;
+  let rest = 0;
+  for (let c = 0; c < 3; c++) rest = Math.max(rest, Math.abs(o[c]!), Math.abs(R[c]!), Math.abs(S[c]!), Math.abs(T[c]!));
+  const tolRest = AFFINE_RATIO * rest;
+  const far = (x: number, y: number) => !(Math.abs(x - y) <= tolRest);
+  if (far(A0, o[0]) || far(A1, o[1]) || far(A2, o[2]) || far(a0, R[0]) || far(a1, R[1]) || far(a2, R[2])) return false;
+  if (far(b0, S[0]) || far(b1, S[1]) || far(b2, S[2]) || far(c0, T[0]) || far(c1, T[1]) || far(c2, T[2])) return false;
+  const size = Math.max(Math.abs(A0), Math.abs(a0), Math.abs(b0), Math.abs(c0), Math.abs(A1), Math.abs(a1), Math.abs(b1), Math.abs(c1),
+    Math.abs(A2), Math.abs(a2), Math.abs(b2), Math.abs(c2));
+  const tol = AFFINE_RATIO * size;
+  let p = 0;
+  for (let i = 0; i <= l; i++) {
+    for (let j = 0; j <= m; j++) {
+      for (let k = 0; k <= n; k++, p += 3) {
+        if (!(Math.abs(P[p]! - (A0 + (i / l) * a0 + (j / m) * b0 + (k / n) * c0)) <= tol)) return false;
+        if (!(Math.abs(P[p + 1]! - (A1 + (i / l) * a1 + (j / m) * b1 + (k / n) * c1)) <= tol)) return false;
+        if (!(Math.abs(P[p + 2]! - (A2 + (i / l) * a2 + (j / m) * b2 + (k / n) * c2)) <= tol)) return false;
+      }
+    }
+  }
+  return true;
+}
+
 /** 1/det(D) = R·(S∧T), D the gradients of r, s, t: D̃ n = (R·n, S·n, T·n)/det(D)… times this. */
 export function boxVolumeInverse(lattice: Lattice): number {
   const { R, S, T } = lattice;

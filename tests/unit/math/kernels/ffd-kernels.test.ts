@@ -9,6 +9,7 @@ import {
   applyControlPointDeltaNormals, bernstein, controlPoint, controlPointNormalBasis, controlPointWeights, createFfdWorkspace, createLattice,
   deformJacobian, deformNormals, deformPoint, deformPositions, localCoords, deformPositionsAndNormals, setControlPoint, type FfdWorkspace, type Lattice,
 } from '../../../../src/math/ffd';
+import { affineGrid, coplanarAxes, fillDual, isRestLattice, isRestState } from '../../../../src/math/kernels/ffd-frame';
 import { MAX_UPDATES } from '../../../../src/math/kernels/vertex-tables';
 import { cross, dot, length } from '../../../../src/math/vec3';
 import type { Vec3 } from '../../../../src/math/types';
@@ -96,6 +97,20 @@ describe('kernels/ffd-deform: deformPositions', () => {
         expect(src).toEqual(a);
       }),
       { numRuns: 60 },
+    );
+  });
+
+  it('its array-free short-cut tests decide as fillDual, affineGrid and isRestState (rest, near rest, affine, moved, coplanar)', () => {
+    fc.assert(
+      fc.property(latticeArb(), fc.constantFrom(0, 1e-14, 1e-10, 0.1), fc.boolean(), fc.boolean(), (L0, amount, affine, flat) => {
+        const rest = createLattice(L0.origin, L0.R, L0.S, flat ? [L0.R[0] + L0.S[0], L0.R[1] + L0.S[1], L0.R[2] + L0.S[2]] : L0.T, L0.l, L0.m, L0.n);
+        const rnd = prng(Math.round(amount * 1e15) + 3);
+        // an affine map of the rest grid (still affine, not the rest state) or a jitter of every point
+        const L = affine ? { ...rest, points: rest.points.map((x, q) => x * (1 + amount) + (q % 3) * amount) } : { ...rest, points: rest.points.map((x) => x + amount * (2 * rnd() - 1)) };
+        const dual = new Float64Array(9), aff = new Float64Array(12);
+        expect(coplanarAxes(L)).toBe(!fillDual(L, dual));
+        expect(isRestLattice(L)).toBe(affineGrid(L, aff) && isRestState(L, aff));
+      }),
     );
   });
 
