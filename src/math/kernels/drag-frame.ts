@@ -9,7 +9,7 @@ import type { Vec3 } from '../types';
 import { checkMesh } from './ffd-frame';
 import * as normalKernels from './normals';
 
-const { writeUnit, NORMAL_BASIS_STRIDE } = normalKernels;
+const { NORMAL_BASIS_STRIDE } = normalKernels;
 
 /**
  * The drag update: out = base + weights·Δ per vertex (out_v = base_v + w_v Δ), i.e. the mesh after
@@ -55,6 +55,16 @@ export function applyControlPointDeltaNormals(basis: Float32Array, delta: Vec3, 
   const Dx = delta[0], Dy = delta[1], Dz = delta[2];
   for (let v = 0, b = 0; v < count * 3; v += 3, b += NORMAL_BASIS_STRIDE) {
     const Ux = basis[b + 3]!, Uy = basis[b + 4]!, Uz = basis[b + 5]!;
-    writeUnit(outNormals, v, basis[b]! + (Uy * Dz - Uz * Dy), basis[b + 1]! + (Uz * Dx - Ux * Dz), basis[b + 2]! + (Ux * Dy - Uy * Dx));
+    const x = basis[b]! + (Uy * Dz - Uz * Dy), y = basis[b + 1]! + (Uz * Dx - Ux * Dz), z = basis[b + 2]! + (Ux * Dy - Uy * Dx);
+    // normals.ts's writeUnit, written out: this is the drag frame's loop
+    const len = Math.sqrt(x * x + y * y + z * z);
+    if (len > 0 && len < Infinity) {
+      const inv = 1 / len;
+      outNormals[v] = x * inv;
+      outNormals[v + 1] = y * inv;
+      outNormals[v + 2] = z * inv;
+    } else {
+      outNormals[v] = outNormals[v + 1] = outNormals[v + 2] = 0;
+    }
   }
 }
