@@ -29,7 +29,7 @@ import { createDeformedMesh, type DeformedMesh } from '../../src/three/deformed-
 import { createLatticeEditor, type LatticeEditor } from '../../src/three/lattice-editor';
 import {
   deformPositionsAndNormalsCylindrical, deformPositionsAndNormalsCylindricalMoves, handleNodes, handleNormalBasis, handleNormalBasisMoves,
-  handleOf, handleWeights,
+  createEffdWorkspace, handleOf, handleWeights,
 } from '../../src/math/effd';
 import { deformPositionsAndNormals } from '../../src/math/ffd';
 import type { Vec3 } from '../../src/math/types';
@@ -219,6 +219,9 @@ export const createScene = defineScene<EffdSceneModel>((ctx) => {
     return handleNodes(REST, h).map(([i, j, k]) => nodeIndex(i, j, k));
   }
 
+  // the EFFD mesh's per-vertex tables, kept between a deformation and the next drag's start
+  // (checked against the mesh and the cylinder on every call, so a new mesh only rebuilds them)
+  const workspace = createEffdWorkspace();
   const makeEditor = (mesh: DeformedMesh) => createLatticeEditor({
     viewport,
     handles,
@@ -230,9 +233,9 @@ export const createScene = defineScene<EffdSceneModel>((ctx) => {
       const sum = latest!.sum;
       const l = lattices(shown);
       return (sp, sn, w, b) => {
-        handleWeights(REST, sp, h, w);
-        if (sum === 'moves') handleNormalBasisMoves(l.moves, sp, sn, h, b);
-        else handleNormalBasis(l.moved, sp, sn, h, b);
+        handleWeights(REST, sp, h, w, workspace);
+        if (sum === 'moves') handleNormalBasisMoves(l.moves, sp, sn, h, b, workspace);
+        else handleNormalBasis(l.moved, sp, sn, h, b, workspace);
       };
     },
     onGrab: (q) => {
@@ -301,8 +304,8 @@ export const createScene = defineScene<EffdSceneModel>((ctx) => {
       const key = keyOf(model.object, model.mesh, model.sum, model.moves);
       const redrew = editor!.show(key, nodePoints(model.handleMoves), edges, (sp, sn, op, on) => {
         const l = lattices(model.handleMoves);
-        if (model.sum === 'moves') deformPositionsAndNormalsCylindricalMoves(l.moves, sp, sn, op, on);
-        else deformPositionsAndNormalsCylindrical(l.moved, sp, sn, op, on);
+        if (model.sum === 'moves') deformPositionsAndNormalsCylindricalMoves(l.moves, sp, sn, op, on, workspace);
+        else deformPositionsAndNormalsCylindrical(l.moved, sp, sn, op, on, workspace);
       });
       if (redrew) shown = Float64Array.from(model.handleMoves);
       if (!editor!.dragging) {

@@ -21,7 +21,7 @@ import { teapotMesh } from '../../src/three/teapot';
 import { subdividedBox, type TriangleMesh } from '../../src/three/geometry';
 import { createLatticeHandles } from '../../src/three/lattice';
 import { createLatticeEditor, type LatticeEditor } from '../../src/three/lattice-editor';
-import { controlPointNormalBasis, controlPointWeights, deformPositionsAndNormals } from '../../src/math/ffd';
+import { controlPointNormalBasis, controlPointWeights, createFfdWorkspace, deformPositionsAndNormals } from '../../src/math/ffd';
 import { add, normalize, scale, sub } from '../../src/math/vec3';
 import type { Vec3 } from '../../src/math/types';
 import {
@@ -117,6 +117,9 @@ export const createScene = defineScene<FfdModel>((ctx) => {
 
   let ghost: Mesh<BufferGeometry, MeshBasicMaterial> | null = null;
 
+  // the mesh's per-vertex tables, kept between a deformation and the next drag's start (checked
+  // against the mesh and the lattice's frame on every call, so a new mesh only rebuilds them)
+  const workspace = createFfdWorkspace();
   const useMesh = (kind: MeshKind) => {
     if (kind === meshKind) return;
     editor?.dispose();
@@ -146,8 +149,8 @@ export const createScene = defineScene<FfdModel>((ctx) => {
         const [i, j, k] = pointIndices(s.frame, h);
         dragStart = s.moves;
         return (sp, sn, w, b) => {
-          controlPointWeights(lattice, sp, i, j, k, w);
-          controlPointNormalBasis(lattice, sp, sn, i, j, k, b);
+          controlPointWeights(lattice, sp, i, j, k, w, workspace);
+          controlPointNormalBasis(lattice, sp, sn, i, j, k, b, workspace);
         };
       },
       onGrab: (h) => ctx.setParams({ select: pointIndices(shown!.frame, h) }),
@@ -180,7 +183,7 @@ export const createScene = defineScene<FfdModel>((ctx) => {
       const lattice = buildLattice(f, model.moves);
       const key = latticeKey(f, model.moves, model.mesh);
       const redrawn = editor!.show(key, lattice.points, latticeEdges(f), (sp, sn, op, on) => {
-        deformPositionsAndNormals(lattice, sp, sn, op, on);
+        deformPositionsAndNormals(lattice, sp, sn, op, on, workspace);
       });
       if (redrawn) shown = { frame: f, moves: model.moves, ignored: model.ignored, mesh: model.mesh };
       else if (shown && !editor!.dragging && key === latticeKey(shown.frame, shown.moves, shown.mesh)) shown = { ...shown, ignored: model.ignored };
