@@ -93,6 +93,9 @@ export function derive(changed: ReadonlySet<string>, p: FfdParams): Record<strin
   const patch: Record<string, unknown> = {};
   if (!withinDegrees(p.select, [p.l, p.m, p.n])) patch.select = boundSelection(p.select, [p.l, p.m, p.n]);
   if (changed.has('P')) {
+    // points given with « vos points » stay the learner's, even when they are a preset's (the URL
+    // the page writes then opens on the same choice); else the points name their preset
+    if (changed.has('preset') && p.preset === 'custom') return Object.keys(patch).length ? patch : null;
     const preset = matchingPreset(frame, p.P) ?? 'custom';
     if (preset !== p.preset) patch.preset = preset;
   } else if (p.preset !== 'custom' && (changed.has('preset') || FRAME_PARAMS.some((name) => changed.has(name)))) {

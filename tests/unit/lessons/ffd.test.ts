@@ -19,7 +19,7 @@ import { add, cross, dot, normalize, scale, sub } from '../../../src/math/vec3';
 import type { Vec3 } from '../../../src/math/types';
 import { defaults, parseParams, serializeParams, withLatticeMove } from '../../../src/kit/params';
 import { createStore } from '../../../src/kit/store';
-import { readUrl } from '../../../src/kit/url-sync';
+import { readUrl, urlQuery } from '../../../src/kit/url-sync';
 import { jacobianFD } from '../../support/finite-differences';
 
 const DEFAULTS = defaults(lesson.params) as unknown as FfdParams;
@@ -243,6 +243,17 @@ describe('derive: presets and degrees', () => {
     store.setParams({ P: [] });
     tick();
     expect(store.get().params.preset).toBe('rest');
+  });
+
+  it('"your own points" chosen with a preset\'s moves stays so, and the URL it writes opens on it again (the fuzz test found it did not)', () => {
+    const { store } = start('preset=custom');
+    expect(store.get().params.preset).toBe('custom');
+    expect(store.get().params.P).toEqual(presetMoves('bulge', DEFAULT_FRAME));
+    const written = urlQuery(lesson.params, { ...store.get(), present: false }, lesson.steps.length);
+    expect(start(written).store.get().params.preset).toBe('custom');
+    // points with another preset named: the points decide
+    const twist = urlQuery(lesson.params, { ...store.get(), params: { ...store.get().params, preset: 'twist' }, present: false }, lesson.steps.length);
+    expect(start(twist).store.get().params.preset).toBe('bulge');
   });
 
   it('a new degree recomputes a chosen preset, and keeps your own points (those beyond it ignored)', () => {
