@@ -39,6 +39,8 @@ export interface OpenedPage {
   context: BrowserContext;
   /** Console errors and warnings, and uncaught page errors, in order. */
   problems: string[];
+  /** The path of every script the page (and its workers) loaded, each once, from the first request on. */
+  scripts: Set<string>;
   close: () => Promise<void>;
 }
 
@@ -71,14 +73,16 @@ export async function open(path: string, options: OpenOptions = {}): Promise<Ope
   });
   page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
   page.on('requestfailed', (r) => problems.push(`requestfailed: ${r.url()} ${r.failure()?.errorText ?? ''}`));
+  const scripts = new Set<string>();
   page.on('response', (r) => {
     if (r.status() >= 400) problems.push(`http ${r.status()}: ${r.url()}`);
+    else if (r.request().resourceType() === 'script') scripts.add(new URL(r.url()).pathname);
   });
   await page.goto(url(path), { waitUntil: 'load' });
   // A lesson page builds itself once its language's text has loaded, then lays out its panels
   // and prose one per frame (src/kit/page/staged-reveal.ts): tests start from the page a reader sees settled.
   if (path.includes('/lessons/')) await page.locator('body[data-laid-out="true"]').waitFor({ state: 'attached', timeout: 30_000 });
-  return { page, context, problems, close: () => context.close() };
+  return { page, context, problems, scripts, close: () => context.close() };
 }
 
 /** axe-core's violations on the page as "rule: selector" lines (empty when clean). */
