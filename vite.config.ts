@@ -2,6 +2,7 @@ import { resolve } from 'node:path';
 import { defineConfig, type Plugin } from 'vite';
 import { lessonText } from './src/kit/build/vite-plugin.ts';
 import { lessonSlug } from './src/kit/build/lesson-slug.ts';
+import { contentSecurityPolicy } from './src/kit/build/csp.ts';
 import { discoverLessons, lessonInputs, lessonPages } from './src/kit/build/lesson-pages.ts';
 import { lessonScenes } from './src/kit/build/lesson-scenes.ts';
 import { lessonTextCheck } from './src/kit/build/text-check.ts';
@@ -113,9 +114,12 @@ const input: Record<string, string> = { index: resolve(root, 'index.html'), cour
 export default defineConfig({
   // Relative base: the built site works from any sub-folder (GitHub Pages, a course server, file shares).
   base: './',
-  plugins: [lessonSlug(), lessonText(), lessonPages(root), lessonScenes(root), lessonTextCheck(root), homePage(), coursePage(), sceneWorker(), mathFontsPreload()],
+  plugins: [lessonSlug(), lessonText(), lessonPages(root), lessonScenes(root), lessonTextCheck(root), homePage(), coursePage(), sceneWorker(), mathFontsPreload(), contentSecurityPolicy()],
   build: {
     target: 'es2022',
+    // fonts stay files, never data: addresses in the CSS (the pages' Content-Security-Policy allows
+    // fonts from the site only: src/kit/build/csp.ts); other small assets inline as Vite does
+    assetsInlineLimit: (file) => (/\.(woff2?|ttf|otf)$/i.test(file) ? false : undefined),
     // three.js and the view are one ~560 kB chunk (135 kB gzipped at level 9), loaded after the formulas are on screen
     chunkSizeWarningLimit: 800,
     rollupOptions: {

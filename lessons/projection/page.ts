@@ -30,9 +30,11 @@ type Params = ParamValues<typeof lesson.params>;
 export const FIGURE_STEPS = ['thales', 'axis'].map((id) => lesson.steps.findIndex((s) => s.id === id));
 
 export const projectionFigure: PagePart<ProjectionModel, Params> = (ctx) => {
-  const style = document.createElement('style');
-  style.textContent = CSS;
-  document.head.append(style);
+  // a constructed style sheet, not a <style> element: the page's Content-Security-Policy refuses
+  // inline <style> (src/kit/build/csp.ts); the CSS is made here from the layout's numbers
+  const sheet = new CSSStyleSheet();
+  sheet.replaceSync(CSS);
+  document.adoptedStyleSheets = [...document.adoptedStyleSheets, sheet];
   const diagram = createDiagram(ctx.words, ctx.lang);
   // a figure of the Thalès and one-axis steps (presenting shows it beside the view then, and not in the drawer)
   ctx.place(diagram.element, 'below-viewport', { steps: FIGURE_STEPS });

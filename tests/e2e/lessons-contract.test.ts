@@ -26,6 +26,8 @@ afterAll(closeBrowser);
 const lessonsDir = resolve(import.meta.dirname, '../../lessons');
 /** The built site the preview serves (scripts/preview-server.mjs). */
 const dist = process.env.DIST_DIR ? resolve(process.env.DIST_DIR) : resolve(import.meta.dirname, '../../dist');
+/** Text that no page writes: where it shows up, it came from the URL. */
+const MARKER = 'zqxjv';
 /** Gzipped JavaScript a lesson page may load, in KB (DESIGN.md's budget). */
 const JS_BUDGET_KB = 200;
 const only = process.env.LESSONS?.split(',').map((s) => s.trim()).filter(Boolean);
@@ -38,7 +40,7 @@ const slugs = readdirSync(lessonsDir, { withFileTypes: true })
 
 /** What the contract reads of a lesson's declaration: the names of its panels. */
 interface Declared {
-  default: { slug: string; panels: readonly { name: string }[] };
+  default: { slug: string; panels: readonly { name: string }[]; params: readonly { name: string }[] };
 }
 const declarations = import.meta.glob<Declared>('../../lessons/*/lesson.ts');
 const declared = async (slug: string): Promise<Declared['default']> => {
@@ -126,6 +128,8 @@ for (const slug of slugs) {
       expect(total / 1024, `gzipped JS (KB): ${js.map(({ s, gz }) => `${s} ${(gz / 1024).toFixed(1)}`).join(', ')}`).toBeLessThanOrEqual(JS_BUDGET_KB);
       const lesson = await declared(slug);
       expect(lesson.slug, 'the declared slug is the folder’s name').toBe(slug);
+      // its Content-Security-Policy (src/kit/build/csp.ts); what it refuses is in `problems` (support.ts)
+      expect(await page.locator('head > meta[http-equiv="Content-Security-Policy"]:first-child').count(), 'the policy first in the head').toBe(1);
       for (const { name } of lesson.panels) expect(await page.locator(`[data-matrix="${name}"]`).count(), `panel ${name}`).toBe(1);
       expect(await page.locator('.panels').textContent()).not.toMatch(/NaN|undefined|Infinity/);
       for (const view of VIEWS) {
@@ -168,6 +172,24 @@ for (const slug of slugs) {
       expect(restored.inputs).toEqual(state.inputs);
       expect(restored.panels).toEqual(state.panels);
       expect(await page.locator('.katex').count(), 'formulas typeset').toBeGreaterThan(0);
+      expect(problems).toEqual([]);
+      await close();
+    });
+
+    it('a hostile URL never reaches the page as HTML: no value of its query is ever given to innerHTML or its kin', async () => {
+      const lesson = await declared(slug);
+      // every parameter (and the kit's keys) given markup around a marker; what the page shows of
+      // them (its notices) must go in as text
+      const hostile = (k: number) => `${MARKER}${k}<img src=x onerror="alert(1)">`;
+      const query = [...lesson.params.map((p, k) => `${p.name}=${encodeURIComponent(hostile(k))}`), `step=${encodeURIComponent(hostile(90))}`, `present=${encodeURIComponent(hostile(91))}`].join('&');
+      const { page, problems, close } = await open(`${path}?lang=fr&${query}`, { noWebGL: true, watchHtml: MARKER });
+      await expect.poll(() => page.locator('.viewport__message').textContent()).toMatch(/WebGL/);
+      await updated(page);
+      const reached = await page.evaluate(() => (window as unknown as { htmlWithMarker: string[] }).htmlWithMarker);
+      expect(reached, 'HTML built from the URL').toEqual([]);
+      expect(await page.locator('img[src="x"]').count(), 'an element made from the URL').toBe(0);
+      // the page did read the query: it says what it refused, as text
+      expect(await page.locator('body').textContent()).toContain(MARKER);
       expect(problems).toEqual([]);
       await close();
     });

@@ -32,6 +32,11 @@ export interface OpenOptions {
   /** Make every WebGL context request fail, as on a machine without WebGL. */
   noWebGL?: boolean;
   reducedMotion?: boolean;
+  /**
+   * Record in `window.htmlWithMarker` every string containing this text that the page gives to
+   * innerHTML, outerHTML, insertAdjacentHTML, document.write, DOMParser or a Range's fragment.
+   */
+  watchHtml?: string;
 }
 
 export interface OpenedPage {
@@ -63,6 +68,31 @@ export async function open(path: string, options: OpenOptions = {}): Promise<Ope
       } as typeof original;
     });
   }
+  // Every page carries a Content-Security-Policy (src/kit/build/csp.ts): whatever it refuses is a problem of the page
+  await context.addInitScript(() => {
+    document.addEventListener('securitypolicyviolation', (e) => console.error(`securitypolicyviolation: ${e.violatedDirective} refused ${e.blockedURI || 'inline'} (${e.sourceFile}:${e.lineNumber})`));
+  });
+  if (options.watchHtml) {
+    await context.addInitScript((marker: string) => {
+      const seen: string[] = [];
+      (window as unknown as { htmlWithMarker: string[] }).htmlWithMarker = seen;
+      const note = (where: string, html: unknown) => {
+        if (String(html).includes(marker)) seen.push(`${where}: ${String(html).slice(0, 200)}`);
+      };
+      for (const [proto, prop] of [[Element.prototype, 'innerHTML'], [Element.prototype, 'outerHTML'], [ShadowRoot.prototype, 'innerHTML']] as const) {
+        const d = Object.getOwnPropertyDescriptor(proto, prop)!;
+        Object.defineProperty(proto, prop, { ...d, set(this: Element, v: string) { note(prop, v); d.set!.call(this, v); } });
+      }
+      const adjacent = Element.prototype.insertAdjacentHTML;
+      Element.prototype.insertAdjacentHTML = function (this: Element, at: InsertPosition, html: string) { note('insertAdjacentHTML', html); adjacent.call(this, at, html); };
+      const write = Document.prototype.write;
+      Document.prototype.write = function (this: Document, ...html: string[]) { note('document.write', html.join('')); write.apply(this, html); };
+      const parse = DOMParser.prototype.parseFromString;
+      DOMParser.prototype.parseFromString = function (this: DOMParser, html: string, type: DOMParserSupportedType) { note('DOMParser', html); return parse.call(this, html, type); };
+      const fragment = Range.prototype.createContextualFragment;
+      Range.prototype.createContextualFragment = function (this: Range, html: string) { note('createContextualFragment', html); return fragment.call(this, html); };
+    }, options.watchHtml);
+  }
   const page = await context.newPage();
   const problems: string[] = [];
   page.on('console', (m) => {
@@ -87,7 +117,8 @@ export async function open(path: string, options: OpenOptions = {}): Promise<Ope
 
 /** axe-core's violations on the page as "rule: selector" lines (empty when clean). */
 export async function axeViolations(page: Page): Promise<string[]> {
-  await page.addScriptTag({ content: axeSource });
+  // evaluated through the DevTools protocol, not as an inline script: the page's Content-Security-Policy refuses those
+  await page.evaluate(axeSource);
   const violations = await page.evaluate(async () => {
     // @ts-expect-error axe is the global the script tag just defined
     const result = await window.axe.run(document, { resultTypes: ['violations'] });
