@@ -1,5 +1,7 @@
 // The projection lesson's compute against src/math, for random parameters; its picture plane,
 // vanishing points, degenerate cases, exercises and URL round trip.
+import { readFileSync } from 'node:fs';
+import { resolve } from 'node:path';
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import lesson, { compute, DISTANCES, distanceValue, GRID, picturePlane, type Distance } from '../../../lessons/projection/lesson';
@@ -7,6 +9,7 @@ import { parallel, perspective, perspective3, project, projectSteps } from '../.
 import { fromRows, toRows } from '../../../src/math/mat4';
 import { cross, dot, length } from '../../../src/math/vec3';
 import type { Vec3 } from '../../../src/math/types';
+import { SPACE_SHARE, STACK_BELOW } from '../../../lessons/projection/layout';
 import { defaults, parseParams, serializeParams } from '../../../src/kit/params';
 
 type Params = Parameters<typeof compute>[0];
@@ -226,5 +229,14 @@ describe('projection lesson: exercises and URL', () => {
     const bad = parseParams(lesson.params, 'dx=Infinity&dz=0');
     expect(bad.values).toMatchObject({ dx: 'inf', dz: '2' });
     expect(bad.notices.map((n) => n.param)).toEqual(['dx', 'dz']);
+  });
+});
+
+describe('projection lesson: its CSS follows the view’s layout', () => {
+  it('projection.css stacks the caption at the numbers of layout.ts (STACK_BELOW, SPACE_SHARE)', () => {
+    const css = readFileSync(resolve(import.meta.dirname, '../../../lessons/projection/projection.css'), 'utf8');
+    expect(css).toContain(`@container (max-width: ${STACK_BELOW - 1}px)`);
+    expect(css).toContain(`top: calc(${Math.round(SPACE_SHARE * 100)}% + 8px)`);
+    expect(Math.round(SPACE_SHARE * 100)).toBeCloseTo(SPACE_SHARE * 100, 9);
   });
 });
