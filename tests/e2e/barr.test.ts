@@ -11,7 +11,7 @@ import { deformer } from '../../lessons/barr/deformation';
 import { toRows3 } from '../../src/math/mat3';
 import type { Vec3 } from '../../src/math/types';
 import { LABEL_INK } from '../../src/three/colors';
-import { closeBrowser, open, screenshot } from './support';
+import { addTestStyle, closeBrowser, open, screenshot } from './support';
 import { pixelDifference, pixelStats } from './pixels';
 import { dataValues, drawn, lessonValues, mainCanvas as canvas, sceneReady, settled } from './lesson-contract';
 
@@ -162,7 +162,7 @@ describe('barr lesson: what is its own', () => {
     expect(await page.locator('.barr-caption--naive').textContent()).toMatch(/Wrong: J n/);
     expect(await page.locator('.barr-caption--right').textContent()).toMatch(/Right: N = J̃ n/);
     // the captions (HTML over the canvas) would differ anyway: out of the comparison
-    await page.addStyleTag({ content: '.barr-caption { visibility: hidden; }' });
+    await addTestStyle(page, '.barr-caption { visibility: hidden; }');
     const [left, right] = await halves(page);
     for (const [name, png] of [['left', left], ['right', right]] as const) {
       const stats = await pixelStats(page, png);
@@ -179,7 +179,7 @@ describe('barr lesson: what is its own', () => {
     await sceneReady(page);
     await goToStep(page, 1);
     // the captions (HTML over the canvas) say which is which: out of the comparison
-    await page.addStyleTag({ content: '.barr-caption { visibility: hidden; }' });
+    await addTestStyle(page, '.barr-caption { visibility: hidden; }');
     const [left, right] = await halves(page);
     expect(await pixelDifference(page, left, right)).toBeLessThan(0.01);
     await close();
@@ -188,7 +188,7 @@ describe('barr lesson: what is its own', () => {
   it('step 1 shows the rest bar over the deformed one; step 2 shows the three columns of J, the green one too', async () => {
     const { page, problems, close } = await open('/lessons/barr/?lang=en');
     await sceneReady(page);
-    await page.addStyleTag({ content: '.barr-caption { visibility: hidden; }' });
+    await addTestStyle(page, '.barr-caption { visibility: hidden; }');
     await goToStep(page, 0);
     const first = await canvas(page).screenshot();
     await goToStep(page, 1);

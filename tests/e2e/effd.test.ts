@@ -12,7 +12,7 @@ import { compute, DEFAULTS, type EffdParams } from '../../lessons/effd/model';
 import lesson from '../../lessons/effd/lesson';
 import { presetMoves } from '../../lessons/effd/lattice';
 import type { Vec3 } from '../../src/math/types';
-import { closeBrowser, open, screenshot } from './support';
+import { addTestStyle, closeBrowser, open, screenshot } from './support';
 import { pixelDifference, pixelStats } from './pixels';
 import { dataValues, drawn, lessonValues, mainCanvas as canvas, sceneReady, updated } from './lesson-contract';
 
@@ -173,7 +173,7 @@ describe('effd lesson: what is its own', () => {
   it('the undeformed object: a toggle, kept in the URL, drawn in both halves', async () => {
     const { page, problems, close } = await open('/lessons/effd/?lang=en');
     await sceneReady(page);
-    await page.addStyleTag({ content: '.viewport__timing { visibility: hidden; }' });
+    await addTestStyle(page, '.viewport__timing { visibility: hidden; }');
     await page.locator('label[for="param-undeformed-show"]').scrollIntoViewIfNeeded();
     await drawn(page);
     const box = (await canvas(page).boundingBox())!;
@@ -220,7 +220,7 @@ describe('effd lesson: what is its own', () => {
   it('draws both halves: the EFFD view and the box view, each with its object', async () => {
     const { page, close } = await open('/lessons/effd/?lang=en');
     await sceneReady(page);
-    await page.addStyleTag({ content: '.effd-caption, .viewport__timing { visibility: hidden; }' });
+    await addTestStyle(page, '.effd-caption, .viewport__timing { visibility: hidden; }');
     const box = (await canvas(page).boundingBox())!;
     const w = Math.floor(box.width / 2) - 4;
     for (const x of [box.x + 2, box.x + box.width - w - 2]) {
@@ -262,7 +262,7 @@ describe('effd lesson: what is its own', () => {
         expect(effdCaption.y + effdCaption.height, 'the EFFD caption on the upper half').toBeLessThanOrEqual(view.y + view.height / 2);
         expect(boxCaption.y, 'the box caption on the lower half').toBeGreaterThanOrEqual(view.y + view.height / 2);
         // the EFFD picture is centred in its half: its object and lattice (coloured pixels) stay clear of the halves' border
-        await page.addStyleTag({ content: '.effd-caption { visibility: hidden; }' });
+        await addTestStyle(page, '.effd-caption { visibility: hidden; }');
         await drawn(page);
         const strip = await page.screenshot({ clip: { x: view.x + 2, y: view.y + view.height / 2 - 14, width: view.width - 4, height: 10 } });
         expect(await colouredShare(page, strip), 'coloured pixels along the bottom of the upper half').toBeLessThan(0.01);

@@ -115,6 +115,18 @@ export async function open(path: string, options: OpenOptions = {}): Promise<Ope
   return { page, context, problems, scripts, close: () => context.close() };
 }
 
+/**
+ * Add CSS to the page for a test (e.g. hide captions before comparing pixels): a constructed
+ * style sheet, since the page's Content-Security-Policy refuses an inline <style> (addStyleTag).
+ */
+export async function addTestStyle(page: Page, css: string): Promise<void> {
+  await page.evaluate((text) => {
+    const sheet = new CSSStyleSheet();
+    sheet.replaceSync(text);
+    document.adoptedStyleSheets = [...document.adoptedStyleSheets, sheet];
+  }, css);
+}
+
 /** axe-core's violations on the page as "rule: selector" lines (empty when clean). */
 export async function axeViolations(page: Page): Promise<string[]> {
   // evaluated through the DevTools protocol, not as an inline script: the page's Content-Security-Policy refuses those
