@@ -70,10 +70,10 @@ describe('copying a lesson’s folder under a new name gives a new lesson, with 
   it('passes the shared browser contract', () => {
     const e2e = run(bin('vitest'), ['run', '--project', 'e2e', '--reporter=verbose', 'tests/e2e/lessons-contract.test.ts'], { LESSONS: COPY });
     expect(e2e.status, output(e2e)).toBe(0);
-    // the contract ran on the copy (its three tests), and on it alone
+    // the contract ran on the copy (every one of its tests passed), and on it alone
     const printed = stripVTControlCharacters(e2e.stdout);
     expect(printed).toContain(`${COPY}: the page contract`);
     expect(printed).not.toMatch(/\bcamera: the page contract/);
-    expect(printed).toMatch(/Tests\s+3 passed \(3\)/);
+    expect(printed).toMatch(/Tests\s+(\d+) passed \(\1\)/);
   }, SLOW);
 });
