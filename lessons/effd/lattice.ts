@@ -15,7 +15,6 @@ import {
 } from '../../src/math/effd';
 import { createLattice, deformPoint, type Lattice } from '../../src/math/ffd';
 import type { Vec3 } from '../../src/math/types';
-import { cross, dot, length, normalize, scale, sub } from '../../src/math/vec3';
 
 /** The lattice's degrees: l around (8 distinct angles, node 8 is node 0), m outwards, n up. */
 export const L = 8;
@@ -267,29 +266,7 @@ export function sameMoves(a: readonly Move[], b: readonly Move[]): boolean {
 /** The starting camera: where it stands and the point it aims at (scene.ts; moved back on a narrow canvas, see framingDistance). */
 export const HOME_CAMERA = { position: [5.3, -6.2, 4.5] as Vec3, target: [0, 0, 0.9] as Vec3 };
 
-/**
- * How far from `target` a perspective camera must stand, on the line from `target` through
- * `from`, for every point to be in its picture (z up, vertical field of view `fovDeg`, aspect
- * width / height), each at most `fill` of the way from the picture's centre to its edge. At
- * least the distance of `from` itself: a wide screen keeps the pose, a phone's narrow view
- * moves back until the whole lattice is in it. (The FFD lesson has the same function for its
- * own lattice: lessons share no code but the kit's and src/three's.)
- */
-export function framingDistance(points: readonly Vec3[], from: Vec3, target: Vec3, fovDeg: number, aspect: number, fill = 0.92): number {
-  const back = normalize(sub(from, target)) ?? [0, 0, 1];
-  const forward = scale(back, -1);
-  const right = normalize(cross(forward, [0, 0, 1])) ?? [1, 0, 0];
-  const up = cross(right, forward);
-  const tanV = Math.tan((fovDeg * Math.PI) / 360) * fill;
-  const tanH = tanV * aspect;
-  let d = length(sub(from, target));
-  for (const p of points) {
-    const q = sub(p, target);
-    // the point's depth in front of the camera is d − q·back: it must see |x| ≤ tanH·depth and |y| ≤ tanV·depth
-    d = Math.max(d, dot(q, back) + Math.abs(dot(q, right)) / tanH, dot(q, back) + Math.abs(dot(q, up)) / tanV);
-  }
-  return d;
-}
+export { framingDistance } from '../../src/three/framing';
 
 /** The cylindrical parameters (r, s, t) of X (s > 1 or t outside [0, 1]: X is outside). */
 export const cylindricalParams = (X: Vec3): Vec3 => cylindricalLocalCoords(REST, X)!;
