@@ -19,12 +19,12 @@
  * They write into caller-given Float32Arrays and allocate nothing per vertex; their scratch is
  * per call or in a workspace the caller owns (`createFfdWorkspace`, see kernels/ffd-workspace.ts).
  */
-import * as bernsteinKernels from './kernels/bernstein';
+import { fillBernsteinWeights as fillBernsteinWeights_, fillBernsteinWeightsAndDerivatives as fillBernsteinWeightsAndDerivatives_ } from './kernels/bernstein';
 import { binomial, checkDegree, controlPointOffset, fillDual, insideParameter } from './kernels/ffd-frame';
 import type { Lattice } from './kernels/lattices';
 import type { Mat3, Vec3 } from './types';
 
-const { fillBernsteinWeights, fillBernsteinWeightsAndDerivatives } = bernsteinKernels;
+const fillBernsteinWeights = fillBernsteinWeights_, fillBernsteinWeightsAndDerivatives = fillBernsteinWeightsAndDerivatives_;
 
 /** A Sederberg–Parry lattice: its frame (X0; R, S, T), its degrees l, m, n and its control points P_ijk at ((i·(m+1) + j)·(n+1) + k)·3 (kernels/lattices.ts). */
 export type { Lattice } from './kernels/lattices';

@@ -3,7 +3,8 @@
 // with), from the lesson's declaration alone: a new lesson is covered with no test file of its own.
 // For each lesson, one page load per size, the language and presentation switched in the page by
 // its own buttons (as a reader does), plus one load without WebGL:
-// - it loads with no console error or warning, has every panel it declares (data-matrix) with no
+// - it loads with no console error or warning and at most 200 KB of gzipped JavaScript (every
+//   script of the page and its worker, each once, gzip level 9, read from the build), has every panel it declares (data-matrix) with no
 //   NaN, axe-core finds nothing in English, presenting and French, at its last step its 3D view
 //   is drawn, and its first slider moved changes the panels' data-values;
 // - the URL the page then wrote, opened without WebGL, says so and restores every input and
@@ -11,7 +12,8 @@
 // - on a phone, axe-core finds nothing, and review screenshots are written at phone and projector
 //   sizes, in both languages and presenting.
 // It reuses the suite's browser and preview server (global-setup.ts).
-import { existsSync, readdirSync } from 'node:fs';
+import { existsSync, readdirSync, readFileSync } from 'node:fs';
+import { gzipSync } from 'node:zlib';
 import { resolve } from 'node:path';
 import { afterAll, describe, expect, it } from 'vitest';
 import type { Page } from 'playwright';
@@ -22,8 +24,12 @@ import { drawn, fitted, mainCanvas, sceneReady, updated } from './lesson-contrac
 afterAll(closeBrowser);
 
 const lessonsDir = resolve(import.meta.dirname, '../../lessons');
+/** The built site the preview serves (scripts/preview-server.mjs). */
+const dist = process.env.DIST_DIR ? resolve(process.env.DIST_DIR) : resolve(import.meta.dirname, '../../dist');
 /** Text that no page writes: where it shows up, it came from the URL. */
 const MARKER = 'zqxjv';
+/** Gzipped JavaScript a lesson page may load, in KB (DESIGN.md's budget). */
+const JS_BUDGET_KB = 200;
 const only = process.env.LESSONS?.split(',').map((s) => s.trim()).filter(Boolean);
 /** Every lesson folder (one with a lesson.ts), or those of LESSONS when the site was built with it. */
 const slugs = readdirSync(lessonsDir, { withFileTypes: true })
@@ -111,9 +117,15 @@ for (const slug of slugs) {
     /** The URL the first test's page wrote after its slider moved, and the state it showed. */
     let moved: { search: string; state: Awaited<ReturnType<typeof pageState>>; slider: string } | null = null;
 
-    it('loads with no console error or warning, shows its panels with no NaN, has no axe-core violation (English, presenting, French), draws its view, and a slider moves its panels', async () => {
-      const { page, problems, close } = await open(`${path}?lang=en`);
+    it('loads with no console error or warning, at most 200 KB of gzipped JavaScript, shows its panels with no NaN, has no axe-core violation (English, presenting, French), draws its view, and a slider moves its panels', async () => {
+      const { page, problems, scripts, close } = await open(`${path}?lang=en`);
       await sceneReady(page);
+      // the JS budget (DESIGN.md): every script the page and its 3D view's worker loaded, each once, gzipped at level 9
+      await page.waitForLoadState('networkidle');
+      const js = [...scripts].map((s) => ({ s, gz: gzipSync(readFileSync(resolve(dist, s.slice(1))), { level: 9 }).length }));
+      const total = js.reduce((sum, { gz }) => sum + gz, 0);
+      expect(js.some(({ s }) => /scene-worker/.test(s)), 'the worker’s scripts are counted').toBe(true);
+      expect(total / 1024, `gzipped JS (KB): ${js.map(({ s, gz }) => `${s} ${(gz / 1024).toFixed(1)}`).join(', ')}`).toBeLessThanOrEqual(JS_BUDGET_KB);
       const lesson = await declared(slug);
       expect(lesson.slug, 'the declared slug is the folder’s name').toBe(slug);
       // its Content-Security-Policy (src/kit/build/csp.ts); what it refuses is in `problems` (support.ts)

@@ -7,9 +7,9 @@
  */
 import type { Vec3 } from '../types';
 import { checkMesh } from './ffd-frame';
-import * as normalKernels from './normals';
+import { NORMAL_BASIS_STRIDE as NORMAL_BASIS_STRIDE_ } from './normals';
 
-const { NORMAL_BASIS_STRIDE } = normalKernels;
+const NORMAL_BASIS_STRIDE = NORMAL_BASIS_STRIDE_;
 
 /**
  * The drag update: out = base + weights·Δ per vertex (out_v = base_v + w_v Δ), i.e. the mesh after

@@ -9,14 +9,14 @@
  * Trap: `out` may be `src` (each vertex is read whole before it is written).
  */
 import type { CylindricalLattice } from './lattices';
-import * as bernsteinKernels from './bernstein';
-import * as effdFrame from './effd-frame';
+import { fillBernsteinByPowers as fillBernsteinByPowers_, fillBernsteinWeights as fillBernsteinWeights_ } from './bernstein';
+import { checkMesh as checkMesh_, degenerate as degenerate_, insideHeight as insideHeight_, insideRadial as insideRadial_, TWO_PI as TWO_PI_ } from './effd-frame';
 import { foldNet } from './effd-net';
 import { effdScratch, type EffdScratch, type EffdWorkspace } from './effd-workspace';
 
 // Bound once to module constants (see ./ffd-deform.ts).
-const { fillBernsteinByPowers, fillBernsteinWeights } = bernsteinKernels;
-const { checkMesh, degenerate, insideHeight, insideRadial, TWO_PI } = effdFrame;
+const fillBernsteinByPowers = fillBernsteinByPowers_, fillBernsteinWeights = fillBernsteinWeights_;
+const checkMesh = checkMesh_, degenerate = degenerate_, insideHeight = insideHeight_, insideRadial = insideRadial_, TWO_PI = TWO_PI_;
 
 /**
  * Deforms a whole mesh by EFFD (`deformPointCylindrical` per vertex, in Float32), nothing allocated

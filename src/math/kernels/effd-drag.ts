@@ -16,20 +16,20 @@
  * state.
  */
 import type { CylindricalLattice } from './lattices';
-import * as bernsteinKernels from './bernstein';
-import * as normalKernels from './normals';
+import { fillBernsteinWeights as fillBernsteinWeights_, fillBernsteinWeightsAndDerivatives as fillBernsteinWeightsAndDerivatives_, fillBernsteinWeightsAndDerivativesAt as fillBernsteinWeightsAndDerivativesAt_ } from './bernstein';
+import { NORMAL_BASIS_STRIDE as NORMAL_BASIS_STRIDE_, writeIdentityNormalBasis as writeIdentityNormalBasis_, writeNormalBasisAt as writeNormalBasisAt_ } from './normals';
 import { checkNormals } from './ffd-frame';
-import * as effdFrame from './effd-frame';
+import { addIdentityPartials as addIdentityPartials_, angleParameter as angleParameter_, AXIS_NUDGE as AXIS_NUDGE_, checkHandle as checkHandle_, checkMesh as checkMesh_, degenerate as degenerate_, handleNodes as handleNodes_, insideHeight as insideHeight_, insideRadial as insideRadial_, TWO_PI as TWO_PI_ } from './effd-frame';
 import { prepareNormals } from './effd-net';
-import * as effdNormals from './effd-normals';
+import { foldedPartials as foldedPartials_ } from './effd-normals';
 import { effdScratch, effdTableKey, type EffdScratch, type EffdWorkspace } from './effd-workspace';
 import { newTables, refreshPartials, tablesMatch, type VertexTables } from './vertex-tables';
 
 // Bound once to module constants (see ./ffd-deform.ts).
-const { fillBernsteinWeights, fillBernsteinWeightsAndDerivatives, fillBernsteinWeightsAndDerivativesAt } = bernsteinKernels;
-const { NORMAL_BASIS_STRIDE, writeIdentityNormalBasis, writeNormalBasisAt } = normalKernels;
-const { addIdentityPartials, angleParameter, AXIS_NUDGE, checkHandle, checkMesh, degenerate, handleNodes, insideHeight, insideRadial, TWO_PI } = effdFrame;
-const { foldedPartials } = effdNormals;
+const fillBernsteinWeights = fillBernsteinWeights_, fillBernsteinWeightsAndDerivatives = fillBernsteinWeightsAndDerivatives_, fillBernsteinWeightsAndDerivativesAt = fillBernsteinWeightsAndDerivativesAt_;
+const NORMAL_BASIS_STRIDE = NORMAL_BASIS_STRIDE_, writeIdentityNormalBasis = writeIdentityNormalBasis_, writeNormalBasisAt = writeNormalBasisAt_;
+const addIdentityPartials = addIdentityPartials_, angleParameter = angleParameter_, AXIS_NUDGE = AXIS_NUDGE_, checkHandle = checkHandle_, checkMesh = checkMesh_, degenerate = degenerate_, handleNodes = handleNodes_, insideHeight = insideHeight_, insideRadial = insideRadial_, TWO_PI = TWO_PI_;
+const foldedPartials = foldedPartials_;
 
 /** inside[v] of the tables: outside the cylinder, inside, inside on the axis (basis from scratch). */
 const OUTSIDE = 0, INSIDE = 1, ON_AXIS = 2;

@@ -12,9 +12,9 @@
  * Float32 ulp on meshes, 1e-12 on points). No module-level state.
  */
 import type { CylindricalLattice } from './lattices';
-import * as contractKernels from './contract';
+import { cubicPowerBasis as cubicPowerBasis_ } from './contract';
 
-const { cubicPowerBasis } = contractKernels;
+const cubicPowerBasis = cubicPowerBasis_;
 
 export type FoldedNet = { table: Float64Array; axis: Float64Array; rings: number; axisMerged: boolean; power: Float64Array };
 

@@ -13,21 +13,21 @@
  * for the next drag start (./effd-drag.ts).
  */
 import type { CylindricalLattice } from './lattices';
-import * as bernsteinKernels from './bernstein';
-import * as contractKernels from './contract';
-import * as normalKernels from './normals';
-import * as frameKernels from './ffd-frame';
-import * as effdFrame from './effd-frame';
+import { fillBernsteinWeightsAndDerivatives as fillBernsteinWeightsAndDerivatives_ } from './bernstein';
+import { contractWithPartials as contractWithPartials_, contractWithPartialsCubicPower as contractWithPartialsCubicPower_ } from './contract';
+import { writeCofactorNormal as writeCofactorNormal_, writeUnit as writeUnit_ } from './normals';
+import { checkNormals as checkNormals_, copyUnitNormals as copyUnitNormals_ } from './ffd-frame';
+import { addIdentityPartials as addIdentityPartials_, AXIS_NUDGE as AXIS_NUDGE_, checkMesh as checkMesh_, degenerate as degenerate_, insideHeight as insideHeight_, insideRadial as insideRadial_, TWO_PI as TWO_PI_ } from './effd-frame';
 import { prepareNormals } from './effd-net';
 import { effdScratch, matchingEffdTables, type EffdScratch, type EffdWorkspace } from './effd-workspace';
 import { keptPartials, partialsToKeep } from './vertex-tables';
 
 // Bound once to module constants (see ./ffd-deform.ts).
-const { fillBernsteinWeightsAndDerivatives } = bernsteinKernels;
-const { contractWithPartials, contractWithPartialsCubicPower } = contractKernels;
-const { writeCofactorNormal, writeUnit } = normalKernels;
-const { checkNormals, copyUnitNormals } = frameKernels;
-const { addIdentityPartials, AXIS_NUDGE, checkMesh, degenerate, insideHeight, insideRadial, TWO_PI } = effdFrame;
+const fillBernsteinWeightsAndDerivatives = fillBernsteinWeightsAndDerivatives_;
+const contractWithPartials = contractWithPartials_, contractWithPartialsCubicPower = contractWithPartialsCubicPower_;
+const writeCofactorNormal = writeCofactorNormal_, writeUnit = writeUnit_;
+const checkNormals = checkNormals_, copyUnitNormals = copyUnitNormals_;
+const addIdentityPartials = addIdentityPartials_, AXIS_NUDGE = AXIS_NUDGE_, checkMesh = checkMesh_, degenerate = degenerate_, insideHeight = insideHeight_, insideRadial = insideRadial_, TWO_PI = TWO_PI_;
 
 // The folded sum and its partials at (r, s, t) into sc.partials, in the order (s, r, t):
 // res[3..5] = ∂/∂s, res[6..8] = ∂/∂r, res[9..11] = ∂/∂t (the folded net has j slowest).

@@ -9,17 +9,17 @@
  * call gives the same numbers (tested).
  */
 import type { Lattice } from './lattices';
-import * as bernsteinKernels from './bernstein';
-import * as contractKernels from './contract';
-import * as frameKernels from './ffd-frame';
+import { fillBernsteinWeights as fillBernsteinWeights_ } from './bernstein';
+import { contractInto as contractInto_ } from './contract';
+import { affineGrid as affineGrid_, checkLattice as checkLattice_, checkMesh as checkMesh_, coplanarAxes as coplanarAxes_, fillDual as fillDual_, insideParameter as insideParameter_, isRestLattice as isRestLattice_ } from './ffd-frame';
 import { ffdScratch, type FfdScratch, type FfdWorkspace } from './ffd-workspace';
 
 // Bound once to module constants: an unbundled module loader (Vitest's, where the benchmarks run)
 // may turn every call through an import into a property read on a namespace object, which costs as
 // much as a kernel's arithmetic in a loop over 100k vertices (docs/benchmarks.md, 2026-12-16).
-const { fillBernsteinWeights } = bernsteinKernels;
-const { contractInto } = contractKernels;
-const { affineGrid, checkLattice, checkMesh, coplanarAxes, fillDual, insideParameter, isRestLattice } = frameKernels;
+const fillBernsteinWeights = fillBernsteinWeights_;
+const contractInto = contractInto_;
+const affineGrid = affineGrid_, checkLattice = checkLattice_, checkMesh = checkMesh_, coplanarAxes = coplanarAxes_, fillDual = fillDual_, insideParameter = insideParameter_, isRestLattice = isRestLattice_;
 
 // The mesh kernel for any degree: the same sum as deformPoint, contracted as the slide nests it
 // (over k, then j, then i; k is contiguous in P), so a vertex costs (l+1)(m+1)(n+1) + (l+1)(m+1) + (l+1)

@@ -17,18 +17,18 @@
  * mesh rebuilds them rather than giving wrong numbers). No module-level state.
  */
 import type { Lattice } from './lattices';
-import * as bernsteinKernels from './bernstein';
-import * as contractKernels from './contract';
-import * as normalKernels from './normals';
-import * as frameKernels from './ffd-frame';
+import { fillBernsteinWeightsAndDerivatives as fillBernsteinWeightsAndDerivatives_, fillBernsteinWeightsAndDerivativesAt as fillBernsteinWeightsAndDerivativesAt_ } from './bernstein';
+import { contractWithPartials as contractWithPartials_, contractWithPartialsCubicPower as contractWithPartialsCubicPower_, cubicPowerBasis as cubicPowerBasis_ } from './contract';
+import { NORMAL_BASIS_STRIDE as NORMAL_BASIS_STRIDE_, writeIdentityNormalBasis as writeIdentityNormalBasis_, writeNormalBasisAt as writeNormalBasisAt_ } from './normals';
+import { binomial as binomial_, boxVolumeInverse as boxVolumeInverse_, checkNormals as checkNormals_, controlPointOffset as controlPointOffset_, fillDual as fillDual_, insideParameter as insideParameter_ } from './ffd-frame';
 import { ffdScratch, ffdTableKey, type FfdScratch, type FfdWorkspace } from './ffd-workspace';
 import { newTables, refreshPartials, tablesMatch, type VertexTables } from './vertex-tables';
 
 // Bound once to module constants (see ./ffd-deform.ts).
-const { fillBernsteinWeightsAndDerivatives, fillBernsteinWeightsAndDerivativesAt } = bernsteinKernels;
-const { contractWithPartials, contractWithPartialsCubicPower, cubicPowerBasis } = contractKernels;
-const { NORMAL_BASIS_STRIDE, writeIdentityNormalBasis, writeNormalBasisAt } = normalKernels;
-const { binomial, boxVolumeInverse, checkNormals, controlPointOffset, fillDual, insideParameter } = frameKernels;
+const fillBernsteinWeightsAndDerivatives = fillBernsteinWeightsAndDerivatives_, fillBernsteinWeightsAndDerivativesAt = fillBernsteinWeightsAndDerivativesAt_;
+const contractWithPartials = contractWithPartials_, contractWithPartialsCubicPower = contractWithPartialsCubicPower_, cubicPowerBasis = cubicPowerBasis_;
+const NORMAL_BASIS_STRIDE = NORMAL_BASIS_STRIDE_, writeIdentityNormalBasis = writeIdentityNormalBasis_, writeNormalBasisAt = writeNormalBasisAt_;
+const binomial = binomial_, boxVolumeInverse = boxVolumeInverse_, checkNormals = checkNormals_, controlPointOffset = controlPointOffset_, fillDual = fillDual_, insideParameter = insideParameter_;
 
 /**
  * The weight of one control point in every vertex, for dragging it (slide "Calcul de déformation":

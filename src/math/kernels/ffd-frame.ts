@@ -9,9 +9,9 @@
  * numbers).
  */
 import type { Lattice } from './lattices';
-import * as normalKernels from './normals';
+import { writeUnit as writeUnit_ } from './normals';
 
-const { writeUnit } = normalKernels; // bound once (see ./ffd-deform.ts)
+const writeUnit = writeUnit_;
 
 // A point counts as inside the box when its (r, s, t) are within this of [0, 1] (and are then
 // clamped): rounding on a face (r = 1 + 2e-16 for a vertex exactly on it) must not decide whether a

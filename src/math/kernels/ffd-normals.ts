@@ -12,18 +12,18 @@
  * (after a preset, a typed P, …) needs no contraction of its own.
  */
 import type { Lattice } from './lattices';
-import * as bernsteinKernels from './bernstein';
-import * as contractKernels from './contract';
-import * as normalKernels from './normals';
-import * as frameKernels from './ffd-frame';
+import { fillBernsteinWeightsAndDerivatives as fillBernsteinWeightsAndDerivatives_ } from './bernstein';
+import { contractWithPartials as contractWithPartials_, contractWithPartialsCubicPower as contractWithPartialsCubicPower_, cubicPowerBasis as cubicPowerBasis_ } from './contract';
+import { writeCofactorNormal as writeCofactorNormal_, writeUnit as writeUnit_ } from './normals';
+import { affineGrid as affineGrid_, boxVolumeInverse as boxVolumeInverse_, checkMesh as checkMesh_, checkNormals as checkNormals_, copyUnitNormals as copyUnitNormals_, fillDual as fillDual_, insideParameter as insideParameter_, isRestState as isRestState_ } from './ffd-frame';
 import { ffdScratch, matchingFfdTables, type FfdScratch, type FfdWorkspace } from './ffd-workspace';
 import { keptPartials, partialsToKeep } from './vertex-tables';
 
 // Bound once to module constants (see ./ffd-deform.ts).
-const { fillBernsteinWeightsAndDerivatives } = bernsteinKernels;
-const { contractWithPartials, contractWithPartialsCubicPower, cubicPowerBasis } = contractKernels;
-const { writeCofactorNormal, writeUnit } = normalKernels;
-const { affineGrid, boxVolumeInverse, checkMesh, checkNormals, copyUnitNormals, fillDual, insideParameter, isRestState } = frameKernels;
+const fillBernsteinWeightsAndDerivatives = fillBernsteinWeightsAndDerivatives_;
+const contractWithPartials = contractWithPartials_, contractWithPartialsCubicPower = contractWithPartialsCubicPower_, cubicPowerBasis = cubicPowerBasis_;
+const writeCofactorNormal = writeCofactorNormal_, writeUnit = writeUnit_;
+const affineGrid = affineGrid_, boxVolumeInverse = boxVolumeInverse_, checkMesh = checkMesh_, checkNormals = checkNormals_, copyUnitNormals = copyUnitNormals_, fillDual = fillDual_, insideParameter = insideParameter_, isRestState = isRestState_;
 
 // The mesh kernel for normals (and, when outP is given, positions): per vertex the sum and its
 // partials in one contraction (contractWithPartials), then N = M̃·(D̃ n) (writeCofactorNormal), with
