@@ -51,9 +51,10 @@ module.exports = {
       severity: 'error',
       comment:
         'The kit imports neither three.js, src/three nor src/runtime: the page entry hands it the viewport client. ' +
-        'It may load its own styles and KaTeX\'s stylesheet.',
+        'It may load its own styles and KaTeX\'s stylesheet; its typed answers (src/kit/answers) read expressions ' +
+        'with jsep and draw seeded givens with pure-rand.',
       from: { path: '^src/kit/', pathNot: '^src/kit/build/' },
-      to: { pathNot: ['^src/(kit|math)/', '^src/styles/[^/]+\\.css$', '^node_modules/katex/dist/[^/]+\\.css$'] },
+      to: { pathNot: ['^src/(kit|math)/', '^src/styles/[^/]+\\.css$', '^node_modules/katex/dist/[^/]+\\.css$', pkg('jsep', 'pure-rand')] },
     },
     {
       name: 'kit-build-imports-math-and-build-tools',

@@ -1,8 +1,34 @@
 /**
  * Exercises: whether one is met and which text slot says so. Pure; src/kit/dom/exercises.ts
  * draws them. A 'state' exercise is met by the current parameters and model; a 'choice'
- * exercise by the option the learner picked.
+ * exercise by the option the learner picked; an 'entry' exercise by the answer the learner types
+ * (a number, vector, quaternion or matrix, checked and diagnosed by src/kit/answers/, drawn by
+ * dom/entry-exercise.ts), from givens drawn for the page's seed.
  */
+import type { AnswerSpec } from './answers/check';
+import type { Mistake } from './answers/mistakes';
+import type { Draw } from './answers/seed';
+
+/** An entry exercise's givens: named numbers (angles in degrees, as the controls show them). */
+export type Givens = Readonly<Record<string, number>>;
+
+/** An exercise the learner answers by typing what the slides make them compute. */
+export interface EntryExerciseSpec {
+  /** Slot: `exercise-<id>` (the question; the givens are shown under it by the kit). */
+  readonly id: string;
+  readonly kind: 'entry';
+  /** What it asks for, as the page says it to tests (`data-quantity`): 'C', 'q', 'M', 'MP'… */
+  readonly quantity: string;
+  readonly answer: AnswerSpec;
+  /** The givens for a seed: integers and picks, so every one can be computed by hand. */
+  readonly given: (draw: Draw) => Givens;
+  /** How each given is written beside the question, in its order: its symbol and unit ('°' or ''). */
+  readonly givenSymbols: Readonly<Record<string, { readonly symbol: string; readonly unit: string }>>;
+  /** The right answer (flat, in src/math's order: a matrix column-major). */
+  readonly right: (given: Givens) => readonly number[];
+  /** The likely mistakes, most likely first (answers/mistakes.ts). */
+  readonly mistakes: readonly Mistake<Givens>[];
+}
 /** An exercise of a lesson (`LessonSpec.exercises`). */
 export type ExerciseSpec<P, M> =
   | {
@@ -18,7 +44,8 @@ export type ExerciseSpec<P, M> =
       readonly kind: 'choice';
       readonly options: readonly string[];
       readonly answer: string;
-    };
+    }
+  | EntryExerciseSpec;
 
 /** How an exercise stands: met, wrong (a wrong option picked), and the feedback slot (null: none, or the kit's "waiting" line). */
 export interface ExerciseFeedback {
@@ -33,7 +60,8 @@ export function exerciseFeedback<P, M>(ex: ExerciseSpec<P, M>, params: P, model:
     const done = ex.check(params, model);
     return { done, wrong: false, slot: done ? `exercise-${ex.id}-done` : null };
   }
-  if (answered === null) return { done: false, wrong: false, slot: null };
+  // an entry exercise's verdict is its form's (dom/entry-exercise.ts), not the state's
+  if (ex.kind === 'entry' || answered === null) return { done: false, wrong: false, slot: null };
   const right = answered === ex.answer;
   return { done: right, wrong: !right, slot: `exercise-${ex.id}-${right ? 'right' : 'wrong'}` };
 }
@@ -41,5 +69,6 @@ export function exerciseFeedback<P, M>(ex: ExerciseSpec<P, M>, params: P, model:
 /** The slots an exercise reads: its question, its options, its feedback. */
 export function exerciseSlots<P, M>(ex: ExerciseSpec<P, M>): string[] {
   if (ex.kind === 'state') return [`exercise-${ex.id}`, `exercise-${ex.id}-done`];
+  if (ex.kind === 'entry') return [`exercise-${ex.id}`];
   return [`exercise-${ex.id}`, ...ex.options.map((o) => `exercise-${ex.id}-${o}`), `exercise-${ex.id}-right`, `exercise-${ex.id}-wrong`];
 }

@@ -1,7 +1,8 @@
 /**
- * The words of typed answers (issue 21), in both languages, the same keys in each (the types keep
- * them in step): why a field is not read, the verdict, and each diagnosed mistake in words, saying
- * what the student did and why it differs, never the right value. French as printed: U+202F
+ * The words of typed answers' feedback (issue 21), in both languages, the same keys in each (the
+ * types keep them in step): why a field is not read, the verdict, and each diagnosed mistake in
+ * words, saying what the student did and why it differs, never the right value. Loaded with the
+ * judging code, at the first check; the form's own words are in ./form-words.ts. French as printed: U+202F
  * before ; : ! ? and inside « », ’ (these strings are not passed through the build's typography).
  */
 import type { Lang } from '../i18n';
@@ -13,6 +14,8 @@ export interface AnswerWords {
   readonly wrong: string;
   /** `{n}` is the number of entries off. */
   readonly entriesOff: (n: number) => string;
+  /** `n` fields (n ≥ 1) left empty. */
+  readonly emptyFields: (n: number) => string;
   readonly mistakes: Readonly<Record<MistakeName, string>>;
   readonly fieldErrors: Readonly<Record<ExpressionError['error'], string>>;
 }
@@ -24,6 +27,7 @@ export const answerWords: Readonly<Record<Lang, AnswerWords>> = {
     right: `Juste${NNBSP}!`,
     wrong: 'Pas encore.',
     entriesOff: (n) => (n === 1 ? 'Un coefficient est faux (marqué).' : `${n} coefficients sont faux (marqués).`),
+    emptyFields: (n) => (n === 1 ? 'Une case est vide.' : `${n} cases sont vides.`),
     mistakes: {
       transposed: `Vous avez écrit la transposée${NNBSP}: lignes et colonnes échangées. Sur la diapositive, chaque colonne est l’image d’un vecteur de base.`,
       inverse: `Vous avez écrit l’inverse${NNBSP}: la transformation qui défait celle demandée (le changement de repère pris dans l’autre sens).`,
@@ -46,6 +50,7 @@ export const answerWords: Readonly<Record<Lang, AnswerWords>> = {
     right: 'Right!',
     wrong: 'Not yet.',
     entriesOff: (n) => (n === 1 ? 'One entry is off (marked).' : `${n} entries are off (marked).`),
+    emptyFields: (n) => (n === 1 ? 'One box is empty.' : `${n} boxes are empty.`),
     mistakes: {
       transposed: 'You wrote the transpose: rows and columns swapped. On the slide, each column is the image of a basis vector.',
       inverse: 'You wrote the inverse: the transformation that undoes the one asked for (the change of frame taken the other way).',

@@ -3,17 +3,18 @@
  * exercise) and its feedback, read from the lesson's text; whether it is met comes from
  * exercises.ts.
  */
-import type { UiStrings } from '../i18n';
+import type { Lang, UiStrings } from '../i18n';
 import type { ExerciseSpec } from '../lesson';
 import { exerciseFeedback } from '../exercises';
 import { h } from './html';
+import type { EntryExerciseView } from './entry-exercise';
 
 export interface ExerciseViews<P, M> {
   readonly boxes: readonly HTMLElement[];
   /** Show how each exercise stands for this state; true when some feedback's text was rewritten. */
   refresh(params: P, model: M): boolean;
   /** Redraw every text (a language switch). */
-  setText(text: Readonly<Record<string, string>>, strings: UiStrings): void;
+  setText(text: Readonly<Record<string, string>>, strings: UiStrings, lang: Lang): void;
 }
 
 /** Build one box per exercise (data-exercise = its id); `onWrite` hears of every feedback rewritten (an answer chosen included): the exercise and the feedback's HTML. */
@@ -21,7 +22,24 @@ export function buildExercises<P, M>(exercises: readonly ExerciseSpec<P, M>[], i
   let text: Readonly<Record<string, string>> = {};
   let strings: UiStrings | null = null;
   let latest = initial;
+  let lang: Lang = 'fr';
+  // entry exercises' code (their fields, the seed's PRNG) is loaded only on a page that has one
+  const entryModule = exercises.some((e) => e.kind === 'entry') ? import('./entry-exercise') : null;
+  // the query as the page opened: the URL writer may rewrite it before that module is here
+  const openedWith = location.search;
   const views = exercises.map((ex) => {
+    if (ex.kind === 'entry') {
+      const form = h('form', { class: 'exercise exercise--entry', 'data-exercise': ex.id, 'data-answer-kind': ex.answer.kind, 'data-quantity': ex.quantity, novalidate: true });
+      let view: EntryExerciseView | null = null;
+      const setText = () => {
+        if (view && strings) view.setText(text[`exercise-${ex.id}`]!, strings, lang);
+      };
+      void entryModule!.then((m) => {
+        view = m.buildEntryExercise(ex, m.entrySeed(openedWith), form);
+        setText();
+      });
+      return { box: form as HTMLElement, refresh: () => false, setText };
+    }
     const question = h('div', { class: 'exercise__question' });
     const feedback = h('div', { class: 'exercise__feedback', 'aria-live': 'polite' });
     const box = h('section', { class: 'exercise', 'data-exercise': ex.id }, question);
@@ -74,9 +92,10 @@ export function buildExercises<P, M>(exercises: readonly ExerciseSpec<P, M>[], i
       for (const v of views) rewrote = v.refresh() || rewrote;
       return rewrote;
     },
-    setText(t, s) {
+    setText(t, s, l) {
       text = t;
       strings = s;
+      lang = l;
       views.forEach((v) => v.setText());
     },
   };

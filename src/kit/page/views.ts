@@ -118,7 +118,7 @@ export function buildViews<const S extends readonly ParamSpec[], M, V>(spec: Les
       renderProse();
       controls.setLang(lang);
       panels.setLang(lang, s, t);
-      exercises.setText(t, s);
+      exercises.setText(t, s, lang);
     },
     /** Draw what the update changed. */
     update(s: StoreState<ParamValues<S>, M>, change: StoreChange) {

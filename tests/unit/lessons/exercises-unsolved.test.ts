@@ -7,10 +7,23 @@
 // - for a chain: two neighbouring factors swapped, or one factor removed (one button);
 // - each example a page's button applies (a lesson's `examples` export: the patches it sets).
 // A 'choice' exercise is answered only by picking its option, so it has nothing to check here.
+// An 'entry' exercise (typed answers) is answered by its fields: for 300 seeds, its right answer
+// must not be what a panel shows in any of those states (the page would answer it above it).
 import { describe, expect, it } from 'vitest';
 import type { LessonSpec } from '../../../src/kit/lesson';
 import { defaults, type ParamSpec } from '../../../src/kit/params';
 import { createStore } from '../../../src/kit/store';
+import { checkAnswer } from '../../../src/kit/answers/check';
+import { seededGivens } from '../../../src/kit/answers/seed';
+
+/** A panel's value as a flat list (a Mat4/Mat3 as stored, a vector, a quaternion, a scalar), or null. */
+function flat(v: unknown): number[] | null {
+  if (typeof v === 'number') return [v];
+  if (v instanceof Float64Array || v instanceof Float32Array || Array.isArray(v)) return Array.from(v as ArrayLike<number>).every((x) => typeof x === 'number') ? Array.from(v as ArrayLike<number>) : null;
+  return null;
+}
+/** A 4×4's 3×3 block (column-major), to compare with a 3×3 answer. */
+const block3 = (m: number[]) => [m[0]!, m[1]!, m[2]!, m[4]!, m[5]!, m[6]!, m[8]!, m[9]!, m[10]!];
 
 interface LessonModule {
   readonly default: LessonSpec<readonly ParamSpec[], unknown>;
@@ -87,13 +100,34 @@ describe('no exercise is solved by default, or by one click', () => {
   for (const [path, mod] of Object.entries(lessons)) {
     const spec = mod.default;
     const stateExercises = spec.exercises.filter((e) => e.kind === 'state');
-    if (!stateExercises.length) continue;
+    const entryExercises = spec.exercises.filter((e) => e.kind === 'entry');
     const start = stateAfter(spec, null);
     const trials = [
       { what: 'the defaults', patch: null as Params | null },
       ...oneClickPatches(spec.params, start.params),
       ...(mod.examples ?? []).map((e) => ({ what: `example ${e.id}`, patch: e.patch })),
     ];
+    if (entryExercises.length) {
+      it(`${spec.slug}: ${entryExercises.length} entry exercise(s) not answered by a panel in ${trials.length} states, for 300 seeds`, () => {
+        const shown: string[] = [];
+        const states = trials.map((t) => stateAfter(spec, t.patch));
+        for (const e of entryExercises) {
+          for (let k = 0; k < 300; k++) {
+            const right = e.right(seededGivens(`seed-${k}`, e.id, e.given));
+            expect(right.every(Number.isFinite), `${e.id}, seed-${k}`).toBe(true);
+            states.forEach(({ model }, i) => {
+              for (const p of spec.panels) {
+                let v = flat(p.value(model as never));
+                if (v && v.length === 16 && right.length === 9) v = block3(v);
+                if (v && v.length === right.length && checkAnswer(e.answer, right, v).right) shown.push(`${e.id} (seed-${k}) in panel ${p.name} at ${trials[i]!.what}`);
+              }
+            });
+          }
+        }
+        expect([...new Set(shown)].slice(0, 10), path).toEqual([]);
+      });
+    }
+    if (!stateExercises.length) continue;
     it(`${spec.slug}: ${stateExercises.length} exercise(s) unsolved in ${trials.length} states`, () => {
       const solved: string[] = [];
       for (const t of trials) {

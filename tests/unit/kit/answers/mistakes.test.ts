@@ -5,6 +5,7 @@ import { mat3, mat4 } from 'gl-matrix';
 import { answerSpec } from '../../../../src/kit/answers/check';
 import { diagnose, generic, inverseOf, MISTAKES, transposedOf, type Mistake } from '../../../../src/kit/answers/mistakes';
 import { answerWords } from '../../../../src/kit/answers/words';
+import { formWords } from '../../../../src/kit/answers/form-words';
 import { multiply, rotationZ, translation } from '../../../../src/math/mat4';
 import { frenchTypographyFaults } from '../../../../src/kit/typography';
 
@@ -90,11 +91,13 @@ describe('the words', () => {
     for (const lang of ['fr', 'en'] as const) {
       const w = answerWords[lang];
       expect(Object.keys(w.mistakes).sort()).toEqual([...MISTAKES].sort());
-      for (const text of [...Object.values(w.mistakes), ...Object.values(w.fieldErrors), w.right, w.wrong, w.entriesOff(1), w.entriesOff(3)]) {
+      for (const text of [...Object.values(w.mistakes), ...Object.values(w.fieldErrors), w.right, w.wrong, w.entriesOff(1), w.entriesOff(3), w.emptyFields(2)]) {
         expect(text.length).toBeGreaterThan(3);
         if (lang === 'fr') expect(frenchTypographyFaults(text), text).toEqual([]);
       }
     }
     expect(Object.keys(answerWords.fr.fieldErrors).sort()).toEqual(Object.keys(answerWords.en.fieldErrors).sort());
+    expect(Object.keys(formWords.fr).sort()).toEqual(Object.keys(formWords.en).sort());
+    for (const text of Object.values(formWords.fr)) expect(frenchTypographyFaults(text), text).toEqual([]);
   });
 });
