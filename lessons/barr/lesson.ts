@@ -23,6 +23,7 @@ import type { Lang } from '../../src/kit/i18n';
 import type { Derive } from '../../src/kit/store';
 import { HEIGHT, type DeformationKind, type FaceId } from './deformation';
 import { AMOUNT_RANGES, AMOUNT_STEP, compute, withinSlider, type BarrModel, type BarrParams } from './model';
+import { describeView } from './view-words';
 import formulas from './formulas.ts?tex';
 
 export { HEIGHT, APOTHEM, SIDES, type DeformationKind, type DeformationSpec, type ProfileKind } from './deformation';
@@ -176,4 +177,5 @@ export default defineLesson({
     fr: 'Vue 3D en deux moitiés (côte à côte, ou l’une au-dessus de l’autre quand la vue est plus haute que large) montrant la même barre déformée : à gauche (en haut), ombrée avec les normales transportées comme des vecteurs tangents, J n (faux) ; à droite (en bas), avec N = det(J)·ᵗ[J⁻¹]·n (juste). Des flèches montrent ces normales en quelques sommets, et le point sondé est marqué.',
     en: '3D view in two halves (side by side, or one above the other when the view is taller than wide) showing the same deformed bar: on the left (top), shaded with the normals carried like tangent vectors, J n (wrong); on the right (bottom), with N = det(J)·J⁻ᵀ·n (right). Arrows show these normals at a few vertices, and the probe is marked.',
   },
+  describeView,
 });

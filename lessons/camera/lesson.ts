@@ -7,6 +7,7 @@ import { defineLesson } from '../../src/kit/lesson';
 import { angle, length } from '../../src/kit/params';
 import { formatExponent, formatNumber, formatVector } from '../../src/kit/format';
 import { compute, rowsOf } from './model';
+import { describeView } from './view-words';
 import formulas from './formulas.ts?tex';
 
 export { compute, type CameraModel, type Frame } from './model';
@@ -68,4 +69,5 @@ export default defineLesson({
     fr: 'Vue 3D : la scène vue de l’extérieur avec la caméra, son repère U, V, N et sa pyramide de vision ; en médaillon, l’image vue par la caméra.',
     en: '3D view: the scene from outside with the camera, its U, V, N frame and its viewing pyramid; inset, the picture the camera sees.',
   },
+  describeView,
 });

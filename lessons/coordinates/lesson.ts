@@ -13,6 +13,7 @@ import { defineLesson } from '../../src/kit/lesson';
 import { choice, degrees, vec3 } from '../../src/kit/params';
 import { formatDegrees, formatNumber, formatVector, listSeparator } from '../../src/kit/format';
 import { compute, type CoordinatesModel, type Flip } from './model';
+import { describeView } from './view-words';
 import formulas from './formulas.ts?tex';
 
 export { compute, flippedTriad, type CoordinatesModel, type Flip } from './model';
@@ -100,4 +101,5 @@ export default defineLesson({
     fr: 'Vue 3D : les axes i, j, k du monde, le point P relié à O, sa projection H sur le plan Oxy, les angles θ (dans Oxy depuis i) et φ (depuis k) dessinés en arcs ; à côté, le trièdre choisi avec la règle de la main droite. On peut faire glisser P.',
     en: '3D view: the world axes i, j, k, the point P joined to O, its projection H on the plane Oxy, the angles θ (in Oxy from i) and φ (from k) drawn as arcs; beside them, the chosen triad with the right-hand rule. P can be dragged.',
   },
+  describeView,
 });

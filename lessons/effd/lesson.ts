@@ -15,11 +15,10 @@ import { defineLesson } from '../../src/kit/lesson';
 import { choice, length, vec3 } from '../../src/kit/params';
 import { lattice } from '../../src/kit/params/lattice';
 import { formatNumber, formatVector } from '../../src/kit/format';
-import type { Lang } from '../../src/kit/i18n';
-import { plural, type PluralForms } from '../../src/kit/plural';
 import { canonicalMoves, HEIGHT, L, M, N, PRESETS, presetMoves, RADIUS, sameMoves } from './lattice';
 import { compute, DEFAULTS, sceneModel, type EffdParams } from './model';
 import { DRAG_CONSTRAINTS, type DragConstraint } from '../../src/three/drag-constraints';
+import { describeView, movedText, nodeName, twinsText } from './view-words';
 import formulas from './formulas.ts?tex';
 
 export { L, M, N, RADIUS, HEIGHT } from './lattice';
@@ -92,21 +91,6 @@ function derive(changed: ReadonlySet<string>, p: EffdParams): Readonly<Record<st
   return null;
 }
 
-const nodeName = (n: readonly number[]) => `P${n[0]},${n[1]},${n[2]}`;
-
-/** The counted phrases the text shows live, in each language. */
-const COUNTED: Readonly<Record<'moved' | 'twins', Readonly<Record<Lang, PluralForms>>>> = {
-  moved: {
-    fr: { zero: 'aucun point de contrôle n’est déplacé', one: '{n} point de contrôle est déplacé', other: '{n} points de contrôle sont déplacés' },
-    en: { zero: 'no control point is moved', one: '{n} control point is moved', other: '{n} control points are moved' },
-  },
-  // the selected node and its twins (itself included): alone, or one of n merged nodes
-  twins: {
-    fr: { one: 'n’est fondu avec aucun autre nœud', other: 'est l’un des {n} nœuds fondus en un seul point\u202f: {list}' },
-    en: { one: 'is merged with no other node', other: 'is one of {n} nodes merged into one point: {list}' },
-  },
-};
-
 /** The steps, in order: a panel names the steps that explain it by their ids. */
 export const STEPS = [{ id: 'lattice' }, { id: 'seam' }, { id: 'axis' }, { id: 'sum' }, { id: 'box' }] as const;
 export const stepOf = (id: (typeof STEPS)[number]['id']): number => STEPS.findIndex((s) => s.id === id);
@@ -142,8 +126,8 @@ export default defineLesson({
   ],
   live: (m, _p, lang) => ({
     selected: nodeName(m.select),
-    twinsOf: plural(lang, m.twins.length, COUNTED.twins[lang]).replace('{list}', m.twins.map(nodeName).join(', ')),
-    moved: plural(lang, m.moves.length, COUNTED.moved[lang]),
+    twinsOf: twinsText(m, lang),
+    moved: movedText(m, lang),
     gap: formatNumber(Math.hypot(m.Xdef[0] - m.Xbox[0], m.Xdef[1] - m.Xbox[1], m.Xdef[2] - m.Xbox[2]), 2, lang),
     rst: formatVector(m.rst, 2, lang),
   }),
@@ -155,4 +139,5 @@ export default defineLesson({
     fr: 'Vue 3D en deux moitiés (côte à côte, ou l’une au-dessus de l’autre quand la vue est plus haute que large) : à gauche (en haut), le vase dans la grille cylindrique de l’EFFD, ses points de contrôle et le point choisi avec ses jumeaux ; à droite (en bas), le même vase déformé par une grille parallélépipédique 4 × 4 × 4 qui reçoit les mêmes déplacements ; sur demande, le vase non déformé en fil de fer dans les deux moitiés.',
     en: '3D view in two halves (side by side, or one above the other when the view is taller than wide): on the left (top), the vase in the EFFD’s cylindrical lattice, its control points and the selected point with its twins; on the right (bottom), the same vase deformed by a 4 × 4 × 4 box lattice given the same moves; on request, the undeformed vase as a wireframe in both halves.',
   },
+  describeView,
 });

@@ -17,10 +17,10 @@ import { lattice } from '../../src/kit/params/lattice';
 import { formatNumber, formatVector } from '../../src/kit/format';
 import type { Lang } from '../../src/kit/i18n';
 import { boundSelection, EDITOR_SHORTCUTS, withinDegrees } from '../../src/kit/lattice-keys';
-import { plural, type PluralForms } from '../../src/kit/plural';
 import { DRAG_CONSTRAINTS, type DragConstraint } from '../../src/three/drag-constraints';
 import { DEFAULT_FRAME, DEFAULT_PROBE, matchingPreset, MAX_DEGREE, presetMoves } from './lattice';
 import { compute, frameOf, isLargest, type FfdModel, type FfdParams } from './model';
+import { counted, describeView, pointName } from './view-words';
 import formulas from './formulas.ts?tex';
 
 export { compute, isLargest, TIE, type FfdModel, type FfdParams, type MeshKind, type PresetChoice, type Undeformed } from './model';
@@ -113,26 +113,8 @@ function status(m: FfdModel): { kind: 'degenerate' | 'info'; slot: string } | nu
   return null;
 }
 
-/** The counted phrases the text shows live, in each language. */
-const COUNTED: Readonly<Record<'count' | 'moved' | 'ignored' | 'heaviest', Readonly<Record<Lang, PluralForms>>>> = {
-  count: { fr: { one: '{n} point de contrôle', other: '{n} points de contrôle' }, en: { one: '{n} control point', other: '{n} control points' } },
-  moved: {
-    fr: { zero: 'aucun point n’est déplacé', one: '{n} point est déplacé', other: '{n} points sont déplacés' },
-    en: { zero: 'no point is moved', one: '{n} point is moved', other: '{n} points are moved' },
-  },
-  ignored: {
-    fr: { zero: 'aucun n’est ignoré', one: '{n} est ignoré', other: '{n} sont ignorés' },
-    en: { zero: 'none is ignored', one: '{n} is ignored', other: '{n} are ignored' },
-  },
-  heaviest: {
-    fr: { one: 'le point le plus lourd est {list}', other: '{n} points sont à égalité, les plus lourds : {list}' },
-    en: { one: 'the heaviest point is {list}', other: '{n} points tie for the heaviest: {list}' },
-  },
-};
-const counted = (what: keyof typeof COUNTED, n: number, lang: Lang): string => plural(lang, n, COUNTED[what][lang]);
 
 const num = (x: number, lang: Lang, decimals: 2 | 4 = 2): string => formatNumber(x, decimals, lang);
-const pointName = (ijk: readonly number[]): string => `P${ijk.join('')}`;
 
 export const near = (a: number, b: number, eps: number): boolean => Math.abs(a - b) <= eps;
 
@@ -214,4 +196,5 @@ export default defineLesson({
     fr: 'Vue 3D : une théière dans une boîte de déformation, la grille de ses points de contrôle reliés par des arêtes, le point choisi en orange, le point sondé en violet et son image déformée en rose, et sur demande la théière non déformée en fil de fer. Les points se déplacent à la souris ou au doigt, ou au clavier avec l’éditeur sous la vue.',
     en: '3D view: a teapot inside a deformation box, the grid of its control points joined by edges, the selected point in orange, the probe in violet and its deformed image in pink, and on request the undeformed teapot as a wireframe. Points move with the mouse or a finger, or from the keyboard with the editor below the view.',
   },
+  describeView,
 });

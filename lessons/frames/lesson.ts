@@ -12,6 +12,7 @@ import { choice, vec3 } from '../../src/kit/params';
 import { formatList, formatNumber, formatVector } from '../../src/kit/format';
 import { matchingPreset, PRESETS, type PresetName } from './presets';
 import { compute, type FramesModel } from './model';
+import { describeView } from './view-words';
 import formulas from './formulas.ts?tex';
 
 export { compute, shapeOf, type FramesModel, type Shape } from './model';
@@ -125,4 +126,5 @@ export default defineLesson({
     fr: 'Vue 3D : le repère du monde i, j, k, le repère de l’objet U, V, N à son origine O avec l’objet, la caméra et son repère, et le point P avec ses coordonnées lues le long des axes de l’objet.',
     en: '3D view: the world frame i, j, k, the object frame U, V, N at its origin O with the object, the camera and its frame, and the point P with its coordinates read along the object’s axes.',
   },
+  describeView,
 });

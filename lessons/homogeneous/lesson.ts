@@ -10,11 +10,12 @@ import { identity } from '../../src/math/mat4';
 import type { Mat4 } from '../../src/math/types';
 import { defineLesson } from '../../src/kit/lesson';
 import type { Lang } from '../../src/kit/i18n';
-import { choice, length, vec3, type ChainField, type ChainStep } from '../../src/kit/params';
+import { choice, length, vec3, type ChainField } from '../../src/kit/params';
 import { chain } from '../../src/kit/params/chain';
 import { formatNumber, formatVector } from '../../src/kit/format';
 import { RIDGE_END, W_EPSILON } from './house';
 import { compute, sameMatrix, type HomogeneousModel, type HomogeneousParams } from './model';
+import { describeView, stepText, subscript } from './view-words';
 import formulas from './formulas.ts?tex';
 
 export { W_EPSILON } from './house';
@@ -57,12 +58,7 @@ export const params = [
 
 // ---- what the page says ------------------------------------------------------------------------
 
-/** A step as the page writes it: T(2, 0, 0), Rz(90°), S(1.5, 1, 1.5). */
-export function stepText(step: ChainStep, lang: Lang): string {
-  return step.op === 'T' || step.op === 'S' ? `${step.op}${formatVector(step.args, 2, lang)}` : `${step.op}(${formatNumber(step.args[0]!, 2, lang)}°)`;
-}
-
-const subscript = (k: number) => String(k).replace(/\d/g, (d) => '₀₁₂₃₄₅₆₇₈₉'[Number(d)]!);
+export { stepText } from './view-words';
 
 function ghostText(m: HomogeneousModel, p: HomogeneousParams, lang: Lang): string {
   const fr = lang === 'fr';
@@ -131,4 +127,5 @@ export default defineLesson({
     fr: 'Vue 3D : la maison de départ en gris clair, la maison transformée par M en couleurs, en orange transparent le fantôme de l’autre ordre, le point P et son image P′.',
     en: '3D view: the starting house in light grey, the house transformed by M in colour, the ghost of the other order in transparent orange, the point P and its image P′.',
   },
+  describeView,
 });

@@ -14,6 +14,7 @@ import { vec3 } from '../../src/kit/params';
 import { formatDegrees, formatNumber, formatVector } from '../../src/kit/format';
 import type { Lang } from '../../src/kit/i18n';
 import { compute, type LookAtModel } from './model';
+import { describeView } from './view-words';
 import formulas from './formulas.ts?tex';
 
 export { cameraLink, compute, type CameraLink, type LookAtModel } from './model';
@@ -106,4 +107,5 @@ export default defineLesson({
     fr: 'Vue 3D : la théière, l’œil C et le point visé O′ (déplaçables à la souris ou au doigt), les vecteurs N, U, V de la diapositive et V corrigé ; en médaillons, l’image que donne le repère de la diapositive (à gauche, à l’envers) et celle du repère corrigé (à droite).',
     en: '3D view: the teapot, the eye C and the aimed point O′ (draggable with a mouse or a finger), the slide’s N, U, V and the fixed V; inset, the picture the slide’s frame gives (left, upside down) and the fixed frame’s (right).',
   },
+  describeView,
 });

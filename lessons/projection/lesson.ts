@@ -12,6 +12,7 @@ import { defineLesson } from '../../src/kit/lesson';
 import { choice, length, vec3 } from '../../src/kit/params';
 import { formatNumber } from '../../src/kit/format';
 import { compute, DISTANCES, type Distance } from './model';
+import { describeView } from './view-words';
 import formulas from './formulas.ts?tex';
 
 export {
@@ -103,4 +104,5 @@ export default defineLesson({
     fr: 'Vue 3D : à gauche (ou en haut), le centre O, le plan z = d, le point Pₒ, son image Pd et les triangles semblables de Thalès, avec la grille de cubes et son image ; à droite (ou en bas), l’image de la grille sur le plan de projection, avec ses points de fuite.',
     en: '3D view: on the left (or at the top), the centre O, the plane z = d, the point Pₒ, its image Pd and the similar triangles of Thales, with the grid of cubes and its image; on the right (or at the bottom), the picture of the grid on the projection plane, with its vanishing points.',
   },
+  describeView,
 });

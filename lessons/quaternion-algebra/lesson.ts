@@ -31,6 +31,7 @@ import { quaternion } from '../../src/kit/params';
 import { formatExponent, formatNumber, formatQuaternion, listSeparator, MINUS } from '../../src/kit/format';
 import type { Lang } from '../../src/kit/i18n';
 import { compute, sceneModel } from './model';
+import { describeView } from './view-words';
 import formulas from './formulas.ts?tex';
 
 export { compute, sceneModel, type AlgebraModel, type AlgebraSceneModel } from './model';
@@ -158,4 +159,5 @@ export default defineLesson({
     fr: 'Vue 3D : les parties vectorielles p⃗ et q⃗, leur produit vectoriel p⃗ ∧ q⃗, et les parties vectorielles de pq et de qp, qui diffèrent de 2 p⃗ ∧ q⃗.',
     en: '3D view: the vector parts p⃗ and q⃗, their cross product p⃗ ∧ q⃗, and the vector parts of pq and qp, which differ by 2 p⃗ ∧ q⃗.',
   },
+  describeView,
 });

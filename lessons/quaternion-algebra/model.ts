@@ -101,3 +101,23 @@ export type AlgebraSceneModel = Pick<AlgebraModel, 'p' | 'q' | 'pVec' | 'qVec' |
 export const sceneModel = (m: AlgebraModel): AlgebraSceneModel => ({
   p: m.p, q: m.q, pVec: m.pVec, qVec: m.qVec, cross: m.cross, common: m.common, pq: m.pq, qp: m.qp, qpqInv: m.qpqInv, rotation: m.rotation,
 });
+
+/** The lesson's steps by name (lesson.ts declares them in this order). */
+export const STEP = { parts: 0, rules: 1, group: 2, divide: 3, pairs: 4, annex: 5, print: 6, ours: 7, class: 8, commute: 9 } as const;
+
+/** The arrows of the 3D view. */
+export type ArrowName = 'p' | 'q' | 'qConj' | 'cross' | 'pq' | 'qp' | 'diff' | 'rotated';
+
+/** Which arrows each step shows. */
+export const SHOWN: Record<number, readonly ArrowName[]> = {
+  [STEP.parts]: ['p', 'q'],
+  [STEP.rules]: ['p', 'q', 'pq'],
+  [STEP.group]: ['p', 'q', 'qConj'],
+  [STEP.divide]: ['p', 'q'],
+  [STEP.pairs]: ['p', 'q', 'pq'],
+  [STEP.annex]: ['p', 'q', 'rotated'],
+  [STEP.print]: ['p', 'q', 'rotated'],
+  [STEP.ours]: ['p', 'q', 'rotated'],
+  [STEP.class]: ['p', 'q'],
+  [STEP.commute]: ['p', 'q', 'cross', 'pq', 'qp', 'diff'],
+};

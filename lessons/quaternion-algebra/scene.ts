@@ -17,7 +17,7 @@ import { enableDragging } from '../../src/three/drag';
 import { createSegments } from '../../src/three/segments';
 import { add, dot, length, scale, sub } from '../../src/math/vec3';
 import type { Vec3 } from '../../src/math/types';
-import type { AlgebraSceneModel } from './model';
+import { SHOWN, STEP, type AlgebraSceneModel, type ArrowName } from './model';
 
 /** Colours of the view (also used by the page's legend): dark enough for labels on the light background. */
 export const COLORS = {
@@ -30,27 +30,9 @@ export const COLORS = {
   rotated: '#b8323f',
 } as const;
 
-const STEP = { parts: 0, rules: 1, group: 2, divide: 3, pairs: 4, annex: 5, print: 6, ours: 7, class: 8, commute: 9 } as const;
-
-type ArrowName = 'p' | 'q' | 'qConj' | 'cross' | 'pq' | 'qp' | 'diff' | 'rotated';
-
 const NAMES: Record<Lang, Record<ArrowName, string>> = {
   fr: { p: 'p⃗', q: 'q⃗', qConj: '−q⃗ (de q̄)', cross: 'p⃗ ∧ q⃗', pq: 'pq⃗', qp: 'qp⃗', diff: '2 p⃗ ∧ q⃗', rotated: 'q p q⁻¹' },
   en: { p: 'p⃗', q: 'q⃗', qConj: '−q⃗ (of q̄)', cross: 'p⃗ ∧ q⃗', pq: 'pq⃗', qp: 'qp⃗', diff: '2 p⃗ ∧ q⃗', rotated: 'q p q⁻¹' },
-};
-
-/** Which arrows each step shows. */
-const SHOWN: Record<number, readonly ArrowName[]> = {
-  [STEP.parts]: ['p', 'q'],
-  [STEP.rules]: ['p', 'q', 'pq'],
-  [STEP.group]: ['p', 'q', 'qConj'],
-  [STEP.divide]: ['p', 'q'],
-  [STEP.pairs]: ['p', 'q', 'pq'],
-  [STEP.annex]: ['p', 'q', 'rotated'],
-  [STEP.print]: ['p', 'q', 'rotated'],
-  [STEP.ours]: ['p', 'q', 'rotated'],
-  [STEP.class]: ['p', 'q'],
-  [STEP.commute]: ['p', 'q', 'cross', 'pq', 'qp', 'diff'],
 };
 
 /** Where a label goes: a little beyond the tip, along the arrow. */

@@ -20,6 +20,7 @@ import { defineLesson } from '../../src/kit/lesson';
 import { angle, choice, quaternion, vec3 } from '../../src/kit/params';
 import { formatDegrees, formatExponent, formatNumber, MINUS } from '../../src/kit/format';
 import { compute, sceneModel, TRACE_LOSS, type Mode, type QuaternionMatrixModel } from './model';
+import { describeView } from './view-words';
 import formulas from './formulas.ts?tex';
 
 export {
@@ -129,4 +130,5 @@ export default defineLesson({
     fr: 'Vue 3D : les axes i, j, k du monde, les colonnes de M (les images M·i, M·j, M·k), la théière tournée par M et l’axe du quaternion avec son angle.',
     en: '3D view: the world axes i, j, k, the columns of M (the images M·i, M·j, M·k), the teapot turned by M, and the quaternion’s axis with its angle.',
   },
+  describeView,
 });

@@ -21,6 +21,7 @@ import { angle, choice, degrees, length, vec3, type ParamValues } from '../../sr
 import { formatDegrees, formatExponent, formatNumber, formatQuaternion, formatVector } from '../../src/kit/format';
 import { ORDERS, PART_OF, SECTIONS, orderText, type Part, type Section } from './constants';
 import { compute } from './model';
+import { describeView } from './view-words';
 import formulas from './formulas.ts?tex';
 
 export { compute, orderedProduct, xyzToZxy, type EulerModel, type RotationModel, type SlerpModel } from './model';
@@ -203,4 +204,5 @@ export default defineLesson({
     fr: 'Vue 3D selon la partie choisie : l’axe de rotation (son extrémité se déplace à la souris), le point p et son image p′ avec le cercle parcouru ; deux rotations enchaînées dans les deux ordres ; un petit avion orienté par tangage, lacet et roulis, ses trois axes d’Euler et un autre ordre à côté ; la sphère de l’annexe qui tourne ; l’interpolation slerp et le chemin du nez de l’avion.',
     en: '3D view for the chosen section: the rotation axis (drag its tip), the point p and its image p′ with the circle it travels; two rotations composed in both orders; a small plane oriented by pitch, yaw and roll, its three Euler axes and another order beside it; the annex’s turning sphere; slerp and the path of the plane’s nose.',
   },
+  describeView,
 });

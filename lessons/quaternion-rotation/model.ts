@@ -39,6 +39,10 @@ export function xyzToZxy(point: Vec3): Vec3 {
 }
 
 export interface EulerModel {
+  /** The three angles as given, in degrees. */
+  pitch: number;
+  yaw: number;
+  roll: number;
   qPitch: Quat;
   qYaw: Quat;
   qRoll: Quat;
@@ -63,6 +67,8 @@ export interface EulerModel {
 }
 
 export interface SlerpModel {
+  /** The interpolation parameter, 0 … 1. */
+  t: number;
   qa: Quat | null;
   /** q_b as the path uses it: +q2 or −q2 (short: the one with q_a·q_b ≥ 0). */
   qb: Quat | null;
@@ -169,6 +175,7 @@ function eulerOf(p: Params): EulerModel {
   const det = dot(axes.pitch, cross(axes.yaw, axes.roll));
   const middle = p.order[1] === 'p' ? p.pitch : p.order[1] === 'y' ? p.yaw : p.roll;
   return {
+    pitch: p.pitch, yaw: p.yaw, roll: p.roll,
     qPitch: f.p, qYaw: f.y, qRoll: f.r, q, qOrder, order: p.order,
     orderAngle: degrees(2 * Math.acos(c)),
     axes, det,
@@ -190,7 +197,7 @@ function pathOf(qa: Quat, qb: Quat): { nose: Vec3[]; wing: Vec3[] } | null {
 }
 
 function slerpOf(q1: Quat | null, q2: Quat | null, p: Params): SlerpModel {
-  if (q1 === null || q2 === null) return { qa: null, qb: null, cosOmega: null, omega: null, q: null, path: null, otherPath: null, turn: null };
+  if (q1 === null || q2 === null) return { t: p.t, qa: null, qb: null, cosOmega: null, omega: null, q: null, path: null, otherPath: null, turn: null };
   const shortB = qdot(q1, q2) >= 0 ? q2 : qscale(q2, -1);
   const longB = qscale(shortB, -1);
   const qb = p.path === 'short' ? shortB : longB;
@@ -200,7 +207,7 @@ function slerpOf(q1: Quat | null, q2: Quat | null, p: Params): SlerpModel {
   const omega = Math.atan2(qnorm([qb[0] - cosOmega * q1[0], qb[1] - cosOmega * q1[1], qb[2] - cosOmega * q1[2], qb[3] - cosOmega * q1[3]]), cosOmega);
   const q = slerp(q1, qb, p.t);
   return {
-    qa: q1, qb, cosOmega, omega: degrees(omega), q,
+    t: p.t, qa: q1, qb, cosOmega, omega: degrees(omega), q,
     path: pathOf(q1, qb), otherPath: pathOf(q1, other),
     turn: q === null ? null : degrees(2 * omega),
   };

@@ -10,6 +10,7 @@ import type { Label, ParamSpec, ParamValues } from './params';
 import type { Derive, LessonStore } from './store';
 import { exerciseSlots, type ExerciseSpec } from './exercises';
 import { frenchTypography } from './typography';
+import type { DescribeView } from './view-words';
 
 /** The lesson's text in one language: named slots of HTML, typeset at build time. */
 export interface LessonText {
@@ -168,8 +169,16 @@ export interface LessonSpec<S extends readonly ParamSpec[], M, V = M> {
   readonly shortcuts?: Readonly<Record<Lang, readonly string[]>>;
 
   readonly text: Readonly<Record<Lang, LessonTextLoader>>;
-  /** The view's accessible description, per language. */
+  /** The view's accessible name, per language: what it is, whatever the state (the canvas's aria-label). */
   readonly viewLabel: Label;
+  /**
+   * The view in words: what the 3D view shows of the model it draws (the last valid one while the
+   * state is degenerate, unless `degenerateScene` is 'current') at a step, in `lang`, 1 to 3
+   * sentences with the numbers as the page writes them (view-words.ts). The canvas's accessible
+   * description, said again in a polite live region after the parameters move. Required: a lesson
+   * without it does not type-check, and the build stops on it (build/text-check.ts).
+   */
+  readonly describeView: DescribeView<M>;
 }
 
 /**

@@ -34,6 +34,8 @@ import { hostParts, layoutAnchor } from './page/parts-host';
 import { buildViews, matrixViews } from './page/views';
 import { stageReveal } from './page/staged-reveal';
 import { measured, pageStore, syncUrl } from './page/page-store';
+import { viewText, viewWords } from './view-words';
+import { setText } from './dom/html';
 
 export interface MountOptions<M, P> {
   /** Where the page goes; default document.body. */
@@ -74,10 +76,22 @@ export async function mountLesson<const S extends readonly ParamSpec[], M, V = M
   const presenting = buildPresenting(L, () => views.panels.unwiden());
   presenting.addTool(L.controlsSection);
   const scene = sceneController<M, V>({
-    box: L.viewportBox, message: L.viewportMessage, start: options.scene, slug: spec.slug, loadScene: spec.scene, viewLabel: spec.viewLabel,
+    box: L.viewportBox, message: L.viewportMessage, start: options.scene, slug: spec.slug, loadScene: spec.scene, viewLabel: spec.viewLabel, describedBy: L.viewDescription.id,
     sceneModel: spec.sceneModel, degenerateScene: spec.degenerateScene, lastValid: valid, onSetParams: (values) => store.setParams(values), reducedMotion,
   });
   const writeUrl = syncUrl(spec, store, () => chrome.present);
+  // the view in words, of the model the scene draws (none yet: nothing drawn, nothing said); the
+  // string is made only when written, at most once a second while the parameters move
+  const words = viewWords({
+    text: () => {
+      const s = now(), shown = spec.degenerateScene === 'current' ? s.model : valid.model;
+      return shown === null ? '' : viewText(spec.describeView, shown, s.lang, s.step);
+    },
+    describe: (t) => setText(L.viewDescription, t),
+    announce: (t) => setText(L.viewAnnouncer, t),
+    now: () => performance.now(),
+    later: (fn, ms) => setTimeout(fn, ms),
+  });
 
   function draw(s: StoreState<P, M>, change: StoreChange): void {
     if (change.lang) {
@@ -98,6 +112,7 @@ export async function mountLesson<const S extends readonly ParamSpec[], M, V = M
     parts.update(s.model, s.params, s.step);
     if (change.lang) presenting.refit();
     scene.send(s);
+    words.changed(change.params.size > 0 && !change.lang); // said only after the parameters move
     document.body.dataset.rev = String(s.rev);
     writeUrl();
   }

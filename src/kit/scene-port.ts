@@ -22,6 +22,8 @@ export interface SceneClientOptions {
   readonly slug: string;
   readonly lang: Lang;
   readonly label: string;
+  /** The id of the element that holds the view's description in words (the canvas's aria-describedby). */
+  readonly describedBy?: string;
   /** The lesson's scene module (`lesson.scene`), for a host on the page's thread. */
   readonly loadScene: () => Promise<unknown>;
   readonly onStatus: (status: SceneStatus) => void;

@@ -1,6 +1,6 @@
 /**
  * The page's side of the 3D view. It makes the canvas (`data-viewport="main"`, role img, the
- * view's label) and hands it to the scene host (src/runtime/host.ts):
+ * view's label, described by the kit's element that says what it shows) and hands it to the scene host (src/runtime/host.ts):
  * - in a Web Worker, as an OffscreenCanvas, where the browser can: three.js then loads,
  *   compiles its shaders and renders there, and the page's thread stays free for the controls
  *   and the formulas. The page forwards the canvas's pointer and wheel events and its size;
@@ -34,11 +34,12 @@ function workerRendering(canvas: HTMLCanvasElement): boolean {
   return typeof canvas.transferControlToOffscreen === 'function' && typeof Worker === 'function' && typeof OffscreenCanvas === 'function';
 }
 
-function makeCanvas(box: HTMLElement, label: string): HTMLCanvasElement {
+function makeCanvas(box: HTMLElement, label: string, describedBy: string | undefined): HTMLCanvasElement {
   const canvas = document.createElement('canvas');
   canvas.dataset.viewport = 'main';
   canvas.setAttribute('role', 'img');
   canvas.setAttribute('aria-label', label);
+  if (describedBy) canvas.setAttribute('aria-describedby', describedBy); // what it shows now, in words
   canvas.className = 'viewport__canvas';
   box.append(canvas);
   return canvas;
@@ -155,7 +156,7 @@ export const startViewportClient: StartSceneClient = <M>(o: ViewportClientOption
   let lastUpdate: Extract<ToHost<M>, { type: 'update' }> | null = null;
 
   const start = (): Session<M> => {
-    let canvas = makeCanvas(box, label);
+    let canvas = makeCanvas(box, label, o.describedBy);
     let stopped = false;
     const size = () => ({ width: box.clientWidth, height: box.clientHeight, pixelRatio: pixelRatio() });
     // Messages from a stopped session's host (a worker finishing its work) are not the page's concern.
@@ -207,7 +208,7 @@ export const startViewportClient: StartSceneClient = <M>(o: ViewportClientOption
       worker.terminate();
       worker = null;
       stopForwarding();
-      const fresh = makeCanvas(box, canvas.getAttribute('aria-label') ?? label);
+      const fresh = makeCanvas(box, canvas.getAttribute('aria-label') ?? label, o.describedBy);
       canvas.replaceWith(fresh);
       canvas = fresh;
       queued.push(...sent.filter((m) => m.type !== 'event' && m.type !== 'resize'));

@@ -1,5 +1,6 @@
 /**
- * Vite plugin: the build stops on a lesson whose text lacks a slot its page reads. The slots a
+ * Vite plugin: the build stops on a lesson whose text lacks a slot its page reads (or that does not
+ * say its 3D view in words, `describeView`). The slots a
  * lesson's text must have come from its declaration (`requiredSlots` in ../lesson.ts: intro,
  * its prose, steps, panels, exercises, status and parts), so each built lesson's `lesson.ts` is
  * loaded in Node through Vite's module runner and its two texts are checked with `textProblems`:
@@ -32,6 +33,7 @@ import { textProblems } from ${JSON.stringify(resolve(import.meta.dirname, '../l
 const problems = [];
 for (const [slug, spec] of [${list}]) {
   if (spec.slug !== slug) problems.push(\`lessons/\${slug}/lesson.ts: its slug is "\${spec.slug}", not its folder's name "\${slug}"\`);
+  else if (typeof spec.describeView !== 'function') problems.push(\`lessons/\${slug}/lesson.ts: no describeView, its 3D view in words (lessons/README.md)\`);
   else problems.push(...textProblems(spec, (await spec.text.fr()).default, (await spec.text.en()).default));
 }
 export default problems;

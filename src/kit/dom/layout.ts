@@ -28,7 +28,11 @@ export function buildLayout(root: HTMLElement, decimals: number, view: MatrixVie
   const viewportMessage = h('p', { class: 'viewport__message', hidden: true });
   // on a touch screen a swipe on the view turns it; pressed, a swipe scrolls the page instead
   const scrollToggle = h('button', { type: 'button', class: 'viewport__scroll-toggle', 'aria-pressed': 'false' });
-  viewportBox.append(viewportMessage, scrollToggle);
+  // the view in words (src/kit/view-words.ts): the canvas's description, and a polite live region
+  // that says it again after the parameters move
+  const viewDescription = h('p', { class: 'visually-hidden', id: 'view-description' });
+  const viewAnnouncer = h('p', { class: 'visually-hidden', id: 'view-announcer', 'aria-live': 'polite' });
+  viewportBox.append(viewportMessage, scrollToggle, viewDescription, viewAnnouncer);
   const steps = h('section', { class: 'steps', 'aria-labelledby': 'steps-heading' });
 
   const controlsHeading = h('h2', { class: 'section-title', id: 'controls-heading' });
@@ -80,7 +84,7 @@ export function buildLayout(root: HTMLElement, decimals: number, view: MatrixVie
   );
   root.replaceChildren(header, main, drawer, blank, dialog);
   return {
-    main, side, stageSticky, homeLink, title, langButton, presentButton, helpButton, status, viewportBox, viewportMessage, scrollToggle, steps,
+    main, side, stageSticky, homeLink, title, langButton, presentButton, helpButton, status, viewportBox, viewportMessage, scrollToggle, viewDescription, viewAnnouncer, steps,
     drawer, drawerButton, drawerTitle, drawerClose, drawerBody, blank,
     controlsHeading, controlsSection, controlsTools, resetButton, precisionLabel, precision, viewLegend, viewHelp, viewRadios, viewField,
     formulasHeading, panelsSection, prose, proseColumn, exercisesSection, dialog, dialogTitle, dialogList, dialogNote, dialogLessonTitle, dialogLesson, dialogClose,

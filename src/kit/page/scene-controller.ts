@@ -23,6 +23,8 @@ export interface SceneControllerInputs<M, V> {
   readonly slug: string;
   readonly loadScene: () => Promise<unknown>;
   readonly viewLabel: Readonly<Record<Lang, string>>;
+  /** The id of the element holding the view in words (the canvas's aria-describedby). */
+  readonly describedBy?: string;
   /** What of the model the scene reads (lesson.ts, `sceneModel`); absent: the model. */
   readonly sceneModel?: (model: M) => V;
   /** 'current': the scene is sent the degenerate model too (lesson.ts, `degenerateScene`). */
@@ -98,6 +100,7 @@ export function sceneController<M, V>(inputs: SceneControllerInputs<M, V>): Scen
         slug: inputs.slug,
         lang: opening.lang,
         label: inputs.viewLabel[opening.lang],
+        describedBy: inputs.describedBy,
         loadScene: inputs.loadScene,
         onSetParams: inputs.onSetParams,
         onDrawn: (rev) => {

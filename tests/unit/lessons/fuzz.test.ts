@@ -1,7 +1,7 @@
 // Every lesson's URL is a door anyone may open with anything behind it. For each lesson found,
 // fast-check opens RUNS random and hostile query strings as its page does (readUrl → the store:
 // parse, derive, compute), then reads what the page would show: every panel's value formatted in
-// both languages, the status, the live values of the text. Nothing may throw, nothing shown may
+// both languages, the status, the live values of the text, the 3D view in words. Nothing may throw, nothing shown may
 // read NaN, Infinity or undefined, and the URL the page then writes is a fixed point: opened
 // again, it gives the same state and writes itself.
 import fc from 'fast-check';
@@ -95,6 +95,11 @@ function brokenOutput(spec: AnyLesson, model: unknown, params: unknown, lang: La
   if (status && !(spec.statusSlots ?? []).includes(status.slot)) return `status slot ${status.slot} is not declared`;
   for (const [name, text] of Object.entries(spec.live?.(model, params as never, lang) ?? {})) {
     if (typeof text !== 'string' || BROKEN.test(text)) return `live ${name}: ${String(text)}`;
+  }
+  // the 3D view in words (the canvas's description), at the first and the last step
+  for (const step of [0, spec.steps.length - 1]) {
+    const words = spec.describeView(model, lang, step);
+    if (typeof words !== 'string' || !words || BROKEN.test(words)) return `describeView at step ${step}: ${String(words)}`;
   }
   return null;
 }
