@@ -183,13 +183,13 @@ describe('every lesson declares the slots its page reads, in both languages', ()
   });
 });
 
-describe('the build stops on a missing slot (src/kit/build/text-check.ts)', () => {
+describe('the build stops on a missing slot, or a lesson that does not say its view in words (src/kit/build/text-check.ts)', () => {
   const dir = mkdtempSync(join(tmpdir(), 'text-check-'));
   afterAll(() => rmSync(dir, { recursive: true, force: true }));
-  const lesson = (slug: string, declared: string, fr: string, en: string) => {
+  const lesson = (slug: string, declared: string, fr: string, en: string, words = `describeView: () => 'The view.',`) => {
     mkdirSync(join(dir, slug));
-    // what textProblems reads of a declaration (requiredSlots), and its two texts
-    writeFileSync(join(dir, slug, 'lesson.ts'), `export default { slug: '${declared}', prose: ['why'], steps: [{ id: 'one' }], panels: [], exercises: [],
+    // what textProblems reads of a declaration (requiredSlots), its view in words, and its two texts
+    writeFileSync(join(dir, slug, 'lesson.ts'), `export default { slug: '${declared}', prose: ['why'], steps: [{ id: 'one' }], panels: [], exercises: [], ${words}
   text: { fr: () => import('./text.fr.md'), en: () => import('./text.en.md') } };\n`);
     writeFileSync(join(dir, slug, 'text.fr.md'), fr);
     writeFileSync(join(dir, slug, 'text.en.md'), en);
@@ -198,12 +198,14 @@ describe('the build stops on a missing slot (src/kit/build/text-check.ts)', () =
   lesson('whole', 'whole', all, all);
   lesson('short', 'short', '<!-- slot: intro -->\nA\n<!-- slot: step-one -->\nC\n', all);
   lesson('moved', 'other', all, all);
+  lesson('mute', 'mute', all, all, '');
 
   it('loads each lesson’s declaration and texts as the build does, and names the file and the slot', async () => {
     expect(await lessonTextProblems(dir, ['whole'])).toEqual([]);
-    expect(await lessonTextProblems(dir, ['whole', 'short', 'moved'])).toEqual([
+    expect(await lessonTextProblems(dir, ['whole', 'short', 'moved', 'mute'])).toEqual([
       'lessons/short/text.fr.md: missing slot "why" (add "<!-- slot: why -->")',
       'lessons/moved/lesson.ts: its slug is "other", not its folder\'s name "moved"',
+      'lessons/mute/lesson.ts: no describeView, its 3D view in words (lessons/README.md)',
     ]);
   });
   it('the site’s lesson camera passes', async () => {

@@ -192,10 +192,12 @@ describe('the 3D view in words: particular cases', () => {
   it('effd: the moved points are counted and the selected point’s twins named', () => {
     const spec = lessons.effd!;
     const none = open(spec, 'preset=none&select=8,1,2').model;
-    expect(words(spec, none, 'en', 0)).toContain('where no point is moved; the selected point P8,1,2 is at rest, with its twins P0,1,2.');
+    expect(words(spec, none, 'en', 0)).toContain('where no control point is moved; the selected point P8,1,2, at rest, is one of 2 nodes merged into one point: P0,1,2, P8,1,2.');
     const one = open(spec, 'P=0,2,1,0.1,0,0&select=0,2,1').model;
-    expect(words(spec, one, 'en', 0)).toContain('where 1 point is moved; the selected point P0,2,1 is moved by (0.10, 0, 0), with its twins P8,2,1.');
-    expect(words(spec, one, 'fr', 0)).toContain('où 1 point est déplacé\u202f; le point choisi P0,2,1 est déplacé de (0,10\u202f; 0\u202f; 0), avec ses jumeaux P8,2,1.');
+    expect(words(spec, one, 'en', 0)).toContain('where 1 control point is moved; the selected point P0,2,1, moved by (0.10, 0, 0), is one of 2 nodes merged into one point: P0,2,1, P8,2,1.');
+    expect(words(spec, one, 'fr', 0)).toContain('où 1 point de contrôle est déplacé\u202f; le point choisi P0,2,1, déplacé de (0,10\u202f; 0\u202f; 0), est l’un des 2 nœuds fondus en un seul point\u202f: P0,2,1, P8,2,1.');
+    const alone = open(spec, 'select=2,1,1').model;
+    expect(words(spec, alone, 'en', 0)).toContain('the selected point P2,1,1, at rest, is merged with no other node.');
   });
 
   it('quaternion-rotation: the annex while it plays says no angle (the words do not change every frame), stopped it says where the sphere is', () => {
