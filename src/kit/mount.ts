@@ -21,7 +21,7 @@ import { defaults, type ParamSpec, type ParamValues } from './params';
 import { missingSlots, type LessonSpec, type PagePart } from './lesson';
 import type { LessonStore, StoreChange, StoreState } from './store';
 import { readUrl } from './url-sync';
-import { buildLayout } from './dom/layout';
+import { buildLayout, embedLayout } from './dom/layout';
 import { buildPresenting } from './dom/present';
 import { loadMathFontsUsedIn } from './dom/math-fonts';
 import type { StartSceneClient } from './scene-port';
@@ -33,7 +33,7 @@ import { buildChrome } from './page/chrome';
 import { hostParts, layoutAnchor } from './page/parts-host';
 import { buildViews, matrixViews } from './page/views';
 import { stageReveal } from './page/staged-reveal';
-import { measured, pageStore, syncUrl } from './page/page-store';
+import { measured, pageQuery, pageStore, syncUrl } from './page/page-store';
 
 export interface MountOptions<M, P> {
   /** Where the page goes; default document.body. */
@@ -60,6 +60,7 @@ export async function mountLesson<const S extends readonly ParamSpec[], M, V = M
   let shownLang = firstLang; // the language the page's words are in (the store's, once drawn)
 
   const L = buildLayout(root, 4, 'written', matrixViews(spec.panels, now().model));
+  if (opened.embed) embedLayout(L);
   const slots = createSlotRenderer<M, P>({
     findLive: () => root.querySelectorAll<HTMLElement>('[data-live]'),
     findLinks: (prefix) => L.main.querySelectorAll<HTMLAnchorElement>(`a[href^="${CSS.escape(prefix)}"]`),
@@ -77,7 +78,9 @@ export async function mountLesson<const S extends readonly ParamSpec[], M, V = M
     box: L.viewportBox, message: L.viewportMessage, start: options.scene, slug: spec.slug, loadScene: spec.scene, viewLabel: spec.viewLabel,
     sceneModel: spec.sceneModel, degenerateScene: spec.degenerateScene, lastValid: valid, onSetParams: (values) => store.setParams(values), reducedMotion,
   });
-  const writeUrl = syncUrl(spec, store, () => chrome.present);
+  // embed=1 stays in every URL the page writes
+  const query = pageQuery(spec, store, () => chrome.present, opened.embed);
+  const writeUrl = syncUrl(spec, store, query);
 
   function draw(s: StoreState<P, M>, change: StoreChange): void {
     if (change.lang) {
@@ -120,6 +123,7 @@ export async function mountLesson<const S extends readonly ParamSpec[], M, V = M
     },
     redraw: () => views.renderPanels(),
     presented: writeUrl,
+    link: () => new URL(`${location.pathname}?${query()}${location.hash}`, location.href).href,
   });
 
   // page parts: the store, the first model, their own words, a place

@@ -8,7 +8,8 @@ import type { Notice, ParamSpec } from './params';
 
 /** One notice as the page says it, in the page's language. */
 export function noticeText(notice: Notice, specs: readonly ParamSpec[], lang: Lang, strings: UiStrings): string {
-  const name = specs.find((p) => p.name === notice.param)?.label[lang] ?? (notice.param === 'present' ? strings.presentParam : notice.param);
+  const kit = notice.param === 'present' ? strings.presentParam : notice.param === 'embed' ? strings.embedParam : notice.param;
+  const name = specs.find((p) => p.name === notice.param)?.label[lang] ?? kit;
   const template = notice.param === 'lang' ? strings.noticeLang : notice.kind === 'clamped' ? strings.noticeClamped : strings.noticeInvalid;
   return fill(template, { param: name, given: notice.given, used: notice.used ?? '' });
 }

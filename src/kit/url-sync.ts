@@ -1,7 +1,8 @@
 /**
  * The URL and the store: what a query opens on, and the query the state writes back.
- * The query holds every parameter in interface units, then `lang`, `present=1` and `step=k`
- * (only when it is not the first step, the default: a lesson opens at its beginning). Pure, except `createUrlWriter`, which is
+ * The query holds every parameter in interface units, then `lang`, `present=1`, `embed=1` (the
+ * lesson alone, in an iframe: kept in every URL the page writes) and `step=k` (only when it is not
+ * the first step, the default: a lesson opens at its beginning). Pure, except `createUrlWriter`, which is
  * handed its clock and its `history.replaceState`.
  */
 import type { Lang } from './i18n';
@@ -16,6 +17,8 @@ export interface UrlState<S extends readonly ParamSpec[]> {
   readonly step: number | null;
   readonly lang: Lang | null;
   readonly present: boolean;
+  /** `embed=1`: the lesson alone, without the site's header, for an iframe. */
+  readonly embed: boolean;
   readonly notices: readonly Notice[];
 }
 
@@ -32,17 +35,18 @@ export function readUrl<const S extends readonly ParamSpec[]>(specs: S, search: 
     step: Number.isInteger(k) && k >= 0 && k < steps ? k : null,
     lang: kit.lang,
     present: kit.present,
+    embed: kit.embed,
     notices: [...parsed.notices, ...kit.notices],
   };
 }
 
-/** The query (without '?') for this state: the parameters, lang, present=1, and step unless it is the first. */
+/** The query (without '?') for this state: the parameters, lang, present=1, embed=1, and step unless it is the first. */
 export function urlQuery<const S extends readonly ParamSpec[]>(
   specs: S,
-  state: { params: ParamValues<S>; lang: Lang; present: boolean; step: number },
+  state: { params: ParamValues<S>; lang: Lang; present: boolean; embed?: boolean; step: number },
   steps: number,
 ): string {
-  const q = serializeParams(specs, state.params, { lang: state.lang, present: state.present });
+  const q = serializeParams(specs, state.params, { lang: state.lang, present: state.present, embed: state.embed });
   return state.step === 0 || steps <= 1 ? q : `${q}&step=${state.step}`;
 }
 

@@ -181,7 +181,7 @@ for (const slug of slugs) {
       // every parameter (and the kit's keys) given markup around a marker; what the page shows of
       // them (its notices) must go in as text
       const hostile = (k: number) => `${MARKER}${k}<img src=x onerror="alert(1)">`;
-      const query = [...lesson.params.map((p, k) => `${p.name}=${encodeURIComponent(hostile(k))}`), `step=${encodeURIComponent(hostile(90))}`, `present=${encodeURIComponent(hostile(91))}`].join('&');
+      const query = [...lesson.params.map((p, k) => `${p.name}=${encodeURIComponent(hostile(k))}`), `step=${encodeURIComponent(hostile(90))}`, `present=${encodeURIComponent(hostile(91))}`, `embed=${encodeURIComponent(hostile(92))}`].join('&');
       const { page, problems, close } = await open(`${path}?lang=fr&${query}`, { noWebGL: true, watchHtml: MARKER });
       await expect.poll(() => page.locator('.viewport__message').textContent()).toMatch(/WebGL/);
       await updated(page);

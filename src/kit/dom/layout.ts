@@ -1,5 +1,5 @@
 /**
- * The lesson page's skeleton: header (home link, title, presentation, language, help), the stage
+ * The lesson page's skeleton: header (home link, title, presentation, copy link, language, help), the stage
  * (3D view and the step bar), the side column (status, controls, panels) and the prose column
  * (prose, exercises), the presenting drawer and blank screen, and the shortcuts dialog. Only elements: the wiring is in mount.ts and src/kit/page/.
  */
@@ -17,10 +17,15 @@ export function buildLayout(root: HTMLElement, decimals: number, view: MatrixVie
   const helpButton = h('button', { type: 'button', class: 'button button--icon', id: 'help-toggle', 'aria-haspopup': 'dialog' }, '?');
   // presenting: the controls and editors wait in a drawer the presenter opens (dom/present.ts)
   const drawerButton = h('button', { type: 'button', class: 'button', id: 'drawer-toggle', 'aria-expanded': 'false', 'aria-controls': 'lesson-drawer', hidden: true });
+  // the state's address to the clipboard (dom/copy-link.ts, loaded at the first press); its status, and
+  // the field to copy by hand where the clipboard is refused, in a box under the header
+  const copyLinkButton = h('button', { type: 'button', class: 'button', id: 'copy-link' });
+  const copyLinkBox = h('div', { class: 'copy-link' }, h('p', { class: 'copy-link__status', role: 'status' }));
   const header = h(
     'header',
     { class: 'site-header lesson-header' },
-    h('div', { class: 'site-header__inner' }, h('div', {}, homeLink, title), h('div', { class: 'lesson-header__tools' }, drawerButton, presentButton, langButton, helpButton)),
+    h('div', { class: 'site-header__inner' }, h('div', {}, homeLink, title), h('div', { class: 'lesson-header__tools' }, drawerButton, presentButton, copyLinkButton, langButton, helpButton)),
+    copyLinkBox,
   );
 
   const status = h('div', { class: 'status', role: 'status', 'aria-live': 'polite' });
@@ -80,7 +85,7 @@ export function buildLayout(root: HTMLElement, decimals: number, view: MatrixVie
   );
   root.replaceChildren(header, main, drawer, blank, dialog);
   return {
-    main, side, stageSticky, homeLink, title, langButton, presentButton, helpButton, status, viewportBox, viewportMessage, scrollToggle, steps,
+    header, copyLinkButton, copyLinkBox, main, side, stageSticky, homeLink, title, langButton, presentButton, helpButton, status, viewportBox, viewportMessage, scrollToggle, steps,
     drawer, drawerButton, drawerTitle, drawerClose, drawerBody, blank,
     controlsHeading, controlsSection, controlsTools, resetButton, precisionLabel, precision, viewLegend, viewHelp, viewRadios, viewField,
     formulasHeading, panelsSection, prose, proseColumn, exercisesSection, dialog, dialogTitle, dialogList, dialogNote, dialogLessonTitle, dialogLesson, dialogClose,
@@ -88,3 +93,23 @@ export function buildLayout(root: HTMLElement, decimals: number, view: MatrixVie
 }
 
 export type Layout = ReturnType<typeof buildLayout>;
+
+/**
+ * `embed=1`: the lesson alone, for an iframe in a course's page (an LMS). The site's header goes
+ * (its home link would leave the course's page; its buttons have their keys: P, ?, F), the
+ * lesson's title stays as the page's heading for screen readers, at the top of the main region.
+ */
+export function embedLayout(L: Layout): void {
+  document.body.classList.add('embed');
+  L.header.hidden = true;
+  L.title.classList.add('visually-hidden');
+  L.main.prepend(L.title);
+  // a link of the text (another lesson) opens in a tab of its own and leaves the course's page as it is
+  L.main.addEventListener('click', (e) => {
+    const a = (e.target as Element | null)?.closest?.('a[href]');
+    if (a instanceof HTMLAnchorElement && !a.getAttribute('href')!.startsWith('#')) {
+      a.target = '_blank';
+      a.rel = 'noopener';
+    }
+  });
+}

@@ -1,6 +1,6 @@
 /**
- * The page's chrome around the lesson: the header's buttons (presentation, language, the `?`
- * dialog), the controls' tools (reset, precision, the matrices' reading), the view's scroll toggle,
+ * The page's chrome around the lesson: the header's buttons (presentation, copy link, language,
+ * the `?` dialog), the controls' tools (reset, precision, the matrices' reading), the view's scroll toggle,
  * and the keys (dom/keys.ts; what each does is steps.ts's). Presenting itself is dom/present.ts.
  */
 import type { UiStrings } from '../i18n';
@@ -32,6 +32,8 @@ export interface ChromeInputs {
   readonly redraw: () => void;
   /** Presenting was switched (the URL records it). */
   readonly presented: () => void;
+  /** The address of the state shown (the copy link button's). */
+  readonly link: () => string;
 }
 
 export interface Chrome {
@@ -81,6 +83,14 @@ export function buildChrome(inputs: ChromeInputs): Chrome {
     L.scrollToggle.setAttribute('aria-pressed', String(on));
     L.viewportBox.classList.toggle('viewport--scrolls', on);
   });
+  // the address made and the copy asked for during the press (a browser may allow the clipboard
+  // only then); what the page says of it (dom/copy-link.ts) loads at the first press
+  L.copyLinkButton.addEventListener('click', () => {
+    const href = inputs.link();
+    const copied = (async () => navigator.clipboard.writeText(href))();
+    copied.catch(() => undefined); // handled now: a refusal is answered once the module is in (no unhandled rejection meanwhile)
+    void import('../dom/copy-link').then((m) => m.copiedLink(L.copyLinkButton, L.copyLinkBox, href, copied, () => strings));
+  });
   L.helpButton.addEventListener('click', () => L.dialog.showModal());
   L.dialogClose.addEventListener('click', () => L.dialog.close());
 
@@ -118,6 +128,9 @@ export function buildChrome(inputs: ChromeInputs): Chrome {
       strings = s;
       renderPresentButton();
       renderViewHelp();
+      // what the copy link box said (its status, its field) was in the other language: gone with it
+      L.copyLinkBox.firstElementChild!.textContent = '';
+      L.copyLinkBox.lastElementChild!.toggleAttribute('hidden', L.copyLinkBox.childElementCount > 1);
     },
   };
 }

@@ -81,7 +81,7 @@ function storedLang(): string | null {
 export type TextTargets = Pick<
   Layout,
   | 'homeLink' | 'langButton' | 'helpButton' | 'controlsHeading' | 'resetButton' | 'precisionLabel' | 'viewLegend' | 'formulasHeading'
-  | 'dialogTitle' | 'dialogNote' | 'dialogLessonTitle' | 'drawerButton' | 'scrollToggle' | 'drawerTitle' | 'drawerClose' | 'dialogClose'
+  | 'dialogTitle' | 'dialogNote' | 'dialogLessonTitle' | 'drawerButton' | 'scrollToggle' | 'drawerTitle' | 'drawerClose' | 'dialogClose' | 'copyLinkButton'
 > & { readonly exercisesHeading: HTMLElement };
 
 /** Where a string goes: the element's text, or one of its attributes. */
@@ -91,6 +91,7 @@ export type TextPlace = 'text' | 'title' | 'aria-label';
 export const UI_TEXT: readonly { readonly target: keyof TextTargets; readonly key: UiKey; readonly place: TextPlace }[] = [
   { target: 'homeLink', key: 'siteTitle', place: 'text' },
   { target: 'langButton', key: 'switchTo', place: 'text' },
+  { target: 'copyLinkButton', key: 'copyLink', place: 'text' },
   { target: 'helpButton', key: 'shortcutsTitle', place: 'aria-label' },
   { target: 'helpButton', key: 'shortcutsTitle', place: 'title' },
   { target: 'controlsHeading', key: 'controlsHeading', place: 'text' },

@@ -36,17 +36,27 @@ export function pageStore<const S extends readonly ParamSpec[], M, V>(spec: Less
 }
 
 /**
- * Keep the page's URL in step with its store and `present` (presenting): returns the write to call
+ * The page's query (without '?') for its store's state, with these parameters (by default the
+ * store's): the mode (`present`, as it is now) and `embed` (as the page opened) go with it.
+ */
+export function pageQuery<const S extends readonly ParamSpec[], M, V>(
+  spec: LessonSpec<S, M, V>, store: LessonStore<ParamValues<S>, M>, present: () => boolean, embed: boolean,
+): (params?: ParamValues<S>) => string {
+  return (params = store.get().params) => urlQuery(spec.params, { ...store.get(), params, present: present(), embed }, spec.steps.length);
+}
+
+/**
+ * Keep the page's URL in step with its store (`query`: pageQuery's): returns the write to call
  * after each update (debounced; the query is made when it fires). Ctrl+Z / Ctrl+Shift+Z and the
  * browser's Back and Forward walk through the settled states.
  */
-export function syncUrl<const S extends readonly ParamSpec[], M, V>(spec: LessonSpec<S, M, V>, store: LessonStore<ParamValues<S>, M>, present: () => boolean): () => void {
+export function syncUrl<const S extends readonly ParamSpec[], M, V>(spec: LessonSpec<S, M, V>, store: LessonStore<ParamValues<S>, M>, query: (params?: ParamValues<S>) => string): () => void {
   const writer = createUrlWriter(
     // history.state keeps undo's marker (dom/history.ts)
     (q) => history.replaceState(history.state, '', `${location.pathname}?${q}${location.hash}`),
     120,
     { set: (fn, ms) => window.setTimeout(fn, ms), now: () => performance.now() },
   );
-  attachHistory(store, { specs: spec.params, query: (params) => urlQuery(spec.params, { ...store.get(), params, present: present() }, spec.steps.length) });
-  return () => writer.write(() => urlQuery(spec.params, { ...store.get(), present: present() }, spec.steps.length));
+  attachHistory(store, { specs: spec.params, query });
+  return () => writer.write(() => query());
 }

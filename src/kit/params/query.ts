@@ -23,7 +23,7 @@ import { kindOf } from './registry';
  * replaced: show it as TEXT (textContent), never as HTML.
  */
 export interface Notice {
-  /** The URL key: a parameter name, or 'lang' / 'present'. */
+  /** The URL key: a parameter name, or 'lang' / 'present' / 'embed'. */
   readonly param: string;
   /** 'invalid': the default was used; 'clamped': the value was brought into range. */
   readonly kind: 'invalid' | 'clamped';
@@ -54,7 +54,7 @@ export function parseParam<P extends ParamSpec>(spec: P, text: string | null): {
 
 /**
  * Reads every parameter from a query (`'?rho=6&theta=30'`, `'rho=6'` or URLSearchParams).
- * Unknown keys are ignored (lang and present are read by `parseKitOptions`); of a repeated
+ * Unknown keys are ignored (lang, present and embed are read by `parseKitOptions`); of a repeated
  * key the first occurrence counts. Never throws on any query.
  * @throws RangeError when two declarations share a name (a programming error)
  */
@@ -71,36 +71,42 @@ export function parseParams<S extends readonly ParamSpec[]>(specs: S, query: URL
   return { values: values as ParamValues<S>, notices };
 }
 
+/** A yes/no key of the kit (`present`, `embed`): `1`, `true` or bare is on; `0`, `false` or absent off; anything else off, with a notice. */
+function flag(q: URLSearchParams, key: 'present' | 'embed', notices: Notice[]): boolean {
+  const text = q.get(key);
+  const word = text?.trim().toLowerCase();
+  const on = word === '1' || word === 'true' || word === '';
+  if (text !== null && !on && word !== '0' && word !== 'false') notices.push({ param: key, kind: 'invalid', given: safeGiven(text), used: '0' });
+  return on;
+}
+
 /**
  * The kit's own query keys: `lang=fr|en` (case-insensitive; absent or invalid → null, the kit
- * picks) and `present=1` (also `true` or a bare `present`; `0`/`false` or absent → false).
+ * picks), `present=1` (presenting) and `embed=1` (the lesson alone, for an iframe), each also
+ * `true` or bare; `0`/`false` or absent → false.
  */
-export function parseKitOptions(query: URLSearchParams | string): { lang: 'fr' | 'en' | null; present: boolean; notices: readonly Notice[] } {
+export function parseKitOptions(query: URLSearchParams | string): { lang: 'fr' | 'en' | null; present: boolean; embed: boolean; notices: readonly Notice[] } {
   const q = typeof query === 'string' ? new URLSearchParams(query) : query;
   const notices: Notice[] = [];
   const langText = q.get('lang');
   const langWord = langText?.trim().toLowerCase();
   const lang = langWord === 'fr' || langWord === 'en' ? langWord : null;
   if (langText !== null && lang === null) notices.push({ param: 'lang', kind: 'invalid', given: safeGiven(langText), used: null });
-  const presentText = q.get('present');
-  const presentWord = presentText?.trim().toLowerCase();
-  const present = presentWord === '1' || presentWord === 'true' || presentWord === '';
-  if (presentText !== null && !present && presentWord !== '0' && presentWord !== 'false') {
-    notices.push({ param: 'present', kind: 'invalid', given: safeGiven(presentText), used: '0' });
-  }
-  return { lang, present, notices };
+  const present = flag(q, 'present', notices);
+  const embed = flag(q, 'embed', notices);
+  return { lang, present, embed, notices };
 }
 
 /**
  * The query string (without '?') holding every parameter, in declaration order, then
- * `lang` and `present=1` when given. Numbers are shortest-exact (`30`, `0.25`, no trailing
+ * `lang`, `present=1` and `embed=1` when given. Numbers are shortest-exact (`30`, `0.25`, no trailing
  * zeros), vectors `x,y,z` with literal commas. Values are fitted by their kind first, so the
  * URL is always valid; for valid values parseParams(serializeParams(v)).values equals v.
  */
 export function serializeParams<S extends readonly ParamSpec[]>(
   specs: S,
   values: ParamValues<S>,
-  extra: { lang?: 'fr' | 'en' | null; present?: boolean } = {},
+  extra: { lang?: 'fr' | 'en' | null; present?: boolean; embed?: boolean } = {},
 ): string {
   const byName = values as Record<string, ParamValue>;
   const parts = specs.map((s) => {
@@ -110,6 +116,7 @@ export function serializeParams<S extends readonly ParamSpec[]>(
   });
   if (extra.lang) parts.push(`lang=${extra.lang}`);
   if (extra.present) parts.push('present=1');
+  if (extra.embed) parts.push('embed=1');
   return parts.join('&');
 }
 

@@ -9,7 +9,7 @@ import { frenchTypography } from '../typography';
 import type { AnySpec, Label, ParamKind } from './kind';
 
 /** Query keys the kit keeps for itself; no parameter may use them. */
-export const RESERVED_NAMES: readonly string[] = ['lang', 'present'];
+export const RESERVED_NAMES: readonly string[] = ['lang', 'present', 'embed'];
 
 const KINDS = new Map<string, ParamKind<AnySpec>>();
 

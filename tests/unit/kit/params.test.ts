@@ -247,6 +247,7 @@ describe('parseKitOptions', () => {
     ['present=false', null, false, []],
     ['present=yes', null, false, ['present']],
     ['?lang=en&present=1&theta=4', 'en', true, []],
+    ['embed=yes&present=maybe', null, false, ['present', 'embed']],
   ];
   it.each(cases)('%j → lang %s, present %s', (query, lang, present, noticeParams) => {
     const r = parseKitOptions(query);
@@ -254,6 +255,13 @@ describe('parseKitOptions', () => {
     expect(r.notices.map((n) => n.param)).toEqual(noticeParams);
     expect(r.notices.every((n) => n.kind === 'invalid')).toBe(true);
   });
+  it('reads embed=1 as present is read: 1, true or bare is on; 0, false or absent off', () => {
+    const embed = (q: string) => parseKitOptions(q).embed;
+    expect(['embed=1', 'embed', 'embed=TRUE', 'lang=fr&embed=1'].map(embed)).toEqual([true, true, true, true]);
+    expect(['', 'embed=0', 'embed=false', 'embed=no', 'present=1'].map(embed)).toEqual([false, false, false, false, false]);
+    expect(parseKitOptions('embed=no').notices).toEqual([{ param: 'embed', kind: 'invalid', given: 'no', used: '0' }]);
+  });
+
   it('says the kit chooses the language when lang is bad', () => {
     expect(parseKitOptions('lang=de').notices).toEqual([{ param: 'lang', kind: 'invalid', given: 'de', used: null }]);
   });
@@ -266,6 +274,7 @@ describe('serializeParams', () => {
     expect(serializeParams(specs, v, { lang: 'fr', present: true }))
       .toBe('rho=1.3&theta=0&phi=90.5&l=5&mode=parallel&axis=0.01,-0.5,1&q=0.001,0,0,-1&lang=fr&present=1');
     expect(serializeParams(specs, v, { lang: null, present: false })).not.toMatch(/lang|present/);
+    expect(serializeParams(specs, v, { lang: 'en', embed: true })).toBe('rho=1.3&theta=0&phi=90.5&l=5&mode=parallel&axis=0.01,-0.5,1&q=0.001,0,0,-1&lang=en&embed=1');
   });
 
   it('writes only valid values, even when given bad ones', () => {
@@ -290,10 +299,10 @@ describe('serializeParams', () => {
   }).map((raw) => Object.fromEntries(specs.map((s) => [s.name, clampValue(s, raw[s.name] as never)])) as Values);
 
   it('round-trips: parseParams(serializeParams(v)) = v, with no notice, for every valid v', () => {
-    fc.assert(fc.property(anyValues, fc.constantFrom('fr', 'en', null), fc.boolean(), (v, lang, present) => {
-      const text = serializeParams(specs, v, { lang, present });
+    fc.assert(fc.property(anyValues, fc.constantFrom('fr', 'en', null), fc.boolean(), fc.boolean(), (v, lang, present, embed) => {
+      const text = serializeParams(specs, v, { lang, present, embed });
       expect(parseParams(specs, text)).toEqual({ values: v, notices: [] });
-      expect(parseKitOptions(text)).toEqual({ lang, present, notices: [] });
+      expect(parseKitOptions(text)).toEqual({ lang, present, embed, notices: [] });
       expect(text).not.toMatch(/e[+-]|%2B|-0[,&]|-0$/); // ordinary values: no exponent, no -0
     }));
   });

@@ -20,4 +20,10 @@ describe('noticeText', () => {
     // French quotes with their narrow no-break spaces (typography.ts)
     expect(noticeText(n, [theta], 'fr', ui.fr)).toContain('«\u202Fyes\u202F»');
   });
+
+  it('names embed in words in each language', () => {
+    const n = { param: 'embed', kind: 'invalid', given: 'oui', used: '0' } as const;
+    expect(noticeText(n, [theta], 'fr', ui.fr)).toBe('La valeur «\u202Foui\u202F» donnée pour l’affichage intégré (embed) n’est pas valable\u202F: 0 est utilisé.');
+    expect(noticeText(n, [theta], 'en', ui.en)).toBe('The value “oui” given for the embedded view (embed) is not valid: 0 is used instead.');
+  });
 });

@@ -15,7 +15,13 @@ describe('readUrl', () => {
     const s = readUrl(specs, '?rho=8&axis=1,0,0&step=1&lang=en&present=1', 4);
     expect(s.params).toEqual({ rho: 8, theta: 30, axis: [1, 0, 0] });
     expect([...s.given].sort()).toEqual(['axis', 'rho']);
-    expect(s).toMatchObject({ step: 1, lang: 'en', present: true, notices: [] });
+    expect(s).toMatchObject({ step: 1, lang: 'en', present: true, embed: false, notices: [] });
+  });
+
+  it('reads embed=1, the lesson alone in an iframe', () => {
+    expect(readUrl(specs, '?embed=1&lang=fr', 4)).toMatchObject({ embed: true, present: false, notices: [] });
+    expect(readUrl(specs, '?embed=0', 4).embed).toBe(false);
+    expect(readUrl(specs, '?embed=oui', 4).notices.map((n) => `${n.param}:${n.kind}`)).toEqual(['embed:invalid']);
   });
 
   it('a step out of range or not an integer is no step; bad values give notices', () => {
@@ -29,14 +35,16 @@ describe('urlQuery', () => {
   it('writes step only when it is not the first step (a lesson opens at its beginning), then reads back the same state', () => {
     expect(urlQuery(specs, { params: { rho: 6, theta: 30, axis: [0, -1, 1] }, lang: 'fr', present: false, step: 0 }, 4)).toBe('rho=6&theta=30&axis=0,-1,1&lang=fr');
     expect(urlQuery(specs, { params: { rho: 6, theta: 30, axis: [0, -1, 1] }, lang: 'fr', present: false, step: 3 }, 4)).toBe('rho=6&theta=30&axis=0,-1,1&lang=fr&step=3');
+    expect(urlQuery(specs, { params: { rho: 6, theta: 30, axis: [0, -1, 1] }, lang: 'en', present: true, embed: true, step: 1 }, 4)).toBe('rho=6&theta=30&axis=0,-1,1&lang=en&present=1&embed=1&step=1');
     fc.assert(
-      fc.property(fc.integer({ min: 10, max: 200 }), fc.integer({ min: -180, max: 179 }), fc.integer({ min: 0, max: 3 }), fc.boolean(), (r, t, step, present) => {
+      fc.property(fc.integer({ min: 10, max: 200 }), fc.integer({ min: -180, max: 179 }), fc.integer({ min: 0, max: 3 }), fc.boolean(), fc.boolean(), (r, t, step, present, embed) => {
         const params = { rho: r / 10, theta: t, axis: [0, -1, 1] as const };
-        const q = urlQuery(specs, { params, lang: 'en', present, step }, 4);
+        const q = urlQuery(specs, { params, lang: 'en', present, embed, step }, 4);
         const back = readUrl(specs, `?${q}`, 4);
         expect(back.params).toEqual(params);
         expect(back.step ?? 0).toBe(step);
         expect(back.present).toBe(present);
+        expect(back.embed).toBe(embed);
         expect(back.notices).toEqual([]);
       }),
     );

@@ -57,6 +57,7 @@ function query(spec: AnyLesson): fc.Arbitrary<string> {
     fc.option(pair('step', fc.oneof(fc.integer({ min: -2, max: spec.steps.length + 2 }).map(String), fc.constantFrom(...NASTY))), { nil: null }),
     fc.option(pair('lang', fc.constantFrom('fr', 'en', 'FR', 'de', '', '<b>')), { nil: null }),
     fc.option(pair('present', fc.constantFrom('1', '0', 'true', 'yes', '')), { nil: null }),
+    fc.option(pair('embed', fc.constantFrom('1', '0', 'true', 'oui', '')), { nil: null }),
     fc.option(
       fc.tuple(fc.constantFrom('x', 'P2', '__proto__', 'constructor', 'toString', 'hasOwnProperty'), fc.string({ maxLength: 10 })).map(([k, v]) => `${k}=${encodeURIComponent(v)}`),
       { nil: null },
@@ -78,7 +79,7 @@ function open(spec: AnyLesson, search: string, lang: Lang) {
     specs: spec.params, compute: spec.compute, params: opened.params, given: opened.given, step: opened.step, steps: spec.steps.length,
     lang, derive: spec.derive, stepsFollow: spec.stepsFollow, schedule: () => {},
   });
-  return { ...store.get(), present: opened.present };
+  return { ...store.get(), present: opened.present, embed: opened.embed };
 }
 
 /** What the page prints of the state: each panel's entries, the status, the live values; the first broken one, or null. */
