@@ -54,7 +54,13 @@ function frenchProse(state: StateCore): void {
     if (block.type !== 'inline' || !block.children) continue;
     block.children.forEach((t, k) => {
       if (t.type !== 'text') return;
-      const before = block.children![k - 1];
+      // after a word, formula or value on its line; not at the line's start, even inside an opening
+      // mark (and the empty text an emphasis's delimiters leave): a list item that begins with
+      // **?** is the key ?, with no space before it
+      let j = k - 1;
+      const skipped = (u: (typeof block.children)[number]) => u.type.endsWith('_open') || (u.type === 'text' && u.content === '');
+      while (j >= 0 && skipped(block.children![j]!)) j--;
+      const before = block.children![j];
       const afterWord = before !== undefined && before.type !== 'softbreak' && before.type !== 'hardbreak';
       t.content = frenchTypography(t.content, afterWord);
     });

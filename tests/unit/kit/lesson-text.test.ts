@@ -37,6 +37,11 @@ describe('renderMarkdown', () => {
     expect(fr).toMatch(/\.<\/span>(<\/p>)?\s*$/);
   });
 
+  it('French: a mark that opens its line, inside emphasis too, gets no space; after a formula or a word it does', () => {
+    expect(renderMarkdown('- **?** : l’aide\n- *!* vu', '', 'fr').replace(/>\s+</g, '><')).toBe('<ul><li><strong>?</strong>\u202f: l’aide</li><li><em>!</em> vu</li></ul>');
+    expect(renderMarkdown('Vrai $x$**?**', '', 'fr')).toContain('<strong>\u202f?</strong>');
+  });
+
   it('renders paragraphs, lists, headings, emphasis, code and links', () => {
     const html = renderMarkdown('### Title\n\nSome **bold** and *em* and `code` and [a link](../x/).\n\n- one\n- two');
     expect(html).toContain('<h3>Title</h3>');
