@@ -9,6 +9,8 @@ import { lessonTextCheck } from './src/kit/build/text-check.ts';
 import { renderHome } from './src/home/render.ts';
 import { renderCourse } from './src/course/render.ts';
 import { courseHeads } from './src/course/content.ts';
+import { renderGuide } from './src/guide/render.ts';
+import { guideHeads } from './src/guide/content.ts';
 import { langBootScript } from './src/kit/i18n.ts';
 
 const root = import.meta.dirname;
@@ -48,6 +50,33 @@ function coursePage(): Plugin {
           .replace('<!--course:lang-boot-->', `<script>${langBootScript(courseHeads)};document.currentScript.remove()</script>`)
           .replace('<!--course:content-->', renderCourse('fr', built) + renderCourse('en', built));
       },
+    },
+  };
+}
+
+/** The instructors' guide (guide/index.html) likewise: its head and both languages of its text (src/guide/). */
+function guidePage(): Plugin {
+  const escape = (s: string) => s.replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/"/g, '&quot;');
+  return {
+    name: 'guide-page',
+    transformIndexHtml: {
+      order: 'pre',
+      handler(html) {
+        if (!html.includes('<!--guide:content-->')) return html;
+        const built = discoverLessons(resolve(root, 'lessons'));
+        return html
+          .replace('<!--guide:title-->', escape(guideHeads.fr.title))
+          .replace('<!--guide:description-->', escape(guideHeads.fr.description))
+          .replace('<!--guide:lang-boot-->', `<script>${langBootScript(guideHeads)};document.currentScript.remove()</script>`)
+          .replace('<!--guide:content-->', () => renderGuide('fr', built) + renderGuide('en', built));
+      },
+    },
+    // the guide's text is read from disk by renderGuide: a change reloads the page in dev
+    configureServer(server) {
+      server.watcher.add([resolve(root, 'src/guide/text.fr.md'), resolve(root, 'src/guide/text.en.md')]);
+      server.watcher.on('change', (file) => {
+        if (/src[\\/]guide[\\/]text\.(fr|en)\.md$/.test(file)) server.ws.send({ type: 'full-reload' });
+      });
     },
   };
 }
@@ -109,12 +138,12 @@ const VIEW_CHUNK = /\/node_modules\/three\/build\/|\/src\/three\/(viewport|orbit
 const WORKER_CHUNK = 'scene-worker';
 
 // The lessons' pages are generated from the catalogue (lesson-pages.ts): these inputs exist only there.
-const input: Record<string, string> = { index: resolve(root, 'index.html'), course: resolve(root, 'course/index.html'), ...lessonInputs(root, lessons) };
+const input: Record<string, string> = { index: resolve(root, 'index.html'), course: resolve(root, 'course/index.html'), guide: resolve(root, 'guide/index.html'), ...lessonInputs(root, lessons) };
 
 export default defineConfig({
   // Relative base: the built site works from any sub-folder (GitHub Pages, a course server, file shares).
   base: './',
-  plugins: [lessonSlug(), lessonText(), lessonPages(root), lessonScenes(root), lessonTextCheck(root), homePage(), coursePage(), sceneWorker(), mathFontsPreload(), contentSecurityPolicy()],
+  plugins: [lessonSlug(), lessonText(), lessonPages(root), lessonScenes(root), lessonTextCheck(root), homePage(), coursePage(), guidePage(), sceneWorker(), mathFontsPreload(), contentSecurityPolicy()],
   build: {
     target: 'es2022',
     // fonts stay files, never data: addresses in the CSS (the pages' Content-Security-Policy allows

@@ -7,6 +7,7 @@ import { catalogue, partHeading, type CatalogueEntry } from '../kit/catalogue.ts
 import { readThumbnail } from '../kit/build/lesson-entries.ts';
 import { ui, type Lang } from '../kit/i18n.ts';
 import { words as courseWords } from '../course/content.ts';
+import { words as guideWords } from '../guide/content.ts';
 
 /**
  * The drawing of a lesson's card, from its folder (lessons/<slug>/thumbnail.svg): static SVG,
@@ -57,6 +58,7 @@ export function renderHome(lang: Lang, built: readonly string[]): string {
 <button type="button" class="lang-switch" data-switch-to="${other}" lang="${other}">${s.switchTo}</button></div></header>
 <main class="home"><p class="home__intro">${s.homeIntro}</p>
 <p class="home__course"><a href="course/?lang=${lang}">${courseWords[lang].homeLink}</a></p>
+<p class="home__guide"><a href="guide/?lang=${lang}">${guideWords[lang].homeLink}</a></p>
 <aside class="home__conventions" aria-label="${s.conventionsTitle}"><h2>${s.conventionsTitle}</h2><p>${s.conventionsText}</p></aside>
 <h2 class="home__heading">${s.lessonsHeading}</h2><div class="lesson-parts">${lessonParts(lang, built)}</div></main>
 <footer class="site-footer"><p>${s.footer}</p></footer></div>`;

@@ -2,7 +2,7 @@
 // (src/kit/typography.ts) fixes the lessons' Markdown, but the kit, the lessons and the 3D view's
 // captions also write text at run time (live vectors, counters, labels). On every lesson page
 // (found from the lessons folder, so new ones are covered), at every step, and on the home and
-// course pages, in French: every text node a reader sees or hears (hidden words for screen readers
+// course pages and the instructors' guide, in French: every text node a reader sees or hears (hidden words for screen readers
 // included) and every aria-label must have a no-break space (U+202F or U+00A0) before ; : ! ? and
 // inside « », and a decimal comma, never a point, between digits. What is code or data keeps its
 // own marks: `code`, `pre`, input values, data-values, URLs and KaTeX's MathML are not checked.
@@ -128,9 +128,9 @@ describe('French typography in what the pages write (built site in headless Chro
     expect(faults.filter((f) => f.includes('#ok'))).toEqual([]);
   });
 
-  it('the home and course pages', async () => {
+  it('the home and course pages, and the instructors’ guide', async () => {
     const problems: string[] = [];
-    for (const path of ['/?lang=fr', '/course/?lang=fr']) {
+    for (const path of ['/?lang=fr', '/course/?lang=fr', '/guide/?lang=fr']) {
       const { page, close } = await open(path);
       problems.push(...(await frenchFaults(page)).map((f) => `${path}: ${f}`));
       await close();

@@ -1,0 +1,1 @@
+export function startStaticServer(root?: string): Promise<{ url: string; stop: () => void }>;
