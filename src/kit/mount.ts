@@ -21,7 +21,7 @@ import { defaults, type ParamSpec, type ParamValues } from './params';
 import { missingSlots, type LessonSpec, type PagePart } from './lesson';
 import type { LessonStore, StoreChange, StoreState } from './store';
 import { readUrl } from './url-sync';
-import { buildLayout } from './dom/layout';
+import { buildLayout, embedLayout } from './dom/layout';
 import { buildPresenting } from './dom/present';
 import { loadMathFontsUsedIn } from './dom/math-fonts';
 import type { StartSceneClient } from './scene-port';
@@ -33,7 +33,7 @@ import { buildChrome } from './page/chrome';
 import { hostParts, layoutAnchor } from './page/parts-host';
 import { buildViews, matrixViews } from './page/views';
 import { stageReveal } from './page/staged-reveal';
-import { measured, pageStore, syncUrl } from './page/page-store';
+import { measured, pageQuery, pageStore, syncUrl } from './page/page-store';
 import { viewText, viewWords } from './view-words';
 import { setText } from './dom/html';
 
@@ -62,6 +62,7 @@ export async function mountLesson<const S extends readonly ParamSpec[], M, V = M
   let shownLang = firstLang; // the language the page's words are in (the store's, once drawn)
 
   const L = buildLayout(root, 4, 'written', matrixViews(spec.panels, now().model));
+  if (opened.embed) embedLayout(L);
   const slots = createSlotRenderer<M, P>({
     findLive: () => root.querySelectorAll<HTMLElement>('[data-live]'),
     findLinks: (prefix) => L.main.querySelectorAll<HTMLAnchorElement>(`a[href^="${CSS.escape(prefix)}"]`),
@@ -79,7 +80,9 @@ export async function mountLesson<const S extends readonly ParamSpec[], M, V = M
     box: L.viewportBox, message: L.viewportMessage, start: options.scene, slug: spec.slug, loadScene: spec.scene, viewLabel: spec.viewLabel, describedBy: L.viewDescription.id,
     sceneModel: spec.sceneModel, degenerateScene: spec.degenerateScene, lastValid: valid, onSetParams: (values) => store.setParams(values), reducedMotion,
   });
-  const writeUrl = syncUrl(spec, store, () => chrome.present);
+  // embed=1 stays in every URL the page writes
+  const query = pageQuery(spec, store, () => chrome.present, opened.embed);
+  const writeUrl = syncUrl(spec, store, query);
   // the view in words, of the model the scene draws (none yet: nothing drawn, nothing said); the
   // string is made only when written, at most once a second while the parameters move
   const words = viewWords({
@@ -135,6 +138,7 @@ export async function mountLesson<const S extends readonly ParamSpec[], M, V = M
     },
     redraw: () => views.renderPanels(),
     presented: writeUrl,
+    link: () => new URL(`${location.pathname}?${query()}${location.hash}`, location.href).href,
   });
 
   // page parts: the store, the first model, their own words, a place
