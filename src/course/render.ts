@@ -6,7 +6,8 @@
  * not have is left out. Pure: no DOM.
  */
 import { catalogue, type CatalogueEntry } from '../kit/catalogue';
-import { ui, type Lang } from '../kit/i18n';
+import { type Lang } from '../kit/i18n';
+import { ui } from '../kit/ui';
 import { addresses, annexSource, articles, books, conclusion, words, type ConclusionPart, type Reference } from './content';
 
 function escapeHtml(s: string): string {

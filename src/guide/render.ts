@@ -10,7 +10,8 @@ import { resolve } from 'node:path';
 import { catalogue } from '../kit/catalogue.ts';
 import { parseLessonText, type Slots } from '../kit/build/markdown.ts';
 import { plainText } from '../kit/build/lesson-pages.ts';
-import { languages, ui, type Lang } from '../kit/i18n.ts';
+import { languages, type Lang } from '../kit/i18n.ts';
+import { ui } from '../kit/ui.ts';
 import { SECTIONS, words } from './content.ts';
 import { embedPath, embedSnippet } from './snippet.ts';
 

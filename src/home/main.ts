@@ -2,7 +2,7 @@
 // build time, one language shown by the <head> script); this only switches between them.
 import '../styles/base.css';
 import './home.css';
-import { ui } from '../kit/i18n';
+import { ui } from '../kit/ui';
 import { startLanguageSwitch } from './lang-switch';
 
 startLanguageSwitch((lang) => ui[lang].siteTitle);

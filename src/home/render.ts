@@ -5,7 +5,8 @@
  */
 import { catalogue, partHeading, type CatalogueEntry } from '../kit/catalogue.ts';
 import { readThumbnail } from '../kit/build/lesson-entries.ts';
-import { ui, type Lang } from '../kit/i18n.ts';
+import { type Lang } from '../kit/i18n.ts';
+import { ui } from '../kit/ui.ts';
 import { words as courseWords } from '../course/content.ts';
 import { words as guideWords } from '../guide/content.ts';
 

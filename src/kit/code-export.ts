@@ -12,16 +12,9 @@
 import { shortest } from './format';
 import { asWritten, matrixSize, rowVectorForm, type MatrixLike } from './matrix-views';
 
-/** The libraries a matrix can be copied for. */
-export type CodeTarget = 'gl-matrix' | 'glsl' | 'three' | 'numpy';
+import type { CodeTarget } from './code-targets';
 
-/** The targets in menu order, with their (language-neutral) labels. */
-export const CODE_TARGETS: readonly { readonly id: CodeTarget; readonly label: string }[] = [
-  { id: 'gl-matrix', label: 'TypeScript (gl-matrix)' },
-  { id: 'glsl', label: 'GLSL' },
-  { id: 'three', label: 'three.js' },
-  { id: 'numpy', label: 'Python (NumPy)' },
-];
+export { CODE_TARGETS, type CodeTarget } from './code-targets';
 
 /**
  * The snippet for one target (see the module header for each library's order).

@@ -16,7 +16,8 @@
 import 'katex/dist/katex-swap.min.css';
 import '../styles/base.css';
 import '../styles/lesson.css';
-import { ui, type Lang } from './i18n';
+import type { Lang } from './i18n';
+import { loadUi, uiWords } from './ui-load';
 import { defaults, type ParamSpec, type ParamValues } from './params';
 import { missingSlots, type LessonSpec, type PagePart } from './lesson';
 import type { LessonStore, StoreChange, StoreState } from './store';
@@ -56,7 +57,7 @@ export async function mountLesson<const S extends readonly ParamSpec[], M, V = M
   // only the language shown is loaded; the other one when the learner switches
   const texts = lessonTexts(spec.slug, spec.text, (lang, t) => missingSlots(spec as unknown as LessonSpec<readonly ParamSpec[], unknown, unknown>, lang, t));
   const firstLang = openingLang(opened.lang);
-  await texts.load(firstLang);
+  await Promise.all([texts.load(firstLang), loadUi(firstLang)]);
   const store = pageStore(spec, opened, firstLang);
   const now = () => store.get();
   let shownLang = firstLang; // the language the page's words are in (the store's, once drawn)
@@ -70,7 +71,7 @@ export async function mountLesson<const S extends readonly ParamSpec[], M, V = M
   });
   const valid = lastValid<M, P>({ degenerate: (m, p) => spec.status?.(m, p)?.kind === 'degenerate', compute: spec.compute, defaults: () => defaults(spec.params) as P }, now().model, now().params);
   const views = buildViews(spec, {
-    layout: L, store, slots, lastValid: valid, strings: ui[firstLang], text: texts.get(firstLang), notices: opened.notices,
+    layout: L, store, slots, lastValid: valid, strings: uiWords(firstLang), text: texts.get(firstLang), notices: opened.notices,
     decimals: () => chrome.decimals, view: () => chrome.view, onStep: (step, current) => presenting.setStep(step, current),
   });
   // presenting: the view large, the step and its panels beside it, the tools in a drawer
@@ -98,7 +99,7 @@ export async function mountLesson<const S extends readonly ParamSpec[], M, V = M
 
   function draw(s: StoreState<P, M>, change: StoreChange): void {
     if (change.lang) {
-      const lang = (shownLang = s.lang), strings = ui[lang], text = texts.get(lang);
+      const lang = (shownLang = s.lang), strings = uiWords(lang), text = texts.get(lang);
       writePageWords(L, views.exercisesHeading, { lang, strings, lessonShortcuts: spec.shortcuts?.[lang] ?? [], viewLabel: spec.viewLabel[lang] });
       chrome.setLang(strings);
       views.setLang(lang, strings, text);
@@ -122,12 +123,12 @@ export async function mountLesson<const S extends readonly ParamSpec[], M, V = M
   const unsubscribe = store.subscribe(draw);
 
   const chrome = buildChrome({
-    layout: L, presenting, steps: spec.steps.length, present: opened.present, decimals: 4, view: 'written', strings: ui[firstLang],
+    layout: L, presenting, steps: spec.steps.length, present: opened.present, decimals: 4, view: 'written', strings: uiWords(firstLang),
     setStep: (k) => store.setStep(k),
     moveStep: (delta) => store.moveStep(delta),
     switchLang: async () => {
       const next: Lang = now().lang === 'fr' ? 'en' : 'fr';
-      await texts.load(next);
+      await Promise.all([texts.load(next), loadUi(next)]);
       storeLang(next);
       store.setLang(next);
     },

@@ -6,7 +6,7 @@
 // test's context, as a browser grants it after a click.)
 import { afterAll, describe, expect, it } from 'vitest';
 import type { Page } from 'playwright';
-import { ui } from '../../src/kit/i18n';
+import { ui } from '../../src/kit/ui';
 import { axeViolations, closeBrowser, open, url } from './support';
 import { drawn, updated } from './lesson-contract';
 

@@ -7,7 +7,8 @@ import { afterAll, describe, expect, it } from 'vitest';
 import type { Page } from 'playwright';
 import { plainText } from '../../src/kit/build/lesson-pages';
 import { catalogueEntry } from '../../src/kit/catalogue';
-import { ui, type Lang } from '../../src/kit/i18n';
+import { type Lang } from '../../src/kit/i18n';
+import { ui } from '../../src/kit/ui';
 import { closeBrowser, getBrowser, open, url } from './support';
 
 const dist = process.env.DIST_DIR ? resolve(process.env.DIST_DIR) : resolve(process.cwd(), 'dist');

@@ -10,7 +10,8 @@ import { existsSync, readdirSync } from 'node:fs';
 import { resolve, sep } from 'node:path';
 import type { Plugin, ViteDevServer } from 'vite';
 import { catalogueEntry, type CatalogueEntry } from '../catalogue.ts';
-import { langBootScript, languages, ui, type Lang, type PageHead } from '../i18n.ts';
+import { langBootScript, languages, type Lang, type PageHead } from '../i18n.ts';
+import { ui } from '../ui.ts';
 import { LESSON_TITLE_META } from '../dom/lesson-title.ts';
 
 /**

@@ -7,7 +7,8 @@
  * the last valid value stays in use. Nothing is changed silently. Shared by the numeric controls
  * (number-control.ts), the chain's fields (chain-control.ts) and lessons' own editors.
  */
-import { fill, ui, type Lang } from '../i18n';
+import { fill, type Lang } from '../i18n';
+import { uiWords } from '../ui-load';
 import { formatDecimalField, parseDecimal } from '../decimal';
 import { h } from './html';
 
@@ -57,7 +58,7 @@ export function buildNumberField(o: NumberFieldOptions): NumberField {
     const x = parseDecimal(given);
     if (x === null) {
       if (!final) return;
-      message.textContent = fill(given === '' ? ui[lang].numberEmpty : ui[lang].numberInvalid, { given, used: shown(o.current()) });
+      message.textContent = fill(given === '' ? uiWords(lang).numberEmpty : uiWords(lang).numberInvalid, { given, used: shown(o.current()) });
       input.setAttribute('aria-invalid', 'true');
       return;
     }
@@ -67,7 +68,7 @@ export function buildNumberField(o: NumberFieldOptions): NumberField {
       o.commit(fitted);
       write(fitted);
       const inRange = x >= o.range.min && x <= o.range.max;
-      message.textContent = fill(inRange ? ui[lang].numberRounded : ui[lang].numberFitted, { given: shown(x), used: shown(fitted), min: shown(o.range.min), max: shown(o.range.max), step: shown(o.range.step) });
+      message.textContent = fill(inRange ? uiWords(lang).numberRounded : uiWords(lang).numberFitted, { given: shown(x), used: shown(fitted), min: shown(o.range.min), max: shown(o.range.max), step: shown(o.range.step) });
       input.removeAttribute('aria-invalid');
       return;
     }

@@ -4,7 +4,7 @@
  */
 import type { UiStrings } from '../i18n';
 import type { PanelValue } from '../lesson';
-import { CODE_TARGETS, matrixCode, type CodeTarget } from '../code-export';
+import { CODE_TARGETS, type CodeTarget } from '../code-targets';
 import { h } from './html';
 
 export interface PanelCode {
@@ -16,6 +16,9 @@ export interface PanelCode {
   setLang(strings: UiStrings): void;
 }
 
+// code-export.ts is loaded when a panel's code is first opened
+let codeExport: Promise<typeof import('../code-export')> | null = null;
+
 const isMatrix = (v: PanelValue): v is Float64Array => v instanceof Float64Array && (v.length === 16 || v.length === 9);
 
 /** `name`: the matrix's name in the code; `onCopy`: put the text on the clipboard (true when it could). */
@@ -25,7 +28,8 @@ export function buildPanelCode(name: string, onCopy: (text: string) => Promise<b
   const codeBlock = h('code');
   const copyStatus = h('span', { class: 'panel__copy-status', role: 'status' });
   const summary = h('summary');
-  const render = () => {
+  const render = async () => {
+    const { matrixCode } = await (codeExport ??= import('../code-export'));
     // matrixCode refuses non-finite entries (no language can spell them): show nothing then
     codeBlock.textContent = isMatrix(value) && value.every(Number.isFinite) ? matrixCode(value, target, name) : '';
   };
@@ -34,7 +38,7 @@ export function buildPanelCode(name: string, onCopy: (text: string) => Promise<b
     b.addEventListener('click', async () => {
       target = t.id;
       buttons.forEach((x) => x.setAttribute('aria-pressed', String(x.dataset.target === target)));
-      render();
+      await render();
       const ok = await onCopy(codeBlock.textContent ?? '');
       const s = strings();
       copyStatus.textContent = s ? (ok ? s.copied : s.copyFailed) : '';
@@ -43,13 +47,13 @@ export function buildPanelCode(name: string, onCopy: (text: string) => Promise<b
   });
   const element = h('details', { class: 'panel__code' }, summary, h('div', { class: 'panel__targets' }, ...buttons), h('pre', {}, codeBlock), copyStatus);
   element.addEventListener('toggle', () => {
-    if (element.open) render();
+    if (element.open) void render();
   });
   return {
     element,
     setValue: (v) => (value = v),
     refresh() {
-      if (element.open) render();
+      if (element.open) void render();
     },
     setLang(s) {
       summary.textContent = s.copyAsCode;

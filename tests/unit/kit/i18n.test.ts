@@ -1,6 +1,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { chooseLang, fill, langBootScript, ui } from '../../../src/kit/i18n';
+import { chooseLang, fill, langBootScript } from '../../../src/kit/i18n';
+import { ui } from '../../../src/kit/ui';
 
 /** Run the inline <head> script against a stub page and return the language it set. */
 function runBoot(search: string, stored: string | null, languages: string[], storageThrows = false): { lang: string; data: string | null } {

@@ -8,7 +8,8 @@ import { runInNewContext } from 'node:vm';
 import { afterAll, describe, expect, it } from 'vitest';
 import { catalogue, catalogueEntry, type CatalogueEntry } from '../../../src/kit/catalogue';
 import { discoverLessons, lessonHead, lessonInputs, lessonPageHtml, plainText } from '../../../src/kit/build/lesson-pages';
-import { languages, ui, type Lang } from '../../../src/kit/i18n';
+import { languages, type Lang } from '../../../src/kit/i18n';
+import { ui } from '../../../src/kit/ui';
 import { lessonTitle } from '../../../src/kit/dom/lesson-title';
 
 const lessonsDir = resolve(import.meta.dirname, '../../../lessons');

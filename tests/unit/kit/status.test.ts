@@ -2,7 +2,7 @@
 // page's language, the kit's own keys (present) named in words, never the raw key alone.
 import { describe, expect, it } from 'vitest';
 import { noticeText } from '../../../src/kit/status';
-import { ui } from '../../../src/kit/i18n';
+import { ui } from '../../../src/kit/ui';
 import { angle } from '../../../src/kit/params';
 
 const theta = angle('theta', { fr: 'Angle θ', en: 'Angle θ' }, { min: 0, max: 360, step: 1, default: 30 });

@@ -6,7 +6,7 @@ import { resolve } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { parseLessonText, renderMarkdown } from '../../../src/kit/build/markdown';
 import { catalogue, partHeading, parts } from '../../../src/kit/catalogue';
-import { ui } from '../../../src/kit/i18n';
+import { ui } from '../../../src/kit/ui';
 import { frenchTypography, frenchTypographyFaults, NNBSP } from '../../../src/kit/typography';
 import type { LessonSpec } from '../../../src/kit/lesson';
 import type { ParamSpec } from '../../../src/kit/params';

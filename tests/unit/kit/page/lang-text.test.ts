@@ -3,7 +3,8 @@
 // and a lesson's text is loaded once per language and refused when it lacks slots.
 import { describe, expect, it } from 'vitest';
 import { KIT_SHORTCUTS, lessonTexts, UI_TEXT, VIEW_TEXT, writeUiText, type TextTarget, type TextTargets } from '../../../../src/kit/page/lang-text';
-import { languages, ui } from '../../../../src/kit/i18n';
+import { languages } from '../../../../src/kit/i18n';
+import { ui } from '../../../../src/kit/ui';
 
 const keys = [...UI_TEXT.map((e) => e.key), ...KIT_SHORTCUTS, ...Object.values(VIEW_TEXT).flatMap((v) => [v.name, v.help])];
 

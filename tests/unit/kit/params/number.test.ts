@@ -8,7 +8,8 @@ import {
   clampValue, defaults, number as facadeNumber, parseParam, parseParams, serializeParams, type ParamValues,
 } from '../../../../src/kit/params';
 import { noticeText } from '../../../../src/kit/status';
-import { ui } from '../../../../src/kit/i18n';
+import { ui } from '../../../../src/kit/ui';
+import { loadUi } from '../../../../src/kit/ui-load';
 import { buildControls } from '../../../../src/kit/dom/controls';
 import { installFakeDocument, type, type FakeElement } from './fake-dom';
 
@@ -123,8 +124,10 @@ describe('number in the URL', () => {
 
 describe('number: its control, typed in as a learner would (a fake document)', () => {
   let remove = () => {};
-  beforeAll(() => {
+  beforeAll(async () => {
     remove = installFakeDocument();
+    // a page loads its language's words before it draws (mount.ts)
+    await Promise.all([loadUi('fr'), loadUi('en')]);
   });
   afterAll(() => remove());
 

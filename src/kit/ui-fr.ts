@@ -1,0 +1,97 @@
+/**
+ * The interface's words in French (the dictionary that defines the keys; ui-en.ts is typed
+ * against it, so a key missing in either language fails the type check). Typed with plain
+ * spaces and ', given their French typography here (typography.ts).
+ */
+import { frenchTypography } from './typography.ts';
+
+const words = {
+  siteTitle: 'Transformations 3D',
+  siteSubtitle: 'Univers virtuels — le cours de transformations de l’ENIB, à manipuler',
+  homeIntro:
+    'Chaque leçon reprend une partie du cours : changez un angle, un axe ou un point de contrôle et regardez les matrices se mettre à jour à côté de la vue 3D.',
+  conventionsTitle: 'Conventions',
+  conventionsText:
+    'Monde z vers le haut comme sur les diapositives, vecteurs colonnes (P′ = M P), matrices stockées par colonnes comme WebGL, quaternions [q₀, q₁, q₂, q₃] partie scalaire en tête.',
+  lessonsHeading: 'Les leçons',
+  lessonSoon: 'en préparation',
+  lessonOpen: 'Ouvrir la leçon',
+  languageSwitch: 'Langue',
+  switchTo: 'English',
+  slidesLabel: 'Diapositives',
+  home: 'Accueil',
+  skipToContent: 'Aller au contenu',
+  controlsHeading: 'Paramètres',
+  reset: 'Valeurs par défaut',
+  precision: 'Décimales',
+  viewMode: 'Lecture des matrices',
+  viewWritten: 'Telle qu’écrite (P′ = M P)',
+  viewTransposed: 'Transposée (P′ᵀ = Pᵀ Mᵀ)',
+  viewMemory: 'Mémoire (16 flottants WebGL)',
+  viewWrittenHelp: 'Vecteurs colonnes, la matrice telle que la diapositive l’écrit.',
+  viewTransposedHelp: 'Convention des vecteurs lignes : la même transformation s’écrit avec Mᵀ, à droite du point.',
+  viewMemoryHelp: 'L’ordre des 16 nombres en mémoire, colonne par colonne, tel que WebGL, gl-matrix et three.js les reçoivent.',
+  copyAsCode: 'Copier en code',
+  copied: 'Copié',
+  copyFailed: 'Copie impossible ici : sélectionnez le code ci-dessus.',
+  formulasHeading: 'Matrices',
+  stepsHeading: 'Étapes',
+  stepPrevious: 'Étape précédente',
+  stepNext: 'Étape suivante',
+  stepOf: 'Étape {n} sur {total}',
+  presentOn: 'Mode présentation',
+  presentOff: 'Quitter la présentation',
+  presentParam: 'le mode présentation (present)',
+  embedParam: 'l’affichage intégré (embed)',
+  copyLink: 'Copier le lien',
+  linkCopied: 'Lien copié.',
+  linkCopyFailed: 'Copie refusée par le navigateur : copiez le lien ci-dessous (Ctrl + C).',
+  linkField: 'Lien vers cet état',
+  shortcutsTitle: 'Raccourcis clavier',
+  shortcutPresent: 'P : mode présentation',
+  shortcutNext: 'Page suivante, → ou Espace : étape suivante',
+  shortcutPrevious: 'Page précédente, ← ou Maj + Espace : étape précédente',
+  shortcutFirstLast: 'Début, Fin : première, dernière étape',
+  shortcutClicker: 'Une télécommande de présentation envoie Page suivante et Page précédente : elles changent d’étape partout, même dans un champ ou un curseur. Un champ, un curseur ou un éditeur qui a le focus garde ses propres touches (← →, Espace).',
+  shortcutBlank: 'B ou . : écran noir (B de nouveau, ou un clic, pour revenir)',
+  shortcutDrawer: 'C : en présentation, ouvrir ou fermer les réglages et éditeurs',
+  shortcutFullscreen: 'F : plein écran',
+  shortcutUndo: 'Ctrl + Z : annuler un changement ; Ctrl + Maj + Z ou Ctrl + Y : le refaire (comme Précédent et Suivant du navigateur)',
+  shortcutHelp: '? : cette aide',
+  shortcutEscape: 'Échap : fermer',
+  shortcutLesson: 'Dans cette leçon',
+  drawerButton: 'Réglages',
+  swipeScrolls: 'Glisser fait défiler',
+  swipeScrollsHelp: 'Enfoncé : un glissement sur la vue fait défiler la page au lieu de tourner la vue.',
+  drawerTitle: 'Réglages et éditeurs',
+  noPictureYet: 'Ces valeurs n’ont pas d’image : la vue 3D montre la leçon à ses valeurs par défaut, jusqu’à ce que les paramètres en donnent une.',
+  close: 'Fermer',
+  formulaScrolls: 'Formule (défile horizontalement)',
+  noWebGL: 'WebGL n’est pas disponible dans ce navigateur : la vue 3D ne peut pas s’afficher. Les paramètres, les matrices et le texte fonctionnent normalement.',
+  contextLost: 'Le contexte WebGL a été perdu (pilote graphique ou onglet en arrière-plan). La vue reviendra dès que le navigateur le rétablit.',
+  sceneLoading: 'Chargement de la vue 3D…',
+  sceneFailed: 'La vue 3D n’a pas pu se charger. Les matrices restent à jour.',
+  noticeInvalid: 'La valeur « {given} » donnée pour {param} n’est pas valable : {used} est utilisé.',
+  noticeClamped: '{param} = {given} est hors de l’intervalle permis : {used} est utilisé.',
+  noticeLang: 'La langue « {given} » n’est pas proposée.',
+  exercisesHeading: 'À vous',
+  exerciseCheck: 'Vérifier',
+  exerciseWaiting: 'Pas encore : changez les paramètres.',
+  exerciseDone: 'Réussi !',
+  valueUndefined: 'non défini',
+  meshUpdateTime: 'mise à jour du maillage : {ms} ms',
+  entryFrom: 'coefficient {entry}',
+  unitDegrees: '°',
+  numberInvalid: '« {given} » n’est pas un nombre : la dernière valeur valable, {used}, est gardée. Écrivez par exemple 0,5 (ou 0.5).',
+  numberEmpty: 'Le champ est vide : la dernière valeur valable, {used}, est gardée.',
+  numberFitted: '{given} est hors de l’intervalle permis, de {min} à {max} : {used} est utilisé.',
+  numberRounded: '{given} n’est pas une valeur permise ici (pas de {step}) : {used} est utilisé.',
+  footer: 'D’après « Univers Virtuels — Transformations », A. Nédélec, ENIB (CERV).',
+} as const;
+
+export type UiKey = keyof typeof words;
+export type UiStrings = Record<UiKey, string>;
+
+/** The French strings as printed. */
+const printed = Object.fromEntries(Object.entries(words).map(([k, v]) => [k, frenchTypography(v)])) as UiStrings;
+export default printed;
