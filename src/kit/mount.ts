@@ -16,6 +16,7 @@
 import 'katex/dist/katex-swap.min.css';
 import '../styles/base.css';
 import '../styles/lesson.css';
+import '../styles/print.css';
 import { ui, type Lang } from './i18n';
 import { defaults, type ParamSpec, type ParamValues } from './params';
 import { missingSlots, type LessonSpec, type PagePart } from './lesson';
@@ -32,6 +33,8 @@ import { reducedMotion, sceneController } from './page/scene-controller';
 import { buildChrome } from './page/chrome';
 import { hostParts, layoutAnchor } from './page/parts-host';
 import { buildViews, matrixViews } from './page/views';
+import { viewImage } from './page/view-image';
+import { printing } from './page/print';
 import { stageReveal } from './page/staged-reveal';
 import { measured, pageStore, syncUrl } from './page/page-store';
 
@@ -73,10 +76,18 @@ export async function mountLesson<const S extends readonly ParamSpec[], M, V = M
   // presenting: the view large, the step and its panels beside it, the tools in a drawer
   const presenting = buildPresenting(L, () => views.panels.unwiden());
   presenting.addTool(L.controlsSection);
+  // the view printed and saved as a PNG (a still from the scene's host)
+  const image = viewImage({
+    button: L.imageButton, message: L.viewportMessage, strings: ui[firstLang],
+    fileName: () => `${spec.slug}-${now().step + 1}.png`, snapshot: () => scene.snapshot(),
+  });
+  const paper = printing({ box: L.viewportBox, root, label: () => spec.viewLabel[shownLang], printFrame: () => scene.printFrame() });
   const scene = sceneController<M, V>({
     box: L.viewportBox, message: L.viewportMessage, start: options.scene, slug: spec.slug, loadScene: spec.scene, viewLabel: spec.viewLabel,
     sceneModel: spec.sceneModel, degenerateScene: spec.degenerateScene, lastValid: valid, onSetParams: (values) => store.setParams(values), reducedMotion,
+    onStill: (still) => paper.keep(still), onAvailable: (on) => image.available(on),
   });
+  L.imageButton.hidden = !options.scene; // (a page without a 3D view)
   const writeUrl = syncUrl(spec, store, () => chrome.present);
 
   function draw(s: StoreState<P, M>, change: StoreChange): void {
@@ -86,6 +97,7 @@ export async function mountLesson<const S extends readonly ParamSpec[], M, V = M
       chrome.setLang(strings);
       views.setLang(lang, strings, text);
       scene.setLang(lang, strings);
+      image.setLang(strings);
       parts.setLang(lang);
       views.renderStatus();
       slots.wrote('text', [text]); // captions, exercises' questions, the parts' words

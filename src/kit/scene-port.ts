@@ -8,6 +8,15 @@ import type { Lang } from './i18n';
 /** Where the scene stands, as the runtime reports it. */
 export type SceneStatus = 'noWebGL' | 'ready' | 'failed' | 'contextLost' | 'contextRestored';
 
+/** A still of the 3D view: a PNG of the canvas at its backing size (device pixels). */
+export interface Still {
+  readonly blob: Blob;
+  readonly width: number;
+  readonly height: number;
+  /** The revision of the model it shows (as `onDrawn`). */
+  readonly rev: number;
+}
+
 /** Page → scene: what the kit sends. The model is plain data (structured-cloneable). */
 export type ToScene<M = unknown> =
   /** `rev`: the store's revision of this model; the runtime answers `onDrawn(rev)` once a frame shows it. */
@@ -33,6 +42,13 @@ export interface SceneClientOptions {
   readonly onDrawn?: (rev: number) => void;
   /** The scene's last mesh update took `ms` milliseconds (a deformed mesh updated in the worker). */
   readonly onUpdateTime?: (ms: number) => void;
+  /**
+   * Given, a view drawn in a worker keeps sending a recent still for printing: a PNG of what it
+   * shows, taken once the view has not moved for a moment (never while a drag goes on), only while
+   * the page is visible. (A view drawn on the page's thread sends none: reading its pixels back
+   * would hold that thread at every pause; it copies a frame when the page is printed, `printFrame`.)
+   */
+  readonly onStill?: (still: Still) => void;
 }
 
 export interface SceneClient<M = unknown> {
@@ -46,6 +62,14 @@ export interface SceneClient<M = unknown> {
    * own "recentre" button does the same.
    */
   resetView(): void;
+  /** A still of what the view shows now, drawn for it; null when the view has none to give (loading, no WebGL, failed). */
+  snapshot(): Promise<Still | null>;
+  /**
+   * The page is being printed: a view drawn on the page's thread draws a frame now and copies it,
+   * in this task (a WebGL canvas keeps no picture between frames), to a canvas that prints it.
+   * Null when it cannot: no picture, or drawn in a worker (print a still instead).
+   */
+  printFrame(): HTMLCanvasElement | null;
 }
 
 /** Start the scene client; `M`: the lesson's model type (what `send` takes in an update). */

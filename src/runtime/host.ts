@@ -11,7 +11,7 @@
  */
 import type { Lang } from '../kit/i18n';
 import { frenchTypography } from '../kit/typography';
-import type { SceneStatus, ToScene } from '../kit/scene-port';
+import type { SceneStatus, Still, ToScene } from '../kit/scene-port';
 import { createViewport, disposeObject, type Viewport, type ViewportTarget } from '../three/viewport';
 import type { ForwardedEvent } from './event-proxy';
 import type { Caption, SceneContext, SceneHandle, SceneModule } from './scene';
@@ -26,6 +26,12 @@ export type ToHost<M = unknown> =
   | { readonly type: 'event'; readonly event: ForwardedEvent }
   /** Put the main camera back at the scene's starting pose (Viewport.resetView). */
   | { readonly type: 'resetView' }
+  /** Draw a frame now (on the page's thread: the canvas then prints what the view shows). */
+  | { readonly type: 'draw' }
+  /** Draw a frame and answer with a still of it (`still`, the same `id`). */
+  | { readonly type: 'snapshot'; readonly id: number }
+  /** On: after each change of the picture, once no frame has been drawn for `stillDelay` ms, send a still (`still`, id null). */
+  | { readonly type: 'stills'; readonly on: boolean }
   /** The view goes away (the page is hidden or unloaded): dispose the scene and the viewport. */
   | { readonly type: 'stop' };
 
@@ -39,6 +45,8 @@ export type FromHost =
   | { readonly type: 'drawn'; readonly rev: number }
   /** The scene's last mesh update took `ms` milliseconds (SceneContext.reportUpdateTime). */
   | { readonly type: 'updateTime'; readonly ms: number }
+  /** A still of the view: the answer to `snapshot` (its id), or one taken once the view settled (id null); null when there is none to give. */
+  | { readonly type: 'still'; readonly id: number | null; readonly still: Still | null }
   | { readonly type: 'log'; readonly level: 'error' | 'warn'; readonly text: string };
 
 export interface HostOptions<M> {
@@ -48,6 +56,22 @@ export interface HostOptions<M> {
   readonly send: (message: FromHost) => void;
   /** Makes the viewport (tests give a fake one); default src/three's `createViewport`. */
   readonly createViewport?: typeof createViewport;
+  /** How long the view stays still before a still is taken for the page (`stills`), in ms; default STILL_DELAY. */
+  readonly stillDelay?: number;
+}
+
+/**
+ * The pause after the last frame drawn before a still is taken for printing: longer than the gap
+ * between two moves of a drag or two frames of an animation, so none is taken while the view moves.
+ */
+export const STILL_DELAY = 700;
+
+type StillCanvas = HTMLCanvasElement | OffscreenCanvas;
+
+/** The canvas as a PNG, as it is now (an OffscreenCanvas in a worker, a canvas element on the page). */
+export function canvasPng(canvas: StillCanvas): Promise<Blob | null> {
+  if ('convertToBlob' in canvas) return canvas.convertToBlob({ type: 'image/png' });
+  return new Promise((resolve) => canvas.toBlob(resolve, 'image/png'));
 }
 
 const nextTask = () => new Promise<void>((resolve) => setTimeout(resolve, 0));
@@ -77,7 +101,14 @@ export function startHost<M>(options: HostOptions<M>): (message: ToHost<M>) => v
   /** A scene whose update threw is replaced once; a second failure leaves the view failed. */
   let replaced = false;
   let loseContext: WEBGL_lose_context | null = null;
+  let contextLost = false;
   const captions = new Map<string, string>();
+  // stills: `dirty` once a frame has changed the picture since the last still the page was sent
+  let stillsOn = false;
+  let dirty = true;
+  let snapping = false;
+  let stillTimer: ReturnType<typeof setTimeout> | null = null;
+  const stillDelay = options.stillDelay ?? STILL_DELAY;
 
   const report = (): void => {
     if (ready && !stopped && drawnRev > reportedRev) {
@@ -87,12 +118,19 @@ export function startHost<M>(options: HostOptions<M>): (message: ToHost<M>) => v
   };
 
   const viewport: Viewport | null = (options.createViewport ?? createViewport)(options.target, {
-    onContextLost: () => send({ type: 'status', status: 'contextLost' }),
+    onContextLost: () => {
+      contextLost = true;
+      send({ type: 'status', status: 'contextLost' });
+    },
     onContextRestored: () => {
+      contextLost = false;
       send({ type: 'status', status: 'contextRestored' });
       if (latest) show(latest, false);
     },
     onRender: () => {
+      if (snapping) return; // the frame a still is taken from shows nothing new
+      dirty = true;
+      armStill();
       if (applied && scene) drawnRev = Math.max(drawnRev, applied.rev); // (a failed scene shows nothing)
       // A frame drawn in an animation frame reaches the screen when that callback returns: say
       // so at the next one.
@@ -104,6 +142,45 @@ export function startHost<M>(options: HostOptions<M>): (message: ToHost<M>) => v
       });
     },
   });
+
+  /**
+   * A still of the view as it is: a frame drawn now and read back in the same task (the drawing
+   * buffer is not preserved between frames), at the canvas's backing size. Null before the first
+   * frame, without a scene, with the context lost, or when the browser cannot encode it.
+   */
+  async function snap(): Promise<Still | null> {
+    if (!viewport || !ready || !scene || stopped || contextLost) return null;
+    const canvas = viewport.renderer.domElement as StillCanvas;
+    snapping = true;
+    try {
+      viewport.renderNow();
+    } finally {
+      snapping = false;
+    }
+    const { width, height } = canvas;
+    try {
+      const blob = await canvasPng(canvas);
+      return blob && blob.size > 0 && width > 0 && height > 0 ? { blob, width, height, rev: drawnRev } : null;
+    } catch (err) {
+      send({ type: 'log', level: 'warn', text: `still: ${errorText(err)}` });
+      return null;
+    }
+  }
+
+  /** (Re)start the wait for a still for the page: each frame drawn pushes it back. */
+  function armStill(): void {
+    if (stillTimer !== null) clearTimeout(stillTimer);
+    stillTimer = null;
+    if (!stillsOn || !dirty || stopped) return;
+    stillTimer = setTimeout(() => {
+      stillTimer = null;
+      void snap().then((still) => {
+        if (!still || !stillsOn || stopped) return;
+        dirty = false;
+        send({ type: 'still', id: null, still });
+      });
+    }, stillDelay);
+  }
 
   const context = (vp: Viewport): SceneContext => ({
     viewport: vp,
@@ -173,12 +250,16 @@ export function startHost<M>(options: HostOptions<M>): (message: ToHost<M>) => v
   const stop = (vp: Viewport): void => {
     if (stopped) return;
     stopped = true;
+    if (stillTimer !== null) clearTimeout(stillTimer);
     disposeScene(vp);
     vp.dispose();
   };
 
   const apply = (message: ToHost<M>): void => {
-    if (!viewport || stopped) return;
+    if (!viewport || stopped) {
+      if (message.type === 'snapshot') send({ type: 'still', id: message.id, still: null }); // none to give, but an answer
+      return;
+    }
     switch (message.type) {
       case 'update':
         // Only the newest model reaches the scene, once per frame however many arrive (a drag
@@ -207,6 +288,18 @@ export function startHost<M>(options: HostOptions<M>): (message: ToHost<M>) => v
       case 'resetView':
         viewport.resetView();
         break;
+      case 'draw':
+        if (ready && scene && !contextLost) viewport.renderNow();
+        break;
+      case 'snapshot': {
+        const { id } = message;
+        void snap().then((still) => send({ type: 'still', id, still }));
+        break;
+      }
+      case 'stills':
+        stillsOn = message.on;
+        armStill();
+        break;
       case 'stop':
         stop(viewport);
         break;
@@ -218,7 +311,7 @@ export function startHost<M>(options: HostOptions<M>): (message: ToHost<M>) => v
 
   if (!viewport) {
     send({ type: 'status', status: 'noWebGL' });
-    return () => undefined;
+    return apply; // (it answers a snapshot with none, and ignores the rest)
   }
 
   void (async () => {
@@ -243,6 +336,7 @@ export function startHost<M>(options: HostOptions<M>): (message: ToHost<M>) => v
       ready = true;
       send({ type: 'status', status: 'ready' });
       report();
+      armStill(); // (the first frame was drawn before `ready`: its still, if the page wants one)
     } catch (err) {
       send({ type: 'log', level: 'error', text: errorText(err) });
       if (!stopped) disposeScene(viewport);

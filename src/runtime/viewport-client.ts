@@ -7,14 +7,17 @@
  * - else on this thread (the same host, the page's canvas, no forwarding).
  * Either way the page sends plain messages (model, step, language, a reset of the camera) and
  * receives plain ones (status, parameters set by a drag, the cursor, captions, frames drawn,
- * console lines). Over the view's top-right corner it puts a "recentre" button (`resetView`).
+ * console lines, stills). Over the view's top-right corner it puts a "recentre" button (`resetView`).
+ * A still (`snapshot`, and the recent ones a worker keeps sending for printing, `onStill`) is drawn
+ * by the host and comes back as a PNG: the page cannot read a canvas a worker draws on. A view on
+ * this thread is printed from a copy of its canvas, drawn at that moment (`printFrame`).
  *
  * When the page is hidden or unloaded (`pagehide`) the scene and its renderer are disposed; a
  * page restored from the back/forward cache (`pageshow`, persisted) starts them again on a
  * fresh canvas, with the last model and language.
  */
 import type { Lang } from '../kit/i18n';
-import type { SceneClient, SceneClientOptions, SceneStatus, StartSceneClient } from '../kit/scene-port';
+import type { SceneClient, SceneClientOptions, SceneStatus, StartSceneClient, Still } from '../kit/scene-port';
 import type { FromHost, ToHost } from './host';
 import { FORWARDED_EVENTS, type ForwardedEvent } from './event-proxy';
 import type { Caption, SceneModule } from './scene';
@@ -28,6 +31,9 @@ export type ViewportClientOptions = SceneClientOptions;
 export type ViewportClient<M = unknown> = SceneClient<M>;
 
 const pixelRatio = () => Math.min(globalThis.devicePixelRatio || 1, 2);
+
+/** How long a snapshot may take before the page gives up on it (a busy or lost worker), ms. */
+const SNAPSHOT_TIMEOUT = 10_000;
 
 /** Can this browser render WebGL in a worker? (OffscreenCanvas with transferControlToOffscreen, module workers.) */
 function workerRendering(canvas: HTMLCanvasElement): boolean {
@@ -124,9 +130,12 @@ export const startViewportClient: StartSceneClient = <M>(o: ViewportClientOption
 
   const recentre = makeRecentre(box, lang, () => resetView());
 
+  // whether the view has a picture (it can be printed, or saved)
+  let drawable = false;
   const receive = (m: FromHost) => {
     switch (m.type) {
       case 'status':
+        drawable = m.status === 'ready' || m.status === 'contextRestored';
         recentre.status(m.status);
         o.onStatus(m.status);
         break;
@@ -148,8 +157,38 @@ export const startViewportClient: StartSceneClient = <M>(o: ViewportClientOption
       case 'log':
         console[m.level](m.text);
         break;
+      case 'still':
+        if (m.id === null) {
+          if (m.still) o.onStill?.(m.still);
+        } else answer(m.id, m.still);
+        break;
     }
   };
+
+  // snapshots asked for and not answered yet
+  const waiting = new Map<number, (still: Still | null) => void>();
+  let nextId = 1;
+  function answer(id: number, still: Still | null): void {
+    waiting.get(id)?.(still);
+    waiting.delete(id);
+  }
+  const snapshot = (): Promise<Still | null> => {
+    if (!session) return Promise.resolve(null);
+    const id = nextId++;
+    const answered = new Promise<Still | null>((resolve) => waiting.set(id, resolve));
+    setTimeout(() => answer(id, null), SNAPSHOT_TIMEOUT);
+    session.send({ type: 'snapshot', id });
+    return answered;
+  };
+  // A recent still for printing, from a worker (its canvas cannot be read here), while the page is
+  // visible (a hidden page draws nothing new). On this thread, reading the canvas back would hold
+  // the page: `printFrame` draws the frame the print takes instead.
+  const stillsWanted = () => o.onStill !== undefined && document.visibilityState === 'visible';
+  if (o.onStill) {
+    document.addEventListener('visibilitychange', () => {
+      if (session?.mode() === 'worker') session.send({ type: 'stills', on: stillsWanted() });
+    });
+  }
 
   // The newest model: a restarted session starts from it (and from the current language).
   let lastUpdate: Extract<ToHost<M>, { type: 'update' }> | null = null;
@@ -266,6 +305,7 @@ export const startViewportClient: StartSceneClient = <M>(o: ViewportClientOption
       window.removeEventListener('resize', onResize);
     }
 
+    if (o.onStill) send({ type: 'stills', on: stillsWanted() });
     return {
       mode: () => (worker ? 'worker' : 'page'),
       send,
@@ -301,6 +341,8 @@ export const startViewportClient: StartSceneClient = <M>(o: ViewportClientOption
   addEventListener('pagehide', () => {
     session?.stop();
     session = null;
+    drawable = false;
+    for (const id of [...waiting.keys()]) answer(id, null);
     for (const id of [...captions.keys()]) showCaption(id, null);
   });
   addEventListener('pageshow', (e) => {
@@ -319,5 +361,16 @@ export const startViewportClient: StartSceneClient = <M>(o: ViewportClientOption
       session?.canvas().setAttribute('aria-label', next);
     },
     resetView,
+    snapshot,
+    printFrame() {
+      if (!session || session.mode() !== 'page' || !drawable) return null;
+      session.send({ type: 'draw' }); // (the host is on this thread: drawn before this returns)
+      const view = session.canvas();
+      const copy = document.createElement('canvas');
+      copy.width = view.width;
+      copy.height = view.height;
+      copy.getContext('2d')?.drawImage(view, 0, 0);
+      return copy;
+    },
   };
 };

@@ -483,6 +483,9 @@ export function createViewport(target: ViewportTarget, options: ViewportOptions 
     if (disposed) return;
     const { width: w, height: h, pixelRatio: ratio } = target.size();
     if (w === width && h === height && ratio === renderer.getPixelRatio()) return;
+    // a view not laid out (display: none, as on paper where a still stands in for it) keeps its
+    // size and its picture: there is nothing to draw at 0 × 0
+    if (w <= 0 || h <= 0) return;
     width = w;
     height = h;
     renderer.setPixelRatio(ratio);

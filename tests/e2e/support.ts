@@ -31,6 +31,10 @@ export interface OpenOptions {
   height?: number;
   /** Make every WebGL context request fail, as on a machine without WebGL. */
   noWebGL?: boolean;
+  /** Render the 3D view on the page's thread, as a browser without OffscreenCanvas does. */
+  pageThread?: boolean;
+  /** Device pixels per CSS pixel (1 unless told). */
+  deviceScaleFactor?: number;
   reducedMotion?: boolean;
   /**
    * Record in `window.htmlWithMarker` every string containing this text that the page gives to
@@ -55,7 +59,13 @@ export async function open(path: string, options: OpenOptions = {}): Promise<Ope
     viewport: { width: options.width ?? 1280, height: options.height ?? 800 },
     reducedMotion: options.reducedMotion ? 'reduce' : 'no-preference',
     locale: 'en-US',
+    deviceScaleFactor: options.deviceScaleFactor ?? 1,
   });
+  if (options.pageThread && !options.noWebGL) {
+    await context.addInitScript(() => {
+      delete (HTMLCanvasElement.prototype as Partial<HTMLCanvasElement>).transferControlToOffscreen;
+    });
+  }
   if (options.noWebGL) {
     await context.addInitScript(() => {
       // A worker's canvas is out of reach of this script: without OffscreenCanvas the kit renders

@@ -11,8 +11,10 @@
  *   elements stay refused);
  * - `font-src 'self'`: KaTeX's fonts are files of the build; `connect-src 'self'`: the lesson's
  *   text is a JSON file fetched from the site;
- * - `img-src 'self' data:`: the pages' icon is a small SVG written in the page as a `data:` address
- *   (src/kit/build/lesson-pages.ts), which costs no request;
+ * - `img-src 'self' data: blob:`: the pages' icon is a small SVG written in the page as a `data:`
+ *   address (src/kit/build/lesson-pages.ts), which costs no request; a printed lesson shows a still
+ *   of its 3D view, a PNG the page holds as a `blob:` address (src/kit/page/view-image.ts: the
+ *   canvas prints blank, and a worker's canvas cannot be read by the page);
  * - `object-src 'none'`, `base-uri 'none'`, `form-action 'none'`: no plugin, no `<base>` that
  *   would redirect the relative addresses, no form sending anything anywhere.
  * (`frame-ancestors` cannot be given in a `<meta>`: a host that must forbid framing sets it as a
@@ -47,7 +49,7 @@ export function pagePolicy(html: string): string {
     "style-src 'self'",
     "style-src-attr 'unsafe-inline'",
     "font-src 'self'",
-    "img-src 'self' data:",
+    "img-src 'self' data: blob:",
     "connect-src 'self'",
     "object-src 'none'",
     "base-uri 'none'",

@@ -4,7 +4,11 @@
  * (prose, exercises), the presenting drawer and blank screen, and the shortcuts dialog. Only elements: the wiring is in mount.ts and src/kit/page/.
  */
 import type { MatrixView } from './panels';
-import { h } from './html';
+import { h, trustedHtml } from './html';
+
+// a download: an arrow into a tray (drawn in the button's text colour)
+const IMAGE_ICON =
+  '<svg viewBox="0 0 24 24" width="22" height="22" aria-hidden="true" focusable="false"><path d="M12 3.5v10.5M7.5 10l4.5 4.5 4.5-4.5M4.5 15.5v4h15v-4" fill="none" stroke="currentColor" stroke-width="2" stroke-linecap="round" stroke-linejoin="round"/></svg>';
 
 export const VIEWS = ['written', 'transposed', 'memory'] as const satisfies readonly MatrixView[];
 
@@ -25,10 +29,12 @@ export function buildLayout(root: HTMLElement, decimals: number, view: MatrixVie
 
   const status = h('div', { class: 'status', role: 'status', 'aria-live': 'polite' });
   const viewportBox = h('div', { class: 'viewport', id: 'viewport' });
-  const viewportMessage = h('p', { class: 'viewport__message', hidden: true });
+  const viewportMessage = h('p', { class: 'viewport__message', id: 'viewport-message', hidden: true });
   // on a touch screen a swipe on the view turns it; pressed, a swipe scrolls the page instead
   const scrollToggle = h('button', { type: 'button', class: 'viewport__scroll-toggle', 'aria-pressed': 'false' });
-  viewportBox.append(viewportMessage, scrollToggle);
+  // saves the view as a PNG (page/view-image.ts), under the view's own "recentre" button
+  const imageButton = trustedHtml('button', { type: 'button', class: 'viewport__image', 'data-viewport-action': 'image' }, IMAGE_ICON);
+  viewportBox.append(viewportMessage, scrollToggle, imageButton);
   const steps = h('section', { class: 'steps', 'aria-labelledby': 'steps-heading' });
 
   const controlsHeading = h('h2', { class: 'section-title', id: 'controls-heading' });
@@ -80,7 +86,7 @@ export function buildLayout(root: HTMLElement, decimals: number, view: MatrixVie
   );
   root.replaceChildren(header, main, drawer, blank, dialog);
   return {
-    main, side, stageSticky, homeLink, title, langButton, presentButton, helpButton, status, viewportBox, viewportMessage, scrollToggle, steps,
+    main, side, stageSticky, homeLink, title, langButton, presentButton, helpButton, status, viewportBox, viewportMessage, scrollToggle, imageButton, steps,
     drawer, drawerButton, drawerTitle, drawerClose, drawerBody, blank,
     controlsHeading, controlsSection, controlsTools, resetButton, precisionLabel, precision, viewLegend, viewHelp, viewRadios, viewField,
     formulasHeading, panelsSection, prose, proseColumn, exercisesSection, dialog, dialogTitle, dialogList, dialogNote, dialogLessonTitle, dialogLesson, dialogClose,

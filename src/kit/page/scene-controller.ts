@@ -7,7 +7,7 @@
  * `data-scene-thread` (worker or page).
  */
 import type { Lang, UiStrings } from '../i18n';
-import type { SceneClient, StartSceneClient } from '../scene-port';
+import type { SceneClient, StartSceneClient, Still } from '../scene-port';
 import { h } from '../dom/html';
 import type { LastValid } from './last-valid';
 
@@ -33,6 +33,10 @@ export interface SceneControllerInputs<M, V> {
   readonly onSetParams: (values: Readonly<Record<string, unknown>>) => void;
   /** Whether the learner asked for reduced motion: the scene then jumps instead of animating. */
   readonly reducedMotion: () => boolean;
+  /** A recent still of the view, kept for printing (view-image.ts). */
+  readonly onStill?: (still: Still) => void;
+  /** Whether the view has a picture to give (ready, and not lost or failed since). */
+  readonly onAvailable?: (available: boolean) => void;
 }
 
 export interface SceneState<M> {
@@ -51,6 +55,10 @@ export interface SceneController<M> {
   setLang(lang: Lang, strings: UiStrings): void;
   /** Put the view's camera back at its home. */
   resetView(): void;
+  /** A still of the view as it is now; null without a picture. */
+  snapshot(): Promise<Still | null>;
+  /** The page is printed: a view on this thread gives a copy of a frame drawn now (SceneClient.printFrame). */
+  printFrame(): HTMLCanvasElement | null;
 }
 
 export function sceneController<M, V>(inputs: SceneControllerInputs<M, V>): SceneController<M> {
@@ -103,6 +111,7 @@ export function sceneController<M, V>(inputs: SceneControllerInputs<M, V>): Scen
         onDrawn: (rev) => {
           box.dataset.rev = String(rev);
         },
+        onStill: inputs.onStill,
         onUpdateTime: (ms) => {
           updateMs = ms;
           renderTiming();
@@ -118,6 +127,7 @@ export function sceneController<M, V>(inputs: SceneControllerInputs<M, V>): Scen
           else problem = status === 'noWebGL' ? 'noWebGL' : status === 'contextLost' ? 'contextLost' : 'sceneFailed';
           if (status === 'noWebGL') box.querySelector('canvas')?.remove();
           renderMessage();
+          inputs.onAvailable?.(ready && problem === null);
         },
       });
       send(state());
@@ -137,6 +147,8 @@ export function sceneController<M, V>(inputs: SceneControllerInputs<M, V>): Scen
       renderTiming();
     },
     resetView: () => client?.resetView(),
+    snapshot: () => client?.snapshot() ?? Promise.resolve(null),
+    printFrame: () => client?.printFrame() ?? null,
   };
 }
 

@@ -26,6 +26,13 @@ describe('every page carries a Content-Security-Policy', () => {
     expect(policy).not.toContain('frame-ancestors');
   });
 
+  it('lets images, and only images, come from blob: addresses (the printed still of the 3D view)', () => {
+    const policy = pagePolicy(page(langBootScript()));
+    const directives = new Map(policy.split('; ').map((d) => [d.split(' ')[0], d.split(' ').slice(1)] as const));
+    expect(directives.get('img-src')).toEqual(["'self'", 'data:', 'blob:']);
+    for (const [name, sources] of directives) if (name !== 'img-src') expect(sources, name).not.toContain('blob:');
+  });
+
   it('puts the policy first in the head, once', () => {
     const html = withPolicy(page('x()'), 'p.html');
     expect(html).toMatch(/^<!doctype html><html><head><meta http-equiv="Content-Security-Policy" content="default-src 'self'; script-src 'self' 'sha256-[^']+'; /);

@@ -4,7 +4,7 @@
 // and disposes the scene whenever it goes away.
 import { Mesh, MeshBasicMaterial, Scene, SphereGeometry } from 'three';
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
-import { startHost, type FromHost, type ToHost } from '../../../src/runtime/host';
+import { canvasPng, startHost, type FromHost, type ToHost } from '../../../src/runtime/host';
 import type { SceneContext } from '../../../src/runtime/scene';
 import type { Viewport, ViewportOptions, ViewportTarget } from '../../../src/three/viewport';
 
@@ -37,6 +37,16 @@ const settle = async (): Promise<void> => {
   for (let i = 0; i < 6; i++) await new Promise((resolve) => setTimeout(resolve, 0));
 };
 
+/** A canvas that encodes itself as a PNG (an OffscreenCanvas's convertToBlob), `fail`: it cannot. */
+function fakeCanvas(width = 200, height = 100) {
+  const png = new Uint8Array([0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a]);
+  const canvas = { width, height, fail: false, convertToBlob: vi.fn(async () => {
+    if (canvas.fail) throw new Error('no encoder');
+    return new Blob([png], { type: 'image/png' });
+  }) };
+  return canvas;
+}
+
 /** Like src/three's viewport: steps run at a frame, then it draws (on demand, one frame for many requests). */
 function fakeViewport() {
   let options: ViewportOptions = {};
@@ -58,7 +68,9 @@ function fakeViewport() {
       if (steps.length) schedule();
     });
   };
+  const canvas = fakeCanvas();
   const viewport = {
+    renderer: { domElement: canvas },
     requestRender: schedule,
     renderNow: () => {
       draws.push(draws.length);
@@ -83,7 +95,7 @@ function fakeViewport() {
     options = o;
     return viewport;
   };
-  return { create, viewport, draws, options: () => options };
+  return { create, viewport, draws, canvas, options: () => options };
 }
 
 interface Model {
@@ -91,7 +103,7 @@ interface Model {
 }
 
 /** A host on the fake viewport with a fake scene module; the first `failures` updates to the model n = 2 throw. */
-function hostWithScene(failures = 0) {
+function hostWithScene(failures = 0, stillDelay?: number) {
   const fake = fakeViewport();
   const updates: { model: Model; step: number; animate: boolean }[] = [];
   const dispose = vi.fn();
@@ -115,6 +127,7 @@ function hostWithScene(failures = 0) {
     loadScene: () => Promise.resolve(scene),
     send: (m) => sent.push(m),
     createViewport: fake.create,
+    stillDelay,
   });
   const update = (n: number, animate = true): ToHost<Model> => ({ type: 'update', model: { n }, step: 0, animate, rev: n });
   const drawn = () => sent.filter((m) => m.type === 'drawn').map((m) => (m as { rev: number }).rev);
@@ -342,5 +355,145 @@ describe('the view’s reset', () => {
     h.handle({ type: 'stop' });
     h.handle({ type: 'resetView' });
     expect(h.fake.viewport.resetView).toHaveBeenCalledTimes(1);
+  });
+});
+
+describe('stills of the view', () => {
+  beforeEach(() => {
+    frameQueue = [];
+    vi.stubGlobal('requestAnimationFrame', (cb: FrameRequestCallback) => frameQueue.push(cb));
+  });
+  afterEach(() => {
+    vi.useRealTimers();
+    vi.unstubAllGlobals();
+  });
+  /** Under fake timers: run the host's start-up (its tasks and its first frame) until it is ready. */
+  const start = async (h: ReturnType<typeof hostWithScene>) => {
+    const ready = () => h.sent.some((m) => m.type === 'status' && m.status === 'ready');
+    for (let i = 0; i < 10 && !ready(); i++) {
+      await vi.advanceTimersByTimeAsync(1);
+      tick();
+    }
+    expect(h.sent, JSON.stringify(h.sent)).toContainEqual({ type: 'status', status: 'ready' });
+  };
+  const stills = (sent: FromHost[]) => sent.filter((m): m is Extract<FromHost, { type: 'still' }> => m.type === 'still');
+
+  it('answers a snapshot with a PNG of a frame drawn for it, at the canvas’s size and the revision shown, under the same id', async () => {
+    const h = hostWithScene();
+    h.handle(h.update(1));
+    await settle();
+    tick();
+    await settle();
+    const draws = h.fake.draws.length;
+    h.handle({ type: 'snapshot', id: 7 });
+    expect(h.fake.draws.length).toBe(draws + 1); // drawn at once: the drawing buffer is read in the same task
+    await settle();
+    const [answer] = stills(h.sent);
+    expect(answer).toMatchObject({ id: 7, still: { width: 200, height: 100, rev: 1 } });
+    expect(answer?.still?.blob.type).toBe('image/png');
+    expect(answer?.still?.blob.size).toBeGreaterThan(0);
+    // that frame shows nothing new: no second `drawn`
+    tick();
+    await settle();
+    expect(h.drawn()).toEqual([1]);
+  });
+
+  it('answers null before the first frame, once stopped, without WebGL, and when the canvas cannot be encoded (with a warning)', async () => {
+    const h = hostWithScene();
+    h.handle({ type: 'snapshot', id: 1 }); // loading
+    h.handle(h.update(1));
+    await settle();
+    tick();
+    await settle();
+    h.fake.canvas.fail = true;
+    h.handle({ type: 'snapshot', id: 2 });
+    await settle();
+    h.handle({ type: 'stop' });
+    h.handle({ type: 'snapshot', id: 3 });
+    await settle();
+    expect(stills(h.sent)).toEqual([1, 2, 3].map((id) => ({ type: 'still', id, still: null })));
+    expect(h.sent.filter((m) => m.type === 'log').map((m) => (m as { text: string }).text)).toEqual([expect.stringMatching(/^still: no encoder/)]);
+
+    const canvas = { getContext: () => null, addEventListener() {}, removeEventListener() {} };
+    const target = { canvas, element: canvas, size: () => ({ width: 100, height: 80, pixelRatio: 1 }), onResize: () => () => undefined } as unknown as ViewportTarget;
+    const sent: FromHost[] = [];
+    startHost({ target, lang: 'en', loadScene: vi.fn(), send: (m) => sent.push(m) })({ type: 'snapshot', id: 4 });
+    expect(sent).toEqual([{ type: 'status', status: 'noWebGL' }, { type: 'still', id: 4, still: null }]);
+  });
+
+  it('with stills on, sends one once no frame has been drawn for the delay, never while frames keep coming, and none again until the picture changes', async () => {
+    vi.useFakeTimers({ toFake: ['setTimeout', 'clearTimeout'] });
+    const h = hostWithScene(0, 500);
+    const wait = async (ms: number) => {
+      await vi.advanceTimersByTimeAsync(ms);
+    };
+    h.handle({ type: 'stills', on: true });
+    h.handle(h.update(1));
+    await start(h);
+    // a drag: a new model every 100 ms, each drawn at the next frame
+    for (let n = 2; n < 12; n++) {
+      h.handle(h.update(n));
+      tick();
+      await wait(100);
+    }
+    expect(stills(h.sent)).toEqual([]);
+    await wait(400);
+    expect(stills(h.sent)).toHaveLength(1);
+    expect(stills(h.sent)[0]).toMatchObject({ id: null, still: { width: 200, height: 100, rev: 11 } });
+    // nothing drawn since: the page has that picture already, even if stills are asked for again
+    h.handle({ type: 'stills', on: false });
+    h.handle({ type: 'stills', on: true });
+    await wait(2000);
+    expect(stills(h.sent)).toHaveLength(1);
+    // a frame (an orbit, a resize) changes the picture: another still, after the delay
+    h.fake.viewport.requestRender();
+    tick();
+    await wait(499);
+    expect(stills(h.sent)).toHaveLength(1);
+    await wait(1);
+    expect(stills(h.sent)).toHaveLength(2);
+  });
+
+  it('sends none while stills are off, nor once turned off before the delay ends, nor after a stop', async () => {
+    vi.useFakeTimers({ toFake: ['setTimeout', 'clearTimeout'] });
+    const h = hostWithScene(0, 500);
+    h.handle(h.update(1));
+    await start(h);
+    await vi.advanceTimersByTimeAsync(2000);
+    expect(stills(h.sent)).toEqual([]);
+    h.handle({ type: 'stills', on: true }); // (the first picture was never sent: one comes)
+    await vi.advanceTimersByTimeAsync(200);
+    h.handle({ type: 'stills', on: false });
+    await vi.advanceTimersByTimeAsync(2000);
+    expect(stills(h.sent)).toEqual([]);
+    h.handle({ type: 'stills', on: true });
+    h.handle({ type: 'stop' });
+    await vi.advanceTimersByTimeAsync(2000);
+    expect(stills(h.sent)).toEqual([]);
+  });
+
+  it('draws a frame at once on `draw` (what a print takes from a canvas on the page), only once the view is ready', async () => {
+    const h = hostWithScene();
+    h.handle({ type: 'draw' });
+    expect(h.fake.draws.length).toBe(0);
+    h.handle(h.update(1));
+    await settle();
+    tick();
+    await settle();
+    const draws = h.fake.draws.length;
+    h.handle({ type: 'draw' });
+    expect(h.fake.draws.length).toBe(draws + 1);
+  });
+});
+
+describe('canvasPng', () => {
+  it('encodes an OffscreenCanvas with convertToBlob and a canvas element with toBlob, as PNG', async () => {
+    const blob = new Blob(['x'], { type: 'image/png' });
+    const offscreen = { convertToBlob: vi.fn(async () => blob) };
+    expect(await canvasPng(offscreen as unknown as OffscreenCanvas)).toBe(blob);
+    expect(offscreen.convertToBlob).toHaveBeenCalledWith({ type: 'image/png' });
+    const element = { toBlob: vi.fn((done: (b: Blob | null) => void) => done(blob)) };
+    expect(await canvasPng(element as unknown as HTMLCanvasElement)).toBe(blob);
+    expect(element.toBlob.mock.calls[0]?.[1]).toBe('image/png');
   });
 });
