@@ -492,8 +492,9 @@ describe('canvasPng', () => {
     const offscreen = { convertToBlob: vi.fn(async () => blob) };
     expect(await canvasPng(offscreen as unknown as OffscreenCanvas)).toBe(blob);
     expect(offscreen.convertToBlob).toHaveBeenCalledWith({ type: 'image/png' });
-    const element = { toBlob: vi.fn((done: (b: Blob | null) => void) => done(blob)) };
+    const types: unknown[] = [];
+    const element = { toBlob: (done: (b: Blob | null) => void, type?: string) => (types.push(type), done(blob)) };
     expect(await canvasPng(element as unknown as HTMLCanvasElement)).toBe(blob);
-    expect(element.toBlob.mock.calls[0]?.[1]).toBe('image/png');
+    expect(types).toEqual(['image/png']);
   });
 });
