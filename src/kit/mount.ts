@@ -149,6 +149,7 @@ export async function mountLesson<const S extends readonly ParamSpec[], M, V = M
   const unmount = () => {
     unsubscribe();
     parts.dispose();
+    paper.dispose();
   };
   options.signal?.addEventListener('abort', unmount, { once: true });
   addEventListener('pagehide', (e) => {

@@ -31,6 +31,8 @@ export interface PrintInputs {
 export interface Printing {
   /** A still to print, newer than the last one. */
   keep(still: Still): void;
+  /** Stop following the prints (the page is torn down). */
+  dispose(): void;
 }
 
 /** The class the box has while a still stands in for its canvas (print.css). */
@@ -90,9 +92,11 @@ export function printing(inputs: PrintInputs): Printing {
     box.classList.remove(STILL_SHOWN);
     free(gone);
   };
+  const media = matchMedia('print');
+  const onMedia = (e: MediaQueryListEvent) => (e.matches ? start() : end());
   addEventListener('beforeprint', start);
   addEventListener('afterprint', end);
-  matchMedia('print').addEventListener('change', (e) => (e.matches ? start() : end()));
+  media.addEventListener('change', onMedia);
 
   return {
     keep(still) {
@@ -112,6 +116,12 @@ export function printing(inputs: PrintInputs): Printing {
         },
         () => free(next),
       );
+    },
+    dispose() {
+      end();
+      removeEventListener('beforeprint', start);
+      removeEventListener('afterprint', end);
+      media.removeEventListener('change', onMedia);
     },
   };
 }

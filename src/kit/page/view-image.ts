@@ -30,7 +30,10 @@ export function download(blob: Blob, name: string): void {
   const a = document.createElement('a');
   a.href = url;
   a.download = name;
+  a.hidden = true;
+  document.body.append(a); // (some browsers follow a link's download only from the document)
   a.click();
+  a.remove();
   setTimeout(() => URL.revokeObjectURL(url), 60_000);
 }
 
