@@ -16,6 +16,7 @@
 import 'katex/dist/katex-swap.min.css';
 import '../styles/base.css';
 import '../styles/lesson.css';
+import '../styles/print.css';
 import type { Lang } from './i18n';
 import { loadUi, uiWords } from './ui-load';
 import { defaults, type ParamSpec, type ParamValues } from './params';
@@ -33,6 +34,8 @@ import { reducedMotion, sceneController } from './page/scene-controller';
 import { buildChrome } from './page/chrome';
 import { hostParts, layoutAnchor } from './page/parts-host';
 import { buildViews, matrixViews } from './page/views';
+import { viewImage } from './page/view-image';
+import { printing } from './page/print';
 import { stageReveal } from './page/staged-reveal';
 import { measured, pageQuery, pageStore, syncUrl } from './page/page-store';
 import { viewText, viewWords } from './view-words';
@@ -77,10 +80,18 @@ export async function mountLesson<const S extends readonly ParamSpec[], M, V = M
   // presenting: the view large, the step and its panels beside it, the tools in a drawer
   const presenting = buildPresenting(L, () => views.panels.unwiden());
   presenting.addTool(L.controlsSection);
+  // the view printed and saved as a PNG (a still from the scene's host)
+  const image = viewImage({
+    button: L.imageButton, message: L.viewportMessage, strings: uiWords(firstLang),
+    fileName: () => `${spec.slug}-${now().step + 1}.png`, snapshot: () => scene.snapshot(),
+  });
+  const paper = printing({ box: L.viewportBox, root, label: () => spec.viewLabel[shownLang], printFrame: () => scene.printFrame() });
   const scene = sceneController<M, V>({
     box: L.viewportBox, message: L.viewportMessage, start: options.scene, slug: spec.slug, loadScene: spec.scene, viewLabel: spec.viewLabel, describedBy: L.viewDescription.id,
     sceneModel: spec.sceneModel, degenerateScene: spec.degenerateScene, lastValid: valid, onSetParams: (values) => store.setParams(values), reducedMotion,
+    onStill: (still) => paper.keep(still), onAvailable: (on) => image.available(on),
   });
+  L.imageButton.hidden = !options.scene; // (a page without a 3D view)
   // embed=1 stays in every URL the page writes
   const query = pageQuery(spec, store, () => chrome.present, opened.embed);
   const writeUrl = syncUrl(spec, store, query);
@@ -104,6 +115,7 @@ export async function mountLesson<const S extends readonly ParamSpec[], M, V = M
       chrome.setLang(strings);
       views.setLang(lang, strings, text);
       scene.setLang(lang, strings);
+      image.setLang(strings);
       parts.setLang(lang);
       views.renderStatus();
       slots.wrote('text', [text]); // captions, exercises' questions, the parts' words
@@ -157,6 +169,7 @@ export async function mountLesson<const S extends readonly ParamSpec[], M, V = M
   const unmount = () => {
     unsubscribe();
     parts.dispose();
+    paper.dispose();
   };
   options.signal?.addEventListener('abort', unmount, { once: true });
   addEventListener('pagehide', (e) => {
