@@ -54,6 +54,16 @@ export interface AttachHistoryOptions<P> {
   readonly window?: HistoryWindow;
   /** The clock, ms; default performance.now. */
   readonly now?: () => number;
+  /**
+   * Attached after the page opened (page/page-store.ts loads this module at the first change or
+   * Back): the parameters it opened with, the changes made since (in order, with their times on
+   * the clock) and the popstate events heard since; they are recorded and answered first.
+   */
+  readonly since?: {
+    readonly params: P;
+    readonly changes: readonly { readonly params: P; readonly names: ReadonlySet<string>; readonly at: number }[];
+    readonly popstates: readonly PopStateEvent[];
+  };
 }
 
 export interface AttachedHistory {
@@ -104,7 +114,7 @@ export function attachHistory<P, M>(store: LessonStore<P, M>, options: AttachHis
     const x = a as Record<string, ParamValue>, y = b as Record<string, ParamValue>;
     return specs.every((s) => sameParamValue(s, x[s.name] as never, y[s.name] as never));
   };
-  const h: UndoHistory<P> = createUndoHistory(store.get().params, { limit: options.limit, coalesceMs: options.coalesceMs, equals });
+  const h: UndoHistory<P> = createUndoHistory(options.since?.params ?? store.get().params, { limit: options.limit, coalesceMs: options.coalesceMs, equals });
   const page = `${Date.now().toString(36)}-${Math.random().toString(36).slice(2)}`;
   const marked = (index: number): Record<string, unknown> => {
     const state = win.history.state;
@@ -131,17 +141,21 @@ export function attachHistory<P, M>(store: LessonStore<P, M>, options: AttachHis
     }
   };
 
+  /** A change of the learner's: a new undo entry (and browser entry) unless it goes on the last one. */
+  const recordChange = (params: P, names: ReadonlySet<string>, at: number) => {
+    const before = h.present();
+    if (h.record(params, names, at) !== 'new') return;
+    // the entry left keeps its settled state; the new one takes the writer's updates from now on
+    win.history.replaceState(marked(h.position - 1), '', url(options.query(before)));
+    win.history.pushState({ [HISTORY_MARK]: { page, index: h.position } satisfies Mark }, '', url(options.query(params)));
+  };
   const unsubscribe = store.subscribe((state, change) => {
     if (!change.params.size) return;
     if (applying) {
       h.adopt(state.params);
       return;
     }
-    const before = h.present();
-    if (h.record(state.params, change.params, clock()) !== 'new') return;
-    // the entry left keeps its settled state; the new one takes the writer's updates from now on
-    win.history.replaceState(marked(h.position - 1), '', url(options.query(before)));
-    win.history.pushState({ [HISTORY_MARK]: { page, index: h.position } satisfies Mark }, '', url(options.query(state.params)));
+    recordChange(state.params, change.params, clock());
   });
 
   // Back and Forward that this page asked for and the browser has not answered yet, and where they lead.
@@ -187,6 +201,9 @@ export function attachHistory<P, M>(store: LessonStore<P, M>, options: AttachHis
 
   win.addEventListener('popstate', onPopState);
   win.addEventListener('keydown', onKey);
+  // what happened before this module was attached (options.since)
+  for (const c of options.since?.changes ?? []) recordChange(c.params, c.names, c.at);
+  for (const e of options.since?.popstates ?? []) onPopState(e);
   return {
     undo: () => move(-1),
     redo: () => move(1),

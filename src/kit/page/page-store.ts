@@ -2,14 +2,14 @@
  * A lesson's store on its page (store.ts): one update per animation frame, each recorded as the
  * `lesson-update` performance measure scripts/budgets.mjs reads; body[data-pending] while an update
  * waits for its frame (tests wait for state, not for time). Its state is kept in the URL, which
- * undo and the browser's history walk through (url-sync.ts, dom/history.ts).
+ * undo and the browser's history walk through (url-sync.ts, dom/history.ts, loaded at the first
+ * change or Back: `lazyHistory`).
  */
 import type { Lang } from '../i18n';
 import type { ParamSpec, ParamValues } from '../params';
 import type { LessonSpec } from '../lesson';
 import { createStore, type LessonStore } from '../store';
 import { createUrlWriter, urlQuery, type UrlState } from '../url-sync';
-import { attachHistory } from '../dom/history';
 
 /** Run one update (compute and draw; `ran` says whether there was one) as the `lesson-update` measure. */
 export function measured(update: () => void, ran: () => boolean = () => true): void {
@@ -57,6 +57,35 @@ export function syncUrl<const S extends readonly ParamSpec[], M, V>(spec: Lesson
     120,
     { set: (fn, ms) => window.setTimeout(fn, ms), now: () => performance.now() },
   );
-  attachHistory(store, { specs: spec.params, query });
+  lazyHistory(store, spec.params, query);
   return () => writer.write(() => query());
+}
+
+/**
+ * Undo, redo and the browser's Back and Forward through the parameters (dom/history.ts), loaded
+ * at the first parameter change or popstate: until then there is nothing to undo. The changes and
+ * popstates of before it arrives are handed to it (its `since`), so none is lost.
+ */
+function lazyHistory<P, M>(store: LessonStore<P, M>, specs: readonly ParamSpec[], query: (params: P) => string): void {
+  const params = store.get().params;
+  const changes: { params: P; names: ReadonlySet<string>; at: number }[] = [];
+  const popstates: PopStateEvent[] = [];
+  let loading: Promise<void> | null = null;
+  const load = () => {
+    loading ??= import('../dom/history').then(({ attachHistory }) => {
+      stopListening();
+      window.removeEventListener('popstate', onPopState);
+      attachHistory(store, { specs, query, since: { params, changes, popstates } });
+    });
+  };
+  const stopListening = store.subscribe((state, change) => {
+    if (!change.params.size) return;
+    changes.push({ params: state.params, names: change.params, at: performance.now() });
+    load();
+  });
+  const onPopState = (e: PopStateEvent) => {
+    popstates.push(e);
+    load();
+  };
+  window.addEventListener('popstate', onPopState);
 }

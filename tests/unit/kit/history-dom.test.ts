@@ -111,6 +111,31 @@ function page(options: { writerKeepsState?: boolean; before?: { state: unknown; 
 const S0: P = { theta: 30, phi: 60, mode: 'a' };
 
 describe('attachHistory', () => {
+  it('attached after changes were made (page-store loads it at the first change): they are recorded as if it had been there', () => {
+    const frames: (() => void)[] = [];
+    const store = createStore<P, null>({ specs, compute: () => null, params: defaults(specs) as P, step: null, steps: 1, lang: 'en', schedule: (fn) => frames.push(fn) });
+    const w = fakeWindow(query(store.get().params));
+    store.subscribe((s) => w.win.history.replaceState(w.win.history.state, '', `${w.win.location.pathname}?${query(s.params)}`));
+    const opening = store.get().params;
+    const changes: { params: P; names: ReadonlySet<string>; at: number }[] = [];
+    store.subscribe((st, change) => {
+      if (change.params.size) changes.push({ params: st.params, names: change.params, at: changes.length * 1000 });
+    });
+    const S1 = { ...S0, theta: 40 }, S2 = { ...S1, mode: 'b' as const };
+    store.setParams({ theta: 40 });
+    frames.splice(0).forEach((fn) => fn());
+    store.setParams({ mode: 'b' });
+    frames.splice(0).forEach((fn) => fn());
+    attachHistory(store, { specs, query, window: w.win, now: () => 5000, since: { params: opening, changes, popstates: [] } });
+    expect(w.entries.map((e) => new URL(e.url, 'http://x').search.slice(1))).toEqual([S0, S1, S2].map(query));
+    w.key('z', { ctrlKey: true });
+    w.run();
+    expect(store.get().params).toEqual(S1);
+    w.key('z', { ctrlKey: true });
+    w.run();
+    expect(store.get().params).toEqual(S0);
+  });
+
   it('one browser entry per settled state: a drag is one, a pause or another parameter makes the next', () => {
     const p = page();
     for (let k = 1; k <= 10; k++) p.set({ theta: 30 + k }, 40); // a slider dragged
