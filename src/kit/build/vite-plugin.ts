@@ -6,6 +6,9 @@
  *   and compiles; JSON is parsed far faster. In the dev server and the tests, the module holds them;
  * - `import formulas from './formulas.ts?tex'` → the module's default export (plain data, no
  *   imports) with every `{ tex }` → `{ html }` and every `{ matrix: string[][] }` → `{ html, rows, cols }`.
+ *   In a build it is a JSON file too, for the same reason (KaTeX's HTML is most of a lesson's own
+ *   JavaScript otherwise): the module awaits it at the top level, so the lesson's module, which
+ *   imports it, runs with its formulas there, as in the dev server and the tests.
  * Both ship KaTeX's HTML as `shippedKatex` trims it (the TeX annotation dropped, the MathML kept).
  */
 import { readFileSync } from 'node:fs';
@@ -68,7 +71,15 @@ export function lessonText(): Plugin {
           compilerOptions: { module: ts.ModuleKind.ESNext, target: ts.ScriptTarget.ES2022 },
         }).outputText;
         const mod = (await import(`data:text/javascript;base64,${Buffer.from(js).toString('base64')}`)) as { default: unknown };
-        return { code: `export default ${JSON.stringify(typeset(mod.default, file))};`, map: null };
+        const data = JSON.stringify(typeset(mod.default, file));
+        if (!build) return { code: `export default ${data};`, map: null };
+        // lessons/<slug>/formulas.ts → assets/<slug>-formulas-<hash>.json
+        const ref = this.emitFile({ type: 'asset', name: `${basename(dirname(file))}-${basename(file).replace(/\.ts$/, '.json')}`, source: data });
+        const url = `import.meta.ROLLUP_FILE_URL_${ref}`;
+        return {
+          code: `const r = await fetch(${url});\nif (!r.ok) throw new Error(\`\${${url}}: HTTP \${r.status}\`);\nexport default await r.json();`,
+          map: null,
+        };
       }
       return null;
     },
