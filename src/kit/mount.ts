@@ -93,7 +93,7 @@ export async function mountLesson<const S extends readonly ParamSpec[], M, V = M
   });
   L.imageButton.hidden = !options.scene; // (a page without a 3D view)
   // embed=1 stays in every URL the page writes
-  const query = pageQuery(spec, store, () => chrome.present, opened.embed);
+  const query = pageQuery(spec, store, () => chrome.present, opened.embed, new URLSearchParams(location.search).get('seed'));
   const writeUrl = syncUrl(spec, store, query);
   // the view in words, of the model the scene draws (none yet: nothing drawn, nothing said); the
   // string is made only when written, at most once a second while the parameters move

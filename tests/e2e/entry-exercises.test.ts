@@ -59,6 +59,9 @@ describe('entry exercises', () => {
     await page.locator('#lang-switch').click();
     await page.waitForFunction(() => document.documentElement.lang === 'en');
     await page.waitForFunction(() => /Row 2, column 3: Cannot read/.test(document.querySelector('form[data-exercise] .exercise__feedback')?.textContent ?? ''));
+    // the URL the page rewrites keeps the class's seed
+    await page.waitForFunction(() => new URLSearchParams(location.search).get('lang') === 'en');
+    expect(new URL(page.url()).searchParams.get('seed')).toBe('td3');
     // the same seed gives the same givens on a reload; the learner’s own seed is kept without one
     const again = await open('/lessons/camera/?lang=fr&seed=td3');
     expect(JSON.parse((await again.page.locator('form[data-exercise="camera-by-hand"]').getAttribute('data-given'))!)).toEqual(g);

@@ -37,12 +37,14 @@ export function pageStore<const S extends readonly ParamSpec[], M, V>(spec: Less
 
 /**
  * The page's query (without '?') for its store's state, with these parameters (by default the
- * store's): the mode (`present`, as it is now) and `embed` (as the page opened) go with it.
+ * store's): the mode (`present`, as it is now), `embed` and `seed` (as the page opened) go with it.
  */
 export function pageQuery<const S extends readonly ParamSpec[], M, V>(
-  spec: LessonSpec<S, M, V>, store: LessonStore<ParamValues<S>, M>, present: () => boolean, embed: boolean,
+  spec: LessonSpec<S, M, V>, store: LessonStore<ParamValues<S>, M>, present: () => boolean, embed: boolean, seed: string | null = null,
 ): (params?: ParamValues<S>) => string {
-  return (params = store.get().params) => urlQuery(spec.params, { ...store.get(), params, present: present(), embed }, spec.steps.length);
+  // a class's seed= (the entry exercises' givens, answers/seed.ts) stays too, as it was given
+  const kept = seed !== null && /^[A-Za-z0-9_-]{1,32}$/.test(seed) ? `&seed=${seed}` : '';
+  return (params = store.get().params) => urlQuery(spec.params, { ...store.get(), params, present: present(), embed }, spec.steps.length) + kept;
 }
 
 /**
