@@ -1,5 +1,6 @@
 import { resolve } from 'node:path';
 import { defineConfig, type Plugin } from 'vite';
+import { VitePWA } from 'vite-plugin-pwa';
 import { lessonText } from './src/kit/build/vite-plugin.ts';
 import { lessonSlug } from './src/kit/build/lesson-slug.ts';
 import { contentSecurityPolicy } from './src/kit/build/csp.ts';
@@ -10,6 +11,7 @@ import { renderHome } from './src/home/render.ts';
 import { renderCourse } from './src/course/render.ts';
 import { courseHeads } from './src/course/content.ts';
 import { langBootScript } from './src/kit/i18n.ts';
+import { precache, webApp } from './src/kit/build/offline.ts';
 
 const root = import.meta.dirname;
 // Every lesson folder (a lesson.ts and a main.ts), found on disk; LESSONS=camera,look-at keeps those.
@@ -114,7 +116,14 @@ const input: Record<string, string> = { index: resolve(root, 'index.html'), cour
 export default defineConfig({
   // Relative base: the built site works from any sub-folder (GitHub Pages, a course server, file shares).
   base: './',
-  plugins: [lessonSlug(), lessonText(), lessonPages(root), lessonScenes(root), lessonTextCheck(root), homePage(), coursePage(), sceneWorker(), mathFontsPreload(), contentSecurityPolicy()],
+  plugins: [
+    lessonSlug(), lessonText(), lessonPages(root), lessonScenes(root), lessonTextCheck(root), homePage(), coursePage(), sceneWorker(), mathFontsPreload(), contentSecurityPolicy(),
+    // offline after one visit: the manifest and icons (webApp), and a service worker precaching the
+    // whole build (src/kit/build/offline.ts says what and why), registered by the pages themselves
+    // (src/kit/offline.ts: no script injected, the registration is relative to the site's root)
+    webApp(),
+    VitePWA({ registerType: 'prompt', injectRegister: false, manifest: false, workbox: precache }),
+  ],
   build: {
     target: 'es2022',
     // fonts stay files, never data: addresses in the CSS (the pages' Content-Security-Policy allows

@@ -4,5 +4,7 @@ import '../styles/base.css';
 import './course.css';
 import { startLanguageSwitch } from '../home/lang-switch';
 import { courseHeads } from './content';
+import { offlineWhenIdle } from '../kit/offline-later';
 
 startLanguageSwitch((lang) => courseHeads[lang].title);
+offlineWhenIdle(); // offline after one visit (src/kit/offline-later.ts)

@@ -4,5 +4,7 @@ import '../styles/base.css';
 import './home.css';
 import { ui } from '../kit/i18n';
 import { startLanguageSwitch } from './lang-switch';
+import { offlineWhenIdle } from '../kit/offline-later';
 
 startLanguageSwitch((lang) => ui[lang].siteTitle);
+offlineWhenIdle(); // offline after one visit (src/kit/offline-later.ts)

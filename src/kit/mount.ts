@@ -34,6 +34,7 @@ import { hostParts, layoutAnchor } from './page/parts-host';
 import { buildViews, matrixViews } from './page/views';
 import { stageReveal } from './page/staged-reveal';
 import { measured, pageStore, syncUrl } from './page/page-store';
+import { offlineWhenIdle } from './offline-later';
 
 export interface MountOptions<M, P> {
   /** Where the page goes; default document.body. */
@@ -159,6 +160,7 @@ export async function mountLesson<const S extends readonly ParamSpec[], M, V = M
   void revealed.then(() => {
     root.dataset.laidOut = 'true';
     scene.start(now);
+    offlineWhenIdle(); // the service worker, once the page is up (offline-later.ts)
   });
   views.focusNotices();
   return store;

@@ -5,7 +5,10 @@
  * - `script-src 'self'` plus the hash of the page's one inline script (the language boot,
  *   `langBootScript` in ../i18n.ts, which must run before the first paint): no other inline
  *   script, no eval, no script from elsewhere;
- * - `worker-src 'self'`: the 3D view's module worker (src/runtime/worker.ts) is a file of the site;
+ * - `worker-src 'self'`: the 3D view's module worker (src/runtime/worker.ts) and the service worker
+ *   that keeps the site offline (`sw.js`, registered by src/kit/offline.ts) are files of the site;
+ * - `manifest-src 'self'`: the web manifest that makes the site installable (`manifest.webmanifest`,
+ *   src/kit/build/offline.ts) is a file of the site (written out, though `default-src` gives the same);
  * - `style-src 'self'` and `style-src-attr 'unsafe-inline'`: stylesheets are the site's files, but
  *   KaTeX's typeset formulas position their parts with `style="…"` attributes (inline `<style>`
  *   elements stay refused);
@@ -44,6 +47,7 @@ export function pagePolicy(html: string): string {
     "default-src 'self'",
     `script-src 'self'${hashes.map((h) => ` ${h}`).join('')}`,
     "worker-src 'self'",
+    "manifest-src 'self'",
     "style-src 'self'",
     "style-src-attr 'unsafe-inline'",
     "font-src 'self'",

@@ -20,7 +20,7 @@ describe('every page carries a Content-Security-Policy', () => {
 
   it('names the sources the issue asks for and nothing loose', () => {
     const policy = pagePolicy(page(langBootScript()));
-    for (const d of ["default-src 'self'", "worker-src 'self'", "object-src 'none'", "base-uri 'none'", "style-src 'self'", "font-src 'self'", "connect-src 'self'"]) expect(policy).toContain(d);
+    for (const d of ["default-src 'self'", "worker-src 'self'", "object-src 'none'", "base-uri 'none'", "style-src 'self'", "font-src 'self'", "connect-src 'self'", "manifest-src 'self'"]) expect(policy).toContain(d);
     expect(policy).not.toMatch(/unsafe-eval|script-src[^;]*unsafe-inline|\*/);
     // a <meta> cannot carry frame-ancestors (the browser would warn)
     expect(policy).not.toContain('frame-ancestors');
