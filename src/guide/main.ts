@@ -7,8 +7,10 @@ import { startLanguageSwitch } from '../home/lang-switch';
 import { isLang } from '../kit/i18n';
 import { guideHeads } from './content';
 import { embedPath, embedSnippet } from './snippet';
+import { offlineWhenIdle } from '../kit/offline-later';
 
 startLanguageSwitch((lang) => guideHeads[lang].title);
+offlineWhenIdle(); // offline after one visit (src/kit/offline-later.ts)
 
 for (const tool of document.querySelectorAll<HTMLElement>('[data-embed-tool]')) {
   const lesson = tool.querySelector<HTMLSelectElement>('[data-embed-lesson]')!;

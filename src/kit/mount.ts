@@ -40,6 +40,7 @@ import { stageReveal } from './page/staged-reveal';
 import { measured, pageQuery, pageStore, syncUrl } from './page/page-store';
 import { viewText, viewWords } from './view-words';
 import { setText } from './dom/html';
+import { offlineWhenIdle } from './offline-later';
 
 export interface MountOptions<M, P> {
   /** Where the page goes; default document.body. */
@@ -192,6 +193,7 @@ export async function mountLesson<const S extends readonly ParamSpec[], M, V = M
   void revealed.then(() => {
     root.dataset.laidOut = 'true';
     scene.start(now);
+    offlineWhenIdle(); // the service worker, once the page is up (offline-later.ts)
   });
   views.focusNotices();
   return store;
