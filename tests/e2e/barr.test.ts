@@ -178,8 +178,9 @@ describe('barr lesson: what is its own', () => {
     const { page, close } = await open('/lessons/barr/?amount=0&lang=en');
     await sceneReady(page);
     await goToStep(page, 1);
-    // the captions (HTML over the canvas) say which is which: out of the comparison
-    await addTestStyle(page, '.barr-caption { visibility: hidden; }');
+    // the captions (HTML over the canvas) say which is which, and the view's buttons sit over one
+    // half: out of the comparison
+    await addTestStyle(page, '.barr-caption, .viewport__image, .viewport__recentre { visibility: hidden; }');
     const [left, right] = await halves(page);
     expect(await pixelDifference(page, left, right)).toBeLessThan(0.01);
     await close();

@@ -39,7 +39,8 @@ describe('copy link (camera)', () => {
     await page.locator('#copy-link').click();
     const status = page.locator('.copy-link__status');
     await expect.poll(() => status.textContent()).toBe(ui.en.linkCopied);
-    expect(await status.getAttribute('role')).toBe('status');
+    // a polite live region (not role="status", which is the lesson's own status line)
+    expect(await status.getAttribute('aria-live')).toBe('polite');
     const copied = await page.evaluate(() => navigator.clipboard.readText());
     const link = new URL(copied);
     expect(link.origin + link.pathname).toBe(url('/lessons/camera/'));

@@ -7,8 +7,8 @@
  * from the address bar, which the URL writer brings up to date a moment after a change. Where the
  * browser refuses the clipboard (no permission, a page not served over HTTPS, an old browser), the
  * link is shown in a field, selected, to be copied by hand; Escape or the field's button closes it.
- * The button and the status (role="status", in the page from the start so that what it says is
- * read) are dom/layout.ts's.
+ * The button and its status (a polite live region, in the page from the start so that what it says
+ * is read; not role="status", which is the lesson's own status) are dom/layout.ts's.
  */
 import type { UiStrings } from '../i18n';
 
@@ -34,7 +34,7 @@ function manualField(box: HTMLElement, button: HTMLElement): { manual: HTMLEleme
   manual.append(label, field, close);
   const hide = () => {
     manual.hidden = true;
-    box.querySelector('[role="status"]')!.textContent = '';
+    box.querySelector('.copy-link__status')!.textContent = '';
     button.focus();
   };
   close.addEventListener('click', hide);
@@ -53,7 +53,7 @@ function manualField(box: HTMLElement, button: HTMLElement): { manual: HTMLEleme
  * @param copied the clipboard's answer to the copy asked for during the press
  */
 export async function copiedLink(button: HTMLElement, box: HTMLElement, href: string, copied: Promise<void>, words: () => UiStrings): Promise<void> {
-  const status = box.querySelector('[role="status"]')!;
+  const status = box.querySelector('.copy-link__status')!;
   clearTimeout(timers.get(box));
   try {
     await copied;

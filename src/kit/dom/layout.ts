@@ -24,7 +24,7 @@ export function buildLayout(root: HTMLElement, decimals: number, view: MatrixVie
   // the state's address to the clipboard (dom/copy-link.ts, loaded at the first press); its status, and
   // the field to copy by hand where the clipboard is refused, in a box under the header
   const copyLinkButton = h('button', { type: 'button', class: 'button', id: 'copy-link' });
-  const copyLinkBox = h('div', { class: 'copy-link' }, h('p', { class: 'copy-link__status', role: 'status' }));
+  const copyLinkBox = h('div', { class: 'copy-link' }, h('p', { class: 'copy-link__status', 'aria-live': 'polite' }));
   const header = h(
     'header',
     { class: 'site-header lesson-header' },

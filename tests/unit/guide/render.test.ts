@@ -105,6 +105,7 @@ describe('what the guide says is what the code does', () => {
       expect(text[lang].project).toContain(`<strong>${ui[lang].presentOn}</strong>`);
       expect(text[lang].project).toContain(`<strong>${ui[lang].drawerButton}</strong>`);
       expect(text[lang].share).toContain(`<strong>${ui[lang].copyLink}</strong>`);
+      expect(text[lang].print).toContain(`<strong>${ui[lang].saveImage}</strong>`);
     }
   });
 
