@@ -118,7 +118,8 @@ describe('look-at lesson: what is its own', () => {
     await page.locator('input[name="eye-x"]').fill('0.1');
     await expect.poll(() => page.locator('[data-status="degenerate"]').count()).toBe(0);
     expect(await dataValues(page, 'C')).toBeCloseToArray(C([0.1, 0, 5]), 1e-12);
-    expect(await page.locator('#viewport .viewport__caption:visible').count()).toBe(2);
+    // the captions come back with the scene's answer (its worker may be busy with a still for print)
+    await expect.poll(() => page.locator('#viewport .viewport__caption:visible').count()).toBe(2);
     await drawn(page);
     const { pixelDifference } = await import('./pixels');
     expect(await pixelDifference(page, picture, await canvas(page).screenshot())).toBeGreaterThan(0.02);
