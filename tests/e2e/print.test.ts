@@ -169,6 +169,8 @@ describe('printing a lesson (built site in headless Chromium, page.pdf)', () => 
     const reason = await button.getAttribute('aria-describedby');
     expect(await page.locator(`#${reason!}`).textContent()).toMatch(/WebGL n’est pas disponible/);
     await page.emulateMedia({ media: 'print' });
+    // the fields' values are written out for paper when the print media applies (a media query's change event)
+    await expect.poll(async () => (await onPaper(page)).values).toEqual(['8', '30', '60']);
     const paper = await onPaper(page);
     expect(paper.still).toBeNull();
     expect(await page.locator('#viewport').isVisible()).toBe(false);
