@@ -9,14 +9,8 @@ import { formatExponent, formatNumber, formatVector } from '../../src/kit/format
 import { compute, rowsOf } from './model';
 import { describeView } from './view-words';
 import formulas from './formulas.ts?tex';
-import { answerSpec } from '../../src/kit/answers/check';
-import { generic, type Mistake } from '../../src/kit/answers/mistakes';
-import type { Givens } from '../../src/kit/exercises';
-import { cameraFactors, cameraMatrix } from '../../src/math/camera';
-import { product } from '../../src/math/mat4';
 
-const rad = (deg: number) => (deg * Math.PI) / 180;
-const cameraOf = (g: Givens) => Array.from(cameraMatrix(g.rho!, rad(g.theta!), rad(g.phi!)));
+
 
 export { compute, type CameraModel, type Frame } from './model';
 
@@ -62,29 +56,7 @@ export default defineLesson({
       // φ = 0 (N = −k) with U = (−sinθ, cosθ, 0) = j, i.e. θ = 0
       check: (p, m) => p.phi === 0 && Math.abs(m.C[4]! - 1) < 1e-3,
     },
-    {
-      // C by hand from ρ, θ, φ (slide "Matrice de Caméra"); the givens are never the page's defaults
-      id: 'camera-by-hand',
-      kind: 'entry',
-      quantity: 'C',
-      answer: answerSpec('matrix', 16, 0.005),
-      given: (d) => ({ rho: d.int(2, 7), theta: d.pick([0, 30, 45, 60, 90, 120, 180, -90]), phi: d.pick([30, 45, 90, 120]) }),
-      givenSymbols: { rho: { symbol: 'ρ', unit: '' }, theta: { symbol: 'θ', unit: '°' }, phi: { symbol: 'φ', unit: '°' } },
-      right: cameraOf,
-      mistakes: [
-        generic.transposed as Mistake<Givens>,
-        generic.inverse as Mistake<Givens>,
-        {
-          name: 'order',
-          answer: (_r, g) => {
-            const f = cameraFactors(g.rho!, rad(g.theta!), rad(g.phi!));
-            return Array.from(product(f.T, f.Rz, f.Ru, f.Mu));
-          },
-        },
-        { name: 'sign', answer: (_r, g) => Array.from(cameraMatrix(g.rho!, -rad(g.theta!), rad(g.phi!))) },
-        { name: 'degrees', answer: (_r, g) => Array.from(cameraMatrix(g.rho!, g.theta!, g.phi!)) },
-      ],
-    },
+    { id: 'camera-by-hand', kind: 'entry' },
   ],
   live: (m, _p, lang) => ({
     position: formatVector(m.position, 2, lang),
@@ -94,6 +66,7 @@ export default defineLesson({
     planeN: formatVector(m.plane?.N ?? null, 2, lang),
     planeGap: formatExponent(m.planeGap, lang),
   }),
+  entries: () => import('./entries'),
   scene: () => import('./scene'),
   text: { fr: () => import('./text.fr.md'), en: () => import('./text.en.md') },
   viewLabel: {

@@ -14,12 +14,8 @@ import { formatNumber } from '../../src/kit/format';
 import { compute, DISTANCES, type Distance } from './model';
 import { describeView } from './view-words';
 import formulas from './formulas.ts?tex';
-import { answerSpec } from '../../src/kit/answers/check';
-import { generic, type Mistake } from '../../src/kit/answers/mistakes';
-import type { Givens } from '../../src/kit/exercises';
-import { perspective } from '../../src/math/projection';
 
-const perspectiveOf = (d: number) => Array.from(perspective(d) ?? new Float64Array(16));
+
 
 export {
   compute, DISTANCES, distanceValue, picturePlane, projectGrid,
@@ -97,18 +93,7 @@ export default defineLesson({
       // M_P(∞, ∞, d_z) is M_P(d) exactly when d = d_z
       check: (_p, m) => same(m.MP3, m.MP),
     },
-    {
-      // M_P for a distance d (slide "Matrice de projection"), up to a non-zero factor (a homogeneous matrix)
-      id: 'mp-by-hand',
-      kind: 'entry',
-      quantity: 'MP',
-      answer: answerSpec('matrix', 16, 0.001, ['homogeneous-scale']),
-      // not the page's default d = 3 nor a three-axis distance (1, 2, 4): its M_P panel would answer
-      given: (d) => ({ d: d.pick([5, 8, 10, 20]) }),
-      givenSymbols: { d: { symbol: 'd', unit: '' } },
-      right: (g) => perspectiveOf(g.d!),
-      mistakes: [generic.transposed as Mistake<Givens>, { name: 'sign', answer: (_r, g) => perspectiveOf(-g.d!) }],
-    },
+    { id: 'mp-by-hand', kind: 'entry' },
   ],
   live: (m, _p, lang) => ({
     xd: m.Pd ? formatNumber(m.Pd[0], 2, lang) : '—',
@@ -116,6 +101,7 @@ export default defineLesson({
     w: formatNumber(m.w, 2, lang),
     count: String(m.F.filter((f) => f !== null).length),
   }),
+  entries: () => import('./entries'),
   scene: () => import('./scene'),
   text: { fr: () => import('./text.fr.md'), en: () => import('./text.en.md') },
   viewLabel: {

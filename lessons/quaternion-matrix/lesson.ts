@@ -22,23 +22,7 @@ import { formatDegrees, formatExponent, formatNumber, MINUS } from '../../src/ki
 import { compute, sceneModel, TRACE_LOSS, type Mode, type QuaternionMatrixModel } from './model';
 import { describeView } from './view-words';
 import formulas from './formulas.ts?tex';
-import { answerSpec } from '../../src/kit/answers/check';
-import { generic, type Mistake } from '../../src/kit/answers/mistakes';
-import type { Givens } from '../../src/kit/exercises';
-import { toMatrix } from '../../src/math/quaternion';
 
-/**
- * Unit quaternions with decimal entries, so M can be computed by hand; not ±(½, ½, ½, ½), the
- * matrix mode's default M (the page would show the answer).
- */
-const UNIT_QUATERNIONS: readonly (readonly [number, number, number, number])[] = [
-  [0.5, 0.5, 0.5, -0.5], [0.5, -0.5, 0.5, -0.5], [0, 0.6, 0.8, 0], [0.8, 0, 0, 0.6], [0.6, 0, 0.8, 0], [0, 0, 0.8, -0.6], [0.5, 0.5, -0.5, 0.5],
-];
-/** M's rotation block (3×3, column-major), the 4×4 of the slide without its last row and column. */
-const rotationBlock = (q: readonly number[]) => {
-  const m = toMatrix(q as [number, number, number, number]);
-  return [m[0]!, m[1]!, m[2]!, m[4]!, m[5]!, m[6]!, m[8]!, m[9]!, m[10]!];
-};
 
 export {
   compute, matrixFromColumns, orthonormality, sceneModel, TRACE_LOSS, TYPED_TOLERANCE,
@@ -131,20 +115,7 @@ export default defineLesson({
     { id: 'half-turn-k', kind: 'choice', options: ['trace', 'M11', 'M22', 'M33'], answer: 'M33' },
     { id: 'pivot-M22', kind: 'state', check: (_p, m) => m.problem === null && m.pivot === 'M22' },
     { id: 'scale', kind: 'choice', options: ['one', 'two', 'four'], answer: 'four' },
-    {
-      // M from a unit q (slide "Conversion Quaternion/Matrice de rotation"): its 3×3 rotation block
-      id: 'm-by-hand',
-      kind: 'entry',
-      quantity: 'M',
-      answer: answerSpec('matrix', 9, 0.002),
-      given: (d) => {
-        const [q0, q1, q2, q3] = d.pick(UNIT_QUATERNIONS);
-        return { q0, q1, q2, q3 };
-      },
-      givenSymbols: { q0: { symbol: 'q₀', unit: '' }, q1: { symbol: 'q₁', unit: '' }, q2: { symbol: 'q₂', unit: '' }, q3: { symbol: 'q₃', unit: '' } },
-      right: (g) => rotationBlock([g.q0!, g.q1!, g.q2!, g.q3!]),
-      mistakes: [generic.transposed as Mistake<Givens>],
-    },
+    { id: 'm-by-hand', kind: 'entry' },
   ],
   live: (m, _p, lang) => ({
     normSq: m.normSq === null ? '—' : formatNumber(m.normSq, 4, lang),
@@ -155,6 +126,7 @@ export default defineLesson({
     roundTrip: formatExponent(m.roundTrip, lang),
     angle: m.angle === null ? '—' : formatDegrees((m.angle * 180) / Math.PI, 2, lang),
   }),
+  entries: () => import('./entries'),
   scene: () => import('./scene'),
   text: { fr: () => import('./text.fr.md'), en: () => import('./text.en.md') },
   viewLabel: {

@@ -23,13 +23,8 @@ import { ORDERS, PART_OF, SECTIONS, orderText, type Part, type Section } from '.
 import { compute } from './model';
 import { describeView } from './view-words';
 import formulas from './formulas.ts?tex';
-import { answerSpec } from '../../src/kit/answers/check';
-import type { Givens } from '../../src/kit/exercises';
-import { conjugate, fromAxisAngle } from '../../src/math/quaternion';
 
-/** The exercise's axes: small integers (normalised in the answer); not k, q₂'s default axis (its panel would answer). */
-const AXES: readonly (readonly [number, number, number])[] = [[1, 0, 1], [1, 0, 0], [0, 1, 0], [1, 1, 0], [0, 1, 1], [1, 1, 1]];
-const quaternionOf = (g: Givens, theta: number) => Array.from(fromAxisAngle([g.ax!, g.ay!, g.az!], theta) ?? [1, 0, 0, 0]);
+
 
 export { compute, orderedProduct, xyzToZxy, type EulerModel, type RotationModel, type SlerpModel } from './model';
 
@@ -183,26 +178,7 @@ export default defineLesson({
     { id: 'lock', kind: 'state', check: (p) => PART_OF[p.section] === 'euler' && Math.abs(p.yaw) === 90 },
     { id: 'gl-up', kind: 'choice', options: ['x', 'y', 'z'], answer: 'z' },
     { id: 'long-way', kind: 'choice', options: ['same', 'reverse', 'other'], answer: 'other' },
-    {
-      // q from an axis and an angle (slide "Quaternions et rotations"): q = [cos(θ/2), sin(θ/2) u]; q and −q both right
-      id: 'q-by-hand',
-      kind: 'entry',
-      quantity: 'q',
-      answer: answerSpec('quaternion', 4, 0.002, ['quaternion-sign']),
-      given: (d) => {
-        const [ax, ay, az] = d.pick(AXES);
-        return { ax, ay, az, theta: d.pick([60, 90, 120, 180, 270]) };
-      },
-      givenSymbols: { ax: { symbol: 'u_x', unit: '' }, ay: { symbol: 'u_y', unit: '' }, az: { symbol: 'u_z', unit: '' }, theta: { symbol: 'θ', unit: '°' } },
-      right: (g) => quaternionOf(g, (g.theta! * Math.PI) / 180),
-      mistakes: [
-        { name: 'half-angle', answer: (_r, g) => quaternionOf(g, (2 * g.theta! * Math.PI) / 180) },
-        { name: 'half-angle', answer: (_r, g) => quaternionOf(g, (g.theta! * Math.PI) / 360) },
-        { name: 'degrees', answer: (_r, g) => quaternionOf(g, g.theta!) },
-        // −q is no mistake here (q ≡ −q), so 'negated' is not listed
-        { name: 'inverse', answer: (r) => Array.from(conjugate(r as [number, number, number, number])) },
-      ],
-    },
+    { id: 'q-by-hand', kind: 'entry' },
   ],
   live: (m, _p, lang) => ({
     axisUnit: formatVector(m.axisUnit, 2, lang),
@@ -223,6 +199,7 @@ export default defineLesson({
     omega: m.slerp.omega === null ? DASH : formatDegrees(m.slerp.omega, 2, lang),
     turn: m.slerp.turn === null ? DASH : formatDegrees(m.slerp.turn, 2, lang),
   }),
+  entries: () => import('./entries'),
   scene: () => import('./scene'),
   // each section of the scene keeps its own last valid picture, so it is given every model
   degenerateScene: 'current',

@@ -29,6 +29,48 @@ export interface EntryExerciseSpec {
   /** The likely mistakes, most likely first (answers/mistakes.ts). */
   readonly mistakes: readonly Mistake<Givens>[];
 }
+/**
+ * An entry exercise's place in its lesson's list (`LessonSpec.exercises`): the exercise itself
+ * is in the lesson's entries module (`LessonSpec.entries`, lessons/<slug>/entries.ts), which the
+ * page loads with the lesson's text, so its givens, answers and mistakes are not in the
+ * JavaScript a lesson loads before its 3D view.
+ */
+export interface EntryRef {
+  readonly id: string;
+  readonly kind: 'entry';
+}
+
+/** A lesson's entries module: every entry exercise its list refers to (`EntryRef`), by id. */
+export interface LessonEntries {
+  readonly entries: readonly EntryExerciseSpec[];
+}
+
+/**
+ * What a learner did with an exercise, as the page tells the rest of the page (progress, an
+ * LMS: `OUTCOME_EVENT`): which exercise, right or not, and the answer as text.
+ */
+export interface ExerciseOutcome {
+  readonly exercise: string;
+  readonly kind: 'state' | 'choice' | 'entry';
+  readonly right: boolean;
+  /** The answer as the learner gave it: the option (choice), the fields' texts joined by ';' in reading order (entry), 'met' (state). */
+  readonly response: string;
+  /** An entry exercise's quantity, answer kind, seed and givens. */
+  readonly quantity?: string;
+  readonly answerKind?: AnswerSpec['kind'];
+  readonly seed?: string;
+  readonly given?: Givens;
+}
+
+/** The page's event for an outcome, on `window` (a CustomEvent whose detail is an `OutcomeDetail`). */
+export const OUTCOME_EVENT = 'lesson-outcome';
+
+/** An outcome with its lesson: the slug and every exercise id of the lesson, in order. */
+export interface OutcomeDetail extends ExerciseOutcome {
+  readonly lesson: string;
+  readonly exercises: readonly string[];
+}
+
 /** An exercise of a lesson (`LessonSpec.exercises`). */
 export type ExerciseSpec<P, M> =
   | {
@@ -45,7 +87,7 @@ export type ExerciseSpec<P, M> =
       readonly options: readonly string[];
       readonly answer: string;
     }
-  | EntryExerciseSpec;
+  | EntryRef;
 
 /** How an exercise stands: met, wrong (a wrong option picked), and the feedback slot (null: none, or the kit's "waiting" line). */
 export interface ExerciseFeedback {

@@ -8,7 +8,7 @@ import type { Mat3, Mat4 } from '../math/types';
 import type { Lang } from './i18n';
 import type { Label, ParamSpec, ParamValues } from './params';
 import type { Derive, LessonStore } from './store';
-import { exerciseSlots, type ExerciseSpec } from './exercises';
+import { exerciseSlots, type ExerciseSpec, type LessonEntries } from './exercises';
 import { frenchTypography } from './typography';
 import type { DescribeView } from './view-words';
 
@@ -48,7 +48,7 @@ export interface StepSpec {
   readonly id: string;
 }
 
-export type { ExerciseSpec } from './exercises';
+export type { ExerciseSpec, EntryExerciseSpec, LessonEntries } from './exercises';
 
 /** What the page says about the current model, in role="status": a text slot id. */
 export interface LessonStatus {
@@ -137,6 +137,12 @@ export interface LessonSpec<S extends readonly ParamSpec[], M, V = M> {
   /** Prose slots shown in order after `intro` (hidden in presentation mode). */
   readonly prose: readonly string[];
   readonly exercises: readonly ExerciseSpec<ParamValues<S>, M>[];
+  /**
+   * The lesson's entry exercises (entries.ts: typed answers, their givens and likely mistakes),
+   * loaded with the text; required when `exercises` lists one (`{ id, kind: 'entry' }`), and
+   * every one listed must be there (tests/unit/lessons/entry-exercises.test.ts).
+   */
+  readonly entries?: () => Promise<LessonEntries>;
   /** Short live values for `{{name}}` placeholders in the text. */
   readonly live?: (model: M, params: ParamValues<S>, lang: Lang) => Readonly<Record<string, string>>;
   /**

@@ -7,7 +7,7 @@
  * loaded at the first check, not with the page. A field that cannot be read is marked and named,
  * its text stays as typed, and no verdict is given.
  */
-import type { EntryExerciseSpec, Givens } from '../exercises';
+import type { EntryExerciseSpec, ExerciseOutcome, Givens } from '../exercises';
 import type { Lang, UiStrings } from '../i18n';
 import type { Judged } from '../answers/judge';
 import { entryNames, matrixSide, readingOrder } from '../answers/check';
@@ -29,9 +29,12 @@ const fill = (template: string, values: Readonly<Record<string, string | number>
  * @param ex the exercise
  * @param seed the page's seed (answers/seed.ts): the givens are drawn for it
  * @param box the exercise's form, empty
+ * @param onOutcome hears of each answer judged (not of one that could not be read)
  */
-export function buildEntryExercise(ex: EntryExerciseSpec, seed: string, box: HTMLFormElement): EntryExerciseView {
+export function buildEntryExercise(ex: EntryExerciseSpec, seed: string, box: HTMLFormElement, onOutcome: (o: ExerciseOutcome) => void = () => undefined): EntryExerciseView {
   const given: Givens = seededGivens(seed, ex.id, ex.given);
+  box.dataset.answerKind = ex.answer.kind;
+  box.dataset.quantity = ex.quantity;
   const names = entryNames(ex.answer);
   const side = matrixSide(ex.answer);
   const question = h('div', { class: 'exercise__question' });
@@ -101,7 +104,14 @@ export function buildEntryExercise(ex: EntryExerciseSpec, seed: string, box: HTM
   box.addEventListener('submit', (e) => {
     e.preventDefault();
     const texts = inputs.map((i) => i.value);
-    void (judgeModule ??= import('../answers/judge')).then(({ judge }) => render(judge(ex, given, texts)));
+    void (judgeModule ??= import('../answers/judge')).then(({ judge }) => {
+      const judged = judge(ex, given, texts);
+      if (judged.kind === 'judged') {
+        const response = order.map((i) => texts[i]!.trim()).join(';');
+        onOutcome({ exercise: ex.id, kind: 'entry', right: judged.right, response, quantity: ex.quantity, answerKind: ex.answer.kind, seed, given });
+      }
+      return render(judged);
+    });
   });
 
   return {

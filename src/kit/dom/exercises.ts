@@ -5,7 +5,7 @@
  */
 import type { Lang, UiStrings } from '../i18n';
 import type { ExerciseSpec } from '../lesson';
-import { exerciseFeedback } from '../exercises';
+import { exerciseFeedback, type ExerciseOutcome, type LessonEntries } from '../exercises';
 import { h } from './html';
 import type { EntryExerciseView } from './entry-exercise';
 
@@ -17,25 +17,40 @@ export interface ExerciseViews<P, M> {
   setText(text: Readonly<Record<string, string>>, strings: UiStrings, lang: Lang): void;
 }
 
-/** Build one box per exercise (data-exercise = its id); `onWrite` hears of every feedback rewritten (an answer chosen included): the exercise and the feedback's HTML. */
-export function buildExercises<P, M>(exercises: readonly ExerciseSpec<P, M>[], initial: { params: P; model: M }, onWrite: (id: string, html: string) => void = () => undefined): ExerciseViews<P, M> {
+export interface ExerciseHooks {
+  /** Hears of every feedback rewritten (an answer chosen included): the exercise and the feedback's HTML. */
+  readonly onWrite?: (id: string, html: string) => void;
+  /** Hears of what the learner did: a state exercise met, an option chosen, an answer checked. */
+  readonly onOutcome?: (outcome: ExerciseOutcome) => void;
+  /** The lesson's entry exercises (`LessonSpec.entries`), for a list that refers to some. */
+  readonly loadEntries?: () => Promise<LessonEntries>;
+}
+
+/** Build one box per exercise (data-exercise = its id). */
+export function buildExercises<P, M>(exercises: readonly ExerciseSpec<P, M>[], initial: { params: P; model: M }, hooks: ExerciseHooks = {}): ExerciseViews<P, M> {
+  const onWrite = hooks.onWrite ?? (() => undefined);
+  const onOutcome = hooks.onOutcome ?? (() => undefined);
   let text: Readonly<Record<string, string>> = {};
   let strings: UiStrings | null = null;
   let latest = initial;
   let lang: Lang = 'fr';
-  // entry exercises' code (their fields, the seed's PRNG) is loaded only on a page that has one
-  const entryModule = exercises.some((e) => e.kind === 'entry') ? import('./entry-exercise') : null;
+  // entry exercises' code (their fields, the seed's PRNG) and the lesson's entries are loaded only on a page that has one
+  const hasEntry = exercises.some((e) => e.kind === 'entry');
+  if (hasEntry && !hooks.loadEntries) throw new Error('a lesson that lists an entry exercise needs its entries module (LessonSpec.entries)');
+  const entryModule = hasEntry ? Promise.all([import('./entry-exercise'), hooks.loadEntries!()]) : null;
   // the query as the page opened: the URL writer may rewrite it before that module is here
   const openedWith = location.search;
   const views = exercises.map((ex) => {
     if (ex.kind === 'entry') {
-      const form = h('form', { class: 'exercise exercise--entry', 'data-exercise': ex.id, 'data-answer-kind': ex.answer.kind, 'data-quantity': ex.quantity, novalidate: true });
+      const form = h('form', { class: 'exercise exercise--entry', 'data-exercise': ex.id, novalidate: true });
       let view: EntryExerciseView | null = null;
       const setText = () => {
         if (view && strings) view.setText(text[`exercise-${ex.id}`]!, strings, lang);
       };
-      void entryModule!.then((m) => {
-        view = m.buildEntryExercise(ex, m.entrySeed(openedWith), form);
+      void entryModule!.then(([m, { entries }]) => {
+        const full = entries.find((e) => e.id === ex.id);
+        if (!full) throw new Error(`the lesson's entries module has no entry exercise "${ex.id}"`);
+        view = m.buildEntryExercise(full, m.entrySeed(openedWith), form, onOutcome);
         setText();
       });
       return { box: form as HTMLElement, refresh: () => false, setText };
@@ -45,6 +60,7 @@ export function buildExercises<P, M>(exercises: readonly ExerciseSpec<P, M>[], i
     const box = h('section', { class: 'exercise', 'data-exercise': ex.id }, question);
     let answered: string | null = null;
     let shown: string | null = null;
+    let met = false;
     const options = ex.kind === 'choice'
       ? ex.options.map((o) => {
           const input = h('input', { type: 'radio', name: `exercise-${ex.id}`, value: o, id: `exercise-${ex.id}-${o}` });
@@ -52,6 +68,7 @@ export function buildExercises<P, M>(exercises: readonly ExerciseSpec<P, M>[], i
           input.addEventListener('change', () => {
             answered = o;
             refresh();
+            onOutcome({ exercise: ex.id, kind: 'choice', right: o === ex.answer, response: o });
           });
           return { o, label };
         })
@@ -61,6 +78,11 @@ export function buildExercises<P, M>(exercises: readonly ExerciseSpec<P, M>[], i
     const refresh = () => {
       const f = exerciseFeedback(ex, latest.params, latest.model, answered);
       box.classList.toggle('is-done', f.done);
+      // a state exercise is told once each time it becomes met
+      if (ex.kind === 'state' && f.done !== met) {
+        met = f.done;
+        if (met) onOutcome({ exercise: ex.id, kind: 'state', right: true, response: 'met' });
+      }
       if (ex.kind === 'choice') box.classList.toggle('is-wrong', f.wrong);
       const html = f.slot ? text[f.slot]! : ex.kind === 'state' && strings ? `<p>${strings.exerciseWaiting}</p>` : '';
       // only a new word is written: a polite live region announces each write, and parsing costs

@@ -14,6 +14,7 @@ import { buildControls } from '../dom/controls';
 import { buildPanels, type MatrixView, type PanelSet } from '../dom/panels';
 import { buildStepBar } from '../dom/steps';
 import { buildExercises } from '../dom/exercises';
+import { OUTCOME_EVENT, type OutcomeDetail } from '../exercises';
 import { renderStatus } from '../dom/status';
 import { showGroups } from '../dom/groups';
 import { focusableWhileOverflowing } from '../dom/scrollable';
@@ -70,7 +71,13 @@ export function buildViews<const S extends readonly ParamSpec[], M, V>(spec: Les
   L.panelsSection.append(panels.element);
   const stepBar = buildStepBar(L.steps, spec.steps.length, (k) => store.setStep(k), (delta) => store.moveStep(delta));
   // an exercise's feedback may hold {{live}} values
-  const exercises = buildExercises(spec.exercises, now(), (id, html) => slots.wrote(`exercise:${id}`, [html]));
+  const exerciseIds = spec.exercises.map((e) => e.id);
+  const exercises = buildExercises(spec.exercises, now(), {
+    onWrite: (id, html) => slots.wrote(`exercise:${id}`, [html]),
+    // told to the rest of the page (progress, an LMS) as an event: the exercises need not know who listens
+    onOutcome: (o) => dispatchEvent(new CustomEvent<OutcomeDetail>(OUTCOME_EVENT, { detail: { ...o, lesson: spec.slug, exercises: exerciseIds } })),
+    loadEntries: spec.entries,
+  });
   const exercisesHeading = h('h2', { id: 'exercises-heading' });
   L.exercisesSection.append(exercisesHeading, ...exercises.boxes);
   if (!spec.exercises.length) L.exercisesSection.hidden = true;

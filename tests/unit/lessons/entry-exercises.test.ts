@@ -3,7 +3,7 @@
 // filled; each listed mistake's answer, typed the same way, is wrong and named (by itself, or by a
 // mistake listed before it that gives the same numbers); an unreadable field gives no verdict.
 import { describe, expect, it } from 'vitest';
-import type { LessonSpec } from '../../../src/kit/lesson';
+import type { LessonEntries, LessonSpec } from '../../../src/kit/lesson';
 import type { EntryExerciseSpec } from '../../../src/kit/exercises';
 import type { ParamSpec } from '../../../src/kit/params';
 import { checkAnswer } from '../../../src/kit/answers/check';
@@ -12,10 +12,26 @@ import { seededGivens } from '../../../src/kit/answers/seed';
 import { answerWords } from '../../../src/kit/answers/words';
 
 const lessons = import.meta.glob<{ default: LessonSpec<readonly ParamSpec[], unknown> }>('../../../lessons/*/lesson.ts', { eager: true });
-const entries = Object.values(lessons).flatMap((m) => m.default.exercises.filter((e): e is EntryExerciseSpec => e.kind === 'entry').map((e) => ({ slug: m.default.slug, e })));
+const entryModules = import.meta.glob<LessonEntries>('../../../lessons/*/entries.ts', { eager: true });
+const entryModuleOf = (lessonPath: string) => entryModules[lessonPath.replace('/lesson.ts', '/entries.ts')];
+const entries: { slug: string; e: EntryExerciseSpec }[] = Object.entries(lessons).flatMap(([path, m]) => (entryModuleOf(path)?.entries ?? []).map((e) => ({ slug: m.default.slug, e })));
 const french = (x: number) => x.toFixed(4).replace('.', ',').replace('-', '−');
 
 describe('entry exercises', () => {
+  it('a lesson lists exactly the entry exercises of its entries module, which it loads', async () => {
+    for (const [path, m] of Object.entries(lessons)) {
+      const listed = m.default.exercises.filter((e) => e.kind === 'entry').map((e) => e.id);
+      const module = entryModuleOf(path);
+      expect(module?.entries.map((e) => e.id) ?? [], m.default.slug).toEqual(listed);
+      if (module) {
+        expect(m.default.entries, `${m.default.slug}: LessonSpec.entries`).toBeTypeOf('function');
+        expect((await m.default.entries!()).entries, m.default.slug).toBe(module.entries);
+      }
+      const ids = module?.entries.map((e) => e.id) ?? [];
+      expect(new Set(ids).size, `${m.default.slug}: ids unique`).toBe(ids.length);
+    }
+  });
+
   it('there are entry exercises in camera (C), quaternion-rotation (q), quaternion-matrix (M) and projection (MP)', () => {
     const asked = new Set(entries.map(({ slug, e }) => `${slug}:${e.quantity}`));
     for (const q of ['camera:C', 'quaternion-rotation:q', 'quaternion-matrix:M', 'projection:MP']) expect(asked).toContain(q);

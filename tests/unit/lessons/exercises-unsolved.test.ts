@@ -10,7 +10,7 @@
 // An 'entry' exercise (typed answers) is answered by its fields: for 300 seeds, its right answer
 // must not be what a panel shows in any of those states (the page would answer it above it).
 import { describe, expect, it } from 'vitest';
-import type { LessonSpec } from '../../../src/kit/lesson';
+import type { LessonEntries, LessonSpec } from '../../../src/kit/lesson';
 import { defaults, type ParamSpec } from '../../../src/kit/params';
 import { createStore } from '../../../src/kit/store';
 import { checkAnswer } from '../../../src/kit/answers/check';
@@ -32,6 +32,7 @@ interface LessonModule {
 }
 
 const lessons = import.meta.glob<LessonModule>('../../../lessons/*/lesson.ts', { eager: true });
+const entryModules = import.meta.glob<LessonEntries>('../../../lessons/*/entries.ts', { eager: true });
 
 type Params = Readonly<Record<string, unknown>>;
 
@@ -100,7 +101,7 @@ describe('no exercise is solved by default, or by one click', () => {
   for (const [path, mod] of Object.entries(lessons)) {
     const spec = mod.default;
     const stateExercises = spec.exercises.filter((e) => e.kind === 'state');
-    const entryExercises = spec.exercises.filter((e) => e.kind === 'entry');
+    const entryExercises = entryModules[path.replace('/lesson.ts', '/entries.ts')]?.entries ?? [];
     const start = stateAfter(spec, null);
     const trials = [
       { what: 'the defaults', patch: null as Params | null },

@@ -1,0 +1,38 @@
+/**
+ * camera's entry exercises (typed answers, src/kit/answers/), loaded with the lesson's text
+ * (`LessonSpec.entries`): their givens, right answers and likely mistakes.
+ */
+import type { EntryExerciseSpec, Givens } from '../../src/kit/exercises';
+import { answerSpec } from '../../src/kit/answers/check';
+import { generic } from '../../src/kit/answers/mistakes';
+import { cameraFactors, cameraMatrix } from '../../src/math/camera';
+import { product } from '../../src/math/mat4';
+
+const rad = (deg: number) => (deg * Math.PI) / 180;
+const cameraOf = (g: Givens) => Array.from(cameraMatrix(g.rho!, rad(g.theta!), rad(g.phi!)));
+
+export const entries: readonly EntryExerciseSpec[] = [
+  {
+    // C by hand from ρ, θ, φ (slide "Matrice de Caméra"); the givens are never the page's defaults
+    id: 'camera-by-hand',
+    kind: 'entry',
+    quantity: 'C',
+    answer: answerSpec('matrix', 16, 0.005),
+    given: (d) => ({ rho: d.int(2, 7), theta: d.pick([0, 30, 45, 60, 90, 120, 180, -90]), phi: d.pick([30, 45, 90, 120]) }),
+    givenSymbols: { rho: { symbol: 'ρ', unit: '' }, theta: { symbol: 'θ', unit: '°' }, phi: { symbol: 'φ', unit: '°' } },
+    right: cameraOf,
+    mistakes: [
+      generic.transposed,
+      generic.inverse,
+      {
+        name: 'order',
+        answer: (_r, g) => {
+          const f = cameraFactors(g.rho!, rad(g.theta!), rad(g.phi!));
+          return Array.from(product(f.T, f.Rz, f.Ru, f.Mu));
+        },
+      },
+      { name: 'sign', answer: (_r, g) => Array.from(cameraMatrix(g.rho!, -rad(g.theta!), rad(g.phi!))) },
+      { name: 'degrees', answer: (_r, g) => Array.from(cameraMatrix(g.rho!, g.theta!, g.phi!)) },
+    ],
+  },
+];
