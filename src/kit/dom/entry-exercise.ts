@@ -15,6 +15,7 @@ import { freshSeed, seededGivens } from '../answers/seed';
 import { formatNumber } from '../format';
 import { formWords } from '../answers/form-words';
 import { h } from './html';
+import { isSeed } from '../seed-rule';
 
 export interface EntryExerciseView {
   /** The question's HTML (its text slot) and the words of a language. */
@@ -154,10 +155,10 @@ export function entrySeed(search: string): string {
  */
 export function pageSeed(search: string, storage: Pick<Storage, 'getItem' | 'setItem'> | null, fresh: () => string): string {
   const fromUrl = new URLSearchParams(search).get('seed');
-  if (fromUrl !== null && /^[A-Za-z0-9_-]{1,32}$/.test(fromUrl)) return fromUrl;
+  if (isSeed(fromUrl)) return fromUrl;
   try {
     const kept = storage?.getItem(SEED_KEY);
-    if (kept && /^[A-Za-z0-9_-]{1,32}$/.test(kept)) return kept;
+    if (isSeed(kept)) return kept;
     const seed = fresh();
     storage?.setItem(SEED_KEY, seed);
     return seed;

@@ -10,6 +10,7 @@ import type { ParamSpec, ParamValues } from '../params';
 import type { LessonSpec } from '../lesson';
 import { createStore, type LessonStore } from '../store';
 import { createUrlWriter, urlQuery, type UrlState } from '../url-sync';
+import { isSeed } from '../seed-rule';
 
 /** Run one update (compute and draw; `ran` says whether there was one) as the `lesson-update` measure. */
 export function measured(update: () => void, ran: () => boolean = () => true): void {
@@ -43,7 +44,7 @@ export function pageQuery<const S extends readonly ParamSpec[], M, V>(
   spec: LessonSpec<S, M, V>, store: LessonStore<ParamValues<S>, M>, present: () => boolean, embed: boolean, seed: string | null = null,
 ): (params?: ParamValues<S>) => string {
   // a class's seed= (the entry exercises' givens, answers/seed.ts) stays too, as it was given
-  const kept = seed !== null && /^[A-Za-z0-9_-]{1,32}$/.test(seed) ? `&seed=${seed}` : '';
+  const kept = isSeed(seed) ? `&seed=${seed}` : '';
   return (params = store.get().params) => urlQuery(spec.params, { ...store.get(), params, present: present(), embed }, spec.steps.length) + kept;
 }
 
