@@ -5,15 +5,29 @@
  * - `angle-360` / `angle-2pi`: an angle (a number) up to whole turns;
  * - `quaternion-sign`: q and −q are the same rotation (slide "Quaternion et rotation");
  * - `homogeneous-scale`: a homogeneous matrix or point up to a non-zero factor (P_h ~ w·P_h).
- * Marks are entry-wise: which entries are wrong, never what they should be. Pure: no DOM.
+ * Each kind is a module of its own (kinds/: its sizes, fields, reading order, equivalences);
+ * this one holds them. Marks are entry-wise: which entries are wrong, never what they should be.
+ * Pure: no DOM.
  *
  * Values are flat arrays in the order src/math stores them: a matrix column-major (`m[c*n + r]`),
  * as `Mat3`/`Mat4`; the fields are named as the slide writes a matrix, `e<row><column>` from 1
  * (`entryNames`), so e12 is m[n] (row 1, column 2), not m[1]: the trap of the column-major reading.
  */
+import type { AnswerKind, AnswerKindModule, Equivalence } from './kinds/kind';
+import { numberAnswer } from './kinds/number';
+import { vectorAnswer } from './kinds/vector';
+import { quaternionAnswer } from './kinds/quaternion';
+import { matrixAnswer, sideOf } from './kinds/matrix';
 
-export type AnswerKind = 'number' | 'vector' | 'quaternion' | 'matrix';
-export type Equivalence = 'angle-360' | 'angle-2pi' | 'quaternion-sign' | 'homogeneous-scale';
+export type { AnswerKind, Equivalence } from './kinds/kind';
+
+/** Every answer kind, by name. */
+export const ANSWER_KINDS: Readonly<Record<AnswerKind, AnswerKindModule>> = {
+  number: numberAnswer,
+  vector: vectorAnswer,
+  quaternion: quaternionAnswer,
+  matrix: matrixAnswer,
+};
 
 /** What an entry exercise asks for and how it is checked. */
 export interface AnswerSpec {
@@ -32,22 +46,21 @@ export interface Checked {
 }
 
 /**
- * An answer's spec, its size checked against its kind.
- * @throws when the size does not fit the kind (a matrix is 3×3 or 4×4, a quaternion has 4 entries)
+ * An answer's spec, its size and equivalences checked against its kind.
+ * @throws when the size does not fit the kind (a matrix is 3×3 or 4×4, a quaternion has 4
+ * entries), when the tolerance is not finite and ≥ 0, or an equivalence is not the kind's
  */
 export function answerSpec(kind: AnswerKind, size: number, tolerance: number, equivalences: readonly Equivalence[] = []): AnswerSpec {
-  const fits =
-    kind === 'number' ? size === 1 : kind === 'vector' ? size >= 2 && size <= 4 : kind === 'quaternion' ? size === 4 : size === 9 || size === 16;
-  if (!fits) throw new Error(`an answer of kind ${kind} cannot have ${size} entries`);
+  const k = ANSWER_KINDS[kind];
+  if (!k.fits(size)) throw new Error(`an answer of kind ${kind} cannot have ${size} entries`);
   if (!(tolerance >= 0) || !Number.isFinite(tolerance)) throw new Error(`tolerance must be finite and non-negative, got ${tolerance}`);
-  if (equivalences.some((e) => e.startsWith('angle')) && kind !== 'number') throw new Error('an angle equivalence is for a number');
-  if (equivalences.includes('quaternion-sign') && kind !== 'quaternion') throw new Error('quaternion-sign is for a quaternion');
+  for (const e of equivalences) if (!k.equivalences.includes(e)) throw new Error(`${e} is no equivalence of a ${kind} answer (${k.equivalences.join(', ')})`);
   return { kind, size, tolerance, equivalences };
 }
 
 /** The side of a square matrix answer of `size` entries (3 or 4); 0 for the other kinds. */
 export function matrixSide(spec: AnswerSpec): number {
-  return spec.kind === 'matrix' ? Math.round(Math.sqrt(spec.size)) : 0;
+  return spec.kind === 'matrix' ? sideOf(spec.size) : 0;
 }
 
 /**
@@ -55,20 +68,13 @@ export function matrixSide(spec: AnswerSpec): number {
  * `e<row><col>` for a matrix (so the name of value index c·n + r is `e${r+1}${c+1}`), `e1` for a number.
  */
 export function entryNames(spec: AnswerSpec): string[] {
-  const n = matrixSide(spec);
-  if (n === 0) return Array.from({ length: spec.size }, (_, i) => `e${i + 1}`);
-  return Array.from({ length: spec.size }, (_, i) => `e${(i % n) + 1}${Math.floor(i / n) + 1}`);
+  return ANSWER_KINDS[spec.kind].names(spec.size);
 }
 
 /** The value's indices in reading order: row by row for a matrix (as the fields are laid out), else 0…size−1. */
 export function readingOrder(spec: AnswerSpec): number[] {
-  const n = matrixSide(spec);
-  if (n === 0) return Array.from({ length: spec.size }, (_, i) => i);
-  return Array.from({ length: spec.size }, (_, k) => (k % n) * n + Math.floor(k / n));
+  return ANSWER_KINDS[spec.kind].readingOrder(spec.size);
 }
-
-const offBy = (typed: readonly number[], right: readonly number[], tolerance: number): boolean[] =>
-  typed.map((t, i) => !(Math.abs(t - right[i]!) <= tolerance));
 
 /**
  * Checks an answer.
@@ -80,24 +86,7 @@ const offBy = (typed: readonly number[], right: readonly number[], tolerance: nu
  */
 export function checkAnswer(spec: AnswerSpec, right: readonly number[], typed: readonly number[]): Checked {
   if (right.length !== spec.size || typed.length !== spec.size) throw new Error(`an answer has ${spec.size} entries`);
-  const tol = spec.tolerance;
-  const eq = spec.equivalences ?? [];
-  const candidates: boolean[][] = [offBy(typed, right, tol)];
-  const turn = eq.includes('angle-360') ? 360 : eq.includes('angle-2pi') ? 2 * Math.PI : 0;
-  if (turn > 0) {
-    // the whole turns between them removed: the difference brought into (−turn/2, turn/2]
-    const d = typed[0]! - right[0]!;
-    const reduced = d - turn * Math.round(d / turn);
-    candidates.push([!(Math.abs(reduced) <= tol)]);
-  }
-  if (eq.includes('quaternion-sign')) candidates.push(offBy(typed, right.map((x) => -x), tol));
-  if (eq.includes('homogeneous-scale')) {
-    // the factor s that brings the right answer closest to the typed one (least squares); s = 0 is
-    // no equivalence (the zero matrix is no homogeneous matrix)
-    const rr = right.reduce((s, x) => s + x * x, 0);
-    const s = rr > 0 ? right.reduce((acc, x, i) => acc + x * typed[i]!, 0) / rr : 0;
-    if (Math.abs(s) > 1e-9) candidates.push(offBy(typed.map((t) => t / s), right, tol));
-  }
+  const candidates = ANSWER_KINDS[spec.kind].marks(right, typed, spec.tolerance, spec.equivalences ?? []);
   const count = (w: readonly boolean[]) => w.filter(Boolean).length;
   const best = candidates.reduce((a, b) => (count(b) < count(a) ? b : a));
   return { right: count(best) === 0, wrong: best };
