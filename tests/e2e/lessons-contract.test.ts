@@ -38,9 +38,9 @@ const slugs = readdirSync(lessonsDir, { withFileTypes: true })
   .filter((slug) => !only?.length || only.includes(slug))
   .sort();
 
-/** What the contract reads of a lesson's declaration: the names of its panels. */
+/** What the contract reads of a lesson's declaration: the names of its panels, params and exercises. */
 interface Declared {
-  default: { slug: string; panels: readonly { name: string }[]; params: readonly { name: string }[] };
+  default: { slug: string; panels: readonly { name: string }[]; params: readonly { name: string }[]; exercises: readonly { id: string; kind: string }[] };
 }
 const declarations = import.meta.glob<Declared>('../../lessons/*/lesson.ts');
 const declared = async (slug: string): Promise<Declared['default']> => {
@@ -132,6 +132,19 @@ for (const slug of slugs) {
       expect(await page.locator('head > meta[http-equiv="Content-Security-Policy"]:first-child').count(), 'the policy first in the head').toBe(1);
       for (const { name } of lesson.panels) expect(await page.locator(`[data-matrix="${name}"]`).count(), `panel ${name}`).toBe(1);
       expect(await page.locator('.panels').textContent()).not.toMatch(/NaN|undefined|Infinity/);
+      // each entry exercise as issue 21's contract says: its kind, quantity, givens and fields, once its module is here
+      for (const { id } of lesson.exercises.filter((e) => e.kind === 'entry')) {
+        const form = page.locator(`form[data-exercise="${id}"]`);
+        await expect.poll(() => form.getAttribute('data-given'), { message: `${id}: data-given` }).not.toBeNull();
+        const [kind, quantity, given, names] = await form.evaluate((f: HTMLFormElement) => [
+          f.dataset.answerKind, f.dataset.quantity, f.dataset.given, [...f.querySelectorAll('input')].map((i) => i.name),
+        ] as const);
+        expect(['number', 'vector', 'quaternion', 'matrix'], `${id}: data-answer-kind`).toContain(kind);
+        expect(quantity, `${id}: data-quantity`).toMatch(/\S/);
+        expect(Object.values(JSON.parse(given!) as Record<string, number>).every(Number.isFinite), `${id}: data-given`).toBe(true);
+        const pattern = kind === 'matrix' ? /^e[1-4][1-4]$/ : /^e[1-4]$/;
+        expect(names.length > 0 && names.every((n) => pattern.test(n)), `${id}: fields ${names.join(' ')}`).toBe(true);
+      }
       for (const view of VIEWS) {
         await showView(page, view);
         expect(await axeViolations(page), view.name).toEqual([]);
