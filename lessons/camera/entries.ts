@@ -6,10 +6,12 @@ import type { EntryExerciseSpec, Givens } from '../../src/kit/exercises';
 import { answerSpec } from '../../src/kit/answers/check';
 import { generic } from '../../src/kit/answers/mistakes';
 import { cameraFactors, cameraMatrix } from '../../src/math/camera';
-import { product } from '../../src/math/mat4';
+import { product, rotationZ } from '../../src/math/mat4';
 
 const rad = (deg: number) => (deg * Math.PI) / 180;
 const cameraOf = (g: Givens) => Array.from(cameraMatrix(g.rho!, rad(g.theta!), rad(g.phi!)));
+/** The slide's first [R_z], the motion R_z(θ − π/2) (θ read in radians for the 'degrees' slip). */
+const placementRz = (theta: number) => Array.from(rotationZ(theta - Math.PI / 2));
 
 export const entries: readonly EntryExerciseSpec[] = [
   {
@@ -33,6 +35,23 @@ export const entries: readonly EntryExerciseSpec[] = [
       },
       { name: 'sign', answer: (_r, g) => Array.from(cameraMatrix(g.rho!, -rad(g.theta!), rad(g.phi!))) },
       { name: 'degrees', answer: (_r, g) => Array.from(cameraMatrix(g.rho!, g.theta!, g.phi!)) },
+    ],
+  },
+  {
+    // the factor [R_z] as the slide "Rotation autour de l'axe k de WCS" writes it first, R_z(θ − π/2);
+    // not θ = 90° (the identity) nor 150° (the page's R_z(π/2 − θ) at its default θ = 30°, one
+    // click away at 149° and 151°)
+    id: 'rz-by-hand',
+    kind: 'entry',
+    quantity: 'Rz',
+    answer: answerSpec('matrix', 16, 0.005),
+    given: (d) => ({ theta: d.pick([0, 30, 45, 60, 120, 135, 180, -30, -45, -60, -90, -120]) }),
+    givenSymbols: { theta: { symbol: 'θ', unit: '°' } },
+    right: (g) => placementRz(rad(g.theta!)),
+    mistakes: [
+      // the "transformation inverse" form, R_z(π/2 − θ), the one the page multiplies (for a rotation, also its transpose)
+      generic.inverse,
+      { name: 'degrees', answer: (_r, g) => placementRz(g.theta!) },
     ],
   },
 ];

@@ -57,6 +57,7 @@ export default defineLesson({
       check: (p, m) => p.phi === 0 && Math.abs(m.C[4]! - 1) < 1e-3,
     },
     { id: 'camera-by-hand', kind: 'entry' },
+    { id: 'rz-by-hand', kind: 'entry' },
   ],
   live: (m, _p, lang) => ({
     position: formatVector(m.position, 2, lang),

@@ -81,6 +81,8 @@ export default defineLesson({
       check: (_p, m) => m.undefinedAngles === 'z-axis',
     },
     { id: 'rho-from-cyl', kind: 'choice', options: ['sum', 'root', 'product'], answer: 'root' },
+    { id: 'cartesian-by-hand', kind: 'entry' },
+    { id: 'spherical-by-hand', kind: 'entry' },
   ],
   live: (m, params, lang) => {
     const sep = listSeparator(lang);
@@ -95,6 +97,7 @@ export default defineLesson({
       cylindrical: `(${num(m.cylindrical.r)}${sep}${deg(m.cylindrical.theta)}${sep}${num(m.cylindrical.z)})`,
     };
   },
+  entries: () => import('./entries'),
   scene: () => import('./scene'),
   text: { fr: () => import('./text.fr.md'), en: () => import('./text.en.md') },
   viewLabel: {

@@ -108,6 +108,8 @@ export default defineLesson({
       check: (p, m) => m.shape === 'orthonormal' && m.ortho.handedness === 'indirect' && keptFromObject(p) === 2,
     },
     { id: 'inverse', kind: 'choice', options: ['same', 'transpose', 'negated', 'none'], answer: 'transpose' },
+    { id: 'frame-matrix-by-hand', kind: 'entry' },
+    { id: 'frame-point-by-hand', kind: 'entry' },
   ],
   live: (m, _p, lang) => ({
     pObject: formatVector(m.pObject, 2, lang),
@@ -120,6 +122,7 @@ export default defineLesson({
     det: formatNumber(m.det, 2, lang),
     cameraPosition: formatVector(m.camera.position, 2, lang),
   }),
+  entries: () => import('./entries'),
   scene: () => import('./scene'),
   text: { fr: () => import('./text.fr.md'), en: () => import('./text.en.md') },
   viewLabel: {

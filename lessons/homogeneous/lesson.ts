@@ -107,6 +107,8 @@ export default defineLesson({
       check: (p) => p.E === 0.5 && p.proj.every((x) => x === 0),
     },
     { id: 'row', kind: 'choice', options: ['M1T', 'MnT'], answer: 'M1T' },
+    { id: 'chain-by-hand', kind: 'entry' },
+    { id: 'image-by-hand', kind: 'entry' },
   ],
   live: (m, p, lang) => {
     const values: Record<string, string> = {};
@@ -121,6 +123,7 @@ export default defineLesson({
     values.T = formatVector(m.blocks.T, 2, lang);
     return values;
   },
+  entries: () => import('./entries'),
   scene: () => import('./scene'),
   text: { fr: () => import('./text.fr.md'), en: () => import('./text.en.md') },
   viewLabel: {

@@ -84,6 +84,8 @@ export default defineLesson({
       // eye straight above the aimed point: N = −k, N∧k = 0
       check: (_p, m) => m.degenerate === 'down',
     },
+    { id: 'u-by-hand', kind: 'entry' },
+    { id: 'v-by-hand', kind: 'entry' },
   ],
   live: (m, _p, lang) => ({
     eye: formatVector(m.eye, 2, lang),
@@ -99,6 +101,7 @@ export default defineLesson({
     handFix: handednessWord(m.U && m.Vfix && m.N ? handedness(m.U, m.Vfix, m.N) : null, lang),
     cameraNote: cameraNote(m, lang),
   }),
+  entries: () => import('./entries'),
   scene: () => import('./scene'),
   // N ∥ k and C = O′ are drawn as what they are (N without U, the ring of horizontal directions, no picture)
   degenerateScene: 'current',

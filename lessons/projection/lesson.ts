@@ -94,6 +94,8 @@ export default defineLesson({
       check: (_p, m) => same(m.MP3, m.MP),
     },
     { id: 'mp-by-hand', kind: 'entry' },
+    { id: 'pd-by-hand', kind: 'entry' },
+    { id: 'mp3-by-hand', kind: 'entry' },
   ],
   live: (m, _p, lang) => ({
     xd: m.Pd ? formatNumber(m.Pd[0], 2, lang) : '—',
