@@ -7,6 +7,8 @@ import { closeBrowser, open } from './support';
 import { cameraMatrix } from '../../src/math/camera';
 import { fromAxisAngle } from '../../src/math/quaternion';
 import { perspective } from '../../src/math/projection';
+import { frameMatrix } from '../../src/math/frames';
+import { transformPoint } from '../../src/math/mat4';
 
 afterAll(closeBrowser);
 
@@ -117,6 +119,23 @@ describe('entry exercises', () => {
     const box = await form.locator('.entry').boundingBox();
     expect(box!.x + box!.width).toBeLessThanOrEqual(390);
     await form.screenshot({ path: 'test-output/screenshots/entry-projection-phone-fr.png' });
+    expect(problems).toEqual([]);
+    await close();
+  });
+
+  it('frames, French: P read in a turned frame, typed with decimal commas, is right', async () => {
+    const { page, problems, close } = await open('/lessons/frames/?lang=fr&seed=td3');
+    const form = page.locator('form[data-exercise="frame-point-by-hand"]');
+    await form.scrollIntoViewIfNeeded();
+    expect(await form.getAttribute('data-answer-kind')).toBe('vector');
+    expect(await form.getAttribute('data-quantity')).toBe('pObject');
+    const g = JSON.parse((await form.getAttribute('data-given'))!) as Record<'alpha' | 'a' | 'b' | 'c' | 'x' | 'y' | 'z', number>;
+    const [c, s] = [Math.cos(rad(g.alpha)), Math.sin(rad(g.alpha))];
+    const p = transformPoint(frameMatrix([c, s, 0], [-s, c, 0], [0, 0, 1], [g.a, g.b, g.c]), [g.x, g.y, g.z])!;
+    for (let i = 0; i < 3; i++) await form.locator(`input[name="e${i + 1}"]`).fill(fr(p[i]!));
+    await check(form);
+    expect(await form.getAttribute('data-verdict')).toBe('right');
+    expect(await form.locator('.exercise__feedback').textContent()).toContain('Juste');
     expect(problems).toEqual([]);
     await close();
   });
