@@ -17,7 +17,10 @@ const deg = (r: number) => (r * 180) / Math.PI;
  * (θ undefined): on an axis of Oxy (z = 0 or ±r, φ = 90°, 45° or 135°), or on a diagonal (z = 0).
  */
 const POINTS: readonly Vec3[] = [
-  ...([[1, 0], [0, 1], [0, -1]] as const).flatMap(([x, y]) => [2, 3].flatMap((a) => [0, a, -a].map((z) => [a * x, a * y, z] as Vec3))),
+  ...([[1, 0], [0, 1], [0, -1]] as const)
+    .flatMap(([x, y]) => [2, 3].flatMap((a) => [0, a, -a].map((z) => [a * x, a * y, z] as Vec3)))
+    // not (0, −3, 0): the answer of the exercises "predict" and "minus-y"
+    .filter(([x, y, z]) => !(x === 0 && y === -3 && z === 0)),
   ...([[1, 1], [-1, 1], [1, -1], [-1, -1]] as const).flatMap(([x, y]) => [1, 2].map((a) => [a * x, a * y, 0] as Vec3)),
 ];
 
@@ -33,7 +36,11 @@ export const entries: readonly EntryExerciseSpec[] = [
     kind: 'entry',
     quantity: 'p',
     answer: answerSpec('vector', 3, 0.005),
-    given: (d) => ({ rho: d.int(2, 6), theta: d.pick([0, 30, 45, 60, 90, 120, 135, 180, -30, -45, -90, -120]), phi: d.pick([30, 45, 60, 90, 120, 135]) }),
+    given: (d) => {
+      const rho = d.int(2, 6), theta = d.pick([0, 30, 45, 60, 90, 120, 135, 180, -30, -45, -90, -120]), phi = d.pick([30, 45, 60, 90, 120, 135]);
+      // not P = (0, −3, 0), the answer of the exercises "predict" and "minus-y"
+      return { rho, theta, phi: rho === 3 && theta === -90 && phi === 90 ? 45 : phi };
+    },
     givenSymbols: { rho: { symbol: 'ρ', unit: '' }, theta: { symbol: 'θ', unit: '°' }, phi: { symbol: 'φ', unit: '°' } },
     right: (g) => [...sphericalToCartesian(g.rho!, rad(g.theta!), rad(g.phi!))],
     mistakes: [

@@ -25,12 +25,13 @@ export const entries: readonly EntryExerciseSpec[] = [
   {
     // P_d = M_P·P_o divided by w = z/d (slides "Calcul de projection sur un axe", "Matrice de
     // projection"): (d·x₀/z, d·y₀/z, d). d is not the page's 3 (its P_d panel has z_d = d), and
-    // x₀ ≠ 0 keeps P_d off the z axis (the vanishing point F_z = (0, 0, d_z) panel)
+    // x₀ ≠ 0 keeps P_d off the z axis (the vanishing point F_z = (0, 0, d_z) panel); z ≠ 4, so the
+    // givens are never exercise "image"'s answer (d = 2, P_o = (2, −1, 4))
     id: 'pd-by-hand',
     kind: 'entry',
     quantity: 'Pd',
     answer: answerSpec('vector', 3, 0.005),
-    given: (d) => ({ d: d.pick([1, 2, 4, 5]), x0: d.pick([-4, -3, -2, -1, 1, 2, 3, 4]), y0: d.int(-4, 4), z: d.pick([2, 4, 5, 8, 10]) }),
+    given: (d) => ({ d: d.pick([1, 2, 4, 5]), x0: d.pick([-4, -3, -2, -1, 1, 2, 3, 4]), y0: d.int(-4, 4), z: d.pick([2, 5, 8, 10]) }),
     givenSymbols: { d: { symbol: 'd', unit: '' }, x0: { symbol: 'x₀', unit: '' }, y0: { symbol: 'y₀', unit: '' }, z: { symbol: 'z', unit: '' } },
     right: (g) => [...project(perspective(g.d!)!, [g.x0!, g.y0!, g.z!])!],
     // the likely slips (no divide, or z/d for d/z) have no name among the kit's mistakes: the marks say which entries are off

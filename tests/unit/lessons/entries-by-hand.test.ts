@@ -1,6 +1,6 @@
 // The entry exercises of coordinates, homogeneous, frames, camera (R_z), look-at and projection
 // (P_d, three-axis M_P): their right answers against the slides' formulas written out by hand
-// (not the src/math calls the exercises use), for 200 seeds each, worked examples with exact
+// (not the src/math calls the exercises use), for 1000 seeds each, worked examples with exact
 // values, and the givens kept computable by hand (small integers, angles a student knows).
 import { describe, expect, it } from 'vitest';
 import type { EntryExerciseSpec, Givens } from '../../../src/kit/exercises';
@@ -17,7 +17,7 @@ const cos = (d: number) => Math.cos(rad(d)), sin = (d: number) => Math.sin(rad(d
 /** Rows as the slide writes them → the flat column-major order of src/math. */
 const columnMajor = (rows: number[][]) => rows[0]!.flatMap((_, j) => rows.map((r) => r[j]!));
 const byId = (list: readonly EntryExerciseSpec[], id: string) => list.find((e) => e.id === id)!;
-const seeds = Array.from({ length: 200 }, (_, k) => `hand-${k}`);
+const seeds = Array.from({ length: 1000 }, (_, k) => `hand-${k}`);
 const givensOf = (e: EntryExerciseSpec) => seeds.map((s) => seededGivens(s, e.id, e.given));
 
 /** Every seed's right answer equals the formula, to 1e-12. */
@@ -112,5 +112,13 @@ describe('the new entry exercises compute what the slides say', () => {
         }
       }
     }
+  });
+
+  it('no givens are another exercise’s answer: P = (0, −3, 0) (coordinates), U = j (look-at), P_o = (2, −1, 4) for d = 2 (projection)', () => {
+    for (const g of givensOf(byId(coordinates, 'spherical-by-hand'))) expect([g.x, g.y, g.z]).not.toEqual([0, -3, 0]);
+    for (const g of givensOf(byId(coordinates, 'cartesian-by-hand'))) expect([g.rho, g.theta, g.phi]).not.toEqual([3, -90, 90]);
+    const u = byId(lookAt, 'u-by-hand');
+    for (const g of givensOf(u)) expect(Math.abs(u.right(g)[1]! - 1)).toBeGreaterThan(1e-3);
+    for (const g of givensOf(byId(projection, 'pd-by-hand'))) expect([g.d, g.x0, g.y0, g.z]).not.toEqual([2, 2, -1, 4]);
   });
 });
