@@ -149,6 +149,8 @@ export default defineLesson({
     },
     // det J = 1 keeps volumes, not lengths: a vertical edge at ρ becomes a helix of length 2·√(1 + θ′²ρ²)
     { id: 'lengths', kind: 'choice', options: ['same', 'longer', 'shorter'], answer: 'longer' },
+    { id: 'j-by-hand', kind: 'entry' },
+    { id: 'n-by-hand', kind: 'entry' },
   ],
   live: (m, p, lang) => {
     const kind = m.deformation.kind;
@@ -171,6 +173,7 @@ export default defineLesson({
       range: `${num(r.min, lang)} ${lang === 'fr' ? 'à' : 'to'} ${num(r.max, lang)}`,
     };
   },
+  entries: () => import('./entries'),
   scene: () => import('./scene'),
   text: { fr: () => import('./text.fr.md'), en: () => import('./text.en.md') },
   viewLabel: {

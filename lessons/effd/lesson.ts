@@ -123,6 +123,8 @@ export default defineLesson({
     { id: 'handles', kind: 'choice', options: ['108', '96', '68'], answer: '68' },
     // …and the amount doubled (X_def − X = Σ B ΔP is linear in the moves)
     { id: 'double', kind: 'choice', options: ['same', 'double', 'more'], answer: 'double' },
+    { id: 'handles-by-hand', kind: 'entry' },
+    { id: 'cylinder-by-hand', kind: 'entry' },
   ],
   live: (m, _p, lang) => ({
     selected: nodeName(m.select),
@@ -133,6 +135,7 @@ export default defineLesson({
   }),
   shortcuts: EDITOR_SHORTCUTS,
   partSlots: ['twins-title'],
+  entries: () => import('./entries'),
   scene: () => import('./scene'),
   text: { fr: () => import('./text.fr.md'), en: () => import('./text.en.md') },
   viewLabel: {

@@ -135,6 +135,8 @@ export default defineLesson({
       check: (_p, m) => m.qInv !== null && Math.abs(m.qNorm - 1) < 1e-9 && m.q.every((x) => x !== 0),
     },
     { id: 'difference', kind: 'choice', options: ['zero', 'pure', 'real'], answer: 'pure' },
+    { id: 'pq-by-hand', kind: 'entry' },
+    { id: 'inverse-by-hand', kind: 'entry' },
   ],
   live: (m, _p, lang) => ({
     pBracket: bracketText(m.p, lang),
@@ -153,6 +155,7 @@ export default defineLesson({
     pOverQ: formatQuaternion(m.pOverQ, 2, lang),
     normProduct: `${formatNumber(norm(m.pq), 4, lang)} = ${formatNumber(m.pNorm, 4, lang)} × ${formatNumber(m.qNorm, 4, lang)}`,
   }),
+  entries: () => import('./entries'),
   scene: () => import('./scene'),
   text: { fr: () => import('./text.fr.md'), en: () => import('./text.en.md') },
   viewLabel: {

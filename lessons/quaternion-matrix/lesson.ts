@@ -116,6 +116,7 @@ export default defineLesson({
     { id: 'pivot-M22', kind: 'state', check: (_p, m) => m.problem === null && m.pivot === 'M22' },
     { id: 'scale', kind: 'choice', options: ['one', 'two', 'four'], answer: 'four' },
     { id: 'm-by-hand', kind: 'entry' },
+    { id: 'q-from-m', kind: 'entry' },
   ],
   live: (m, _p, lang) => ({
     normSq: m.normSq === null ? '—' : formatNumber(m.normSq, 4, lang),

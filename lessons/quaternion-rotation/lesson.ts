@@ -105,7 +105,7 @@ export const SECTION_OF = {
     rotation: of('rotate'), 'normalised-axis': of('rotate'), composition: of('compose'), euler: of('euler'), gimbal: of('euler'),
     annex: of('annex'), 'y-up': of('annex'), slerp: of('slerp'), 'q-and-minus-q': of('slerp', 'rotate'),
   },
-  exercises: { 'annex-test': of('rotate'), 'full-turn': of('rotate'), 'q-by-hand': of('rotate'), commute: of('compose'), lock: of('euler'), 'gl-up': of('annex'), 'long-way': of('slerp') },
+  exercises: { 'annex-test': of('rotate'), 'full-turn': of('rotate'), 'q-by-hand': of('rotate'), 'rotate-by-hand': of('rotate'), commute: of('compose'), lock: of('euler'), 'gl-up': of('annex'), 'long-way': of('slerp') },
 } satisfies Record<string, Record<string, readonly Section[]>>;
 
 const DASH = '—';
@@ -179,6 +179,7 @@ export default defineLesson({
     { id: 'gl-up', kind: 'choice', options: ['x', 'y', 'z'], answer: 'z' },
     { id: 'long-way', kind: 'choice', options: ['same', 'reverse', 'other'], answer: 'other' },
     { id: 'q-by-hand', kind: 'entry' },
+    { id: 'rotate-by-hand', kind: 'entry' },
   ],
   live: (m, _p, lang) => ({
     axisUnit: formatVector(m.axisUnit, 2, lang),

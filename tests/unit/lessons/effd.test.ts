@@ -332,8 +332,10 @@ describe('effd exercises and the text’s figures', () => {
     return { i, j, k, d: [0.1 * Math.cos(a), 0.1 * Math.sin(a), 0] };
   });
 
-  it('every exercise is a prediction (a choice), its answer among its options', () => {
-    expect(lesson.exercises.map((e) => [e.id, e.kind])).toEqual([['dome', 'choice'], ['seam', 'choice'], ['handles', 'choice'], ['double', 'choice']]);
+  it('every exercise is a prediction (a choice), its answer among its options, then two typed by hand (entries)', () => {
+    expect(lesson.exercises.map((e) => [e.id, e.kind])).toEqual([
+      ['dome', 'choice'], ['seam', 'choice'], ['handles', 'choice'], ['double', 'choice'], ['handles-by-hand', 'entry'], ['cylinder-by-hand', 'entry'],
+    ]);
     for (const e of lesson.exercises) if (e.kind === 'choice') expect(e.options).toContain(e.answer);
     expect(choice('handles')!.answer).toBe(String(HANDLES));
   });
