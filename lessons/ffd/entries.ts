@@ -5,7 +5,6 @@
  */
 import type { EntryExerciseSpec, Givens } from '../../src/kit/exercises';
 import { answerSpec } from '../../src/kit/answers/check';
-import { generic } from '../../src/kit/answers/mistakes';
 import { bernstein, createLattice, localCoords } from '../../src/math/ffd';
 import type { Vec3 } from '../../src/math/types';
 
@@ -42,8 +41,8 @@ export const entries: readonly EntryExerciseSpec[] = [
       const f = frameOf(g);
       return Array.from(localCoords(createLattice(f.X0, f.R, f.S, f.T, 1, 1, 1), [g.x!, g.y!, g.z!]) ?? [0, 0, 0]);
     },
-    // X0 − X for X − X0
-    mistakes: [generic.negated],
+    // X0 − X for X − X0 (written here, not kit's generic.negated: its module brings the 4×4 inverse to this page, near its JS budget)
+    mistakes: [{ name: 'negated', answer: (r) => r.map((x) => -x) }],
   },
   {
     // one control point's weight at (r, s, t): B_l,i(r)·B_m,j(s)·B_n,k(t) (slide "Calcul de déformation")
