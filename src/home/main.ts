@@ -5,6 +5,8 @@ import './home.css';
 import { ui } from '../kit/ui';
 import { startLanguageSwitch } from './lang-switch';
 import { offlineWhenIdle } from '../kit/offline-later';
+import { startHomeProgress } from './progress';
 
 startLanguageSwitch((lang) => ui[lang].siteTitle);
+startHomeProgress(); // each lesson's done / total, export, import, forget (./progress.ts)
 offlineWhenIdle(); // offline after one visit (src/kit/offline-later.ts)

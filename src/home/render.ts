@@ -9,6 +9,8 @@ import { type Lang } from '../kit/i18n.ts';
 import { ui } from '../kit/ui.ts';
 import { words as courseWords } from '../course/content.ts';
 import { words as guideWords } from '../guide/content.ts';
+import { lessonExerciseIds } from '../kit/build/exercise-ids.ts';
+import { countWords, progressWords } from '../kit/progress/words.ts';
 
 /**
  * The drawing of a lesson's card, from its folder (lessons/<slug>/thumbnail.svg): static SVG,
@@ -27,11 +29,36 @@ function lessonCard(entry: CatalogueEntry, index: number, lang: Lang, available:
     `<span class="lesson-card__summary">${entry.summary[lang]}</span>` +
     `<span class="lesson-card__slides"><span class="visually-hidden">${s.slidesLabel}${lang === 'fr' ? '\u202f: ' : ': '}</span>${entry.slides.join(' · ')}</span>` +
     (available ? '' : `<span class="lesson-card__soon">${s.lessonSoon}</span>`) +
+    (available ? progressCount(entry.slug, lang) : '') +
     `</span>`;
   const card = available
     ? `<a class="lesson-card__link" href="lessons/${entry.slug}/?lang=${lang}">${body}</a>`
     : `<div class="lesson-card__link lesson-card__link--soon">${body}</div>`;
   return `<li class="lesson-card" data-slug="${entry.slug}">${card}</li>`;
+}
+
+/**
+ * A card's "done / total" (src/home/progress.ts fills in the done from what the browser keeps):
+ * the lesson's exercise ids, read from its lesson.ts at build time (kit/build/exercise-ids.ts).
+ */
+function progressCount(slug: string, lang: Lang): string {
+  const ids = lessonExerciseIds(slug);
+  if (!ids.length) return '';
+  return `<span class="lesson-card__progress" data-progress-count data-exercises="${ids.join(' ')}">${countWords(lang, 0, ids.length)}</span>`;
+}
+
+/** The progress tools: export, import, forget (hidden until the script wires them: src/home/progress.ts). */
+function progressTools(lang: Lang): string {
+  const w = progressWords[lang];
+  return `<section class="home__progress" data-progress-tools hidden aria-labelledby="progress-heading-${lang}"><h2 id="progress-heading-${lang}">${w.heading}</h2>
+<p class="home__progress-intro">${w.intro}</p><p class="home__progress-notice" data-progress-notice hidden></p>
+<div class="home__progress-actions"><button type="button" class="home__progress-button" data-progress-export>${w.exportButton}</button>
+<label class="home__progress-button home__progress-import"><input type="file" class="visually-hidden" accept=".json,application/json" data-progress-import>${w.importLabel}</label>
+<button type="button" class="home__progress-button" data-progress-forget aria-expanded="false" aria-controls="progress-confirm-${lang}">${w.forgetButton}</button></div>
+<div class="home__progress-confirm" id="progress-confirm-${lang}" data-progress-confirm hidden><p id="progress-question-${lang}">${w.forgetQuestion}</p>
+<div class="home__progress-actions" role="group" aria-labelledby="progress-question-${lang}"><button type="button" class="home__progress-button home__progress-button--danger" data-progress-forget-yes>${w.forgetYes}</button>
+<button type="button" class="home__progress-button" data-progress-forget-no>${w.forgetNo}</button></div></div>
+<p class="home__progress-message" data-progress-message aria-live="polite"></p></section>`;
 }
 
 /** The lessons grouped by part of the lecture, numbered in the slides' order. */
@@ -61,6 +88,7 @@ export function renderHome(lang: Lang, built: readonly string[]): string {
 <p class="home__course"><a href="course/?lang=${lang}">${courseWords[lang].homeLink}</a></p>
 <p class="home__guide"><a href="guide/?lang=${lang}">${guideWords[lang].homeLink}</a></p>
 <aside class="home__conventions" aria-label="${s.conventionsTitle}"><h2>${s.conventionsTitle}</h2><p>${s.conventionsText}</p></aside>
-<h2 class="home__heading">${s.lessonsHeading}</h2><div class="lesson-parts">${lessonParts(lang, built)}</div></main>
+<h2 class="home__heading">${s.lessonsHeading}</h2><div class="lesson-parts">${lessonParts(lang, built)}</div>
+${progressTools(lang)}</main>
 <footer class="site-footer"><p>${s.footer}</p></footer></div>`;
 }

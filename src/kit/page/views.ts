@@ -20,6 +20,7 @@ import { showGroups } from '../dom/groups';
 import { focusableWhileOverflowing } from '../dom/scrollable';
 import { loadMathFontsUsedIn } from '../dom/math-fonts';
 import { h } from '../dom/html';
+import { keepProgress } from '../progress/listen';
 import type { Slots } from './lang-text';
 import type { SlotRenderer } from './slot-renderer';
 
@@ -81,6 +82,8 @@ export function buildViews<const S extends readonly ParamSpec[], M, V>(spec: Les
   const exercisesHeading = h('h2', { id: 'exercises-heading' });
   L.exercisesSection.append(exercisesHeading, ...exercises.boxes);
   if (!spec.exercises.length) L.exercisesSection.hidden = true;
+  // progress kept in the browser (src/kit/progress/): the recorder is loaded at the first outcome
+  else keepProgress(spec.slug, L.exercisesSection);
 
   const groups = () => {
     if (spec.groups) showGroups(L.main, spec.groups, String((now().params as Record<string, ParamValue>)[spec.groups.param]));
