@@ -65,6 +65,8 @@ const isObject = (v: unknown): v is Record<string, unknown> => typeof v === 'obj
 const isName = (v: unknown): v is string => typeof v === 'string' && NAME.test(v) && v !== '__proto__';
 const isCount = (v: unknown): v is number => typeof v === 'number' && Number.isSafeInteger(v) && v >= 0;
 const isTime = (v: unknown): v is number => typeof v === 'number' && Number.isFinite(v) && v >= 0;
+/** A record's own value (a lesson named `toString` is not the prototype's function). */
+const own = <T>(o: Readonly<Record<string, T>>, k: string): T | undefined => (Object.hasOwn(o, k) ? o[k] : undefined);
 const only = (o: Record<string, unknown>, keys: readonly string[]) => Object.keys(o).every((k) => keys.includes(k));
 
 function isGivens(v: unknown): v is Givens {
@@ -147,10 +149,10 @@ const clip = (s: string, n: number) => (s.length > n ? s.slice(0, n) : s);
  */
 export function recordOutcome(p: Progress, o: OutcomeDetail, at: number): Progress {
   if (!isName(o.lesson) || !isName(o.exercise) || !isTime(at)) return p;
-  const lesson = p.lessons[o.lesson];
+  const lesson = own(p.lessons, o.lesson);
   if (!lesson && Object.keys(p.lessons).length >= LIMITS.lessons) return p;
   const ids = o.exercises.every(isName) && o.exercises.length <= LIMITS.ids && new Set(o.exercises).size === o.exercises.length ? [...o.exercises] : [...(lesson?.ids ?? [])];
-  const before = lesson?.exercises[o.exercise];
+  const before = lesson ? own(lesson.exercises, o.exercise) : undefined;
   if (!before && Object.keys(lesson?.exercises ?? {}).length >= LIMITS.ids) return p;
   const seed = o.seed !== undefined && /^[A-Za-z0-9_-]{1,32}$/.test(o.seed) ? o.seed : undefined;
   const given = o.given !== undefined && isGivens(o.given) ? o.given : undefined;
@@ -183,13 +185,13 @@ function mergeExercise(a: ExerciseProgress | undefined, b: ExerciseProgress | un
 export function mergeProgress(a: Progress, b: Progress): Progress {
   const lessons: Record<string, LessonProgress> = {};
   for (const slug of [...new Set([...Object.keys(a.lessons), ...Object.keys(b.lessons)])].sort()) {
-    const la = a.lessons[slug], lb = b.lessons[slug];
+    const la = own(a.lessons, slug), lb = own(b.lessons, slug);
     if (!la || !lb) {
       lessons[slug] = (la ?? lb)!;
       continue;
     }
     const exercises: Record<string, ExerciseProgress> = {};
-    for (const id of [...new Set([...Object.keys(la.exercises), ...Object.keys(lb.exercises)])].sort()) exercises[id] = mergeExercise(la.exercises[id], lb.exercises[id]);
+    for (const id of [...new Set([...Object.keys(la.exercises), ...Object.keys(lb.exercises)])].sort()) exercises[id] = mergeExercise(own(la.exercises, id), own(lb.exercises, id));
     const newest = (l: LessonProgress) => Math.max(-1, ...Object.values(l.exercises).map((e) => e.last.at));
     const na = newest(la), nb = newest(lb);
     const ids = na !== nb ? (na > nb ? la.ids : lb.ids) : JSON.stringify(la.ids) >= JSON.stringify(lb.ids) ? la.ids : lb.ids;
@@ -204,13 +206,13 @@ export function mergeProgress(a: Progress, b: Progress): Progress {
  * @param ids the lesson's exercise ids, as the build read them from the lesson (exercise-ids.ts)
  */
 export function lessonCount(p: Progress, slug: string, ids: readonly string[]): { done: number; total: number } {
-  const kept = Object.hasOwn(p.lessons, slug) ? p.lessons[slug]!.exercises : {};
-  return { done: ids.filter((id) => Object.hasOwn(kept, id) && kept[id]!.done).length, total: ids.length };
+  const kept = own(p.lessons, slug)?.exercises ?? {};
+  return { done: ids.filter((id) => own(kept, id)?.done === true).length, total: ids.length };
 }
 
 /** The exercises of a lesson done before (the page marks them). */
 export function doneIds(p: Progress, slug: string): string[] {
-  const kept = Object.hasOwn(p.lessons, slug) ? p.lessons[slug]!.exercises : {};
+  const kept = own(p.lessons, slug)?.exercises ?? {};
   return Object.keys(kept).filter((id) => kept[id]!.done);
 }
 
