@@ -1,11 +1,13 @@
 /**
  * The lesson page's side of progress, what every page runs: a listener for the outcomes the
- * exercises tell (OUTCOME_EVENT) that loads the recorder (page.ts) at the first one, or at once
- * when some progress is kept (to mark the exercises done before). A page where nothing was ever
+ * exercises tell (OUTCOME_EVENT) that loads the recorder (page.ts) at the first one, or, when
+ * some progress is kept, once the exercises come near the screen (to mark those done before). A page where nothing was ever
  * answered loads none of it (the lesson pages' JavaScript budget).
  */
 import { OUTCOME_EVENT, type OutcomeDetail } from '../exercises';
-import { PROGRESS_KEY } from './key';
+
+/** storage.ts's PROGRESS_KEY, written here again so this module imports nothing more (a unit test checks they agree). */
+export const KEPT_KEY = 'transformations:progress';
 
 /**
  * @param slug the lesson
@@ -20,9 +22,18 @@ export function keepProgress(slug: string, section: HTMLElement): void {
   });
   let kept = false;
   try {
-    kept = localStorage.getItem(PROGRESS_KEY) !== null;
+    kept = localStorage.getItem(KEPT_KEY) !== null;
   } catch {
     // storage refused: the recorder says so at the first outcome
   }
-  if (kept) void load();
+  // the marks of exercises done before are drawn when the exercises come near the screen: the
+  // recorder is not part of the page's load (its JavaScript budget)
+  if (kept) {
+    const near = new IntersectionObserver((seen) => {
+      if (!seen.some((e) => e.isIntersecting)) return;
+      near.disconnect();
+      void load();
+    }, { rootMargin: '300px' });
+    near.observe(section);
+  }
 }

@@ -8,7 +8,7 @@ import type { Lang } from '../i18n';
 import type { OutcomeDetail } from '../exercises';
 import { doneIds, recordOutcome } from './progress';
 import { browserStorage, loadProgress, updateProgress, type Loaded } from './storage';
-import { pageWords } from './words';
+import { pageWords } from './page-words';
 
 let storage: ReturnType<typeof browserStorage> = null;
 let host: HTMLElement | null = null;

@@ -7,9 +7,8 @@
  * Each write reads the kept text again first, so two tabs add to each other's record.
  */
 import { emptyProgress, parseProgress, serialiseProgress, type Progress, type Unreadable } from './progress';
-import { PROGRESS_KEY } from './key';
 
-export { PROGRESS_KEY };
+export const PROGRESS_KEY = 'transformations:progress';
 export const ASIDE_PREFIX = 'transformations:progress:aside:';
 
 export type StorageLike = Pick<Storage, 'getItem' | 'setItem' | 'removeItem' | 'key' | 'length'>;

@@ -101,3 +101,10 @@ describe('progress storage', () => {
     expect([...s.map.keys()].sort()).toEqual(['lang', 'transformations:seed']);
   });
 });
+
+describe('the lesson page’s listener', () => {
+  it('looks for progress under the key storage writes', async () => {
+    const { KEPT_KEY } = await import('../../../../src/kit/progress/listen');
+    expect(KEPT_KEY).toBe(PROGRESS_KEY);
+  });
+});
