@@ -68,7 +68,7 @@ describe('progress', () => {
     await page.reload({ waitUntil: 'load' });
     const notice = page.locator('[data-lang-block="fr"] [data-progress-notice]');
     await expect.poll(() => notice.isVisible()).toBe(true);
-    expect(await notice.textContent()).toMatch(/^La progression gardée dans ce navigateur était illisible \(abîmée\)\u202f; elle est mise de côté, intacte, sous la clé «\u00a0transformations:progress:aside:/);
+    expect(await notice.textContent()).toMatch(/^La progression gardée dans ce navigateur était illisible \(abîmée\)\u202f; elle est mise de côté, intacte, sous la clé «\u202ftransformations:progress:aside:/);
     const aside = await page.evaluate(() => Object.keys(localStorage).filter((k) => k.startsWith('transformations:progress:aside:')));
     expect(aside).toHaveLength(1);
     expect(await page.evaluate((k) => localStorage.getItem(k), aside[0]!)).toBe('{"schema":"transformations-progress","version":1,"lessons":{"camera":');

@@ -8,7 +8,7 @@ const NB = '\u202f';
 
 export const pageWords: Readonly<Record<Lang, { readonly setAside: string; readonly setAsideStays: string; readonly notKept: string; readonly doneBefore: string }>> = {
   fr: {
-    setAside: `La progression gardée dans ce navigateur était illisible (abîmée, ou d’une autre version du site)${NB}: elle est mise de côté, intacte, sous la clé «\u00a0{key}\u00a0», et une nouvelle progression commence.`,
+    setAside: `La progression gardée dans ce navigateur était illisible (abîmée, ou d’une autre version du site)${NB}: elle est mise de côté, intacte, sous la clé «${NB}{key}${NB}», et une nouvelle progression commence.`,
     setAsideStays: `La progression gardée dans ce navigateur était illisible (abîmée, ou d’une autre version du site)${NB}: elle est laissée intacte, mais le stockage est plein et rien de nouveau n’est gardé.`,
     notKept: `Ce navigateur refuse de garder des données (navigation privée, ou stockage plein)${NB}: la page marche, mais votre progression ne sera pas gardée.`,
     doneBefore: '✓ Déjà réussi (gardé dans ce navigateur)',
