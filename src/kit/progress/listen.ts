@@ -1,8 +1,8 @@
 /**
  * The lesson page's side of progress, what every page runs: a listener for the outcomes the
  * exercises tell (OUTCOME_EVENT) that loads the recorder (page.ts) at the first one, or, when
- * some progress is kept, once the exercises come near the screen (to mark those done before). A page where nothing was ever
- * answered loads none of it (the lesson pages' JavaScript budget).
+ * some progress is kept, once the exercises come near the screen (to mark those done before).
+ * Until then the page loads none of it (the lesson pages' JavaScript budget).
  */
 import { OUTCOME_EVENT, type OutcomeDetail } from '../exercises';
 
