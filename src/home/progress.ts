@@ -6,7 +6,8 @@
  * that cannot be read is set aside by loadProgress and said here; storage refused is said too.
  */
 import { isLang, type Lang } from '../kit/i18n';
-import { lessonCount, mergeProgress, progressSize, readImport, serialiseProgress, type Progress } from '../kit/progress/progress';
+import { serialiseProgress, type Progress } from '../kit/progress/progress';
+import { lessonCount, mergeProgress, progressSize, readImport } from '../kit/progress/merge';
 import { browserStorage, forgetProgress, loadProgress, updateProgress, type Loaded } from '../kit/progress/storage';
 import { countWords, fillWords, progressWords, setAsideNotice } from '../kit/progress/words';
 

@@ -4,7 +4,8 @@
  * typography written out: U+202F before ; : ! ?, the apostrophe ’).
  */
 import type { Lang } from '../i18n';
-import type { ImportRefusal, Unreadable } from './progress';
+import type { Unreadable } from './progress';
+import type { ImportRefusal } from './merge';
 
 const NB = '\u202f';
 

@@ -3,9 +3,10 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import {
-  PROGRESS_SCHEMA, PROGRESS_VERSION, IMPORT_MAX_BYTES, doneIds, emptyProgress, lessonCount, mergeProgress, parseProgress, progressSize, readImport,
-  readProgress, recordOutcome, serialiseProgress, type ExerciseProgress, type LessonProgress, type Progress,
+  PROGRESS_SCHEMA, PROGRESS_VERSION, doneIds, emptyProgress, parseProgress, readProgress, recordOutcome, serialiseProgress,
+  type ExerciseProgress, type LessonProgress, type Progress,
 } from '../../../../src/kit/progress/progress';
+import { IMPORT_MAX_BYTES, lessonCount, mergeProgress, progressSize, readImport } from '../../../../src/kit/progress/merge';
 import type { OutcomeDetail } from '../../../../src/kit/exercises';
 
 const name = fc.oneof(fc.constantFrom('camera', 'ffd', 'flip', 'q-by-hand', 'a_1', 'constructor', 'toString'), fc.stringMatching(/^[A-Za-z0-9_-]{1,12}$/));

@@ -2,7 +2,8 @@
 // key of its own, never deleted; storage refused or full leaves the page working, nothing lost.
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { emptyProgress, lessonCount, parseProgress, recordOutcome, serialiseProgress } from '../../../../src/kit/progress/progress';
+import { emptyProgress, parseProgress, recordOutcome, serialiseProgress } from '../../../../src/kit/progress/progress';
+import { lessonCount } from '../../../../src/kit/progress/merge';
 import { ASIDE_PREFIX, PROGRESS_KEY, forgetProgress, loadProgress, saveProgress, updateProgress, type StorageLike } from '../../../../src/kit/progress/storage';
 import type { OutcomeDetail } from '../../../../src/kit/exercises';
 
