@@ -34,5 +34,7 @@ export const entries: readonly EntryExerciseSpec[] = [
       { name: 'sign', answer: (_r, g) => Array.from(cameraMatrix(g.rho!, -rad(g.theta!), rad(g.phi!))) },
       { name: 'degrees', answer: (_r, g) => Array.from(cameraMatrix(g.rho!, g.theta!, g.phi!)) },
     ],
+    // predict: the camera placed at ρ, θ, φ; C and the product that equals it hidden (the factors stay: they are the way there)
+    predict: { panels: ['C', 'MuRuRzT'], params: (g) => ({ rho: g.rho, theta: g.theta, phi: g.phi }) },
   },
 ];

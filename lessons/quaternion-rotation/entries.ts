@@ -30,5 +30,7 @@ export const entries: readonly EntryExerciseSpec[] = [
       // −q is no mistake here (q ≡ −q), so 'negated' is not listed
       { name: 'inverse', answer: (r) => Array.from(conjugate(r as [number, number, number, number])) },
     ],
+    // predict: part 1 with the givens' axis and angle; q hidden, and slerp's q_a (q₁ too: shown only in part 10, hidden anyway)
+    predict: { panels: ['q', 'qa'], params: (g) => ({ section: 'rotate', axis: [g.ax, g.ay, g.az], angle: g.theta }) },
   },
 ];

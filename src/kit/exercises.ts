@@ -28,6 +28,31 @@ export interface EntryExerciseSpec {
   readonly right: (given: Givens) => readonly number[];
   /** The likely mistakes, most likely first (answers/mistakes.ts). */
   readonly mistakes: readonly Mistake<Givens>[];
+  /** Predict, then reveal: the form offers to put the lesson in the givens' state with `panels` hidden until answered. */
+  readonly predict?: PredictSpec;
+}
+
+/**
+ * Predict, then reveal (dom/entry-predict.ts): "Predict" sets the lesson's controls to `params(given)`
+ * (the 3D view shows the situation) and hides `panels`, every panel that would show the answer in
+ * that state (tests/unit/lessons/exercises-unsolved.test.ts checks the others); a right answer
+ * shows them, and after two wrong tries a "Reveal" button does.
+ */
+export interface PredictSpec {
+  /** The panels hidden (their names, as `data-matrix`). */
+  readonly panels: readonly string[];
+  /** The lesson's parameters for these givens (a patch, in interface units, as the URL writes them). */
+  readonly params: (given: Givens) => Readonly<Record<string, unknown>>;
+}
+
+/** What predict mode needs of the page (page/views.ts hands it to the exercises: ExerciseHooks.predict). */
+export interface PredictHost {
+  /** The lesson's parameters now. */
+  readonly params: () => Readonly<Record<string, unknown>>;
+  /** Set some (the store's setParams: validated and clamped as any input). */
+  readonly setParams: (patch: Readonly<Record<string, unknown>>) => void;
+  /** Hide these panels behind a cover saying `cover` (null: show every panel). */
+  readonly conceal: (panels: readonly string[] | null, cover: string) => void;
 }
 /**
  * An entry exercise's place in its lesson's list (`LessonSpec.exercises`): the exercise itself

@@ -7,7 +7,7 @@
  * loaded at the first check, not with the page. A field that cannot be read is marked and named,
  * its text stays as typed, and no verdict is given.
  */
-import type { EntryExerciseSpec, ExerciseOutcome, Givens } from '../exercises';
+import type { EntryExerciseSpec, ExerciseOutcome, Givens, PredictHost } from '../exercises';
 import type { Lang, UiStrings } from '../i18n';
 import type { Judged } from '../answers/judge';
 import { entryNames, matrixSide, readingOrder } from '../answers/check';
@@ -30,8 +30,9 @@ const fill = (template: string, values: Readonly<Record<string, string | number>
  * @param seed the page's seed (answers/seed.ts): the givens are drawn for it
  * @param box the exercise's form, empty
  * @param onOutcome hears of each answer judged (not of one that could not be read)
+ * @param host the page's controls and panels, for an exercise with a predict mode (loaded then: ./entry-predict.ts)
  */
-export function buildEntryExercise(ex: EntryExerciseSpec, seed: string, box: HTMLFormElement, onOutcome: (o: ExerciseOutcome) => void = () => undefined): EntryExerciseView {
+export function buildEntryExercise(ex: EntryExerciseSpec, seed: string, box: HTMLFormElement, onOutcome: (o: ExerciseOutcome) => void = () => undefined, host?: PredictHost): EntryExerciseView {
   const given: Givens = seededGivens(seed, ex.id, ex.given);
   box.dataset.answerKind = ex.answer.kind;
   box.dataset.quantity = ex.quantity;
@@ -53,6 +54,7 @@ export function buildEntryExercise(ex: EntryExerciseSpec, seed: string, box: HTM
   const check = h('button', { type: 'submit', class: 'entry__check' });
   box.dataset.given = JSON.stringify(given);
   box.append(question, givenLine, grid, help, check, feedback);
+  const predict = ex.predict && host ? import('./entry-predict').then((m) => m.attachPredict(ex.predict!, given, box, givenLine, host)) : null;
 
   let strings: UiStrings | null = null;
   let lang: Lang = 'fr';
@@ -89,6 +91,7 @@ export function buildEntryExercise(ex: EntryExerciseSpec, seed: string, box: HTM
       }
     } else {
       box.dataset.verdict = judged.right ? 'right' : 'wrong';
+      void predict?.then((p) => p.judged(judged.right));
       if (judged.mistake) box.dataset.mistake = judged.mistake;
       judged.wrong.forEach((off, i) => {
         if (!off) return;
@@ -127,6 +130,7 @@ export function buildEntryExercise(ex: EntryExerciseSpec, seed: string, box: HTM
       help.textContent = formWords[l].help;
       check.textContent = s.exerciseCheck;
       grid.setAttribute('aria-label', `${ex.quantity}`);
+      void predict?.then((p) => p.setLang(l));
       inputs.forEach((input, i) => input.setAttribute('aria-label', `${ex.quantity}, ${fieldName(i)}`));
       void showJudged();
     },

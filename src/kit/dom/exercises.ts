@@ -5,7 +5,7 @@
  */
 import type { Lang, UiStrings } from '../i18n';
 import type { ExerciseSpec } from '../lesson';
-import { exerciseFeedback, type ExerciseOutcome, type LessonEntries } from '../exercises';
+import { exerciseFeedback, type ExerciseOutcome, type LessonEntries, type PredictHost } from '../exercises';
 import { h } from './html';
 import type { EntryExerciseView } from './entry-exercise';
 
@@ -24,6 +24,8 @@ export interface ExerciseHooks {
   readonly onOutcome?: (outcome: ExerciseOutcome) => void;
   /** The lesson's entry exercises (`LessonSpec.entries`), for a list that refers to some. */
   readonly loadEntries?: () => Promise<LessonEntries>;
+  /** The page's controls and panels, for an entry exercise's predict mode (EntryExerciseSpec.predict). */
+  readonly predict?: PredictHost;
 }
 
 /** Build one box per exercise (data-exercise = its id). */
@@ -50,7 +52,7 @@ export function buildExercises<P, M>(exercises: readonly ExerciseSpec<P, M>[], i
       void entryModule!.then(([m, { entries }]) => {
         const full = entries.find((e) => e.id === ex.id);
         if (!full) throw new Error(`the lesson's entries module has no entry exercise "${ex.id}"`);
-        view = m.buildEntryExercise(full, m.entrySeed(openedWith), form, onOutcome);
+        view = m.buildEntryExercise(full, m.entrySeed(openedWith), form, onOutcome, hooks.predict);
         setText();
       });
       return { box: form as HTMLElement, refresh: () => false, setText };

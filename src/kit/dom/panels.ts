@@ -27,6 +27,11 @@ export interface PanelSet<M> {
   setLang(lang: Lang, strings: UiStrings, captions: Readonly<Record<string, string>>): void;
   /** Their column changed width (presenting, the side's share): every panel gets a new chance to fit one column. */
   unwiden(): void;
+  /**
+   * Hide these panels' live values (and their copy-as-code) behind a cover saying `cover`, out of
+   * sight and of the accessibility tree; null shows every panel again (an entry exercise's predict mode).
+   */
+  conceal(names: readonly string[] | null, cover: string): void;
 }
 
 interface Cell {
@@ -60,7 +65,8 @@ export function buildPanels<M>(panels: readonly PanelSpec<M>[], formulas: Formul
     const table = h('table', { class: 'matrix', 'data-matrix': spec.name, 'data-values': '[]' });
     const tbody = h('tbody');
     table.append(tbody);
-    figure.append(h('div', { class: 'panel__live' }, table));
+    const live = h('div', { class: 'panel__live' }, table);
+    figure.append(live);
     let cells: Cell[] = [];
     let layout = '';
     // what the grid shows: an update with the same numbers, decimals, reading and language writes nothing
@@ -176,6 +182,17 @@ export function buildPanels<M>(panels: readonly PanelSpec<M>[], formulas: Formul
       spec,
       figure,
       update,
+      conceal(on: boolean, cover: string) {
+        let box = figure.querySelector<HTMLElement>(':scope > .panel__cover');
+        if (on && !box) figure.insertBefore((box = h('p', { class: 'panel__cover' })), live);
+        if (box) {
+          box.hidden = !on;
+          box.textContent = on ? cover : '';
+        }
+        live.hidden = on;
+        if (code) code.element.hidden = on;
+        figure.classList.toggle('is-concealed', on);
+      },
       mark(className: string, entries: readonly number[]) {
         const before = marks.get(className);
         if (before && before.length === entries.length && before.every((e, k) => e === entries[k])) return;
@@ -233,6 +250,9 @@ export function buildPanels<M>(panels: readonly PanelSpec<M>[], formulas: Formul
       for (const v of views) v.figure.classList.toggle('is-current', v.spec.steps?.includes(step) ?? false);
     },
     unwiden,
+    conceal(names, cover) {
+      for (const v of views) v.conceal(names?.includes(v.spec.name) ?? false, cover);
+    },
     setLang(l, s, captions) {
       lang = l;
       strings = s;

@@ -77,6 +77,7 @@ export function buildViews<const S extends readonly ParamSpec[], M, V>(spec: Les
     // told to the rest of the page (progress, an LMS) as an event: the exercises need not know who listens
     onOutcome: (o) => dispatchEvent(new CustomEvent<OutcomeDetail>(OUTCOME_EVENT, { detail: { ...o, lesson: spec.slug, exercises: exerciseIds } })),
     loadEntries: spec.entries,
+    predict: { params: () => now().params as Record<string, unknown>, setParams: (patch) => store.setParams(patch), conceal: (names, cover) => panels.conceal(names, cover) },
   });
   const exercisesHeading = h('h2', { id: 'exercises-heading' });
   L.exercisesSection.append(exercisesHeading, ...exercises.boxes);

@@ -128,6 +128,34 @@ describe('no exercise is solved by default, or by one click', () => {
         expect([...new Set(shown)].slice(0, 10), path).toEqual([]);
       });
     }
+    // Predict, then reveal: in the state an exercise's predict mode sets (its givens on the
+    // controls), no panel left visible shows its right answer, and the controls do show the givens
+    for (const e of entryExercises.filter((x) => x.predict)) {
+      it(`${spec.slug}: ${e.id}'s predict mode, for 300 seeds, sets the givens and hides every panel that answers`, () => {
+        const { panels: hidden, params } = e.predict!;
+        for (const name of hidden) expect(spec.panels.map((p) => p.name), `${e.id} hides ${name}`).toContain(name);
+        const shown: string[] = [];
+        let answeredByHidden = 0;
+        for (let k = 0; k < 300; k++) {
+          const given = seededGivens(`seed-${k}`, e.id, e.given);
+          const right = e.right(given);
+          const patch = params(given);
+          const { params: set, model } = stateAfter(spec, patch);
+          // the store keeps the patch as given (nothing clamped nor derived away): the view shows the exercise's situation
+          for (const [name, v] of Object.entries(patch)) expect(set[name], `${e.id} seed-${k}: ${name}`).toEqual(v);
+          for (const p of spec.panels) {
+            let v = flat(p.value(model as never));
+            if (v && v.length === 16 && right.length === 9) v = block3(v);
+            const answers = v !== null && v.length === right.length && checkAnswer(e.answer, right, v).right;
+            if (answers && hidden.includes(p.name)) answeredByHidden++;
+            else if (answers) shown.push(`${e.id} (seed-${k}) in panel ${p.name}`);
+          }
+        }
+        expect([...new Set(shown)].slice(0, 10), path).toEqual([]);
+        // what it hides is what answers (a list naming a panel that never shows the answer hides nothing useful)
+        expect(answeredByHidden, `${e.id}: the hidden panels show the answer in that state`).toBeGreaterThanOrEqual(300);
+      });
+    }
     if (!stateExercises.length) continue;
     it(`${spec.slug}: ${stateExercises.length} exercise(s) unsolved in ${trials.length} states`, () => {
       const solved: string[] = [];

@@ -1,0 +1,150 @@
+/**
+ * Predict, then reveal (issue 21), for an entry exercise with `predict` (EntryExerciseSpec):
+ * - "Predict" puts the lesson in the givens' state (its controls set to `params(given)`, so the 3D
+ *   view shows the situation) and hides the panels that would answer, behind a cover saying why;
+ *   the form's `data-predict` is then `on`, and focus goes to the first box;
+ * - a right answer shows them (`data-predict="revealed"`): the learner compares;
+ * - after two wrong tries a "Reveal" button is offered, which shows them too;
+ * - "Leave predict mode" puts the controls back as they were and shows the panels (no answer seen).
+ * One exercise predicts at a time: starting another leaves the first. Loaded only by a page with
+ * such an exercise (dom/entry-exercise.ts imports it then).
+ */
+import type { Givens, PredictHost, PredictSpec } from '../exercises';
+import type { Lang } from '../i18n';
+import { h } from './html';
+
+const NNBSP = '\u202f';
+
+interface PredictWords {
+  readonly start: string;
+  readonly again: string;
+  readonly leave: string;
+  readonly reveal: string;
+  /** `{panels}`: the hidden panels' names. */
+  readonly on: string;
+  readonly right: string;
+  readonly revealed: string;
+  readonly cover: string;
+}
+
+/** The words of predict mode, both languages, the same keys (French as printed: U+202F before ; : ! ?). */
+export const predictWords: Readonly<Record<Lang, PredictWords>> = {
+  fr: {
+    start: 'Prédire',
+    again: 'Prédire à nouveau',
+    leave: 'Quitter la prédiction',
+    reveal: 'Révéler la réponse',
+    on: `Mode prédiction${NNBSP}: les réglages montrent ces données${NNBSP}; masqué jusqu’à votre réponse${NNBSP}: {panels}.`,
+    right: `Juste${NNBSP}! De nouveau affiché, pour comparer${NNBSP}: {panels}.`,
+    revealed: `Affiché, avec la réponse${NNBSP}: {panels}.`,
+    cover: `Masqué jusqu’à votre réponse (mode prédiction).`,
+  },
+  en: {
+    start: 'Predict',
+    again: 'Predict again',
+    leave: 'Leave predict mode',
+    reveal: 'Reveal the answer',
+    on: 'Predict mode: the controls show these givens; hidden until you answer: {panels}.',
+    right: 'Right! Shown again, to compare: {panels}.',
+    revealed: 'Shown, with the answer: {panels}.',
+    cover: 'Hidden until you answer (predict mode).',
+  },
+};
+
+/** How many wrong tries before the reveal is offered. */
+export const WRONG_BEFORE_REVEAL = 2;
+
+export interface PredictView {
+  /** An answer was judged (right or wrong). */
+  judged(right: boolean): void;
+  setLang(lang: Lang): void;
+}
+
+// the exercise predicting now, if any (one page, one at a time)
+let active: { leave(): void } | null = null;
+
+/**
+ * Adds predict mode to an entry exercise's form.
+ * @param after the element the buttons go after (the givens' line)
+ */
+export function attachPredict(spec: PredictSpec, given: Givens, box: HTMLFormElement, after: HTMLElement, host: PredictHost): PredictView {
+  let lang: Lang = 'fr';
+  let state: 'off' | 'on' | 'right' | 'revealed' = 'off';
+  let wrong = 0;
+  let before: Readonly<Record<string, unknown>> | null = null;
+  let concealed = false;
+  const start = h('button', { type: 'button', class: 'entry__predict-start' });
+  const reveal = h('button', { type: 'button', class: 'entry__predict-reveal', hidden: true });
+  const leave = h('button', { type: 'button', class: 'entry__predict-leave', hidden: true });
+  const note = h('p', { class: 'entry__predict-note', 'aria-live': 'polite' });
+  after.after(h('div', { class: 'entry__predict' }, start, reveal, leave), note);
+  const names = spec.panels.join(', ');
+  const self = { leave: () => stop(true) };
+
+  const draw = () => {
+    const w = predictWords[lang];
+    box.dataset.predict = state;
+    start.hidden = state === 'on';
+    start.textContent = state === 'off' ? w.start : w.again;
+    leave.hidden = state !== 'on';
+    leave.textContent = w.leave;
+    reveal.hidden = !(state === 'on' && wrong >= WRONG_BEFORE_REVEAL);
+    reveal.textContent = w.reveal;
+    note.textContent = state === 'off' ? '' : w[state].replace('{panels}', names);
+    // another exercise's cover is left alone: this one shows the panels only if it hid them
+    if (state === 'on' || concealed) host.conceal(state === 'on' ? spec.panels : null, w.cover);
+    concealed = state === 'on';
+  };
+  /** Out of predict mode: back to the controls as they were (leave), or staying on the givens (shown). */
+  const stop = (restore: boolean) => {
+    if (restore && before) host.setParams(before);
+    if (active === self) active = null;
+    state = 'off';
+    before = null;
+    draw();
+  };
+  const show = (how: 'right' | 'revealed') => {
+    if (active === self) active = null;
+    state = how;
+    draw();
+  };
+
+  start.addEventListener('click', () => {
+    if (active !== self) active?.leave(); // (its cover goes, its controls are put back, then set again here)
+    active = self;
+    const patch = spec.params(given);
+    const now = host.params();
+    // what leaving puts back: only what predicting changes (kept from a first "Predict", not from an "again")
+    if (state === 'off') before = Object.fromEntries(Object.keys(patch).map((k) => [k, now[k]]));
+    host.setParams(patch);
+    state = 'on';
+    wrong = 0;
+    draw();
+    box.querySelector<HTMLInputElement>('input')?.focus();
+  });
+  leave.addEventListener('click', () => {
+    stop(true);
+    start.focus();
+  });
+  reveal.addEventListener('click', () => {
+    show('revealed');
+    // the answer, read out where it is: the first revealed panel's first number
+    document.querySelector<HTMLElement>(`#panel-${CSS.escape(spec.panels[0]!)} td`)?.focus();
+  });
+
+  draw();
+  return {
+    judged(right) {
+      if (state !== 'on') return;
+      if (right) show('right');
+      else {
+        wrong++;
+        draw();
+      }
+    },
+    setLang(l) {
+      lang = l;
+      draw();
+    },
+  };
+}
