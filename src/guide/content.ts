@@ -19,6 +19,14 @@ const fr = {
   copied: 'Code copié.',
   copyFailed: 'Le navigateur refuse la copie ici : le code est sélectionné, copiez-le (Ctrl + C).',
   preview: 'Ouvrir la leçon ainsi',
+  keyHeading: 'Le corrigé d’une graine',
+  keySeedLabel: 'Graine (lettres, chiffres, - et _ ; 32 au plus)',
+  keyShow: 'Afficher le corrigé',
+  keyInvalid: 'Une graine s’écrit avec des lettres sans accent, des chiffres, - et _, 32 au plus.',
+  keyLoading: 'Calcul du corrigé…',
+  keyDone: 'Corrigé de la graine {seed} : {count} exercices, leçon par leçon.',
+  keyAnswer: 'Réponse',
+  keyLink: 'la leçon avec cette graine',
 };
 
 type Words = Record<keyof typeof fr, string>;
@@ -36,6 +44,14 @@ const en: Words = {
   copied: 'Code copied.',
   copyFailed: 'The browser refuses to copy here: the code is selected; copy it (Ctrl + C).',
   preview: 'Open the lesson this way',
+  keyHeading: 'The answer key of a seed',
+  keySeedLabel: 'Seed (letters, digits, - and _; at most 32)',
+  keyShow: 'Show the answer key',
+  keyInvalid: 'A seed is written with unaccented letters, digits, - and _, at most 32.',
+  keyLoading: 'Working out the answer key…',
+  keyDone: 'Answer key of the seed {seed}: {count} exercises, lesson by lesson.',
+  keyAnswer: 'Answer',
+  keyLink: 'the lesson with this seed',
 };
 
 export const words: Record<Lang, Words> = {
@@ -44,7 +60,7 @@ export const words: Record<Lang, Words> = {
 };
 
 /** The guide's sections, in order: each is a slot of the text files, opening on its own `## heading` (but the introduction). */
-export const SECTIONS = ['project', 'share', 'embed', 'print', 'offline', 'deploy', 'accessibility'] as const;
+export const SECTIONS = ['project', 'share', 'seeds', 'embed', 'print', 'offline', 'deploy', 'accessibility'] as const;
 
 /** The page's <title> and description in each language. */
 export const guideHeads: Record<Lang, PageHead> = {

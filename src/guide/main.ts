@@ -41,3 +41,11 @@ for (const tool of document.querySelectorAll<HTMLElement>('[data-embed-tool]')) 
   });
   write();
 }
+
+// the answer key of a seed: its code and the lessons' entries modules are loaded at the first use
+for (const form of document.querySelectorAll<HTMLFormElement>('[data-key-tool]')) {
+  form.addEventListener('submit', (e) => {
+    e.preventDefault();
+    void import('./answer-key').then((m) => m.showKey(form));
+  });
+}

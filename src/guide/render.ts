@@ -14,6 +14,8 @@ import { languages, type Lang } from '../kit/i18n.ts';
 import { ui } from '../kit/ui.ts';
 import { SECTIONS, words } from './content.ts';
 import { embedPath, embedSnippet } from './snippet.ts';
+import { frenchTypography } from '../kit/typography.ts';
+import type { KeyData } from './answer-key.ts';
 
 /** The guide's text in `lang`, its slots as HTML. */
 export function guideText(lang: Lang, dir = import.meta.dirname): Slots {
@@ -66,11 +68,52 @@ function embedTool(lang: Lang, built: readonly string[]): string {
 }
 
 /**
+ * Each exercise's short name in a lesson's text: the bold words its question opens on
+ * (`**Exercise 3 (by hand).**` gives "Exercise 3 (by hand)"), by exercise id.
+ */
+export function exerciseNames(markdown: string, lang: Lang): Record<string, string> {
+  const names: Record<string, string> = {};
+  for (const m of markdown.matchAll(/<!-- slot: exercise-([\w-]+) -->\s*\*\*(.+?)\*\*/g)) {
+    const name = m[2]!.replace(/[.:]\s*$/, '').trim();
+    names[m[1]!] = lang === 'fr' ? frenchTypography(name) : name;
+  }
+  return names;
+}
+
+/**
+ * The answer key's tool: a seed (the rule of `seed=`), a button, and where the key goes. The
+ * lessons built (in the catalogue's order, with their titles and their exercises' short names)
+ * and the words are data for the page's script, which loads the lessons' entries modules only
+ * when the tool is used (answer-key.ts).
+ */
+function keyTool(lang: Lang, built: readonly string[], lessonsDir: string): string {
+  const w = words[lang];
+  const lessons = catalogue
+    .filter((e) => built.includes(e.slug))
+    .map((e) => {
+      let md = '';
+      try {
+        md = readFileSync(resolve(lessonsDir, e.slug, `text.${lang}.md`), 'utf8');
+      } catch {
+        // a lesson without text in this language has no names: its exercises are named by what they ask
+      }
+      return { slug: e.slug, title: plainText(e.title[lang]), names: exerciseNames(md, lang) };
+    });
+  const data: KeyData = { lang, lessons, words: { invalid: w.keyInvalid, loading: w.keyLoading, done: w.keyDone, answer: w.keyAnswer, link: w.keyLink } };
+  const id = `key-seed-${lang}`;
+  return `<form class="key-tool" data-key-tool data-key="${escapeHtml(JSON.stringify(data))}" novalidate>
+<h3 class="key-tool__heading">${w.keyHeading}</h3>
+<p class="key-tool__choice"><label for="${id}">${w.keySeedLabel}</label> <input id="${id}" name="seed" class="key-tool__seed" type="text" required maxlength="32" autocomplete="off" autocapitalize="off" spellcheck="false" aria-describedby="${id}-status"> <button type="submit" class="button key-tool__show">${w.keyShow}</button></p>
+<p class="key-tool__status" id="${id}-status" role="status" data-key-status></p>
+<div class="key-tool__key" data-key-results></div></form>`;
+}
+
+/**
  * The whole visible page in one language: header, the introduction and a table of contents, the
  * sections (the embedding tool after its section's text), footer.
  * @param text the guide's slots in `lang` (guideText)
  */
-export function renderGuide(lang: Lang, built: readonly string[], text: Slots = guideText(lang)): string {
+export function renderGuide(lang: Lang, built: readonly string[], text: Slots = guideText(lang), lessonsDir = resolve(import.meta.dirname, '../../lessons')): string {
   const s = ui[lang];
   const w = words[lang];
   const other: Lang = lang === 'fr' ? 'en' : 'fr';
@@ -79,7 +122,7 @@ export function renderGuide(lang: Lang, built: readonly string[], text: Slots = 
     const html = text[slot];
     if (html === undefined) throw new Error(`src/guide/text.${lang}.md: no slot "${slot}"`);
     const headingId = `${sectionId(slot)}-heading`;
-    const tool = slot === 'embed' ? embedTool(lang, built) : '';
+    const tool = slot === 'embed' ? embedTool(lang, built) : slot === 'seeds' ? keyTool(lang, built, lessonsDir) : '';
     return `<section class="guide-section" id="${sectionId(slot)}" data-section="${slot}" aria-labelledby="${headingId}">${withHeadingId(html, headingId, `src/guide/text.${lang}.md#${slot}`)}${tool}</section>`;
   }).join('\n');
   const contents = SECTIONS.map((slot) => `<li><a href="#${sectionId(slot)}">${escapeHtml(headingText(text[slot]!))}</a></li>`).join('');

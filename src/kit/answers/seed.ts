@@ -55,3 +55,6 @@ export function freshSeed(random: () => number = Math.random): string {
   const alphabet = 'abcdefghijkmnpqrstuvwxyz23456789';
   return Array.from({ length: 8 }, () => alphabet[Math.floor(random() * alphabet.length) % alphabet.length]).join('');
 }
+
+/** What a seed may be (the URL's `seed=`, a learner's kept one, the guide's answer key): letters, digits, - and _, at most 32. */
+export const SEED_RULE = /^[A-Za-z0-9_-]{1,32}$/;

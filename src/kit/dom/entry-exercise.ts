@@ -11,8 +11,8 @@ import type { EntryExerciseSpec, ExerciseOutcome, Givens, PredictHost } from '..
 import type { Lang, UiStrings } from '../i18n';
 import type { Judged } from '../answers/judge';
 import { entryNames, matrixSide, readingOrder } from '../answers/check';
-import { freshSeed, seededGivens } from '../answers/seed';
-import { formatNumber } from '../format';
+import { freshSeed, SEED_RULE, seededGivens } from '../answers/seed';
+import { givensText } from '../answers/givens-text';
 import { formWords } from '../answers/form-words';
 import { h } from './html';
 
@@ -122,11 +122,7 @@ export function buildEntryExercise(ex: EntryExerciseSpec, seed: string, box: HTM
       strings = s;
       lang = l;
       question.innerHTML = html;
-      const sep = l === 'fr' ? '\u202f; ' : ', ';
-      const givens = Object.entries(ex.givenSymbols)
-        .map(([k, { symbol, unit }]) => `${symbol} = ${formatNumber(given[k] ?? NaN, 4, l)}${unit}`)
-        .join(sep);
-      givenLine.textContent = fill(formWords[l].given, { givens });
+      givenLine.textContent = fill(formWords[l].given, { givens: givensText(ex, given, l) });
       help.textContent = formWords[l].help;
       check.textContent = s.exerciseCheck;
       grid.setAttribute('aria-label', `${ex.quantity}`);
@@ -158,10 +154,10 @@ export function entrySeed(search: string): string {
  */
 export function pageSeed(search: string, storage: Pick<Storage, 'getItem' | 'setItem'> | null, fresh: () => string): string {
   const fromUrl = new URLSearchParams(search).get('seed');
-  if (fromUrl !== null && /^[A-Za-z0-9_-]{1,32}$/.test(fromUrl)) return fromUrl;
+  if (fromUrl !== null && SEED_RULE.test(fromUrl)) return fromUrl;
   try {
     const kept = storage?.getItem(SEED_KEY);
-    if (kept && /^[A-Za-z0-9_-]{1,32}$/.test(kept)) return kept;
+    if (kept && SEED_RULE.test(kept)) return kept;
     const seed = fresh();
     storage?.setItem(SEED_KEY, seed);
     return seed;
