@@ -45,7 +45,7 @@ describe('predict, then reveal', () => {
       expect(await page.locator(`[data-panel="${name}"] .panel__cover`).textContent()).toContain('Hidden until you answer');
     }
     expect(await liveTable(page, 'T').count()).toBe(1);
-    expect(await form.locator('.entry__predict-note').textContent()).toContain('hidden until you answer: C, MuRuRzT.');
+    expect(await form.locator('.entry__predict-note').textContent()).toContain('C and MuRuRzT stay hidden until you answer.');
     expect(await form.locator('.entry__predict-reveal').isVisible()).toBe(false);
     // the boxes have the focus, ready for the answer
     expect(await page.evaluate(() => document.activeElement?.getAttribute('name'))).toBe('e11');
@@ -86,7 +86,7 @@ describe('predict, then reveal', () => {
     await page.waitForFunction(() => document.querySelector('form[data-exercise]')?.getAttribute('data-predict') === 'right');
     expect(await liveTable(page, 'C').count()).toBe(1);
     expect(await liveTable(page, 'MuRuRzT').count()).toBe(1);
-    expect(await form.locator('.entry__predict-note').textContent()).toBe('Juste\u202f! De nouveau affiché, pour comparer\u202f: C, MuRuRzT.');
+    expect(await form.locator('.entry__predict-note').textContent()).toBe('Juste\u202f! C et MuRuRzT sont de nouveau affichés\u202f: comparez.');
     expect(await form.locator('.entry__predict-reveal').isVisible()).toBe(false);
     expect(problems).toEqual([]);
     await close();

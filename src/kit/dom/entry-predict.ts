@@ -20,11 +20,13 @@ interface PredictWords {
   readonly again: string;
   readonly leave: string;
   readonly reveal: string;
-  /** `{panels}`: the hidden panels' names. */
-  readonly on: string;
-  readonly right: string;
-  readonly revealed: string;
+  /** The notes, for one hidden panel and for several; `{panels}`: their names. */
+  readonly on: readonly [string, string];
+  readonly right: readonly [string, string];
+  readonly revealed: readonly [string, string];
   readonly cover: string;
+  /** The last two names of a list are joined by this. */
+  readonly and: string;
 }
 
 /** The words of predict mode, both languages, the same keys (French as printed: U+202F before ; : ! ?). */
@@ -34,22 +36,32 @@ export const predictWords: Readonly<Record<Lang, PredictWords>> = {
     again: 'Prédire à nouveau',
     leave: 'Quitter la prédiction',
     reveal: 'Révéler la réponse',
-    on: `Mode prédiction${NNBSP}: les réglages montrent ces données${NNBSP}; masqué jusqu’à votre réponse${NNBSP}: {panels}.`,
-    right: `Juste${NNBSP}! De nouveau affiché, pour comparer${NNBSP}: {panels}.`,
-    revealed: `Affiché, avec la réponse${NNBSP}: {panels}.`,
-    cover: `Masqué jusqu’à votre réponse (mode prédiction).`,
+    on: [
+      `Mode prédiction${NNBSP}: les réglages montrent ces données${NNBSP}; {panels} reste masqué jusqu’à votre réponse.`,
+      `Mode prédiction${NNBSP}: les réglages montrent ces données${NNBSP}; {panels} restent masqués jusqu’à votre réponse.`,
+    ],
+    right: [`Juste${NNBSP}! {panels} est de nouveau affiché${NNBSP}: comparez.`, `Juste${NNBSP}! {panels} sont de nouveau affichés${NNBSP}: comparez.`],
+    revealed: [`{panels} est affiché${NNBSP}: la réponse s’y lit.`, `{panels} sont affichés${NNBSP}: la réponse s’y lit.`],
+    cover: 'Masqué jusqu’à votre réponse (mode prédiction).',
+    and: ' et ',
   },
   en: {
     start: 'Predict',
     again: 'Predict again',
     leave: 'Leave predict mode',
     reveal: 'Reveal the answer',
-    on: 'Predict mode: the controls show these givens; hidden until you answer: {panels}.',
-    right: 'Right! Shown again, to compare: {panels}.',
-    revealed: 'Shown, with the answer: {panels}.',
+    on: ['Predict mode: the controls show these givens; {panels} stays hidden until you answer.', 'Predict mode: the controls show these givens; {panels} stay hidden until you answer.'],
+    right: ['Right! {panels} is shown again: compare.', 'Right! {panels} are shown again: compare.'],
+    revealed: ['{panels} is shown: the answer is there.', '{panels} are shown: the answer is there.'],
     cover: 'Hidden until you answer (predict mode).',
+    and: ' and ',
   },
 };
+
+/** Names as a list in words: `C`, `C and M`, `A, B and C`. */
+export function listOf(names: readonly string[], and: string): string {
+  return names.length < 2 ? (names[0] ?? '') : `${names.slice(0, -1).join(', ')}${and}${names[names.length - 1]}`;
+}
 
 /** How many wrong tries before the reveal is offered. */
 export const WRONG_BEFORE_REVEAL = 2;
@@ -78,7 +90,6 @@ export function attachPredict(spec: PredictSpec, given: Givens, box: HTMLFormEle
   const leave = h('button', { type: 'button', class: 'entry__predict-leave', hidden: true });
   const note = h('p', { class: 'entry__predict-note', 'aria-live': 'polite' });
   after.after(h('div', { class: 'entry__predict' }, start, reveal, leave), note);
-  const names = spec.panels.join(', ');
   const self = { leave: () => stop(true) };
 
   const draw = () => {
@@ -90,7 +101,7 @@ export function attachPredict(spec: PredictSpec, given: Givens, box: HTMLFormEle
     leave.textContent = w.leave;
     reveal.hidden = !(state === 'on' && wrong >= WRONG_BEFORE_REVEAL);
     reveal.textContent = w.reveal;
-    note.textContent = state === 'off' ? '' : w[state].replace('{panels}', names);
+    note.textContent = state === 'off' ? '' : w[state][spec.panels.length > 1 ? 1 : 0].replace('{panels}', listOf(spec.panels, w.and));
     // another exercise's cover is left alone: this one shows the panels only if it hid them
     if (state === 'on' || concealed) host.conceal(state === 'on' ? spec.panels : null, w.cover);
     concealed = state === 'on';
