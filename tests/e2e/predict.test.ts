@@ -72,7 +72,7 @@ describe('predict, then reveal', () => {
     await close();
   });
 
-  it('camera, French: a right answer (decimal commas) shows the hidden panels; the cover’s words are French', async () => {
+  it('camera, French: a right answer (decimal commas) shows the hidden panels; the cover’s words are French, the notes follow a switch to English', async () => {
     const { page, problems, close } = await open('/lessons/camera/?lang=fr&seed=predict2', { width: 1280, height: 720 });
     const form = await predictOn(page, 'camera-by-hand');
     expect(await page.locator('[data-panel="C"] .panel__cover').textContent()).toBe('Masqué jusqu’à votre réponse (mode prédiction).');
@@ -88,6 +88,11 @@ describe('predict, then reveal', () => {
     expect(await liveTable(page, 'MuRuRzT').count()).toBe(1);
     expect(await form.locator('.entry__predict-note').textContent()).toBe('Juste\u202f! C et MuRuRzT sont de nouveau affichés\u202f: comparez.');
     expect(await form.locator('.entry__predict-reveal').isVisible()).toBe(false);
+    // the words follow a language switch
+    await page.locator('#lang-switch').click();
+    await page.waitForFunction(() => document.documentElement.lang === 'en');
+    await page.waitForFunction(() => document.querySelector('form[data-exercise] .entry__predict-note')?.textContent === 'Right! C and MuRuRzT are shown again: compare.');
+    expect(await form.locator('.entry__predict-start').textContent()).toBe('Predict again');
     expect(problems).toEqual([]);
     await close();
   });
