@@ -55,3 +55,4 @@ export function freshSeed(random: () => number = Math.random): string {
   const alphabet = 'abcdefghijkmnpqrstuvwxyz23456789';
   return Array.from({ length: 8 }, () => alphabet[Math.floor(random() * alphabet.length) % alphabet.length]).join('');
 }
+
