@@ -3,7 +3,7 @@
 // givens a lesson page opened with that seed shows (data-given and its givens' line) and the right
 // answer written as the page writes numbers; the lessons' entries modules are loaded only then.
 import { afterAll, describe, expect, it } from 'vitest';
-import { axeViolations, closeBrowser, open } from './support';
+import { axeViolations, closeBrowser, open, entryForm } from './support';
 
 afterAll(closeBrowser);
 
@@ -40,8 +40,7 @@ describe('the answer key of a seed', () => {
     await page.screenshot({ path: 'test-output/screenshots/answer-key-fr-1280.png' });
     // the lesson the link opens: the same givens
     await tool.locator('[data-key-lesson="camera"] h4 a').click();
-    const form = page.locator('form[data-exercise="camera-by-hand"][data-given]');
-    await form.waitFor({ state: 'attached' });
+    const form = await entryForm(page, 'camera-by-hand');
     expect(JSON.parse((await form.getAttribute('data-given'))!)).toEqual(keyGiven);
     await page.waitForFunction(() => (document.querySelector('form[data-exercise="camera-by-hand"] .exercise__given')?.textContent ?? '') !== '');
     expect(await form.locator('.exercise__given').textContent()).toBe(keyLine);

@@ -4,7 +4,7 @@
 // named (data-mistake).
 import { afterAll, describe, expect, it } from 'vitest';
 import type { Locator } from 'playwright';
-import { closeBrowser, open } from './support';
+import { closeBrowser, open, entryForm } from './support';
 import { linearProfile, taperJacobian } from '../../src/math/barr';
 import { cofactor3, transformVec3, transpose3 } from '../../src/math/mat3';
 import { mul } from '../../src/math/quaternion';
@@ -24,7 +24,7 @@ const fr = (x: number) => x.toFixed(4).replace('.', ',');
 describe('more entry exercises', () => {
   it('barr, French: N = [J̃] n at the page’s point typed with decimal commas is right; det(J)·J⁻¹ n (the transpose) is named', async () => {
     const { page, problems, close } = await open('/lessons/barr/?lang=fr&seed=td3');
-    const form = page.locator('form[data-exercise="n-by-hand"][data-given]');
+    const form = await entryForm(page, 'n-by-hand');
     await form.scrollIntoViewIfNeeded();
     expect(await form.getAttribute('data-answer-kind')).toBe('vector');
     expect(await form.getAttribute('data-quantity')).toBe('N');
@@ -46,7 +46,7 @@ describe('more entry exercises', () => {
 
   it('quaternion-algebra, English: pq is right, qp is named the other order', async () => {
     const { page, problems, close } = await open('/lessons/quaternion-algebra/?lang=en&seed=class-b');
-    const form = page.locator('form[data-exercise="pq-by-hand"][data-given]');
+    const form = await entryForm(page, 'pq-by-hand');
     await form.scrollIntoViewIfNeeded();
     expect(await form.getAttribute('data-answer-kind')).toBe('quaternion');
     expect(await form.getAttribute('data-quantity')).toBe('pq');

@@ -3,7 +3,7 @@
 // data-mistake. The expected answers are computed here from src/math for the page's own givens.
 import { afterAll, describe, expect, it } from 'vitest';
 import type { Locator } from 'playwright';
-import { closeBrowser, open } from './support';
+import { closeBrowser, open, entryForm } from './support';
 import { cameraMatrix } from '../../src/math/camera';
 import { fromAxisAngle } from '../../src/math/quaternion';
 import { perspective } from '../../src/math/projection';
@@ -27,8 +27,7 @@ const fr = (x: number) => x.toFixed(4).replace('.', ',');
 describe('entry exercises', () => {
   it('camera, French, seed=td3: C typed with decimal commas and an expression is right; its transpose is named; an unreadable box gives no verdict; the words follow the language', async () => {
     const { page, problems, close } = await open('/lessons/camera/?lang=fr&seed=td3');
-    const form = page.locator('form[data-exercise="camera-by-hand"]');
-    await form.scrollIntoViewIfNeeded();
+    const form = await entryForm(page, 'camera-by-hand');
     expect(await form.getAttribute('data-answer-kind')).toBe('matrix');
     expect(await form.getAttribute('data-quantity')).toBe('C');
     const g = JSON.parse((await form.getAttribute('data-given'))!) as { rho: number; theta: number; phi: number };
@@ -66,12 +65,11 @@ describe('entry exercises', () => {
     expect(new URL(page.url()).searchParams.get('seed')).toBe('td3');
     // the same seed gives the same givens on a reload; the learner’s own seed is kept without one
     const again = await open('/lessons/camera/?lang=fr&seed=td3');
-    expect(JSON.parse((await again.page.locator('form[data-exercise="camera-by-hand"]').getAttribute('data-given'))!)).toEqual(g);
+    expect(JSON.parse((await (await entryForm(again.page, 'camera-by-hand')).getAttribute('data-given'))!)).toEqual(g);
     await again.close();
     // without seed=: the learner's own seed, drawn once and kept (the same givens after a reload)
     const own = async () => {
-      const f = page.locator('form[data-exercise="camera-by-hand"][data-given]');
-      await f.waitFor({ state: 'attached' });
+      const f = await entryForm(page, 'camera-by-hand');
       return f.getAttribute('data-given');
     };
     await page.goto(new URL('?lang=fr', page.url()).href);
@@ -85,7 +83,7 @@ describe('entry exercises', () => {
 
   it('quaternion-rotation, English: −q is right too, θ for θ/2 is named half-angle', async () => {
     const { page, problems, close } = await open('/lessons/quaternion-rotation/?lang=en&seed=class-b');
-    const form = page.locator('form[data-exercise="q-by-hand"]');
+    const form = await entryForm(page, 'q-by-hand');
     await form.scrollIntoViewIfNeeded();
     expect(await form.getAttribute('data-answer-kind')).toBe('quaternion');
     expect(await form.getAttribute('data-quantity')).toBe('q');
@@ -106,7 +104,7 @@ describe('entry exercises', () => {
 
   it('projection on a phone: M_P up to a factor (d·M_P) is right, and the 4×4 boxes fit the screen', async () => {
     const { page, problems, close } = await open('/lessons/projection/?lang=fr&seed=td3', { width: 390, height: 844 });
-    const form = page.locator('form[data-exercise="mp-by-hand"]');
+    const form = await entryForm(page, 'mp-by-hand');
     await form.scrollIntoViewIfNeeded();
     expect(await form.getAttribute('data-quantity')).toBe('MP');
     const { d } = JSON.parse((await form.getAttribute('data-given'))!) as { d: number };
@@ -125,7 +123,7 @@ describe('entry exercises', () => {
 
   it('frames, French: P read in a turned frame, typed with decimal commas, is right', async () => {
     const { page, problems, close } = await open('/lessons/frames/?lang=fr&seed=td3');
-    const form = page.locator('form[data-exercise="frame-point-by-hand"]');
+    const form = await entryForm(page, 'frame-point-by-hand');
     await form.scrollIntoViewIfNeeded();
     expect(await form.getAttribute('data-answer-kind')).toBe('vector');
     expect(await form.getAttribute('data-quantity')).toBe('pObject');

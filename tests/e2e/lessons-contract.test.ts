@@ -17,7 +17,7 @@ import { gzipSync } from 'node:zlib';
 import { resolve } from 'node:path';
 import { afterAll, describe, expect, it } from 'vitest';
 import type { Page } from 'playwright';
-import { axeViolations, closeBrowser, open, reviewSizes, screenshot } from './support';
+import { axeViolations, closeBrowser, open, reviewSizes, screenshot, entryForm } from './support';
 import { pixelStats } from './pixels';
 import { drawn, fitted, mainCanvas, sceneReady, updated } from './lesson-contract';
 
@@ -134,8 +134,7 @@ for (const slug of slugs) {
       expect(await page.locator('.panels').textContent()).not.toMatch(/NaN|undefined|Infinity/);
       // each entry exercise as issue 21's contract says: its kind, quantity, givens and fields, once its module is here
       for (const { id } of lesson.exercises.filter((e) => e.kind === 'entry')) {
-        const form = page.locator(`form[data-exercise="${id}"]`);
-        await expect.poll(() => form.getAttribute('data-given'), { message: `${id}: data-given` }).not.toBeNull();
+        const form = await entryForm(page, id);
         const [kind, quantity, given, names] = await form.evaluate((f: HTMLFormElement) => [
           f.dataset.answerKind, f.dataset.quantity, f.dataset.given, [...f.querySelectorAll('input')].map((i) => i.name),
         ] as const);

@@ -4,7 +4,7 @@
 // right answer shows them too; "Leave" puts the controls back. One page load per case.
 import { afterAll, describe, expect, it } from 'vitest';
 import type { Locator, Page } from 'playwright';
-import { axeViolations, closeBrowser, open } from './support';
+import { axeViolations, closeBrowser, open, entryForm } from './support';
 import { cameraMatrix } from '../../src/math/camera';
 
 afterAll(closeBrowser);
@@ -19,7 +19,7 @@ async function check(form: Locator) {
 /** The panel's live table as assistive technology finds it (role-based: hidden elements are left out). */
 const liveTable = (page: Page, name: string) => page.getByRole('table', { name, exact: true });
 async function predictOn(page: Page, exercise: string) {
-  const form = page.locator(`form[data-exercise="${exercise}"]`);
+  const form = await entryForm(page, exercise);
   const start = form.locator('.entry__predict-start');
   await start.waitFor();
   await start.scrollIntoViewIfNeeded();

@@ -4,7 +4,7 @@ import { readFileSync, mkdirSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { resolve } from 'node:path';
 import { inject } from 'vitest';
-import { chromium, type Browser, type BrowserContext, type Page } from 'playwright';
+import { chromium, type Browser, type BrowserContext, type Locator, type Page } from 'playwright';
 
 const require = createRequire(import.meta.url);
 const axeSource = readFileSync(require.resolve('axe-core/axe.min.js'), 'utf8');
@@ -163,3 +163,16 @@ export const reviewSizes = [
   { name: 'phone', width: 390, height: 844 },
   { name: 'projector', width: 1920, height: 1080 },
 ] as const;
+
+/**
+ * An entry exercise's form once it is built: its code and the lesson's entries load when an
+ * entry exercise comes near the screen (src/kit/dom/exercises.ts), so the page is scrolled to it
+ * first, as a learner does, and the form waited for (it has its givens then).
+ */
+export async function entryForm(page: Page, id: string): Promise<Locator> {
+  const selector = `form[data-exercise="${id}"]`;
+  await page.locator(selector).waitFor({ state: 'attached' });
+  await page.evaluate((s) => document.querySelector(s)!.scrollIntoView({ block: 'center' }), selector);
+  await page.locator(`${selector}[data-given]`).waitFor({ state: 'attached' });
+  return page.locator(selector);
+}

@@ -39,7 +39,21 @@ export function buildExercises<P, M>(exercises: readonly ExerciseSpec<P, M>[], i
   // entry exercises' code (their fields, the seed's PRNG) and the lesson's entries are loaded only on a page that has one
   const hasEntry = exercises.some((e) => e.kind === 'entry');
   if (hasEntry && !hooks.loadEntries) throw new Error('a lesson that lists an entry exercise needs its entries module (LessonSpec.entries)');
-  const entryModule = hasEntry ? Promise.all([import('./entry-exercise'), hooks.loadEntries!()]) : null;
+  // ...and only once an entry exercise comes near the screen: not part of the page's load (its
+  // JavaScript budget), and a projected lesson (its exercises hidden) never loads them
+  let entryCode: Promise<[typeof import('./entry-exercise'), LessonEntries]> | null = null;
+  const builds: ((code: [typeof import('./entry-exercise'), LessonEntries]) => void)[] = [];
+  const loadEntryCode = () => {
+    entryCode ??= Promise.all([import('./entry-exercise'), hooks.loadEntries!()]);
+    void entryCode.then((code) => builds.splice(0).forEach((build) => build(code)));
+  };
+  const near = hasEntry && typeof IntersectionObserver === 'function'
+    ? new IntersectionObserver((seen) => {
+        if (!seen.some((e) => e.isIntersecting)) return;
+        near!.disconnect();
+        loadEntryCode();
+      }, { rootMargin: '600px' })
+    : null;
   // the query as the page opened: the URL writer may rewrite it before that module is here
   const openedWith = location.search;
   const views = exercises.map((ex) => {
@@ -49,12 +63,13 @@ export function buildExercises<P, M>(exercises: readonly ExerciseSpec<P, M>[], i
       const setText = () => {
         if (view && strings) view.setText(text[`exercise-${ex.id}`]!, strings, lang);
       };
-      void entryModule!.then(([m, { entries }]) => {
+      builds.push(([m, { entries }]) => {
         const full = entries.find((e) => e.id === ex.id);
         if (!full) throw new Error(`the lesson's entries module has no entry exercise "${ex.id}"`);
         view = m.buildEntryExercise(full, m.entrySeed(openedWith), form, onOutcome, hooks.predict);
         setText();
       });
+      near?.observe(form);
       return { box: form as HTMLElement, refresh: () => false, setText };
     }
     const question = h('div', { class: 'exercise__question' });
@@ -108,6 +123,7 @@ export function buildExercises<P, M>(exercises: readonly ExerciseSpec<P, M>[], i
     };
     return { box, refresh, setText };
   });
+  if (hasEntry && !near) loadEntryCode();
   return {
     boxes: views.map((v) => v.box),
     refresh(params, model) {
