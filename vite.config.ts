@@ -14,6 +14,7 @@ import { renderGuide } from './src/guide/render.ts';
 import { guideHeads } from './src/guide/content.ts';
 import { langBootScript } from './src/kit/i18n.ts';
 import { precache, webApp } from './src/kit/build/offline.ts';
+import { scormPackages } from './src/kit/build/scorm.ts';
 
 const root = import.meta.dirname;
 // Every lesson folder (a lesson.ts and a main.ts), found on disk; LESSONS=camera,look-at keeps those.
@@ -152,6 +153,8 @@ export default defineConfig({
     // (src/kit/offline.ts: no script injected, the registration is relative to the site's root)
     webApp(),
     VitePWA({ registerType: 'prompt', injectRegister: false, manifest: false, workbox: precache }),
+    // SCORM 2004 packages for an LMS, written after the site: scorm/<slug>.zip and scorm/course.zip (src/kit/build/scorm.ts)
+    scormPackages(root),
   ],
   build: {
     target: 'es2022',

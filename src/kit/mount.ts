@@ -41,6 +41,7 @@ import { measured, pageQuery, pageStore, syncUrl } from './page/page-store';
 import { viewText, viewWords } from './view-words';
 import { setText } from './dom/html';
 import { offlineWhenIdle } from './offline-later';
+import { reportToLms } from './scorm-find';
 
 export interface MountOptions<M, P> {
   /** Where the page goes; default document.body. */
@@ -56,6 +57,7 @@ export interface MountOptions<M, P> {
 /** Build the lesson's page and run it; resolves once the first update is on screen. */
 export async function mountLesson<const S extends readonly ParamSpec[], M, V = M>(spec: LessonSpec<S, M, V>, options: MountOptions<M, ParamValues<S>> = {}): Promise<LessonStore<ParamValues<S>, M>> {
   type P = ParamValues<S>;
+  reportToLms(); // inside an LMS (SCORM 2004), the outcomes are reported to it; outside, nothing happens
   const root = options.root ?? document.body;
   const opened = readUrl(spec.params, location.search, spec.steps.length);
   // only the language shown is loaded; the other one when the learner switches
