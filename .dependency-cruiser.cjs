@@ -59,10 +59,10 @@ module.exports = {
     {
       name: 'kit-build-imports-math-and-build-tools',
       severity: 'error',
-      comment: 'src/kit/build runs at build time in Node: it may use katex, markdown-it, typescript, vite and Node, never three or the runtime.',
+      comment: 'src/kit/build runs at build time in Node: it may use katex, markdown-it, typescript, vite, fflate (the SCORM packages) and Node, never three or the runtime.',
       from: { path: '^src/kit/build/' },
       to: {
-        pathNot: ['^src/(kit|math)/', pkg('katex', 'markdown-it[^/]*', 'typescript', 'vite')],
+        pathNot: ['^src/(kit|math)/', pkg('katex', 'markdown-it[^/]*', 'typescript', 'vite', 'fflate')],
         dependencyTypesNot: ['core'],
       },
     },

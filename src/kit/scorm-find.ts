@@ -6,16 +6,7 @@
  * reporting (scorm.ts) is loaded then, and the outcomes told meanwhile are handed to it.
  */
 import { OUTCOME_EVENT, type OutcomeDetail } from './exercises';
-
-/** The part of the SCORM 2004 API a lesson calls (RTE 3.1: every call takes and returns strings). */
-export interface ScormApi {
-  Initialize(empty: ''): string;
-  Terminate(empty: ''): string;
-  GetValue(element: string): string;
-  SetValue(element: string, value: string): string;
-  Commit(empty: ''): string;
-  GetLastError(): string;
-}
+import type { ScormApi } from './scorm';
 
 /** How many windows up the finder looks, as the standard's sample does. */
 export const FIND_LEVELS = 500;

@@ -18,7 +18,16 @@
  */
 import { OUTCOME_EVENT, type OutcomeDetail } from './exercises';
 import { evaluateExpression } from './answers/expression';
-import type { ScormApi } from './scorm-find';
+
+/** The part of the SCORM 2004 API a lesson calls (RTE 3.1: every call takes and returns strings). */
+export interface ScormApi {
+  Initialize(empty: ''): string;
+  Terminate(empty: ''): string;
+  GetValue(element: string): string;
+  SetValue(element: string, value: string): string;
+  Commit(empty: ''): string;
+  GetLastError(): string;
+}
 
 /** What `cmi.suspend_data` holds: the exercises done and tried, by id. */
 interface Kept {

@@ -6,11 +6,11 @@
 // formats, the score, the completion and the success, a Commit after each; leaving the lesson (the
 // frame navigated away: pagehide) terminates the session. No request of the package fails and
 // nothing is logged. The same lesson opened outside an LMS loads no SCORM code and logs nothing.
-import { mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { mkdirSync, mkdtempSync, readFileSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { tmpdir } from 'node:os';
 import { dirname, join, resolve } from 'node:path';
-import { unzipSync } from 'fflate';
+import { strFromU8, unzipSync } from 'fflate';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Page } from 'playwright';
 import { startStaticServer } from '../../scripts/static-server.mjs';
@@ -146,6 +146,47 @@ describe('SCORM 2004', () => {
     expect(scripts.filter((s) => /\/scorm-[\w-]+\.js$/.test(s))).toEqual([]);
     expect(failed).toEqual([]);
     expect(problems).toEqual([]);
+    await close();
+  });
+
+  it('every package of the build: its manifest read by the browser’s XML parser lists exactly the files of its zip, one SCO a lesson launched from its page; the course holds every lesson', async () => {
+    const { page, close } = await watchedPage();
+    const zips = readdirSync(join(dist, 'scorm')).filter((f) => f.endsWith('.zip')).sort();
+    const lessons = readdirSync(join(dist, 'lessons')).filter((f) => !f.includes('.')).sort();
+    expect(zips).toEqual([...lessons, 'course'].map((s) => `${s}.zip`).sort());
+    for (const name of zips) {
+      const zip = unzipSync(readFileSync(join(dist, 'scorm', name)));
+      const read = await page.evaluate((xml) => {
+        const doc = new DOMParser().parseFromString(xml, 'application/xml');
+        if (doc.querySelector('parsererror')) return null;
+        const CP = 'http://www.imsglobal.org/xsd/imscp_v1p1', ADLCP = 'http://www.adlnet.org/xsd/adlcp_v1p3';
+        const els = (n: string, root: Element | Document = doc) => [...root.getElementsByTagNameNS(CP, n)];
+        return {
+          root: [doc.documentElement.namespaceURI, doc.documentElement.localName],
+          schema: els('schema').map((e) => e.textContent), version: els('schemaversion').map((e) => e.textContent),
+          organizations: els('organization').length,
+          ids: [...doc.querySelectorAll('[identifier]')].map((e) => e.getAttribute('identifier')),
+          items: els('item').map((i) => ({ ref: i.getAttribute('identifierref'), parameters: i.getAttribute('parameters') })),
+          resources: els('resource').map((r) => ({ id: r.getAttribute('identifier'), href: r.getAttribute('href'), scormType: r.getAttributeNS(ADLCP, 'scormType'), files: els('file', r).map((f) => f.getAttribute('href')!) })),
+        };
+      }, strFromU8(zip['imsmanifest.xml']!));
+      expect(read, name).not.toBeNull();
+      const m = read!;
+      expect(m.root).toEqual(['http://www.imsglobal.org/xsd/imscp_v1p1', 'manifest']);
+      expect([m.schema, m.version, m.organizations]).toEqual([['ADL SCORM'], ['2004 4th Edition'], 1]);
+      expect(new Set(m.ids).size, `${name}: identifiers unique`).toBe(m.ids.length);
+      const slugs = name === 'course.zip' ? lessons : [name.replace(/\.zip$/, '')];
+      expect(m.resources.map((r) => r.href).sort()).toEqual(slugs.map((s) => `lessons/${s}/index.html`).sort());
+      expect(m.items.map((i) => i.ref).sort()).toEqual(m.resources.map((r) => r.id).sort());
+      for (const r of m.resources) {
+        expect(r.scormType).toBe('sco');
+        expect(r.files[0]).toBe(r.href);
+        // a lesson's page is the only page of its files
+        expect(r.files.filter((f) => f.endsWith('.html'))).toEqual([r.href]);
+      }
+      expect([...new Set(m.resources.flatMap((r) => r.files))].sort(), name).toEqual(Object.keys(zip).filter((f) => f !== 'imsmanifest.xml').sort());
+      expect(m.items.every((i) => i.parameters === '?embed=1')).toBe(true);
+    }
     await close();
   });
 });
