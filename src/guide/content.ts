@@ -44,7 +44,7 @@ export const words: Record<Lang, Words> = {
 };
 
 /** The guide's sections, in order: each is a slot of the text files, opening on its own `## heading` (but the introduction). */
-export const SECTIONS = ['project', 'share', 'embed', 'print', 'offline', 'deploy', 'accessibility'] as const;
+export const SECTIONS = ['project', 'share', 'embed', 'scorm', 'print', 'offline', 'deploy', 'accessibility'] as const;
 
 /** The page's <title> and description in each language. */
 export const guideHeads: Record<Lang, PageHead> = {
