@@ -6,6 +6,7 @@ import { afterEach, beforeEach, describe, expect, it } from 'vitest';
 import { interactionOf, readKept, scormDecimal, scormDuration, scormTime, startScorm, type ScormApi } from '../../../src/kit/scorm';
 import { findScormApi, FIND_LEVELS } from '../../../src/kit/scorm-find';
 import { OUTCOME_EVENT, type OutcomeDetail } from '../../../src/kit/exercises';
+import Scorm2004API from 'scorm-again/scorm2004';
 
 /** An LMS's API: its data model as a map, every call in `calls`. */
 function fakeLms(kept: Record<string, string> = {}) {
@@ -112,6 +113,39 @@ describe('the report to the LMS', () => {
     expect(scormTime(new Date('2026-12-24T08:09:10.123Z'))).toBe('2026-12-24T08:09:10.12Z');
     expect(scormDuration(3_723_456)).toBe('PT1H2M3.45S');
     expect(scormDuration(-5)).toBe('PT0H0M0.00S');
+  });
+});
+
+describe('against scorm-again 3.4.3’s runtime', () => {
+  it('every value the report sets is accepted (each answer kind’s interaction, the score, the statuses, the times)', () => {
+    const runtime = new Scorm2004API({ logLevel: 5 });
+    const refused: string[] = [];
+    const api: ScormApi = {
+      Initialize: (e) => runtime.Initialize(e),
+      Terminate: (e) => runtime.Terminate(e),
+      Commit: (e) => runtime.Commit(e),
+      GetValue: (e) => runtime.GetValue(e),
+      SetValue: (e, v) => {
+        const r = runtime.SetValue(e, v);
+        if (r !== 'true') refused.push(`${e}=${v}: ${runtime.GetLastError()}`);
+        return r;
+      },
+      GetLastError: () => runtime.GetLastError(),
+    };
+    startScorm(api, [], clock);
+    const m = Array.from({ length: 16 }, (_, k) => (k % 5 === 0 ? '1' : '0')).join(';');
+    for (const o of [
+      outcome('c', false), outcome('c', true), outcome('s', true),
+      outcome('e', false, { answerKind: 'number', response: 'sqrt(3)/2' }), outcome('e', false, { answerKind: 'number', response: '1e-9' }),
+      outcome('e', false, { answerKind: 'vector', response: '1;-0,5;pi/6' }), outcome('e', false, { answerKind: 'quaternion', response: 'cos(15°);0;0;sin(15°)' }),
+      outcome('e', true, { answerKind: 'matrix', response: m }),
+    ])
+      tell(o);
+    dispatchEvent(new Event('pagehide'));
+    expect(refused).toEqual([]);
+    expect(runtime.cmi.interactions.childArray.map((i: { type: string }) => i.type)).toEqual(['choice', 'choice', 'other', 'numeric', 'numeric', 'fill-in', 'fill-in', 'other']);
+    expect([runtime.cmi.completion_status, runtime.cmi.success_status, runtime.cmi.score.scaled]).toEqual(['completed', 'passed', '1']);
+    expect(runtime.isTerminated()).toBe(true); // (cmi.exit is write-only: its value was accepted, above)
   });
 });
 
