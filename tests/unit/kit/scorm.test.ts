@@ -143,7 +143,7 @@ describe('against scorm-again 3.4.3’s runtime', () => {
       tell(o);
     dispatchEvent(new Event('pagehide'));
     expect(refused).toEqual([]);
-    expect(runtime.cmi.interactions.childArray.map((i: { type: string }) => i.type)).toEqual(['choice', 'choice', 'other', 'numeric', 'numeric', 'fill-in', 'fill-in', 'other']);
+    expect((runtime.cmi.interactions.childArray as unknown as { type: string }[]).map((i) => i.type)).toEqual(['choice', 'choice', 'other', 'numeric', 'numeric', 'fill-in', 'fill-in', 'other']);
     expect([runtime.cmi.completion_status, runtime.cmi.success_status, runtime.cmi.score.scaled]).toEqual(['completed', 'passed', '1']);
     expect(runtime.isTerminated()).toBe(true); // (cmi.exit is write-only: its value was accepted, above)
   });
