@@ -6,7 +6,10 @@ import { afterEach, beforeEach, describe, expect, it } from 'vitest';
 import { interactionOf, readKept, scormDecimal, scormDuration, scormTime, startScorm, type ScormApi } from '../../../src/kit/scorm';
 import { findScormApi, FIND_LEVELS } from '../../../src/kit/scorm-find';
 import { OUTCOME_EVENT, type OutcomeDetail } from '../../../src/kit/exercises';
-import Scorm2004API from 'scorm-again/scorm2004';
+import * as scorm2004 from 'scorm-again/scorm2004';
+
+// scorm-again 3.4.3's ESM build exports { Scorm2004API }; its types declare it as the default export
+const { Scorm2004API } = scorm2004 as unknown as { Scorm2004API: typeof scorm2004.default };
 
 /** An LMS's API: its data model as a map, every call in `calls`. */
 function fakeLms(kept: Record<string, string> = {}) {
