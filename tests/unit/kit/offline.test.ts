@@ -162,12 +162,12 @@ describe('registering the service worker', () => {
     vi.unstubAllGlobals();
   });
 
-  async function scheduled(prod: boolean): Promise<number> {
+  async function scheduled(prod: boolean, packaged = false): Promise<number> {
     vi.resetModules();
     vi.stubEnv('PROD', prod);
     const idle = vi.fn();
     vi.stubGlobal('navigator', { serviceWorker: {} });
-    vi.stubGlobal('document', { readyState: 'complete' });
+    vi.stubGlobal('document', { readyState: 'complete', documentElement: { dataset: packaged ? { package: 'scorm' } : {} } });
     vi.stubGlobal('requestIdleCallback', idle);
     const { offlineWhenIdle } = await import('../../../src/kit/offline-later');
     offlineWhenIdle();
@@ -177,5 +177,9 @@ describe('registering the service worker', () => {
   it('is scheduled for when the page is idle in a build, never in dev', async () => {
     expect(await scheduled(false)).toBe(0);
     expect(await scheduled(true)).toBe(1);
+  });
+
+  it('is not, in a page of a SCORM package (data-package="scorm": the site’s service worker is not in the package)', async () => {
+    expect(await scheduled(true, true)).toBe(0);
   });
 });
