@@ -93,6 +93,8 @@ describe('SCORM 2004', () => {
     // an entry: C for its givens, typed right
     const form = frame.locator('form[data-exercise="camera-by-hand"]');
     await form.scrollIntoViewIfNeeded();
+    // built once it comes near the screen (src/kit/dom/exercises.ts)
+    await frame.locator('form[data-exercise="camera-by-hand"][data-given]').waitFor({ state: 'attached' });
     const g = JSON.parse((await form.getAttribute('data-given'))!) as { rho: number; theta: number; phi: number };
     const C = cameraMatrix(g.rho, (g.theta * Math.PI) / 180, (g.phi * Math.PI) / 180);
     for (let r = 0; r < 4; r++) for (let c = 0; c < 4; c++) await form.locator(`input[name="e${r + 1}${c + 1}"]`).fill(C[c * 4 + r]!.toFixed(4));
@@ -117,8 +119,10 @@ describe('SCORM 2004', () => {
     expect(interactions.map((i) => i.learner_response).slice(0, 2)).toEqual(['T', 'Mu']);
     expect(interactions[2]!.learner_response.split(';')).toHaveLength(16);
     for (const i of interactions) expect(i.timestamp).toMatch(/^\d{4}-\d\d-\d\dT\d\d:\d\d:\d\d\.\d\dZ$/);
-    // 4 exercises (2 states, the choice, the entry): 2 done
-    expect([score.raw, score.min, score.max, score.scaled].map(Number)).toEqual([2, 0, 4, 0.5]);
+    // 2 done of the lesson's exercises (its declaration's list, whatever it holds)
+    const total = (await import('../../lessons/camera/lesson')).default.exercises.length;
+    expect(total).toBeGreaterThan(2);
+    expect([score.raw, score.min, score.max, score.scaled].map(Number)).toEqual([2, 0, total, 2 / total]);
     expect(got.cmi.completion_status).toBe('incomplete');
     expect(got.cmi.success_status).toBe('unknown'); // the two state exercises not tried yet
     expect(got.cmi.exit).toBe('suspend');

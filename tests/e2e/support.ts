@@ -171,8 +171,12 @@ export const reviewSizes = [
  */
 export async function entryForm(page: Page, id: string): Promise<Locator> {
   const selector = `form[data-exercise="${id}"]`;
-  await page.locator(selector).waitFor({ state: 'attached' });
-  await page.evaluate((s) => document.querySelector(s)!.scrollIntoView({ block: 'center' }), selector);
-  await page.locator(`${selector}[data-given]`).waitFor({ state: 'attached' });
+  // scrolled to again at each poll: the page may still be laying out what comes above it
+  await page.waitForFunction((s) => {
+    const form = document.querySelector(s);
+    if (form?.hasAttribute('data-given')) return true;
+    form?.scrollIntoView({ block: 'center' });
+    return false;
+  }, selector, { polling: 250 });
   return page.locator(selector);
 }

@@ -18,6 +18,11 @@ const entries: { slug: string; e: EntryExerciseSpec }[] = Object.entries(lessons
 const french = (x: number) => x.toFixed(4).replace('.', ',').replace('-', '−');
 
 describe('entry exercises', () => {
+  it('every lesson has at least two entry exercises, 24 or more in all (issue 21)', () => {
+    for (const m of Object.values(lessons)) expect(entries.filter(({ slug }) => slug === m.default.slug).length, m.default.slug).toBeGreaterThanOrEqual(2);
+    expect(entries.length).toBeGreaterThanOrEqual(24);
+  });
+
   it('a lesson lists exactly the entry exercises of its entries module, which it loads', async () => {
     for (const [path, m] of Object.entries(lessons)) {
       const listed = m.default.exercises.filter((e) => e.kind === 'entry').map((e) => e.id);
