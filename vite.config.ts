@@ -169,7 +169,8 @@ export default defineConfig({
       output: { manualChunks: (id) => (VIEW_CHUNK.test(id) ? 'three' : undefined) },
     },
     modulePreload: {
-      resolveDependencies: (_url, deps, { hostId }) => (hostId.includes(`/${WORKER_CHUNK}-`) ? [] : deps),
+      // (a scene's target drawing, lessons/<slug>/target-scene.ts, is imported by the scene, in the worker too)
+      resolveDependencies: (url, deps, { hostId }) => (hostId.includes(`/${WORKER_CHUNK}-`) || /(^|\/)target-scene-[^/]*\.js$/.test(url) ? [] : deps),
     },
   },
   preview: { port: 4173, strictPort: false },

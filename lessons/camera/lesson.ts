@@ -57,6 +57,7 @@ export default defineLesson({
       check: (p, m) => p.phi === 0 && Math.abs(m.C[4]! - 1) < 1e-3,
     },
     { id: 'camera-by-hand', kind: 'entry' },
+    { id: 'match-view', kind: 'target' },
   ],
   live: (m, _p, lang) => ({
     position: formatVector(m.position, 2, lang),
@@ -67,6 +68,7 @@ export default defineLesson({
     planeGap: formatExponent(m.planeGap, lang),
   }),
   entries: () => import('./entries'),
+  targets: () => import('./targets'),
   scene: () => import('./scene'),
   text: { fr: () => import('./text.fr.md'), en: () => import('./text.en.md') },
   viewLabel: {

@@ -11,6 +11,7 @@ import { setCameraFromViewMatrix } from '../../src/three/convert';
 import { insetRect } from '../../src/three/viewport';
 import type { Vec3 } from '../../src/math/types';
 import type { CameraModel, Frame } from './model';
+import type { TargetView } from './target-scene';
 
 const FOV_Y = 50; // degrees, the inset camera's vertical field of view
 const ASPECT = 4 / 3; // the inset keeps this shape, so the frustum drawn outside is exactly what it shows
@@ -71,6 +72,11 @@ export const createScene = defineScene<CameraModel>((ctx) => {
   const setCaption = (lang: 'fr' | 'en') => ctx.caption('inset', { text: lang === 'fr' ? 'Vu par la caméra' : 'Through the camera' });
   setCaption(ctx.lang);
 
+  // the target task's ghost camera and its view (target-scene.ts), loaded when first shown
+  let targetView: Promise<TargetView> | null = null;
+  let targetRho = 0;
+  let lessonRho = FRAMED_RHO;
+
   let shown: Frame | null = null;
   let stopAnimation: (() => void) | null = null;
   let lastStep = -1;
@@ -78,8 +84,8 @@ export const createScene = defineScene<CameraModel>((ctx) => {
   return {
     update(model, step, { animate }) {
       const [U, V, N] = [0, 1, 2].map((i) => [model.C[i]!, model.C[4 + i]!, model.C[8 + i]!] as Vec3) as [Vec3, Vec3, Vec3];
-      const rho = Math.hypot(...model.position);
-      frameFor(rho);
+      const rho = (lessonRho = Math.hypot(...model.position));
+      frameFor(Math.max(rho, targetRho));
       frustum.setFromCamera(model.position, U, V, N, (FOV_Y * Math.PI) / 180, ASPECT, 0.4, Math.min(3, Math.max(rho * 0.45, 0.6)));
       sight.update(model.position, [0, 0, 0]);
       setCameraFromViewMatrix(lensCamera, model.C);
@@ -104,10 +110,20 @@ export const createScene = defineScene<CameraModel>((ctx) => {
       }
       lastStep = step;
     },
-    setLang: setCaption,
+    target(target) {
+      if (!target && !targetView) return;
+      targetRho = target?.rho ?? 0;
+      frameFor(Math.max(lessonRho, targetRho));
+      void (targetView ??= import('./target-scene').then((m) => m.createTargetView(ctx, inset, FOV_Y, ASPECT))).then((v) => v.set(target));
+    },
+    setLang(lang) {
+      setCaption(lang);
+      void targetView?.then((v) => v.setLang(lang));
+    },
     dispose() {
       stopAnimation?.();
       ctx.caption('inset', null);
+      void targetView?.then((v) => v.dispose());
     },
   };
 });

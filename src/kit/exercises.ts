@@ -3,7 +3,9 @@
  * draws them. A 'state' exercise is met by the current parameters and model; a 'choice'
  * exercise by the option the learner picked; an 'entry' exercise by the answer the learner types
  * (a number, vector, quaternion or matrix, checked and diagnosed by src/kit/answers/, drawn by
- * dom/entry-exercise.ts), from givens drawn for the page's seed.
+ * dom/entry-exercise.ts), from givens drawn for the page's seed; a 'target' task by reaching, with
+ * the lesson's own controls, a target drawn for the page's seed and shown in the 3D view
+ * (dom/target-task.ts, loaded when the learner shows the target).
  */
 import type { AnswerSpec } from './answers/check';
 import type { Mistake } from './answers/mistakes';
@@ -40,6 +42,35 @@ export interface EntryRef {
   readonly kind: 'entry';
 }
 
+/**
+ * A target task (issue 21): reach a target with the lesson's own controls, within a tolerance the
+ * task's text states; the target, drawn for the page's seed, is shown in the 3D view once the
+ * learner asks for it (the task's button) and the task is met only while it is shown. It lives in
+ * the lesson's targets module (`LessonSpec.targets`), loaded at that moment: the list keeps a
+ * `TargetRef`. Slots: `exercise-<id>` (what to reach and the tolerance), `exercise-<id>-done` (met).
+ */
+export interface TargetTaskSpec<P = unknown, M = unknown> {
+  readonly id: string;
+  readonly kind: 'target';
+  /** The target for a seed (named numbers; answers/seed.ts): never met by the defaults nor one click away (tests/unit/lessons/exercises-unsolved.test.ts). */
+  readonly target: (draw: Draw) => Givens;
+  /** Whether the state reaches the target within the task's tolerance; cheap: it runs on every update while the target is shown. */
+  readonly met: (target: Givens, params: P, model: M) => boolean;
+  /** The parameters the task is reached with: their values as the URL writes them are the outcome's response. */
+  readonly params: readonly string[];
+}
+
+/** A target task's place in its lesson's list (`LessonSpec.exercises`). */
+export interface TargetRef {
+  readonly id: string;
+  readonly kind: 'target';
+}
+
+/** A lesson's targets module: every target task its list refers to (`TargetRef`), by id. */
+export interface LessonTargets<P = unknown, M = unknown> {
+  readonly targets: readonly TargetTaskSpec<P, M>[];
+}
+
 /** A lesson's entries module: every entry exercise its list refers to (`EntryRef`), by id. */
 export interface LessonEntries {
   readonly entries: readonly EntryExerciseSpec[];
@@ -51,11 +82,15 @@ export interface LessonEntries {
  */
 export interface ExerciseOutcome {
   readonly exercise: string;
-  readonly kind: 'state' | 'choice' | 'entry';
+  readonly kind: 'state' | 'choice' | 'entry' | 'target';
   readonly right: boolean;
-  /** The answer as the learner gave it: the option (choice), the fields' texts joined by ';' in reading order (entry), 'met' (state). */
+  /**
+   * The answer as the learner gave it: the option (choice), the fields' texts joined by ';' in
+   * reading order (entry), 'met' (state), the task's parameters as the URL writes them (target,
+   * e.g. `rho=5&theta=120&phi=45`).
+   */
   readonly response: string;
-  /** An entry exercise's quantity, answer kind, seed and givens. */
+  /** An entry exercise's quantity, answer kind, seed and givens (a target task: its seed and its target). */
   readonly quantity?: string;
   readonly answerKind?: AnswerSpec['kind'];
   readonly seed?: string;
@@ -87,7 +122,8 @@ export type ExerciseSpec<P, M> =
       readonly options: readonly string[];
       readonly answer: string;
     }
-  | EntryRef;
+  | EntryRef
+  | TargetRef;
 
 /** How an exercise stands: met, wrong (a wrong option picked), and the feedback slot (null: none, or the kit's "waiting" line). */
 export interface ExerciseFeedback {
@@ -102,15 +138,15 @@ export function exerciseFeedback<P, M>(ex: ExerciseSpec<P, M>, params: P, model:
     const done = ex.check(params, model);
     return { done, wrong: false, slot: done ? `exercise-${ex.id}-done` : null };
   }
-  // an entry exercise's verdict is its form's (dom/entry-exercise.ts), not the state's
-  if (ex.kind === 'entry' || answered === null) return { done: false, wrong: false, slot: null };
+  // an entry exercise's verdict is its form's (dom/entry-exercise.ts), a target task's its own (dom/target-task.ts)
+  if (ex.kind === 'entry' || ex.kind === 'target' || answered === null) return { done: false, wrong: false, slot: null };
   const right = answered === ex.answer;
   return { done: right, wrong: !right, slot: `exercise-${ex.id}-${right ? 'right' : 'wrong'}` };
 }
 
 /** The slots an exercise reads: its question, its options, its feedback. */
 export function exerciseSlots<P, M>(ex: ExerciseSpec<P, M>): string[] {
-  if (ex.kind === 'state') return [`exercise-${ex.id}`, `exercise-${ex.id}-done`];
+  if (ex.kind === 'state' || ex.kind === 'target') return [`exercise-${ex.id}`, `exercise-${ex.id}-done`];
   if (ex.kind === 'entry') return [`exercise-${ex.id}`];
   return [`exercise-${ex.id}`, ...ex.options.map((o) => `exercise-${ex.id}-${o}`), `exercise-${ex.id}-right`, `exercise-${ex.id}-wrong`];
 }

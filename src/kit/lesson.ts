@@ -8,7 +8,7 @@ import type { Mat3, Mat4 } from '../math/types';
 import type { Lang } from './i18n';
 import type { Label, ParamSpec, ParamValues } from './params';
 import type { Derive, LessonStore } from './store';
-import { exerciseSlots, type ExerciseSpec, type LessonEntries } from './exercises';
+import { exerciseSlots, type ExerciseSpec, type LessonEntries, type LessonTargets } from './exercises';
 import { frenchTypography } from './typography';
 import type { DescribeView } from './view-words';
 
@@ -48,7 +48,7 @@ export interface StepSpec {
   readonly id: string;
 }
 
-export type { ExerciseSpec, EntryExerciseSpec, LessonEntries } from './exercises';
+export type { ExerciseSpec, EntryExerciseSpec, LessonEntries, LessonTargets, TargetTaskSpec } from './exercises';
 
 /** What the page says about the current model, in role="status": a text slot id. */
 export interface LessonStatus {
@@ -143,6 +143,11 @@ export interface LessonSpec<S extends readonly ParamSpec[], M, V = M> {
    * every one listed must be there (tests/unit/lessons/entry-exercises.test.ts).
    */
   readonly entries?: () => Promise<LessonEntries>;
+  /**
+   * The lesson's target tasks (targets.ts: each target's draw and check), loaded when the learner
+   * shows a target; required when `exercises` lists one (`{ id, kind: 'target' }`).
+   */
+  readonly targets?: () => Promise<LessonTargets<ParamValues<S>, M>>;
   /** Short live values for `{{name}}` placeholders in the text. */
   readonly live?: (model: M, params: ParamValues<S>, lang: Lang) => Readonly<Record<string, string>>;
   /**

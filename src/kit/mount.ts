@@ -77,6 +77,7 @@ export async function mountLesson<const S extends readonly ParamSpec[], M, V = M
   const views = buildViews(spec, {
     layout: L, store, slots, lastValid: valid, strings: uiWords(firstLang), text: texts.get(firstLang), notices: opened.notices,
     decimals: () => chrome.decimals, view: () => chrome.view, onStep: (step, current) => presenting.setStep(step, current),
+    onTarget: (target) => scene.target(target),
   });
   // presenting: the view large, the step and its panels beside it, the tools in a drawer
   const presenting = buildPresenting(L, () => views.panels.unwiden());

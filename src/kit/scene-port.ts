@@ -22,6 +22,8 @@ export type ToScene<M = unknown> =
   /** `rev`: the store's revision of this model; the runtime answers `onDrawn(rev)` once a frame shows it. */
   | { readonly type: 'update'; readonly model: M; readonly step: number; readonly animate: boolean; readonly rev: number }
   | { readonly type: 'lang'; readonly lang: Lang }
+  /** A target task's target to draw (its named numbers, as the lesson's targets module draws them), or none (null). */
+  | { readonly type: 'target'; readonly target: Readonly<Record<string, number>> | null }
   /** What a lost GPU does, on demand (WEBGL_lose_context): lets a test check the page's recovery. */
   | { readonly type: 'simulate'; readonly action: 'lose-context' | 'restore-context' };
 

@@ -77,6 +77,8 @@ const words: UiStrings = {
   exerciseCheck: 'Check',
   exerciseWaiting: 'Not yet: change the parameters.',
   exerciseDone: 'Well done!',
+  targetShow: 'Show the target',
+  targetHide: 'Hide the target',
   valueUndefined: 'undefined',
   meshUpdateTime: 'mesh update: {ms} ms',
   entryFrom: 'entry {entry}',

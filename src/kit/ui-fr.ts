@@ -81,6 +81,8 @@ const words = {
   exerciseCheck: 'Vérifier',
   exerciseWaiting: 'Pas encore : changez les paramètres.',
   exerciseDone: 'Réussi !',
+  targetShow: 'Montrer la cible',
+  targetHide: 'Cacher la cible',
   valueUndefined: 'non défini',
   meshUpdateTime: 'mise à jour du maillage : {ms} ms',
   entryFrom: 'coefficient {entry}',

@@ -103,6 +103,8 @@ export function startHost<M>(options: HostOptions<M>): (message: ToHost<M>) => v
   let loseContext: WEBGL_lose_context | null = null;
   let contextLost = false;
   const captions = new Map<string, string>();
+  /** A target task's target shown (given again to a scene made later), or null. */
+  let target: Readonly<Record<string, number>> | null = null;
   // stills: `dirty` once a frame has changed the picture since the last still the page was sent
   let stillsOn = false;
   let dirty = true;
@@ -238,6 +240,7 @@ export function startHost<M>(options: HostOptions<M>): (message: ToHost<M>) => v
     replaced = true;
     try {
       scene = module.createScene(context(viewport));
+      if (target) scene.target?.(target);
       scene.update(update.model, update.step, { animate: false });
       viewport.requestRender();
     } catch (err) {
@@ -277,6 +280,11 @@ export function startHost<M>(options: HostOptions<M>): (message: ToHost<M>) => v
       case 'lang':
         lang = message.lang;
         scene?.setLang?.(lang);
+        viewport.requestRender();
+        break;
+      case 'target':
+        target = message.target;
+        scene?.target?.(target);
         viewport.requestRender();
         break;
       case 'simulate': {
@@ -320,6 +328,7 @@ export function startHost<M>(options: HostOptions<M>): (message: ToHost<M>) => v
       await nextTask(); // let the thread answer messages between the big pieces of work
       if (stopped) return;
       scene = module.createScene(context(viewport));
+      if (target) scene.target?.(target);
       const first = latest as Update | null; // (set by messages while the module loaded)
       if (first) {
         applied = first;

@@ -52,6 +52,12 @@ export interface SceneHandle<M> {
    * (A property, not a method: a scene's model type is then checked strictly against its lesson's.)
    */
   readonly update: (model: M, step: number, options: { animate: boolean }) => void;
+  /**
+   * A target task's target is shown (its named numbers: lessons/<slug>/targets.ts) or hidden
+   * (null). Given again to a scene made after it was shown. A scene loads what draws it when it is
+   * first shown (a dynamic import), so the view's first load does not carry it.
+   */
+  readonly target?: (target: Readonly<Record<string, number>> | null) => void;
   /** The language changed (labels drawn in the scene). */
   readonly setLang?: (lang: Lang) => void;
   /**

@@ -5,9 +5,11 @@
  */
 import type { Lang, UiStrings } from '../i18n';
 import type { ExerciseSpec } from '../lesson';
-import { exerciseFeedback, type ExerciseOutcome, type LessonEntries } from '../exercises';
+import { exerciseFeedback, type ExerciseOutcome, type Givens, type LessonEntries, type LessonTargets } from '../exercises';
+import type { ParamSpec } from '../params';
 import { h } from './html';
 import type { EntryExerciseView } from './entry-exercise';
+import type { TargetTaskView } from './target-task';
 
 export interface ExerciseViews<P, M> {
   readonly boxes: readonly HTMLElement[];
@@ -24,6 +26,12 @@ export interface ExerciseHooks {
   readonly onOutcome?: (outcome: ExerciseOutcome) => void;
   /** The lesson's entry exercises (`LessonSpec.entries`), for a list that refers to some. */
   readonly loadEntries?: () => Promise<LessonEntries>;
+  /** The lesson's target tasks (`LessonSpec.targets`), loaded when the learner first shows a target. */
+  readonly loadTargets?: () => Promise<LessonTargets<never, never>>;
+  /** The lesson's parameters: a target task's response is its parameters as the URL writes them. */
+  readonly params?: readonly ParamSpec[];
+  /** A target task's target to draw in the 3D view, or none (null). */
+  readonly onTarget?: (target: Givens | null) => void;
 }
 
 /** Build one box per exercise (data-exercise = its id). */
@@ -36,6 +44,7 @@ export function buildExercises<P, M>(exercises: readonly ExerciseSpec<P, M>[], i
   let lang: Lang = 'fr';
   // entry exercises' code (their fields, the seed's PRNG) and the lesson's entries are loaded only on a page that has one
   const hasEntry = exercises.some((e) => e.kind === 'entry');
+  if (exercises.some((e) => e.kind === 'target') && !hooks.loadTargets) throw new Error('a lesson that lists a target task needs its targets module (LessonSpec.targets)');
   if (hasEntry && !hooks.loadEntries) throw new Error('a lesson that lists an entry exercise needs its entries module (LessonSpec.entries)');
   const entryModule = hasEntry ? Promise.all([import('./entry-exercise'), hooks.loadEntries!()]) : null;
   // the query as the page opened: the URL writer may rewrite it before that module is here
@@ -57,6 +66,33 @@ export function buildExercises<P, M>(exercises: readonly ExerciseSpec<P, M>[], i
     }
     const question = h('div', { class: 'exercise__question' });
     const feedback = h('div', { class: 'exercise__feedback', 'aria-live': 'polite' });
+    if (ex.kind === 'target') {
+      // the task's code (its seed, its check) and the lesson's targets module load at the first "show the target"
+      const button = h('button', { type: 'button', class: 'exercise__target', 'aria-pressed': 'false' });
+      const box = h('section', { class: 'exercise exercise--target', 'data-exercise': ex.id, 'data-target': 'hidden' }, question, button, feedback);
+      let task: TargetTaskView | null = null;
+      let loading: Promise<TargetTaskView> | null = null;
+      const setText = () => {
+        question.innerHTML = text[`exercise-${ex.id}`]!;
+        if (!strings) return;
+        if (task) task.setText(text, strings);
+        else button.textContent = strings.targetShow;
+      };
+      button.addEventListener('click', () => {
+        loading ??= Promise.all([import('./target-task'), hooks.loadTargets!()]).then(([m, { targets }]) => {
+          const full = targets.find((t) => t.id === ex.id);
+          if (!full) throw new Error(`the lesson's targets module has no target task "${ex.id}"`);
+          task = m.buildTargetTask(full, { seed: openedWith, box, button, feedback, params: hooks.params ?? [], onOutcome, onWrite, onTarget: hooks.onTarget ?? (() => undefined) });
+          setText();
+          return task;
+        });
+        void loading.then((t) => {
+          t.toggle();
+          t.refresh(latest.params, latest.model);
+        });
+      });
+      return { box, refresh: () => task?.refresh(latest.params, latest.model) ?? false, setText };
+    }
     const box = h('section', { class: 'exercise', 'data-exercise': ex.id }, question);
     let answered: string | null = null;
     let shown: string | null = null;

@@ -53,6 +53,8 @@ export interface SceneController<M> {
   start(state: () => SceneState<M>): void;
   /** Send this state to the scene (its model, or the last valid one). */
   send(state: SceneState<M>): void;
+  /** Draw a target task's target in the view (null: none); kept for a view that starts later. */
+  target(target: Readonly<Record<string, number>> | null): void;
   /** The view's words in this language. */
   setLang(lang: Lang, strings: UiStrings): void;
   /** Put the view's camera back at its home. */
@@ -72,6 +74,7 @@ export function sceneController<M, V>(inputs: SceneControllerInputs<M, V>): Scen
   let strings: UiStrings | null = null;
   // the scene's last mesh update time, when it reports one
   let updateMs: number | null = null;
+  let target: Readonly<Record<string, number>> | null = null;
   const timing = h('p', { class: 'viewport__timing', hidden: true });
   box.append(timing);
 
@@ -134,6 +137,7 @@ export function sceneController<M, V>(inputs: SceneControllerInputs<M, V>): Scen
         },
       });
       send(state());
+      if (target) client.send({ type: 'target', target });
       // a lost GPU on demand: the browser tests check the page's recovery (no user can reach this)
       box.addEventListener('simulate-context', (e) => {
         const action = (e as CustomEvent<string>).detail === 'restore' ? 'restore-context' : 'lose-context';
@@ -141,6 +145,10 @@ export function sceneController<M, V>(inputs: SceneControllerInputs<M, V>): Scen
       });
     },
     send,
+    target(t) {
+      target = t;
+      client?.send({ type: 'target', target: t });
+    },
     setLang(l, s) {
       lang = l;
       strings = s;

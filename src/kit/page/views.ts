@@ -14,7 +14,7 @@ import { buildControls } from '../dom/controls';
 import { buildPanels, type MatrixView, type PanelSet } from '../dom/panels';
 import { buildStepBar } from '../dom/steps';
 import { buildExercises } from '../dom/exercises';
-import { OUTCOME_EVENT, type OutcomeDetail } from '../exercises';
+import { OUTCOME_EVENT, type LessonTargets, type OutcomeDetail } from '../exercises';
 import { renderStatus } from '../dom/status';
 import { showGroups } from '../dom/groups';
 import { focusableWhileOverflowing } from '../dom/scrollable';
@@ -45,6 +45,8 @@ export interface ViewsInputs<M, P> {
   readonly view: () => MatrixView;
   /** The step shown, and the panels current at it (presenting shows those: dom/present.ts). */
   readonly onStep: (step: number, currentPanels: ReadonlySet<string>) => void;
+  /** A target task's target to draw in the 3D view, or none (null). */
+  readonly onTarget?: (target: Readonly<Record<string, number>> | null) => void;
 }
 
 export function buildViews<const S extends readonly ParamSpec[], M, V>(spec: LessonSpec<S, M, V>, inputs: ViewsInputs<M, ParamValues<S>>) {
@@ -77,6 +79,9 @@ export function buildViews<const S extends readonly ParamSpec[], M, V>(spec: Les
     // told to the rest of the page (progress, an LMS) as an event: the exercises need not know who listens
     onOutcome: (o) => dispatchEvent(new CustomEvent<OutcomeDetail>(OUTCOME_EVENT, { detail: { ...o, lesson: spec.slug, exercises: exerciseIds } })),
     loadEntries: spec.entries,
+    loadTargets: spec.targets as (() => Promise<LessonTargets<never, never>>) | undefined,
+    params: spec.params,
+    onTarget: inputs.onTarget,
   });
   const exercisesHeading = h('h2', { id: 'exercises-heading' });
   L.exercisesSection.append(exercisesHeading, ...exercises.boxes);
