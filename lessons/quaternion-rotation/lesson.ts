@@ -105,7 +105,7 @@ export const SECTION_OF = {
     rotation: of('rotate'), 'normalised-axis': of('rotate'), composition: of('compose'), euler: of('euler'), gimbal: of('euler'),
     annex: of('annex'), 'y-up': of('annex'), slerp: of('slerp'), 'q-and-minus-q': of('slerp', 'rotate'),
   },
-  exercises: { 'annex-test': of('rotate'), 'full-turn': of('rotate'), 'q-by-hand': of('rotate'), commute: of('compose'), lock: of('euler'), 'gl-up': of('annex'), 'long-way': of('slerp') },
+  exercises: { 'annex-test': of('rotate'), 'full-turn': of('rotate'), 'q-by-hand': of('rotate'), commute: of('compose'), lock: of('euler'), 'gl-up': of('annex'), 'long-way': of('slerp'), 'turn-onto': of('rotate') },
 } satisfies Record<string, Record<string, readonly Section[]>>;
 
 const DASH = '—';
@@ -179,6 +179,7 @@ export default defineLesson({
     { id: 'gl-up', kind: 'choice', options: ['x', 'y', 'z'], answer: 'z' },
     { id: 'long-way', kind: 'choice', options: ['same', 'reverse', 'other'], answer: 'other' },
     { id: 'q-by-hand', kind: 'entry' },
+    { id: 'turn-onto', kind: 'target' },
   ],
   live: (m, _p, lang) => ({
     axisUnit: formatVector(m.axisUnit, 2, lang),
@@ -200,6 +201,7 @@ export default defineLesson({
     turn: m.slerp.turn === null ? DASH : formatDegrees(m.slerp.turn, 2, lang),
   }),
   entries: () => import('./entries'),
+  targets: () => import('./targets'),
   scene: () => import('./scene'),
   // each section of the scene keeps its own last valid picture, so it is given every model
   degenerateScene: 'current',

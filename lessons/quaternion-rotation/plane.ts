@@ -17,12 +17,12 @@ export interface Plane {
 }
 
 /** Colours: the body in the page's ink, wings in orange, fin in teal (none of them an axis colour). */
-export function createPlane(options: { ghost?: boolean; scale?: number; wingColor?: string } = {}): Plane {
+export function createPlane(options: { ghost?: boolean; scale?: number; wingColor?: string; bodyColor?: string } = {}): Plane {
   const s = options.scale ?? 1;
   const ghost = options.ghost ?? false;
   const material = (color: string) =>
     new MeshStandardMaterial({ color, roughness: 0.55, metalness: 0.05, transparent: ghost, opacity: ghost ? 0.28 : 1, depthWrite: !ghost });
-  const body = material('#dfe4ec');
+  const body = material(options.bodyColor ?? '#dfe4ec');
   const wing = material(options.wingColor ?? '#e65100');
   const fin = material('#00838f');
   const geometries: BufferGeometry[] = [];

@@ -29,6 +29,7 @@ import type { RotationModel } from './model';
 import { ANNEX_AXIS, ANNEX_POINT, BODY_NOSE, orderText, PARTS, SLERP_SAMPLES, type Part } from './constants';
 import { createPlane } from './plane';
 import { EULER_AT, HOMES } from './views';
+import type { TargetDraw } from './target-scene';
 
 const INK = '#14213d';
 const Q1 = '#e65100'; // q₁ (and q of part 1): orange
@@ -331,6 +332,9 @@ export const createScene = defineScene<RotationModel>((ctx) => {
     }
   };
 
+  // the target task's planes A, q A and B (target-scene.ts), loaded when first shown, in the rotate part
+  let targetDraw: Promise<TargetDraw> | null = null;
+
   let shown: Part | null = null;
   const setLang = (lang: Lang) => {
     E.pitchLabel.setText(WORDS[lang].pitch);
@@ -351,6 +355,7 @@ export const createScene = defineScene<RotationModel>((ctx) => {
         axes.setVisible(part !== 'annex');
       }
       if (draw[part](model)) drawn[part] = true;
+      if (part === 'rotate') void targetDraw?.then((t) => (t.update(model.q), viewport.requestRender()));
       for (const s of PARTS) {
         groups[s].visible = s === part && drawn[s];
         for (const h of handles[s]) h.visible = s === part && drawn[s];
@@ -361,8 +366,17 @@ export const createScene = defineScene<RotationModel>((ctx) => {
       runAnimation(animate && part === 'annex' && model.annex.playing && speed > 0);
       viewport.requestRender();
     },
+    target(target) {
+      if (!target && !targetDraw) return;
+      void (targetDraw ??= import('./target-scene').then((m) => m.createTargetDraw(groups.rotate))).then((t) => {
+        t.set(target);
+        t.update(current?.q ?? null);
+        viewport.requestRender();
+      });
+    },
     setLang,
     dispose() {
+      void targetDraw?.then((t) => t.dispose());
       runAnimation(false);
       dragging.dispose();
       disposers.forEach((d) => d());
