@@ -114,7 +114,7 @@ export const createScene = defineScene<CameraModel>((ctx) => {
       if (!target && !targetView) return;
       targetRho = target?.rho ?? 0;
       frameFor(Math.max(lessonRho, targetRho));
-      void (targetView ??= import('./target-scene').then((m) => m.createTargetView(ctx, inset, FOV_Y, ASPECT))).then((v) => v.set(target));
+      void (targetView ??= import('./target-scene').then((m) => m.createTargetView(ctx, inset, FOV_Y, ASPECT, { createFrustum, setCameraFromViewMatrix }))).then((v) => v.set(target));
     },
     setLang(lang) {
       setCaption(lang);

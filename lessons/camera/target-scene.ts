@@ -7,8 +7,8 @@
  */
 import { PerspectiveCamera } from 'three';
 import { cameraMatrix, cameraPosition } from '../../src/math/camera';
-import { createFrustum } from '../../src/three/helpers';
-import { setCameraFromViewMatrix } from '../../src/three/convert';
+import type { createFrustum } from '../../src/three/helpers';
+import type { setCameraFromViewMatrix } from '../../src/three/convert';
 import type { View } from '../../src/three/viewport';
 import type { SceneContext } from '../../src/runtime/scene';
 import type { Lang } from '../../src/kit/i18n';
@@ -22,11 +22,17 @@ export interface TargetView {
   dispose(): void;
 }
 
+/** What the scene hands over of what it imports already (imported here, they would be split into chunks of their own, and every page would load one more). */
+export interface SceneTools {
+  readonly createFrustum: typeof createFrustum;
+  readonly setCameraFromViewMatrix: typeof setCameraFromViewMatrix;
+}
+
 /**
  * @param inset the lesson's inset (through the lesson camera): the target's mirrors it on the left
  * @param fovY the insets' vertical field of view, degrees; `aspect` their shape
  */
-export function createTargetView(ctx: SceneContext, inset: View, fovY: number, aspect: number): TargetView {
+export function createTargetView(ctx: SceneContext, inset: View, fovY: number, aspect: number, { createFrustum, setCameraFromViewMatrix }: SceneTools): TargetView {
   const { viewport } = ctx;
   const ghost = createFrustum({ color: TARGET_COLOR });
   viewport.scene.add(ghost.object);

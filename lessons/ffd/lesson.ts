@@ -168,6 +168,7 @@ export default defineLesson({
     },
     // every point moved by the same d: the weights add up to 1 (the partition of unity), the teapot moves by d
     { id: 'translate', kind: 'choice', options: ['deform', 'translate', 'near'], answer: 'translate' },
+    { id: 'land-on', kind: 'target' },
   ],
   live: (m, p, lang) => ({
     rst: m.rst ? formatVector(m.rst, 2, lang) : '—',
@@ -190,6 +191,7 @@ export default defineLesson({
   partSlots: [
     'bars-title', 'bars-r', 'bars-s', 'bars-t', 'degree-kept-one', 'degree-kept-other', 'degree-ignored-one', 'degree-ignored-other', 'degree-preset', 'degree-none',
   ],
+  targets: () => import('./targets'),
   scene: () => import('./scene'),
   text: { fr: () => import('./text.fr.md'), en: () => import('./text.en.md') },
   viewLabel: {

@@ -29,6 +29,7 @@ import {
   TEAPOT_SIZE, withMove, type Frame, type Move,
 } from './lattice';
 import type { FfdModel, MeshKind } from './model';
+import type { TargetDraw } from './target-scene';
 
 const MESHES: Record<MeshKind, () => TriangleMesh> = {
   teapot: () => teapotMesh(TEAPOT_SIZE, 8),
@@ -167,7 +168,17 @@ export const createScene = defineScene<FfdModel>((ctx) => {
   };
 
   const v = new Vector3();
+  // the target task's marker (target-scene.ts), loaded when first shown
+  let targetDraw: Promise<TargetDraw> | null = null;
   return {
+    target(t) {
+      if (!t && !targetDraw) return;
+      void (targetDraw ??= import('./target-scene').then((m) => m.createTargetDraw(scene))).then((draw) => {
+        draw.set(t);
+        if (latest) draw.update(latest.X);
+        viewport.requestRender();
+      });
+    },
     update(model) {
       if (latest === null) {
         // the first lattice shown is the one to frame
@@ -196,6 +207,7 @@ export const createScene = defineScene<FfdModel>((ctx) => {
       probeDef.setPosition(def);
       probeDef.setVisible(model.inside);
       probeLink.set(model.inside && v.set(def[0] - model.X[0], def[1] - model.X[1], def[2] - model.X[2]).length() > 1e-6 ? [[model.X, def]] : []);
+      void targetDraw?.then((draw) => (draw.update(model.X), viewport.requestRender()));
       viewport.requestRender();
     },
     dispose() {

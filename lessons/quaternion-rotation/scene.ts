@@ -22,7 +22,7 @@ import type { Lang } from '../../src/kit/i18n';
 import { createArc, createArrow, createAxes, createGroundGrid, createLabel, createLights, createPointMarker, type Arc } from '../../src/three/helpers';
 import { enableDragging } from '../../src/three/drag';
 import { createPolyline, type Polyline } from '../../src/three/segments';
-import { rotatePoint } from '../../src/math/quaternion';
+import { fromAxisAngle, rotatePoint } from '../../src/math/quaternion';
 import { add, normalize, scale, sub } from '../../src/math/vec3';
 import type { Vec3 } from '../../src/math/types';
 import type { RotationModel } from './model';
@@ -368,7 +368,7 @@ export const createScene = defineScene<RotationModel>((ctx) => {
     },
     target(target) {
       if (!target && !targetDraw) return;
-      void (targetDraw ??= import('./target-scene').then((m) => m.createTargetDraw(groups.rotate))).then((t) => {
+      void (targetDraw ??= import('./target-scene').then((m) => m.createTargetDraw(groups.rotate, { createPlane, fromAxisAngle }))).then((t) => {
         t.set(target);
         t.update(current?.q ?? null);
         viewport.requestRender();

@@ -6,9 +6,9 @@
  * the rotation's drawing as the part's home camera sees it. The task is met when A covers B.
  */
 import type { Group } from 'three';
-import { fromAxisAngle } from '../../src/math/quaternion';
+import type { fromAxisAngle } from '../../src/math/quaternion';
 import type { Quat, Vec3 } from '../../src/math/types';
-import { createPlane } from './plane';
+import type { createPlane } from './plane';
 
 const SCALE = 0.6;
 /** Where both planes turn about: in the part's free corner (views.ts HOMES.rotate looks from (4.6, −3.8, 3.7)). */
@@ -21,10 +21,15 @@ export interface TargetDraw {
   dispose(): void;
 }
 
-/** The target's rotation: about (ax, ay, az) by `angle` degrees. */
-export const targetRotation = (t: Readonly<Record<string, number>>): Quat | null => fromAxisAngle([t.ax!, t.ay!, t.az!], (t.angle! * Math.PI) / 180);
+/** What the scene hands over of what it imports already (imported here, they would be split into chunks of their own, and every page would load one more). */
+export interface SceneTools {
+  readonly createPlane: typeof createPlane;
+  readonly fromAxisAngle: typeof fromAxisAngle;
+}
 
-export function createTargetDraw(group: Group): TargetDraw {
+export function createTargetDraw(group: Group, { createPlane, fromAxisAngle }: SceneTools): TargetDraw {
+  /** The target's rotation: about (ax, ay, az) by `angle` degrees. */
+  const targetRotation = (t: Readonly<Record<string, number>>): Quat | null => fromAxisAngle([t.ax!, t.ay!, t.az!], (t.angle! * Math.PI) / 180);
   const turned = createPlane({ scale: SCALE });
   const b = createPlane({ ghost: true, scale: SCALE, wingColor: '#2e7d32', bodyColor: '#66bb6a' });
   turned.set([1, 0, 0, 0], TARGET_AT);

@@ -58,6 +58,8 @@ export interface TargetTaskSpec<P = unknown, M = unknown> {
   readonly met: (target: Givens, params: P, model: M) => boolean;
   /** The parameters the task is reached with: their values as the URL writes them are the outcome's response. */
   readonly params: readonly string[];
+  /** The target's numbers the task states once it is shown (a target to see only: none), each with its symbol and unit. */
+  readonly givenSymbols?: Readonly<Record<string, { readonly symbol: string; readonly unit: string }>>;
 }
 
 /** A target task's place in its lesson's list (`LessonSpec.exercises`). */

@@ -165,3 +165,6 @@ export function pageSeed(search: string, storage: Pick<Storage, 'getItem' | 'set
     return fresh();
   }
 }
+
+// what a target task (target-task.ts) draws its target with, handed over where this module is loaded: imported there, these would be split into chunks of their own
+export { formWords, seededGivens };

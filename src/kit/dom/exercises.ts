@@ -6,7 +6,6 @@
 import type { Lang, UiStrings } from '../i18n';
 import type { ExerciseSpec } from '../lesson';
 import { exerciseFeedback, type ExerciseOutcome, type Givens, type LessonEntries, type LessonTargets } from '../exercises';
-import type { ParamSpec } from '../params';
 import { h } from './html';
 import type { EntryExerciseView } from './entry-exercise';
 import type { TargetTaskView } from './target-task';
@@ -26,10 +25,10 @@ export interface ExerciseHooks {
   readonly onOutcome?: (outcome: ExerciseOutcome) => void;
   /** The lesson's entry exercises (`LessonSpec.entries`), for a list that refers to some. */
   readonly loadEntries?: () => Promise<LessonEntries>;
-  /** The lesson's target tasks (`LessonSpec.targets`), loaded when the learner first shows a target. */
+  /** The lesson's target tasks (`LessonSpec.targets`), loaded when the learner first shows a target (a list with one needs this, `response` and `onTarget`: page/views.ts gives them; every task listed is in the module: tests/unit/kit/target-task.test.ts). */
   readonly loadTargets?: () => Promise<LessonTargets<never, never>>;
-  /** The lesson's parameters: a target task's response is its parameters as the URL writes them. */
-  readonly params?: readonly ParamSpec[];
+  /** The values of the named parameters as the URL writes them: a target task's response. */
+  readonly response?: (names: readonly string[], params: unknown) => string;
   /** A target task's target to draw in the 3D view, or none (null). */
   readonly onTarget?: (target: Givens | null) => void;
 }
@@ -44,7 +43,6 @@ export function buildExercises<P, M>(exercises: readonly ExerciseSpec<P, M>[], i
   let lang: Lang = 'fr';
   // entry exercises' code (their fields, the seed's PRNG) and the lesson's entries are loaded only on a page that has one
   const hasEntry = exercises.some((e) => e.kind === 'entry');
-  if (exercises.some((e) => e.kind === 'target') && !hooks.loadTargets) throw new Error('a lesson that lists a target task needs its targets module (LessonSpec.targets)');
   if (hasEntry && !hooks.loadEntries) throw new Error('a lesson that lists an entry exercise needs its entries module (LessonSpec.entries)');
   const entryModule = hasEntry ? Promise.all([import('./entry-exercise'), hooks.loadEntries!()]) : null;
   // the query as the page opened: the URL writer may rewrite it before that module is here
@@ -75,14 +73,12 @@ export function buildExercises<P, M>(exercises: readonly ExerciseSpec<P, M>[], i
       const setText = () => {
         question.innerHTML = text[`exercise-${ex.id}`]!;
         if (!strings) return;
-        if (task) task.setText(text, strings);
+        if (task) task.setText(text, strings, lang);
         else button.textContent = strings.targetShow;
       };
       button.addEventListener('click', () => {
-        loading ??= Promise.all([import('./target-task'), hooks.loadTargets!()]).then(([m, { targets }]) => {
-          const full = targets.find((t) => t.id === ex.id);
-          if (!full) throw new Error(`the lesson's targets module has no target task "${ex.id}"`);
-          task = m.buildTargetTask(full, { seed: openedWith, box, button, feedback, params: hooks.params ?? [], onOutcome, onWrite, onTarget: hooks.onTarget ?? (() => undefined) });
+        loading ??= Promise.all([import('./target-task'), import('./entry-exercise'), hooks.loadTargets!()]).then(([m, entry, { targets }]) => {
+          task = m.buildTargetTask(targets.find((t) => t.id === ex.id)!, { seed: openedWith, entry, box, button, feedback, response: hooks.response!, onOutcome, onWrite, onTarget: hooks.onTarget! });
           setText();
           return task;
         });

@@ -7,11 +7,10 @@
  * parameters as the URL writes them (`rho=5&theta=120&phi=45`).
  */
 import type { ExerciseOutcome, Givens, TargetTaskSpec } from '../exercises';
-import type { UiStrings } from '../i18n';
-import type { ParamSpec } from '../params';
-import { serializeParams } from '../params/query';
-import { seededGivens } from '../answers/seed';
-import { entrySeed } from './entry-exercise';
+import type { Lang, UiStrings } from '../i18n';
+import { formatNumber } from '../format';
+import { h } from './html';
+import type * as EntryModule from './entry-exercise';
 
 export interface TargetTaskView {
   /** Show the target, or hide it again. */
@@ -19,17 +18,19 @@ export interface TargetTaskView {
   /** Check the state while the target is shown; true when the feedback's text was rewritten. */
   refresh(params: unknown, model: unknown): boolean;
   /** The lesson's text and the page's words in the language shown. */
-  setText(text: Readonly<Record<string, string>>, strings: UiStrings): void;
+  setText(text: Readonly<Record<string, string>>, strings: UiStrings, lang: Lang): void;
 }
 
 export interface TargetTaskParts {
   /** The query the page opened with: its `seed=`, else the learner's own (entry-exercise.ts, `entrySeed`). */
   readonly seed: string;
+  /** entry-exercise.ts (the page's seed, the seeded draw, the words of the givens): loaded with this module. */
+  readonly entry: Pick<typeof EntryModule, 'entrySeed' | 'seededGivens' | 'formWords'>;
   readonly box: HTMLElement;
   readonly button: HTMLButtonElement;
   readonly feedback: HTMLElement;
-  /** The lesson's parameters (for the response). */
-  readonly params: readonly ParamSpec[];
+  /** The values of the named parameters as the URL writes them (`rho=5&theta=120`): the response. */
+  readonly response: (names: readonly string[], params: unknown) => string;
   readonly onOutcome: (outcome: ExerciseOutcome) => void;
   /** Every feedback written (the slot renderer finds its live values). */
   readonly onWrite: (id: string, html: string) => void;
@@ -43,15 +44,24 @@ export interface TargetTaskParts {
  */
 export function buildTargetTask(spec: TargetTaskSpec<never, never>, parts: TargetTaskParts): TargetTaskView {
   const { box, button, feedback } = parts;
+  const { entrySeed, seededGivens, formWords } = parts.entry;
   const seed = entrySeed(parts.seed);
   const target = seededGivens(seed, spec.id, spec.target);
-  const specs = parts.params.filter((p) => spec.params.includes(p.name));
   let shown = false;
   let met = false;
   let written: string | null = null;
   let text: Readonly<Record<string, string>> = {};
   let strings: UiStrings | null = null;
   let latest: { params: unknown; model: unknown } | null = null;
+  // the target's numbers, when the task states them (shown with the target)
+  const given = spec.givenSymbols ? h('p', { class: 'exercise__given', hidden: true }) : null;
+  if (given) box.insertBefore(given, feedback);
+  const writeGiven = (lang: Lang) => {
+    if (!given || !spec.givenSymbols) return;
+    const sep = lang === 'fr' ? '\u202f; ' : ', ';
+    const givens = Object.entries(spec.givenSymbols).map(([k, { symbol, unit }]) => `${symbol} = ${formatNumber(target[k] ?? NaN, 4, lang)}${unit}`).join(sep);
+    given.textContent = formWords[lang].given.replace('{givens}', givens);
+  };
 
   const write = (): boolean => {
     const html = !shown || !strings ? '' : met ? text[`exercise-${spec.id}-done`]! : `<p>${strings.exerciseWaiting}</p>`;
@@ -69,7 +79,7 @@ export function buildTargetTask(spec: TargetTaskSpec<never, never>, parts: Targe
       met = now;
       // told once each time it becomes met
       if (met) {
-        const response = serializeParams(specs, latest!.params as never);
+        const response = parts.response(spec.params, latest!.params);
         parts.onOutcome({ exercise: spec.id, kind: 'target', right: true, response, seed, given: target });
       }
     }
@@ -87,6 +97,7 @@ export function buildTargetTask(spec: TargetTaskSpec<never, never>, parts: Targe
       box.dataset.target = shown ? 'shown' : 'hidden';
       box.dataset.given = JSON.stringify(target);
       label();
+      if (given) given.hidden = !shown;
       parts.onTarget(shown ? target : null);
       check();
     },
@@ -94,9 +105,10 @@ export function buildTargetTask(spec: TargetTaskSpec<never, never>, parts: Targe
       latest = { params, model };
       return check();
     },
-    setText(t, s) {
+    setText(t, s, lang) {
       text = t;
       strings = s;
+      writeGiven(lang);
       label();
       written = null; // the new language's words
       write();

@@ -6,7 +6,7 @@
  */
 import type { Lang, UiStrings } from '../i18n';
 import type { Decimals } from '../format';
-import type { Notice, ParamSpec, ParamValue, ParamValues } from '../params';
+import { serializeParams, type Notice, type ParamSpec, type ParamValue, type ParamValues } from '../params';
 import type { LessonSpec, PanelSpec } from '../lesson';
 import type { LessonStore, StoreChange, StoreState } from '../store';
 import type { Layout } from '../dom/layout';
@@ -80,7 +80,7 @@ export function buildViews<const S extends readonly ParamSpec[], M, V>(spec: Les
     onOutcome: (o) => dispatchEvent(new CustomEvent<OutcomeDetail>(OUTCOME_EVENT, { detail: { ...o, lesson: spec.slug, exercises: exerciseIds } })),
     loadEntries: spec.entries,
     loadTargets: spec.targets as (() => Promise<LessonTargets<never, never>>) | undefined,
-    params: spec.params,
+    response: (names, values) => serializeParams(spec.params.filter((p) => names.includes(p.name)), values as never),
     onTarget: inputs.onTarget,
   });
   const exercisesHeading = h('h2', { id: 'exercises-heading' });
