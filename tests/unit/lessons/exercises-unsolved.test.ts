@@ -9,12 +9,16 @@
 // A 'choice' exercise is answered only by picking its option, so it has nothing to check here.
 // An 'entry' exercise (typed answers) is answered by its fields: for 300 seeds, its right answer
 // must not be what a panel shows in any of those states (the page would answer it above it).
+// A 'target' task (reach a target with the controls): for 100 seeds, its target must not be met in
+// any of those states, nor with one control point of a lattice moved by one step of its editor.
 import { describe, expect, it } from 'vitest';
 import type { LessonEntries, LessonSpec } from '../../../src/kit/lesson';
 import { defaults, type ParamSpec } from '../../../src/kit/params';
 import { createStore } from '../../../src/kit/store';
 import { checkAnswer } from '../../../src/kit/answers/check';
 import { seededGivens } from '../../../src/kit/answers/seed';
+import type { LessonTargets } from '../../../src/kit/exercises';
+import { EDITOR_STEP } from '../../../src/kit/lattice-keys';
 
 /** A panel's value as a flat list (a Mat4/Mat3 as stored, a vector, a quaternion, a scalar), or null. */
 function flat(v: unknown): number[] | null {
@@ -33,6 +37,7 @@ interface LessonModule {
 
 const lessons = import.meta.glob<LessonModule>('../../../lessons/*/lesson.ts', { eager: true });
 const entryModules = import.meta.glob<LessonEntries>('../../../lessons/*/entries.ts', { eager: true });
+const targetModules = import.meta.glob<LessonTargets>('../../../lessons/*/targets.ts', { eager: true });
 
 type Params = Readonly<Record<string, unknown>>;
 
@@ -74,6 +79,29 @@ export function oneClickPatches(specs: readonly ParamSpec[], start: Params): { w
           out.push({ what: `${s.name}: without M${k + 1}`, patch: { [s.name]: c.filter((_, j) => j !== k) } });
         }
         break;
+      }
+    }
+  }
+  return out;
+}
+
+/**
+ * One step of a lattice editor from the opening moves: each control point of the opening lattice
+ * (up to the largest index the parameter allows, the degrees' defaults) moved by ±EDITOR_STEP along each axis.
+ */
+function latticeOneClicks(specs: readonly ParamSpec[], start: Params): { what: string; patch: Params }[] {
+  const out: { what: string; patch: Params }[] = [];
+  for (const s of specs) {
+    if (s.kind !== 'lattice') continue;
+    type Move = { i: number; j: number; k: number; d: readonly [number, number, number] };
+    const moves = start[s.name] as readonly Move[];
+    const [l, m, n] = ['l', 'm', 'n'].map((d) => (typeof start[d] === 'number' ? (start[d] as number) : 3));
+    for (let i = 0; i <= l!; i++) for (let j = 0; j <= m!; j++) for (let k = 0; k <= n!; k++) {
+      for (let axis = 0; axis < 3; axis++) for (const step of [-EDITOR_STEP, EDITOR_STEP]) {
+        const at = moves.find((mv) => mv.i === i && mv.j === j && mv.k === k);
+        const d = (at?.d ?? [0, 0, 0]).map((x, c) => (c === axis ? x + step : x)) as [number, number, number];
+        const moved = [...moves.filter((mv) => mv !== at), { i, j, k, d }];
+        out.push({ what: `${s.name}: P${i}${j}${k}[${axis}]${step > 0 ? '+' : ''}${step}`, patch: { [s.name]: moved } });
       }
     }
   }
@@ -126,6 +154,23 @@ describe('no exercise is solved by default, or by one click', () => {
           }
         }
         expect([...new Set(shown)].slice(0, 10), path).toEqual([]);
+      });
+    }
+    const targetTasks = targetModules[path.replace('/lesson.ts', '/targets.ts')]?.targets ?? [];
+    if (targetTasks.length) {
+      const targetTrials = [...trials, ...latticeOneClicks(spec.params, start.params)];
+      it(`${spec.slug}: ${targetTasks.length} target task(s) not met in ${targetTrials.length} states, for 100 seeds`, () => {
+        const met: string[] = [];
+        const states = targetTrials.map((t) => stateAfter(spec, t.patch));
+        for (const task of targetTasks) {
+          for (let k = 0; k < 100; k++) {
+            const target = seededGivens(`seed-${k}`, task.id, task.target);
+            states.forEach(({ params, model }, i) => {
+              if (task.met(target, params as never, model as never)) met.push(`${task.id} (seed-${k}: ${JSON.stringify(target)}) at ${targetTrials[i]!.what}`);
+            });
+          }
+        }
+        expect(met.slice(0, 10), path).toEqual([]);
       });
     }
     if (!stateExercises.length) continue;
