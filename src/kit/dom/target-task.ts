@@ -59,7 +59,7 @@ export function buildTargetTask(spec: TargetTaskSpec<never, never>, parts: Targe
   const writeGiven = (lang: Lang) => {
     if (!given || !spec.givenSymbols) return;
     const sep = lang === 'fr' ? '\u202f; ' : ', ';
-    const givens = Object.entries(spec.givenSymbols).map(([k, { symbol, unit }]) => `${symbol} = ${formatNumber(target[k] ?? NaN, 4, lang)}${unit}`).join(sep);
+    const givens = Object.entries(spec.givenSymbols).map(([k, { symbol, unit }]) => `${symbol} = ${formatNumber(target[k] ?? NaN, 2, lang)}${unit}`).join(sep);
     given.textContent = formWords[lang].given.replace('{givens}', givens);
   };
 

@@ -107,8 +107,12 @@ function hostWithScene(failures = 0, stillDelay?: number) {
   const fake = fakeViewport();
   const updates: { model: Model; step: number; animate: boolean }[] = [];
   const dispose = vi.fn();
+  /** Each target the scenes were given, with the number of the scene (1 for the first made). */
+  const targets: { scene: number; target: unknown }[] = [];
+  let made = 0;
   const scene = {
     createScene: vi.fn(({ viewport }: SceneContext) => {
+      const number = ++made;
       // the scene's own objects, which the host frees when the scene goes away
       viewport.scene.add(new Mesh(new SphereGeometry(1), new MeshBasicMaterial()));
       return {
@@ -116,6 +120,7 @@ function hostWithScene(failures = 0, stillDelay?: number) {
           if (model.n === 2 && failures-- > 0) throw new Error(`cannot show ${model.n}`);
           updates.push({ model, step, animate });
         },
+        target: (target: unknown) => targets.push({ scene: number, target }),
         dispose,
       };
     }),
@@ -131,7 +136,7 @@ function hostWithScene(failures = 0, stillDelay?: number) {
   });
   const update = (n: number, animate = true): ToHost<Model> => ({ type: 'update', model: { n }, step: 0, animate, rev: n });
   const drawn = () => sent.filter((m) => m.type === 'drawn').map((m) => (m as { rev: number }).rev);
-  return { fake, updates, dispose, scene, sent, handle, update, drawn };
+  return { fake, updates, dispose, scene, sent, handle, update, drawn, targets };
 }
 
 describe('startHost with a scene', () => {
@@ -267,6 +272,24 @@ describe('startHost with a scene', () => {
     expect(h.drawn().at(-1)).toBe(3);
     expect(error).not.toHaveBeenCalled(); // said to the page, which logs it
     error.mockRestore();
+  });
+
+  it('gives a target task\'s target to the scene (one sent while it loads once it is made, and again to a scene that replaces it), and its hiding', async () => {
+    const h = hostWithScene(1);
+    h.handle({ type: 'target', target: { rho: 5 } });
+    h.handle(h.update(1));
+    await settle();
+    tick();
+    await settle();
+    expect(h.targets).toEqual([{ scene: 1, target: { rho: 5 } }]);
+    h.handle({ type: 'target', target: null });
+    h.handle({ type: 'target', target: { rho: 6 } });
+    const draws = h.fake.draws.length;
+    tick();
+    expect(h.fake.draws.length).toBe(draws + 1); // one frame shows it
+    h.handle(h.update(2)); // the scene throws: a fresh one is made, with the target shown
+    tick();
+    expect(h.targets).toEqual([{ scene: 1, target: { rho: 5 } }, { scene: 1, target: null }, { scene: 1, target: { rho: 6 } }, { scene: 2, target: { rho: 6 } }]);
   });
 
   it('a scene that fails again is disposed and the view reports failed', async () => {
