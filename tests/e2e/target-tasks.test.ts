@@ -73,7 +73,7 @@ async function hide(page: Page, task: ReturnType<Page['locator']>, button: Retur
 }
 
 describe('target tasks', () => {
-  it('camera, English, seed=e2e: the ghost camera and its view are drawn, ρ θ φ set to the target meet it once, hiding it takes it away', async () => {
+  it('camera, English, seed=e2e: the ghost camera and its view are drawn, ρ θ φ set to the target meet it once, hiding it takes it away, showing it again where it is met tells it again', async () => {
     const { page, problems, close } = await open('/lessons/camera/?lang=en&seed=e2e');
     await sceneReady(page);
     const { task, button, given } = await begin(page, 'match-view');
@@ -91,6 +91,11 @@ describe('target tasks', () => {
     expect(o.given).toEqual(given);
     await hide(page, task, button);
     expect(await page.locator('.viewport__caption--target').count()).toBe(0);
+    // shown again where it is met: met at once, told a second time, its live value written
+    await button.click();
+    await expect.poll(() => task.getAttribute('data-met')).toBe('true');
+    expect(await page.evaluate(() => (window as unknown as { outcomes: OutcomeDetail[] }).outcomes.filter((x) => x.kind === 'target').length)).toBe(2);
+    await expect.poll(() => task.locator('.exercise__feedback').textContent()).toMatch(/^Met: your camera, at \(\S/);
     expect(problems).toEqual([]);
     await close();
   });

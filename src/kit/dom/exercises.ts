@@ -31,6 +31,8 @@ export interface ExerciseHooks {
   readonly response?: (names: readonly string[], params: unknown) => string;
   /** A target task's target to draw in the 3D view, or none (null). */
   readonly onTarget?: (target: Givens | null) => void;
+  /** A feedback was rewritten outside an update (a target shown or hidden): its live values are to be filled now. */
+  readonly onWroteAside?: () => void;
 }
 
 /** Build one box per exercise (data-exercise = its id). */
@@ -85,6 +87,7 @@ export function buildExercises<P, M>(exercises: readonly ExerciseSpec<P, M>[], i
         void loading.then((t) => {
           t.toggle();
           t.refresh(latest.params, latest.model);
+          hooks.onWroteAside?.();
         });
       });
       return { box, refresh: () => task?.refresh(latest.params, latest.model) ?? false, setText };

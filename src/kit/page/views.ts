@@ -33,7 +33,7 @@ export function matrixViews<M>(panels: readonly PanelSpec<M>[], model: M): Matri
 export interface ViewsInputs<M, P> {
   readonly layout: Layout;
   readonly store: LessonStore<P, M>;
-  readonly slots: Pick<SlotRenderer<M, P>, 'wrote'>;
+  readonly slots: Pick<SlotRenderer<M, P>, 'wrote' | 'render'>;
   /** Whether the 3D view shows the defaults' model (last-valid.ts): the status then says so. */
   readonly lastValid: { readonly showsDefaults: boolean; observe(model: M, params: P): void };
   /** The words and text of the language the page opens in, and the URL's notices. */
@@ -82,6 +82,10 @@ export function buildViews<const S extends readonly ParamSpec[], M, V>(spec: Les
     loadTargets: spec.targets as (() => Promise<LessonTargets<never, never>>) | undefined,
     response: (names, values) => serializeParams(spec.params.filter((p) => names.includes(p.name)), values as never),
     onTarget: inputs.onTarget,
+    onWroteAside: () => {
+      const s = now();
+      slots.render(s.model, s.params, s.lang);
+    },
   });
   const exercisesHeading = h('h2', { id: 'exercises-heading' });
   L.exercisesSection.append(exercisesHeading, ...exercises.boxes);
