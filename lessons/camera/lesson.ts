@@ -58,6 +58,7 @@ export default defineLesson({
     },
     { id: 'camera-by-hand', kind: 'entry' },
     { id: 'rz-by-hand', kind: 'entry' },
+    { id: 'match-view', kind: 'target' },
   ],
   live: (m, _p, lang) => ({
     position: formatVector(m.position, 2, lang),
@@ -68,6 +69,7 @@ export default defineLesson({
     planeGap: formatExponent(m.planeGap, lang),
   }),
   entries: () => import('./entries'),
+  targets: () => import('./targets'),
   scene: () => import('./scene'),
   text: { fr: () => import('./text.fr.md'), en: () => import('./text.en.md') },
   viewLabel: {

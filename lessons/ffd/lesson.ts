@@ -170,6 +170,7 @@ export default defineLesson({
     { id: 'translate', kind: 'choice', options: ['deform', 'translate', 'near'], answer: 'translate' },
     { id: 'rst-by-hand', kind: 'entry' },
     { id: 'w-by-hand', kind: 'entry' },
+    { id: 'land-on', kind: 'target' },
   ],
   live: (m, p, lang) => ({
     rst: m.rst ? formatVector(m.rst, 2, lang) : '—',
@@ -193,6 +194,7 @@ export default defineLesson({
     'bars-title', 'bars-r', 'bars-s', 'bars-t', 'degree-kept-one', 'degree-kept-other', 'degree-ignored-one', 'degree-ignored-other', 'degree-preset', 'degree-none',
   ],
   entries: () => import('./entries'),
+  targets: () => import('./targets'),
   scene: () => import('./scene'),
   text: { fr: () => import('./text.fr.md'), en: () => import('./text.en.md') },
   viewLabel: {

@@ -5,9 +5,10 @@
  */
 import type { Lang, UiStrings } from '../i18n';
 import type { ExerciseSpec } from '../lesson';
-import { exerciseFeedback, type ExerciseOutcome, type LessonEntries, type PredictHost } from '../exercises';
+import { exerciseFeedback, type ExerciseOutcome, type Givens, type LessonEntries, type LessonTargets, type PredictHost } from '../exercises';
 import { h } from './html';
 import type { EntryExerciseView } from './entry-exercise';
+import type { TargetTaskView } from './target-task';
 
 export interface ExerciseViews<P, M> {
   readonly boxes: readonly HTMLElement[];
@@ -26,6 +27,14 @@ export interface ExerciseHooks {
   readonly loadEntries?: () => Promise<LessonEntries>;
   /** The page's controls and panels, for an entry exercise's predict mode (EntryExerciseSpec.predict). */
   readonly predict?: PredictHost;
+  /** The lesson's target tasks (`LessonSpec.targets`), loaded when the learner first shows a target (a list with one needs this, `response` and `onTarget`: page/views.ts gives them; every task listed is in the module: tests/unit/kit/target-task.test.ts). */
+  readonly loadTargets?: () => Promise<LessonTargets<never, never>>;
+  /** The values of the named parameters as the URL writes them: a target task's response. */
+  readonly response?: (names: readonly string[], params: unknown) => string;
+  /** A target task's target to draw in the 3D view, or none (null). */
+  readonly onTarget?: (target: Givens | null) => void;
+  /** A feedback was rewritten outside an update (a target shown or hidden): its live values are to be filled now. */
+  readonly onWroteAside?: () => void;
 }
 
 /** Build one box per exercise (data-exercise = its id). */
@@ -74,6 +83,32 @@ export function buildExercises<P, M>(exercises: readonly ExerciseSpec<P, M>[], i
     }
     const question = h('div', { class: 'exercise__question' });
     const feedback = h('div', { class: 'exercise__feedback', 'aria-live': 'polite' });
+    if (ex.kind === 'target') {
+      // the task's code (its seed, its check) and the lesson's targets module load at the first "show the target"
+      const button = h('button', { type: 'button', class: 'exercise__target', 'aria-pressed': 'false' });
+      const box = h('section', { class: 'exercise exercise--target', 'data-exercise': ex.id, 'data-target': 'hidden' }, question, button, feedback);
+      let task: TargetTaskView | null = null;
+      let loading: Promise<TargetTaskView> | null = null;
+      const setText = () => {
+        question.innerHTML = text[`exercise-${ex.id}`]!;
+        if (!strings) return;
+        if (task) task.setText(text, strings, lang);
+        else button.textContent = strings.targetShow;
+      };
+      button.addEventListener('click', () => {
+        loading ??= Promise.all([import('./target-task'), import('./entry-exercise'), hooks.loadTargets!()]).then(([m, entry, { targets }]) => {
+          task = m.buildTargetTask(targets.find((t) => t.id === ex.id)!, { seed: openedWith, entry, box, button, feedback, response: hooks.response!, onOutcome, onWrite, onTarget: hooks.onTarget! });
+          setText();
+          return task;
+        });
+        void loading.then((t) => {
+          t.toggle();
+          t.refresh(latest.params, latest.model);
+          hooks.onWroteAside?.();
+        });
+      });
+      return { box, refresh: () => task?.refresh(latest.params, latest.model) ?? false, setText };
+    }
     const box = h('section', { class: 'exercise', 'data-exercise': ex.id }, question);
     let answered: string | null = null;
     let shown: string | null = null;

@@ -6,7 +6,7 @@
  */
 import type { Lang, UiStrings } from '../i18n';
 import type { Decimals } from '../format';
-import type { Notice, ParamSpec, ParamValue, ParamValues } from '../params';
+import { serializeParams, type Notice, type ParamSpec, type ParamValue, type ParamValues } from '../params';
 import type { LessonSpec, PanelSpec } from '../lesson';
 import type { LessonStore, StoreChange, StoreState } from '../store';
 import type { Layout } from '../dom/layout';
@@ -14,7 +14,7 @@ import { buildControls } from '../dom/controls';
 import { buildPanels, type MatrixView, type PanelSet } from '../dom/panels';
 import { buildStepBar } from '../dom/steps';
 import { buildExercises } from '../dom/exercises';
-import { OUTCOME_EVENT, type OutcomeDetail } from '../exercises';
+import { OUTCOME_EVENT, type LessonTargets, type OutcomeDetail } from '../exercises';
 import { renderStatus } from '../dom/status';
 import { showGroups } from '../dom/groups';
 import { focusableWhileOverflowing } from '../dom/scrollable';
@@ -34,7 +34,7 @@ export function matrixViews<M>(panels: readonly PanelSpec<M>[], model: M): Matri
 export interface ViewsInputs<M, P> {
   readonly layout: Layout;
   readonly store: LessonStore<P, M>;
-  readonly slots: Pick<SlotRenderer<M, P>, 'wrote'>;
+  readonly slots: Pick<SlotRenderer<M, P>, 'wrote' | 'render'>;
   /** Whether the 3D view shows the defaults' model (last-valid.ts): the status then says so. */
   readonly lastValid: { readonly showsDefaults: boolean; observe(model: M, params: P): void };
   /** The words and text of the language the page opens in, and the URL's notices. */
@@ -46,6 +46,8 @@ export interface ViewsInputs<M, P> {
   readonly view: () => MatrixView;
   /** The step shown, and the panels current at it (presenting shows those: dom/present.ts). */
   readonly onStep: (step: number, currentPanels: ReadonlySet<string>) => void;
+  /** A target task's target to draw in the 3D view, or none (null). */
+  readonly onTarget?: (target: Readonly<Record<string, number>> | null) => void;
 }
 
 export function buildViews<const S extends readonly ParamSpec[], M, V>(spec: LessonSpec<S, M, V>, inputs: ViewsInputs<M, ParamValues<S>>) {
@@ -79,6 +81,13 @@ export function buildViews<const S extends readonly ParamSpec[], M, V>(spec: Les
     onOutcome: (o) => dispatchEvent(new CustomEvent<OutcomeDetail>(OUTCOME_EVENT, { detail: { ...o, lesson: spec.slug, exercises: exerciseIds } })),
     loadEntries: spec.entries,
     predict: { params: () => now().params as Record<string, unknown>, setParams: (patch) => store.setParams(patch), conceal: (names, cover) => panels.conceal(names, cover) },
+    loadTargets: spec.targets as (() => Promise<LessonTargets<never, never>>) | undefined,
+    response: (names, values) => serializeParams(spec.params.filter((p) => names.includes(p.name)), values as never),
+    onTarget: inputs.onTarget,
+    onWroteAside: () => {
+      const s = now();
+      slots.render(s.model, s.params, s.lang);
+    },
   });
   const exercisesHeading = h('h2', { id: 'exercises-heading' });
   L.exercisesSection.append(exercisesHeading, ...exercises.boxes);
