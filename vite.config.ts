@@ -136,6 +136,7 @@ function mathFontsPreload(): Plugin {
 }
 
 /** What always loads together with three.js: the view, its orbit control and the host. */
+const SMALL_SHARED = /\/src\/(kit\/(html|i18n|format|exercises|seed-rule|code-targets|typography|plural|matrix-views|dom\/html)|math\/vec3)\.ts$/;
 const VIEW_CHUNK = /\/node_modules\/three\/build\/|\/src\/three\/(viewport|orbit)\.ts$|\/src\/runtime\/host\.ts$/;
 /** The worker's chunk name: its dynamic imports (the scene modules) must not preload with <link>, a worker has no document. */
 const WORKER_CHUNK = 'scene-worker';
@@ -169,11 +170,19 @@ export default defineConfig({
       // one chunk, for the worker and the main-thread fallback alike: split by what each scene
       // imports, they would gzip larger and cost more requests. Its addons a few scenes use (the
       // teapot) stay in their chunks.
-      output: { manualChunks: (id) => (VIEW_CHUNK.test(id) ? 'three' : undefined) },
+      // The kit's small modules that lesson pages share with the home, course and guide pages (and
+      // with their own lazy parts) in one chunk: left to the bundler, each is a chunk of its own
+      // (by the set of pages that import it), six requests and their imports' overhead on every page.
+      output: { manualChunks: (id) => (VIEW_CHUNK.test(id) ? 'three' : SMALL_SHARED.test(id) ? 'kit-base' : undefined) },
     },
     modulePreload: {
-      // (a scene's target drawing, lessons/<slug>/target-scene.ts, is imported by the scene, in the worker too)
-      resolveDependencies: (url, deps, { hostId }) => (hostId.includes(`/${WORKER_CHUNK}-`) || /(^|\/)target-scene-[^/]*\.js$/.test(url) ? [] : deps),
+      // A page's HTML preloads every script its entry imports (no waterfall before the first draw);
+      // a lazy import (a language's words, the exercises' code) lists only its stylesheets: each
+      // list of scripts is JavaScript every page carries (0.6 KB gzipped on ffd), for a wait of one
+      // round trip on first use. In the worker, and for a scene's target drawing (imported by the
+      // scene, in the worker too), nothing: there is no document to add a link to.
+      resolveDependencies: (url, deps, { hostId, hostType }) =>
+        hostType === 'html' ? deps : hostId.includes(`/${WORKER_CHUNK}-`) || /(^|\/)target-scene-[^/]*\.js$/.test(url) ? [] : deps.filter((d) => d.endsWith('.css')),
     },
   },
   preview: { port: 4173, strictPort: false },
