@@ -122,7 +122,8 @@ describe('SCORM 2004', () => {
     // 2 done of the lesson's exercises (its declaration's list, whatever it holds)
     const total = (await import('../../lessons/camera/lesson')).default.exercises.length;
     expect(total).toBeGreaterThan(2);
-    expect([score.raw, score.min, score.max, score.scaled].map(Number)).toEqual([2, 0, total, 2 / total]);
+    expect([score.raw, score.min, score.max].map(Number)).toEqual([2, 0, total]);
+    expect(Math.abs(Number(score.scaled) - 2 / total), 'scaled, to SCORM’s 7 decimals').toBeLessThanOrEqual(5e-8);
     expect(got.cmi.completion_status).toBe('incomplete');
     expect(got.cmi.success_status).toBe('unknown'); // the two state exercises not tried yet
     expect(got.cmi.exit).toBe('suspend');
