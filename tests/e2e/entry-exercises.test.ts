@@ -81,6 +81,31 @@ describe('entry exercises', () => {
     await close();
   });
 
+  it('camera: a typed answer is not lost on a reload — it comes back in its boxes for the same seed and givens, unjudged, and not for another seed', async () => {
+    const { page, problems, close } = await open('/lessons/camera/?lang=fr&seed=keep1');
+    let form = await entryForm(page, 'camera-by-hand');
+    const g = JSON.parse((await form.getAttribute('data-given'))!) as { rho: number; theta: number; phi: number };
+    const C = cameraMatrix(g.rho, rad(g.theta), rad(g.phi));
+    await fillMatrix(form, C, 4, fr);
+    await form.locator('input[name="e12"]').fill('-sqrt(3)/2 + 0'); // one box as an expression: kept as typed
+    await check(form);
+    // the progress recorder writes it (loaded at this first answer)
+    await page.waitForFunction(() => (localStorage.getItem('transformations:progress') ?? '').includes('camera-by-hand'));
+    await page.reload();
+    form = await entryForm(page, 'camera-by-hand');
+    await expect.poll(() => form.locator('input[name="e12"]').inputValue()).toBe('-sqrt(3)/2 + 0');
+    expect(await form.locator('input[name="e11"]').inputValue()).toBe(fr(C[0]!));
+    expect(await form.locator('input[name="e34"]').inputValue()).toBe(fr(C[14]!));
+    expect(await form.getAttribute('data-verdict')).toBeNull();
+    // another seed: other givens, empty boxes
+    await page.goto(page.url().replace('seed=keep1', 'seed=keep2'));
+    form = await entryForm(page, 'camera-by-hand');
+    await page.waitForTimeout(300);
+    expect(await form.locator('input[name="e11"]').inputValue()).toBe('');
+    expect(problems).toEqual([]);
+    await close();
+  });
+
   it('quaternion-rotation, English: −q is right too, θ for θ/2 is named half-angle', async () => {
     const { page, problems, close } = await open('/lessons/quaternion-rotation/?lang=en&seed=class-b');
     const form = await entryForm(page, 'q-by-hand');

@@ -49,7 +49,7 @@ const declared = async (slug: string): Promise<Declared['default']> => {
   return (await load()).default;
 };
 
-/** The page's state: every panel's data-values and every named input's value (a radio or a box: checked or not). */
+/** The page's state: every panel's data-values and every named input's value (a radio or a box: checked or not), a typed answer's boxes left out. */
 async function pageState(page: Page): Promise<{ panels: Record<string, string>; inputs: Record<string, string> }> {
   await updated(page);
   return page.evaluate(() => {
@@ -57,6 +57,8 @@ async function pageState(page: Page): Promise<{ panels: Record<string, string>; 
     for (const t of document.querySelectorAll<HTMLElement>('[data-matrix]')) panels[t.dataset.matrix!] = t.dataset.values ?? '';
     const inputs: Record<string, string> = {};
     for (const e of document.querySelectorAll<HTMLInputElement | HTMLTextAreaElement | HTMLSelectElement>('input[name], textarea[name], select[name]')) {
+      // a typed answer's boxes are no state of the URL's (and are built only once the exercises come near the screen)
+      if (e.closest('form[data-exercise]')) continue;
       const checkable = e instanceof HTMLInputElement && (e.type === 'radio' || e.type === 'checkbox');
       inputs[checkable ? `${e.name}=${e.value}` : e.name] = checkable ? String(e.checked) : e.value;
     }

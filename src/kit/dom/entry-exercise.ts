@@ -17,6 +17,9 @@ import { formWords } from '../answers/form-words';
 import { h } from './html';
 import { isSeed } from '../seed-rule';
 
+/** The learner's last typed answer kept for an exercise, its seed and givens, in reading order; null when none fits. */
+export type KeptAnswer = (exercise: string, seed: string, given: Givens, fields: number) => Promise<readonly string[] | null>;
+
 export interface EntryExerciseView {
   /** The question's HTML (its text slot) and the words of a language. */
   setText(question: string, strings: UiStrings, lang: Lang): void;
@@ -32,8 +35,9 @@ const fill = (template: string, values: Readonly<Record<string, string | number>
  * @param box the exercise's form, empty
  * @param onOutcome hears of each answer judged (not of one that could not be read)
  * @param host the page's controls and panels, for an exercise with a predict mode (loaded then: ./entry-predict.ts)
+ * @param kept the learner's last typed answer for these givens (in reading order), kept in the browser, to put back
  */
-export function buildEntryExercise(ex: EntryExerciseSpec, seed: string, box: HTMLFormElement, onOutcome: (o: ExerciseOutcome) => void = () => undefined, host?: PredictHost): EntryExerciseView {
+export function buildEntryExercise(ex: EntryExerciseSpec, seed: string, box: HTMLFormElement, onOutcome: (o: ExerciseOutcome) => void = () => undefined, host?: PredictHost, kept?: KeptAnswer): EntryExerciseView {
   const given: Givens = seededGivens(seed, ex.id, ex.given);
   box.dataset.answerKind = ex.answer.kind;
   box.dataset.quantity = ex.quantity;
@@ -55,6 +59,12 @@ export function buildEntryExercise(ex: EntryExerciseSpec, seed: string, box: HTM
   const check = h('button', { type: 'submit', class: 'entry__check' });
   box.dataset.given = JSON.stringify(given);
   box.append(question, givenLine, grid, help, check, feedback);
+  // nothing typed is lost on a reload: the last answer for these givens comes back, unjudged,
+  // unless the learner has begun typing meanwhile
+  void kept?.(ex.id, seed, given, inputs.length).then((texts) => {
+    if (!texts || inputs.some((i) => i.value !== '')) return;
+    order.forEach((index, k) => (inputs[index]!.value = texts[k]!));
+  });
   const predict = ex.predict && host ? import('./entry-predict').then((m) => m.attachPredict(ex.predict!, given, box, givenLine, host)) : null;
 
   let strings: UiStrings | null = null;

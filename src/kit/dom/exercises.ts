@@ -7,7 +7,7 @@ import type { Lang, UiStrings } from '../i18n';
 import type { ExerciseSpec } from '../lesson';
 import { exerciseFeedback, type ExerciseOutcome, type Givens, type LessonEntries, type LessonTargets, type PredictHost } from '../exercises';
 import { h } from './html';
-import type { EntryExerciseView } from './entry-exercise';
+import type { EntryExerciseView, KeptAnswer } from './entry-exercise';
 import type { TargetTaskView } from './target-task';
 
 export interface ExerciseViews<P, M> {
@@ -25,6 +25,8 @@ export interface ExerciseHooks {
   readonly onOutcome?: (outcome: ExerciseOutcome) => void;
   /** The lesson's entry exercises (`LessonSpec.entries`), for a list that refers to some. */
   readonly loadEntries?: () => Promise<LessonEntries>;
+  /** The learner's last typed answer kept for an entry exercise (progress/kept.ts), to put back in its fields. */
+  readonly keptAnswer?: KeptAnswer;
   /** The page's controls and panels, for an entry exercise's predict mode (EntryExerciseSpec.predict). */
   readonly predict?: PredictHost;
   /** The lesson's target tasks (`LessonSpec.targets`), loaded when the learner first shows a target (a list with one needs this, `response` and `onTarget`: page/views.ts gives them; every task listed is in the module: tests/unit/kit/target-task.test.ts). */
@@ -75,7 +77,7 @@ export function buildExercises<P, M>(exercises: readonly ExerciseSpec<P, M>[], i
       builds.push(([m, { entries }]) => {
         const full = entries.find((e) => e.id === ex.id);
         if (!full) throw new Error(`the lesson's entries module has no entry exercise "${ex.id}"`);
-        view = m.buildEntryExercise(full, m.entrySeed(openedWith), form, onOutcome, hooks.predict);
+        view = m.buildEntryExercise(full, m.entrySeed(openedWith), form, onOutcome, hooks.predict, hooks.keptAnswer);
         setText();
       });
       near?.observe(form);

@@ -80,6 +80,7 @@ export function buildViews<const S extends readonly ParamSpec[], M, V>(spec: Les
     // told to the rest of the page (progress, an LMS) as an event: the exercises need not know who listens
     onOutcome: (o) => dispatchEvent(new CustomEvent<OutcomeDetail>(OUTCOME_EVENT, { detail: { ...o, lesson: spec.slug, exercises: exerciseIds } })),
     loadEntries: spec.entries,
+    keptAnswer: (id, seed, given, fields) => import('../progress/kept').then((m) => m.keptAnswer(spec.slug, id, seed, given, fields)),
     predict: { params: () => now().params as Record<string, unknown>, setParams: (patch) => store.setParams(patch), conceal: (names, cover) => panels.conceal(names, cover) },
     loadTargets: spec.targets as (() => Promise<LessonTargets<never, never>>) | undefined,
     response: (names, values) => serializeParams(spec.params.filter((p) => names.includes(p.name)), values as never),

@@ -11,6 +11,7 @@
  * nothing crashes.
  */
 import type { Givens, OutcomeDetail } from '../exercises';
+import { isSeed } from '../seed-rule';
 
 /** What the JSON says it is: a stray file of another kind is told apart from ours. */
 export const PROGRESS_SCHEMA = 'transformations-progress';
@@ -154,7 +155,7 @@ export function recordOutcome(p: Progress, o: OutcomeDetail, at: number): Progre
   const ids = o.exercises.every(isName) && o.exercises.length <= LIMITS.ids && new Set(o.exercises).size === o.exercises.length ? [...o.exercises] : [...(lesson?.ids ?? [])];
   const before = lesson ? own(lesson.exercises, o.exercise) : undefined;
   if (!before && Object.keys(lesson?.exercises ?? {}).length >= LIMITS.ids) return p;
-  const seed = o.seed !== undefined && /^[A-Za-z0-9_-]{1,32}$/.test(o.seed) ? o.seed : undefined;
+  const seed = isSeed(o.seed) ? o.seed : undefined;
   const given = o.given !== undefined && isGivens(o.given) ? o.given : undefined;
   const exercise: ExerciseProgress = {
     done: (before?.done ?? false) || o.right,
@@ -170,3 +171,18 @@ export function doneIds(p: Progress, slug: string): string[] {
   return Object.keys(kept).filter((id) => kept[id]!.done);
 }
 
+
+/**
+ * A typed answer kept for an entry exercise, to put back in its fields after a reload: the
+ * last answer's texts in reading order (as the page told them, joined by ';'), only when it was
+ * typed for the same seed and the same givens (another seed's answer is not this exercise's),
+ * and only when it splits into as many texts as the exercise has fields; else null.
+ */
+export function keptTexts(p: Progress, slug: string, exercise: string, seed: string, given: Givens, fields: number): string[] | null {
+  const last = own(own(p.lessons, slug)?.exercises ?? {}, exercise)?.last;
+  if (!last || last.seed !== seed || !last.given) return null;
+  const a = Object.keys(last.given), b = Object.keys(given);
+  if (a.length !== b.length || b.some((k) => own(last.given!, k) !== given[k])) return null;
+  const texts = last.response.split(';');
+  return texts.length === fields ? texts : null;
+}
