@@ -7,6 +7,6 @@
 export const SEED_PATTERN = /^[A-Za-z0-9_-]{1,32}$/;
 
 /** Whether a text is a seed as `SEED_PATTERN` says. */
-export function isSeed(text: string | null | undefined): text is string {
+export function isSeed(text: unknown): text is string {
   return typeof text === 'string' && SEED_PATTERN.test(text);
 }

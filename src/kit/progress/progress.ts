@@ -79,7 +79,7 @@ function isGivens(v: unknown): v is Givens {
 function readLast(v: unknown): LastAnswer | null {
   if (!isObject(v) || !only(v, ['right', 'response', 'at', 'seed', 'given'])) return null;
   if (typeof v.right !== 'boolean' || typeof v.response !== 'string' || v.response.length > LIMITS.response || !isTime(v.at)) return null;
-  if (v.seed !== undefined && !(typeof v.seed === 'string' && /^[A-Za-z0-9_-]{1,32}$/.test(v.seed))) return null;
+  if (v.seed !== undefined && !isSeed(v.seed)) return null;
   if (v.given !== undefined && !isGivens(v.given)) return null;
   return lastAnswer(v.right, v.response, v.at, v.seed as string | undefined, v.given as Givens | undefined);
 }
