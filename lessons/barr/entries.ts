@@ -8,8 +8,8 @@ import { generic } from '../../src/kit/answers/mistakes';
 import { linearProfile, taperJacobian, twistJacobian, type Profile } from '../../src/math/barr';
 import { cofactor3, transformVec3, transpose3 } from '../../src/math/mat3';
 import type { Vec3 } from '../../src/math/types';
+import { radians } from '../../src/kit/params';
 
-const rad = (deg: number) => (deg * Math.PI) / 180;
 const pointOf = (g: Givens): Vec3 => [g.x!, g.y!, g.z!];
 
 /**
@@ -47,13 +47,13 @@ export const entries: readonly EntryExerciseSpec[] = [
     answer: answerSpec('matrix', 9, 0.005),
     given: (d) => ({ a: d.pick(TWIST_RATES), x: d.pick(COORDINATES), y: d.pick(COORDINATES), z: d.pick(HEIGHTS) }),
     givenSymbols: { a: { symbol: 'a', unit: '°' }, x: { symbol: 'x', unit: '' }, y: { symbol: 'y', unit: '' }, z: { symbol: 'z', unit: '' } },
-    right: (g) => twistJ(g, linearProfile(0, rad(g.a!))),
+    right: (g) => twistJ(g, linearProfile(0, radians(g.a!))),
     mistakes: [
       generic.transposed,
       // θ′ left in degrees per unit (a), θ itself in radians
-      { name: 'degrees', answer: (_r, g) => twistJ(g, { f: (z) => rad(g.a!) * z, df: () => g.a! }) },
+      { name: 'degrees', answer: (_r, g) => twistJ(g, { f: (z) => radians(g.a!) * z, df: () => g.a! }) },
       // the twist turned the other way: θ = −a·z (every sine, and θ′, of the other sign)
-      { name: 'sign', answer: (_r, g) => twistJ(g, linearProfile(0, -rad(g.a!))) },
+      { name: 'sign', answer: (_r, g) => twistJ(g, linearProfile(0, -radians(g.a!))) },
     ],
   },
   {

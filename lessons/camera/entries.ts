@@ -7,9 +7,9 @@ import { answerSpec } from '../../src/kit/answers/check';
 import { generic } from '../../src/kit/answers/mistakes';
 import { cameraFactors, cameraMatrix } from '../../src/math/camera';
 import { product, rotationZ } from '../../src/math/mat4';
+import { radians } from '../../src/kit/params';
 
-const rad = (deg: number) => (deg * Math.PI) / 180;
-const cameraOf = (g: Givens) => Array.from(cameraMatrix(g.rho!, rad(g.theta!), rad(g.phi!)));
+const cameraOf = (g: Givens) => Array.from(cameraMatrix(g.rho!, radians(g.theta!), radians(g.phi!)));
 /** The slide's first [R_z], the motion R_z(θ − π/2) (θ read in radians for the 'degrees' slip). */
 const placementRz = (theta: number) => Array.from(rotationZ(theta - Math.PI / 2));
 
@@ -29,11 +29,11 @@ export const entries: readonly EntryExerciseSpec[] = [
       {
         name: 'order',
         answer: (_r, g) => {
-          const f = cameraFactors(g.rho!, rad(g.theta!), rad(g.phi!));
+          const f = cameraFactors(g.rho!, radians(g.theta!), radians(g.phi!));
           return Array.from(product(f.T, f.Rz, f.Ru, f.Mu));
         },
       },
-      { name: 'sign', answer: (_r, g) => Array.from(cameraMatrix(g.rho!, -rad(g.theta!), rad(g.phi!))) },
+      { name: 'sign', answer: (_r, g) => Array.from(cameraMatrix(g.rho!, -radians(g.theta!), radians(g.phi!))) },
       { name: 'degrees', answer: (_r, g) => Array.from(cameraMatrix(g.rho!, g.theta!, g.phi!)) },
     ],
     // predict: the camera placed at ρ, θ, φ; C and the product that equals it hidden (the factors stay: they are the way there)
@@ -49,7 +49,7 @@ export const entries: readonly EntryExerciseSpec[] = [
     answer: answerSpec('matrix', 16, 0.005),
     given: (d) => ({ theta: d.pick([0, 30, 45, 60, 120, 135, 180, -30, -45, -60, -90, -120]) }),
     givenSymbols: { theta: { symbol: 'θ', unit: '°' } },
-    right: (g) => placementRz(rad(g.theta!)),
+    right: (g) => placementRz(radians(g.theta!)),
     mistakes: [
       // the "transformation inverse" form, R_z(π/2 − θ), the one the page multiplies (for a rotation, also its transpose)
       generic.inverse,

@@ -7,8 +7,8 @@ import type { EntryExerciseSpec, Givens } from '../../src/kit/exercises';
 import type { Vec3 } from '../../src/math/types';
 import { answerSpec } from '../../src/kit/answers/check';
 import { cartesianToSpherical, sphericalToCartesian } from '../../src/math/coordinates';
+import { radians } from '../../src/kit/params';
 
-const rad = (deg: number) => (deg * Math.PI) / 180;
 const deg = (r: number) => (r * 180) / Math.PI;
 
 /**
@@ -42,7 +42,7 @@ export const entries: readonly EntryExerciseSpec[] = [
       return { rho, theta, phi: rho === 3 && theta === -90 && phi === 90 ? 45 : phi };
     },
     givenSymbols: { rho: { symbol: 'ρ', unit: '' }, theta: { symbol: 'θ', unit: '°' }, phi: { symbol: 'φ', unit: '°' } },
-    right: (g) => [...sphericalToCartesian(g.rho!, rad(g.theta!), rad(g.phi!))],
+    right: (g) => [...sphericalToCartesian(g.rho!, radians(g.theta!), radians(g.phi!))],
     mistakes: [
       // the calculator left in radians
       { name: 'degrees', answer: (_r, g) => [...sphericalToCartesian(g.rho!, g.theta!, g.phi!)] },

@@ -10,8 +10,8 @@ import { answerSpec } from '../../src/kit/answers/check';
 import { generic } from '../../src/kit/answers/mistakes';
 import { frameMatrix, frameToWorld } from '../../src/math/frames';
 import { product, transformPoint, translation } from '../../src/math/mat4';
+import { radians } from '../../src/kit/params';
 
-const rad = (deg: number) => (deg * Math.PI) / 180;
 const ANGLES = [30, 45, 60, 90, 120, 135, 180, -30, -45, -60, -90, -120] as const;
 const NONZERO = [-3, -2, -1, 1, 2, 3] as const;
 
@@ -25,7 +25,7 @@ const worldToObject = (g: Givens, alpha: number): Mat4 => frameMatrix(...axes(al
 /** The rotation block alone (rows U, V, N), no translation. */
 const rotationBlock = (alpha: number): Mat4 => frameMatrix(...axes(alpha), [0, 0, 0]);
 /** [T_{−O}] then [R] the wrong way round: [T_{−O}][R], whose last column is −O. */
-const otherOrder = (g: Givens): Mat4 => product(translation(-g.a!, -g.b!, -g.c!), rotationBlock(rad(g.alpha!)));
+const otherOrder = (g: Givens): Mat4 => product(translation(-g.a!, -g.b!, -g.c!), rotationBlock(radians(g.alpha!)));
 
 const point = (g: Givens): Vec3 => [g.x!, g.y!, g.z!];
 const applied = (m: Mat4, g: Givens) => [...transformPoint(m, point(g))!];
@@ -39,14 +39,14 @@ export const entries: readonly EntryExerciseSpec[] = [
     answer: answerSpec('matrix', 16, 0.005),
     given: (d) => ({ alpha: d.pick(ANGLES), a: d.pick(NONZERO), b: d.int(-3, 3), c: d.int(-2, 2) }),
     givenSymbols: { alpha: { symbol: 'α', unit: '°' }, a: { symbol: 'a', unit: '' }, b: { symbol: 'b', unit: '' }, c: { symbol: 'c', unit: '' } },
-    right: (g) => Array.from(worldToObject(g, rad(g.alpha!))),
+    right: (g) => Array.from(worldToObject(g, radians(g.alpha!))),
     mistakes: [
       // the object → world matrix: columns U, V, N and O
       generic.inverse,
       { name: 'order', answer: (_r, g) => Array.from(otherOrder(g)) },
       generic.transposed,
       // U = (cos α, −sin α, 0): the frame turned the other way
-      { name: 'sign', answer: (_r, g) => Array.from(worldToObject(g, -rad(g.alpha!))) },
+      { name: 'sign', answer: (_r, g) => Array.from(worldToObject(g, -radians(g.alpha!))) },
       { name: 'degrees', answer: (_r, g) => Array.from(worldToObject(g, g.alpha!)) },
     ],
   },
@@ -68,12 +68,12 @@ export const entries: readonly EntryExerciseSpec[] = [
       a: { symbol: 'a', unit: '' }, b: { symbol: 'b', unit: '' }, c: { symbol: 'c', unit: '' },
       x: { symbol: 'x', unit: '' }, y: { symbol: 'y', unit: '' }, z: { symbol: 'z', unit: '' },
     },
-    right: (g) => applied(worldToObject(g, rad(g.alpha!)), g),
+    right: (g) => applied(worldToObject(g, radians(g.alpha!)), g),
     mistakes: [
       // O + x U + y V + z N: the object → world change applied to P
-      { name: 'inverse', answer: (_r, g) => applied(frameToWorld(...axes(rad(g.alpha!)), origin(g)), g) },
+      { name: 'inverse', answer: (_r, g) => applied(frameToWorld(...axes(radians(g.alpha!)), origin(g)), g) },
       { name: 'order', answer: (_r, g) => applied(otherOrder(g), g) },
-      { name: 'sign', answer: (_r, g) => applied(worldToObject(g, -rad(g.alpha!)), g) },
+      { name: 'sign', answer: (_r, g) => applied(worldToObject(g, -radians(g.alpha!)), g) },
       { name: 'degrees', answer: (_r, g) => applied(worldToObject(g, g.alpha!), g) },
     ],
   },

@@ -9,8 +9,8 @@ import type { Vec3 } from '../../src/math/types';
 import { answerSpec } from '../../src/kit/answers/check';
 import { generic } from '../../src/kit/answers/mistakes';
 import { product, rotationY, rotationZ, transformPoint, translation } from '../../src/math/mat4';
+import { radians } from '../../src/kit/params';
 
-const rad = (deg: number) => (deg * Math.PI) / 180;
 const ANGLES = [30, 45, 60, 90, 120, 180, -30, -45, -60, -90] as const;
 /** A small non-zero integer. */
 const NONZERO = [-3, -2, -1, 1, 2, 3] as const;
@@ -35,12 +35,12 @@ export const entries: readonly EntryExerciseSpec[] = [
     answer: answerSpec('matrix', 16, 0.005),
     given: (d) => ({ a: d.int(-3, 3), b: d.int(-3, 3), c: d.pick(NONZERO), alpha: d.pick(ANGLES) }),
     givenSymbols: { a: { symbol: 'a', unit: '' }, b: { symbol: 'b', unit: '' }, c: { symbol: 'c', unit: '' }, alpha: { symbol: 'α', unit: '°' } },
-    right: (g) => rzAfterT(g, rad(g.alpha!)),
+    right: (g) => rzAfterT(g, radians(g.alpha!)),
     mistakes: [
-      { name: 'order', answer: (_r, g) => Array.from(product(translation(g.a!, g.b!, g.c!), rotationZ(rad(g.alpha!)))) },
+      { name: 'order', answer: (_r, g) => Array.from(product(translation(g.a!, g.b!, g.c!), rotationZ(radians(g.alpha!)))) },
       generic.transposed,
       generic.inverse,
-      { name: 'sign', answer: (_r, g) => rzAfterT(g, -rad(g.alpha!)) },
+      { name: 'sign', answer: (_r, g) => rzAfterT(g, -radians(g.alpha!)) },
       { name: 'degrees', answer: (_r, g) => rzAfterT(g, g.alpha!) },
     ],
   },
@@ -60,11 +60,11 @@ export const entries: readonly EntryExerciseSpec[] = [
       alpha: { symbol: 'α', unit: '°' },
       a: { symbol: 'a', unit: '' }, b: { symbol: 'b', unit: '' }, c: { symbol: 'c', unit: '' },
     },
-    right: (g) => image(g, rad(g.alpha!)),
+    right: (g) => image(g, radians(g.alpha!)),
     mistakes: [
-      { name: 'order', answer: (_r, g) => image(g, rad(g.alpha!), 'T') },
+      { name: 'order', answer: (_r, g) => image(g, radians(g.alpha!), 'T') },
       // R_y's sines are the other way round from R_x's and R_z's: the classic slip
-      { name: 'sign', answer: (_r, g) => image(g, -rad(g.alpha!)) },
+      { name: 'sign', answer: (_r, g) => image(g, -radians(g.alpha!)) },
       { name: 'degrees', answer: (_r, g) => image(g, g.alpha!) },
     ],
   },

@@ -11,6 +11,7 @@ import type { TargetTaskSpec } from '../../src/kit/exercises';
 import { dot, fromAxisAngle } from '../../src/math/quaternion';
 import type { Quat, Vec3 } from '../../src/math/types';
 import type { RotationModel } from './model';
+import { radians } from '../../src/kit/params';
 
 export const TOLERANCE_DEGREES = 5;
 
@@ -22,13 +23,12 @@ const AXES: readonly Vec3[] = [
   [1, 1, 0], [1, -1, 0], [1, 0, 1], [-1, 0, 1], [0, 1, 1], [0, 1, -1], [1, 1, 1], [1, -1, 1], [-1, 1, 1], [1, 1, -1],
 ];
 const ANGLES = [45, 60, 90, 120, 135, 150, 180, -45, -90, -120];
-const rad = (deg: number) => (deg * Math.PI) / 180;
-const OPENING = fromAxisAngle([0, -1, 1], rad(90))!;
+const OPENING = fromAxisAngle([0, -1, 1], radians(90))!;
 
 /** Every target offered: an axis and an angle, at least 20° from the opening rotation. */
 export const CANDIDATES: readonly { readonly ax: number; readonly ay: number; readonly az: number; readonly angle: number }[] = AXES.flatMap(([ax, ay, az]) =>
   ANGLES.map((angle) => ({ ax, ay, az, angle })),
-).filter((c) => rotationGap(fromAxisAngle([c.ax, c.ay, c.az], rad(c.angle))!, OPENING) >= 20);
+).filter((c) => rotationGap(fromAxisAngle([c.ax, c.ay, c.az], radians(c.angle))!, OPENING) >= 20);
 
 export const targets: readonly TargetTaskSpec<unknown, Pick<RotationModel, 'part' | 'q'>>[] = [
   {
@@ -38,7 +38,7 @@ export const targets: readonly TargetTaskSpec<unknown, Pick<RotationModel, 'part
     target: (d) => ({ ...d.pick(CANDIDATES) }),
     met: (t, _p, m) => {
       if (m.part !== 'rotate' || !m.q) return false;
-      const b = fromAxisAngle([t.ax!, t.ay!, t.az!], rad(t.angle!));
+      const b = fromAxisAngle([t.ax!, t.ay!, t.az!], radians(t.angle!));
       return b !== null && rotationGap(m.q, b) <= TOLERANCE_DEGREES + 1e-9;
     },
   },
