@@ -3,7 +3,7 @@
 // data-mistake. The expected answers are computed here from src/math for the page's own givens.
 import { afterAll, describe, expect, it } from 'vitest';
 import type { Locator } from 'playwright';
-import { closeBrowser, open, entryForm } from './support';
+import { closeBrowser, open, entryForm, problemsBesidesLeaving } from './support';
 import { cameraMatrix } from '../../src/math/camera';
 import { fromAxisAngle } from '../../src/math/quaternion';
 import { perspective } from '../../src/math/projection';
@@ -77,7 +77,7 @@ describe('entry exercises', () => {
     await page.reload();
     expect(await own()).toBe(first);
     expect(await page.evaluate(() => localStorage.getItem('transformations:seed'))).toMatch(/^[a-z2-9]{8}$/);
-    expect(problems).toEqual([]);
+    expect(problemsBesidesLeaving(problems)).toEqual([]);
     await close();
   });
 
@@ -102,7 +102,7 @@ describe('entry exercises', () => {
     form = await entryForm(page, 'camera-by-hand');
     await page.waitForTimeout(300);
     expect(await form.locator('input[name="e11"]').inputValue()).toBe('');
-    expect(problems).toEqual([]);
+    expect(problemsBesidesLeaving(problems)).toEqual([]);
     await close();
   });
 

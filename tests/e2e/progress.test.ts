@@ -6,12 +6,11 @@ import { mkdtempSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import type { Page } from 'playwright';
-import { axeViolations, closeBrowser, open, screenshot, url } from './support';
+import { axeViolations, closeBrowser, open, problemsBesidesLeaving, screenshot, url } from './support';
 
 afterAll(closeBrowser);
 
-/** The problems of a page this test leaves on purpose: a request cut short by leaving (the idle-time offline module, a scene) is not one. */
-const real = (problems: readonly string[]) => problems.filter((p) => !/^requestfailed: \S+ net::ERR_ABORTED$/.test(p));
+const real = problemsBesidesLeaving;
 
 const KEY = 'transformations:progress';
 const card = (page: Page, lang: 'fr' | 'en', slug: string) => page.locator(`[data-lang-block="${lang}"] .lesson-card[data-slug="${slug}"] [data-progress-count]`);

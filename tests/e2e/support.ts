@@ -126,6 +126,13 @@ export async function open(path: string, options: OpenOptions = {}): Promise<Ope
 }
 
 /**
+ * The problems of a page a test leaves on purpose (a reload, a goto): a request cut short by the
+ * leaving (a lazy chunk, the idle-time offline module, a scene) is not one of them.
+ */
+export const problemsBesidesLeaving = (problems: readonly string[]): string[] =>
+  problems.filter((p) => !/^requestfailed: \S+ net::ERR_ABORTED$/.test(p));
+
+/**
  * Add CSS to the page for a test (e.g. hide captions before comparing pixels): a constructed
  * style sheet, since the page's Content-Security-Policy refuses an inline <style> (addStyleTag).
  */
