@@ -3,10 +3,11 @@
  * (scene.ts): what `compute` reads and returns, the elementary matrices, and `compute` itself,
  * pure (it runs in Node), on the house of house.ts.
  */
-import { determinant, identity, product, rotationX, rotationY, rotationZ, scaling, transformHomogeneous, transpose, translation } from '../../src/math/mat4';
+import { determinant, identity, product, transformHomogeneous, transpose } from '../../src/math/mat4';
 import { fromBlocks } from '../../src/math/projection';
 import type { Mat3, Mat4, Vec3, Vec4 } from '../../src/math/types';
-import { radians, type ChainStep } from '../../src/kit/params';
+import { chainProduct, chainStepMatrix } from '../../src/kit/chain-matrix';
+import type { ChainStep } from '../../src/kit/params';
 import { oneSign, W_EPSILON, wOver } from './house';
 
 export interface HomogeneousParams {
@@ -76,24 +77,8 @@ export interface HomogeneousModel {
   readonly problem: Problem | null;
 }
 
-/** The elementary matrix of one step (angles in degrees in the step, radians in src/math). */
-export function factorMatrix(step: ChainStep): Mat4 {
-  const [a = 0, b = 0, c = 0] = step.args;
-  switch (step.op) {
-    case 'T':
-      return translation(a, b, c);
-    case 'Rx':
-      return rotationX(radians(a));
-    case 'Ry':
-      return rotationY(radians(a));
-    case 'Rz':
-      return rotationZ(radians(a));
-    case 'S':
-      return scaling(a, b, c);
-    default:
-      throw new RangeError(`unknown step ${step.op}`);
-  }
-}
+/** The elementary matrix of one step (angles in degrees in the step, radians in src/math): the kit's, shared with the pipeline lesson. */
+export const factorMatrix = chainStepMatrix;
 
 /** The product's R and T under the learner's last row: fromBlocks(R, T, P, E) (slide's [R T; P E]). */
 function withLastRow(affine: Mat4, proj: Vec3, E: number): { M: Mat4; blocks: Blocks } {
@@ -102,8 +87,6 @@ function withLastRow(affine: Mat4, proj: Vec3, E: number): { M: Mat4; blocks: Bl
   return { M: fromBlocks(R, T, proj, E), blocks: { R, T, P: proj, E } };
 }
 
-/** Mn … M1 (the first step acts first, so it is written last). */
-const chainProduct = (ms: readonly Mat4[]): Mat4 => (ms.length ? product(...[...ms].reverse()) : identity());
 
 /** a and b equal to rounding (relative 1e-12). */
 export const sameMatrix = (a: Mat4, b: Mat4) => a.every((x, k) => Math.abs(x - b[k]!) <= 1e-12 * Math.max(1, Math.abs(x)));
