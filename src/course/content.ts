@@ -33,11 +33,19 @@ export const conclusion: readonly ConclusionPart[] = [
   {
     id: 'matrices',
     title: { fr: 'Calcul matriciel', en: 'Matrix computations' },
-    parts: ['coordinates', 'matrices', 'camera', 'projection'],
+    parts: ['coordinates', 'matrices', 'camera', 'projection', 'synthesis'],
     points: [
       { text: { fr: 'coordonnées homogènes', en: 'homogeneous coordinates' }, slugs: ['homogeneous'] },
       { text: { fr: 'matrices de rotation (angles d’Euler)', en: 'rotation matrices (Euler angles)' }, slugs: ['homogeneous'] },
       { text: { fr: 'changements de repère (caméra)', en: 'changes of frame (the camera)' }, slugs: ['frames', 'camera', 'look-at'] },
+      {
+        text: { fr: 'de l’objet au pixel : toute la chaîne', en: 'from the object to the pixel: the whole chain' },
+        slugs: ['pipeline'],
+        note: {
+          fr: 'Cette ligne n’est pas sur la diapositive\u202f: c’est la synthèse du site, un point suivi de l’objet au pixel sous les conventions du cours, d’OpenGL et de WebGPU.',
+          en: 'This line is not on the slide: it is the site’s synthesis, one point followed from the object to the pixel under the course’s, OpenGL’s and WebGPU’s conventions.',
+        },
+      },
     ],
   },
   {

@@ -18,6 +18,7 @@ export const parts = [
   { id: 'projection', heading: { fr: 'Projections', en: 'Projections' } },
   { id: 'quaternions', heading: { fr: 'Quaternions', en: 'Quaternions' } },
   { id: 'deformations', heading: { fr: 'Déformations', en: 'Deformations' } },
+  { id: 'synthesis', heading: { fr: 'Synthèse', en: 'Synthesis' } },
 ] as const satisfies readonly { id: string; heading: Record<Lang, string> }[];
 
 export type Part = (typeof parts)[number]['id'];

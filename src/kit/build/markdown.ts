@@ -184,7 +184,7 @@ export function textLang(file: string): 'fr' | 'en' {
  * marker, text before the first one or a slot written twice is an error naming the file.
  */
 export function splitLessonText(md: string, file = ''): [id: string, markdown: string][] {
-  const re = /^<!--\s*slot:\s*([A-Za-z0-9-]+)\s*-->\s*$/gm;
+  const re = /^<!--\s*slot:\s*([A-Za-z0-9_-]+)\s*-->\s*$/gm;
   const marks = [...md.matchAll(re)];
   if (marks.length === 0) throw new Error(`${file}: no <!-- slot: id --> marker`);
   const before = md.slice(0, marks[0]!.index).trim();

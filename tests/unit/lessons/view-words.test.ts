@@ -100,6 +100,7 @@ const SHOWN: Record<string, Shown> = {
   'look-at': { step: 2, params: 'eye=3,-4,2.5', value: (m: { V: number[] }, l) => v2(m.V, l) },
   coordinates: { step: 2, params: 'p=1,-2,0.5', value: (m: { spherical: { phi: number } }, l) => formatDegrees((m.spherical.phi * 180) / Math.PI, 2, l) },
   homogeneous: { step: 2, params: 'chain=Rz(30);T(1,0.5,0)', value: (m: { point: number[] }, l) => v2(m.point, l) },
+  pipeline: { step: 5, params: 'P=0.5,1,1.5&W=800&H=600', value: (m: { pointWorld: number[] }, l) => v2(m.pointWorld, l) },
   frames: { step: 3, params: 'p=0.5,2,1', value: (m: { pObject: number[] }, l) => v2(m.pObject, l) },
   projection: { step: 1, params: 'd=2&p=1,-1,4', value: (m: { Pd: number[] }, l) => v2(m.Pd, l) },
   'quaternion-algebra': { step: 1, params: 'p=0,1,0.5,0&q=0.5,0,1,0', value: (m: { pq: number[] }, l) => v2(m.pq.slice(1), l) },
