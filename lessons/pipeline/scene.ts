@@ -15,7 +15,7 @@ import {
   MeshStandardMaterial, PerspectiveCamera, Points, PointsMaterial, Raycaster, Vector2, Vector3,
 } from 'three';
 import { defineScene } from '../../src/runtime/scene';
-import { createAxes, createFrustum } from '../../src/three/helpers';
+import { createAxes, createFrameGizmo, createFrustum } from '../../src/three/helpers';
 import { createGroundGrid, createLights, createPointMarker } from '../../src/three/markers';
 import { createSegments } from '../../src/three/segments';
 import { createLabel } from '../../src/three/label';
@@ -27,6 +27,7 @@ import type { PipelineModel } from './model';
 
 const POINT = '#c2185b';
 const RAY = '#6a1b9a';
+const ACCENT = '#e65100'; // the view volume, at the steps of the clip test
 const PIXEL_SPRITE = 9; // CSS px: the marker's side in the picture
 const GAP = 6;
 
@@ -86,7 +87,11 @@ export const createScene = defineScene<PipelineModel>((ctx) => {
   const ray = createSegments(1, new LineDashedMaterial({ color: RAY, dashSize: 0.15, gapSize: 0.08 }));
   const windowLines = createSegments(4, new LineBasicMaterial({ color: RAY }));
   const labelP = createLabel('P', { color: POINT, height: 0.32 });
-  for (const o of [axes.object, grid.object, lights.object, house, point.object, onPlane.object, frustum.object, ray.object, windowLines.object, labelP.object]) scene.add(o);
+  // each stage's frame, drawn at its step: the house's own (OCS) and the camera's (U, V, N)
+  const houseFrame = createFrameGizmo({ labels: ['x', 'y', 'z'], length: 0.9 });
+  const cameraFrame = createFrameGizmo({ length: 1.1 });
+  const volume = createFrustum({ color: ACCENT, bodySize: 0 });
+  for (const o of [axes.object, grid.object, lights.object, house, point.object, onPlane.object, frustum.object, ray.object, windowLines.object, labelP.object, houseFrame.object, cameraFrame.object, volume.object]) scene.add(o);
 
   // the pixel marker: a square sprite drawn over everything, in the picture only
   const spriteGeometry = new BufferGeometry();
@@ -114,7 +119,7 @@ export const createScene = defineScene<PipelineModel>((ctx) => {
     const a = pictureArea(width, height);
     return fitted({ x: a.x + 8, y: a.y + 8, w: a.w - 16, h: a.h - 40 }, aspect);
   };
-  const hideInPicture = [frustum.object, ray.object, windowLines.object, onPlane.object, labelP.object, point.object];
+  const hideInPicture = [frustum.object, ray.object, windowLines.object, onPlane.object, labelP.object, point.object, houseFrame.object, cameraFrame.object, volume.object];
   const hideInWorld = [sprite];
   let lastRect = '';
   let lang = ctx.lang;
@@ -170,8 +175,11 @@ export const createScene = defineScene<PipelineModel>((ctx) => {
 
   const v3 = new Vector3();
   return {
-    update(model) {
+    update(model, step) {
       toMatrix4(model.object, house.matrix);
+      const o = model.object;
+      houseFrame.setFrame([o[0]!, o[1]!, o[2]!], [o[4]!, o[5]!, o[6]!], [o[8]!, o[9]!, o[10]!], [o[12]!, o[13]!, o[14]!]);
+      houseFrame.setVisible(step <= 1);
       house.matrixWorldNeedsUpdate = true;
       const P = model.pointWorld;
       point.setPosition(P);
@@ -184,7 +192,14 @@ export const createScene = defineScene<PipelineModel>((ctx) => {
       const rho = Math.hypot(...model.cameraPosition);
       frameFor(rho);
       // the pyramid drawn from near to a little beyond O (or to far, if nearer): its far end would fill the view
-      frustum.setFromCamera(model.cameraPosition, U, V, N, f.fovy, f.aspect, f.near, Math.max(f.near + 0.01, Math.min(f.far, rho * 1.25)));
+      const drawnFar = Math.max(f.near + 0.01, Math.min(f.far, rho * 1.25));
+      frustum.setFromCamera(model.cameraPosition, U, V, N, f.fovy, f.aspect, f.near, drawnFar);
+      cameraFrame.setFrame(U, V, N, model.cameraPosition);
+      cameraFrame.setVisible(step === 2 || step === 6);
+      // the view volume in colour while the clip test is the step's
+      volume.setFromCamera(model.cameraPosition, U, V, N, f.fovy, f.aspect, f.near, drawnFar);
+      volume.setVisible(step === 3 || step === 4);
+      frustum.setVisible(!(step === 3 || step === 4));
       // the course's window on z_c = d: half-height h = d·tan(f_y/2), half-width aspect·h
       const h = model.d * Math.tan(f.fovy / 2), a = f.aspect * h;
       const c = model.cameraPosition;
@@ -213,6 +228,7 @@ export const createScene = defineScene<PipelineModel>((ctx) => {
       ctx.caption('picture', null);
       geometry.dispose();
       spriteGeometry.dispose();
+      for (const h of [houseFrame, cameraFrame, volume, frustum, point, onPlane, labelP, ray, windowLines]) h.dispose();
     },
   };
 });
