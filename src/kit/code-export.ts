@@ -51,7 +51,7 @@ export function glMatrixCode(m: MatrixLike, name = 'M'): string {
     `// gl-matrix takes the arguments in COLUMN-major order: each line below is one column`,
     `// (M11, M21, …, M${n}1 first), the order of its storage and of WebGL.`,
     `const ${id} = mat${n}.fromValues(`,
-    argumentLines(rowVectorForm(m), shortest),
+    matrixArguments(m, 'gl-matrix'),
     ');',
   ].join('\n');
 }
@@ -67,7 +67,7 @@ export function glslCode(m: MatrixLike, name = 'M'): string {
   return [
     `// GLSL's mat${n}(…) is filled COLUMN by column: each line below is one column.`,
     `mat${n} ${id} = mat${n}(`,
-    argumentLines(rowVectorForm(m), glslFloat),
+    matrixArguments(m, 'glsl'),
     ');',
   ].join('\n');
 }
@@ -85,7 +85,7 @@ export function threeCode(m: MatrixLike, name = 'M'): string {
     `// Matrix${n}.set() takes ROW-major arguments, rows as written on the slide`,
     `// (its .elements are stored column-major all the same).`,
     `const ${id} = new THREE.Matrix${n}().set(`,
-    argumentLines(asWritten(m), shortest),
+    matrixArguments(m, 'three'),
     ');',
   ].join('\n');
 }
@@ -96,17 +96,38 @@ export function threeCode(m: MatrixLike, name = 'M'): string {
  * @throws RangeError for a non-finite entry or a size other than 9 or 16 entries
  */
 export function numpyCode(m: MatrixLike, name = 'M'): string {
-  checkedSize(m);
   const id = codeIdentifier(name);
-  const rows = asWritten(m).map((row) => `    [${row.map(shortest).join(', ')}],`);
   return [
     'import numpy as np',
     '',
     `# rows as written on the slide: ${id}[i-1, j-1] = ${id}_ij`,
     `${id} = np.array([`,
-    ...rows,
+    matrixArguments(m, 'numpy'),
     '], dtype=float)',
   ].join('\n');
+}
+
+/**
+ * The entries of one matrix as a target's constructor takes them, one group a line, each line
+ * indented by `indent`: COLUMNS for gl-matrix `fromValues` and GLSL `mat4(…)` (GLSL as float
+ * literals), ROWS for three.js `set` (comma-separated, the last line without a comma) and for
+ * NumPy (`[…],` lines, to go between `np.array([` and `])`). For snippets that declare several
+ * matrices (a lesson's whole chain), so every export writes a matrix alike.
+ * @param indent the lines' indent (default two spaces; four for NumPy)
+ * @throws RangeError for a non-finite entry or a size other than 9 or 16 entries
+ */
+export function matrixArguments(m: MatrixLike, target: CodeTarget, indent = target === 'numpy' ? '    ' : '  '): string {
+  checkedSize(m);
+  switch (target) {
+    case 'gl-matrix':
+      return argumentLines(rowVectorForm(m), shortest, indent);
+    case 'glsl':
+      return argumentLines(rowVectorForm(m), glslFloat, indent);
+    case 'three':
+      return argumentLines(asWritten(m), shortest, indent);
+    case 'numpy':
+      return asWritten(m).map((row) => `${indent}[${row.map(shortest).join(', ')}],`).join('\n');
+  }
 }
 
 /**
@@ -127,12 +148,12 @@ function checkedSize(m: MatrixLike): 3 | 4 {
 }
 
 // One line per group, comma-separated, the last line without a trailing comma.
-function argumentLines(groups: number[][], write: (x: number) => string): string {
-  return groups.map((g, k) => `  ${g.map(write).join(', ')}${k < groups.length - 1 ? ',' : ''}`).join('\n');
+function argumentLines(groups: number[][], write: (x: number) => string, indent: string): string {
+  return groups.map((g, k) => `${indent}${g.map(write).join(', ')}${k < groups.length - 1 ? ',' : ''}`).join('\n');
 }
 
-// A GLSL float literal: 1 → 1.0; 0.5, -2.5 and 1e-7 are floats already.
-function glslFloat(x: number): string {
+/** A GLSL float literal, full precision: 1 → `1.0`; 0.5, -2.5 and 1e-7 are floats already; −0 is `0.0`. */
+export function glslFloat(x: number): string {
   const s = shortest(x);
   return /[.e]/.test(s) ? s : `${s}.0`;
 }

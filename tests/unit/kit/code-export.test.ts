@@ -6,7 +6,7 @@ import { glMatrix, mat3, mat4 } from 'gl-matrix';
 import * as THREE from 'three';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { fromRows, translation } from '../../../src/math/mat4';
-import { CODE_TARGETS, codeIdentifier, glMatrixCode, glslCode, matrixCode, numpyCode, threeCode } from '../../../src/kit/code-export';
+import { CODE_TARGETS, codeIdentifier, glMatrixCode, glslCode, glslFloat, matrixArguments, matrixCode, numpyCode, threeCode } from '../../../src/kit/code-export';
 import { asWritten, memoryOrder } from '../../../src/kit/matrix-views';
 
 const finite = fc.oneof(fc.double({ noNaN: true, noDefaultInfinity: true }), fc.integer({ min: -10, max: 10 }), fc.constant(-0));
@@ -159,6 +159,15 @@ describe('every target', () => {
       expect(() => matrixCode(translation(Infinity, 0, 0), id)).toThrow(/non-finite/);
       expect(() => matrixCode(new Float64Array(4), id)).toThrow(/9 or 16/);
     }
+  });
+
+  it('writes a matrix’s arguments alike alone and in a snippet (matrixArguments, for the snippets of a whole chain)', () => {
+    fc.assert(fc.property(anyMatrix, (m) => {
+      for (const { id } of CODE_TARGETS) expect(matrixCode(m, id)).toContain(`(\n${matrixArguments(m, id)}\n`.replace('(\n    [', '[\n    ['));
+    }));
+    expect(matrixArguments(translation(1, 2, 3), 'glsl', '')).toBe('1.0, 0.0, 0.0, 0.0,\n0.0, 1.0, 0.0, 0.0,\n0.0, 0.0, 1.0, 0.0,\n1.0, 2.0, 3.0, 1.0');
+    expect([1, -0, 0.5, -2.5, 1e-7, 1e21].map(glslFloat)).toEqual(['1.0', '0.0', '0.5', '-2.5', '1e-7', '1e+21']);
+    expect(() => matrixArguments(new Float64Array(4), 'numpy')).toThrow(/9 or 16/);
   });
 
   it('makes any panel name a variable name', () => {
