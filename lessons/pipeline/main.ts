@@ -1,5 +1,6 @@
 import { mountLesson } from '../../src/kit/mount';
 import { startViewportClient } from '../../src/runtime/viewport-client';
 import lesson from './lesson';
+import { pipelineCodePart } from './code-part';
 
-await mountLesson(lesson, { scene: startViewportClient });
+await mountLesson(lesson, { parts: [pipelineCodePart], scene: startViewportClient });
