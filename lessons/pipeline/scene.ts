@@ -117,7 +117,9 @@ export const createScene = defineScene<PipelineModel>((ctx) => {
   // inside its half, with a margin for the caption above it
   const pictureRect = (width: number, height: number): ViewRect => {
     const a = pictureArea(width, height);
-    return fitted({ x: a.x + 8, y: a.y + 8, w: a.w - 16, h: a.h - 40 }, aspect);
+    const r = fitted({ x: a.x + 8, y: a.y + 8, w: a.w - 16, h: a.h - 40 }, aspect);
+    // stacked, against the right edge: the kit's touch hint sits in the bottom-left corner
+    return wide(width, height) ? r : { ...r, x: a.x + a.w - 8 - r.w };
   };
   const hideInPicture = [frustum.object, ray.object, windowLines.object, onPlane.object, labelP.object, point.object, houseFrame.object, cameraFrame.object, volume.object];
   const hideInWorld = [sprite];
