@@ -36,8 +36,9 @@ export const entries: readonly EntryExerciseSpec[] = [
       { name: 'sign', answer: (_r, g) => Array.from(cameraMatrix(g.rho!, -radians(g.theta!), radians(g.phi!))) },
       { name: 'degrees', answer: (_r, g) => Array.from(cameraMatrix(g.rho!, g.theta!, g.phi!)) },
     ],
-    // predict: the camera placed at ρ, θ, φ; C and the product that equals it hidden (the factors stay: they are the way there)
-    predict: { panels: ['C', 'MuRuRzT'], params: (g) => ({ rho: g.rho, theta: g.theta, phi: g.phi }) },
+    // predict: the camera placed at ρ, θ, φ; C, the product that equals it and the convention's view (C itself, or S·C·Y⁻¹,
+    // read off in a moment) hidden (the factors stay: they are the way there)
+    predict: { panels: ['C', 'MuRuRzT', 'View'], params: (g) => ({ rho: g.rho, theta: g.theta, phi: g.phi }) },
   },
   {
     // the factor [R_z] as the slide "Rotation autour de l'axe k de WCS" writes it first, R_z(θ − π/2);

@@ -27,4 +27,8 @@ export default {
   planeN: { tex: '\\vec N = \\dfrac{\\overrightarrow{CO}}{\\|\\overrightarrow{CO}\\|}' },
   planeU: { tex: '\\vec U = \\dfrac{\\vec N\\wedge\\vec k}{\\|\\vec N\\wedge\\vec k\\|}' },
   planeV: { tex: '\\vec V = \\vec U\\wedge\\vec N' },
+  // conv=opengl|webgpu, beyond the slides: the depth flip, the annex's z-up → y-up swap, the view matrix
+  S: { prefix: '[S] = ', matrix: [['1', '0', '0', '0'], ['0', '1', '0', '0'], ['0', '0', '-1', '0'], ['0', '0', '0', '1']] },
+  Y: { prefix: '[Y] = ', matrix: [['0', '1', '0', '0'], ['0', '0', '1', '0'], ['1', '0', '0', '0'], ['0', '0', '0', '1']] },
+  View: { tex: '[\\mathrm{View}] = [S]\\,[C]\\,[Y]^{-1}' },
 };

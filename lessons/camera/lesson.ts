@@ -5,6 +5,7 @@
  */
 import { defineLesson } from '../../src/kit/lesson';
 import { angle, length } from '../../src/kit/params';
+import { conventionParam, OTHER_CONVENTIONS } from '../../src/kit/convention';
 import { formatExponent, formatNumber, formatVector } from '../../src/kit/format';
 import { compute, rowsOf } from './model';
 import { describeView } from './view-words';
@@ -18,6 +19,7 @@ export const params = [
   length('rho', { fr: 'ρ (distance)', en: 'ρ (distance)' }, { min: 1, max: 20, step: 0.1, default: 8, unit: '' }),
   angle('theta', { fr: 'θ (azimut)', en: 'θ (azimuth)' }, { min: -180, max: 180, step: 1, default: 30, wrap: true }),
   angle('phi', { fr: 'φ (angle polaire)', en: 'φ (polar angle)' }, { min: 0, max: 180, step: 1, default: 60 }),
+  conventionParam(),
 ] as const;
 
 export default defineLesson({
@@ -39,9 +41,19 @@ export default defineLesson({
     { name: 'N', kind: 'vector', value: (m) => m.plane?.N ?? null, formula: 'planeN', steps: [0] },
     { name: 'U', kind: 'vector', value: (m) => m.plane?.U ?? null, formula: 'planeU', steps: [0] },
     { name: 'V', kind: 'vector', value: (m) => m.plane?.V ?? null, formula: 'planeV', steps: [0] },
+    // conv=opengl|webgpu (beyond the slides): the factors that change, beside C (groups below)
+    { name: 'S', kind: 'matrix', value: (m) => m.S, formula: 'S', steps: [5] },
+    { name: 'Y', kind: 'matrix', value: (m) => m.Y, formula: 'Y', steps: [5] },
+    { name: 'View', kind: 'matrix', value: (m) => m.View, formula: 'View', steps: [5], code: true },
   ],
+  // the convention's factors and their text are shown only when a convention other than the course's is chosen
+  groups: {
+    param: 'conv',
+    panels: { S: OTHER_CONVENTIONS, Y: OTHER_CONVENTIONS, View: OTHER_CONVENTIONS },
+    prose: { conventions: OTHER_CONVENTIONS },
+  },
   formulas,
-  prose: ['plane', 'factors', 'handedness', 'three-mapping', 'poles'],
+  prose: ['plane', 'factors', 'handedness', 'three-mapping', 'conventions', 'poles'],
   exercises: [
     {
       id: 'look-minus-x',

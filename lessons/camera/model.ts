@@ -3,7 +3,8 @@
  * of what `compute` returns and `compute` itself, pure (it runs in Node), from ρ, θ, φ in degrees.
  */
 import { cameraFactors, cameraMatrix, cameraPlane, cameraPosition, type CameraFrame } from '../../src/math/camera';
-import { product } from '../../src/math/mat4';
+import { product, scaling } from '../../src/math/mat4';
+import { viewMatrix, zUpToYUp, type Convention } from '../../src/math/pipeline';
 import { cross, dot } from '../../src/math/vec3';
 import type { Mat4, Vec3 } from '../../src/math/types';
 import { radians } from '../../src/kit/params';
@@ -40,6 +41,14 @@ export interface CameraModel {
   plane: CameraFrame | null;
   /** The largest gap between the plane's U, V, N and the rows of C (null at the poles): rounding only. */
   planeGap: number | null;
+  /** The convention the page compares with (`conv`): the slides' by default. */
+  conv: Convention;
+  /** diag(1, 1, −1, 1): OpenGL's and WebGPU's camera looks down −z, the course's along +N. */
+  S: Mat4;
+  /** The annex's z-up → y-up swap `xyz_to_zxy`, (x, y, z) → (y, z, x) (pipeline.ts `zUpToYUp`). */
+  Y: Mat4;
+  /** The convention's view matrix: C itself for the course; S·C·Y⁻¹ for opengl and webgpu (the same for both). */
+  View: Mat4;
 }
 
 export const rowsOf = (m: Mat4): Vec3[] => [0, 1, 2].map((i) => [m[i]!, m[4 + i]!, m[8 + i]!] as Vec3);
@@ -50,7 +59,8 @@ function frameOf(m: Mat4, origin: Vec3): Frame {
   return { U, V, N, origin };
 }
 
-export function compute(p: { rho: number; theta: number; phi: number }): CameraModel {
+export function compute(p: { rho: number; theta: number; phi: number; conv?: Convention }): CameraModel {
+  const conv = p.conv ?? 'course';
   const theta = radians(p.theta);
   const phi = radians(p.phi);
   const position = cameraPosition(p.rho, theta, phi);
@@ -69,5 +79,6 @@ export function compute(p: { rho: number; theta: number; phi: number }): CameraM
     handedness: dot(cross(U, V), N),
     pole: p.phi === 0 ? 'north' : p.phi === 180 ? 'south' : null,
     plane, planeGap,
+    conv, S: scaling(1, 1, -1), Y: zUpToYUp(), View: viewMatrix(C, conv),
   };
 }

@@ -4,13 +4,17 @@ import { describe, expect, it } from 'vitest';
 import lesson, { compute } from '../../../lessons/camera/lesson';
 import { cameraMatrix, cameraPosition } from '../../../src/math/camera';
 import { invert, multiply, transformPoint } from '../../../src/math/mat4';
+import { mat4 as glMat4 } from 'gl-matrix';
+import { PerspectiveCamera } from 'three';
 import { defaults, parseParams, radians, serializeParams } from '../../../src/kit/params';
+import { CONVENTIONS } from '../../../src/math/pipeline';
 
 const rad = Math.PI / 180;
 const paramsArb = fc.record({
   rho: fc.integer({ min: 10, max: 200 }).map((x) => x / 10),
   theta: fc.integer({ min: -180, max: 180 }),
   phi: fc.integer({ min: 0, max: 180 }),
+  conv: fc.constantFrom(...CONVENTIONS),
 });
 
 describe('camera lesson compute', () => {
@@ -66,7 +70,7 @@ describe('camera lesson compute', () => {
     const m = compute({ rho: 3, theta: 25, phi: 0 });
     expect(invert(m.C)).not.toBeNull();
     expect([m.C[0], m.C[4], m.C[8]]).toBeCloseToArray([-Math.sin(25 * rad), Math.cos(25 * rad), 0], 1e-15);
-    expect(lesson.status!(m, { rho: 3, theta: 25, phi: 0 })).toEqual({ kind: 'info', slot: 'pole-north' });
+    expect(lesson.status!(m, { rho: 3, theta: 25, phi: 0, conv: 'course' })).toEqual({ kind: 'info', slot: 'pole-north' });
     for (const v of Object.values(m)) if (v instanceof Float64Array) for (const x of v) expect(Number.isFinite(x)).toBe(true);
   });
 
@@ -74,7 +78,7 @@ describe('camera lesson compute', () => {
     const look = lesson.exercises.find((e) => e.id === 'look-minus-x')!;
     const down = lesson.exercises.find((e) => e.id === 'straight-down')!;
     if (look.kind !== 'state' || down.kind !== 'state') throw new Error('state exercises expected');
-    const at = (theta: number, phi: number) => [{ rho: 8, theta, phi }, compute({ rho: 8, theta, phi })] as const;
+    const at = (theta: number, phi: number) => [{ rho: 8, theta, phi, conv: 'course' as const }, compute({ rho: 8, theta, phi })] as const;
     expect(look.check(...at(0, 90))).toBe(true);
     expect(look.check(...at(180, 90))).toBe(false);
     expect(look.check(...at(0, 60))).toBe(false);
@@ -91,7 +95,7 @@ describe('camera lesson compute', () => {
         expect(back.notices).toEqual([]);
       }),
     );
-    expect(defaults(lesson.params)).toEqual({ rho: 8, theta: 30, phi: 60 });
+    expect(defaults(lesson.params)).toEqual({ rho: 8, theta: 30, phi: 60, conv: 'course' });
   });
 
   it('the three.js view matrix diag(1,1,−1,1)·C is right-handed and looks down its −z at O', () => {
@@ -100,5 +104,62 @@ describe('camera lesson compute', () => {
     const view = multiply(flip, m.C);
     const O = transformPoint(view, [0, 0, 0])!;
     expect(O).toBeCloseToArray([0, 0, -6], 1e-13);
+  });
+});
+
+describe('camera lesson: the conventions (conv)', () => {
+  const Yp = (p: readonly number[]) => [p[1]!, p[2]!, p[0]!] as [number, number, number];
+  const offPole = paramsArb.filter((p) => p.phi > 0 && p.phi < 180);
+
+  it('View is C for the course, and for opengl and webgpu gl-matrix’s lookAt(Y·C, O, y-up) and three.js’s camera.matrixWorldInverse', () => {
+    fc.assert(
+      fc.property(offPole, (p) => {
+        const m = compute(p);
+        expect(m.conv).toBe(p.conv);
+        if (p.conv === 'course') {
+          expect(m.View).toBeCloseToArray(m.C, 0);
+          return;
+        }
+        const eye = Yp(m.position);
+        expect(m.View).toBeCloseToArray(glMat4.lookAt(new Float64Array(16), eye, [0, 0, 0], [0, 1, 0]), 1e-12 * p.rho);
+        const cam = new PerspectiveCamera();
+        cam.position.set(...eye);
+        cam.lookAt(0, 0, 0);
+        cam.updateMatrixWorld(true);
+        expect(m.View).toBeCloseToArray(Array.from(cam.matrixWorldInverse.elements), 1e-9 * p.rho);
+      }),
+    );
+  });
+
+  it('S and Y are the factors that change: S flips the depth, Y is the annex’s (x, y, z) → (y, z, x); a point keeps x, y and gets the opposite depth', () => {
+    const point = fc.tuple(fc.double({ min: -10, max: 10, noNaN: true }), fc.double({ min: -10, max: 10, noNaN: true }), fc.double({ min: -10, max: 10, noNaN: true }));
+    fc.assert(
+      fc.property(paramsArb, point, (p, P) => {
+        const m = compute(p);
+        expect(Array.from(m.S)).toEqual([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, -1, 0, 0, 0, 0, 1]);
+        expect(transformPoint(m.Y, P)).toBeCloseToArray(Yp(P), 0);
+        // the three.js view multiplies S·C: what the inset is drawn with, in the z-up scene
+        const inCourse = transformPoint(m.C, P)!;
+        const viewOf = (conv: 'opengl' | 'webgpu') => compute({ ...p, conv }).View;
+        for (const conv of ['opengl', 'webgpu'] as const) {
+          const gl = transformPoint(viewOf(conv), Yp(P))!;
+          expect(gl).toBeCloseToArray([inCourse[0], inCourse[1], -inCourse[2]], 1e-12 * (p.rho + 10));
+        }
+        // S·Mu is a half-turn about V (det +1): no mirror left in OpenGL's camera
+        expect(Array.from(multiply(m.S, m.Mu))).toEqual([-1, 0, 0, 0, 0, 1, 0, 0, 0, 0, -1, 0, 0, 0, 0, 1]);
+      }),
+    );
+  });
+
+  it('the default state is the course’s, and conv changes no other panel', () => {
+    const d = defaults(lesson.params);
+    expect(d.conv).toBe('course');
+    fc.assert(
+      fc.property(paramsArb, (p) => {
+        const course = compute({ ...p, conv: 'course' });
+        const other = compute(p);
+        for (const panel of lesson.panels.filter((x) => x.name !== 'View')) expect(panel.value(other), panel.name).toEqual(panel.value(course));
+      }),
+    );
   });
 });
