@@ -27,4 +27,10 @@ export default {
       ['0', '0', '0', '1'],
     ],
   },
+  // conv=opengl|webgpu, beyond the slides: the depth flip, the annex's z-up → y-up swap, gl-matrix's lookAt
+  S: { prefix: '[S] = ', matrix: [['1', '0', '0', '0'], ['0', '1', '0', '0'], ['0', '0', '-1', '0'], ['0', '0', '0', '1']] },
+  Y: { prefix: '[Y] = ', matrix: [['0', '1', '0', '0'], ['0', '0', '1', '0'], ['1', '0', '0', '0'], ['0', '0', '0', '1']] },
+  eyeGL: { tex: '[Y]\\,C' },
+  targetGL: { tex: "[Y]\\,O'" },
+  View: { tex: '[\\mathrm{View}] = [S]\\,[C]\\,[Y]^{-1}' },
 };

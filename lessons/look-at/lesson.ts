@@ -11,6 +11,7 @@
 import { handedness } from '../../src/math/coordinates';
 import { defineLesson } from '../../src/kit/lesson';
 import { vec3 } from '../../src/kit/params';
+import { conventionParam, OTHER_CONVENTIONS } from '../../src/kit/convention';
 import { formatDegrees, formatNumber, formatVector } from '../../src/kit/format';
 import type { Lang } from '../../src/kit/i18n';
 import { compute, type LookAtModel } from './model';
@@ -23,11 +24,13 @@ export { cameraLink, compute, type CameraLink, type LookAtModel } from './model'
 export const params = [
   vec3('eye', { fr: 'Œil C (position de la caméra)', en: 'Eye C (camera position)' }, { min: -8, max: 8, step: 0.1, default: [6, 3.5, 4] }),
   vec3('target', { fr: 'Point visé O′', en: 'Aimed point O′' }, { min: -3, max: 3, step: 0.1, default: [0, 0, 0] }),
+  conventionParam(),
 ] as const;
 
 /** The address of the camera lesson at this position, from this lesson's folder. */
 export function cameraHref(model: LookAtModel, lang: Lang): string {
-  return `../camera/?${model.camera.query}&lang=${lang}`;
+  // the convention chosen here goes along (the default, the course's, is left out of the URL)
+  return `../camera/?${model.camera.query}&lang=${lang}${model.conv === 'course' ? '' : `&conv=${model.conv}`}`;
 }
 
 const DASH = '—';
@@ -66,9 +69,21 @@ export default defineLesson({
     { name: 'Vfix', kind: 'vector', value: (m) => m.Vfix, formula: 'Vfix', steps: [4] },
     { name: 'UVNfix', kind: 'scalar', value: (m) => m.handednessFix, formula: 'UVNfix', steps: [4] },
     { name: 'C', kind: 'matrix', value: (m) => m.C, formula: 'C', steps: [5], code: true },
+    // conv=opengl|webgpu (beyond the slides): what changes for gl-matrix's lookAt in a y-up world (groups below)
+    { name: 'S', kind: 'matrix', value: (m) => m.S, formula: 'S', steps: [5] },
+    { name: 'Y', kind: 'matrix', value: (m) => m.Y, formula: 'Y', steps: [5] },
+    { name: 'eyeGL', kind: 'vector', value: (m) => m.eyeGL, formula: 'eyeGL', steps: [5] },
+    { name: 'targetGL', kind: 'vector', value: (m) => m.targetGL, formula: 'targetGL', steps: [5] },
+    { name: 'View', kind: 'matrix', value: (m) => m.View, formula: 'View', steps: [5], code: true },
   ],
+  // the convention's factors and their text are shown only when a convention other than the course's is chosen
+  groups: {
+    param: 'conv',
+    panels: Object.fromEntries(['S', 'Y', 'eyeGL', 'targetGL', 'View'].map((name) => [name, OTHER_CONVENTIONS])),
+    prose: { conventions: OTHER_CONVENTIONS },
+  },
   formulas,
-  prose: ['slide', 'notation', 'handedness', 'picture', 'fix', 'degenerate', 'camera-link', 'plane-cases'],
+  prose: ['slide', 'notation', 'handedness', 'picture', 'fix', 'degenerate', 'camera-link', 'plane-cases', 'conventions'],
   exercises: [
     {
       id: 'right-is-j',
@@ -100,6 +115,8 @@ export default defineLesson({
     hand: handednessWord(m.U && m.V && m.N ? handedness(m.U, m.V, m.N) : null, lang),
     handFix: handednessWord(m.U && m.Vfix && m.N ? handedness(m.U, m.Vfix, m.N) : null, lang),
     cameraNote: cameraNote(m, lang),
+    eyeGL: formatVector(m.eyeGL, 2, lang),
+    targetGL: formatVector(m.targetGL, 2, lang),
   }),
   entries: () => import('./entries'),
   scene: () => import('./scene'),

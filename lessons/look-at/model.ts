@@ -6,7 +6,8 @@
 import { lookAtFrame, lookAtFrameFixed, lookAtMatrix } from '../../src/math/camera';
 import { cartesianToSpherical, tripleProduct } from '../../src/math/coordinates';
 import { frameMatrix } from '../../src/math/frames';
-import { invert, multiply } from '../../src/math/mat4';
+import { invert, multiply, scaling, transformPoint } from '../../src/math/mat4';
+import { viewMatrix, zUpToYUp, type Convention } from '../../src/math/pipeline';
 import { dot, normalize, sub } from '../../src/math/vec3';
 import type { Mat4, Vec3 } from '../../src/math/types';
 import { degrees } from '../../src/kit/params';
@@ -63,6 +64,17 @@ export interface LookAtModel {
   defaultN: Vec3 | null;
   /** The angle between the chosen N and the default one, in degrees (null when either is undefined). */
   angleToDefault: number | null;
+  /** The convention the page compares with (`conv`): the slides' by default. */
+  conv: Convention;
+  /** diag(1, 1, −1, 1): OpenGL's and WebGPU's camera looks down −z, the course's along +N. */
+  S: Mat4;
+  /** The annex's z-up → y-up swap `xyz_to_zxy`, (x, y, z) → (y, z, x) (pipeline.ts `zUpToYUp`). */
+  Y: Mat4;
+  /** The eye and the aimed point in the y-up world, Y·C and Y·O′: what gl-matrix's lookAt is given. */
+  eyeGL: Vec3;
+  targetGL: Vec3;
+  /** The convention's view matrix (C for the course; S·C·Y⁻¹ for opengl and webgpu); null with C. */
+  View: Mat4 | null;
 }
 
 /** The camera lesson's parameter ranges (lessons/camera/lesson.ts): ρ ∈ [1, 20] step 0.1, θ ∈ [−180, 180], φ ∈ [0, 180], steps 1°. */
@@ -79,8 +91,10 @@ export function cameraLink(eye: Vec3, target: Vec3): CameraLink {
   return { rho, theta, phi, clamped: rho !== rawRho, relative, query: `rho=${rho}&theta=${theta}&phi=${phi}` };
 }
 
-export function compute(p: { eye: Vec3; target: Vec3 }): LookAtModel {
+export function compute(p: { eye: Vec3; target: Vec3; conv?: Convention }): LookAtModel {
   const { eye, target } = p;
+  const conv = p.conv ?? 'course';
+  const Y = zUpToYUp();
   const sight = sub(target, eye);
   const slide = lookAtFrame(sight);
   const fixed = lookAtFrameFixed(sight);
@@ -106,5 +120,9 @@ export function compute(p: { eye: Vec3; target: Vec3 }): LookAtModel {
     degenerate,
     camera: cameraLink(eye, target),
     defaultN, angleToDefault,
+    conv, S: scaling(1, 1, -1), Y,
+    // Y is a rotation: never a w = 0
+    eyeGL: transformPoint(Y, eye)!, targetGL: transformPoint(Y, target)!,
+    View: C && viewMatrix(C, conv),
   };
 }

@@ -8,14 +8,17 @@ import cameraLesson from '../../../lessons/camera/lesson';
 import lesson, { cameraHref, cameraLink, compute, type LookAtModel } from '../../../lessons/look-at/lesson';
 import { cameraMatrix, cameraPosition, lookAtFrame, lookAtFrameFixed, lookAtMatrix } from '../../../src/math/camera';
 import { multiply, transformPoint } from '../../../src/math/mat4';
+import { mat4 as glMat4 } from 'gl-matrix';
+import { PerspectiveCamera } from 'three';
 import { cross, dot, normalize, sub } from '../../../src/math/vec3';
 import { defaults, parseParams, radians, serializeParams } from '../../../src/kit/params';
 import type { Mat4, Vec3 } from '../../../src/math/types';
+import { CONVENTIONS } from '../../../src/math/pipeline';
 
 // Points on the controls' grid (step 0.1): eye in [−8, 8]³, target in [−3, 3]³.
 const gridPoint = (max: number) =>
   fc.tuple(...[0, 1, 2].map(() => fc.integer({ min: -max * 10, max: max * 10 }).map((k) => k / 10)) as [fc.Arbitrary<number>, fc.Arbitrary<number>, fc.Arbitrary<number>]);
-const paramsArb = fc.record({ eye: gridPoint(8), target: gridPoint(3) });
+const paramsArb = fc.record({ eye: gridPoint(8), target: gridPoint(3), conv: fc.constantFrom(...CONVENTIONS) });
 // Away from the vertical: the horizontal distance is at least 0.1 (one grid step).
 const generic = paramsArb.filter((p) => Math.hypot(p.eye[0] - p.target[0], p.eye[1] - p.target[1]) >= 0.1);
 
@@ -100,18 +103,18 @@ describe('look-at lesson compute', () => {
     expect(down.degenerate).toBe('down');
     expect(down.N).toEqual([0, 0, -1]);
     for (const k of ['U', 'V', 'Vfix', 'C', 'Cslide', 'mirror', 'handedness', 'handednessFix'] as const) expect(down[k], k).toBeNull();
-    expect(lesson.status!(down, { eye: [1, 2, 5], target: [1, 2, -1] })).toEqual({ kind: 'degenerate', slot: 'degenerate-down' });
+    expect(lesson.status!(down, { eye: [1, 2, 5], target: [1, 2, -1], conv: 'course' })).toEqual({ kind: 'degenerate', slot: 'degenerate-down' });
     const up = compute({ eye: [0, 0, -4], target: [0, 0, 2] });
     expect(up.degenerate).toBe('up');
     expect(up.N).toEqual([0, 0, 1]);
     const same = compute({ eye: [1, 1, 1], target: [1, 1, 1] });
     expect(same.degenerate).toBe('same-point');
     expect(same.N).toBeNull();
-    expect(lesson.status!(same, { eye: [1, 1, 1], target: [1, 1, 1] })).toEqual({ kind: 'degenerate', slot: 'degenerate-same-point' });
+    expect(lesson.status!(same, { eye: [1, 1, 1], target: [1, 1, 1], conv: 'course' })).toEqual({ kind: 'degenerate', slot: 'degenerate-same-point' });
     // one grid step off the vertical is not degenerate
     expect(compute({ eye: [0.1, 0, 5], target: [0, 0, 0] }).degenerate).toBeNull();
     for (const m of [down, up, same]) {
-      const live = lesson.live!(m, { eye: m.eye, target: m.target }, 'en');
+      const live = lesson.live!(m, { eye: m.eye, target: m.target, conv: m.conv }, 'en');
       for (const v of Object.values(live)) expect(v).not.toMatch(/NaN|undefined|Infinity/);
       for (const v of Object.values(m)) if (Array.isArray(v) || v instanceof Float64Array) for (const x of Array.from(v as ArrayLike<number>)) expect(Number.isFinite(x)).toBe(true);
     }
@@ -136,7 +139,7 @@ describe('look-at lesson compute', () => {
         const link = cameraLink(p.eye, p.target);
         const back = parseParams([...cameraParams], link.query);
         expect(back.notices.filter((n) => n.param !== 'rho' || !link.clamped)).toEqual([]);
-        expect(back.values).toEqual({ rho: link.rho, theta: link.theta, phi: link.phi });
+        expect(back.values).toEqual({ rho: link.rho, theta: link.theta, phi: link.phi, conv: 'course' });
         expect(link.rho).toBeLessThanOrEqual(20); // the boxes keep ‖eye − target‖ ≤ 11√3
       }),
     );
@@ -147,7 +150,7 @@ describe('look-at lesson compute', () => {
     const state = (id: string, eye: Vec3, target: Vec3 = [0, 0, 0]) => {
       const e = byId(id);
       if (e.kind !== 'state') throw new Error('state exercise expected');
-      return e.check({ eye, target }, compute({ eye, target }));
+      return e.check({ eye, target, conv: 'course' }, compute({ eye, target }));
     };
     expect(state('right-is-j', [5, 0, 2])).toBe(true);
     expect(state('right-is-j', [5, 0, -3], [0, 0, 1])).toBe(true);
@@ -175,7 +178,7 @@ describe('look-at lesson compute', () => {
         expect(back.notices).toEqual([]);
       }),
     );
-    expect(defaults(lesson.params)).toEqual({ eye: [6, 3.5, 4], target: [0, 0, 0] });
+    expect(defaults(lesson.params)).toEqual({ eye: [6, 3.5, 4], target: [0, 0, 0], conv: 'course' });
     expect(parseParams(lesson.params, 'eye=0,0,9&target=1,2').notices.map((n) => [n.param, n.kind])).toEqual([['eye', 'clamped'], ['target', 'invalid']]);
   });
 });
@@ -208,5 +211,64 @@ describe('the note on the camera lesson’s link', () => {
     }
     const close = compute({ ...base, eye: [1.3, 0, 0], target: [1, 0, 0] });
     expect(lesson.live!(close, { ...base, eye: [1.3, 0, 0], target: [1, 0, 0] }, 'fr').cameraNote).toMatch(/ρ est ramené dans \[1\u202f; 20\]/);
+  });
+});
+
+describe('look-at lesson: the conventions (conv)', () => {
+  const Yp = (p: readonly number[]) => [p[1]!, p[2]!, p[0]!] as [number, number, number];
+
+  it('View equals gl-matrix’s mat4.lookAt(Y·eye, Y·target, (0, 1, 0)) and three.js’s camera.matrixWorldInverse under opengl and webgpu, and C under the course', () => {
+    fc.assert(
+      fc.property(generic, (p) => {
+        const m = compute(p);
+        expect(m.eyeGL).toEqual(Yp(p.eye));
+        expect(m.targetGL).toEqual(Yp(p.target));
+        if (p.conv === 'course') {
+          expect(m.View).toBeCloseToArray(m.C!, 0);
+          return;
+        }
+        const scale = 1 + Math.hypot(...p.eye);
+        const gl = glMat4.lookAt(new Float64Array(16), m.eyeGL, m.targetGL, [0, 1, 0]);
+        expect(m.View).toBeCloseToArray(gl, 1e-12 * scale);
+        const cam = new PerspectiveCamera();
+        cam.position.set(...m.eyeGL);
+        cam.lookAt(...m.targetGL);
+        cam.updateMatrixWorld(true);
+        expect(m.View).toBeCloseToArray(Array.from(cam.matrixWorldInverse.elements), 1e-9 * scale);
+        // only the depth row changes sign against C, once the world is y-up
+        expect(rowsOf(multiply(m.View!, m.Y))).toBeCloseToArray([...rowsOf(m.C!).slice(0, 2), rowsOf(m.C!)[2]!.map((x) => -x)], 1e-15);
+      }),
+    );
+  });
+
+  it('where C is undefined so is View, and gl-matrix’s lookAt gives no camera (zero rows, or the identity when eye = target), as the text says', () => {
+    for (const conv of CONVENTIONS) {
+      const down = compute({ eye: [1, 2, 5], target: [1, 2, -1], conv });
+      expect(down.View).toBeNull();
+      const gl = glMat4.lookAt(new Float64Array(16), down.eyeGL, down.targetGL, [0, 1, 0]);
+      // rows 1 and 2 (U, V) are zero: the entries 0, 4, 8 and 1, 5, 9 of the column-major array
+      for (const k of [0, 4, 8, 1, 5, 9]) expect(gl[k]).toBe(0);
+      const same = compute({ eye: [1, 1, 1], target: [1, 1, 1], conv });
+      expect(same.View).toBeNull();
+      expect(Array.from(glMat4.lookAt(new Float64Array(16), same.eyeGL, same.targetGL, [0, 1, 0]))).toEqual(Array.from(I));
+    }
+  });
+
+  it('the link to the camera lesson carries the convention, except the default one', () => {
+    expect(cameraHref(compute({ eye: [0, 6, 0], target: [0, 0, 0], conv: 'opengl' }), 'en')).toBe('../camera/?rho=6&theta=90&phi=90&lang=en&conv=opengl');
+    expect(cameraHref(compute({ eye: [0, 6, 0], target: [0, 0, 0], conv: 'course' }), 'en')).toBe('../camera/?rho=6&theta=90&phi=90&lang=en');
+    const back = parseParams([...cameraParams], 'rho=6&theta=90&phi=90&conv=webgpu');
+    expect(back.values).toMatchObject({ conv: 'webgpu' });
+    expect(back.notices).toEqual([]);
+  });
+
+  it('conv changes no panel of the slides', () => {
+    fc.assert(
+      fc.property(paramsArb, (p) => {
+        const course = compute({ ...p, conv: 'course' });
+        const other = compute(p);
+        for (const panel of lesson.panels.filter((x) => x.name !== 'View')) expect(panel.value(other), panel.name).toEqual(panel.value(course));
+      }),
+    );
   });
 });
