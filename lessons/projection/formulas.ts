@@ -14,4 +14,17 @@ export default {
   Fx: { tex: 'F_x = [M_P]\\,(1, 0, 0, 0)^{T} \\to (d_x, 0, 0)' },
   Fy: { tex: 'F_y = [M_P]\\,(0, 1, 0, 0)^{T} \\to (0, d_y, 0)' },
   Fz: { tex: 'F_z = [M_P]\\,(0, 0, 1, 0)^{T} \\to (0, 0, d_z)' },
+  // conv=opengl|webgpu, beyond the slides: the frustum through the square on z = d (near n = d, far f), model.ts lessonFrustum
+  S: { prefix: '[S] = ', matrix: [['1', '0', '0', '0'], ['0', '1', '0', '0'], ['0', '0', '-1', '0'], ['0', '0', '0', '1']] },
+  MPgl: {
+    prefix: '[P_{\\mathrm{GL}}] = ',
+    matrix: [['\\frac{d}{3}', '0', '0', '0'], ['0', '\\frac{d}{3}', '0', '0'], ['0', '0', '\\frac{n+f}{n-f}', '\\frac{2nf}{n-f}'], ['0', '0', '-1', '0']],
+  },
+  D: { prefix: '[D] = ', matrix: [['1', '0', '0', '0'], ['0', '1', '0', '0'], ['0', '0', '\\frac12', '\\frac12'], ['0', '0', '0', '1']] },
+  MPzo: {
+    prefix: '[D][P_{\\mathrm{GL}}] = ',
+    matrix: [['\\frac{d}{3}', '0', '0', '0'], ['0', '\\frac{d}{3}', '0', '0'], ['0', '0', '\\frac{f}{n-f}', '\\frac{nf}{n-f}'], ['0', '0', '-1', '0']],
+  },
+  Pclip: { tex: 'P_{\\mathrm{clip}} = [P]\\,[S]\\,P_o' },
+  Pndc: { tex: 'P_{\\mathrm{ndc}} = \\frac{P_{\\mathrm{clip}}}{w} = \\Bigl(\\frac{x_d}{3},\\ \\frac{y_d}{3},\\ z_{\\mathrm{ndc}}\\Bigr)' },
 };

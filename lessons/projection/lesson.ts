@@ -10,7 +10,8 @@
 import type { Mat4 } from '../../src/math/types';
 import { defineLesson } from '../../src/kit/lesson';
 import { choice, length, vec3 } from '../../src/kit/params';
-import { formatNumber } from '../../src/kit/format';
+import { formatDegrees, formatNumber, formatVector } from '../../src/kit/format';
+import { conventionParam, OTHER_CONVENTIONS } from '../../src/kit/convention';
 import { compute, DISTANCES, type Distance } from './model';
 import { describeView } from './view-words';
 import formulas from './formulas.ts?tex';
@@ -18,7 +19,7 @@ import formulas from './formulas.ts?tex';
 
 
 export {
-  compute, DISTANCES, distanceValue, picturePlane, projectGrid,
+  compute, DISTANCES, distanceValue, FAR, lessonFrustum, picturePlane, PLANE_HALF, projectGrid,
   type Distance, type Mode, type Picture, type PicturePlane, type ProjectionModel, type ProjectionParams, type VanishingPoint,
 } from './model';
 
@@ -43,6 +44,7 @@ export const params = [
   distance('dx', 'x', 'inf'),
   distance('dy', 'y', 'inf'),
   distance('dz', 'z', '2'),
+  conventionParam(),
 ] as const;
 
 const same = (a: Mat4, b: Mat4) => a.every((x, k) => Math.abs(x - b[k]!) < 1e-12);
@@ -70,9 +72,22 @@ export default defineLesson({
     { name: 'Fx', kind: 'vector', value: (m) => m.F[0], formula: 'Fx', steps: [6] },
     { name: 'Fy', kind: 'vector', value: (m) => m.F[1], formula: 'Fy', steps: [6] },
     { name: 'Fz', kind: 'vector', value: (m) => m.F[2], formula: 'Fz', steps: [6] },
+    // conv=opengl|webgpu (beyond the slides): OpenGL's and WebGPU's perspective beside M_P, and the probe's NDC beside P_d (groups below)
+    { name: 'S', kind: 'matrix', value: (m) => m.S, formula: 'S', steps: [3] },
+    { name: 'MPgl', kind: 'matrix', value: (m) => m.MPgl, formula: 'MPgl', steps: [3], code: true },
+    { name: 'D', kind: 'matrix', value: (m) => m.D, formula: 'D', steps: [3] },
+    { name: 'MPzo', kind: 'matrix', value: (m) => m.MPzo, formula: 'MPzo', steps: [3], code: true },
+    { name: 'Pclip', kind: 'vector', value: (m) => m.Pclip, formula: 'Pclip', steps: [4] },
+    { name: 'Pndc', kind: 'vector', value: (m) => m.Pndc, formula: 'Pndc', steps: [4] },
   ],
+  // the conventions' matrices and their text are shown only when a convention other than the course's is chosen; the depth remap only for WebGPU
+  groups: {
+    param: 'conv',
+    panels: { S: OTHER_CONVENTIONS, MPgl: OTHER_CONVENTIONS, D: ['webgpu'], MPzo: ['webgpu'], Pclip: OTHER_CONVENTIONS, Pndc: OTHER_CONVENTIONS },
+    prose: { conventions: OTHER_CONVENTIONS },
+  },
   formulas,
-  prose: ['types', 'thales', 'matrix', 'three-axes', 'infinity'],
+  prose: ['types', 'thales', 'matrix', 'conventions', 'three-axes', 'infinity'],
   exercises: [
     {
       id: 'image',
@@ -102,6 +117,11 @@ export default defineLesson({
     yd: m.Pd ? formatNumber(m.Pd[1], 2, lang) : '—',
     w: formatNumber(m.w, 2, lang),
     count: String(m.F.filter((f) => f !== null).length),
+    fovy: formatDegrees((m.frustum.fovy * 180) / Math.PI, 2, lang),
+    near: formatNumber(m.frustum.near, 2, lang),
+    far: formatNumber(m.frustum.far, 2, lang),
+    Pndc: formatVector(m.Pndc, 2, lang),
+    Pd: formatVector(m.Pd, 2, lang),
   }),
   entries: () => import('./entries'),
   scene: () => import('./scene'),

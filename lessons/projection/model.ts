@@ -5,8 +5,27 @@
  */
 import { parallel, perspective, perspective3, projectSteps, vanishingPoint } from '../../src/math/projection';
 import { cross, dot, normalize, scale, sub } from '../../src/math/vec3';
+import { depthRemap, perspectiveGL, perspectiveZO, type Convention, type Frustum } from '../../src/math/pipeline';
+import { scaling, transformHomogeneous } from '../../src/math/mat4';
 import type { Mat4, Vec3, Vec4 } from '../../src/math/types';
 import { GRID } from './grid';
+
+/** Half the side of the square drawn on the plane z = d (scene.ts): the window the conventions' frustum goes through. */
+export const PLANE_HALF = 3;
+/**
+ * The far distance of the conventions' frustum (beyond the slides, which have none): past the
+ * probe's largest z (8), so that far never cuts it.
+ */
+export const FAR = 10;
+
+/**
+ * The frustum that matches the lesson's picture, for the conventions (beyond the slides): the
+ * pyramid from O through the square drawn on z = d, cut at near = d (the plane itself) and FAR:
+ * fovy = 2·atan(PLANE_HALF/d), aspect 1. Then NDC x, y = P_d's (x_d, y_d) / PLANE_HALF.
+ */
+export function lessonFrustum(d: number): Frustum {
+  return { fovy: 2 * Math.atan(PLANE_HALF / d), aspect: 1, near: d, far: FAR };
+}
 
 /** The values offered for d_x, d_y, d_z; `inf` is ∞ (no vanishing point on that axis). */
 export const DISTANCES = ['1', '2', '4', 'inf'] as const;
@@ -78,10 +97,26 @@ export interface ProjectionModel {
   degenerate: 'w-zero' | 'all-infinite' | null;
   /** The probe is behind the centre (z < 0, perspective): its image is turned over through O. */
   behind: boolean;
+  /** The convention the page compares M_P with (`conv`): the slides' by default. */
+  conv: Convention;
+  /** The frustum of `lessonFrustum(d)`: its fovy in radians, aspect 1, near d, far FAR. */
+  frustum: Frustum;
+  /** diag(1, 1, −1, 1): the lesson's frame (z forward, as the course's camera) to OpenGL's eye frame (looking down −z). */
+  S: Mat4;
+  /** OpenGL's perspective for the frustum (pipeline.ts `perspectiveGL`): NDC z in [−1, 1]. */
+  MPgl: Mat4;
+  /** The depth remap z′ = (z + w)/2 (`depthRemap`). */
+  D: Mat4;
+  /** WebGPU's perspective D·MPgl (`perspectiveZO`): NDC z in [0, 1]. */
+  MPzo: Mat4;
+  /** The probe in clip coordinates under the convention: MPgl·S·P_o (opengl, and the course's hidden panels) or MPzo·S·P_o (webgpu). */
+  Pclip: Vec4;
+  /** Pclip / w, the probe's NDC; null when w = 0 (the probe in the centre's plane z = 0). */
+  Pndc: Vec3 | null;
 }
 
 /** What `compute` reads. */
-export type ProjectionParams = { mode: Mode; d: number; p: Vec3; dx: Distance; dy: Distance; dz: Distance };
+export type ProjectionParams = { mode: Mode; d: number; p: Vec3; dx: Distance; dy: Distance; dz: Distance; conv?: Convention };
 
 const AXES: readonly Vec3[] = [[1, 0, 0], [0, 1, 0], [0, 0, 1]];
 
@@ -140,6 +175,13 @@ export function compute(p: ProjectionParams): ProjectionModel {
   const pictureMatrix = p.mode === 'perspective' ? MP3 : Mpar;
   const F = AXES.map((u) => vanishingPoint(pictureMatrix, u)) as unknown as ProjectionModel['F'];
   const picture = projectGrid(pictureMatrix, p.mode);
+  const conv = p.conv ?? 'course';
+  const frustum = lessonFrustum(p.d);
+  const S = scaling(1, 1, -1);
+  const MPgl = perspectiveGL(frustum);
+  const MPzo = perspectiveZO(frustum);
+  const Pclip = transformHomogeneous(conv === 'webgpu' ? MPzo : MPgl, transformHomogeneous(S, Po));
+  const wc = Pclip[3];
   return {
     mode: p.mode, d: p.d, MP, Mpar, M, Po, Ph, w: Ph[3], Pd,
     foot: [0, 0, p.p[2]],
@@ -147,5 +189,7 @@ export function compute(p: ProjectionParams): ProjectionModel {
     distances, MP3, pictureMatrix, F, picture,
     degenerate: Pd === null ? 'w-zero' : picture === null ? 'all-infinite' : null,
     behind: p.mode === 'perspective' && p.p[2] < 0,
+    conv, frustum, S, MPgl, D: depthRemap(), MPzo, Pclip,
+    Pndc: wc === 0 ? null : [Pclip[0] / wc, Pclip[1] / wc, Pclip[2] / wc],
   };
 }

@@ -17,7 +17,7 @@ import { AXIS_COLORS, createAxes, createLabel, createPointMarker, type Label } f
 import { createSegments, type RGB } from '../../src/three/segments';
 import type { View, ViewRect } from '../../src/three/viewport';
 import type { Vec3 } from '../../src/math/types';
-import type { ProjectionModel } from './model';
+import { PLANE_HALF, type ProjectionModel } from './model';
 import { GRID } from './grid';
 import { SPACE_SHARE, STACK_BELOW } from './layout';
 
@@ -82,7 +82,7 @@ export const createScene = defineScene<ProjectionModel>((ctx) => {
   const originLabel = label('O', INK, 0.5, [1, 1]);
   originLabel.setPosition([-0.1, 0, -0.1]);
 
-  const plane = new Mesh(new PlaneGeometry(6, 6), new MeshBasicMaterial({ color: '#5fa8d3', transparent: true, opacity: 0.22, side: DoubleSide, depthWrite: false }));
+  const plane = new Mesh(new PlaneGeometry(2 * PLANE_HALF, 2 * PLANE_HALF), new MeshBasicMaterial({ color: '#5fa8d3', transparent: true, opacity: 0.22, side: DoubleSide, depthWrite: false }));
   scene.add(plane);
   const planeLabel = label('z = d', '#1b4965', 0.38);
 
@@ -196,7 +196,7 @@ export const createScene = defineScene<ProjectionModel>((ctx) => {
       // the plane z = d (z = 0 in parallel), centred on the axis
       plane.position.set(0, 0, Q[2]);
       planeLabel.setText(persp ? 'z = d' : 'z = 0');
-      planeLabel.setPosition([-3, -3, Q[2] + 0.05]);
+      planeLabel.setPosition([-PLANE_HALF, -PLANE_HALF, Q[2] + 0.05]);
 
       probe.setPosition(Po);
       image.setPosition(Pd);

@@ -4,15 +4,18 @@ import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import lesson, { compute, DISTANCES, distanceValue, GRID, picturePlane, type Distance } from '../../../lessons/projection/lesson';
+import lesson, { compute, DISTANCES, distanceValue, FAR, GRID, picturePlane, PLANE_HALF, type Distance } from '../../../lessons/projection/lesson';
+import { mat4 as glMat4 } from 'gl-matrix';
+import { Matrix4, Vector3, Vector4, WebGPUCoordinateSystem } from 'three';
 import { parallel, perspective, perspective3, project, projectSteps } from '../../../src/math/projection';
-import { fromRows, toRows } from '../../../src/math/mat4';
+import { fromRows, multiply, toRows } from '../../../src/math/mat4';
 import { cross, dot, length } from '../../../src/math/vec3';
 import type { Vec3 } from '../../../src/math/types';
 import { SPACE_SHARE, STACK_BELOW } from '../../../lessons/projection/layout';
-import { defaults, parseParams, serializeParams } from '../../../src/kit/params';
+import { defaults, parseParams, serializeParams, type ParamValues } from '../../../src/kit/params';
+import { CONVENTIONS } from '../../../src/math/pipeline';
 
-type Params = Parameters<typeof compute>[0];
+type Params = ParamValues<typeof lesson.params>;
 
 const tenth = (min: number, max: number) => fc.integer({ min: min * 10, max: max * 10 }).map((x) => x / 10);
 const distanceArb = fc.constantFrom(...DISTANCES);
@@ -23,8 +26,9 @@ const paramsArb: fc.Arbitrary<Params> = fc.record({
   dx: distanceArb,
   dy: distanceArb,
   dz: distanceArb,
+  conv: fc.constantFrom(...CONVENTIONS),
 });
-const base: Params = { mode: 'perspective', d: 3, p: [2, 1.5, 5], dx: 'inf', dy: 'inf', dz: '2' };
+const base: Params = { mode: 'perspective', d: 3, p: [2, 1.5, 5], dx: 'inf', dy: 'inf', dz: '2', conv: 'course' };
 const at = (over: Partial<Params>) => {
   const p = { ...base, ...over };
   return [p, compute(p)] as const;
@@ -223,7 +227,7 @@ describe('projection lesson: exercises and URL', () => {
       }),
     );
     const q = serializeParams(lesson.params, { ...base, dx: 'inf' as Distance });
-    expect(q).toBe('mode=perspective&d=3&p=2,1.5,5&dx=inf&dy=inf&dz=2');
+    expect(q).toBe('mode=perspective&d=3&p=2,1.5,5&dx=inf&dy=inf&dz=2&conv=course');
     expect(defaults(lesson.params)).toEqual(base);
     // a value that is not offered gets the default and a notice
     const bad = parseParams(lesson.params, 'dx=Infinity&dz=0');
@@ -238,5 +242,65 @@ describe('projection lesson: its CSS follows the view’s layout', () => {
     expect(css).toContain(`@container (max-width: ${STACK_BELOW - 1}px)`);
     expect(css).toContain(`top: calc(${Math.round(SPACE_SHARE * 100)}% + 8px)`);
     expect(Math.round(SPACE_SHARE * 100)).toBeCloseTo(SPACE_SHARE * 100, 9);
+  });
+});
+
+describe('projection lesson: the conventions (conv)', () => {
+  // the half-side of the square drawn on z = d, where the near plane is: three.js's top = near·tan(fovy/2)
+  const t = 3;
+
+  it('MPgl and MPzo are gl-matrix’s perspective and perspectiveZO and three.js’s makePerspective (WebGL, WebGPU) for the frustum through the square on z = d', () => {
+    fc.assert(
+      fc.property(paramsArb, (p) => {
+        const m = compute(p);
+        const { fovy, aspect, near, far } = m.frustum;
+        expect([aspect, near, far]).toEqual([1, p.d, FAR]);
+        expect(near * Math.tan(fovy / 2)).toBeCloseTo(PLANE_HALF, 12);
+        expect(m.MPgl).toBeCloseToArray(glMat4.perspective(new Float64Array(16), fovy, 1, p.d, FAR), 1e-12 * FAR);
+        expect(m.MPzo).toBeCloseToArray(glMat4.perspectiveZO(new Float64Array(16), fovy, 1, p.d, FAR), 1e-12 * FAR);
+        expect(m.MPgl).toBeCloseToArray(Array.from(new Matrix4().makePerspective(-t, t, t, -t, p.d, FAR).elements), 1e-9 * FAR);
+        expect(m.MPzo).toBeCloseToArray(Array.from(new Matrix4().makePerspective(-t, t, t, -t, p.d, FAR, WebGPUCoordinateSystem).elements), 1e-9 * FAR);
+        expect(multiply(m.D, m.MPgl)).toBeCloseToArray(m.MPzo, 1e-15 * FAR);
+      }),
+    );
+  });
+
+  it('the probe’s NDC is where three.js’s projection puts S·Pₒ; its x, y are P_d’s over the half-side 3 (in both types of projection, against M_P)', () => {
+    fc.assert(
+      fc.property(paramsArb.filter((p) => p.p[2] !== 0), (p) => {
+        const m = compute(p);
+        const system = p.conv === 'webgpu' ? WebGPUCoordinateSystem : undefined;
+        const projection = new Matrix4().makePerspective(-t, t, t, -t, p.d, FAR, system);
+        const eye = new Vector3(p.p[0], p.p[1], -p.p[2]);
+        expect(m.Pclip).toBeCloseToArray(Array.from(new Vector4(eye.x, eye.y, eye.z, 1).applyMatrix4(projection).toArray()), 1e-9 * 10);
+        const ndc = eye.clone().applyMatrix4(projection);
+        const scale = 1 + Math.abs(p.d / p.p[2]) * 10;
+        expect(m.Pndc).toBeCloseToArray([ndc.x, ndc.y, ndc.z], 1e-9 * scale);
+        const Pd = project(perspective(p.d)!, p.p)!;
+        expect([m.Pndc![0], m.Pndc![1]]).toBeCloseToArray([Pd[0] / 3, Pd[1] / 3], 1e-12 * scale);
+      }),
+    );
+  });
+
+  it('the depth range: the plane z = d goes to NDC z = −1 (opengl) or 0 (webgpu), z = far to 1; no NDC when z = 0', () => {
+    for (const d of [0.5, 3, 6]) {
+      const z = (conv: 'opengl' | 'webgpu', depth: number) => compute({ ...base, d, p: [1, -1, depth], conv }).Pndc![2];
+      expect(z('opengl', d)).toBeCloseTo(-1, 12);
+      expect(z('opengl', FAR)).toBeCloseTo(1, 12);
+      expect(z('webgpu', d)).toBeCloseTo(0, 12);
+      expect(z('webgpu', FAR)).toBeCloseTo(1, 12);
+    }
+    expect(compute({ ...base, p: [1, 1, 0], conv: 'opengl' }).Pndc).toBeNull();
+  });
+
+  it('conv changes no panel of the slides, and the course’s page opens as before', () => {
+    expect(defaults(lesson.params).conv).toBe('course');
+    fc.assert(
+      fc.property(paramsArb, (p) => {
+        const course = compute({ ...p, conv: 'course' });
+        const other = compute(p);
+        for (const panel of lesson.panels.filter((x) => !['Pclip', 'Pndc'].includes(x.name))) expect(panel.value(other), panel.name).toEqual(panel.value(course));
+      }),
+    );
   });
 });
