@@ -34,17 +34,18 @@ export default defineLesson({
     { name: 'Rz', kind: 'matrix', value: (m) => m.Rz, formula: 'Rz', steps: [2], code: true },
     { name: 'Ru', kind: 'matrix', value: (m) => m.Ru, formula: 'Ru', steps: [3], code: true },
     { name: 'Mu', kind: 'matrix', value: (m) => m.Mu, formula: 'Mu', steps: [4], code: true },
+    // conv=opengl|webgpu (beyond the slides): the factors that change (groups below). Presenting, S is shown
+    // beside M_u (the axis each convention flips), Y with the world frame (whose up it changes), View beside C
+    { name: 'S', kind: 'matrix', value: (m) => m.S, formula: 'S', steps: [4] },
     { name: 'MuRuRzT', kind: 'matrix', value: (m) => m.product, formula: 'product', steps: [4], code: true },
     { name: 'C', kind: 'matrix', value: (m) => m.C, formula: 'C', steps: [5], code: true },
     { name: 'maxDiff', kind: 'scalar', value: (m) => m.maxDiff, formula: 'maxDiff', steps: [5] },
+    { name: 'View', kind: 'matrix', value: (m) => m.View, formula: 'View', steps: [5], code: true },
     // the slide "Calcul du plan de caméra (U, V)", case 1, before the factors
     { name: 'N', kind: 'vector', value: (m) => m.plane?.N ?? null, formula: 'planeN', steps: [0] },
     { name: 'U', kind: 'vector', value: (m) => m.plane?.U ?? null, formula: 'planeU', steps: [0] },
     { name: 'V', kind: 'vector', value: (m) => m.plane?.V ?? null, formula: 'planeV', steps: [0] },
-    // conv=opengl|webgpu (beyond the slides): the factors that change, beside C (groups below)
-    { name: 'S', kind: 'matrix', value: (m) => m.S, formula: 'S', steps: [5] },
-    { name: 'Y', kind: 'matrix', value: (m) => m.Y, formula: 'Y', steps: [5] },
-    { name: 'View', kind: 'matrix', value: (m) => m.View, formula: 'View', steps: [5], code: true },
+    { name: 'Y', kind: 'matrix', value: (m) => m.Y, formula: 'Y', steps: [0] },
   ],
   // the convention's factors and their text are shown only when a convention other than the course's is chosen
   groups: {

@@ -62,18 +62,20 @@ export default defineLesson({
   statusSlots: ['degenerate-same-point', 'degenerate-down', 'degenerate-up'],
   panels: [
     { name: 'N', kind: 'vector', value: (m) => m.N, formula: 'N', steps: [0] },
+    // conv=opengl|webgpu (beyond the slides): what changes for gl-matrix's lookAt in a y-up world (groups below).
+    // Presenting, Y and lookAt's arguments (the eye and the aimed point, y-up) are shown with N, S with the fix (the
+    // other way to a direct frame), View with C
+    { name: 'Y', kind: 'matrix', value: (m) => m.Y, formula: 'Y', steps: [0] },
+    { name: 'eyeGL', kind: 'vector', value: (m) => m.eyeGL, formula: 'eyeGL', steps: [0] },
+    { name: 'targetGL', kind: 'vector', value: (m) => m.targetGL, formula: 'targetGL', steps: [0] },
     { name: 'U', kind: 'vector', value: (m) => m.U, formula: 'U', steps: [1] },
     { name: 'V', kind: 'vector', value: (m) => m.V, formula: 'V', steps: [2] },
     { name: 'UVN', kind: 'scalar', value: (m) => m.handedness, formula: 'UVN', steps: [2] },
     { name: 'Cslide', kind: 'matrix', value: (m) => m.Cslide, formula: 'Cslide', steps: [3], code: true },
     { name: 'Vfix', kind: 'vector', value: (m) => m.Vfix, formula: 'Vfix', steps: [4] },
     { name: 'UVNfix', kind: 'scalar', value: (m) => m.handednessFix, formula: 'UVNfix', steps: [4] },
+    { name: 'S', kind: 'matrix', value: (m) => m.S, formula: 'S', steps: [4] },
     { name: 'C', kind: 'matrix', value: (m) => m.C, formula: 'C', steps: [5], code: true },
-    // conv=opengl|webgpu (beyond the slides): what changes for gl-matrix's lookAt in a y-up world (groups below)
-    { name: 'S', kind: 'matrix', value: (m) => m.S, formula: 'S', steps: [5] },
-    { name: 'Y', kind: 'matrix', value: (m) => m.Y, formula: 'Y', steps: [5] },
-    { name: 'eyeGL', kind: 'vector', value: (m) => m.eyeGL, formula: 'eyeGL', steps: [5] },
-    { name: 'targetGL', kind: 'vector', value: (m) => m.targetGL, formula: 'targetGL', steps: [5] },
     { name: 'View', kind: 'matrix', value: (m) => m.View, formula: 'View', steps: [5], code: true },
   ],
   // the convention's factors and their text are shown only when a convention other than the course's is chosen

@@ -63,27 +63,29 @@ export default defineLesson({
   panels: [
     { name: 'Mpar', kind: 'matrix', value: (m) => m.Mpar, formula: 'Mpar', steps: [0] },
     { name: 'MP', kind: 'matrix', value: (m) => m.MP, formula: 'MP', steps: [3], code: true },
+    // conv=opengl|webgpu (beyond the slides): OpenGL's and WebGPU's perspective beside M_P, and the probe's NDC beside P_d (groups below).
+    // Presenting, S is shown with P_o (the way the centre looks), the perspectives with M_P, the depth remap with the NDC
+    { name: 'MPgl', kind: 'matrix', value: (m) => m.MPgl, formula: 'MPgl', steps: [3], code: true },
+    { name: 'D', kind: 'matrix', value: (m) => m.D, formula: 'D', steps: [4] },
+    { name: 'MPzo', kind: 'matrix', value: (m) => m.MPzo, formula: 'MPzo', steps: [3], code: true },
     { name: 'Po', kind: 'vector', value: (m) => m.Po, formula: 'Po', steps: [1] },
+    { name: 'S', kind: 'matrix', value: (m) => m.S, formula: 'S', steps: [1] },
     { name: 'Ph', kind: 'vector', value: (m) => m.Ph, formula: 'Ph', steps: [3] },
+    { name: 'Pclip', kind: 'vector', value: (m) => m.Pclip, formula: 'Pclip', steps: [4] },
     // w, P_h's last entry, and the divide by it: the step after the matrix's
     { name: 'w', kind: 'scalar', value: (m) => m.w, formula: 'w', steps: [4] },
     { name: 'Pd', kind: 'vector', value: (m) => m.Pd, formula: 'Pd', steps: [2, 4] },
+    { name: 'Pndc', kind: 'vector', value: (m) => m.Pndc, formula: 'Pndc', steps: [4] },
     { name: 'MP3', kind: 'matrix', value: (m) => m.MP3, formula: 'MP3', steps: [5], code: true },
     { name: 'Fx', kind: 'vector', value: (m) => m.F[0], formula: 'Fx', steps: [6] },
     { name: 'Fy', kind: 'vector', value: (m) => m.F[1], formula: 'Fy', steps: [6] },
     { name: 'Fz', kind: 'vector', value: (m) => m.F[2], formula: 'Fz', steps: [6] },
-    // conv=opengl|webgpu (beyond the slides): OpenGL's and WebGPU's perspective beside M_P, and the probe's NDC beside P_d (groups below)
-    { name: 'S', kind: 'matrix', value: (m) => m.S, formula: 'S', steps: [3] },
-    { name: 'MPgl', kind: 'matrix', value: (m) => m.MPgl, formula: 'MPgl', steps: [3], code: true },
-    { name: 'D', kind: 'matrix', value: (m) => m.D, formula: 'D', steps: [3] },
-    { name: 'MPzo', kind: 'matrix', value: (m) => m.MPzo, formula: 'MPzo', steps: [3], code: true },
-    { name: 'Pclip', kind: 'vector', value: (m) => m.Pclip, formula: 'Pclip', steps: [4] },
-    { name: 'Pndc', kind: 'vector', value: (m) => m.Pndc, formula: 'Pndc', steps: [4] },
   ],
-  // the conventions' matrices and their text are shown only when a convention other than the course's is chosen; the depth remap only for WebGPU
+  // the conventions' matrices and their text are shown only when a convention other than the course's is chosen
   groups: {
     param: 'conv',
-    panels: { S: OTHER_CONVENTIONS, MPgl: OTHER_CONVENTIONS, D: ['webgpu'], MPzo: ['webgpu'], Pclip: OTHER_CONVENTIONS, Pndc: OTHER_CONVENTIONS },
+    // each convention's own perspective: OpenGL's, or WebGPU's D·P_GL with its factor D (MPzo's formula writes P_GL out)
+    panels: { S: OTHER_CONVENTIONS, MPgl: ['opengl'], D: ['webgpu'], MPzo: ['webgpu'], Pclip: OTHER_CONVENTIONS, Pndc: OTHER_CONVENTIONS },
     prose: { conventions: OTHER_CONVENTIONS },
   },
   formulas,

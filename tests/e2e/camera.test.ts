@@ -4,6 +4,7 @@ import { afterAll, describe, expect, it } from 'vitest';
 import type { Page } from 'playwright';
 import { cameraMatrix } from '../../src/math/camera';
 import { toRows } from '../../src/math/mat4';
+import { mat4 as glMat4 } from 'gl-matrix';
 import { closeBrowser, open } from './support';
 import { pixelStats } from './pixels';
 import { dataValues, lessonValues, mainCanvas as canvas, sceneReady, updated } from './lesson-contract';
@@ -25,10 +26,17 @@ lessonValues({
 });
 
 describe('camera lesson: what is its own', () => {
-  it('a URL restores the step too', async () => {
-    const { page, close } = await open('/lessons/camera/?lang=fr&step=2');
+  it('a URL restores the step and the convention too: conv=opengl shows S and the view matrix, gl-matrix’s lookAt in a y-up world', async () => {
+    const { page, close } = await open('/lessons/camera/?lang=fr&step=2&conv=opengl');
     expect(await page.locator('.steps__label').textContent()).toBe('Étape 3 sur 6');
     expect(await page.locator('#panel-Rz').getAttribute('class')).toMatch(/is-current/);
+    expect(await page.locator('input[name="conv"][value="opengl"]').isChecked()).toBe(true);
+    for (const name of ['S', 'Y', 'View']) expect(await page.locator(`[data-matrix="${name}"]`).isVisible(), name).toBe(true);
+    expect(await page.locator('[data-slot="conventions"]').isVisible()).toBe(true);
+    // the default camera (ρ = 8, θ = 30°, φ = 60°), its eye in the y-up world (x, y, z) → (y, z, x)
+    const [x, y, z] = [8 * Math.sin(60 * rad) * Math.cos(30 * rad), 8 * Math.sin(60 * rad) * Math.sin(30 * rad), 8 * Math.cos(60 * rad)];
+    const gl = glMat4.lookAt(new Float64Array(16), [y, z, x], [0, 0, 0], [0, 1, 0]);
+    expect(await values(page, 'View')).toBeCloseToArray(toRows(Float64Array.from(gl)), 1e-12);
     await close();
   });
 

@@ -7,6 +7,7 @@ import { PerspectiveCamera, Vector3 } from 'three';
 import { cameraMatrix, lookAtMatrix } from '../../src/math/camera';
 import { toRows } from '../../src/math/mat4';
 import type { Vec3 } from '../../src/math/types';
+import { mat4 as glMat4 } from 'gl-matrix';
 import { closeBrowser, open } from './support';
 import { dataValues, lessonValues, settled, mainCanvas as canvas, sceneReady, drawn } from './lesson-contract';
 import { HOME } from '../../lessons/look-at/scene';
@@ -209,8 +210,8 @@ describe('look-at lesson: what is its own', () => {
     await close();
   }, SLOW);
 
-  it('the language switch changes the text, the captions and the link’s language', async () => {
-    const { page, close } = await open('/lessons/look-at/?lang=fr&step=5');
+  it('the language switch changes the text, the captions and the link’s language; conv=webgpu shows gl-matrix’s lookAt and goes along the link', async () => {
+    const { page, close } = await open('/lessons/look-at/?lang=fr&step=5&conv=webgpu');
     await sceneReady(page);
     expect(await page.locator('h1').textContent()).toBe('Choisir la direction de visée');
     expect(await page.locator('#viewport .viewport__caption').first().textContent()).toMatch(/diapositive/);
@@ -218,7 +219,11 @@ describe('look-at lesson: what is its own', () => {
     await expect.poll(() => page.locator('h1').textContent()).toBe('Choosing where to look');
     // the captions come from the scene (in its worker): they follow a message later
     await expect.poll(() => page.locator('#viewport .viewport__caption').first().textContent()).toMatch(/slide/);
-    await expect.poll(() => page.locator('a[href^="../camera/"]').getAttribute('href')).toMatch(/lang=en$/);
+    await expect.poll(() => page.locator('a[href^="../camera/"]').getAttribute('href')).toMatch(/lang=en&conv=webgpu$/);
+    // the default eye (6, 3.5, 4) and aimed point O, in the y-up world (x, y, z) → (y, z, x)
+    expect(await page.locator('[data-matrix="View"]').isVisible()).toBe(true);
+    expect(await dataValues(page, 'View')).toBeCloseToArray(toRows(Float64Array.from(glMat4.lookAt(new Float64Array(16), [3.5, 4, 6], [0, 0, 0], [0, 1, 0]))), 1e-12);
+    expect(await dataValues(page, 'eyeGL')).toEqual([3.5, 4, 6]);
     await close();
   });
 });

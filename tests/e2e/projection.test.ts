@@ -5,6 +5,7 @@ import { afterAll, describe, expect, it, vi } from 'vitest';
 import type { Page } from 'playwright';
 import { perspective, perspective3 } from '../../src/math/projection';
 import { toRows } from '../../src/math/mat4';
+import { mat4 as glMat4 } from 'gl-matrix';
 import { closeBrowser, open } from './support';
 import { pixelDifference } from './pixels';
 import { dataValues, lessonValues, mainCanvas, sceneReady, drawn, updated } from './lesson-contract';
@@ -29,14 +30,23 @@ lessonValues({
 });
 
 describe('projection lesson: what is its own', () => {
-  it('the probe goes through M_P step by step: P_h = (x, y, z, z/d), then P_d = (d·x/z, d·y/z, d)', async () => {
-    const { page, close } = await open('/lessons/projection/?d=2&p=3,-1,4&lang=en');
+  it('the probe goes through M_P step by step: P_h = (x, y, z, z/d), then P_d = (d·x/z, d·y/z, d); conv=opengl puts gl-matrix’s perspective beside it and the NDC beside P_d', async () => {
+    const { page, close } = await open('/lessons/projection/?d=2&p=3,-1,4&lang=en&conv=opengl');
     expect(await values(page, 'Po')).toEqual([3, -1, 4, 1]);
     expect(await values(page, 'Ph')).toBeCloseToArray([3, -1, 4, 2], 1e-15);
     expect(await values(page, 'w')).toBeCloseToArray([2], 1e-15);
     expect(await values(page, 'Pd')).toBeCloseToArray([1.5, -0.5, 2], 1e-15);
     // the intro's live x_d follows
     expect(await page.locator('[data-live="xd"]').first().textContent()).toBe('1.50');
+    // the frustum through the square of half-side 3 on z = d = 2: near 2, far 10; the probe in OpenGL's eye frame (3, −1, −4)
+    const gl = glMat4.perspective(new Float64Array(16), 2 * Math.atan(3 / 2), 1, 2, 10);
+    expect(await values(page, 'MPgl')).toBeCloseToArray(toRows(Float64Array.from(gl)), 1e-12);
+    const clip = [0, 1, 2, 3].map((i) => gl[i]! * 3 + gl[4 + i]! * -1 + gl[8 + i]! * -4 + gl[12 + i]!);
+    expect(await values(page, 'Pndc')).toBeCloseToArray([clip[0]! / clip[3]!, clip[1]! / clip[3]!, clip[2]! / clip[3]!], 1e-12);
+    // x, y are P_d's over 3; WebGPU's matrix is not shown under opengl
+    expect(await values(page, 'Pndc')).toBeCloseToArray([0.5, -1 / 6, 0.25], 1e-12);
+    expect(await page.locator('[data-matrix="Pndc"]').isVisible()).toBe(true);
+    expect(await page.locator('[data-matrix="MPzo"]').isVisible()).toBe(false);
     await close();
   });
 
@@ -83,7 +93,8 @@ describe('projection lesson: what is its own', () => {
     expect(await values(page, 'Pd')).toBeNull();
     expect(await page.locator('.panels').textContent()).not.toMatch(/NaN|Infinity|undefined/);
     expect(await page.locator('article.prose').textContent()).not.toMatch(/NaN|undefined/);
-    expect(await page.locator('[data-live]').allTextContents()).toEqual(['—', '—', '0', '1']); // x_d, y_d, w, vanishing points
+    // x_d, y_d, w; the conventions' section (hidden under the course's): fovy, near, far, P_d, P_ndc; vanishing points
+    expect(await page.locator('[data-live]').allTextContents()).toEqual(['—', '—', '0', '90°', '3', '10', '—', '—', '1']);
     // moving the point off the plane of the centre clears the announcement
     await page.locator('input[name="p-z"]').fill('2');
     await expect.poll(() => page.locator('[data-status="degenerate"]').count()).toBe(0);
