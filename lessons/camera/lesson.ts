@@ -5,6 +5,7 @@
  */
 import { defineLesson } from '../../src/kit/lesson';
 import { angle, length } from '../../src/kit/params';
+import { conventionParam, OTHER_CONVENTIONS } from '../../src/kit/convention';
 import { formatExponent, formatNumber, formatVector } from '../../src/kit/format';
 import { compute, rowsOf } from './model';
 import { describeView } from './view-words';
@@ -18,6 +19,7 @@ export const params = [
   length('rho', { fr: 'ρ (distance)', en: 'ρ (distance)' }, { min: 1, max: 20, step: 0.1, default: 8, unit: '' }),
   angle('theta', { fr: 'θ (azimut)', en: 'θ (azimuth)' }, { min: -180, max: 180, step: 1, default: 30, wrap: true }),
   angle('phi', { fr: 'φ (angle polaire)', en: 'φ (polar angle)' }, { min: 0, max: 180, step: 1, default: 60 }),
+  conventionParam(),
 ] as const;
 
 export default defineLesson({
@@ -32,16 +34,27 @@ export default defineLesson({
     { name: 'Rz', kind: 'matrix', value: (m) => m.Rz, formula: 'Rz', steps: [2], code: true },
     { name: 'Ru', kind: 'matrix', value: (m) => m.Ru, formula: 'Ru', steps: [3], code: true },
     { name: 'Mu', kind: 'matrix', value: (m) => m.Mu, formula: 'Mu', steps: [4], code: true },
+    // conv=opengl|webgpu (beyond the slides): the factors that change (groups below). Presenting, S is shown
+    // beside M_u (the axis each convention flips), Y with the world frame (whose up it changes), View beside C
+    { name: 'S', kind: 'matrix', value: (m) => m.S, formula: 'S', steps: [4] },
     { name: 'MuRuRzT', kind: 'matrix', value: (m) => m.product, formula: 'product', steps: [4], code: true },
     { name: 'C', kind: 'matrix', value: (m) => m.C, formula: 'C', steps: [5], code: true },
     { name: 'maxDiff', kind: 'scalar', value: (m) => m.maxDiff, formula: 'maxDiff', steps: [5] },
+    { name: 'View', kind: 'matrix', value: (m) => m.View, formula: 'View', steps: [5], code: true },
     // the slide "Calcul du plan de caméra (U, V)", case 1, before the factors
     { name: 'N', kind: 'vector', value: (m) => m.plane?.N ?? null, formula: 'planeN', steps: [0] },
     { name: 'U', kind: 'vector', value: (m) => m.plane?.U ?? null, formula: 'planeU', steps: [0] },
     { name: 'V', kind: 'vector', value: (m) => m.plane?.V ?? null, formula: 'planeV', steps: [0] },
+    { name: 'Y', kind: 'matrix', value: (m) => m.Y, formula: 'Y', steps: [0] },
   ],
+  // the convention's factors and their text are shown only when a convention other than the course's is chosen
+  groups: {
+    param: 'conv',
+    panels: { S: OTHER_CONVENTIONS, Y: OTHER_CONVENTIONS, View: OTHER_CONVENTIONS },
+    prose: { conventions: OTHER_CONVENTIONS },
+  },
   formulas,
-  prose: ['plane', 'factors', 'handedness', 'three-mapping', 'poles'],
+  prose: ['plane', 'factors', 'handedness', 'three-mapping', 'conventions', 'poles'],
   exercises: [
     {
       id: 'look-minus-x',
