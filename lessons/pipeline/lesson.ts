@@ -7,7 +7,8 @@
  * three side by side, factor by factor, with the same pixel under each.
  */
 import { defineLesson } from '../../src/kit/lesson';
-import { angle, choice, integer, length, vec3, type ChainField } from '../../src/kit/params';
+import { angle, integer, length, vec3, type ChainField } from '../../src/kit/params';
+import { conventionParam } from '../../src/kit/convention';
 import { chain } from '../../src/kit/params/chain';
 import { formatExponent, formatNumber, formatVector } from '../../src/kit/format';
 import { compute, CONVENTIONS, type PipelineModel } from './model';
@@ -24,14 +25,7 @@ const axisName = { Rx: 'x', Ry: 'y', Rz: 'z' } as const;
 export const OUTSIDE = ['behind', 'left', 'right', 'below', 'above', 'near', 'far'] as const;
 
 export const params = [
-  choice('conv', { fr: 'Convention', en: 'Convention' }, {
-    options: [
-      { value: 'course', label: { fr: 'le cours (z vers le haut, Mᵤ, M_P pour d)', en: 'the course (z up, Mᵤ, M_P for d)' } },
-      { value: 'opengl', label: { fr: 'OpenGL et three.js (y vers le haut, −z, profondeur [−1, 1])', en: 'OpenGL and three.js (y up, −z, depth [−1, 1])' } },
-      { value: 'webgpu', label: { fr: 'WebGPU (comme OpenGL, profondeur [0, 1])', en: 'WebGPU (as OpenGL, depth [0, 1])' } },
-    ],
-    default: 'course',
-  }),
+  conventionParam(),
   vec3('P', { fr: 'Point P (dans le repère de l’objet, OCS)', en: 'Point P (in the object’s frame, OCS)' }, { min: -2, max: 2, step: 0.01, default: [1, 0, 1] }),
   chain('chain', { fr: 'Placement de l’objet M₁, M₂… (M₁ agit en premier)', en: 'The object’s placement M₁, M₂… (M₁ acts first)' }, {
     ops: [

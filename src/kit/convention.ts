@@ -9,9 +9,9 @@ import { choice } from './params';
 import type { Label } from './params';
 
 const LABELS: Readonly<Record<Convention, Label>> = {
-  course: { fr: 'le cours (diapositives)', en: 'the course (slides)' },
-  opengl: { fr: 'OpenGL / three.js', en: 'OpenGL / three.js' },
-  webgpu: { fr: 'WebGPU', en: 'WebGPU' },
+  course: { fr: 'le cours (z vers le haut, Mᵤ, M_P pour d)', en: 'the course (z up, Mᵤ, M_P for d)' },
+  opengl: { fr: 'OpenGL / three.js (y vers le haut, −z, profondeur [−1, 1])', en: 'OpenGL / three.js (y up, −z, depth [−1, 1])' },
+  webgpu: { fr: 'WebGPU (comme OpenGL, profondeur [0, 1])', en: 'WebGPU (as OpenGL, depth [0, 1])' },
 };
 
 /** The `conv` parameter: course (the default, the slides'), opengl (three.js, OpenGL), webgpu. */
