@@ -50,7 +50,8 @@ export default defineLesson({
   // the convention's factors and their text are shown only when a convention other than the course's is chosen
   groups: {
     param: 'conv',
-    panels: { S: OTHER_CONVENTIONS, Y: OTHER_CONVENTIONS, View: OTHER_CONVENTIONS },
+    // under opengl/webgpu View takes maxDiff's place beside C (presenting, the three would not fit at 1280×720)
+    panels: { S: OTHER_CONVENTIONS, Y: OTHER_CONVENTIONS, View: OTHER_CONVENTIONS, maxDiff: ['course'] },
     prose: { conventions: OTHER_CONVENTIONS },
   },
   formulas,

@@ -16,15 +16,10 @@ export default {
   Fz: { tex: 'F_z = [M_P]\\,(0, 0, 1, 0)^{T} \\to (0, 0, d_z)' },
   // conv=opengl|webgpu, beyond the slides: the frustum through the square on z = d (near n = d, far f), model.ts lessonFrustum
   S: { prefix: '[S] = ', matrix: [['1', '0', '0', '0'], ['0', '1', '0', '0'], ['0', '0', '-1', '0'], ['0', '0', '0', '1']] },
-  MPgl: {
-    prefix: '[P_{\\mathrm{GL}}] = ',
-    matrix: [['\\frac{d}{3}', '0', '0', '0'], ['0', '\\frac{d}{3}', '0', '0'], ['0', '0', '\\frac{n+f}{n-f}', '\\frac{2nf}{n-f}'], ['0', '0', '-1', '0']],
-  },
+  // one line each (the panel's values show the whole matrix): presenting, M_P and its neighbour fit the side together
+  MPgl: { tex: '[P_{\\mathrm{GL}}]\\,(x, y, z, 1) = \\bigl(\\tfrac{d}{3}\\,x,\\ \\tfrac{d}{3}\\,y,\\ \\tfrac{n+f}{n-f}\\,z + \\tfrac{2nf}{n-f},\\ -z\\bigr)' },
   D: { prefix: '[D] = ', matrix: [['1', '0', '0', '0'], ['0', '1', '0', '0'], ['0', '0', '\\frac12', '\\frac12'], ['0', '0', '0', '1']] },
-  MPzo: {
-    prefix: '[D][P_{\\mathrm{GL}}] = ',
-    matrix: [['\\frac{d}{3}', '0', '0', '0'], ['0', '\\frac{d}{3}', '0', '0'], ['0', '0', '\\frac{f}{n-f}', '\\frac{nf}{n-f}'], ['0', '0', '-1', '0']],
-  },
+  MPzo: { tex: '[D][P_{\\mathrm{GL}}]\\,(x, y, z, 1) = \\bigl(\\tfrac{d}{3}\\,x,\\ \\tfrac{d}{3}\\,y,\\ \\tfrac{f}{n-f}\\,z + \\tfrac{nf}{n-f},\\ -z\\bigr)' },
   Pclip: { tex: 'P_{\\mathrm{clip}} = [P]\\,[S]\\,P_o' },
   Pndc: { tex: 'P_{\\mathrm{ndc}} = \\frac{P_{\\mathrm{clip}}}{w} = \\Bigl(\\frac{x_d}{3},\\ \\frac{y_d}{3},\\ z_{\\mathrm{ndc}}\\Bigr)' },
 };
