@@ -30,7 +30,8 @@ describe('course page (built site in headless Chromium)', () => {
     expect(await page.locator('h1:visible').textContent()).toBe('Le cours en entier');
     const parts = await page.locator('[data-lang-block="fr"] .course-part').evaluateAll((els) => els.map((e) => (e as HTMLElement).dataset.part));
     expect(parts).toEqual(['matrices', 'quaternions', 'deformations']);
-    // every catalogue lesson is in exactly one part, in the catalogue's order
+    // every catalogue lesson is in exactly one part, each part's in the catalogue's order (a part of
+    // the conclusion may sum up catalogue parts that are not neighbours: 'matrices' ends with 'synthesis')
     const all: string[] = [];
     for (const p of conclusion) {
       const lessons = await partLessons(page, 'fr', p.id);
@@ -38,7 +39,12 @@ describe('course page (built site in headless Chromium)', () => {
       for (const l of lessons) expect(l.href).toBe(built.includes(l.slug!) ? `../lessons/${l.slug}/?lang=fr` : null);
       all.push(...lessons.map((l) => l.slug!));
     }
-    expect(all).toEqual(catalogue.map((e) => e.slug));
+    expect([...all].sort()).toEqual(catalogue.map((e) => e.slug).sort());
+    // the synthesis closes the first part, after the projection's lessons
+    const synthesis = catalogue.filter((e) => e.part === 'synthesis').map((e) => e.slug);
+    const matrices = await partLessons(page, 'fr', 'matrices');
+    expect(synthesis.length, 'a lesson of the synthesis').toBeGreaterThan(0);
+    expect(matrices.slice(-synthesis.length).map((l) => l.slug)).toEqual(synthesis);
     // the conclusion's points name their lessons: FFD and EFFD under the deformations
     const deformationPoints = await page.locator('[data-lang-block="fr"] [data-part="deformations"] .course-points [data-slug]').evaluateAll((els) => els.map((e) => (e as HTMLElement).dataset.slug));
     expect(deformationPoints).toEqual(['barr', 'ffd', 'effd', 'barr'].filter((s) => catalogue.some((e) => e.slug === s)));

@@ -1,16 +1,19 @@
 import { afterAll, describe, expect, it } from 'vitest';
-import { catalogue } from '../../src/kit/catalogue';
+import { catalogue, partHeading } from '../../src/kit/catalogue';
 import { axeViolations, closeBrowser, open, reviewSizes, screenshot } from './support';
 
 afterAll(closeBrowser);
 
 describe('home page (built site in headless Chromium)', () => {
-  it('lists the twelve lessons in the slides’ order, with no console error or warning', async () => {
+  it('lists every lesson of the catalogue (its lesson folders), part by part in the slides’ order, with no console error or warning', async () => {
     const { page, problems, close } = await open('/?lang=fr');
     const slugs = await page.locator('[data-lang-block="fr"] .lesson-card').evaluateAll((els) => els.map((e) => (e as HTMLElement).dataset.slug));
     expect(slugs).toEqual(catalogue.map((e) => e.slug));
     const titles = await page.locator('[data-lang-block="fr"] .lesson-card__title').allTextContents();
     expect(titles.map((t) => t.replace(/^\d+\s*/, ''))).toEqual(catalogue.map((e) => e.title.fr));
+    // one heading a part that has lessons, in the slides' order (the last, the synthesis)
+    const headings = await page.locator('[data-lang-block="fr"] .lesson-part__title').allTextContents();
+    expect(headings).toEqual([...new Set(catalogue.map((e) => e.part))].map((p) => partHeading(p, 'fr')));
     expect(await page.getAttribute('html', 'lang')).toBe('fr');
     expect(await page.locator('[data-lang-block="en"]').isVisible()).toBe(false);
     expect(problems).toEqual([]);
