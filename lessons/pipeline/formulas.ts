@@ -8,7 +8,8 @@ export default {
   Mobj: { tex: `[M_{obj}] = ${cases('[M_n]\\cdots[M_1]', '[Y]\\,[M_n]\\cdots[M_1]')}` },
   C: { tex: `[C'] = ${cases('[C] = [M_u][R_u][R_z][T]', '[S]\\,[C]\\,[Y]^{-1}')}` },
   MP: { tex: `[M_P'] = ${cases('[M_P](d)', '[P_{GL}](f_y, a, n, f)', '[D]\\,[P_{GL}]')}` },
-  Vp: { tex: `[V_p'] = ${cases('[V]\\,\\mathrm{diag}\\bigl(\\tfrac{1}{a\\,h}, \\tfrac{1}{h}, 1, 1\\bigr),\\ h = d\\tan\\tfrac{f_y}{2}', '[V]')},\\quad [V] = \\begin{bmatrix} \\frac W2 & 0 & 0 & \\frac W2 \\\\ 0 & -\\frac H2 & 0 & \\frac H2 \\\\ 0 & 0 & 1 & 0 \\\\ 0 & 0 & 0 & 1 \\end{bmatrix}` },
+  // [V] itself is written in the text (the chain's slot): the panel's formula stays one line
+  Vp: { tex: `[V_p'] = ${cases('[V]\\,\\mathrm{diag}\\bigl(\\tfrac{1}{a\\,h}, \\tfrac{1}{h}, 1, 1\\bigr)', '[V]')}` },
   P_ocs: { tex: 'P_{ocs} = (x, y, z, 1)' },
   P_wcs: { tex: 'P_{wcs} = [M_{obj}]\\,P_{ocs}' },
   P_ccs: { tex: "P_{ccs} = [C']\\,P_{wcs}" },

@@ -106,21 +106,32 @@ export const createScene = defineScene<PipelineModel>((ctx) => {
   lens.up.set(0, 0, 1);
   scene.add(lens);
   let aspect = 4 / 3;
-  // side by side on a wide view, stacked (the world on top) on a squarer or a tall one: a phone's
-  const wide = (width: number, height: number) => width >= height * 1.15;
-  const worldRect = (width: number, height: number): ViewRect => (wide(width, height)
-    ? { x: 0, y: 0, w: Math.round(width * 0.55) - GAP / 2, h: height }
-    : { x: 0, y: Math.round(height * 0.45) + GAP / 2, w: width, h: height - Math.round(height * 0.45) - GAP / 2 });
-  const pictureArea = (width: number, height: number): ViewRect => (wide(width, height)
-    ? { x: Math.round(width * 0.55) + GAP / 2, y: 0, w: width - Math.round(width * 0.55) - GAP / 2, h: height }
-    : { x: 0, y: 0, w: width, h: Math.round(height * 0.45) - GAP / 2 });
-  // inside its half, with a margin for the caption above it
-  const pictureRect = (width: number, height: number): ViewRect => {
-    const a = pictureArea(width, height);
-    const r = fitted({ x: a.x + 8, y: a.y + 8, w: a.w - 16, h: a.h - 40 }, aspect);
-    // stacked, against the right edge: the kit's touch hint sits in the bottom-left corner
-    return wide(width, height) ? r : { ...r, x: a.x + a.w - 8 - r.w };
+  // Two layouts: side by side (the world on the left, 55 %), or stacked (the picture on top, half the
+  // height: the kit's touch hint then sits over the world, in the bottom-left corner). Whichever gives
+  // the picture (W:H kept, a margin and room for its caption) more area is used, for each canvas size.
+  interface Layout { readonly world: ViewRect; readonly picture: ViewRect }
+  const layouts = (width: number, height: number): Layout[] => {
+    const split = Math.round(width * 0.55), half = Math.round(height * 0.5);
+    const inArea = (a: ViewRect) => fitted({ x: a.x + 8, y: a.y + 8, w: a.w - 16, h: a.h - 40 }, aspect);
+    return [
+      { world: { x: 0, y: 0, w: split - GAP / 2, h: height }, picture: inArea({ x: split + GAP / 2, y: 0, w: width - split - GAP / 2, h: height }) },
+      { world: { x: 0, y: 0, w: width, h: half - GAP / 2 }, picture: inArea({ x: 0, y: half + GAP / 2, w: width, h: height - half - GAP / 2 }) },
+    ];
   };
+  let layoutKey = '';
+  let layout: Layout = { world: { x: 0, y: 0, w: 0, h: 0 }, picture: { x: 0, y: 0, w: 0, h: 0 } };
+  const layoutFor = (width: number, height: number): Layout => {
+    const key = `${width} ${height} ${aspect}`;
+    if (key !== layoutKey) {
+      layoutKey = key;
+      const area = (l: Layout) => Math.max(0, l.picture.w) * Math.max(0, l.picture.h);
+      const [side, stacked] = layouts(width, height) as [Layout, Layout];
+      layout = area(stacked) > area(side) ? stacked : side;
+    }
+    return layout;
+  };
+  const worldRect = (width: number, height: number): ViewRect => layoutFor(width, height).world;
+  const pictureRect = (width: number, height: number): ViewRect => layoutFor(width, height).picture;
   const hideInPicture = [frustum.object, ray.object, windowLines.object, onPlane.object, labelP.object, point.object, houseFrame.object, cameraFrame.object, volume.object];
   const hideInWorld = [sprite];
   let lastRect = '';

@@ -181,8 +181,8 @@ describe('pipeline lesson: the model', () => {
 });
 
 describe('pipeline lesson: statuses', () => {
-  // the camera on the x axis (θ = 0, φ = 90°) at ρ, looking at O along −x: z_c = ρ − x, the picture's right is +y, its top +z
-  const side = (P: [number, number, number], over: Partial<PipelineParams> = {}) => at({ theta: 0, phi: 90, rho: 6, chain: [], P, ...over });
+  // the camera on the x axis (θ = 0, φ = 90°) at ρ, looking at O along −x, f_y = 50° (pinned: the sides below are placed for it): z_c = ρ − x, the picture's right is +y, its top +z
+  const side = (P: [number, number, number], over: Partial<PipelineParams> = {}) => at({ theta: 0, phi: 90, rho: 6, fovy: 50, chain: [], P, ...over });
   const cases = [
     ['behind', side([1.5, 0, 0], { rho: 3, chain: [{ op: 'T', args: [2, 0, 0] }] })],
     ['left', side([0, -2, 0], { chain: [{ op: 'T', args: [0, -3, 0] }] })],
@@ -234,7 +234,7 @@ describe('pipeline lesson: exercises', () => {
     const check = (leave as { check: (p: unknown, m: unknown) => boolean }).check;
     expect(compute(base).clip).toBe('inside');
     expect(check(base, compute(base))).toBe(false);
-    const left = at({ theta: 0, phi: 90, chain: [{ op: 'T', args: [0, -3, 0] }], P: [0, -2, 0] });
+    const left = at({ theta: 0, phi: 90, rho: 6, fovy: 50, chain: [{ op: 'T', args: [0, -3, 0] }], P: [0, -2, 0] });
     expect(check(base, left)).toBe(true);
   });
 
@@ -268,7 +268,7 @@ describe('pipeline lesson: the view in words', () => {
   });
 
   it('outside: the side in words; behind: no pixel; n ≥ f: the world alone', () => {
-    const left = at({ theta: 0, phi: 90, chain: [{ op: 'T', args: [0, -3, 0] }], P: [0, -2, 0] });
+    const left = at({ theta: 0, phi: 90, rho: 6, fovy: 50, chain: [{ op: 'T', args: [0, -3, 0] }], P: [0, -2, 0] });
     expect(describeView(left, 'en')).toMatch(/falls on pixel \(−\d.*outside the view volume, on the left/);
     expect(describeView(left, 'fr')).toMatch(/tombe sur le pixel .*hors du volume de vision, à gauche/);
     const behind = at({ theta: 0, phi: 90, rho: 3, chain: [{ op: 'T', args: [2, 0, 0] }], P: [1.5, 0, 0] });
