@@ -36,7 +36,7 @@ export const params = [
     maxLength: 4,
     default: [{ op: 'Rz', args: [30] }, { op: 'T', args: [0.5, -0.5, 0] }],
   }),
-  length('rho', { fr: 'ρ (distance de la caméra)', en: 'ρ (the camera’s distance)' }, { min: 2, max: 20, step: 0.1, default: 5 }),
+  length('rho', { fr: 'ρ (distance de la caméra)', en: 'ρ (the camera’s distance)' }, { min: 2, max: 20, step: 0.1, default: 3.5 }),
   angle('theta', { fr: 'θ (azimut)', en: 'θ (azimuth)' }, { min: -180, max: 180, step: 1, default: 50, wrap: true }),
   angle('phi', { fr: 'φ (angle polaire)', en: 'φ (polar angle)' }, { min: 1, max: 179, step: 1, default: 65 }),
   length('d', { fr: 'd (plan de projection du cours)', en: 'd (the course’s projection plane)' }, { min: 0.2, max: 5, step: 0.1, default: 1 }),

@@ -61,9 +61,9 @@ function fitted(r: ViewRect, aspect: number): ViewRect {
 export const createScene = defineScene<PipelineModel>((ctx) => {
   const { viewport } = ctx;
   const { scene } = viewport;
-  // From the side of the default camera (θ = 30°, φ = 60°), far enough to frame it with the house up
-  // to ρ = 6; farther, the pose is scaled about O with ρ, so the camera stays in the picture.
-  const HOME: Vec3 = [4, -13, 8], HOME_TARGET: Vec3 = [2, 1.2, 1.6], FRAMED_RHO = 6;
+  // From the side of the default camera (θ = 50°, φ = 65°), far enough to frame it with the house up
+  // to ρ = 3.5; farther, the pose is scaled about O with ρ, so the camera stays in the picture.
+  const HOME: Vec3 = [3.2, -8, 5.5], HOME_TARGET: Vec3 = [1.3, 0.9, 1.1], FRAMED_RHO = 3.5;
   let framing = 0;
   const frameFor = (rho: number) => {
     const k = Math.max(1, rho / FRAMED_RHO);
