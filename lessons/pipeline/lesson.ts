@@ -66,7 +66,9 @@ export default defineLesson({
     { name: 'MP', kind: 'matrix', value: stage('MP'), formula: 'MP', steps: [3], code: true },
     { name: 'P_clip', kind: 'vector', value: stage('P_clip'), formula: 'P_clip', steps: [3] },
     { name: 'P_ndc', kind: 'vector', value: stage('P_ndc'), formula: 'P_ndc', steps: [4] },
-    { name: 'Vp', kind: 'matrix', value: stage('viewport'), formula: 'Vp', steps: [5], code: true },
+    // the course's window to [−1, 1]², then [V]: stages.viewport is their product (two panels: each one's entries stay short)
+    { name: 'Wd', kind: 'matrix', value: (m) => m.Wd, formula: 'Wd', steps: [4] },
+    { name: 'Vp', kind: 'matrix', value: (m) => m.V, formula: 'Vp', steps: [5], code: true },
     { name: 'P_px', kind: 'vector', value: stage('P_px'), formula: 'P_px', steps: [5] },
     { name: 'Mu', kind: 'matrix', value: (m) => m.Mu, formula: 'Mu', steps: [6] },
     { name: 'S', kind: 'matrix', value: (m) => m.S, formula: 'S', steps: [6] },
@@ -75,6 +77,7 @@ export default defineLesson({
     // not a step's (the step's text says the gap): presenting, Y and D fill the side
     { name: 'pixelGap', kind: 'scalar', value: (m) => m.pixelGap, formula: 'pixelGap' },
   ],
+  groups: { param: 'conv', panels: { Wd: ['course'] } },
   formulas,
   prose: ['chain', 'clip-test', 'conventions', 'transposed'],
   exercises: [

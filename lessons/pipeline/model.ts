@@ -4,7 +4,7 @@
  * chosen convention, and under the other two beside it (the same pixel, a test). Pure; angles in
  * degrees in the parameters, radians from here on.
  */
-import { pipeline, CONVENTIONS, zUpToYUp, depthRemap, type ClipSide, type Convention, type Frustum, type PipelineStages } from '../../src/math/pipeline';
+import { pipeline, CONVENTIONS, zUpToYUp, depthRemap, viewportMatrix, type ClipSide, type Convention, type Frustum, type PipelineStages } from '../../src/math/pipeline';
 import { cameraFactors, cameraMatrix, cameraPosition } from '../../src/math/camera';
 import { invert, transformPoint } from '../../src/math/mat4';
 import type { Mat4, Vec3 } from '../../src/math/types';
@@ -59,6 +59,13 @@ export interface PipelineModel {
   readonly Y: Mat4;
   /** WebGPU's depth remap z' = (z + w)/2. */
   readonly D: Mat4;
+  /** NDC to pixels, [V] (the same under every convention; y down). */
+  readonly V: Mat4;
+  /**
+   * The course's window on z = d brought to [−1, 1]²: diag(1/(a·h), 1/h, 1, 1), h = d·tan(f_y/2)
+   * (null under opengl and webgpu, whose NDC are already there). stages.viewport = V·Wd for the course.
+   */
+  readonly Wd: Mat4 | null;
   readonly cameraPosition: Vec3;
   readonly frustum: Frustum;
   readonly d: number;
@@ -74,6 +81,11 @@ export interface PipelineModel {
 }
 
 const diag = (a: number, b: number, c: number, e: number): Mat4 => Float64Array.from([a, 0, 0, 0, 0, b, 0, 0, 0, 0, c, 0, 0, 0, 0, e]);
+
+const windowOf = (d: number, f: Frustum): Mat4 => {
+  const h = d * Math.tan(f.fovy / 2);
+  return diag(1 / (f.aspect * h), 1 / h, 1, 1);
+};
 
 export function compute(p: PipelineParams): PipelineModel {
   const theta = radians(p.theta), phi = radians(p.phi);
@@ -103,6 +115,8 @@ export function compute(p: PipelineParams): PipelineModel {
   return {
     conv: p.conv, stages, byConvention, pixelGap, object, camera,
     Mu: cameraFactors(p.rho, theta, phi).Mu, S: diag(1, 1, -1, 1), Y: zUpToYUp(), D: depthRemap(),
+    V: viewportMatrix(p.W, p.H),
+    Wd: p.conv === 'course' ? windowOf(p.d, frustum) : null,
     cameraPosition: position, frustum, d: p.d, width: p.W, height: p.H,
     pointWorld, onImagePlane, clip: stages?.clip ?? null, problem,
   };

@@ -5,14 +5,16 @@
  *   z_c = d, and the ray from P to the camera's centre through P_d on that window;
  * - the camera's picture, W × H pixels kept in shape: drawn by three.js with OUR matrices, the
  *   view S·C (convert.ts) and the projection perspectiveGL(f_y, W/H, n, f) of src/math/pipeline.ts,
- *   with P's pixel marked by a square point sprite (its centre is the projected vertex exactly, so
- *   a test reads it back within a pixel). The depth range differs by convention but not the
+ *   with P's pixel marked by a small square facing the camera (a square parallel to the picture's
+ *   plane projects to a square centred on its centre's projection exactly, so a test reads it back
+ *   within a pixel). Only classes of three.js the other lessons already use: three.js is one chunk
+ *   every lesson page loads. The depth range differs by convention but not the
  *   picture: WebGL takes OpenGL's [−1, 1].
  * A click or a tap on the house (in either picture) picks P there (ctx.setParams).
  */
 import {
-  BufferAttribute, BufferGeometry, DoubleSide, EdgesGeometry, LineBasicMaterial, LineDashedMaterial, LineSegments, Matrix4, Mesh,
-  MeshStandardMaterial, PerspectiveCamera, Points, PointsMaterial, Raycaster, Vector2, Vector3,
+  BufferAttribute, BufferGeometry, DoubleSide, LineBasicMaterial, LineDashedMaterial, LineSegments, Matrix4, Mesh, MeshBasicMaterial,
+  MeshStandardMaterial, PerspectiveCamera, PlaneGeometry, Raycaster, Vector2,
 } from 'three';
 import { defineScene } from '../../src/runtime/scene';
 import { createAxes, createFrameGizmo, createFrustum } from '../../src/three/helpers';
@@ -41,6 +43,11 @@ const HOUSE_TRIANGLES = [
   [4, 5, 8], [6, 7, 9], // gables
   [5, 6, 9], [5, 9, 8], [7, 4, 8], [7, 8, 9], // roof
 ];
+
+const HOUSE_EDGES = [
+  [0, 1], [1, 2], [2, 3], [3, 0], [4, 5], [5, 6], [6, 7], [7, 4], [0, 4], [1, 5], [2, 6], [3, 7], // the cube
+  [4, 8], [5, 8], [6, 9], [7, 9], [8, 9], // the roof
+] as const;
 
 function houseGeometry(): BufferGeometry {
   const positions = new Float32Array(HOUSE_TRIANGLES.length * 9);
@@ -78,7 +85,9 @@ export const createScene = defineScene<PipelineModel>((ctx) => {
   const lights = createLights();
   const geometry = houseGeometry();
   const house = new Mesh(geometry, new MeshStandardMaterial({ color: '#f2d7a6', roughness: 0.85, side: DoubleSide, polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1 }));
-  const outline = new LineSegments(new EdgesGeometry(geometry), new LineBasicMaterial({ color: '#6d4c41' }));
+  const edgeGeometry = new BufferGeometry();
+  edgeGeometry.setAttribute('position', new BufferAttribute(Float32Array.from(HOUSE_EDGES.flatMap(([a, b]) => [...HOUSE_VERTICES[a]!, ...HOUSE_VERTICES[b]!])), 3));
+  const outline = new LineSegments(edgeGeometry, new LineBasicMaterial({ color: '#6d4c41' }));
   house.add(outline);
   house.matrixAutoUpdate = false;
   const point = createPointMarker({ color: POINT, radius: 0.07 });
@@ -93,13 +102,19 @@ export const createScene = defineScene<PipelineModel>((ctx) => {
   const volume = createFrustum({ color: ACCENT, bodySize: 0 });
   for (const o of [axes.object, grid.object, lights.object, house, point.object, onPlane.object, frustum.object, ray.object, windowLines.object, labelP.object, houseFrame.object, cameraFrame.object, volume.object]) scene.add(o);
 
-  // the pixel marker: a square sprite drawn over everything, in the picture only
-  const spriteGeometry = new BufferGeometry();
-  spriteGeometry.setAttribute('position', new BufferAttribute(new Float32Array(3), 3));
-  const sprite = new Points(spriteGeometry, new PointsMaterial({ color: POINT, size: PIXEL_SPRITE, sizeAttenuation: false, depthTest: false, depthWrite: false }));
+  // the pixel marker: a square facing the camera, PIXEL_SPRITE CSS px wide, drawn over everything, in the picture only
+  const spriteGeometry = new PlaneGeometry(1, 1);
+  const sprite = new Mesh(spriteGeometry, new MeshBasicMaterial({ color: POINT, depthTest: false, depthWrite: false }));
   sprite.renderOrder = 10;
   sprite.frustumCulled = false;
   scene.add(sprite);
+  // its side in world units at its depth: PIXEL_SPRITE px of a picture `rectHeight` px high (the camera's f_y)
+  let depthOfP = 1, fovy = Math.PI / 2;
+  const sizeSprite = (rectHeight: number) => {
+    const side = rectHeight > 0 ? (PIXEL_SPRITE * 2 * depthOfP * Math.tan(fovy / 2)) / rectHeight : 0;
+    sprite.scale.set(side, side, 1);
+    sprite.visible = depthOfP > 0 && side > 0;
+  };
 
   // the camera's picture: three.js draws with our view and projection matrices
   const lens = new PerspectiveCamera();
@@ -150,6 +165,7 @@ export const createScene = defineScene<PipelineModel>((ctx) => {
     hide: hideInPicture,
     rect(width: number, height: number) {
       const r = pictureRect(width, height);
+      sizeSprite(r.h);
       // the caption follows the rectangle (a resize, a new W:H)
       if (`${r.x},${r.y},${r.w},${r.h}` !== lastRect) queueMicrotask(caption);
       return r;
@@ -186,7 +202,6 @@ export const createScene = defineScene<PipelineModel>((ctx) => {
   element.addEventListener('pointerdown', onDown);
   element.addEventListener('pointerup', onUp);
 
-  const v3 = new Vector3();
   return {
     update(model, step) {
       toMatrix4(model.object, house.matrix);
@@ -197,7 +212,7 @@ export const createScene = defineScene<PipelineModel>((ctx) => {
       const P = model.pointWorld;
       point.setPosition(P);
       labelP.setPosition([P[0], P[1], P[2] + 0.25]);
-      (spriteGeometry.getAttribute('position') as BufferAttribute).setXYZ(0, P[0], P[1], P[2]).needsUpdate = true;
+      sprite.position.set(P[0], P[1], P[2]);
 
       const C = model.camera;
       const U: Vec3 = [C[0]!, C[4]!, C[8]!], V: Vec3 = [C[1]!, C[5]!, C[9]!], N: Vec3 = [C[2]!, C[6]!, C[10]!];
@@ -228,7 +243,11 @@ export const createScene = defineScene<PipelineModel>((ctx) => {
       aspect = f.aspect;
       toMatrix4(perspectiveGL(f), lens.projectionMatrix);
       lens.projectionMatrixInverse.copy(lens.projectionMatrix).invert();
-      lens.getWorldPosition(v3);
+      // the marker faces the lens (parallel to the picture), at P's depth along N
+      lens.getWorldQuaternion(sprite.quaternion);
+      depthOfP = (P[0] - model.cameraPosition[0]) * N[0] + (P[1] - model.cameraPosition[1]) * N[1] + (P[2] - model.cameraPosition[2]) * N[2];
+      fovy = f.fovy;
+      sizeSprite(pictureRect(viewport.size().width, viewport.size().height).h);
       caption();
     },
     setLang(next) {
@@ -240,6 +259,7 @@ export const createScene = defineScene<PipelineModel>((ctx) => {
       element.removeEventListener('pointerup', onUp);
       ctx.caption('picture', null);
       geometry.dispose();
+      edgeGeometry.dispose();
       spriteGeometry.dispose();
       for (const h of [houseFrame, cameraFrame, volume, frustum, point, onPlane, labelP, ray, windowLines]) h.dispose();
     },

@@ -15,7 +15,7 @@ import { describe, expect, it } from 'vitest';
 import lesson, { compute, CONVENTIONS, OUTSIDE, params, type PipelineParams } from '../../../lessons/pipeline/lesson';
 import { describeView } from '../../../lessons/pipeline/view-words';
 import { cameraMatrix, cameraPosition } from '../../../src/math/camera';
-import { transformHomogeneous } from '../../../src/math/mat4';
+import { fromRows, multiply, transformHomogeneous } from '../../../src/math/mat4';
 import { perspective } from '../../../src/math/projection';
 import { pipeline } from '../../../src/math/pipeline';
 import { defaults } from '../../../src/kit/params';
@@ -124,6 +124,22 @@ describe('pipeline lesson: the model', () => {
       // the clip test does not depend on the convention (the same view volume)
       expect(new Set(CONVENTIONS.map((c) => m.byConvention![c].clip)).size).toBe(1);
     }), { numRuns: 300 });
+  });
+
+  it('the panels [W_d] and [V] multiply to the stage’s viewport: [V]·[W_d] for the course, [V] alone for opengl and webgpu', () => {
+    fc.assert(fc.property(paramsArb.filter((p) => p.near < p.far), (p) => {
+      const m = compute(p);
+      const V = fromRows([[p.W / 2, 0, 0, p.W / 2], [0, -p.H / 2, 0, p.H / 2], [0, 0, 1, 0], [0, 0, 0, 1]]);
+      near(m.V, V, 1e-12, 'V');
+      if (p.conv === 'course') {
+        const h = p.d * Math.tan((p.fovy * rad) / 2);
+        near(m.Wd!, fromRows([[p.H / (p.W * h), 0, 0, 0], [0, 1 / h, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]), 1e-12, 'Wd');
+        near(multiply(m.V, m.Wd!), m.stages!.viewport, 1e-9, 'V·Wd');
+      } else {
+        expect(m.Wd).toBeNull();
+        near(m.V, m.stages!.viewport, 1e-12, 'V alone');
+      }
+    }));
   });
 
   it('the course’s stages are the chain by hand: C·M_obj·P, M_P(d), the division by w, the window, the viewport', () => {
