@@ -15,7 +15,8 @@ export default {
   P_ccs: { tex: "P_{ccs} = [C']\\,P_{wcs}" },
   P_clip: { tex: "P_{clip} = [M_P']\\,P_{ccs} = (x_h, y_h, z_h, w)" },
   P_ndc: { tex: 'P_{ndc} = \\left(\\frac{x_h}{w}, \\frac{y_h}{w}, \\frac{z_h}{w}\\right)' },
-  P_px: { tex: `(p_x, p_y) = ${cases('[V]\\,[W_d]\\,P_{ndc}', '[V]\\,P_{ndc}')}` },
+  // one line: [W_d] is the identity under opengl and webgpu (their NDC are already in [−1, 1]²)
+  P_px: { tex: '(p_x, p_y) = [V]\\,[W_d]\\,P_{ndc}' },
   Mu: { tex: '[M_u] = \\operatorname{diag}(-1, 1, 1, 1)' },
   S: { tex: '[S] = \\operatorname{diag}(1, 1, -1, 1)' },
   Y: { tex: '[Y]:\\ (x, y, z) \\mapsto (y, z, x)' },

@@ -39,7 +39,7 @@ export const conclusion: readonly ConclusionPart[] = [
       { text: { fr: 'matrices de rotation (angles d’Euler)', en: 'rotation matrices (Euler angles)' }, slugs: ['homogeneous'] },
       { text: { fr: 'changements de repère (caméra)', en: 'changes of frame (the camera)' }, slugs: ['frames', 'camera', 'look-at'] },
       {
-        text: { fr: 'de l’objet au pixel : toute la chaîne', en: 'from the object to the pixel: the whole chain' },
+        text: { fr: 'de l’objet au pixel\u202f: toute la chaîne', en: 'from the object to the pixel: the whole chain' },
         slugs: ['pipeline'],
         note: {
           fr: 'Cette ligne n’est pas sur la diapositive\u202f: c’est la synthèse du site, un point suivi de l’objet au pixel sous les conventions du cours, d’OpenGL et de WebGPU.',
