@@ -74,8 +74,8 @@ export default defineLesson({
     { name: 'S', kind: 'matrix', value: (m) => m.S, formula: 'S', steps: [6] },
     { name: 'Y', kind: 'matrix', value: (m) => m.Y, formula: 'Y', steps: [7] },
     { name: 'D', kind: 'matrix', value: (m) => m.D, formula: 'D', steps: [7] },
-    // not a step's (the step's text says the gap): presenting, Y and D fill the side
-    { name: 'pixelGap', kind: 'scalar', value: (m) => m.pixelGap, formula: 'pixelGap' },
+    // with the camera's factors (presenting, Y and D fill the side at the last step, whose text says the gap)
+    { name: 'pixelGap', kind: 'scalar', value: (m) => m.pixelGap, formula: 'pixelGap', steps: [6] },
   ],
   groups: { param: 'conv', panels: { Wd: ['course'] } },
   formulas,

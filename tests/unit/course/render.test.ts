@@ -8,12 +8,15 @@ import { renderCourse } from '../../../src/course/render';
 const slugsIn = (html: string, cls: string) => [...html.matchAll(new RegExp(`class="${cls}[^"]*"[^>]*data-slug="([a-z-]+)"`, 'g'))].map((m) => m[1]);
 
 describe('renderCourse', () => {
-  it('lists every catalogue lesson once under the parts, in the catalogue’s order, linked only when built', () => {
+  it('lists every catalogue lesson once under the parts, each part in the catalogue’s order, linked only when built', () => {
     const built = ['camera', 'barr'];
     const html = renderCourse('fr', built);
     const lists = [...html.matchAll(/<ol class="course-lessons">(.*?)<\/ol>/g)].map((m) => m[1]!);
     expect(lists).toHaveLength(conclusion.length);
-    expect(lists.flatMap((l) => [...l.matchAll(/data-slug="([a-z-]+)"/g)].map((m) => m[1]))).toEqual(catalogue.map((e) => e.slug));
+    // each part lists its catalogue parts' lessons in the catalogue's order (the synthesis closes « Calcul matriciel »)
+    const listed = lists.map((l) => [...l.matchAll(/data-slug="([a-z-]+)"/g)].map((m) => m[1]));
+    expect(listed).toEqual(conclusion.map((p) => catalogue.filter((e) => p.parts.includes(e.part)).map((e) => e.slug)));
+    expect(listed.flat().sort()).toEqual(catalogue.map((e) => e.slug).sort());
     const links = [...html.matchAll(/<a class="course-lesson" href="([^"]+)"/g)].map((m) => m[1]);
     expect(new Set(links)).toEqual(new Set(['../lessons/camera/?lang=fr', '../lessons/barr/?lang=fr']));
     expect(slugsIn(html, 'course-lesson course-lesson--soon')).toContain('ffd');
