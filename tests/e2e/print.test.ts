@@ -55,7 +55,8 @@ const onPaper = (page: Page) =>
       stepText: shown(document.querySelector('[data-step-text]')) ? document.querySelector('[data-step-text]')!.textContent!.trim() : '',
       stepLabel: shown(document.querySelector('.steps__label')),
       matrices: [...document.querySelectorAll('[data-matrix]')].filter(shown).length,
-      allMatrices: document.querySelectorAll('[data-matrix]').length,
+      // every matrix of this state: a panel another value of the lesson's groups shows (camera's conv=opengl panels) is not one
+      allMatrices: [...document.querySelectorAll('[data-matrix]')].filter((m) => !m.closest('.is-other-group')).length,
       values: [...document.querySelectorAll('.print-value')].filter(shown).map((v) => v.textContent),
       fieldsShown: [...document.querySelectorAll('.control__number, .control__text, .control__range')].filter(shown).length,
       hiddenShown: [...document.querySelectorAll('.lesson-header__tools, .steps__bar, .viewport__image, .viewport__recentre, .lesson__prose, .panel__code, .controls__tools')].filter(shown).map((e) => e.className),
