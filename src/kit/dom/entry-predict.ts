@@ -101,7 +101,10 @@ export function attachPredict(spec: PredictSpec, given: Givens, box: HTMLFormEle
     leave.textContent = w.leave;
     reveal.hidden = !(state === 'on' && wrong >= WRONG_BEFORE_REVEAL);
     reveal.textContent = w.reveal;
-    note.textContent = state === 'off' ? '' : w[state][spec.panels.length > 1 ? 1 : 0].replace('{panels}', listOf(spec.panels, w.and));
+    // the note names the hidden panels the page shows: one another value of the lesson's groups shows is hidden too, unnamed
+    const named = spec.panels.filter((p) => !document.getElementById(`panel-${p}`)?.closest('.is-other-group'));
+    const names = named.length ? named : spec.panels;
+    note.textContent = state === 'off' ? '' : w[state][names.length > 1 ? 1 : 0].replace('{panels}', listOf(names, w.and));
     // another exercise's cover is left alone: this one shows the panels only if it hid them
     if (state === 'on' || concealed) host.conceal(state === 'on' ? spec.panels : null, w.cover);
     concealed = state === 'on';
